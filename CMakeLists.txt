@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.25)
+project(uavbench VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(UAVBENCH_NATIVE "Compile for the host CPU (-march=native); Eigen's products need it for speed" ON)
+option(UAVBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(UAVBENCH_USE_OPENBLAS "Route Eigen's large products through OpenBLAS (EIGEN_USE_BLAS)" OFF)
+option(UAVBENCH_OPENMP "Let Eigen's products run on several threads (OpenMP)" ON)
+option(UAVBENCH_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
+
+add_compile_options(-Wall -Wextra)
+# Eigen's packing buffers on the stack instead of fresh mmap memory per
+# product: 4x faster products and no allocation in an update (DESIGN.md).
+# Set for every target so that all translation units agree on Eigen's code.
+add_compile_definitions(EIGEN_STACK_ALLOCATION_LIMIT=4194304)
+if(UAVBENCH_NATIVE)
+  add_compile_options(-march=native)
+endif()
+if(UAVBENCH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fcl REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)
+
+include(cmake/UavbenchHelpers.cmake)
+
+enable_testing()
+
+# Dependencies point one way: env <- {rl, planners} <- eval (DESIGN.md).
+foreach(part env rl planners eval)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
+add_subdirectory(tests)
+if(UAVBENCH_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

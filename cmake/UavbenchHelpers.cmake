@@ -1,0 +1,32 @@
+include(GoogleTest)
+
+# uavbench_add_test(NAME SOURCES src... LIBS lib...)
+# One GoogleTest executable whose tests are discovered by ctest.
+function(uavbench_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    UAVBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    UAVBENCH_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120
+    PROPERTIES ENVIRONMENT "UAVBENCH_CLI=$<TARGET_FILE:uavbench>")
+endfunction()
+
+# uavbench_add_bench(NAME SOURCES src... LIBS lib...)
+function(uavbench_add_bench name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark benchmark::benchmark_main)
+endfunction()
+
+# Sub-folders of tests/ and bench/ each own their CMakeLists.txt.
+function(uavbench_add_existing_subdirectories)
+  file(GLOB children LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+  list(SORT children)
+  foreach(child ${children})
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${child}/CMakeLists.txt)
+      add_subdirectory(${child})
+    endif()
+  endforeach()
+endfunction()

@@ -1,0 +1,46 @@
+// uavbench: planning versus learning on UAV navigation (see README.md).
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "command.hpp"
+#include "uavbench/env/error.hpp"
+
+int main(int argc, char** argv) {
+  using namespace uavbench::cli;
+  CLI::App app{"uavbench: planners and learners on the same UAV scene, the same collision checker, the same scoring"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "uavbench 0.1.0");
+
+  Action action;
+  add_scenes_command(app, action);
+  add_scene_command(app, action);
+  add_rollout_command(app, action);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    print_error(e.what() + std::string(" (see --help)"));
+    return 2;
+  }
+  try {
+    return action ? action() : 0;
+  } catch (const uavbench::InputError& e) {
+    print_error(e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    print_error(std::string("internal error: ") + e.what());
+    return 3;
+  }
+}
+
+void uavbench::cli::print_error(const std::string& message) {
+  std::cerr << "uavbench: error: " << message << '\n';
+}

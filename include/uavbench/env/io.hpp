@@ -1,0 +1,21 @@
+#pragma once
+
+#include <string>
+
+namespace uavbench {
+
+// Writes `content` to a temporary file beside `file`, then renames it over
+// `file`, so that a crash never leaves a half-written output. Throws
+// InputError when the directory cannot be written.
+void write_file_atomically(const std::string& file, const std::string& content);
+
+// Reads a whole file; throws InputError naming it when it cannot be read.
+std::string read_file(const std::string& file);
+
+// Shortest decimal text that reads back to the same double (max_digits10).
+std::string format_double(double value);
+
+// Parses a whole string as a finite double; false on anything else.
+bool parse_finite_double(const std::string& text, double* value);
+
+}  // namespace uavbench

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages uavbench builds and runs with.
+# Idempotent and quiet when everything is already present.
+set -euo pipefail
+
+packages=(
+  cmake g++ make pkg-config
+  libeigen3-dev          # networks, dynamics, linear algebra
+  libopenblas-dev        # optional BLAS backend behind Eigen (UAVBENCH_USE_OPENBLAS)
+  libfcl-dev libccd-dev  # collision world (cylinders vs sphere, broadphase)
+  libompl-dev            # sampling-based planners
+  libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+  libboost-program-options-dev
+  libode-dev             # libompl-dev links against these but does not pull them in
+  libnlopt-cxx-dev       # trajectory optimisation
+  libyaml-cpp-dev        # scene and suite files
+  nlohmann-json3-dev     # run.json, summary.json
+  libcli11-dev           # command line
+  libgtest-dev libgmock-dev googletest  # tests
+  libbenchmark-dev       # bench/
+  gnuplot-nox            # report figures
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+echo "install-deps: installing ${missing[*]}" >&2
+SUDO=""
+[ "$(id -u)" -ne 0 ] && SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq >/dev/null
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
