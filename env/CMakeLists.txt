@@ -12,6 +12,7 @@ configure_file(builtin_scenes.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes.
 
 add_library(uavbench_env
   io.cpp
+  settings.cpp
   scene.cpp
   scene_file.cpp
   reward.cpp

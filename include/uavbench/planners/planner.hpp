@@ -1,0 +1,58 @@
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include "uavbench/env/path.hpp"
+#include "uavbench/env/scene.hpp"
+#include "uavbench/env/settings.hpp"
+
+namespace uavbench {
+
+enum class PlanStatus {
+  kExactSolution,        // the path ends in the landing square
+  kApproximateSolution,  // the best path found does not land
+  kTimeout,              // nothing usable within the budget
+  kInvalidProblem,       // the problem cannot be posed (e.g. start invalid)
+};
+
+std::string to_string(PlanStatus status);
+
+struct PlanBudget {
+  double time_limit_s = 10.0;  // every planner stops by then
+};
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::kTimeout;
+  // Replays torque by torque through the scene to the same states (1e-9).
+  Path path;
+  double planning_time_s = 0.0;
+  double time_to_first_solution_s = -1.0;  // -1: no solution found
+  // Planner-specific counters for run.json and benchmark logs
+  // (iterations, tree size, objective value, ...).
+  std::map<std::string, double> statistics;
+  std::string message;  // one line for the user when status is not exact
+};
+
+// A planner turns a scene into a Path within a time budget. Implement plan()
+// and declare tunables in the constructor through settings(); register the
+// class in planners/planner_registry.cpp (docs/adding-a-planner.md).
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  Planner() = default;
+  Planner(const Planner&) = delete;
+  Planner& operator=(const Planner&) = delete;
+
+  virtual std::string name() const = 0;
+  virtual PlanResult plan(const Scene& scene, const PlanBudget& budget, std::uint64_t seed) = 0;
+
+  Settings& settings() { return settings_; }
+  const Settings& settings() const { return settings_; }
+
+ protected:
+  Settings settings_;
+};
+
+}  // namespace uavbench
