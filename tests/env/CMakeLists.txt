@@ -1,0 +1,15 @@
+uavbench_add_test(uavbench_env_tests
+  SOURCES
+    kinematics_test.cpp
+    reward_test.cpp
+    uav_environment_test.cpp
+    collision_world_test.cpp
+    scene_file_test.cpp
+    settings_test.cpp
+    path_test.cpp
+  LIBS uavbench_env)
+
+uavbench_add_test(uavbench_cli_tests
+  SOURCES cli_test.cpp
+  LIBS uavbench_env nlohmann_json::nlohmann_json)
+add_dependencies(uavbench_cli_tests uavbench)
