@@ -79,7 +79,7 @@ TEST(CliTest, RolloutWritesATrajectoryThatIsAValidPath) {
 
 TEST(CliTest, BadActionsFilesAreRefusedAndNothingIsWritten) {
   TempDir dir;
-  for (const std::string& content : {"0.1\nabc\n", "0.1\nnan\n", "1e999\n", "0.1 0.2\n"}) {
+  for (const std::string content : {"0.1\nabc\n", "0.1\nnan\n", "1e999\n", "0.1 0.2\n"}) {
     const std::string actions = dir.write("actions.txt", content);
     const CliRun r = run_cli("rollout --scene env1 --actions " + actions + " --out " + dir.file("traj.csv"));
     expect_one_line_error(r, actions + ":");
@@ -120,7 +120,7 @@ TEST(CliTest, ScenesListsTheBuiltins) {
 }
 
 TEST(CliTest, EveryCommandHasHelp) {
-  for (const std::string& command : {"", "scenes", "scene", "scene show", "rollout"}) {
+  for (const std::string command : {"", "scenes", "scene", "scene show", "rollout"}) {
     const CliRun r = run_cli(command + " --help");
     EXPECT_EQ(r.exit_code, 0) << command;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << command;
