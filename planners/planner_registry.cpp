@@ -1,30 +1,12 @@
 #include "uavbench/planners/planner_registry.hpp"
 
 #include "uavbench/env/error.hpp"
-#include "uavbench/planners/ompl_control_planner.hpp"
-#include "uavbench/planners/trajectory_optimizer.hpp"
 
 namespace uavbench {
 
 const std::vector<PlannerInfo>& planner_registry() {
   // One line per planner: name, description, factory.
   static const std::vector<PlannerInfo> planners = {
-      {"ompl-rrt", "OMPL control RRT on the exact kinematics, stops at the first landing path",
-       [] { return std::make_unique<OmplControlPlanner>(OmplControlPlanner::Algorithm::kRrt); }},
-      {"ompl-sst", "OMPL control SST minimising the negative return, anytime (uses the whole time limit)",
-       [] { return std::make_unique<OmplControlPlanner>(OmplControlPlanner::Algorithm::kSst); }},
-      {"ompl-kpiece1", "OMPL control KPIECE1 on the (x, y) projection, stops at the first landing path",
-       [] { return std::make_unique<OmplControlPlanner>(OmplControlPlanner::Algorithm::kKpiece1); }},
-      {"ompl-est", "OMPL control EST on the (x, y) projection, stops at the first landing path",
-       [] { return std::make_unique<OmplControlPlanner>(OmplControlPlanner::Algorithm::kEst); }},
-      {"ompl-pdst", "OMPL control PDST on the (x, y) projection, stops at the first landing path",
-       [] { return std::make_unique<OmplControlPlanner>(OmplControlPlanner::Algorithm::kPdst); }},
-      {"nlopt-slsqp", "NLopt LD_SLSQP direct shooting, adjoint gradients",
-       [] { return std::make_unique<TrajectoryOptimizer>("slsqp"); }},
-      {"nlopt-mma", "NLopt LD_MMA direct shooting, adjoint gradients",
-       [] { return std::make_unique<TrajectoryOptimizer>("mma"); }},
-      {"nlopt-cobyla", "NLopt LN_COBYLA direct shooting on 20 torque knots, derivative-free",
-       [] { return std::make_unique<TrajectoryOptimizer>("cobyla"); }},
   };
   return planners;
 }
