@@ -7,13 +7,25 @@
 
 namespace uavbench {
 
+namespace {
+
+// Built by appending: GCC 12 warns falsely (-Wrestrict, bug 105329) on
+// "literal" + std::string chains.
+std::string interval(const std::string& lo, const std::string& hi) {
+  std::string text = "[";
+  text.append(lo).append(", ").append(hi).append("]");
+  return text;
+}
+
+}  // namespace
+
 void Settings::add(Entry entry) {
   const std::string name = entry.name;
   entries_[name] = std::move(entry);
 }
 
 void Settings::declare(const std::string& name, double* target, const std::string& help, double lo, double hi) {
-  const std::string range = "[" + format_double(lo) + ", " + format_double(hi) + "]";
+  const std::string range = interval(format_double(lo), format_double(hi));
   add({name, help, range, [target] { return format_double(*target); },
        [target, lo, hi, name, range](const std::string& text) {
          double value = 0.0;
@@ -24,7 +36,7 @@ void Settings::declare(const std::string& name, double* target, const std::strin
 }
 
 void Settings::declare(const std::string& name, int* target, const std::string& help, int lo, int hi) {
-  const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  const std::string range = interval(std::to_string(lo), std::to_string(hi));
   add({name, help, range, [target] { return std::to_string(*target); },
        [target, lo, hi, range](const std::string& text) {
          int value = 0;
