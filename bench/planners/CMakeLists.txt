@@ -1,0 +1,1 @@
+uavbench_add_existing_subdirectories()
