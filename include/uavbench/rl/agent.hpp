@@ -1,0 +1,82 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "uavbench/rl/binary_io.hpp"
+#include "uavbench/env/settings.hpp"
+#include "uavbench/rl/replay_buffer.hpp"
+#include "uavbench/rl/tensor.hpp"
+
+namespace uavbench::rl {
+
+// What an agent needs to know about its problem; observations already hold
+// the goal (the paper merges it into the state) and are normalised by the
+// caller; actions are in [-1, 1]^action_size.
+struct AgentContext {
+  int observation_size = 0;
+  int action_size = 0;
+  std::uint64_t seed = 0;  // network initialisation and the agent's own noise
+};
+
+// Losses of one update, for progress lines and divergence checks. An agent
+// leaves the ones it has not got at 0.
+struct UpdateLosses {
+  double critic = 0.0;
+  double actor = 0.0;
+  double temperature = 0.0;
+  double alpha = 0.0;  // SAC's entropy temperature after the update
+  bool finite() const;
+};
+
+// An off-policy agent (SB3's small API; the loop lives once, in trainer.hpp;
+// HER lives in the replay side, so agents never see goals).
+//
+// Lifecycle: the registry creates an agent with its tunables at their
+// defaults; the caller may set them by string through settings(); then
+// setup() sizes every buffer and initialises the networks from the seed.
+// After setup, update() allocates nothing.
+class Agent {
+ public:
+  virtual ~Agent() = default;
+  Agent() = default;
+  Agent(const Agent&) = delete;
+  Agent& operator=(const Agent&) = delete;
+
+  // Tunables (declared in the constructor), settable until setup().
+  Settings& settings() { return settings_; }
+  const Settings& settings() const { return settings_; }
+
+  void setup(const AgentContext& context) {
+    context_ = context;
+    DoSetup(context);
+    ready_ = true;
+  }
+  bool ready() const { return ready_; }
+  const AgentContext& context() const { return context_; }
+
+  // One action in [-1, 1]^A for one observation: sampled for exploration,
+  // or the policy's deterministic action for evaluation.
+  virtual void act(const float* observation, bool deterministic, float* action) = 0;
+
+  // One gradient step on every network from a minibatch.
+  virtual UpdateLosses update(const Batch& batch) = 0;
+
+  // The minibatch size this agent was configured with.
+  virtual int batch_size() const = 0;
+
+  // Everything learned (networks, targets, optimiser moments, temperature,
+  // the agent's noise generator), so that a resumed run continues exactly.
+  virtual void save_state(BinaryWriter& out) const = 0;
+  virtual void load_state(BinaryReader& in) = 0;
+
+ protected:
+  virtual void DoSetup(const AgentContext& context) = 0;
+  Settings settings_;
+
+ private:
+  AgentContext context_;
+  bool ready_ = false;
+};
+
+}  // namespace uavbench::rl

@@ -1,0 +1,55 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "uavbench/rl/agent.hpp"
+#include "uavbench/rl/binary_io.hpp"
+#include "uavbench/rl/observation_normalizer.hpp"
+#include "uavbench/rl/settings_file.hpp"
+
+namespace uavbench::rl {
+
+// Checkpoint files (policy.bin, best.bin, training_state.bin):
+//
+//   "UAVBCKPT"  8 bytes magic
+//   u32         format version (kCheckpointFormatVersion)
+//   u32         kind (policy or training state)
+//   u64         payload length
+//   payload
+//   u64         FNV-1a of the payload
+//
+// Loading checks each of these and says which one failed: a truncated,
+// corrupted, foreign or newer file is a one-line InputError, never garbage
+// weights. Files are written atomically (temporary file, then rename), so a
+// crash leaves the previous checkpoint intact.
+inline constexpr std::uint32_t kCheckpointFormatVersion = 1;
+enum class CheckpointKind : std::uint32_t { kPolicy = 1, kTrainingState = 2 };
+
+std::string encode_checkpoint(CheckpointKind kind, const std::string& payload);
+// Returns the payload; `file` names the source in errors.
+std::string decode_checkpoint(const std::string& bytes, CheckpointKind kind, const std::string& file);
+
+// A policy: which agent with which settings, the spaces, the observation
+// normalisation and action scaling it was trained with, and its state.
+struct PolicyInfo {
+  std::string agent_name;      // registry name, e.g. "sacher"
+  SettingList agent_settings;  // every tunable, resolved
+  AgentContext context;
+  ObservationNormalizer normalizer;
+  ActionScaling action_scaling;
+  int episode = 0;  // training episodes behind this policy
+};
+
+void write_policy(BinaryWriter& out, const PolicyInfo& info, const Agent& agent);
+struct LoadedPolicy {
+  PolicyInfo info;
+  std::unique_ptr<Agent> agent;  // set up and loaded
+};
+LoadedPolicy read_policy(BinaryReader& in);
+
+void save_policy_file(const std::string& file, const PolicyInfo& info, const Agent& agent);
+LoadedPolicy load_policy_file(const std::string& file);
+
+}  // namespace uavbench::rl

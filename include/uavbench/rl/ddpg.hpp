@@ -1,0 +1,75 @@
+#pragma once
+
+#include <random>
+
+#include "uavbench/rl/adam.hpp"
+#include "uavbench/rl/agent.hpp"
+#include "uavbench/rl/mlp.hpp"
+
+namespace uavbench::rl {
+
+// Tunables of DDPG; network sizes, optimiser and smoothing as the paper's
+// Table II (the paper trains its DDPG baseline with the same values).
+struct DdpgConfig {
+  int hidden_layers = 2;
+  int hidden_units = 256;
+  std::string activation = "relu";
+  double learning_rate = 3e-4;
+  double gamma = 0.99;
+  double tau = 0.005;
+  int batch_size = 256;
+  double exploration_noise = 0.1;  // std of the Gaussian action noise, in [-1, 1] units (CleanRL's 0.1)
+};
+
+// Deep deterministic policy gradient (Lillicrap et al. 2016): a
+// deterministic actor mu(s) in [-1, 1] (tanh output), one critic, target
+// copies of both, Gaussian exploration noise. Same skeleton as sac.cpp, so
+// that a diff of the two shows only the algorithm.
+//
+// update() is, for a minibatch (s, a, r, s', d):
+//   1. target          y = r + gamma (1 - d) Q_target(s', mu_target(s'))
+//   2. critic loss     J_Q = mean 1/2 (Q(s, a) - y)²
+//   3. actor loss      J_mu = -mean Q(s, mu(s))
+//   4. Polyak          target <- tau online + (1 - tau) target, for critic and actor
+class Ddpg : public Agent {
+ public:
+  Ddpg();
+
+  void act(const float* observation, bool deterministic, float* action) override;
+  UpdateLosses update(const Batch& batch) override;
+  int batch_size() const override { return config_.batch_size; }
+  void save_state(BinaryWriter& out) const override;
+  void load_state(BinaryReader& in) override;
+
+  // The steps of update(), public for the gradient checks.
+  void compute_target(const Batch& batch);
+  const RowVector& target() const { return scratch_.target; }
+  double critic_loss(const Batch& batch, bool gradients);
+  double actor_loss(const Batch& batch, bool gradients);
+
+  const DdpgConfig& config() const { return config_; }
+  Mlp& actor() { return nets_.actor; }
+  Mlp& q() { return nets_.q; }
+
+ protected:
+  void DoSetup(const AgentContext& context) override;
+
+ private:
+  struct Networks {
+    Mlp actor, q, actor_target, q_target;
+    Adam actor_optimizer, q_optimizer;
+  };
+  struct Scratch {
+    MlpWorkspace actor, q, actor_target, q_target;
+    MlpWorkspace actor_single;
+    RowVector target;
+  };
+
+  DdpgConfig config_;
+  Networks nets_;
+  Scratch scratch_;
+  std::mt19937_64 noise_rng_;
+  std::normal_distribution<float> normal_{0.0f, 1.0f};
+};
+
+}  // namespace uavbench::rl

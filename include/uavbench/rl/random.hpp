@@ -1,0 +1,32 @@
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <string>
+
+#include "uavbench/rl/binary_io.hpp"
+
+namespace uavbench::rl {
+
+// Independent streams from one run seed (seed everything in one place,
+// STYLE.md): each consumer gets its own generator, so adding a draw in one
+// place never shifts the numbers of another.
+enum class RandomStream : std::uint64_t {
+  kNetworkInit = 1,
+  kAgentNoise = 2,
+  kReplaySampling = 3,
+  kHindsightGoals = 4,
+  kWarmupActions = 5,
+  kEpisodeStarts = 6,
+};
+
+std::uint64_t derive_seed(std::uint64_t seed, RandomStream stream);
+inline std::mt19937_64 make_generator(std::uint64_t seed, RandomStream stream) {
+  return std::mt19937_64(derive_seed(seed, stream));
+}
+
+// A generator's full state, for resuming a run bit for bit.
+void save_generator(BinaryWriter& out, const std::mt19937_64& generator);
+void load_generator(BinaryReader& in, std::mt19937_64* generator);
+
+}  // namespace uavbench::rl

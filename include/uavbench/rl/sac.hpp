@@ -1,0 +1,99 @@
+#pragma once
+
+#include <random>
+
+#include "uavbench/rl/adam.hpp"
+#include "uavbench/rl/agent.hpp"
+#include "uavbench/rl/mlp.hpp"
+#include "uavbench/rl/squashed_gaussian.hpp"
+
+namespace uavbench::rl {
+
+// Tunables of SAC; defaults are the paper's Table II.
+struct SacConfig {
+  int hidden_layers = 2;
+  int hidden_units = 256;
+  std::string activation = "relu";
+  double learning_rate = 3e-4;  // lambda_Q = lambda_pi = lambda
+  double gamma = 0.99;          // discount
+  double tau = 0.005;           // target smoothing
+  int batch_size = 256;
+  double initial_alpha = 1.0;   // SB3's and CleanRL's start (log alpha = 0)
+  double target_entropy = -1.0; // -dim(A) for the one yaw torque
+};
+
+// Soft actor-critic (Haarnoja et al. 2018; paper, Section II-A) with twin
+// soft Q-networks, the minimum of the two in both losses, and a learned
+// temperature alpha. Observations carry the goal; HER, if any, is done by
+// the replay side, so SACHER is this agent fed by a relabelling buffer.
+//
+// update() is, for a minibatch (s, a, r, s', d):
+//   1. soft target     y = r + gamma (1 - d) (min_i Q_i_target(s', a') - alpha log pi(a'|s')),  a' ~ pi(.|s')
+//   2. critic loss     J_Q = sum_i mean 1/2 (Q_i(s, a) - y)²                  (eq. loss1)
+//   3. actor loss      J_pi = mean (alpha log pi(a~|s) - min_i Q_i(s, a~)),  a~ ~ pi(.|s)   (eq. loss2)
+//   4. temperature     J(alpha) = mean (-alpha (log pi(a~|s) + H_target))      (Section II-C)
+//   5. Polyak          theta_i_target <- tau theta_i + (1 - tau) theta_i_target
+class Sac : public Agent {
+ public:
+  Sac();
+
+  void act(const float* observation, bool deterministic, float* action) override;
+  UpdateLosses update(const Batch& batch) override;
+  int batch_size() const override { return config_.batch_size; }
+  void save_state(BinaryWriter& out) const override;
+  void load_state(BinaryReader& in) override;
+
+  // The update with its Gaussian noise given (A x B each): `next_noise`
+  // draws a' ~ pi(.|s'), `noise` draws a~ ~ pi(.|s). update() draws both.
+  UpdateLosses update_with_noise(const Batch& batch, const Matrix& next_noise, const Matrix& noise);
+
+  // The steps of update_with_noise, public for the gradient checks. Each
+  // loss function returns its value and, when asked, writes the gradients of
+  // its own parameters (critics, actor, log alpha), touching nothing else.
+  void compute_soft_target(const Batch& batch, const Matrix& next_noise);
+  const RowVector& soft_target() const { return scratch_.soft_target; }
+  double critic_loss(const Batch& batch, bool gradients);
+  double actor_loss(const Batch& batch, const Matrix& noise, bool gradients);
+  // Uses log pi of the last actor_loss().
+  double temperature_loss(bool gradient);
+
+  const SacConfig& config() const { return config_; }
+  Mlp& actor() { return nets_.actor; }
+  Mlp& q1() { return nets_.q1; }
+  Mlp& q2() { return nets_.q2; }
+  const Mlp& q1_target() const { return nets_.q1_target; }
+  const Mlp& q2_target() const { return nets_.q2_target; }
+  float alpha() const;
+  Vector& log_alpha() { return nets_.log_alpha; }
+  const Vector& log_alpha_gradient() const { return scratch_.log_alpha_gradient; }
+
+ protected:
+  void DoSetup(const AgentContext& context) override;
+
+ private:
+  // Learned state: saved in checkpoints.
+  struct Networks {
+    Mlp actor, q1, q2, q1_target, q2_target;
+    Vector log_alpha;  // one entry; alpha = exp(log_alpha) stays positive
+    Adam actor_optimizer, q1_optimizer, q2_optimizer, alpha_optimizer;
+  };
+  // Per-update storage: sized in setup, never saved.
+  struct Scratch {
+    MlpWorkspace actor, q1, q2, q1_target, q2_target;
+    MlpWorkspace actor_single;  // batch of one, for act()
+    SquashedGaussian policy, policy_single;
+    Matrix next_noise, noise, single_noise;
+    RowVector soft_target, min_q, log_prob_gradient;
+    Matrix action_gradient, actor_output_gradient;
+    Vector log_alpha_gradient;
+    RowVector last_log_prob;
+  };
+
+  SacConfig config_;
+  Networks nets_;
+  Scratch scratch_;
+  std::mt19937_64 noise_rng_;
+  std::normal_distribution<float> normal_{0.0f, 1.0f};
+};
+
+}  // namespace uavbench::rl

@@ -1,0 +1,75 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "uavbench/env/settings.hpp"
+#include "uavbench/rl/settings_file.hpp"
+
+namespace uavbench::rl {
+
+// Tunables of the training loop (not of an agent): set by the same
+// --set/--config as the agent's, told apart by name.
+struct TrainerConfig {
+  int warmup_steps = 1000;     // uniformly random actions first (SB3's learning_starts); no updates before
+  int eval_every = 25;         // K: deterministic evaluation every K episodes -> evals.csv, best.bin
+  int checkpoint_every = 100;  // episodes between resumable checkpoints (training_state.bin, policy.bin)
+  std::string her = "none";    // HER strategy: none, episode (the paper's), future, final
+  int her_goals = 4;           // m: relabelled copies per transition (Table II: 4)
+  int buffer_capacity = 1000000;  // Table II: 1e6
+  int progress_every = 10;     // episodes between progress lines on stderr
+
+  void declare(Settings& settings);
+};
+
+// One `uavbench train` run.
+struct TrainRequest {
+  std::string agent;   // registry name (agent_registry.hpp)
+  std::string scene;   // built-in name or YAML file
+  int episodes = 0;
+  std::uint64_t seed = 0;
+  std::string out_dir;
+  // --config then --set, applied after the registry entry's defaults; each
+  // key goes to the trainer or the agent, whichever declares it.
+  SettingList settings;
+  int threads = 1;     // math threads (math_backend.hpp)
+  bool quiet = false;  // no progress lines
+  // Continue the run saved in out_dir (training_state.bin) up to `episodes`
+  // (0: the episodes it was started with). agent/scene/seed may be left
+  // empty/0; when given they must match the saved run.
+  bool resume = false;
+  bool seed_given = false;
+  std::string command_line;  // for run.json
+};
+
+enum class TrainStatus { kComplete, kInterrupted, kDiverged };
+std::string to_string(TrainStatus status);
+
+struct TrainResult {
+  TrainStatus status = TrainStatus::kComplete;
+  int episodes_done = 0;
+  int training_successes = 0;
+  double final_return = 0.0;  // of path.csv, the final deterministic rollout
+  bool final_success = false;
+  std::string message;  // one line for the user when not complete
+};
+
+// The training loop of Algorithm 1, once for every agent:
+//   for each episode: fly it with the stochastic policy (random actions
+//   during warm-up); store it through the HER relabeller; then as many
+//   gradient steps as the episode had environment steps; every K episodes a
+//   deterministic evaluation.
+// Writes into out_dir: curve.csv, evals.csv, policy.bin, best.bin,
+// path.csv, run.json (DESIGN.md, "CLI contract") and training_state.bin
+// (for --resume). Same seed and thread count give the same curve.csv
+// (apart from its wall_s column, which is measured time).
+//
+// Throws InputError for bad requests, before any work.
+TrainResult train(const TrainRequest& request);
+
+// Asks a running train() to stop after the current episode, saving a
+// checkpoint first. Async-signal-safe: call it from SIGINT/SIGTERM handlers.
+void request_training_stop();
+void clear_training_stop();
+
+}  // namespace uavbench::rl

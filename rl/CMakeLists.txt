@@ -1,0 +1,48 @@
+# The learners: Eigen networks, Adam, replay buffer, HER, SAC, DDPG, the
+# training loop and checkpoints. Depends on uavbench_env only (DESIGN.md).
+
+# The update path: everything an agent's update() runs. Built a second time
+# with Eigen's allocation check switched on for the no-allocation test
+# (tests/rl), hence a list of its own.
+set(UAVBENCH_RL_UPDATE_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/activation.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/dense_layer.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/mlp.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/adam.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/squashed_gaussian.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/binary_io.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/random.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/replay_buffer.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/agent.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/sac.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/ddpg.cpp)
+set(UAVBENCH_RL_UPDATE_SOURCES ${UAVBENCH_RL_UPDATE_SOURCES} PARENT_SCOPE)
+
+add_library(uavbench_rl
+  ${UAVBENCH_RL_UPDATE_SOURCES}
+  agent_registry.cpp
+  settings_file.cpp
+  math_backend.cpp
+  observation_normalizer.cpp
+  hindsight_relabeller.cpp
+  checkpoint.cpp
+  policy_rollout.cpp
+  trainer.cpp)
+target_include_directories(uavbench_rl PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(uavbench_rl PUBLIC uavbench_env Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+
+# The backend of Eigen's large products (DESIGN.md, "Learners"); the
+# benchmark in bench/rl decides the default. Public, so that every unit that
+# includes the rl headers compiles Eigen's products the same way.
+function(uavbench_rl_configure_backend target)
+  if(UAVBENCH_USE_OPENBLAS)
+    find_library(UAVBENCH_OPENBLAS_LIBRARY NAMES openblas REQUIRED)
+    target_compile_definitions(${target} PUBLIC EIGEN_USE_BLAS UAVBENCH_USE_OPENBLAS)
+    target_link_libraries(${target} PUBLIC ${UAVBENCH_OPENBLAS_LIBRARY})
+  endif()
+  if(UAVBENCH_OPENMP)
+    find_package(OpenMP REQUIRED)
+    target_link_libraries(${target} PUBLIC OpenMP::OpenMP_CXX)
+  endif()
+endfunction()
+uavbench_rl_configure_backend(uavbench_rl)

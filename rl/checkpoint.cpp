@@ -1,0 +1,133 @@
+#include "uavbench/rl/checkpoint.hpp"
+
+#include <cstring>
+
+#include "uavbench/env/error.hpp"
+#include "uavbench/env/io.hpp"
+#include "uavbench/rl/agent_registry.hpp"
+
+namespace uavbench::rl {
+
+namespace {
+constexpr char kMagic[8] = {'U', 'A', 'V', 'B', 'C', 'K', 'P', 'T'};
+constexpr std::size_t kHeaderSize = 8 + 4 + 4 + 8;
+
+std::string kind_name(CheckpointKind kind) {
+  return kind == CheckpointKind::kPolicy ? "policy" : "training state";
+}
+}  // namespace
+
+std::string encode_checkpoint(CheckpointKind kind, const std::string& payload) {
+  BinaryWriter out;
+  out.bytes().append(kMagic, sizeof kMagic);
+  out.write_u32(kCheckpointFormatVersion);
+  out.write_u32(static_cast<std::uint32_t>(kind));
+  out.write_u64(payload.size());
+  out.bytes().append(payload);
+  out.write_u64(fnv1a64(payload.data(), payload.size()));
+  return std::move(out.bytes());
+}
+
+std::string decode_checkpoint(const std::string& bytes, CheckpointKind kind, const std::string& file) {
+  if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) {
+    throw InputError(file + ": not a uavbench checkpoint (bad magic bytes)");
+  }
+  if (bytes.size() < kHeaderSize) throw InputError(file + ": truncated checkpoint header");
+  BinaryReader header(bytes.data() + sizeof kMagic, kHeaderSize - sizeof kMagic, file);
+  const std::uint32_t version = header.read_u32();
+  if (version != kCheckpointFormatVersion) {
+    throw InputError(file + ": checkpoint format version " + std::to_string(version) + ", this build reads version " +
+                     std::to_string(kCheckpointFormatVersion));
+  }
+  const auto stored_kind = static_cast<CheckpointKind>(header.read_u32());
+  if (stored_kind != CheckpointKind::kPolicy && stored_kind != CheckpointKind::kTrainingState) {
+    throw InputError(file + ": corrupt checkpoint (unknown kind)");
+  }
+  if (stored_kind != kind) {
+    throw InputError(file + ": holds a " + kind_name(stored_kind) + ", expected a " + kind_name(kind));
+  }
+  const std::uint64_t length = header.read_u64();
+  if (bytes.size() < kHeaderSize + 8 || length != bytes.size() - kHeaderSize - 8) {
+    throw InputError(file + ": truncated or padded checkpoint (header says " + std::to_string(length) +
+                     " payload bytes, the file has " +
+                     std::to_string(bytes.size() >= kHeaderSize + 8 ? bytes.size() - kHeaderSize - 8 : 0) + ")");
+  }
+  std::string payload = bytes.substr(kHeaderSize, length);
+  BinaryReader trailer(bytes.data() + kHeaderSize + length, 8, file);
+  if (trailer.read_u64() != fnv1a64(payload.data(), payload.size())) {
+    throw InputError(file + ": corrupt checkpoint (checksum mismatch)");
+  }
+  return payload;
+}
+
+void write_policy(BinaryWriter& out, const PolicyInfo& info, const Agent& agent) {
+  out.write_string(info.agent_name);
+  out.write_u64(info.agent_settings.size());
+  for (const auto& [key, value] : info.agent_settings) {
+    out.write_string(key);
+    out.write_string(value);
+  }
+  out.write_u64(static_cast<std::uint64_t>(info.context.observation_size));
+  out.write_u64(static_cast<std::uint64_t>(info.context.action_size));
+  out.write_u64(info.context.seed);
+  info.normalizer.save(out);
+  out.write_f64(info.action_scaling.scale);
+  out.write_f64(info.action_scaling.bias);
+  out.write_u64(static_cast<std::uint64_t>(info.episode));
+  agent.save_state(out);
+}
+
+LoadedPolicy read_policy(BinaryReader& in) {
+  LoadedPolicy loaded;
+  PolicyInfo& info = loaded.info;
+  info.agent_name = in.read_string();
+  const AgentEntry* entry = nullptr;
+  for (const auto& e : agent_entries()) {
+    if (e.name == info.agent_name) entry = &e;
+  }
+  if (!entry) in.fail("agent '" + info.agent_name + "' is not known to this build");
+  const std::uint64_t settings = in.read_u64();
+  if (settings > 10000) in.fail("corrupt settings count");
+  for (std::uint64_t i = 0; i < settings; ++i) {
+    std::string key = in.read_string();
+    std::string value = in.read_string();
+    info.agent_settings.emplace_back(std::move(key), std::move(value));
+  }
+  info.context.observation_size = static_cast<int>(in.read_u64());
+  info.context.action_size = static_cast<int>(in.read_u64());
+  info.context.seed = in.read_u64();
+  if (info.context.observation_size != static_cast<int>(kObservationSize) || info.context.action_size < 1 ||
+      info.context.action_size > 64) {
+    in.fail("mismatched spaces: observation size " + std::to_string(info.context.observation_size) +
+            " (this build's scenes use " + std::to_string(kObservationSize) + ")");
+  }
+  info.normalizer.load(in);
+  info.action_scaling.scale = in.read_f64();
+  info.action_scaling.bias = in.read_f64();
+  info.episode = static_cast<int>(in.read_u64());
+
+  loaded.agent = entry->make();
+  for (const auto& [key, value] : info.agent_settings) {
+    if (!loaded.agent->settings().has(key)) in.fail("setting '" + key + "' is unknown to agent " + info.agent_name);
+    loaded.agent->settings().set(key, value, info.agent_name);
+  }
+  loaded.agent->setup(info.context);
+  loaded.agent->load_state(in);
+  return loaded;
+}
+
+void save_policy_file(const std::string& file, const PolicyInfo& info, const Agent& agent) {
+  BinaryWriter payload;
+  write_policy(payload, info, agent);
+  write_file_atomically(file, encode_checkpoint(CheckpointKind::kPolicy, payload.bytes()));
+}
+
+LoadedPolicy load_policy_file(const std::string& file) {
+  const std::string payload = decode_checkpoint(read_file(file), CheckpointKind::kPolicy, file);
+  BinaryReader in(payload, file);
+  LoadedPolicy loaded = read_policy(in);
+  if (in.remaining() != 0) in.fail("corrupt checkpoint (" + std::to_string(in.remaining()) + " unread bytes)");
+  return loaded;
+}
+
+}  // namespace uavbench::rl

@@ -1,0 +1,56 @@
+#include "uavbench/rl/observation_normalizer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace uavbench::rl {
+
+namespace {
+float half_width(const Range& range) { return std::max(0.5f * static_cast<float>(range.hi - range.lo), 1e-3f); }
+}  // namespace
+
+ObservationNormalizer ObservationNormalizer::for_scene(const Scene& scene) {
+  const Bounds& b = scene.bounds;
+  ObservationNormalizer n;
+  const float pi = static_cast<float>(M_PI);
+  // x, y, z and the goal's x, y by the scene's bounds; the heading around the
+  // start heading by pi; the yaw rate as is (|tau| <= 0.5 keeps it small).
+  n.offset = {static_cast<float>(b.x.mid()), static_cast<float>(b.y.mid()), static_cast<float>(b.z.mid()),
+              static_cast<float>(scene.start.psi.mid()), 0.0f, static_cast<float>(b.x.mid()),
+              static_cast<float>(b.y.mid())};
+  n.scale = {half_width(b.x), half_width(b.y), half_width(b.z), pi, 1.0f, half_width(b.x), half_width(b.y)};
+  return n;
+}
+
+ObservationNormalizer ObservationNormalizer::identity() {
+  ObservationNormalizer n;
+  n.offset.fill(0.0f);
+  n.scale.fill(1.0f);
+  return n;
+}
+
+void ObservationNormalizer::apply(const Observation& observation, float* out) const {
+  for (std::size_t i = 0; i < kObservationSize; ++i) {
+    out[i] = (static_cast<float>(observation[i]) - offset[i]) / scale[i];
+  }
+}
+
+void ObservationNormalizer::save(BinaryWriter& out) const {
+  out.write_floats(offset.data(), offset.size());
+  out.write_floats(scale.data(), scale.size());
+}
+
+void ObservationNormalizer::load(BinaryReader& in) {
+  in.read_floats(offset.data(), offset.size(), "observation normalisation offset");
+  in.read_floats(scale.data(), scale.size(), "observation normalisation scale");
+  for (float s : scale) {
+    if (!(s > 0.0f) || !std::isfinite(s)) in.fail("corrupt observation normalisation (scale " + std::to_string(s) + ")");
+  }
+}
+
+ActionScaling ActionScaling::for_scene(const Scene& scene) {
+  const KinematicParams& k = scene.kinematics;
+  return {0.5 * (k.tau_max - k.tau_min), 0.5 * (k.tau_max + k.tau_min)};
+}
+
+}  // namespace uavbench::rl

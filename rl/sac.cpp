@@ -1,0 +1,261 @@
+#include "uavbench/rl/sac.hpp"
+
+#include <cmath>
+
+#include "uavbench/rl/random.hpp"
+
+namespace uavbench::rl {
+
+Sac::Sac() {
+  auto& s = settings_;  // defaults are SacConfig's initialisers (Table II)
+  s.declare("hidden_layers", &config_.hidden_layers, "hidden layers of actor and critics (Table II: 2)", 1, 16);
+  s.declare("hidden_units", &config_.hidden_units, "units per hidden layer (Table II: 256)", 1, 4096);
+  s.declare("activation", &config_.activation, "hidden activation (Table II: ReLU)", {"relu", "tanh"});
+  s.declare("learning_rate", &config_.learning_rate,
+            "Adam step size of critics, actor and temperature (Table II: 3e-4)", 1e-7, 1.0);
+  s.declare("gamma", &config_.gamma, "discount factor (Table II: 0.99)", 0.0, 1.0);
+  s.declare("tau", &config_.tau, "target smoothing coefficient (Table II: 0.005)", 0.0, 1.0);
+  s.declare("batch_size", &config_.batch_size, "minibatch size (Table II: 256)", 1, 65536);
+  s.declare("initial_alpha", &config_.initial_alpha, "entropy temperature at the start (SB3, CleanRL: 1)", 1e-6, 1e3);
+  s.declare("target_entropy", &config_.target_entropy,
+            "target entropy of the temperature loss (Table II: -dim(A) = -1); higher keeps exploring longer",
+            -100.0, 100.0);
+}
+
+void Sac::DoSetup(const AgentContext& context) {
+  const int obs = context.observation_size;
+  const int act = context.action_size;
+  const int batch = config_.batch_size;
+  const Activation hidden = parse_activation(config_.activation);
+  // Actor: s -> [mu; l] (2A outputs, squashed_gaussian.hpp). Critics: [s; a] -> Q.
+  const MlpSpec actor_spec =
+      MlpSpec::uniform(obs, config_.hidden_layers, config_.hidden_units, 2 * act, hidden, Activation::kIdentity);
+  const MlpSpec critic_spec =
+      MlpSpec::uniform(obs + act, config_.hidden_layers, config_.hidden_units, 1, hidden, Activation::kIdentity);
+
+  std::mt19937_64 init_rng = make_generator(context.seed, RandomStream::kNetworkInit);
+  nets_.actor = Mlp(actor_spec);
+  nets_.q1 = Mlp(critic_spec);
+  nets_.q2 = Mlp(critic_spec);
+  nets_.actor.initialize(init_rng);
+  nets_.q1.initialize(init_rng);
+  nets_.q2.initialize(init_rng);
+  nets_.q1_target = nets_.q1;  // Algorithm 1, line 2: theta_i_target <- theta_i
+  nets_.q2_target = nets_.q2;
+  nets_.log_alpha = Vector::Constant(1, static_cast<float>(std::log(config_.initial_alpha)));
+  AdamConfig adam;
+  adam.learning_rate = config_.learning_rate;
+  nets_.actor_optimizer = Adam(nets_.actor.parameter_count(), adam);
+  nets_.q1_optimizer = Adam(nets_.q1.parameter_count(), adam);
+  nets_.q2_optimizer = Adam(nets_.q2.parameter_count(), adam);
+  nets_.alpha_optimizer = Adam(1, adam);
+
+  scratch_.actor = MlpWorkspace(actor_spec, batch);
+  scratch_.q1 = MlpWorkspace(critic_spec, batch);
+  scratch_.q2 = MlpWorkspace(critic_spec, batch);
+  scratch_.q1_target = MlpWorkspace(critic_spec, batch);
+  scratch_.q2_target = MlpWorkspace(critic_spec, batch);
+  scratch_.actor_single = MlpWorkspace(actor_spec, 1);
+  scratch_.policy = SquashedGaussian(act, batch);
+  scratch_.policy_single = SquashedGaussian(act, 1);
+  scratch_.next_noise = Matrix::Zero(act, batch);
+  scratch_.noise = Matrix::Zero(act, batch);
+  scratch_.single_noise = Matrix::Zero(act, 1);
+  scratch_.soft_target = RowVector::Zero(batch);
+  scratch_.min_q = RowVector::Zero(batch);
+  scratch_.log_prob_gradient = RowVector::Zero(batch);
+  scratch_.action_gradient = Matrix::Zero(act, batch);
+  scratch_.actor_output_gradient = Matrix::Zero(2 * act, batch);
+  scratch_.log_alpha_gradient = Vector::Zero(1);
+  scratch_.last_log_prob = RowVector::Zero(batch);
+  noise_rng_ = make_generator(context.seed, RandomStream::kAgentNoise);
+}
+
+float Sac::alpha() const { return std::exp(nets_.log_alpha[0]); }
+
+void Sac::act(const float* observation, bool deterministic, float* action) {
+  const int obs = context().observation_size;
+  const int act = context().action_size;
+  scratch_.actor_single.input() = Eigen::Map<const Matrix>(observation, obs, 1);
+  nets_.actor.forward(scratch_.actor_single);
+  const Matrix& out = scratch_.actor_single.output();
+  if (deterministic) {
+    for (int j = 0; j < act; ++j) action[j] = std::tanh(out(j, 0));  // a = tanh(mu)
+    return;
+  }
+  for (int j = 0; j < act; ++j) scratch_.single_noise(j, 0) = normal_(noise_rng_);
+  scratch_.policy_single.forward(out, scratch_.single_noise);
+  for (int j = 0; j < act; ++j) action[j] = scratch_.policy_single.action()(j, 0);
+}
+
+UpdateLosses Sac::update(const Batch& batch) {
+  for (Eigen::Index i = 0; i < scratch_.next_noise.size(); ++i) scratch_.next_noise.data()[i] = normal_(noise_rng_);
+  for (Eigen::Index i = 0; i < scratch_.noise.size(); ++i) scratch_.noise.data()[i] = normal_(noise_rng_);
+  return update_with_noise(batch, scratch_.next_noise, scratch_.noise);
+}
+
+UpdateLosses Sac::update_with_noise(const Batch& batch, const Matrix& next_noise, const Matrix& noise) {
+  UpdateLosses losses;
+  // 1. Soft target y (no gradient flows through it).
+  compute_soft_target(batch, next_noise);
+
+  // 2. Critic loss J_Q and one Adam step per critic (Algorithm 1, line 20).
+  losses.critic = critic_loss(batch, true);
+  nets_.q1_optimizer.step(nets_.q1.parameters(), nets_.q1.gradients());
+  nets_.q2_optimizer.step(nets_.q2.parameters(), nets_.q2.gradients());
+
+  // 3. Actor loss J_pi through the freshly updated critics (line 21).
+  losses.actor = actor_loss(batch, noise, true);
+  nets_.actor_optimizer.step(nets_.actor.parameters(), nets_.actor.gradients());
+
+  // 4. Temperature loss J(alpha) (line 22).
+  losses.temperature = temperature_loss(true);
+  nets_.alpha_optimizer.step(nets_.log_alpha, scratch_.log_alpha_gradient);
+  losses.alpha = alpha();
+
+  // 5. Polyak averaging of the target critics (line 23).
+  const float tau = static_cast<float>(config_.tau);
+  nets_.q1_target.polyak_update(nets_.q1, tau);
+  nets_.q2_target.polyak_update(nets_.q2, tau);
+  return losses;
+}
+
+void Sac::compute_soft_target(const Batch& batch, const Matrix& next_noise) {
+  const int obs = context().observation_size;
+  const int act = context().action_size;
+  const float gamma = static_cast<float>(config_.gamma);
+  const float alpha_now = alpha();
+  Scratch& s = scratch_;
+
+  // a' ~ pi(.|s'), with log pi(a'|s').
+  s.actor.input() = batch.next_observations;
+  nets_.actor.forward(s.actor);
+  s.policy.forward(s.actor.output(), next_noise);
+  const Matrix& next_action = s.policy.action();
+  const RowVector& next_log_pi = s.policy.log_prob();
+
+  // Q_i_target(s', a'): the actor's actions go straight into the critics' input rows.
+  s.q1_target.input().topRows(obs) = batch.next_observations;
+  s.q1_target.input().bottomRows(act) = next_action;
+  s.q2_target.input() = s.q1_target.input();
+  nets_.q1_target.forward(s.q1_target);
+  nets_.q2_target.forward(s.q2_target);
+  const auto q1_next_target = s.q1_target.output().row(0).array();
+  const auto q2_next_target = s.q2_target.output().row(0).array();
+
+  // y = r + gamma (1 - d) (min_i Q_i_target(s', a') - alpha log pi(a'|s'))
+  const auto min_q_next_target = q1_next_target.min(q2_next_target);
+  s.soft_target = (batch.rewards.array() +
+                   gamma * (1.0f - batch.dones.array()) * (min_q_next_target - alpha_now * next_log_pi.array()))
+                      .matrix();
+}
+
+double Sac::critic_loss(const Batch& batch, bool gradients) {
+  const int obs = context().observation_size;
+  const int act = context().action_size;
+  const float inverse_batch = 1.0f / static_cast<float>(batch.size());
+  Scratch& s = scratch_;
+  const auto y = s.soft_target.array();
+
+  s.q1.input().topRows(obs) = batch.observations;
+  s.q1.input().bottomRows(act) = batch.actions;
+  s.q2.input() = s.q1.input();
+  nets_.q1.forward(s.q1);
+  nets_.q2.forward(s.q2);
+  const auto q1 = s.q1.output().row(0).array();
+  const auto q2 = s.q2.output().row(0).array();
+
+  // J_Q = mean 1/2 (Q_1 - y)² + mean 1/2 (Q_2 - y)²
+  const double loss = 0.5 * inverse_batch * ((q1 - y).square().sum() + (q2 - y).square().sum());
+  if (gradients) {
+    // dJ_Q/dQ_i = (Q_i - y) / B
+    s.q1.output_gradient().row(0) = ((q1 - y) * inverse_batch).matrix();
+    s.q2.output_gradient().row(0) = ((q2 - y) * inverse_batch).matrix();
+    nets_.q1.backward(s.q1, BackwardMode::kParameters);
+    nets_.q2.backward(s.q2, BackwardMode::kParameters);
+  }
+  return loss;
+}
+
+double Sac::actor_loss(const Batch& batch, const Matrix& noise, bool gradients) {
+  const int obs = context().observation_size;
+  const int act = context().action_size;
+  const float inverse_batch = 1.0f / static_cast<float>(batch.size());
+  const float alpha_now = alpha();
+  Scratch& s = scratch_;
+
+  // a~ ~ pi(.|s), reparameterised: a~ = tanh(mu(s) + sigma(s) eps).
+  s.actor.input() = batch.observations;
+  nets_.actor.forward(s.actor);
+  s.policy.forward(s.actor.output(), noise);
+  const RowVector& log_pi = s.policy.log_prob();
+  s.last_log_prob = log_pi;
+
+  // Q_i(s, a~), the actions written straight into the critics' input rows.
+  s.q1.input().topRows(obs) = batch.observations;
+  s.q1.input().bottomRows(act) = s.policy.action();
+  s.q2.input() = s.q1.input();
+  nets_.q1.forward(s.q1);
+  nets_.q2.forward(s.q2);
+  const auto q1_pi = s.q1.output().row(0).array();
+  const auto q2_pi = s.q2.output().row(0).array();
+  s.min_q = q1_pi.min(q2_pi).matrix();
+
+  // J_pi = mean (alpha log pi(a~|s) - min_i Q_i(s, a~))
+  const double loss = inverse_batch * (alpha_now * log_pi.array() - s.min_q.array()).sum();
+  if (!gradients) return loss;
+
+  // dJ/dQ_i = -1/B where Q_i is the minimum (Q_1 on ties), 0 elsewhere;
+  // back through each critic to its action input (critic weights untouched).
+  const auto q1_is_min = (q1_pi <= q2_pi).cast<float>();
+  s.q1.output_gradient().row(0) = (-inverse_batch * q1_is_min).matrix();
+  s.q2.output_gradient().row(0) = (-inverse_batch * (1.0f - q1_is_min)).matrix();
+  nets_.q1.backward(s.q1, BackwardMode::kInput);
+  nets_.q2.backward(s.q2, BackwardMode::kInput);
+  s.action_gradient = s.q1.input_gradient().bottomRows(act) + s.q2.input_gradient().bottomRows(act);
+
+  // dJ/dlog pi = alpha / B; then through the squashed Gaussian to [mu; l], and the actor.
+  s.log_prob_gradient.setConstant(alpha_now * inverse_batch);
+  s.policy.backward(s.action_gradient, s.log_prob_gradient, &s.actor.output_gradient());
+  nets_.actor.backward(s.actor, BackwardMode::kParameters);
+  return loss;
+}
+
+double Sac::temperature_loss(bool gradient) {
+  const float alpha_now = alpha();
+  const float target_entropy = static_cast<float>(config_.target_entropy);
+  const double mean_log_pi_plus_target = (scratch_.last_log_prob.array() + target_entropy).mean();
+  // J(alpha) = mean(-alpha (log pi + H));  dJ/dlog alpha = -alpha mean(log pi + H)
+  if (gradient) scratch_.log_alpha_gradient[0] = static_cast<float>(-alpha_now * mean_log_pi_plus_target);
+  return -alpha_now * mean_log_pi_plus_target;
+}
+
+void Sac::save_state(BinaryWriter& out) const {
+  nets_.actor.save(out);
+  nets_.q1.save(out);
+  nets_.q2.save(out);
+  nets_.q1_target.save(out);
+  nets_.q2_target.save(out);
+  out.write_vector(nets_.log_alpha);
+  nets_.actor_optimizer.save(out);
+  nets_.q1_optimizer.save(out);
+  nets_.q2_optimizer.save(out);
+  nets_.alpha_optimizer.save(out);
+  save_generator(out, noise_rng_);
+}
+
+void Sac::load_state(BinaryReader& in) {
+  nets_.actor.load(in, "actor");
+  nets_.q1.load(in, "q1");
+  nets_.q2.load(in, "q2");
+  nets_.q1_target.load(in, "q1_target");
+  nets_.q2_target.load(in, "q2_target");
+  in.read_vector(&nets_.log_alpha, "log_alpha");
+  nets_.actor_optimizer.load(in, "actor");
+  nets_.q1_optimizer.load(in, "q1");
+  nets_.q2_optimizer.load(in, "q2");
+  nets_.alpha_optimizer.load(in, "log_alpha");
+  load_generator(in, &noise_rng_);
+}
+
+}  // namespace uavbench::rl

@@ -1,0 +1,185 @@
+// Gradient checks of every loss of SAC and DDPG against central finite
+// differences: the critic losses, SAC's actor loss through the twin critics
+// and the squashed Gaussian, the temperature loss, DDPG's actor loss
+// through its critic. Small tanh networks (smooth, so finite differences
+// are exact up to rounding) with the noise injected.
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "gradient_check.hpp"
+#include "uavbench/rl/ddpg.hpp"
+#include "uavbench/rl/sac.hpp"
+
+namespace uavbench::rl {
+namespace {
+
+using testing::expect_gradient_matches;
+
+constexpr int kObservation = 3;
+constexpr int kAction = 1;
+constexpr int kBatch = 8;
+
+Matrix random_matrix(int rows, int cols, std::mt19937_64& rng, float scale = 1.0f) {
+  std::normal_distribution<float> normal(0.0f, scale);
+  Matrix m(rows, cols);
+  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = normal(rng);
+  return m;
+}
+
+Batch random_batch(std::mt19937_64& rng) {
+  Batch batch(kObservation, kAction, kBatch);
+  batch.observations = random_matrix(kObservation, kBatch, rng);
+  batch.actions = random_matrix(kAction, kBatch, rng, 0.5f);
+  for (Eigen::Index i = 0; i < batch.actions.size(); ++i) batch.actions.data()[i] = std::tanh(batch.actions.data()[i]);
+  batch.rewards = random_matrix(1, kBatch, rng);
+  batch.next_observations = random_matrix(kObservation, kBatch, rng);
+  for (int b = 0; b < kBatch; ++b) batch.dones[b] = b % 3 == 0 ? 1.0f : 0.0f;
+  return batch;
+}
+
+template <typename AgentType>
+void configure_small(AgentType& agent) {
+  agent.settings().set("hidden_units", "12");
+  agent.settings().set("activation", "tanh");
+  agent.settings().set("batch_size", std::to_string(kBatch));
+  agent.setup({kObservation, kAction, 99});
+}
+
+TEST(SacGradientTest, CriticLossGradientMatchesFiniteDifferences) {
+  std::mt19937_64 rng(1);
+  Sac sac;
+  configure_small(sac);
+  const Batch batch = random_batch(rng);
+  sac.compute_soft_target(batch, random_matrix(kAction, kBatch, rng));
+  sac.critic_loss(batch, true);
+  const Vector q1_gradient = sac.q1().gradients();
+  const Vector q2_gradient = sac.q2().gradients();
+  auto loss = [&] { return sac.critic_loss(batch, false); };
+  expect_gradient_matches("q1", sac.q1().parameters(), q1_gradient, loss);
+  expect_gradient_matches("q2", sac.q2().parameters(), q2_gradient, loss);
+}
+
+TEST(SacGradientTest, ActorLossGradientThroughTheCriticsMatchesFiniteDifferences) {
+  // J_pi = mean(alpha log pi(a~|s) - min_i Q_i(s, a~)), a~ = tanh(mu + sigma eps).
+  std::mt19937_64 rng(2);
+  Sac sac;
+  configure_small(sac);
+  sac.log_alpha()[0] = std::log(0.3f);  // both terms matter
+  const Batch batch = random_batch(rng);
+  const Matrix noise = random_matrix(kAction, kBatch, rng);
+  sac.actor_loss(batch, noise, true);
+  const Vector analytic = sac.actor().gradients();
+  const Vector q1_before = sac.q1().parameters();
+  auto loss = [&] { return sac.actor_loss(batch, noise, false); };
+  const int checked = expect_gradient_matches("actor", sac.actor().parameters(), analytic, loss);
+  EXPECT_EQ(checked, sac.actor().parameter_count());
+  EXPECT_EQ(sac.q1().parameters(), q1_before);  // the actor's loss never moves a critic
+}
+
+TEST(SacGradientTest, TemperatureLossGradientMatchesFiniteDifferences) {
+  // J(alpha) = mean(-alpha (log pi + H)), differentiated in log alpha.
+  std::mt19937_64 rng(3);
+  Sac sac;
+  configure_small(sac);
+  const Batch batch = random_batch(rng);
+  sac.actor_loss(batch, random_matrix(kAction, kBatch, rng), false);
+  sac.temperature_loss(true);
+  const Vector analytic = sac.log_alpha_gradient();
+  auto loss = [&] { return sac.temperature_loss(false); };
+  expect_gradient_matches("log_alpha", sac.log_alpha(), analytic, loss);
+}
+
+TEST(SacTest, SoftTargetOfATerminalTransitionIsItsReward) {
+  // y = r + gamma (1 - d)(...): with d = 1 nothing is bootstrapped.
+  std::mt19937_64 rng(4);
+  Sac sac;
+  configure_small(sac);
+  const Batch batch = random_batch(rng);
+  sac.compute_soft_target(batch, random_matrix(kAction, kBatch, rng));
+  for (int b = 0; b < kBatch; ++b) {
+    if (batch.dones[b] == 1.0f) {
+      EXPECT_FLOAT_EQ(sac.soft_target()[b], batch.rewards[b]) << "sample " << b;
+    } else {
+      EXPECT_NE(sac.soft_target()[b], batch.rewards[b]) << "sample " << b;
+    }
+  }
+}
+
+TEST(SacTest, SoftTargetSubtractsTheEntropyTermWithAlpha) {
+  // Same batch and noise, alpha raised by 1: y changes by -gamma (1-d) log pi(a'|s'),
+  // so the difference over two alphas is linear in alpha.
+  std::mt19937_64 rng(5);
+  Sac sac;
+  configure_small(sac);
+  const Batch batch = random_batch(rng);
+  const Matrix noise = random_matrix(kAction, kBatch, rng);
+  sac.log_alpha()[0] = std::log(1.0f);
+  sac.compute_soft_target(batch, noise);
+  const RowVector y1 = sac.soft_target();
+  sac.log_alpha()[0] = std::log(2.0f);
+  sac.compute_soft_target(batch, noise);
+  const RowVector y2 = sac.soft_target();
+  sac.log_alpha()[0] = std::log(3.0f);
+  sac.compute_soft_target(batch, noise);
+  const RowVector y3 = sac.soft_target();
+  for (int b = 0; b < kBatch; ++b) EXPECT_NEAR(y2[b] - y1[b], y3[b] - y2[b], 1e-5f);
+}
+
+TEST(SacTest, TargetCriticsMoveByTauTowardsTheCritics) {
+  std::mt19937_64 rng(6);
+  Sac sac;
+  sac.settings().set("tau", "0.5");
+  configure_small(sac);
+  const Batch batch = random_batch(rng);
+  const Vector target_before = sac.q1_target().parameters();
+  sac.update(batch);
+  const Vector expected = 0.5f * sac.q1().parameters() + 0.5f * target_before;
+  EXPECT_LT((sac.q1_target().parameters() - expected).norm(), 1e-5f);
+}
+
+TEST(DdpgGradientTest, CriticLossGradientMatchesFiniteDifferences) {
+  std::mt19937_64 rng(7);
+  Ddpg ddpg;
+  configure_small(ddpg);
+  const Batch batch = random_batch(rng);
+  ddpg.compute_target(batch);
+  ddpg.critic_loss(batch, true);
+  const Vector analytic = ddpg.q().gradients();
+  auto loss = [&] { return ddpg.critic_loss(batch, false); };
+  expect_gradient_matches("q", ddpg.q().parameters(), analytic, loss);
+}
+
+TEST(DdpgGradientTest, ActorLossGradientThroughTheCriticMatchesFiniteDifferences) {
+  // J_mu = -mean Q(s, mu(s)).
+  std::mt19937_64 rng(8);
+  Ddpg ddpg;
+  configure_small(ddpg);
+  const Batch batch = random_batch(rng);
+  ddpg.actor_loss(batch, true);
+  const Vector analytic = ddpg.actor().gradients();
+  auto loss = [&] { return ddpg.actor_loss(batch, false); };
+  const int checked = expect_gradient_matches("actor", ddpg.actor().parameters(), analytic, loss);
+  EXPECT_EQ(checked, ddpg.actor().parameter_count());
+}
+
+TEST(DdpgTest, ExplorationNoiseKeepsActionsInRange) {
+  Ddpg ddpg;
+  ddpg.settings().set("exploration_noise", "3");
+  configure_small(ddpg);
+  const float observation[kObservation] = {0.1f, -0.2f, 0.3f};
+  float deterministic = 0.0f;
+  ddpg.act(observation, true, &deterministic);
+  bool differs = false;
+  for (int i = 0; i < 100; ++i) {
+    float action = 0.0f;
+    ddpg.act(observation, false, &action);
+    EXPECT_LE(std::abs(action), 1.0f);
+    differs = differs || action != deterministic;
+  }
+  EXPECT_TRUE(differs);
+}
+
+}  // namespace
+}  // namespace uavbench::rl
