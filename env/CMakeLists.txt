@@ -19,6 +19,7 @@ add_library(uavbench_env
   collision_world.cpp
   uav_environment.cpp
   path.cpp
+  csv_table.cpp
   replay.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes.cpp)
 target_include_directories(uavbench_env PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
