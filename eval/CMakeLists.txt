@@ -1,5 +1,17 @@
-add_library(uavbench_eval INTERFACE)
-target_link_libraries(uavbench_eval INTERFACE uavbench_env)
+# Vehicle tracking: the tilted hexarotor, the backstepping controller, the
+# reference built from a path, the tracker (HEXAROTOR.md).
+add_library(uavbench_eval
+  hexarotor_params.cpp
+  rotor_allocation.cpp
+  hexarotor_model.cpp
+  quintic_spline.cpp
+  path_reference.cpp
+  backstepping_controller.cpp
+  path_tracker.cpp
+  tracking_csv.cpp
+  vehicle_file.cpp)
+target_include_directories(uavbench_eval PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(uavbench_eval PUBLIC uavbench_env Eigen3::Eigen PRIVATE yaml-cpp)
 
 # The command line, built at the build root (DESIGN.md).
 add_executable(uavbench
