@@ -107,7 +107,10 @@ void Mlp::load(BinaryReader& in, const std::string& name) {
   const std::string output = in.read_string();
   auto shape = [](const std::vector<int>& s) {
     std::string text;
-    for (std::size_t i = 0; i < s.size(); ++i) text += (i ? "x" : "") + std::to_string(s[i]);
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (i) text += 'x';
+      text += std::to_string(s[i]);
+    }
     return text;
   };
   if (sizes != spec_.sizes || hidden != to_string(spec_.hidden) || output != to_string(spec_.output)) {

@@ -1,3 +1,28 @@
 uavbench_add_test(rl_nn_test
   SOURCES mlp_test.cpp adam_test.cpp squashed_gaussian_test.cpp agent_gradient_test.cpp
   LIBS uavbench_rl)
+
+# The update path compiled again with Eigen's allocation check on and its
+# asserts live (-UNDEBUG): an allocation inside update() then aborts.
+add_library(uavbench_rl_malloc_checked STATIC EXCLUDE_FROM_ALL ${UAVBENCH_RL_UPDATE_SOURCES})
+target_include_directories(uavbench_rl_malloc_checked PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_compile_definitions(uavbench_rl_malloc_checked PUBLIC EIGEN_RUNTIME_NO_MALLOC)
+target_compile_options(uavbench_rl_malloc_checked PUBLIC -UNDEBUG)
+# With asserts live, GCC 12 warns falsely inside its own AVX-512 intrinsics
+# (-Wmaybe-uninitialized, GCC bug 105593); test-only code, so silenced here.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(uavbench_rl_malloc_checked PUBLIC -Wno-maybe-uninitialized)
+endif()
+target_link_libraries(uavbench_rl_malloc_checked PUBLIC uavbench_env Eigen3::Eigen)
+uavbench_rl_configure_backend(uavbench_rl_malloc_checked)
+uavbench_add_test(rl_no_allocation_test
+  SOURCES no_allocation_test.cpp
+  LIBS uavbench_rl_malloc_checked)
+
+uavbench_add_test(rl_replay_test
+  SOURCES replay_buffer_test.cpp hindsight_relabeller_test.cpp checkpoint_test.cpp
+  LIBS uavbench_rl)
+
+uavbench_add_test(rl_training_test
+  SOURCES tiny_goal_task_test.cpp trainer_test.cpp
+  LIBS uavbench_rl)

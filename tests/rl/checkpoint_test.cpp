@@ -1,0 +1,105 @@
+#include "uavbench/rl/checkpoint.hpp"
+
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "uavbench/env/error.hpp"
+#include "uavbench/env/io.hpp"
+#include "uavbench/env/scene_file.hpp"
+#include "uavbench/rl/agent_registry.hpp"
+
+namespace uavbench::rl {
+namespace {
+
+class CheckpointTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = std::filesystem::temp_directory_path() /
+          ("uavbench_checkpoint_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+           ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(dir);
+    agent = find_agent("sacher").make();
+    agent->settings().set("hidden_units", "16");
+    agent->setup({7, 1, 5});
+    const Scene scene = load_scene("env1");
+    info.agent_name = "sacher";
+    info.agent_settings = agent->settings().values();
+    info.context = agent->context();
+    info.normalizer = ObservationNormalizer::for_scene(scene);
+    info.action_scaling = ActionScaling::for_scene(scene);
+    info.episode = 25;
+    file = (dir / "policy.bin").string();
+    save_policy_file(file, info, *agent);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir); }
+
+  // Loading `bytes` fails with a message containing `reason`.
+  void expect_refused(const std::string& bytes, const std::string& reason) {
+    const std::string bad = (dir / "bad.bin").string();
+    write_file_atomically(bad, bytes);
+    try {
+      load_policy_file(bad);
+      ADD_FAILURE() << "loaded a bad checkpoint";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << e.what();
+    }
+  }
+
+  std::filesystem::path dir;
+  std::unique_ptr<Agent> agent;
+  PolicyInfo info;
+  std::string file;
+};
+
+TEST_F(CheckpointTest, RoundTripActsIdentically) {
+  LoadedPolicy loaded = load_policy_file(file);
+  EXPECT_EQ(loaded.info.agent_name, "sacher");
+  EXPECT_EQ(loaded.info.episode, 25);
+  EXPECT_EQ(loaded.info.normalizer, info.normalizer);
+  EXPECT_EQ(loaded.agent->settings().get("hidden_units"), "16");
+  const float observation[7] = {0.3f, 0.2f, 0.1f, 0.0f, -0.1f, 0.4f, -0.5f};
+  float a = 0.0f, b = 1.0f;
+  agent->act(observation, true, &a);
+  loaded.agent->act(observation, true, &b);
+  EXPECT_EQ(a, b);
+}
+
+TEST_F(CheckpointTest, TruncatedFileIsRefused) {
+  const std::string bytes = read_file(file);
+  expect_refused(bytes.substr(0, bytes.size() / 2), "truncated");
+  expect_refused(bytes.substr(0, 10), "truncated");
+}
+
+TEST_F(CheckpointTest, CorruptedByteIsRefusedByTheChecksum) {
+  std::string bytes = read_file(file);
+  bytes[bytes.size() / 2] ^= 0x5a;
+  expect_refused(bytes, "checksum");
+}
+
+TEST_F(CheckpointTest, ForeignFileIsRefused) { expect_refused("name,value\n1,2\n", "not a uavbench checkpoint"); }
+
+TEST_F(CheckpointTest, OtherFormatVersionIsRefused) {
+  std::string bytes = read_file(file);
+  bytes[8] = 99;  // the version field follows the 8 magic bytes
+  expect_refused(bytes, "format version 99");
+}
+
+TEST_F(CheckpointTest, TrainingStateIsNotAPolicy) {
+  expect_refused(encode_checkpoint(CheckpointKind::kTrainingState, "x"), "expected a policy");
+}
+
+TEST_F(CheckpointTest, MismatchedNetworkShapeIsRefused) {
+  // A payload whose settings claim 32 units but whose weights are for 16.
+  const std::string payload = decode_checkpoint(read_file(file), CheckpointKind::kPolicy, file);
+  PolicyInfo lying = info;
+  for (auto& [key, value] : lying.agent_settings) {
+    if (key == "hidden_units") value = "32";
+  }
+  BinaryWriter out;
+  write_policy(out, lying, *agent);
+  expect_refused(encode_checkpoint(CheckpointKind::kPolicy, out.bytes()), "mismatched network");
+}
+
+}  // namespace
+}  // namespace uavbench::rl

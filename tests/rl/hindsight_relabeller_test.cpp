@@ -1,0 +1,110 @@
+#include "uavbench/rl/hindsight_relabeller.hpp"
+
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "uavbench/env/scene_file.hpp"
+
+namespace uavbench::rl {
+namespace {
+
+constexpr double kObservationTolerance = 1e-5;  // float storage of normalised values
+
+// The first `steps` states of the zero-torque straight flight from env1's start.
+EpisodeRecord straight_episode(UavEnvironment& env, int steps) {
+  EpisodeRecord record;
+  record.goal = env.scene().goal.nominal();
+  record.states.push_back(env.reset_to(env.scene().start.nominal(), record.goal));
+  for (int t = 0; t < steps; ++t) {
+    record.actions.push_back(0.0f);
+    record.states.push_back(env.step(0.0).state);
+  }
+  return record;
+}
+
+// Recovers the (x, y) goal stored in a normalised observation.
+Goal stored_goal(const ObservationNormalizer& n, const Eigen::Ref<const Vector>& observation) {
+  return {observation[5] * n.scale[5] + n.offset[5], observation[6] * n.scale[6] + n.offset[6]};
+}
+
+class HindsightRelabellerTest : public ::testing::Test {
+ protected:
+  Scene scene = load_scene("env1");
+  UavEnvironment env{scene};
+  ObservationNormalizer normalizer = ObservationNormalizer::for_scene(scene);
+};
+
+TEST_F(HindsightRelabellerTest, EpisodeStrategyStoresOnePlusMCopiesWithVisitedGoals) {
+  const EpisodeRecord episode = straight_episode(env, 20);
+  ReplayBuffer buffer(1000, 7, 1);
+  HindsightRelabeller her(HerStrategy::kEpisode, 4, env, normalizer);
+  std::mt19937_64 rng(1);
+  EXPECT_EQ(her.store(episode, rng, &buffer), 20 * 5);
+  ASSERT_EQ(buffer.size(), 100);
+  for (int i = 0; i < buffer.size(); ++i) {
+    const int t = i / 5;
+    const Goal g = stored_goal(normalizer, buffer.observation(i));
+    if (i % 5 == 0) {
+      // The original transition first, with the episode's goal.
+      EXPECT_NEAR(g.x, episode.goal.x, kObservationTolerance);
+      EXPECT_NEAR(g.y, episode.goal.y, kObservationTolerance);
+    } else {
+      // A relabelled goal is the (x, y) of some visited state s_0..s_T.
+      bool visited = false;
+      for (const UavState& s : episode.states) {
+        visited = visited || (std::abs(s.x - g.x) < 1e-4 && std::abs(s.y - g.y) < 1e-4);
+      }
+      EXPECT_TRUE(visited) << "transition " << i;
+    }
+    // Reward and done recomputed for that goal from s_{t+1}.
+    const UavState& next = episode.states[t + 1];
+    EXPECT_NEAR(buffer.reward(i), env.reward(next, g), 1e-4) << "transition " << i;
+    EXPECT_EQ(buffer.done(i), env.done(next, g)) << "transition " << i;
+    EXPECT_EQ(buffer.observation(i)[5], buffer.next_observation(i)[5]);  // same goal on both sides
+  }
+}
+
+TEST_F(HindsightRelabellerTest, FinalStrategyMakesTheLastTransitionASuccess) {
+  // g' = (x, y) of s_T: s_T lies in its own landing square, so the last
+  // transition gets the landing bonus c1 and ends the episode.
+  const EpisodeRecord episode = straight_episode(env, 10);
+  ReplayBuffer buffer(100, 7, 1);
+  HindsightRelabeller her(HerStrategy::kFinal, 1, env, normalizer);
+  std::mt19937_64 rng(2);
+  her.store(episode, rng, &buffer);
+  ASSERT_EQ(buffer.size(), 20);
+  const int last_relabelled = 19;
+  EXPECT_TRUE(buffer.done(last_relabelled));
+  const Goal g{episode.states.back().x, episode.states.back().y};
+  EXPECT_NEAR(buffer.reward(last_relabelled), env.reward(episode.states.back(), g), 1e-4);
+  EXPECT_GT(buffer.reward(last_relabelled), scene.reward.c1 - 1.0);
+  EXPECT_FALSE(buffer.done(last_relabelled - 1));  // the original goal is far away
+}
+
+TEST_F(HindsightRelabellerTest, FutureStrategyDrawsGoalsAfterTheTransition) {
+  const EpisodeRecord episode = straight_episode(env, 30);
+  ReplayBuffer buffer(1000, 7, 1);
+  HindsightRelabeller her(HerStrategy::kFuture, 3, env, normalizer);
+  std::mt19937_64 rng(3);
+  her.store(episode, rng, &buffer);
+  for (int i = 0; i < buffer.size(); ++i) {
+    if (i % 4 == 0) continue;
+    const int t = i / 4;
+    // Flying straight towards -x: a later state has a smaller x.
+    const Goal g = stored_goal(normalizer, buffer.observation(i));
+    EXPECT_LT(g.x, episode.states[t].x - 1e-3) << "transition " << i;
+  }
+}
+
+TEST_F(HindsightRelabellerTest, NoneStoresTheEpisodeOnly) {
+  const EpisodeRecord episode = straight_episode(env, 12);
+  ReplayBuffer buffer(100, 7, 1);
+  HindsightRelabeller her(HerStrategy::kNone, 4, env, normalizer);
+  std::mt19937_64 rng(4);
+  EXPECT_EQ(her.store(episode, rng, &buffer), 12);
+}
+
+}  // namespace
+}  // namespace uavbench::rl

@@ -1,0 +1,86 @@
+// An agent's update() allocates nothing (STYLE.md, "Buffers"): this test is
+// built against a copy of the update path compiled with
+// EIGEN_RUNTIME_NO_MALLOC and live asserts (tests/rl/CMakeLists.txt), so any
+// Eigen heap allocation inside an update aborts it. With Eigen's packing
+// buffers on the stack (EIGEN_STACK_ALLOCATION_LIMIT) that includes the
+// matrix products at the paper's sizes.
+//
+// On one math thread (the default of `uavbench train`). With several OpenMP
+// threads Eigen 3.4 itself heap-allocates the packed left-hand block that
+// its threads share, once per product (gemm_functor::initParallelSession ->
+// gemm_blocking_space::allocateA), which no caller can avoid.
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "uavbench/rl/ddpg.hpp"
+#include "uavbench/rl/replay_buffer.hpp"
+#include "uavbench/rl/sac.hpp"
+
+namespace uavbench::rl {
+namespace {
+
+constexpr int kObservation = 7;
+constexpr int kAction = 1;
+
+Batch filled_batch(int size) {
+  std::mt19937_64 rng(1);
+  std::normal_distribution<float> normal;
+  Batch batch(kObservation, kAction, size);
+  for (Matrix* m : {&batch.observations, &batch.next_observations, &batch.actions}) {
+    for (Eigen::Index i = 0; i < m->size(); ++i) m->data()[i] = 0.5f * normal(rng);
+  }
+  for (int b = 0; b < size; ++b) batch.rewards[b] = normal(rng);
+  return batch;
+}
+
+// Runs `update` twice with allocation forbidden; an Eigen allocation would
+// fail an eigen_assert and abort the test.
+template <typename AgentType>
+void expect_update_without_allocation() {
+  Eigen::setNbThreads(1);
+  AgentType agent;  // Table II sizes: 2 x 256, batch 256
+  agent.setup({kObservation, kAction, 3});
+  const Batch batch = filled_batch(agent.batch_size());
+  agent.update(batch);  // warm: nothing is lazily sized on a first call either
+  Eigen::internal::set_is_malloc_allowed(false);
+  const UpdateLosses losses = agent.update(batch);
+  agent.update(batch);
+  float observation[kObservation] = {0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 0.6f, 0.7f};
+  float action = 0.0f;
+  agent.act(observation, false, &action);
+  agent.act(observation, true, &action);
+  Eigen::internal::set_is_malloc_allowed(true);
+  EXPECT_TRUE(losses.finite());
+}
+
+TEST(NoAllocationTest, SacUpdateAllocatesNothing) { expect_update_without_allocation<Sac>(); }
+
+TEST(NoAllocationTest, DdpgUpdateAllocatesNothing) { expect_update_without_allocation<Ddpg>(); }
+
+TEST(NoAllocationTest, ReplaySamplingAllocatesNothing) {
+  ReplayBuffer buffer(1000, kObservation, kAction);
+  const float obs[kObservation] = {};
+  const float act[kAction] = {0.5f};
+  for (int i = 0; i < 300; ++i) buffer.add(obs, act, 1.0f, obs, false);
+  Batch batch(kObservation, kAction, 256);
+  std::mt19937_64 rng(2);
+  Eigen::internal::set_is_malloc_allowed(false);
+  buffer.sample(rng, &batch);
+  Eigen::internal::set_is_malloc_allowed(true);
+  EXPECT_EQ(batch.actions(0, 255), 0.5f);
+}
+
+TEST(NoAllocationDeathTest, TheAllocationCheckIsLive) {
+  // Without this the test above could pass vacuously (e.g. asserts compiled out).
+  EXPECT_DEATH(
+      {
+        Eigen::internal::set_is_malloc_allowed(false);
+        Sac sac;
+        sac.setup({kObservation, kAction, 3});
+      },
+      "heap allocation is forbidden");
+}
+
+}  // namespace
+}  // namespace uavbench::rl

@@ -1,0 +1,193 @@
+#include "uavbench/rl/trainer.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "uavbench/env/error.hpp"
+#include "uavbench/env/io.hpp"
+#include "uavbench/env/path.hpp"
+#include "uavbench/env/replay.hpp"
+#include "uavbench/env/scene_file.hpp"
+#include "uavbench/rl/checkpoint.hpp"
+
+namespace uavbench::rl {
+namespace {
+
+constexpr double kReplayTolerance = 1e-9;
+constexpr int kEpisodes = 4;
+
+// curve.csv without its wall_s column (measured time, the one column that
+// may differ between identical runs).
+std::string curve_without_wall_time(const std::string& dir) {
+  std::istringstream in(read_file(dir + "/curve.csv"));
+  std::string line, result;
+  while (std::getline(in, line)) result += line.substr(0, line.rfind(',')) + "\n";
+  return result;
+}
+
+class TrainerTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    root = std::filesystem::temp_directory_path() / ("uavbench_trainer_test_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(root);
+    std::filesystem::create_directories(root);
+    straight = train(request("straight"));
+  }
+  static void TearDownTestSuite() { std::filesystem::remove_all(root); }
+
+  // A small SACHER on env1: tiny networks, short warm-up, frequent
+  // evaluations and checkpoints, so four episodes exercise everything.
+  static TrainRequest request(const std::string& name) {
+    TrainRequest r;
+    r.agent = "sacher";
+    r.scene = "env1";
+    r.episodes = kEpisodes;
+    r.seed = 3;
+    r.seed_given = true;
+    r.out_dir = (root / name).string();
+    r.settings = {{"hidden_units", "16"}, {"batch_size", "32"}, {"warmup_steps", "200"},
+                  {"eval_every", "2"},    {"checkpoint_every", "2"}, {"buffer_capacity", "20000"}};
+    r.quiet = true;
+    return r;
+  }
+  static std::string dir(const std::string& name) { return (root / name).string(); }
+
+  static inline std::filesystem::path root;
+  static inline TrainResult straight;
+};
+
+TEST_F(TrainerTest, WritesEveryOutputOfTheContract) {
+  EXPECT_EQ(straight.status, TrainStatus::kComplete);
+  EXPECT_EQ(straight.episodes_done, kEpisodes);
+  for (const char* name : {"curve.csv", "evals.csv", "policy.bin", "best.bin", "path.csv", "run.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir("straight") + "/" + name)) << name;
+  }
+  const std::string curve = read_file(dir("straight") + "/curve.csv");
+  EXPECT_EQ(curve.substr(0, curve.find('\n')), "episode,steps,return,success,collided,wall_s");
+  const std::string evals = read_file(dir("straight") + "/evals.csv");
+  EXPECT_EQ(evals, evals.substr(0, evals.find('\n') + 1) + evals.substr(evals.find('\n') + 1));
+  EXPECT_EQ(std::count(evals.begin(), evals.end(), '\n'), 1 + kEpisodes / 2);  // header + every 2nd episode
+  const auto run = nlohmann::json::parse(read_file(dir("straight") + "/run.json"));
+  EXPECT_EQ(run["status"], "complete");
+  EXPECT_EQ(run["seed"], 3);
+  EXPECT_EQ(run["config"]["her"], "episode");  // sacher = SAC + HER
+  EXPECT_EQ(run["config"]["hidden_units"], "16");
+}
+
+TEST_F(TrainerTest, PathReplaysToTheReportedReturn) {
+  const Scene scene = load_scene("env1");
+  const Path path = read_path_csv(dir("straight") + "/path.csv");
+  const Flight flight = replay(scene, path);
+  EXPECT_LT(max_state_difference(flight.path, path), kReplayTolerance);
+  EXPECT_NEAR(flight.total_return, straight.final_return, kReplayTolerance);
+  const auto run = nlohmann::json::parse(read_file(dir("straight") + "/run.json"));
+  EXPECT_NEAR(run["results"]["final_return"].get<double>(), flight.total_return, kReplayTolerance);
+}
+
+TEST_F(TrainerTest, SameSeedGivesTheSameCurve) {
+  train(request("again"));
+  EXPECT_EQ(curve_without_wall_time(dir("again")), curve_without_wall_time(dir("straight")));
+  EXPECT_EQ(read_file(dir("again") + "/evals.csv"), read_file(dir("straight") + "/evals.csv"));
+  EXPECT_EQ(read_file(dir("again") + "/path.csv"), read_file(dir("straight") + "/path.csv"));
+}
+
+TEST_F(TrainerTest, StopSavesACheckpointAndResumeContinuesExactly) {
+  // A stop request (what SIGINT/SIGTERM send) ends the run after its first
+  // episode with a checkpoint; resuming it ends where the straight run did.
+  request_training_stop();
+  const TrainResult stopped = train(request("stopped"));
+  clear_training_stop();
+  EXPECT_EQ(stopped.status, TrainStatus::kInterrupted);
+  EXPECT_EQ(stopped.episodes_done, 1);
+  EXPECT_TRUE(std::filesystem::exists(dir("stopped") + "/training_state.bin"));
+
+  TrainRequest resume;
+  resume.out_dir = dir("stopped");
+  resume.resume = true;
+  resume.quiet = true;
+  const TrainResult resumed = train(resume);
+  EXPECT_EQ(resumed.status, TrainStatus::kComplete);
+  EXPECT_EQ(curve_without_wall_time(dir("stopped")), curve_without_wall_time(dir("straight")));
+  EXPECT_EQ(read_file(dir("stopped") + "/path.csv"), read_file(dir("straight") + "/path.csv"));
+}
+
+TEST_F(TrainerTest, ADirectoryWithARunIsNotOverwritten) {
+  EXPECT_THROW(train(request("straight")), InputError);
+}
+
+TEST_F(TrainerTest, UnknownSettingIsRefusedWithTheKnownOnes) {
+  TrainRequest r = request("unknown");
+  r.settings.push_back({"learning_rat", "1e-3"});
+  try {
+    train(r);
+    ADD_FAILURE() << "trained with an unknown setting";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("learning_rate"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(TrainerTest, BestPolicyIsTheBestEvaluated) {
+  const LoadedPolicy best = load_policy_file(dir("straight") + "/best.bin");
+  const auto run = nlohmann::json::parse(read_file(dir("straight") + "/run.json"));
+  EXPECT_EQ(best.info.episode, run["results"]["best_eval_episode"].get<int>());
+}
+
+// --- The command line ------------------------------------------------------
+
+struct CliResult {
+  int exit_code;
+  std::string output;  // stdout and stderr
+};
+
+CliResult run_cli(const std::string& arguments) {
+  const char* cli = std::getenv("UAVBENCH_CLI");
+  std::string command = std::string(cli ? cli : "") + " " + arguments + " 2>&1";
+  CliResult result{-1, ""};
+  FILE* pipe = popen(command.c_str(), "r");
+  char buffer[4096];
+  while (pipe && fgets(buffer, sizeof buffer, pipe)) result.output += buffer;
+  const int status = pipe ? pclose(pipe) : -1;
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+class TrainCommandTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!std::getenv("UAVBENCH_CLI")) GTEST_SKIP() << "UAVBENCH_CLI not set (run through ctest)";
+  }
+};
+
+TEST_F(TrainCommandTest, BadInputGivesOneErrorLineAndNonZeroExit) {
+  for (const std::string& arguments :
+       {std::string("train --agent nope --scene env1 --episodes 1 --seed 1 --out /tmp/uavbench_x"),
+        std::string("train --agent sac --scene env1 --episodes 0 --seed 1 --out /tmp/uavbench_x"),
+        std::string("train --agent sac --scene nowhere.yaml --episodes 1 --seed 1 --out /tmp/uavbench_x"),
+        std::string("train --agent sac --scene env1 --episodes 1 --seed 1 --out /tmp/uavbench_x --set gamma=2"),
+        std::string("train --agent sac --scene env1 --episodes 1 --seed 1 --out /tmp/uavbench_x --set gamma"),
+        std::string("train --resume /nonexistent/run")}) {
+    const CliResult r = run_cli(arguments);
+    EXPECT_NE(r.exit_code, 0) << arguments;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << arguments << "\n" << r.output;
+    EXPECT_EQ(r.output.rfind("uavbench: error: ", 0), 0u) << r.output;
+  }
+  EXPECT_FALSE(std::filesystem::exists("/tmp/uavbench_x/run.json"));
+}
+
+TEST_F(TrainCommandTest, HelpListsTheContractFlags) {
+  const CliResult r = run_cli("train --help");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* flag : {"--agent", "--scene", "--episodes", "--seed", "--out", "--config", "--set", "--threads",
+                           "--quiet", "--resume"}) {
+    EXPECT_NE(r.output.find(flag), std::string::npos) << flag;
+  }
+}
+
+}  // namespace
+}  // namespace uavbench::rl
