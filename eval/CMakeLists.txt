@@ -17,6 +17,8 @@ target_link_libraries(uavbench_eval PUBLIC uavbench_env Eigen3::Eigen PRIVATE ya
 add_executable(uavbench
   cli/main.cpp
   cli/scene_commands.cpp
-  cli/rollout_command.cpp)
+  cli/rollout_command.cpp
+  cli/eval_command.cpp)
 target_link_libraries(uavbench PRIVATE uavbench_eval CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(uavbench PRIVATE uavbench_rl)
 set_target_properties(uavbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

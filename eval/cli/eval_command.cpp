@@ -1,0 +1,197 @@
+// `uavbench eval`: replay a path (or a trained policy's flight) in its scene,
+// then fly it with the tilted hexarotor under backstepping and measure how
+// well a real vehicle follows it (DESIGN.md, "Evaluation harness").
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include "command.hpp"
+#include "uavbench/env/collision_world.hpp"
+#include "uavbench/env/error.hpp"
+#include "uavbench/env/io.hpp"
+#include "uavbench/env/path.hpp"
+#include "uavbench/env/replay.hpp"
+#include "uavbench/env/scene_file.hpp"
+#include "uavbench/env/uav_environment.hpp"
+#include "uavbench/eval/path_reference.hpp"
+#include "uavbench/eval/path_tracker.hpp"
+#include "uavbench/eval/tracking_csv.hpp"
+#include "uavbench/eval/vehicle_file.hpp"
+#include "uavbench/rl/checkpoint.hpp"
+#include "uavbench/rl/policy_rollout.hpp"
+
+namespace uavbench::cli {
+
+namespace {
+
+constexpr double kRadiansToDegrees = 180.0 / 3.14159265358979323846;
+
+struct EvalOptions {
+  std::string policy;      // train directory with policy.bin / best.bin
+  std::string checkpoint = "policy";  // which checkpoint of --policy: policy (final) or best
+  std::string path;        // path CSV (t,x,y,z,psi,psi_dot,tau; extra columns ignored)
+  std::string scene;       // built-in name or YAML file
+  std::string out;         // output directory
+  std::string vehicle;     // vehicle YAML; empty: HEXAROTOR.md defaults
+  std::string mode;        // overrides the vehicle file's controller mode
+  bool start_from_hover = false;
+  int episodes = 10;       // sampled starts/goals of a randomised scene (--policy)
+  std::uint64_t seed = 0;  // first sampled episode's seed
+};
+
+nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+// The path to track and, for a randomised scene, how the policy did over
+// several sampled starts and goals.
+struct Source {
+  Path path;
+  Goal goal;
+  nlohmann::json episodes = nlohmann::json::array();
+};
+
+Source path_from_policy(const EvalOptions& options, const Scene& scene) {
+  const std::string file = (std::filesystem::path(options.policy) / (options.checkpoint + ".bin")).string();
+  if (!std::filesystem::exists(file)) {
+    throw InputError("--policy " + options.policy + ": no " + options.checkpoint + ".bin there (train with `uavbench train --out DIR`)");
+  }
+  rl::LoadedPolicy policy = rl::load_policy_file(file);
+  UavEnvironment environment(scene);
+  Source source;
+  const bool randomised = !scene.start.is_fixed() || !scene.goal.is_fixed();
+  const int episodes = randomised ? options.episodes : 1;
+  for (int i = 0; i < episodes; ++i) {
+    if (randomised) environment.reset(options.seed + static_cast<std::uint64_t>(i));
+    const UavState start = randomised ? environment.state() : scene.start.nominal();
+    const Goal goal = randomised ? environment.goal() : scene.goal.nominal();
+    const rl::PolicyRollout r = rl::rollout_policy(*policy.agent, policy.info.normalizer, policy.info.action_scaling,
+                                                   environment, start, goal);
+    source.episodes.push_back({{"seed", randomised ? nlohmann::json(options.seed + i) : nlohmann::json(nullptr)},
+                               {"return", r.total_return},
+                               {"success", r.success},
+                               {"collided", r.collided},
+                               {"steps", r.steps}});
+    if (i == 0) {
+      source.path = r.path;
+      source.goal = goal;
+    }
+  }
+  return source;
+}
+
+int run_eval(const EvalOptions& options) {
+  const Scene scene = load_scene(options.scene);
+  eval::VehicleConfig vehicle = options.vehicle.empty() ? eval::VehicleConfig{} : eval::load_vehicle_file(options.vehicle);
+  if (!options.mode.empty() && !eval::parse_control_mode(options.mode, &vehicle.tracker.mode)) {
+    throw InputError("--mode: expected cascade or fully_actuated, got '" + options.mode + "'");
+  }
+  if (options.start_from_hover) vehicle.tracker.start_from_hover = true;
+  if (options.episodes < 1) throw InputError("--episodes: must be >= 1");
+  std::cerr << "uavbench eval: scene " << scene.name << ", "
+            << (options.path.empty() ? "policy " + options.policy + " (" + options.checkpoint + ".bin)" : "path " + options.path)
+            << ", vehicle " << (options.vehicle.empty() ? "default (HEXAROTOR.md set A)" : options.vehicle) << ", mode "
+            << eval::to_string(vehicle.tracker.mode) << ", seed " << options.seed << ", out " << options.out << '\n';
+
+  // 1. Replay: the path is re-scored by its torques, never by its producer.
+  Source source;
+  if (!options.path.empty()) {
+    source.path = read_path_csv(options.path);
+    if (source.path.empty()) throw InputError(options.path + ": the path has no samples");
+    source.goal = scene.goal.nominal();
+  } else {
+    source = path_from_policy(options, scene);
+  }
+  const Flight flight = fly(scene, source.path.samples.front().state, source.goal, source.path.torques());
+  const double mismatch = max_state_difference(source.path, flight.path);
+
+  // 2. Track the replayed states with the hexarotor.
+  const eval::PathReference reference(flight.path);
+  const CollisionWorld world(scene);
+  const eval::PathTracker tracker(vehicle.hexarotor, vehicle.tracker);
+  eval::TrackingResult tracking;
+  const auto started = std::chrono::steady_clock::now();
+  tracker.track(reference, &world, &tracking);
+  const double track_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+
+  nlohmann::json summary;
+  summary["scene"] = scene.name;
+  summary["source"] = options.path.empty() ? options.policy + "/" + options.checkpoint + ".bin" : options.path;
+  summary["return"] = flight.total_return;
+  summary["steps"] = flight.steps;
+  summary["success"] = flight.success;
+  summary["collided"] = flight.collided;
+  summary["collision_steps"] = flight.collision_steps;
+  summary["min_clearance"] = finite_or_null(flight.min_clearance);
+  // How far the producer's states are from what its torques fly (0 for an
+  // honest path; +infinity, i.e. null, when the lengths differ).
+  summary["replay_mismatch"] = finite_or_null(mismatch);
+  summary["track_rms_pos"] = tracking.rms_position_error;
+  summary["track_max_pos"] = tracking.max_position_error;
+  summary["track_rms_yaw"] = tracking.rms_yaw_error;
+  summary["track_max_yaw"] = tracking.max_yaw_error;
+  summary["track_saturated_fraction"] = tracking.saturated_fraction;
+  summary["track_tilt_limited_fraction"] = tracking.tilt_limited_fraction;
+  summary["track_max_tilt_deg"] = tracking.max_tilt * kRadiansToDegrees;
+  summary["track_collided"] = tracking.collided;
+  summary["track_collision_ticks"] = tracking.collision_ticks;
+  summary["track_min_clearance"] = finite_or_null(tracking.min_clearance);
+  summary["track_lost"] = tracking.lost;
+  summary["track_duration_s"] = tracking.duration;
+  summary["track_mode"] = eval::to_string(vehicle.tracker.mode);
+  summary["track_wall_s"] = track_wall_s;
+  summary["vehicle"] = options.vehicle.empty() ? "default" : options.vehicle;
+  if (source.episodes.size() > 1) {
+    int successes = 0;
+    double returns = 0.0;
+    for (const auto& e : source.episodes) {
+      successes += e["success"].get<bool>() ? 1 : 0;
+      returns += e["return"].get<double>();
+    }
+    summary["episodes"] = source.episodes;
+    summary["success_rate"] = static_cast<double>(successes) / static_cast<double>(source.episodes.size());
+    summary["mean_return"] = returns / static_cast<double>(source.episodes.size());
+    summary["tracked_episode_seed"] = options.seed;
+  }
+
+  std::filesystem::create_directories(options.out);
+  const std::filesystem::path out(options.out);
+  eval::write_tracking_csv(tracking.series, (out / "tracking.csv").string());
+  write_file_atomically((out / "summary.json").string(), summary.dump(2) + "\n");
+  std::cout << summary.dump() << '\n';
+  return 0;
+}
+
+}  // namespace
+
+void add_eval_command(CLI::App& app, Action& action) {
+  auto options = std::make_shared<EvalOptions>();
+  CLI::App* command = app.add_subcommand(
+      "eval", "Replay a path or a trained policy in a scene, track it with the tilted hexarotor, write summary.json and tracking.csv");
+  auto* policy = command->add_option("--policy", options->policy, "Train directory (uavbench train --out DIR) whose policy to fly");
+  auto* path = command->add_option("--path", options->path, "Path CSV with columns t,x,y,z,psi,psi_dot,tau (a rollout trajectory works)");
+  policy->excludes(path);
+  path->excludes(policy);
+  command->add_option("--checkpoint", options->checkpoint, "With --policy: policy (final, default) or best")
+      ->check(CLI::IsMember({"policy", "best"}));
+  command->add_option("--scene", options->scene, "Built-in scene name or scene YAML file")->required();
+  command->add_option("--out", options->out, "Output directory for summary.json and tracking.csv")->required();
+  command->add_option("--vehicle", options->vehicle,
+                      "Vehicle YAML (hexarotor, controller, simulation sections; docs/hexarotor.md). Default: HEXAROTOR.md set A");
+  command->add_option("--mode", options->mode, "Controller mode, overriding the vehicle file: cascade or fully_actuated");
+  command->add_flag("--start-from-hover", options->start_from_hover,
+                    "Start level and at rest at the path's first point instead of on the reference");
+  command->add_option("--episodes", options->episodes,
+                      "With --policy on a randomised scene: sampled starts/goals to score (the first is tracked)")
+      ->capture_default_str();
+  command->add_option("--seed", options->seed, "Seed of the first sampled start/goal (randomised scenes)")->capture_default_str();
+  command->callback([&action, options] {
+    if (options->policy.empty() == options->path.empty()) throw CLI::ValidationError("eval", "give exactly one of --policy DIR or --path FILE");
+    action = [options] { return run_eval(*options); };
+  });
+}
+
+}  // namespace uavbench::cli
