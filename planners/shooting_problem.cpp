@@ -28,6 +28,9 @@ ShootingProblem::ShootingProblem(const Scene& scene, const UavState& start, cons
   seed_y_.resize(T + 1);
   grad_tau_.resize(T);
   penetration_.resize(T + 1);
+  exponential_.resize(T + 1);
+  sin_psi_.resize(T);
+  cos_psi_.resize(T);
 }
 
 std::vector<double> ShootingProblem::torques(const double* u) const {
@@ -50,6 +53,9 @@ void ShootingProblem::simulate(const double* u) {
   for (int t = 0; t < steps(); ++t) {
     tau_[t] = clip_torque(scene_.kinematics, tau_[t]);
     states_[t + 1] = step_kinematics(scene_.kinematics, states_[t], tau_[t]);
+    // Kept for the reverse passes: one per constraint, each needing them.
+    sin_psi_[t] = std::sin(states_[t].psi);
+    cos_psi_[t] = std::cos(states_[t].psi);
   }
 }
 
@@ -73,8 +79,7 @@ void ShootingProblem::backpropagate(const std::vector<double>& dx, const std::ve
   double lx = dx[T], ly = dy[T], lpsi = 0.0, lw = 0.0;  // lambda_{t+1} in the loop
   for (int t = T - 1; t >= 0; --t) {
     grad_tau_[t] = dt * lw;
-    const double psi = states_[t].psi;
-    const double lpsi_t = lpsi + v_dt * (-std::sin(psi) * lx + std::cos(psi) * ly);
+    const double lpsi_t = lpsi + v_dt * (-sin_psi_[t] * lx + cos_psi_[t] * ly);
     const double lw_t = lw + dt * lpsi;
     lx += dx[t];
     ly += dy[t];
@@ -113,20 +118,25 @@ void ShootingProblem::evaluate_constraints(const double* u, double* values, doub
     const Obstacle& o = obstacles_[i];
     double largest = -std::numeric_limits<double>::infinity();
     for (int t = 1; t <= T; ++t) {
-      penetration[t] = o.rho - std::hypot(states_[t].x - o.x, states_[t].y - o.y);
+      const double ex = states_[t].x - o.x;
+      const double ey = states_[t].y - o.y;
+      penetration[t] = o.rho - std::sqrt(ex * ex + ey * ey);
       largest = std::max(largest, penetration[t]);
     }
     double sum = 0.0;
-    for (int t = 1; t <= T; ++t) sum += std::exp(beta * (penetration[t] - largest));
+    for (int t = 1; t <= T; ++t) {
+      exponential_[t] = std::exp(beta * (penetration[t] - largest));
+      sum += exponential_[t];
+    }
     values[i] = largest + std::log(sum) / beta;
     if (jacobian == nullptr) continue;
     seed_x_[0] = seed_y_[0] = 0.0;  // the start is fixed
     for (int t = 1; t <= T; ++t) {
-      const double weight = std::exp(beta * (penetration[t] - largest)) / sum;
+      const double weight = exponential_[t] / sum;
       const double ex = states_[t].x - o.x;
       const double ey = states_[t].y - o.y;
       // At the centre the direction is undefined; 0 is a subgradient.
-      const double d = std::max(std::hypot(ex, ey), 1e-12);
+      const double d = std::max(o.rho - penetration[t], 1e-12);
       seed_x_[t] = -weight * ex / d;
       seed_y_[t] = -weight * ey / d;
     }
@@ -143,14 +153,19 @@ void ShootingProblem::evaluate_constraints(const double* u, double* values, doub
   values[first + 2] = ey - half_y;
   values[first + 3] = -ey - half_y;
   if (jacobian == nullptr) return;
+  // The lower bounds' rows are the upper bounds' negated.
   std::fill(seed_x_.begin(), seed_x_.end(), 0.0);
   std::fill(seed_y_.begin(), seed_y_.end(), 0.0);
-  const double sign_x[4] = {1.0, -1.0, 0.0, 0.0};
-  const double sign_y[4] = {0.0, 0.0, 1.0, -1.0};
-  for (int k = 0; k < 4; ++k) {
-    seed_x_[T] = sign_x[k];
-    seed_y_[T] = sign_y[k];
-    backpropagate(seed_x_, seed_y_, jacobian + (first + k) * n);
+  seed_x_[T] = 1.0;
+  double* row_x = jacobian + first * n;
+  backpropagate(seed_x_, seed_y_, row_x);
+  seed_x_[T] = 0.0;
+  seed_y_[T] = 1.0;
+  double* row_y = jacobian + (first + 2) * n;
+  backpropagate(seed_x_, seed_y_, row_y);
+  for (int j = 0; j < n; ++j) {
+    row_x[n + j] = -row_x[j];
+    row_y[n + j] = -row_y[j];
   }
 }
 

@@ -89,6 +89,9 @@ struct TrajectoryOptimizer::Search {
   double time_to_first_solution_s = -1.0;
 
   double remaining_s() const { return std::chrono::duration<double>(deadline - Clock::now()).count(); }
+  // The restarts leave time for the refinement only once there is
+  // something to refine.
+  Clock::time_point restart_deadline() const { return rank(best.flight) == 2 ? search_deadline : deadline; }
   double elapsed_s() const { return std::chrono::duration<double>(Clock::now() - began).count(); }
 };
 
@@ -201,8 +204,8 @@ void TrajectoryOptimizer::run_start(Search& search, int start_index, int first_l
   std::vector<double> initial = torques;
   bool shrinking = false;
   int delay = 0;
-  while (Clock::now() < search.search_deadline) {
-    Candidate candidate = solve(search, landing_step, knots_, sharpness_, initial, search.search_deadline);
+  while (Clock::now() < search.restart_deadline()) {
+    Candidate candidate = solve(search, landing_step, knots_, sharpness_, initial, search.restart_deadline());
     const bool solved = rank(candidate.flight) == 2;
     const int landed_at = candidate.flight.steps;
     initial = candidate.torques;
@@ -296,7 +299,7 @@ PlanResult TrajectoryOptimizer::plan(const Scene& scene, const PlanBudget& budge
   std::vector<double> knot_values(profile.variables());
   std::vector<double> random_torques(horizon);
   int starts_run = 1;
-  for (; starts_run < starts_ && search.remaining_s() > 0.0; ++starts_run) {
+  for (; starts_run < starts_ && Clock::now() < search.restart_deadline(); ++starts_run) {
     for (double& value : knot_values) value = middle + half_range * unit(rng);
     profile.expand(knot_values.data(), random_torques.data());
     run_start(search, starts_run, search.earliest_landing, random_torques);
@@ -305,8 +308,10 @@ PlanResult TrajectoryOptimizer::plan(const Scene& scene, const PlanBudget& budge
   // Refine the best landing with one variable per step and a tighter
   // smooth maximum: the knots only found the homotopy and the landing step.
   if (refine_ && knots_ != 0 && rank(search.best.flight) == 2 && search.remaining_s() > 0.0) {
+    // At the step its replay lands at: a knot solution that misses the
+    // square at its own T by a little may still land one step later.
     const Candidate& coarse = search.best;
-    Candidate refined = solve(search, coarse.landing_step, 0, refine_sharpness_, coarse.torques, search.deadline);
+    Candidate refined = solve(search, coarse.flight.steps, 0, refine_sharpness_, coarse.torques, search.deadline);
     consider(search, search.best_start, std::move(refined));
     result.statistics["refined"] = 1;
   }

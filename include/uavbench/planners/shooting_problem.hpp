@@ -97,7 +97,8 @@ class ShootingProblem {
   bool cache_valid_ = false;
   std::vector<double> tau_;
   std::vector<UavState> states_;
-  std::vector<double> seed_x_, seed_y_, grad_tau_, penetration_;
+  std::vector<double> seed_x_, seed_y_, grad_tau_, penetration_, exponential_;
+  std::vector<double> sin_psi_, cos_psi_;  // of states s_0..s_{T-1}
   long forward_passes_ = 0;
 };
 
