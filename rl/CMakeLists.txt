@@ -46,3 +46,10 @@ function(uavbench_rl_configure_backend target)
   endif()
 endfunction()
 uavbench_rl_configure_backend(uavbench_rl)
+
+# GCC 12 warns falsely inside its own AVX-512 intrinsics once Eigen's float
+# products are inlined (-Wmaybe-uninitialized on _mm512_undefined_*, GCC bug
+# 105593, fixed in GCC 13). Public: every unit that instantiates the rl
+# products (tests, benchmarks) meets it. Only for the affected compilers.
+target_compile_options(uavbench_rl PUBLIC
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-maybe-uninitialized>)

@@ -1,0 +1,208 @@
+// Gradient updates per second of SAC and DDPG at the paper's sizes (2 x 256
+// ReLU, batch 256; Table II), next to the bare matrix products the same
+// update performs (the roofline of this design), on 1 and 2 math threads;
+// plus environment steps per second. Run with --benchmark_repetitions=5
+// and compare medians; docs/learners.md has the figures.
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "uavbench/env/scene_file.hpp"
+#include "uavbench/env/uav_environment.hpp"
+#include "uavbench/rl/agent_registry.hpp"
+#include "uavbench/rl/math_backend.hpp"
+#include "uavbench/rl/mlp.hpp"
+#include "uavbench/rl/replay_buffer.hpp"
+
+namespace uavbench::rl {
+namespace {
+
+constexpr int kObservation = 7;
+constexpr int kAction = 1;
+constexpr int kBatch = 256;
+constexpr int kHidden = 256;
+
+Matrix random_matrix(Eigen::Index rows, Eigen::Index cols, std::mt19937_64& rng) {
+  std::normal_distribution<float> normal(0.0f, 0.5f);
+  Matrix m(rows, cols);
+  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = normal(rng);
+  return m;
+}
+
+Batch random_batch() {
+  std::mt19937_64 rng(1);
+  Batch batch(kObservation, kAction, kBatch);
+  batch.observations = random_matrix(kObservation, kBatch, rng);
+  batch.next_observations = random_matrix(kObservation, kBatch, rng);
+  batch.actions = random_matrix(kAction, kBatch, rng);
+  for (Eigen::Index i = 0; i < batch.actions.size(); ++i) batch.actions.data()[i] = std::tanh(batch.actions.data()[i]);
+  batch.rewards = random_matrix(1, kBatch, rng);
+  return batch;
+}
+
+void update(benchmark::State& state, const std::string& agent_name) {
+  set_math_threads(static_cast<int>(state.range(0)));
+  auto agent = find_agent(agent_name).make();
+  agent->setup({kObservation, kAction, 1});
+  const Batch batch = random_batch();
+  for (int i = 0; i < 3; ++i) agent->update(batch);
+  for (auto _ : state) benchmark::DoNotOptimize(agent->update(batch));
+  state.counters["updates/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+// The matrix products of one network's forward and backward passes, with
+// the shapes and transposes of dense_layer.cpp and nothing else.
+class BareNetwork {
+ public:
+  BareNetwork(std::vector<int> sizes, std::mt19937_64& rng) : sizes_(std::move(sizes)) {
+    for (std::size_t l = 0; l + 1 < sizes_.size(); ++l) {
+      weights_.push_back(random_matrix(sizes_[l + 1], sizes_[l], rng));
+      weight_gradients_.push_back(Matrix::Zero(sizes_[l + 1], sizes_[l]));
+    }
+    for (int size : sizes_) {
+      outputs_.push_back(random_matrix(size, kBatch, rng));
+      gradients_.push_back(random_matrix(size, kBatch, rng));
+    }
+  }
+  void forward() {
+    for (std::size_t l = 0; l < weights_.size(); ++l) outputs_[l + 1].noalias() = weights_[l] * outputs_[l];
+  }
+  void backward(bool parameters, bool input) {
+    for (std::size_t l = weights_.size(); l-- > 0;) {
+      if (parameters) weight_gradients_[l].noalias() = gradients_[l + 1] * outputs_[l].transpose();
+      if (l > 0 || input) gradients_[l].noalias() = weights_[l].transpose() * gradients_[l + 1];
+    }
+  }
+  double forward_flops() const {
+    double total = 0.0;
+    for (std::size_t l = 0; l < weights_.size(); ++l) total += 2.0 * sizes_[l] * sizes_[l + 1] * kBatch;
+    return total;
+  }
+  double backward_flops(bool parameters, bool input) const {
+    double total = 0.0;
+    for (std::size_t l = 0; l < weights_.size(); ++l) {
+      const double product = 2.0 * sizes_[l] * sizes_[l + 1] * kBatch;
+      total += (parameters ? product : 0.0) + ((l > 0 || input) ? product : 0.0);
+    }
+    return total;
+  }
+
+ private:
+  std::vector<int> sizes_;
+  std::vector<Matrix> weights_, weight_gradients_, outputs_, gradients_;
+};
+
+std::vector<int> sizes(int input, int output) { return {input, kHidden, kHidden, output}; }
+
+// SAC (sac.cpp): soft target = actor + 2 target critics forward; critic loss
+// = 2 critics forward + parameter backward; actor loss = actor + 2 critics
+// forward, 2 critics input backward, actor parameter backward.
+void sac_bare_products(benchmark::State& state) {
+  set_math_threads(static_cast<int>(state.range(0)));
+  std::mt19937_64 rng(2);
+  BareNetwork actor(sizes(kObservation, 2 * kAction), rng);
+  BareNetwork q1(sizes(kObservation + kAction, 1), rng), q2(sizes(kObservation + kAction, 1), rng);
+  BareNetwork q1_target(sizes(kObservation + kAction, 1), rng), q2_target(sizes(kObservation + kAction, 1), rng);
+  for (auto _ : state) {
+    actor.forward();
+    q1_target.forward();
+    q2_target.forward();
+    q1.forward();
+    q1.backward(true, false);
+    q2.forward();
+    q2.backward(true, false);
+    actor.forward();
+    q1.forward();
+    q2.forward();
+    q1.backward(false, true);
+    q2.backward(false, true);
+    actor.backward(true, false);
+    benchmark::ClobberMemory();
+  }
+  const double flops = 2 * actor.forward_flops() + actor.backward_flops(true, false) + 6 * q1.forward_flops() +
+                       2 * q1.backward_flops(true, false) + 2 * q1.backward_flops(false, true);
+  state.counters["GFLOP/update"] = flops / 1e9;
+  state.counters["updates/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+// DDPG (ddpg.cpp): target = target actor + target critic forward; critic
+// loss = critic forward + parameter backward; actor loss = actor + critic
+// forward, critic input backward, actor parameter backward.
+void ddpg_bare_products(benchmark::State& state) {
+  set_math_threads(static_cast<int>(state.range(0)));
+  std::mt19937_64 rng(3);
+  BareNetwork actor(sizes(kObservation, kAction), rng), actor_target(sizes(kObservation, kAction), rng);
+  BareNetwork q(sizes(kObservation + kAction, 1), rng), q_target(sizes(kObservation + kAction, 1), rng);
+  for (auto _ : state) {
+    actor_target.forward();
+    q_target.forward();
+    q.forward();
+    q.backward(true, false);
+    actor.forward();
+    q.forward();
+    q.backward(false, true);
+    actor.backward(true, false);
+    benchmark::ClobberMemory();
+  }
+  state.counters["updates/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+// One 2 x 256 MLP forward + parameter backward at batch 256 (DESIGN.md's table).
+void mlp_forward_backward(benchmark::State& state) {
+  set_math_threads(static_cast<int>(state.range(0)));
+  std::mt19937_64 rng(4);
+  Mlp net(MlpSpec::uniform(kObservation + kAction, 2, kHidden, 1, Activation::kRelu, Activation::kIdentity));
+  net.initialize(rng);
+  MlpWorkspace ws(net.spec(), kBatch);
+  ws.input() = random_matrix(kObservation + kAction, kBatch, rng);
+  for (auto _ : state) {
+    net.forward(ws);
+    ws.output_gradient().setOnes();
+    net.backward(ws, BackwardMode::kParameters);
+    benchmark::ClobberMemory();
+  }
+}
+
+// 256 x 256 x 256 float product: the GFLOP/s the updates are made of.
+void gemm_256(benchmark::State& state) {
+  set_math_threads(static_cast<int>(state.range(0)));
+  std::mt19937_64 rng(5);
+  const Matrix a = random_matrix(256, 256, rng), b = random_matrix(256, 256, rng);
+  Matrix c(256, 256);
+  for (auto _ : state) {
+    c.noalias() = a * b;
+    benchmark::ClobberMemory();
+  }
+  state.counters["GFLOP/s"] =
+      benchmark::Counter(2.0 * 256 * 256 * 256 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate,
+                         benchmark::Counter::kIs1000);
+  state.counters["GFLOP/s"].value /= 1e9;
+}
+
+// Environment steps per second (FCL collision check included).
+void environment_step(benchmark::State& state, const std::string& scene_name) {
+  UavEnvironment env(load_scene(scene_name));
+  env.reset(0);
+  double tau = 0.1;
+  for (auto _ : state) {
+    const StepResult r = env.step(tau);
+    if (r.done) env.reset(0);
+    tau = -tau;
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["steps/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+BENCHMARK_CAPTURE(update, sac, std::string("sac"))->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(sac_bare_products)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(update, ddpg, std::string("ddpg"))->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(ddpg_bare_products)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(mlp_forward_backward)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(gemm_256)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK_CAPTURE(environment_step, env1, std::string("env1"))->Unit(benchmark::kNanosecond);
+BENCHMARK_CAPTURE(environment_step, env2, std::string("env2"))->Unit(benchmark::kNanosecond);
+
+}  // namespace
+}  // namespace uavbench::rl
