@@ -1,0 +1,235 @@
+#include "report_figures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+#include "uavbench/env/csv_table.hpp"
+#include "uavbench/env/error.hpp"
+#include "uavbench/env/io.hpp"
+#include "uavbench/env/scene_file.hpp"
+
+namespace uavbench::report {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kMovingAverageWindow = 20;  // the paper's "average of the last 20 rewards"
+const char* const kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
+                                "#17becf", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22"};
+
+std::string colour(std::size_t i) { return kColours[i % (sizeof(kColours) / sizeof(kColours[0]))]; }
+
+std::string quoted(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+// Runs one gnuplot script once per terminal; `body` plots into "set output".
+void render(const fs::path& figures, const std::string& name, const std::string& size, const std::string& body) {
+  for (const auto& [extension, terminal] :
+       {std::pair<std::string, std::string>{"png", "pngcairo size " + size + " font 'Sans,10'"},
+        {"svg", "svg size " + size + " dynamic font 'Sans,10'"}}) {
+    const fs::path target = figures / (name + "." + extension);
+    const fs::path temporary = figures / ("." + name + ".tmp." + extension);
+    const fs::path script = figures / "data" / (name + "." + extension + ".gp");
+    write_file_atomically(script.string(), "set terminal " + terminal + "\nset output " + quoted(temporary.string()) +
+                                               "\n" + body + "\nunset output\n");
+    const fs::path log = figures / "data" / (name + ".log");
+    const std::string command = "gnuplot " + quoted(script.string()) + " > " + quoted(log.string()) + " 2>&1";
+    if (std::system(command.c_str()) != 0) {
+      std::error_code ec;
+      fs::remove(temporary, ec);
+      throw InputError("gnuplot failed on " + script.string() + " (see " + log.string() +
+                       "; gnuplot-nox is installed by scripts/install-deps.sh)");
+    }
+    fs::rename(temporary, target);
+  }
+}
+
+using CellsByScene = std::map<std::string, std::vector<const CellResult*>>;
+
+// One representative cell per method and scene for path and tracking
+// figures: the lowest seed, so that figures are stable as seeds are added.
+std::vector<const CellResult*> first_seed_per_method(const std::vector<const CellResult*>& cells) {
+  std::vector<const CellResult*> chosen;
+  for (const CellResult* c : cells) {
+    auto it = std::find_if(chosen.begin(), chosen.end(), [&](const CellResult* o) { return o->method == c->method; });
+    if (it == chosen.end()) {
+      chosen.push_back(c);
+    } else if (c->seed < (*it)->seed) {
+      *it = c;
+    }
+  }
+  return chosen;
+}
+
+std::string learning_figure(const fs::path& root, const std::string& scene, const std::vector<const CellResult*>& cells) {
+  // Mean return over seeds per episode, per learner.
+  std::vector<std::string> learners;
+  std::map<std::string, std::vector<std::vector<double>>> returns;  // method -> seed -> episode
+  for (const CellResult* c : cells) {
+    if (c->kind != "learner") continue;
+    const fs::path curve = root / c->dir / "train" / "curve.csv";
+    if (!fs::exists(curve)) continue;
+    if (!returns.count(c->method)) learners.push_back(c->method);
+    returns[c->method].push_back(CsvTable::read(curve.string()).numbers("return"));
+  }
+  if (learners.empty()) return "";
+  const fs::path figures = root / "figures";
+  std::ostringstream plot;
+  plot << "set multiplot layout 1," << learners.size() << " title " << quoted("Learning curves, " + scene) << "\n"
+       << "set grid\nset xlabel 'episode'\nset key bottom right\n";
+  std::vector<double> all_means;
+  for (std::size_t m = 0; m < learners.size(); ++m) {
+    const auto& seeds = returns[learners[m]];
+    std::size_t episodes = 0;
+    for (const auto& s : seeds) episodes = std::max(episodes, s.size());
+    std::ostringstream data;
+    data << "# episode mean_return moving_average_" << kMovingAverageWindow << " seeds\n";
+    std::vector<double> means;
+    for (std::size_t e = 0; e < episodes; ++e) {
+      double sum = 0.0;
+      int n = 0;
+      for (const auto& s : seeds) {
+        if (e < s.size()) sum += s[e], ++n;
+      }
+      means.push_back(sum / n);
+      const std::size_t from = e + 1 >= kMovingAverageWindow ? e + 1 - kMovingAverageWindow : 0;
+      double window = 0.0;
+      for (std::size_t k = from; k <= e; ++k) window += means[k];
+      data << e + 1 << " " << format_double(means.back()) << " " << format_double(window / (e + 1 - from)) << " " << n
+           << "\n";
+    }
+    all_means.insert(all_means.end(), means.begin(), means.end());
+    const fs::path file = figures / "data" / ("learning_" + scene + "_" + learners[m] + ".dat");
+    write_file_atomically(file.string(), data.str());
+    plot << "set title " << quoted(learners[m] + " (" + std::to_string(seeds.size()) + " seeds)") << "\n"
+         << (m == 0 ? "set ylabel 'return'\n" : "unset ylabel\n");
+    if (m == 0) {
+      // One shared scale; the worst episodes (hundreds of obstacle hits)
+      // would squash the interesting part, so clip at the 2nd percentile.
+      std::vector<double> sorted = all_means;
+      for (std::size_t k = 1; k < learners.size(); ++k) {
+        for (const auto& s : returns[learners[k]]) sorted.insert(sorted.end(), s.begin(), s.end());
+      }
+      std::sort(sorted.begin(), sorted.end());
+      const double low = sorted[static_cast<std::size_t>(0.02 * (sorted.size() - 1))];
+      const double high = sorted.back();
+      const double pad = 0.05 * std::max(1.0, high - low);
+      plot << "set yrange [" << low - pad << ":" << high + pad << "]\n";
+    }
+    plot << "plot " << quoted(file.string()) << " using 1:2 with lines lc rgb '#b0b0b0' title 'return (mean over seeds)', "
+         << quoted(file.string()) << " using 1:3 with lines lw 2 lc rgb " << quoted(colour(m)) << " title "
+         << quoted(std::to_string(kMovingAverageWindow) + "-episode average") << "\n";
+  }
+  plot << "unset multiplot\n";
+  const std::string name = "learning_" + scene;
+  render(figures, name, std::to_string(420 * learners.size() + 60) + ",380", plot.str());
+  return name;
+}
+
+std::string paths_figure(const fs::path& root, const std::string& scene, const std::vector<const CellResult*>& cells) {
+  const std::vector<const CellResult*> chosen = first_seed_per_method(cells);
+  const Scene geometry = load_scene(chosen.front()->scene_ref);
+  const fs::path figures = root / "figures";
+  std::ostringstream plot;
+  plot << "set title " << quoted("Paths, " + scene + " (top view; lowest seed of each method)") << "\n"
+       << "set size ratio -1\nset grid\nset xlabel 'x [m]'\nset ylabel 'y [m]'\nset key outside right top\n"
+       << "set xrange [" << geometry.bounds.x.lo << ":" << geometry.bounds.x.hi << "]\n"
+       << "set yrange [" << geometry.bounds.y.lo << ":" << geometry.bounds.y.hi << "]\n";
+  int object = 1;
+  for (const Cylinder& o : geometry.obstacles) {
+    plot << "set object " << object++ << " circle at " << o.x << "," << o.y << " size " << o.radius
+         << " fc rgb '#e06060' fs solid 0.6 noborder\n";
+    // The reward's margin d² - r² <= c3 is a circle of radius sqrt(r² + c3).
+    plot << "set object " << object++ << " circle at " << o.x << "," << o.y << " size "
+         << std::sqrt(o.radius * o.radius + geometry.reward.c3) << " fs empty border lc rgb '#e06060' dt 2\n";
+  }
+  const Goal goal = geometry.goal.nominal();
+  plot << "set object " << object++ << " rectangle from " << goal.x - geometry.landing.lx << ","
+       << goal.y - geometry.landing.ly << " to " << goal.x + geometry.landing.lx << "," << goal.y + geometry.landing.ly
+       << " fc rgb '#40a040' fs solid 0.8 noborder\n";
+  const UavState start = geometry.start.nominal();
+  plot << "set label 1 'start' at " << start.x << "," << start.y << " offset 1,0.5\n"
+       << "set label 2 'landing' at " << goal.x << "," << goal.y << " offset 1,-0.8\n";
+  std::vector<std::string> series;
+  for (std::size_t m = 0; m < chosen.size(); ++m) {
+    const CellResult& c = *chosen[m];
+    const fs::path path = root / c.dir / (c.kind == "learner" ? "train" : "plan") / "path.csv";
+    if (!fs::exists(path)) continue;
+    series.push_back(quoted(path.string()) + " using 'x':'y' with lines lw 2 lc rgb " + quoted(colour(m)) +
+                     " title " + quoted(c.method + (c.success ? "" : ", no landing") + (c.collided ? ", collided" : "")));
+  }
+  if (series.empty()) return "";
+  plot << "set datafile separator ','\n";
+  plot << "plot ";
+  for (std::size_t i = 0; i < series.size(); ++i) plot << (i ? ", " : "") << series[i];
+  plot << "\n";
+  const std::string name = "paths_" + scene;
+  render(figures, name, "760,560", plot.str());
+  return name;
+}
+
+std::string tracking_figure(const fs::path& root, const std::string& scene, const std::vector<const CellResult*>& cells) {
+  std::vector<std::pair<const CellResult*, fs::path>> tracked;
+  for (const CellResult* c : first_seed_per_method(cells)) {
+    const fs::path file = root / c->dir / "eval" / "tracking.csv";
+    if (fs::exists(file)) tracked.emplace_back(c, file);
+  }
+  if (tracked.empty()) return "";
+  const fs::path figures = root / "figures";
+  std::ostringstream plot;
+  plot << "set datafile separator ','\nset grid\nset key outside right top\n"
+       << "set multiplot layout 2,1 title " << quoted("Tracking errors of the hexarotor, " + scene) << "\n"
+       << "set ylabel 'position error [m]'\nunset xlabel\n"
+       // Good tracking is millimetres, a lost vehicle metres: one log scale shows both.
+       << "set logscale y\nset format y '10^{%L}'\nset yrange [1e-6:*]\n";
+  auto series = [&](const char* column) {
+    std::string s = "plot ";
+    for (std::size_t i = 0; i < tracked.size(); ++i) {
+      s += (i ? ", " : "") + quoted(tracked[i].second.string()) + " using 't':'" + column + "' with lines lw 1.5 lc rgb " +
+           quoted(colour(i)) + " title " + quoted(tracked[i].first->method);
+    }
+    return s + "\n";
+  };
+  plot << series("pos_error") << "unset logscale y\nset format y '%g'\nset ylabel 'yaw error [rad]'\nset xlabel 'time [s]'\n"
+       << series("yaw_error")
+       << "unset multiplot\n";
+  const std::string name = "tracking_" + scene;
+  render(figures, name, "860,560", plot.str());
+  return name;
+}
+
+}  // namespace
+
+std::string figures_section(const std::string& dir, const std::vector<CellResult>& cells) {
+  const fs::path root = dir;
+  std::error_code ec;
+  fs::create_directories(root / "figures" / "data", ec);
+  if (ec) throw InputError(dir + "/figures: cannot create: " + ec.message());
+  std::vector<std::string> scenes;
+  CellsByScene by_scene;
+  for (const CellResult& c : cells) {
+    if (!by_scene.count(c.scene)) scenes.push_back(c.scene);
+    by_scene[c.scene].push_back(&c);
+  }
+  std::ostringstream md;
+  md << "## Figures\n\n";
+  for (const std::string& scene : scenes) {
+    const std::vector<const CellResult*>& in_scene = by_scene[scene];
+    md << "### " << scene << "\n\n";
+    for (const std::string& name : {learning_figure(root, scene, in_scene), paths_figure(root, scene, in_scene),
+                                    tracking_figure(root, scene, in_scene)}) {
+      if (!name.empty()) md << "![" << name << "](figures/" << name << ".png) ([SVG](figures/" << name << ".svg))\n\n";
+    }
+  }
+  return md.str();
+}
+
+}  // namespace uavbench::report

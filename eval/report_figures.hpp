@@ -1,0 +1,20 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "uavbench/eval/suite_report.hpp"
+
+namespace uavbench::report {
+
+// Draws the report's figures with gnuplot, as PNG and SVG in DIR/figures/
+// (each written to a temporary name and renamed), and returns the Markdown
+// that shows them:
+//  - learning curves: return per episode, mean over seeds, with the
+//    20-episode moving average (the paper's Figs. 4 and 6);
+//  - top views: obstacles, their reward margins, the landing square and each
+//    method's path (the paper's Figs. 5, 8, 9, 10);
+//  - tracking errors over time (the paper's Fig. 7).
+std::string figures_section(const std::string& dir, const std::vector<CellResult>& cells);
+
+}  // namespace uavbench::report

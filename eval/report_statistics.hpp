@@ -1,0 +1,53 @@
+#pragma once
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace uavbench::report {
+
+// Mean and sample standard deviation over seeds; NaN entries (not measured)
+// are left out and counted apart.
+struct Summary {
+  double mean = std::nan("");
+  double std = 0.0;
+  int n = 0;
+};
+
+inline Summary summarise(const std::vector<double>& values) {
+  Summary s;
+  double sum = 0.0;
+  for (double v : values) {
+    if (std::isnan(v)) continue;
+    sum += v;
+    ++s.n;
+  }
+  if (s.n == 0) return s;
+  s.mean = sum / s.n;
+  if (s.n > 1) {
+    double squares = 0.0;
+    for (double v : values) {
+      if (!std::isnan(v)) squares += (v - s.mean) * (v - s.mean);
+    }
+    s.std = std::sqrt(squares / (s.n - 1));
+  }
+  return s;
+}
+
+inline std::string fixed(double value, int decimals) {
+  if (std::isnan(value)) return "–";
+  if (std::isinf(value)) return value > 0 ? "∞" : "−∞";
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, value);
+  return buffer;
+}
+
+// "mean ± std" (just "mean" for a single seed), "–" when nothing was measured.
+inline std::string plus_minus(const Summary& s, int decimals) {
+  if (s.n == 0) return "–";
+  if (s.n == 1 || std::isinf(s.mean)) return fixed(s.mean, decimals);
+  return fixed(s.mean, decimals) + " ± " + fixed(s.std, decimals);
+}
+
+}  // namespace uavbench::report

@@ -1,0 +1,212 @@
+#include "uavbench/eval/suite.hpp"
+
+#include <filesystem>
+#include <set>
+
+#include <yaml-cpp/yaml.h>
+
+#include "uavbench/env/error.hpp"
+#include "uavbench/env/io.hpp"
+#include "uavbench/env/scene_file.hpp"
+#include "uavbench/planners/planner_registry.hpp"
+#include "uavbench/rl/agent_registry.hpp"
+
+namespace uavbench {
+
+namespace {
+
+class SuiteReader {
+ public:
+  explicit SuiteReader(std::string origin) : origin_(std::move(origin)) {}
+
+  [[noreturn]] void fail(const std::string& field, const std::string& reason) const {
+    throw InputError(origin_ + ": field '" + field + "': " + reason);
+  }
+
+  void expect_keys(const YAML::Node& node, const std::string& field, const std::set<std::string>& known) const {
+    if (!node.IsMap()) fail(field, "expected a mapping");
+    for (const auto& entry : node) {
+      const std::string key = entry.first.as<std::string>();
+      if (!known.count(key)) {
+        std::string list;
+        for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+        fail(field.empty() ? key : field + "." + key, "unknown field (expected one of: " + list + ")");
+      }
+    }
+  }
+
+  std::string text(const YAML::Node& node, const std::string& field) const {
+    if (!node) fail(field, "missing");
+    if (!node.IsScalar() || node.Scalar().empty()) fail(field, "expected a non-empty string");
+    return node.Scalar();
+  }
+
+  double positive_number(const YAML::Node& node, const std::string& field) const {
+    double value = 0.0;
+    if (!node) fail(field, "missing");
+    if (!node.IsScalar() || !parse_finite_double(node.Scalar(), &value)) fail(field, "expected a finite number");
+    if (!(value > 0.0)) fail(field, "must be > 0");
+    return value;
+  }
+
+  int positive_integer(const YAML::Node& node, const std::string& field) const {
+    const double value = positive_number(node, field);
+    if (value != static_cast<int>(value)) fail(field, "expected a whole number");
+    return static_cast<int>(value);
+  }
+
+  std::vector<std::string> settings(const YAML::Node& node, const std::string& field) const {
+    std::vector<std::string> result;
+    if (!node) return result;
+    if (!node.IsMap()) fail(field, "expected a mapping of setting: value");
+    for (const auto& entry : node) {
+      const std::string key = entry.first.as<std::string>();
+      if (!entry.second.IsScalar()) fail(field + "." + key, "expected a single value");
+      result.push_back(key + "=" + entry.second.Scalar());
+    }
+    return result;
+  }
+
+ private:
+  std::string origin_;
+};
+
+SuiteSpec read_suite(const YAML::Node& root, const std::string& origin) {
+  const SuiteReader r(origin);
+  r.expect_keys(root, "", {"name", "scenes", "seeds", "learners", "planners", "eval"});
+  SuiteSpec spec;
+  spec.origin = origin;
+  spec.name = r.text(root["name"], "name");
+
+  const YAML::Node scenes = root["scenes"];
+  if (!scenes || !scenes.IsSequence() || scenes.size() == 0) r.fail("scenes", "expected a non-empty list of scenes");
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    spec.scenes.push_back(r.text(scenes[i], "scenes[" + std::to_string(i) + "]"));
+    try {
+      load_scene(resolve_suite_scene(spec, spec.scenes.back()));  // refuse a bad scene now, not in every cell
+    } catch (const InputError& e) {
+      r.fail("scenes[" + std::to_string(i) + "]", e.what());
+    }
+  }
+
+  const YAML::Node seeds = root["seeds"];
+  if (!seeds || !seeds.IsSequence() || seeds.size() == 0) r.fail("seeds", "expected a non-empty list of seeds");
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    const std::string field = "seeds[" + std::to_string(i) + "]";
+    std::uint64_t seed = 0;
+    try {
+      seed = seeds[i].as<std::uint64_t>();
+    } catch (const YAML::Exception&) {
+      r.fail(field, "expected a non-negative whole number");
+    }
+    spec.seeds.push_back(seed);
+  }
+
+  std::set<std::string> labels;
+  auto add_method = [&](SuiteMethod method, const std::string& field) {
+    if (method.label.empty()) method.label = method.name;
+    for (char c : method.label) {
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') {
+        r.fail(field + ".label", "'" + method.label + "' may use only letters, digits, '-', '_' and '.'");
+      }
+    }
+    if (!labels.insert(method.label).second) {
+      r.fail(field, "label '" + method.label + "' is used twice (give one a 'label')");
+    }
+    spec.methods.push_back(std::move(method));
+  };
+  if (const YAML::Node learners = root["learners"]) {
+    if (!learners.IsSequence()) r.fail("learners", "expected a list");
+    for (std::size_t i = 0; i < learners.size(); ++i) {
+      const std::string field = "learners[" + std::to_string(i) + "]";
+      r.expect_keys(learners[i], field, {"agent", "label", "episodes", "set"});
+      SuiteMethod m;
+      m.kind = SuiteMethod::Kind::kLearner;
+      m.name = r.text(learners[i]["agent"], field + ".agent");
+      try {
+        rl::find_agent(m.name);  // a typo fails here, not in every cell
+      } catch (const InputError& e) {
+        r.fail(field + ".agent", e.what());
+      }
+      if (learners[i]["label"]) m.label = r.text(learners[i]["label"], field + ".label");
+      m.episodes = r.positive_integer(learners[i]["episodes"], field + ".episodes");
+      m.settings = r.settings(learners[i]["set"], field + ".set");
+      add_method(std::move(m), field);
+    }
+  }
+  if (const YAML::Node planners = root["planners"]) {
+    if (!planners.IsSequence()) r.fail("planners", "expected a list");
+    for (std::size_t i = 0; i < planners.size(); ++i) {
+      const std::string field = "planners[" + std::to_string(i) + "]";
+      r.expect_keys(planners[i], field, {"planner", "label", "time_limit", "set"});
+      SuiteMethod m;
+      m.kind = SuiteMethod::Kind::kPlanner;
+      m.name = r.text(planners[i]["planner"], field + ".planner");
+      try {
+        make_planner(m.name);
+      } catch (const InputError& e) {
+        r.fail(field + ".planner", e.what());
+      }
+      if (planners[i]["label"]) m.label = r.text(planners[i]["label"], field + ".label");
+      m.time_limit_s = r.positive_number(planners[i]["time_limit"], field + ".time_limit");
+      m.settings = r.settings(planners[i]["set"], field + ".set");
+      add_method(std::move(m), field);
+    }
+  }
+  if (spec.methods.empty()) r.fail("learners", "a suite needs at least one learner or planner");
+
+  if (const YAML::Node eval = root["eval"]) {
+    r.expect_keys(eval, "eval", {"vehicle"});
+    if (eval["vehicle"]) {
+      const std::filesystem::path vehicle = r.text(eval["vehicle"], "eval.vehicle");
+      spec.vehicle_file = vehicle.is_absolute() ? vehicle.string()
+                                                : (std::filesystem::absolute(origin).parent_path() / vehicle).string();
+    }
+  }
+  return spec;
+}
+
+}  // namespace
+
+SuiteSpec load_suite(const std::string& file) {
+  const std::string text = read_file(file);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+  if (!root || root.IsNull()) throw InputError(file + ": empty suite file");
+  try {
+    return read_suite(root, file);
+  } catch (const YAML::Exception& e) {
+    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ": malformed suite: " + e.msg);
+  }
+}
+
+std::string resolve_suite_scene(const SuiteSpec& spec, const std::string& scene) {
+  for (const std::string& builtin : builtin_scene_names()) {
+    if (builtin == scene) return scene;
+  }
+  const std::filesystem::path path = scene;
+  if (path.is_absolute()) return scene;
+  return (std::filesystem::absolute(spec.origin).parent_path() / path).lexically_normal().string();
+}
+
+std::vector<SuiteCell> suite_cells(const SuiteSpec& spec) {
+  std::vector<SuiteCell> cells;
+  for (std::size_t m = 0; m < spec.methods.size(); ++m) {
+    const SuiteMethod& method = spec.methods[m];
+    for (std::size_t s = 0; s < spec.scenes.size(); ++s) {
+      const std::string& scene = spec.scenes[s];
+      const std::string scene_key = std::filesystem::path(scene).stem().string();
+      for (std::uint64_t seed : spec.seeds) {
+        cells.push_back({&method, static_cast<int>(m), static_cast<int>(s), scene, seed,
+                         "cells/" + method.label + "/" + scene_key + "/seed-" + std::to_string(seed)});
+      }
+    }
+  }
+  return cells;
+}
+
+}  // namespace uavbench

@@ -1,0 +1,230 @@
+#include "uavbench/eval/suite_report.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <sstream>
+
+#include "report_figures.hpp"
+#include "report_statistics.hpp"
+#include "uavbench/env/error.hpp"
+#include "uavbench/env/io.hpp"
+
+namespace uavbench {
+
+namespace fs = std::filesystem;
+using report::fixed;
+using report::plus_minus;
+using report::summarise;
+
+namespace {
+
+using Cells = std::vector<const CellResult*>;
+
+// Cells grouped by scene, then by method, both in order of first appearance
+// (the suite file's order).
+struct Grouping {
+  std::vector<std::string> scenes;
+  std::vector<std::string> methods;
+  std::map<std::pair<std::string, std::string>, Cells> cells;  // (scene, method)
+};
+
+Grouping group(const std::vector<CellResult>& results) {
+  Grouping g;
+  for (const CellResult& r : results) {
+    if (std::find(g.scenes.begin(), g.scenes.end(), r.scene) == g.scenes.end()) g.scenes.push_back(r.scene);
+    if (std::find(g.methods.begin(), g.methods.end(), r.method) == g.methods.end()) g.methods.push_back(r.method);
+    g.cells[{r.scene, r.method}].push_back(&r);
+  }
+  return g;
+}
+
+std::vector<double> collect(const Cells& cells, const std::function<double(const CellResult&)>& field) {
+  std::vector<double> values;
+  for (const CellResult* c : cells) values.push_back(field(*c));
+  return values;
+}
+
+int count(const Cells& cells, const std::function<bool(const CellResult&)>& predicate) {
+  return static_cast<int>(std::count_if(cells.begin(), cells.end(), [&](const CellResult* c) { return predicate(*c); }));
+}
+
+std::string fraction(int k, std::size_t n) { return std::to_string(k) + "/" + std::to_string(n); }
+
+std::string csv_number(double v) {
+  if (std::isnan(v)) return "";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return format_double(v);
+}
+
+// One Markdown table; `rows` are already formatted cells.
+std::string markdown_table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows) {
+  std::ostringstream out;
+  out << "|";
+  for (const std::string& h : header) out << " " << h << " |";
+  out << "\n|";
+  for (std::size_t i = 0; i < header.size(); ++i) out << (i == 0 ? " --- |" : " ---: |");
+  out << "\n";
+  for (const auto& row : rows) {
+    out << "|";
+    for (const std::string& cell : row) out << " " << cell << " |";
+    out << "\n";
+  }
+  return out.str();
+}
+
+// Per scene, every method side by side: the comparison this tool is for.
+std::string comparison_section(const Grouping& g, std::string* csv) {
+  std::ostringstream md;
+  *csv = "scene,method,kind,cells,successes,collisions,return_mean,return_std,min_clearance_mean,compute_time_s_mean,"
+         "compute_time_s_std,track_rms_pos_mean,track_rms_yaw_mean,tracked_collisions\n";
+  md << "## Planners and learners side by side\n\n"
+        "Landing, collisions and return are the replay of each method's final path in the scene (the same scoring for all); "
+        "compute time is training wall time for learners and planning time for planners; tracking is the tilted "
+        "hexarotor under backstepping control flying that path. Mean ± std over seeds.\n\n";
+  for (const std::string& scene : g.scenes) {
+    std::vector<std::vector<std::string>> rows;
+    for (const std::string& method : g.methods) {
+      auto it = g.cells.find({scene, method});
+      if (it == g.cells.end()) continue;
+      const Cells& c = it->second;
+      const auto ret = summarise(collect(c, [](const CellResult& r) { return r.total_return; }));
+      const auto clearance = summarise(collect(c, [](const CellResult& r) { return r.min_clearance; }));
+      const auto compute = summarise(collect(c, [](const CellResult& r) { return r.compute_time_s(); }));
+      const auto rms_pos = summarise(collect(c, [](const CellResult& r) { return r.track_rms_pos; }));
+      const auto rms_yaw = summarise(collect(c, [](const CellResult& r) { return r.track_rms_yaw; }));
+      const int successes = count(c, [](const CellResult& r) { return r.success; });
+      const int collisions = count(c, [](const CellResult& r) { return r.collided; });
+      const int tracked_collisions = count(c, [](const CellResult& r) { return r.track_collided; });
+      rows.push_back({method, c.front()->kind, fraction(successes, c.size()), fraction(collisions, c.size()),
+                      plus_minus(ret, 3),
+                      plus_minus(clearance, 3), plus_minus(compute, 1),
+                      rms_pos.n ? plus_minus({rms_pos.mean * 100, rms_pos.std * 100, rms_pos.n}, 2) : "–",
+                      plus_minus(rms_yaw, 4), fraction(tracked_collisions, c.size())});
+      *csv += scene + "," + method + "," + c.front()->kind + "," + std::to_string(c.size()) + "," +
+              std::to_string(successes) + "," + std::to_string(collisions) + "," + csv_number(ret.mean) + "," + csv_number(ret.std) + "," +
+              csv_number(clearance.mean) + "," + csv_number(compute.mean) + "," + csv_number(compute.std) + "," +
+              csv_number(rms_pos.mean) + "," + csv_number(rms_yaw.mean) + "," + std::to_string(tracked_collisions) + "\n";
+    }
+    md << "### " << scene << "\n\n"
+       << markdown_table({"method", "kind", "landed", "collided", "return", "min clearance [m]", "compute [s]",
+                          "track RMS pos [cm]", "track RMS yaw [rad]", "tracked collisions"},
+                         rows)
+       << "\n";
+  }
+  return md.str();
+}
+
+// The paper's learning results: Table III (learning time) and the counts
+// of successful training episodes, plus the stability of the final policy.
+std::string learning_section(const Grouping& g, std::string* csv) {
+  std::ostringstream md;
+  *csv = "scene,method,seeds,episodes,training_successes_mean,training_successes_std,learning_time_min_mean,"
+         "learning_time_min_std,final_return_mean,final_return_std,final_successes,last10_landed_mean,"
+         "first_landing_episode_mean\n";
+  bool any = false;
+  std::ostringstream tables;
+  for (const std::string& scene : g.scenes) {
+    std::vector<std::vector<std::string>> rows;
+    for (const std::string& method : g.methods) {
+      auto it = g.cells.find({scene, method});
+      if (it == g.cells.end() || it->second.front()->kind != "learner") continue;
+      const Cells& c = it->second;
+      any = true;
+      const auto successes = summarise(collect(c, [](const CellResult& r) { return double(r.training_successes); }));
+      const auto minutes = summarise(collect(c, [](const CellResult& r) { return r.training_wall_s / 60.0; }));
+      const auto ret = summarise(collect(c, [](const CellResult& r) { return r.total_return; }));
+      const auto last10 = summarise(collect(c, [](const CellResult& r) {
+        return r.evaluations ? double(r.last10_evaluations_landed) : CellResult::kMissing;
+      }));
+      const auto first = summarise(collect(c, [](const CellResult& r) {
+        return r.first_landing_episode >= 0 ? double(r.first_landing_episode) : CellResult::kMissing;
+      }));
+      const int final_successes = count(c, [](const CellResult& r) { return r.success; });
+      const int episodes = c.front()->training_episodes;
+      rows.push_back({method, std::to_string(episodes), plus_minus(successes, 1), plus_minus(minutes, 2),
+                      plus_minus(ret, 3), fraction(final_successes, c.size()), plus_minus(last10, 1),
+                      first.n ? plus_minus(first, 0) + " (" + std::to_string(first.n) + " seeds)" : "never"});
+      *csv += scene + "," + method + "," + std::to_string(c.size()) + "," + std::to_string(episodes) + "," +
+              csv_number(successes.mean) + "," + csv_number(successes.std) + "," + csv_number(minutes.mean) + "," +
+              csv_number(minutes.std) + "," + csv_number(ret.mean) + "," + csv_number(ret.std) + "," +
+              std::to_string(final_successes) + "," + csv_number(last10.mean) + "," + csv_number(first.mean) + "\n";
+    }
+    if (rows.empty()) continue;
+    tables << "### " << scene << "\n\n"
+           << markdown_table({"learner", "episodes", "successful training episodes", "learning time [min]",
+                              "final return", "final success", "last 10 evals landed", "first landing (episode)"},
+                             rows)
+           << "\n";
+  }
+  if (!any) return "";
+  md << "## Learning\n\n"
+        "The paper's Table III (learning time) and its counts of successful training episodes; the final return "
+        "and success are the deterministic policy's path replayed; \"last 10 evals landed\" counts how many of the "
+        "last ten periodic deterministic evaluations landed (stability). Mean ± std over seeds.\n\n"
+     << tables.str();
+  return md.str();
+}
+
+std::string tracking_section(const Grouping& g, std::string* csv) {
+  std::ostringstream md;
+  *csv = "scene,method,seed,success,return,track_rms_pos,track_max_pos,track_rms_yaw,track_max_yaw,"
+         "saturated_fraction,track_collided\n";
+  std::vector<std::vector<std::string>> rows;
+  for (const std::string& scene : g.scenes) {
+    for (const std::string& method : g.methods) {
+      auto it = g.cells.find({scene, method});
+      if (it == g.cells.end()) continue;
+      for (const CellResult* r : it->second) {
+        rows.push_back({scene, method, std::to_string(r->seed), r->success ? "yes" : "no", fixed(r->total_return, 3),
+                        fixed(r->track_rms_pos * 100, 2), fixed(r->track_max_pos * 100, 2), fixed(r->track_rms_yaw, 4),
+                        fixed(r->track_max_yaw, 4), fixed(r->saturated_fraction, 3), r->track_collided ? "yes" : "no"});
+        *csv += scene + "," + method + "," + std::to_string(r->seed) + "," + (r->success ? "1" : "0") + "," +
+                csv_number(r->total_return) + "," + csv_number(r->track_rms_pos) + "," + csv_number(r->track_max_pos) +
+                "," + csv_number(r->track_rms_yaw) + "," + csv_number(r->track_max_yaw) + "," +
+                csv_number(r->saturated_fraction) + "," + (r->track_collided ? "1" : "0") + "\n";
+      }
+    }
+  }
+  md << "## Tracking, cell by cell\n\n"
+     << markdown_table({"scene", "method", "seed", "success", "return", "RMS pos [cm]", "max pos [cm]",
+                        "RMS yaw [rad]", "max yaw [rad]", "saturated", "tracked collision"},
+                       rows)
+     << "\n";
+  return md.str();
+}
+
+}  // namespace
+
+std::string write_suite_report(const std::string& dir) {
+  const std::vector<CellResult> results = read_suite_results(dir);
+  const fs::path root = dir;
+  std::error_code ec;
+  fs::create_directories(root / "tables", ec);
+  fs::create_directories(root / "figures", ec);
+  if (ec) throw InputError(dir + ": cannot create tables/ and figures/: " + ec.message());
+  const Grouping g = group(results);
+
+  std::ostringstream md;
+  md << "# Suite report: " << fs::absolute(root).filename().string() << "\n\n";
+  md << "Made by `uavbench report " << dir << "` from " << results.size() << " finished cells";
+  if (fs::exists(root / "suite.yaml")) md << " of the suite in `suite.yaml`";
+  md << ". Tables are also in `tables/` as CSV.\n\n";
+  if (results.empty()) md << "No cell has finished yet.\n";
+
+  std::string comparison_csv, learning_csv, tracking_csv;
+  md << comparison_section(g, &comparison_csv);
+  md << learning_section(g, &learning_csv);
+  md << report::figures_section(dir, results);
+  md << tracking_section(g, &tracking_csv);
+
+  write_file_atomically((root / "tables" / "comparison.csv").string(), comparison_csv);
+  write_file_atomically((root / "tables" / "learning.csv").string(), learning_csv);
+  write_file_atomically((root / "tables" / "cells.csv").string(), tracking_csv);
+  const std::string report_file = (root / "report.md").string();
+  write_file_atomically(report_file, md.str());
+  return report_file;
+}
+
+}  // namespace uavbench

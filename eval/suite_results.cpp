@@ -1,0 +1,109 @@
+#include <algorithm>
+#include <filesystem>
+#include <tuple>
+
+#include <nlohmann/json.hpp>
+
+#include "uavbench/env/csv_table.hpp"
+#include "uavbench/env/error.hpp"
+#include "uavbench/env/io.hpp"
+#include "uavbench/eval/suite_report.hpp"
+
+namespace uavbench {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+nlohmann::json read_json(const fs::path& file) {
+  try {
+    return nlohmann::json::parse(read_file(file.string()));
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file.string() + ": not valid JSON: " + e.what());
+  }
+}
+
+// A number from JSON where null stands for +infinity (JSON has none) and a
+// missing key for "not measured".
+double json_number(const nlohmann::json& j, const char* key, double null_value = CellResult::kMissing) {
+  if (!j.contains(key)) return CellResult::kMissing;
+  if (j[key].is_null()) return null_value;
+  return j[key].get<double>();
+}
+
+void read_training(const fs::path& train, CellResult* r) {
+  if (fs::exists(train / "curve.csv")) {
+    const CsvTable curve = CsvTable::read((train / "curve.csv").string());
+    r->training_episodes = static_cast<int>(curve.rows());
+    for (double s : curve.numbers("success")) r->training_successes += s != 0.0;
+    if (curve.rows() > 0) r->training_wall_s = curve.number(curve.rows() - 1, "wall_s");
+  }
+  if (fs::exists(train / "evals.csv")) {
+    const CsvTable evals = CsvTable::read((train / "evals.csv").string());
+    const std::vector<double> success = evals.numbers("success");
+    const std::vector<double> episode = evals.numbers("episode");
+    r->evaluations = static_cast<int>(success.size());
+    for (std::size_t i = 0; i < success.size(); ++i) {
+      if (success[i] != 0.0 && r->first_landing_episode < 0) r->first_landing_episode = static_cast<int>(episode[i]);
+      if (i + 10 >= success.size()) r->last10_evaluations_landed += success[i] != 0.0;
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<CellResult> read_suite_results(const std::string& dir) {
+  const fs::path root = dir;
+  if (!fs::is_directory(root / "cells")) {
+    throw InputError(dir + ": not a suite directory (no cells/; run `uavbench suite FILE.yaml --out " + dir + "` first)");
+  }
+  std::vector<fs::path> cell_files;
+  for (const auto& entry : fs::recursive_directory_iterator(root / "cells")) {
+    if (entry.path().filename() == "cell.json") cell_files.push_back(entry.path());
+  }
+  std::sort(cell_files.begin(), cell_files.end());
+  std::vector<CellResult> results;
+  for (const fs::path& file : cell_files) {
+    const nlohmann::json cell = read_json(file);
+    const fs::path cell_dir = file.parent_path();
+    CellResult r;
+    r.dir = fs::relative(cell_dir, root).string();
+    r.method = cell.value("method", "");
+    r.kind = cell.value("kind", "");
+    r.name = cell.value("name", "");
+    r.scene = cell.value("scene", "");
+    r.scene_ref = cell.value("scene_ref", r.scene);
+    r.seed = cell.value("seed", std::uint64_t{0});
+    r.method_index = cell.value("method_index", 0);
+    r.scene_index = cell.value("scene_index", 0);
+    r.status = cell.value("status", "");
+    if (fs::exists(cell_dir / "eval" / "summary.json")) {
+      const nlohmann::json s = read_json(cell_dir / "eval" / "summary.json");
+      r.evaluated = true;
+      r.success = s.value("success", false);
+      r.collided = s.value("collided", false);
+      r.total_return = json_number(s, "return");
+      r.min_clearance = json_number(s, "min_clearance", std::numeric_limits<double>::infinity());
+      r.track_rms_pos = json_number(s, "track_rms_pos");
+      r.track_max_pos = json_number(s, "track_max_pos");
+      r.track_rms_yaw = json_number(s, "track_rms_yaw");
+      r.track_max_yaw = json_number(s, "track_max_yaw");
+      r.saturated_fraction = json_number(s, "track_saturated_fraction");
+      r.track_collided = s.value("track_collided", false);
+    }
+    if (r.kind == "learner") read_training(cell_dir / "train", &r);
+    if (r.kind == "planner" && fs::exists(cell_dir / "plan" / "run.json")) {
+      const nlohmann::json run = read_json(cell_dir / "plan" / "run.json");
+      r.planning_time_s = json_number(run, "planning_time_s");
+      if (run.contains("status") && run["status"].is_string()) r.plan_status = run["status"];
+    }
+    results.push_back(std::move(r));
+  }
+  // Tables and figures follow the suite file's order, not the file system's.
+  std::stable_sort(results.begin(), results.end(), [](const CellResult& a, const CellResult& b) {
+    return std::tie(a.scene_index, a.method_index, a.seed) < std::tie(b.scene_index, b.method_index, b.seed);
+  });
+  return results;
+}
+
+}  // namespace uavbench

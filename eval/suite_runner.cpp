@@ -1,0 +1,264 @@
+#include "uavbench/eval/suite_runner.hpp"
+
+#include <csignal>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "uavbench/env/error.hpp"
+#include "uavbench/env/io.hpp"
+
+namespace uavbench {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+volatile std::sig_atomic_t g_stop_signal = 0;
+void remember_signal(int signal) { g_stop_signal = signal; }
+
+struct Step {
+  std::string name;  // "train", "plan", "eval": also its log file's name
+  std::vector<std::string> argv;
+  std::string required_output;  // relative to the cell; checked after the step
+};
+
+// The steps of one cell, as the CLI contract of DESIGN.md defines them.
+std::vector<Step> cell_steps(const SuiteSpec& spec, const SuiteCell& cell, const std::string& program) {
+  const SuiteMethod& m = *cell.method;
+  const std::string scene = resolve_suite_scene(spec, cell.scene);
+  const std::string seed = std::to_string(cell.seed);
+  std::vector<Step> steps;
+  std::vector<std::string> produce;
+  if (m.kind == SuiteMethod::Kind::kLearner) {
+    produce = {program, "train", "--agent", m.name, "--scene", scene, "--episodes", std::to_string(m.episodes),
+               "--seed", seed, "--out", "train", "--quiet", "--threads", "1"};
+  } else {
+    produce = {program, "plan", "--planner", m.name, "--scene", scene, "--time-limit", format_double(m.time_limit_s),
+               "--seed", seed, "--out", "plan"};
+  }
+  for (const std::string& setting : m.settings) {
+    produce.push_back("--set");
+    produce.push_back(setting);
+  }
+  const bool learner = m.kind == SuiteMethod::Kind::kLearner;
+  steps.push_back({learner ? "train" : "plan", produce, learner ? "train/path.csv" : "plan/path.csv"});
+  std::vector<std::string> eval = {program, "eval"};
+  if (learner) {
+    eval.insert(eval.end(), {"--policy", "train"});
+  } else {
+    eval.insert(eval.end(), {"--path", "plan/path.csv"});
+  }
+  eval.insert(eval.end(), {"--scene", scene, "--out", "eval"});
+  if (!spec.vehicle_file.empty()) eval.insert(eval.end(), {"--vehicle", spec.vehicle_file});
+  steps.push_back({"eval", eval, "eval/summary.json"});
+  return steps;
+}
+
+// Runs argv in `dir` with stdout and stderr to `log`; returns the wait status.
+int run_process(const std::vector<std::string>& argv, const fs::path& dir, const fs::path& log) {
+  const pid_t pid = fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    if (chdir(dir.c_str()) != 0) _exit(126);
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      dup2(fd, STDOUT_FILENO);
+      dup2(fd, STDERR_FILENO);
+      close(fd);
+    }
+    // One math thread per process: the suite parallelises over cells.
+    setenv("OMP_NUM_THREADS", "1", 1);
+    setenv("OPENBLAS_NUM_THREADS", "1", 1);
+    std::vector<char*> args;
+    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    execv(args[0], args.data());
+    _exit(127);
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return -1;
+  }
+  return status;
+}
+
+std::string last_line(const fs::path& log) {
+  std::ifstream in(log);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (!line.empty()) last = line;
+  }
+  return last;
+}
+
+// The body of a cell's worker process: runs the steps in order and writes
+// cell.json last. Exit code 0 = finished, 1 = failed, 2 = interrupted.
+int run_cell(const SuiteSpec& spec, const SuiteCell& cell, const fs::path& dir, const std::string& program) {
+  nlohmann::json record;
+  record["method"] = cell.method->label;
+  record["kind"] = cell.method->kind == SuiteMethod::Kind::kLearner ? "learner" : "planner";
+  record["name"] = cell.method->name;
+  record["scene"] = cell.scene;
+  record["scene_ref"] = resolve_suite_scene(spec, cell.scene);  // what load_scene() takes
+  record["seed"] = cell.seed;
+  record["method_index"] = cell.method_index;
+  record["scene_index"] = cell.scene_index;
+  record["status"] = "finished";
+  for (const Step& step : cell_steps(spec, cell, program)) {
+    const auto start = Clock::now();
+    const int status = run_process(step.argv, dir, dir / (step.name + ".log"));
+    const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+    if (WIFSIGNALED(status) && (WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM)) return 2;
+    const int exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    record["steps"].push_back({{"step", step.name}, {"argv", step.argv}, {"exit_code", exit_code}, {"wall_s", wall}});
+    if (g_stop_signal) return 2;
+    if (!fs::exists(dir / step.required_output)) {
+      // A planner that finds no path is a result (an unsuccessful cell), not
+      // a failure of the harness: it wrote its run.json and said so.
+      if (step.name == "plan" && fs::exists(dir / "plan" / "run.json")) {
+        record["status"] = "no_path";
+        break;
+      }
+      record["status"] = "failed";
+      record["reason"] = step.name + " exited " + std::to_string(exit_code) + ": " + last_line(dir / (step.name + ".log"));
+      write_file_atomically((dir / "failed.json").string(), record.dump(2) + "\n");
+      return 1;
+    }
+  }
+  write_file_atomically((dir / "cell.json").string(), record.dump(2) + "\n");
+  return 0;
+}
+
+std::string format_duration(double seconds) {
+  const long s = static_cast<long>(seconds + 0.5);
+  std::ostringstream out;
+  if (s >= 3600) out << s / 3600 << "h";
+  if (s >= 60) out << (s % 3600) / 60 << "m";
+  out << s % 60 << "s";
+  return out.str();
+}
+
+}  // namespace
+
+SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options) {
+  const fs::path out = fs::absolute(options.out);
+  const std::vector<SuiteCell> cells = suite_cells(spec);
+  if (!options.resume && fs::exists(out / "cells") && !fs::is_empty(out / "cells")) {
+    throw InputError(options.out + ": already holds a suite run; continue it with --resume or choose another --out");
+  }
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw InputError(options.out + ": cannot create: " + ec.message());
+  write_file_atomically((out / "suite.yaml").string(), read_file(spec.origin));
+
+  SuiteRunSummary summary;
+  summary.cells = static_cast<int>(cells.size());
+  std::vector<const SuiteCell*> pending;
+  for (const SuiteCell& cell : cells) {
+    if (fs::exists(out / cell.dir / "cell.json")) {
+      ++summary.skipped;
+    } else {
+      pending.push_back(&cell);
+    }
+  }
+
+  g_stop_signal = 0;
+  struct sigaction action {};
+  action.sa_handler = remember_signal;
+  sigemptyset(&action.sa_mask);
+  struct sigaction previous_int {}, previous_term {};
+  sigaction(SIGINT, &action, &previous_int);
+  sigaction(SIGTERM, &action, &previous_term);
+
+  const auto start = Clock::now();
+  std::map<pid_t, const SuiteCell*> running;
+  std::size_t next = 0;
+  auto progress = [&](const std::string& event) {
+    if (options.quiet) return;
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+    const int done = summary.finished + summary.failed;
+    std::cerr << "suite " << spec.name << ": " << summary.skipped + done << "/" << summary.cells << " cells";
+    if (summary.failed) std::cerr << " (" << summary.failed << " failed)";
+    std::cerr << ", " << running.size() << " running, " << format_duration(elapsed) << " elapsed";
+    if (done > 0 && static_cast<std::size_t>(done) < pending.size()) {
+      // Cells finish at elapsed / done apiece with all workers busy.
+      std::cerr << ", ETA " << format_duration(static_cast<double>(pending.size() - done) * elapsed / done);
+    }
+    std::cerr << " | " << event << std::endl;
+  };
+
+  while ((next < pending.size() && !g_stop_signal) || !running.empty()) {
+    while (!g_stop_signal && next < pending.size() && static_cast<int>(running.size()) < std::max(1, options.jobs)) {
+      const SuiteCell& cell = *pending[next++];
+      const fs::path dir = out / cell.dir;
+      fs::remove_all(dir, ec);  // an unfinished earlier attempt starts over
+      fs::create_directories(dir, ec);
+      if (ec) throw InputError((out / cell.dir).string() + ": cannot create: " + ec.message());
+      const pid_t pid = fork();
+      if (pid < 0) throw InputError("cannot start a worker process");
+      if (pid == 0) {
+        int code = 1;
+        try {
+          code = run_cell(spec, cell, dir, options.program);
+        } catch (const std::exception& e) {
+          std::cerr << "uavbench: error: " << cell.dir << ": " << e.what() << std::endl;
+        }
+        std::cout.flush();
+        _exit(code);
+      }
+      running[pid] = &cell;
+      progress("started " + cell.dir);
+    }
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, 0);
+    if (pid < 0) {
+      if (errno == EINTR) {
+        // Ctrl-C reached the workers through the terminal; a SIGTERM sent to
+        // the suite alone is passed on so that trainers checkpoint and stop.
+        for (const auto& [child, cell] : running) kill(child, g_stop_signal ? g_stop_signal : SIGTERM);
+        continue;
+      }
+      break;
+    }
+    auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const SuiteCell& cell = *it->second;
+    running.erase(it);
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 2;
+    if (code == 0) {
+      ++summary.finished;
+      progress("finished " + cell.dir);
+    } else if (code == 2 || g_stop_signal) {
+      summary.interrupted = true;
+      progress("interrupted " + cell.dir);
+    } else {
+      ++summary.failed;
+      std::string reason = "failed";
+      try {
+        reason = nlohmann::json::parse(read_file((out / cell.dir / "failed.json").string())).value("reason", reason);
+      } catch (const std::exception&) {
+      }
+      summary.failed_cells.push_back(cell.dir + ": " + reason);
+      progress("FAILED " + cell.dir + ": " + reason);
+    }
+  }
+  if (g_stop_signal) summary.interrupted = true;
+  sigaction(SIGINT, &previous_int, nullptr);
+  sigaction(SIGTERM, &previous_term, nullptr);
+  return summary;
+}
+
+}  // namespace uavbench

@@ -1,0 +1,59 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace uavbench {
+
+// One method of a suite: a learner (trained for `episodes`) or a planner
+// (given `time_limit_s`), with settings passed on as `--set key=value`.
+struct SuiteMethod {
+  enum class Kind { kLearner, kPlanner };
+  Kind kind = Kind::kLearner;
+  std::string label;     // unique within the suite; default: the agent or planner name
+  std::string name;      // registered agent or planner name
+  int episodes = 0;      // learners
+  double time_limit_s = 0.0;  // planners
+  std::vector<std::string> settings;  // "key=value"
+};
+
+// Methods x scenes x seeds, read from a suite YAML file:
+//
+//   name: smoke
+//   scenes: [env1, env2]
+//   seeds: [1, 2]
+//   learners:
+//     - {agent: sacher, episodes: 20, set: {warmup_steps: 200}}
+//   planners:
+//     - {planner: sst, time_limit: 1}
+//   eval: {vehicle: vehicle.yaml}   # optional
+struct SuiteSpec {
+  std::string name;
+  std::string origin;  // the file it came from
+  std::vector<std::string> scenes;
+  std::vector<std::uint64_t> seeds;
+  std::vector<SuiteMethod> methods;
+  std::string vehicle_file;  // "" = the vehicle defaults
+};
+
+// One cell: a method on a scene with a seed, in directory `dir` (relative to
+// the suite's output directory) `cells/<label>/<scene>/seed-<seed>`.
+struct SuiteCell {
+  const SuiteMethod* method;
+  int method_index;  // order in the suite file, kept by the report
+  int scene_index;
+  std::string scene;
+  std::uint64_t seed;
+  std::string dir;
+};
+
+// Strict reading, like scene files: InputError with file, field, reason.
+SuiteSpec load_suite(const std::string& file);
+std::vector<SuiteCell> suite_cells(const SuiteSpec& spec);
+
+// A scene argument as the cells see it: built-in names stay names, file
+// paths are made absolute relative to the suite file.
+std::string resolve_suite_scene(const SuiteSpec& spec, const std::string& scene);
+
+}  // namespace uavbench

@@ -1,0 +1,62 @@
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace uavbench {
+
+// Everything the report needs of one finished cell, read from the files the
+// cell's steps wrote (DESIGN.md "CLI contract"). NaN marks what a cell does
+// not have (a planner has no training curve, a learner no planning time).
+struct CellResult {
+  static constexpr double kMissing = std::numeric_limits<double>::quiet_NaN();
+
+  std::string dir;     // relative to the suite directory
+  std::string method;  // suite label
+  std::string kind;    // "learner" or "planner"
+  std::string name;    // agent or planner name
+  std::string scene;      // as the suite names it
+  std::string scene_ref;  // built-in name or absolute file, for load_scene()
+  std::uint64_t seed = 0;
+  int method_index = 0;  // order of the suite file
+  int scene_index = 0;
+  std::string status;  // "finished" or "no_path"
+
+  // Replay and tracking of the final path (eval/summary.json).
+  bool evaluated = false;
+  bool success = false;
+  bool collided = false;
+  double total_return = kMissing;
+  double min_clearance = kMissing;  // +inf without obstacles
+  double track_rms_pos = kMissing;
+  double track_max_pos = kMissing;
+  double track_rms_yaw = kMissing;
+  double track_max_yaw = kMissing;
+  double saturated_fraction = kMissing;
+  bool track_collided = false;
+
+  // Learners (train/curve.csv, train/evals.csv).
+  int training_episodes = 0;
+  int training_successes = 0;
+  double training_wall_s = kMissing;
+  int evaluations = 0;
+  int last10_evaluations_landed = 0;
+  int first_landing_episode = -1;  // first deterministic evaluation that landed
+
+  // Planners (plan/run.json).
+  double planning_time_s = kMissing;
+  std::string plan_status;
+
+  double compute_time_s() const { return kind == "learner" ? training_wall_s : planning_time_s; }
+};
+
+// Reads every cell of the suite in `dir` that has a cell.json.
+std::vector<CellResult> read_suite_results(const std::string& dir);
+
+// Writes DIR/report.md, DIR/tables/*.csv and DIR/figures/*.{png,svg}.
+// Returns the path of report.md.
+std::string write_suite_report(const std::string& dir);
+
+}  // namespace uavbench

@@ -1,0 +1,158 @@
+// Runs suites/smoke.yaml end to end through the `uavbench` program and checks
+// every output a user relies on: cells, report, tables, figures, resume.
+#include <cstdlib>
+#include <filesystem>
+
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "scene_test_support.hpp"
+#include "uavbench/env/csv_table.hpp"
+#include "uavbench/env/io.hpp"
+#include "uavbench/eval/suite.hpp"
+
+namespace uavbench {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::TempDir;
+
+struct CliRun {
+  int exit_code;
+  std::string out;
+  std::string err;
+};
+
+CliRun run_cli(const std::string& arguments) {
+  const char* cli = std::getenv("UAVBENCH_CLI");
+  const std::string program = cli ? cli : UAVBENCH_BINARY_DIR "/uavbench";
+  TempDir logs;
+  const std::string command =
+      program + " " + arguments + " > " + logs.file("out") + " 2> " + logs.file("err") + " < /dev/null";
+  const int status = std::system(command.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(logs.file("out")), read_file(logs.file("err"))};
+}
+
+// One run of the smoke suite shared by the tests below: it takes a while.
+class SmokeSuiteTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir();
+    out_ = dir_->file("smoke");
+    first_run_ = new CliRun(run_cli(std::string("suite ") + kSmokeSuite + " --out " + out_ + " --jobs 2"));
+  }
+  static void TearDownTestSuite() {
+    delete first_run_;
+    delete dir_;
+  }
+  static constexpr const char* kSmokeSuite = UAVBENCH_SOURCE_DIR "/suites/smoke.yaml";
+  static TempDir* dir_;
+  static std::string out_;
+  static CliRun* first_run_;
+};
+
+TempDir* SmokeSuiteTest::dir_ = nullptr;
+std::string SmokeSuiteTest::out_;
+CliRun* SmokeSuiteTest::first_run_ = nullptr;
+
+// One test, because the suite takes a while and ctest runs every test in a
+// process of its own: the checks are the functions below.
+void expect_every_cell_finished_with_its_outputs(const std::string& out_, const CliRun& first_run);
+void expect_report_with_every_table_and_figure(const std::string& out_);
+void expect_resume_recomputes_nothing(const std::string& out_);
+
+TEST_F(SmokeSuiteTest, RunsEndToEndWithEveryOutputAndResumes) {
+  ASSERT_EQ(first_run_->exit_code, 0) << first_run_->err;
+  expect_every_cell_finished_with_its_outputs(out_, *first_run_);
+  expect_report_with_every_table_and_figure(out_);
+  expect_resume_recomputes_nothing(out_);
+}
+
+void expect_every_cell_finished_with_its_outputs(const std::string& out_, const CliRun& first_run) {
+  const char* kSmokeSuite = UAVBENCH_SOURCE_DIR "/suites/smoke.yaml";
+  const SuiteSpec spec = load_suite(kSmokeSuite);
+  for (const SuiteCell& cell : suite_cells(spec)) {
+    const fs::path dir = fs::path(out_) / cell.dir;
+    ASSERT_TRUE(fs::exists(dir / "cell.json")) << cell.dir;
+    const auto record = nlohmann::json::parse(read_file((dir / "cell.json").string()));
+    EXPECT_EQ(record["status"], "finished") << cell.dir;
+    EXPECT_TRUE(fs::exists(dir / "eval" / "summary.json")) << cell.dir;
+    EXPECT_TRUE(fs::exists(dir / "eval" / "tracking.csv")) << cell.dir;
+    if (cell.method->kind == SuiteMethod::Kind::kLearner) {
+      for (const char* file : {"curve.csv", "evals.csv", "policy.bin", "best.bin", "path.csv", "run.json"}) {
+        EXPECT_TRUE(fs::exists(dir / "train" / file)) << cell.dir << "/train/" << file;
+      }
+      EXPECT_EQ(CsvTable::read((dir / "train" / "curve.csv").string()).rows(),
+                static_cast<std::size_t>(cell.method->episodes));
+    } else {
+      EXPECT_TRUE(fs::exists(dir / "plan" / "path.csv")) << cell.dir;
+      EXPECT_TRUE(fs::exists(dir / "plan" / "run.json")) << cell.dir;
+    }
+  }
+  EXPECT_NE(first_run.err.find("20/20 cells"), std::string::npos) << "no progress line: " << first_run.err;
+}
+
+void expect_report_with_every_table_and_figure(const std::string& out_) {
+  const std::string report = read_file(out_ + "/report.md");
+  for (const char* section : {"## Planners and learners side by side", "## Learning", "## Figures",
+                              "## Tracking, cell by cell", "### env2b"}) {
+    EXPECT_NE(report.find(section), std::string::npos) << section;
+  }
+  const CsvTable comparison = CsvTable::read(out_ + "/tables/comparison.csv");
+  EXPECT_EQ(comparison.rows(), 5u * 4u);  // methods x scenes
+  EXPECT_EQ(CsvTable::read(out_ + "/tables/learning.csv").rows(), 3u * 4u);
+  EXPECT_EQ(CsvTable::read(out_ + "/tables/cells.csv").rows(), 20u);
+  for (const char* scene : {"env1", "env2", "env2a", "env2b"}) {
+    for (const char* kind : {"learning_", "paths_", "tracking_"}) {
+      for (const char* extension : {".png", ".svg"}) {
+        const fs::path figure = fs::path(out_) / "figures" / (kind + std::string(scene) + extension);
+        ASSERT_TRUE(fs::exists(figure)) << figure;
+        EXPECT_GT(fs::file_size(figure), 2000u) << figure;
+        EXPECT_NE(report.find("figures/" + std::string(kind) + scene + ".png"), std::string::npos);
+      }
+    }
+  }
+}
+
+void expect_resume_recomputes_nothing(const std::string& out_) {
+  const char* kSmokeSuite = UAVBENCH_SOURCE_DIR "/suites/smoke.yaml";
+  const auto before = fs::last_write_time(fs::path(out_) / "cells/sac/env1/seed-1/cell.json");
+  const CliRun resumed = run_cli(std::string("suite ") + kSmokeSuite + " --out " + out_ + " --resume --jobs 2");
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("0 run now, 20 kept from before"), std::string::npos) << resumed.out;
+  EXPECT_EQ(fs::last_write_time(fs::path(out_) / "cells/sac/env1/seed-1/cell.json"), before);
+
+  const CliRun again = run_cli(std::string("suite ") + kSmokeSuite + " --out " + out_);
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.err.find("--resume"), std::string::npos) << again.err;
+}
+
+TEST(SuiteRunTest, AFailedCellIsReportedAndTheOthersStillRun) {
+  TempDir dir;
+  const std::string suite = dir.write("suite.yaml", R"(name: failing
+scenes: [env1]
+seeds: [1]
+planners:
+  - {planner: nlopt-slsqp, label: broken, time_limit: 1, set: {no_such_setting: 1}}
+  - {planner: nlopt-slsqp, time_limit: 1}
+)");
+  const CliRun r = run_cli("suite " + suite + " --out " + dir.file("out"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("failed cell: cells/broken/env1/seed-1"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(dir.file("out/cells/broken/env1/seed-1/failed.json")));
+  EXPECT_FALSE(fs::exists(dir.file("out/cells/broken/env1/seed-1/cell.json")));
+  EXPECT_TRUE(fs::exists(dir.file("out/cells/nlopt-slsqp/env1/seed-1/cell.json")));
+  EXPECT_TRUE(fs::exists(dir.file("out/report.md")));
+}
+
+TEST(SuiteRunTest, ReportOfANonSuiteDirectoryIsAClearError) {
+  TempDir dir;
+  const CliRun r = run_cli("report " + dir.path().string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("not a suite directory"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace uavbench
