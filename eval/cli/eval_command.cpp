@@ -91,11 +91,6 @@ int run_eval(const EvalOptions& options) {
   }
   if (options.start_from_hover) vehicle.tracker.start_from_hover = true;
   if (options.episodes < 1) throw InputError("--episodes: must be >= 1");
-  std::cerr << "uavbench eval: scene " << scene.name << ", "
-            << (options.path.empty() ? "policy " + options.policy + " (" + options.checkpoint + ".bin)" : "path " + options.path)
-            << ", vehicle " << (options.vehicle.empty() ? "default (HEXAROTOR.md set A)" : options.vehicle) << ", mode "
-            << eval::to_string(vehicle.tracker.mode) << ", seed " << options.seed << ", out " << options.out << '\n';
-
   // 1. Replay: the path is re-scored by its torques, never by its producer.
   Source source;
   if (!options.path.empty()) {
@@ -110,6 +105,15 @@ int run_eval(const EvalOptions& options) {
 
   // 2. Track the replayed states with the hexarotor.
   const eval::PathReference reference(flight.path);
+  std::error_code error;
+  std::filesystem::create_directories(options.out, error);
+  if (error) throw InputError("--out " + options.out + ": cannot create the directory: " + error.message());
+  // Logged once every input has been read, so that bad input stays a one-line error.
+  std::cerr << "uavbench eval: scene " << scene.name << ", "
+            << (options.path.empty() ? "policy " + options.policy + " (" + options.checkpoint + ".bin)" : "path " + options.path)
+            << ", vehicle " << (options.vehicle.empty() ? "default (HEXAROTOR.md set A)" : options.vehicle) << ", mode "
+            << eval::to_string(vehicle.tracker.mode) << ", seed " << options.seed << ", out " << options.out << '\n';
+
   const CollisionWorld world(scene);
   const eval::PathTracker tracker(vehicle.hexarotor, vehicle.tracker);
   eval::TrackingResult tracking;
@@ -157,7 +161,6 @@ int run_eval(const EvalOptions& options) {
     summary["tracked_episode_seed"] = options.seed;
   }
 
-  std::filesystem::create_directories(options.out);
   const std::filesystem::path out(options.out);
   eval::write_tracking_csv(tracking.series, (out / "tracking.csv").string());
   write_file_atomically((out / "summary.json").string(), summary.dump(2) + "\n");

@@ -9,3 +9,8 @@ uavbench_add_test(uavbench_eval_tests
     path_tracker_test.cpp
     vehicle_file_test.cpp
   LIBS uavbench_eval)
+
+uavbench_add_test(uavbench_eval_cli_tests
+  SOURCES eval_command_test.cpp
+  LIBS uavbench_eval nlohmann_json::nlohmann_json)
+add_dependencies(uavbench_eval_cli_tests uavbench)

@@ -1,0 +1,115 @@
+// Runs `uavbench eval` as a user would and checks the files it writes.
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "uavbench/env/io.hpp"
+#include "uavbench/eval/tracking_csv.hpp"
+
+namespace uavbench::eval {
+namespace {
+
+// A fresh directory under the system's temporary directory, removed after.
+class TempDir {
+ public:
+  TempDir() {
+    std::random_device seed;
+    path_ = std::filesystem::temp_directory_path() / ("uavbench-eval-test-" + std::to_string(seed()));
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() { std::filesystem::remove_all(path_); }
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+struct CliRun {
+  int exit_code;
+  std::string out;
+  std::string err;
+};
+
+CliRun run_cli(const TempDir& dir, const std::string& arguments) {
+  const char* cli = std::getenv("UAVBENCH_CLI");
+  const std::string program = cli ? cli : UAVBENCH_BINARY_DIR "/uavbench";
+  const std::string command =
+      program + " " + arguments + " > " + dir.file("stdout") + " 2> " + dir.file("stderr") + " < /dev/null";
+  const int status = std::system(command.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(dir.file("stdout")), read_file(dir.file("stderr"))};
+}
+
+TEST(EvalCommandTest, ZeroTorqueEnv1PathGivesSummaryAndTrackingFiles) {
+  // The integration check of the issue: env1's straight diagonal, 141 steps.
+  TempDir dir;
+  ASSERT_EQ(run_cli(dir, "rollout --scene env1 --out " + dir.file("traj.csv")).exit_code, 0);
+  const CliRun r = run_cli(dir, "eval --path " + dir.file("traj.csv") + " --scene env1 --out " + dir.file("eval"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(read_file(dir.file("eval/summary.json")));
+  for (const char* key : {"return", "success", "collided", "min_clearance", "track_rms_pos", "track_max_pos",
+                          "track_rms_yaw", "track_saturated_fraction", "track_collided"}) {
+    EXPECT_TRUE(summary.contains(key)) << key;
+  }
+  EXPECT_EQ(summary["steps"], 141);
+  EXPECT_EQ(summary["success"], true);
+  EXPECT_EQ(summary["collided"], false);
+  EXPECT_TRUE(summary["min_clearance"].is_null());  // no obstacles: infinite clearance
+  EXPECT_EQ(summary["replay_mismatch"], 0.0);
+  constexpr double kStraight = 1e-6;
+  EXPECT_LT(summary["track_rms_pos"].get<double>(), kStraight);
+  EXPECT_LT(summary["track_rms_yaw"].get<double>(), kStraight);
+  EXPECT_EQ(summary["track_collided"], false);
+  EXPECT_EQ(nlohmann::json::parse(r.out), summary);  // the same summary on stdout
+
+  const std::string csv = read_file(dir.file("eval/tracking.csv"));
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), tracking_csv_header());
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 706);  // header + 14.1 s at 50 Hz
+}
+
+TEST(EvalCommandTest, CollidingEnv2PathIsReportedForPathAndVehicle) {
+  TempDir dir;
+  ASSERT_EQ(run_cli(dir, "rollout --scene env2 --out " + dir.file("traj.csv")).exit_code, 0);
+  const CliRun r = run_cli(dir, "eval --path " + dir.file("traj.csv") + " --scene env2 --out " + dir.file("eval"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(read_file(dir.file("eval/summary.json")));
+  EXPECT_EQ(summary["collided"], true);
+  EXPECT_GT(summary["collision_steps"].get<int>(), 0);
+  EXPECT_EQ(summary["track_collided"], true);
+  EXPECT_EQ(summary["min_clearance"], 0.0);
+}
+
+TEST(EvalCommandTest, BadInputIsOneLineError) {
+  TempDir dir;
+  std::ofstream(dir.file("bad.yaml")) << "hexarotor: {mass: -2}\n";
+  ASSERT_EQ(run_cli(dir, "rollout --scene env1 --out " + dir.file("traj.csv")).exit_code, 0);
+  struct Case {
+    std::string arguments, expected;
+  };
+  const Case cases[] = {
+      {"eval --path /nonexistent.csv --scene env1 --out " + dir.file("o"), "/nonexistent.csv"},
+      {"eval --path " + dir.file("traj.csv") + " --scene nowhere --out " + dir.file("o"), "nowhere"},
+      {"eval --path " + dir.file("traj.csv") + " --scene env1 --out " + dir.file("o") + " --vehicle " + dir.file("bad.yaml"),
+       "field 'hexarotor.mass'"},
+      {"eval --path " + dir.file("traj.csv") + " --scene env1 --out " + dir.file("o") + " --mode upside_down", "--mode"},
+      {"eval --scene env1 --out " + dir.file("o"), "--policy"},
+      {"eval --policy " + dir.file("no-run") + " --scene env1 --out " + dir.file("o"), "policy.bin"},
+  };
+  for (const Case& c : cases) {
+    const CliRun r = run_cli(dir, c.arguments);
+    EXPECT_NE(r.exit_code, 0) << c.arguments;
+    EXPECT_EQ(r.out, "") << c.arguments;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.arguments << ": " << r.err;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.arguments << ": " << r.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.file("o/summary.json")));
+}
+
+}  // namespace
+}  // namespace uavbench::eval
