@@ -176,6 +176,16 @@ std::string paths_figure(const fs::path& root, const std::string& scene, const s
   return name;
 }
 
+// Top of the position-error axis: a decade above the largest error, and no
+// lower than a millimetre so that perfect tracking still reads as small.
+double largest_error(const std::vector<std::pair<const CellResult*, fs::path>>& tracked) {
+  double largest = 1e-3;
+  for (const auto& [cell, file] : tracked) {
+    for (double e : CsvTable::read(file.string()).numbers("pos_error")) largest = std::max(largest, e);
+  }
+  return std::pow(10.0, std::ceil(std::log10(largest)) + 0.0);
+}
+
 std::string tracking_figure(const fs::path& root, const std::string& scene, const std::vector<const CellResult*>& cells) {
   std::vector<std::pair<const CellResult*, fs::path>> tracked;
   for (const CellResult* c : first_seed_per_method(cells)) {
@@ -186,20 +196,24 @@ std::string tracking_figure(const fs::path& root, const std::string& scene, cons
   const fs::path figures = root / "figures";
   std::ostringstream plot;
   plot << "set datafile separator ','\nset grid\nset key outside right top\n"
-       << "set multiplot layout 2,1 title " << quoted("Tracking errors of the hexarotor, " + scene) << "\n"
+       << "set multiplot layout 2,1 title " << quoted("Tracking errors of the hexarotor, " + scene + " (position errors under 1e-7 m drawn at 1e-7)") << "\n"
        << "set ylabel 'position error [m]'\nunset xlabel\n"
        // Good tracking is millimetres, a lost vehicle metres: one log scale shows both.
-       << "set logscale y\nset format y '10^{%L}'\nset yrange [1e-6:*]\n";
-  auto series = [&](const char* column) {
+       << "set logscale y\nset format y '10^{%L}'\nset yrange [1e-7:" << largest_error(tracked) << "]\n";
+  // `floor` lifts values below it onto it: a perfectly tracked straight
+  // path has errors of 1e-14 m, which a log axis cannot show at all.
+  auto series = [&](const std::string& column, const std::string& floor) {
+    std::string value = "(column('" + column + "'))";
+    if (!floor.empty()) value = "(" + value + " > " + floor + " ? " + value + " : " + floor + ")";
     std::string s = "plot ";
     for (std::size_t i = 0; i < tracked.size(); ++i) {
-      s += (i ? ", " : "") + quoted(tracked[i].second.string()) + " using 't':'" + column + "' with lines lw 1.5 lc rgb " +
-           quoted(colour(i)) + " title " + quoted(tracked[i].first->method);
+      s += (i ? ", " : "") + quoted(tracked[i].second.string()) + " using (column('t')):" + value +
+           " with lines lw 1.5 lc rgb " + quoted(colour(i)) + " title " + quoted(tracked[i].first->method);
     }
     return s + "\n";
   };
-  plot << series("pos_error") << "unset logscale y\nset format y '%g'\nset ylabel 'yaw error [rad]'\nset xlabel 'time [s]'\n"
-       << series("yaw_error")
+  plot << series("pos_error", "1e-7") << "unset logscale y\nset format y '%g'\nset ylabel 'yaw error [rad]'\nset xlabel 'time [s]'\n"
+       << series("yaw_error", "")
        << "unset multiplot\n";
   const std::string name = "tracking_" + scene;
   render(figures, name, "860,560", plot.str());

@@ -36,7 +36,10 @@ struct Step {
 };
 
 // The steps of one cell, as the CLI contract of DESIGN.md defines them.
-std::vector<Step> cell_steps(const SuiteSpec& spec, const SuiteCell& cell, const std::string& program) {
+// `resume_training` continues a checkpointed training run left by an
+// interrupted suite instead of starting it over.
+std::vector<Step> cell_steps(const SuiteSpec& spec, const SuiteCell& cell, const std::string& program,
+                             bool resume_training) {
   const SuiteMethod& m = *cell.method;
   const std::string scene = resolve_suite_scene(spec, cell.scene);
   const std::string seed = std::to_string(cell.seed);
@@ -44,12 +47,13 @@ std::vector<Step> cell_steps(const SuiteSpec& spec, const SuiteCell& cell, const
   std::vector<std::string> produce;
   if (m.kind == SuiteMethod::Kind::kLearner) {
     produce = {program, "train", "--agent", m.name, "--scene", scene, "--episodes", std::to_string(m.episodes),
-               "--seed", seed, "--out", "train", "--quiet", "--threads", "1"};
+               "--seed", seed, resume_training ? "--resume" : "--out", "train", "--quiet", "--threads", "1"};
   } else {
     produce = {program, "plan", "--planner", m.name, "--scene", scene, "--time-limit", format_double(m.time_limit_s),
                "--seed", seed, "--out", "plan"};
   }
-  for (const std::string& setting : m.settings) {
+  // A resumed training run keeps the settings it started with.
+  for (const std::string& setting : resume_training ? std::vector<std::string>{} : m.settings) {
     produce.push_back("--set");
     produce.push_back(setting);
   }
@@ -106,7 +110,8 @@ std::string last_line(const fs::path& log) {
 
 // The body of a cell's worker process: runs the steps in order and writes
 // cell.json last. Exit code 0 = finished, 1 = failed, 2 = interrupted.
-int run_cell(const SuiteSpec& spec, const SuiteCell& cell, const fs::path& dir, const std::string& program) {
+int run_cell(const SuiteSpec& spec, const SuiteCell& cell, const fs::path& dir, const std::string& program,
+             bool resume_training) {
   nlohmann::json record;
   record["method"] = cell.method->label;
   record["kind"] = cell.method->kind == SuiteMethod::Kind::kLearner ? "learner" : "planner";
@@ -117,7 +122,8 @@ int run_cell(const SuiteSpec& spec, const SuiteCell& cell, const fs::path& dir, 
   record["method_index"] = cell.method_index;
   record["scene_index"] = cell.scene_index;
   record["status"] = "finished";
-  for (const Step& step : cell_steps(spec, cell, program)) {
+  record["resumed_training"] = resume_training;
+  for (const Step& step : cell_steps(spec, cell, program, resume_training)) {
     const auto start = Clock::now();
     const int status = run_process(step.argv, dir, dir / (step.name + ".log"));
     const double wall = std::chrono::duration<double>(Clock::now() - start).count();
@@ -125,13 +131,16 @@ int run_cell(const SuiteSpec& spec, const SuiteCell& cell, const fs::path& dir, 
     const int exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     record["steps"].push_back({{"step", step.name}, {"argv", step.argv}, {"exit_code", exit_code}, {"wall_s", wall}});
     if (g_stop_signal) return 2;
-    if (!fs::exists(dir / step.required_output)) {
-      // A planner that finds no path is a result (an unsuccessful cell), not
-      // a failure of the harness: it wrote its run.json and said so.
-      if (step.name == "plan" && fs::exists(dir / "plan" / "run.json")) {
-        record["status"] = "no_path";
-        break;
-      }
+    // A planner without an exact solution exits non-zero by contract yet
+    // still reports: an approximate path is scored like any other, and no
+    // path at all is a result (an unsuccessful cell), not a harness failure.
+    const bool planner_reported = step.name == "plan" && fs::exists(dir / "plan" / "run.json");
+    const bool has_output = fs::exists(dir / step.required_output);
+    if (planner_reported && !has_output) {
+      record["status"] = "no_path";
+      break;
+    }
+    if (!has_output || (exit_code != 0 && !planner_reported)) {
       record["status"] = "failed";
       record["reason"] = step.name + " exited " + std::to_string(exit_code) + ": " + last_line(dir / (step.name + ".log"));
       write_file_atomically((dir / "failed.json").string(), record.dump(2) + "\n");
@@ -204,7 +213,11 @@ SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options)
     while (!g_stop_signal && next < pending.size() && static_cast<int>(running.size()) < std::max(1, options.jobs)) {
       const SuiteCell& cell = *pending[next++];
       const fs::path dir = out / cell.dir;
-      fs::remove_all(dir, ec);  // an unfinished earlier attempt starts over
+      // An unfinished earlier attempt starts over, except a training run
+      // that left a checkpoint: that one continues where it stopped.
+      const bool resume_training = cell.method->kind == SuiteMethod::Kind::kLearner &&
+                                   fs::exists(dir / "train" / "training_state.bin");
+      if (!resume_training) fs::remove_all(dir, ec);
       fs::create_directories(dir, ec);
       if (ec) throw InputError((out / cell.dir).string() + ": cannot create: " + ec.message());
       const pid_t pid = fork();
@@ -212,7 +225,7 @@ SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options)
       if (pid == 0) {
         int code = 1;
         try {
-          code = run_cell(spec, cell, dir, options.program);
+          code = run_cell(spec, cell, dir, options.program, resume_training);
         } catch (const std::exception& e) {
           std::cerr << "uavbench: error: " << cell.dir << ": " << e.what() << std::endl;
         }
@@ -220,7 +233,7 @@ SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options)
         _exit(code);
       }
       running[pid] = &cell;
-      progress("started " + cell.dir);
+      progress((resume_training ? "resumed " : "started ") + cell.dir);
     }
     int status = 0;
     const pid_t pid = waitpid(-1, &status, 0);

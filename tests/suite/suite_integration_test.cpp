@@ -156,3 +156,32 @@ TEST(SuiteRunTest, ReportOfANonSuiteDirectoryIsAClearError) {
 
 }  // namespace
 }  // namespace uavbench
+
+namespace uavbench {
+namespace {
+
+TEST(SuiteRunTest, AnInterruptedTrainingCellContinuesFromItsCheckpoint) {
+  TempDir dir;
+  const std::string suite = dir.write("suite.yaml", R"(name: resumable
+scenes: [env1]
+seeds: [1]
+learners:
+  - {agent: sacher, episodes: 3, set: {checkpoint_every: 1}}
+)");
+  ASSERT_EQ(run_cli("suite " + suite + " --out " + dir.file("out") + " --no-report").exit_code, 0);
+  // What a killed suite leaves: a checkpointed training run, no cell.json.
+  const fs::path cell = dir.file("out/cells/sacher/env1/seed-1");
+  fs::remove(cell / "cell.json");
+  fs::remove_all(cell / "eval");
+  const std::string curve_before = read_file((cell / "train" / "curve.csv").string());
+  const CliRun resumed = run_cli("suite " + suite + " --out " + dir.file("out") + " --resume --no-report");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("resumed cells/sacher/env1/seed-1"), std::string::npos) << resumed.err;
+  const auto record = nlohmann::json::parse(read_file((cell / "cell.json").string()));
+  EXPECT_EQ(record["resumed_training"], true);
+  EXPECT_EQ(read_file((cell / "train" / "curve.csv").string()), curve_before);  // nothing trained twice
+  EXPECT_TRUE(fs::exists(cell / "eval" / "summary.json"));
+}
+
+}  // namespace
+}  // namespace uavbench
