@@ -77,7 +77,8 @@ class TrainingRun {
   PolicyInfo policy_info() const;
   void save_training_state() const;
   void write_tables() const;
-  void write_run_json(TrainStatus status, const std::optional<PolicyRollout>& final_rollout) const;
+  // `status`: to_string(TrainStatus), or "running" while training.
+  void write_run_json(const std::string& status, const std::optional<PolicyRollout>& final_rollout) const;
   void print_progress(double wall_s) const;
   std::string file(const std::string& name) const { return (std::filesystem::path(out_dir_) / name).string(); }
 
@@ -415,7 +416,7 @@ void TrainingRun::write_tables() const {
   write_file_atomically(file("evals.csv"), evals);
 }
 
-void TrainingRun::write_run_json(TrainStatus status, const std::optional<PolicyRollout>& final_rollout) const {
+void TrainingRun::write_run_json(const std::string& status, const std::optional<PolicyRollout>& final_rollout) const {
   using nlohmann::json;
   json config = json::object();
   for (const auto& [key, value] : trainer_settings_.values()) config[key] = value;
@@ -430,7 +431,7 @@ void TrainingRun::write_run_json(TrainStatus status, const std::optional<PolicyR
   json run = {
       {"command", "train"},
       {"command_line", request_.command_line},
-      {"status", to_string(status)},
+      {"status", status},
       {"agent", agent_name_},
       {"scene", scene_source_},
       {"seed", seed_},
@@ -501,7 +502,7 @@ TrainResult TrainingRun::run() {
     for (const auto& [key, value] : agent_->settings().values()) std::cerr << ' ' << key << '=' << value;
     std::cerr << std::endl;
   }
-  write_run_json(TrainStatus::kInterrupted, std::nullopt);  // marks the directory as a run from the start
+  write_run_json("running", std::nullopt);  // marks the directory as a run from the start
 
   TrainResult result;
   while (episode_ < target_episodes_) {
@@ -516,13 +517,14 @@ TrainResult TrainingRun::run() {
       curve_.resize(static_cast<std::size_t>(episode_));
       while (!evals_.empty() && evals_.back().episode > episode_) evals_.pop_back();
       write_tables();
-      write_run_json(TrainStatus::kDiverged, std::nullopt);
+      write_run_json(to_string(TrainStatus::kDiverged), std::nullopt);
       result.episodes_done = episode_;
       return result;
     }
     if (episode_ % config_.eval_every == 0) {
       evaluate();
       write_tables();
+      write_run_json("running", std::nullopt);
     }
     const double wall = wall_before_s_ + seconds_since(session_start_);
     if (!request_.quiet && (episode_ % config_.progress_every == 0 || episode_ == target_episodes_)) {
@@ -537,7 +539,7 @@ TrainResult TrainingRun::run() {
     }
     if (stop && episode_ < target_episodes_) {
       write_tables();
-      write_run_json(TrainStatus::kInterrupted, std::nullopt);
+      write_run_json(to_string(TrainStatus::kInterrupted), std::nullopt);
       result.status = TrainStatus::kInterrupted;
       result.episodes_done = episode_;
       result.message = "stopped at episode " + std::to_string(episode_) + " after saving a checkpoint; continue with: uavbench train --resume " + out_dir_;
@@ -552,7 +554,7 @@ TrainResult TrainingRun::run() {
   const PolicyRollout final_rollout = rollout_policy(*agent_, normalizer_, scaling_, *eval_environment_);
   write_path_csv(final_rollout.path, file("path.csv"));
   write_tables();
-  write_run_json(TrainStatus::kComplete, final_rollout);
+  write_run_json(to_string(TrainStatus::kComplete), final_rollout);
   result.status = TrainStatus::kComplete;
   result.episodes_done = episode_;
   for (const CurveRow& row : curve_) result.training_successes += row.success ? 1 : 0;
