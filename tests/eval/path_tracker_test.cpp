@@ -64,6 +64,30 @@ TEST(PathTrackerTest, GentlyCurvingEnv1PathsMeetTheRequirement) {
   }
 }
 
+// env2a (v1 = 8): torque 0.5 until the yaw rate reaches `yaw_rate`, then
+// a steady turn with lateral acceleration v1 * yaw_rate.
+Path env2a_turn(const Scene& scene, double yaw_rate) {
+  const auto ramp = static_cast<std::size_t>(std::lround(yaw_rate / (0.5 * scene.kinematics.dt)));
+  std::vector<double> torques(ramp, 0.5);
+  torques.resize(200, 0.0);
+  return fly(scene, torques).path;
+}
+
+TEST(PathTrackerTest, Env2aTurnsAreTrackedUpToTheTiltLimit) {
+  // At v1 = 8 a steady turn needs tan(tilt) = v1 psi_dot / g. Up to the
+  // default 60° cap (psi_dot < 2.12 rad/s) the path is tracked; beyond it
+  // the tracker reports the capped tilt and errors of metres.
+  const Scene scene = load_scene("env2a");
+  const TrackingResult gentle = track(scene, env2a_turn(scene, 2.0));
+  EXPECT_LT(gentle.rms_position_error, kRmsPositionRequired);
+  EXPECT_LT(gentle.rms_yaw_error, kRmsYawRequired);
+  EXPECT_EQ(gentle.tilt_limited_fraction, 0.0);
+  EXPECT_EQ(gentle.saturated_fraction, 0.0);
+  const TrackingResult sharp = track(scene, env2a_turn(scene, 2.5));
+  EXPECT_GT(sharp.tilt_limited_fraction, 0.5);
+  EXPECT_GT(sharp.rms_position_error, 1.0);
+}
+
 TEST(PathTrackerTest, TrackedVehicleCollisionIsDetected) {
   // env2's zero-torque diagonal crosses the obstacles at (15, 15), (10, 10)
   // and (5, 5): the tracked vehicle hits them too.
