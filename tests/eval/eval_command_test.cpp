@@ -85,6 +85,24 @@ TEST(EvalCommandTest, CollidingEnv2PathIsReportedForPathAndVehicle) {
   EXPECT_EQ(summary["min_clearance"], 0.0);
 }
 
+TEST(EvalCommandTest, PolicyIsFlownLikeItsTrainingRunsFinalPath) {
+  // A two-episode training run: `eval --policy DIR` flies policy.bin from
+  // the scene's start, which is the run's own final path.csv.
+  TempDir dir;
+  const CliRun train = run_cli(dir, "train --agent sacher --scene env1 --episodes 2 --seed 3 --quiet --out " + dir.file("run"));
+  ASSERT_EQ(train.exit_code, 0) << train.err;
+  const CliRun by_policy = run_cli(dir, "eval --policy " + dir.file("run") + " --scene env1 --out " + dir.file("a"));
+  ASSERT_EQ(by_policy.exit_code, 0) << by_policy.err;
+  const CliRun by_path = run_cli(dir, "eval --path " + dir.file("run/path.csv") + " --scene env1 --out " + dir.file("b"));
+  ASSERT_EQ(by_path.exit_code, 0) << by_path.err;
+  const auto a = nlohmann::json::parse(read_file(dir.file("a/summary.json")));
+  const auto b = nlohmann::json::parse(read_file(dir.file("b/summary.json")));
+  EXPECT_EQ(a["return"], b["return"]);
+  EXPECT_EQ(a["steps"], b["steps"]);
+  EXPECT_EQ(a["track_rms_pos"], b["track_rms_pos"]);
+  EXPECT_EQ(a["source"], dir.file("run") + "/policy.bin");
+}
+
 TEST(EvalCommandTest, BadInputIsOneLineError) {
   TempDir dir;
   std::ofstream(dir.file("bad.yaml")) << "hexarotor: {mass: -2}\n";
