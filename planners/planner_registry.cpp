@@ -1,6 +1,8 @@
 #include "uavbench/planners/planner_registry.hpp"
 
 #include "uavbench/env/error.hpp"
+#include "uavbench/planners/dubins_planner.hpp"
+#include "uavbench/planners/ompl_control_planner.hpp"
 #include "uavbench/planners/trajectory_optimizer.hpp"
 
 namespace uavbench {
@@ -8,6 +10,24 @@ namespace uavbench {
 const std::vector<PlannerInfo>& planner_registry() {
   // One line per planner: name, description, factory.
   static const std::vector<PlannerInfo> planners = {
+      {"ompl-rrt", "OMPL control RRT on the exact kinematics, stops at the first landing path",
+       [] { return std::make_unique<OmplControlPlanner>(OmplControlPlanner::Algorithm::kRrt); }},
+      {"ompl-sst", "OMPL control SST minimising the negative return, anytime (uses the whole time limit)",
+       [] { return std::make_unique<OmplControlPlanner>(OmplControlPlanner::Algorithm::kSst); }},
+      {"ompl-kpiece1", "OMPL control KPIECE1 on the (x, y) projection, stops at the first landing path",
+       [] { return std::make_unique<OmplControlPlanner>(OmplControlPlanner::Algorithm::kKpiece1); }},
+      {"ompl-est", "OMPL control EST on the (x, y) projection, stops at the first landing path",
+       [] { return std::make_unique<OmplControlPlanner>(OmplControlPlanner::Algorithm::kEst); }},
+      {"ompl-pdst", "OMPL control PDST on the (x, y) projection, stops at the first landing path",
+       [] { return std::make_unique<OmplControlPlanner>(OmplControlPlanner::Algorithm::kPdst); }},
+      {"dubins-rrtstar", "OMPL geometric RRT* on a Dubins space, tracked by pure pursuit, anytime",
+       [] { return std::make_unique<DubinsPlanner>(DubinsPlanner::Algorithm::kRrtStar); }},
+      {"dubins-bitstar", "OMPL geometric BIT* on a Dubins space, tracked by pure pursuit, anytime",
+       [] { return std::make_unique<DubinsPlanner>(DubinsPlanner::Algorithm::kBitStar); }},
+      {"dubins-abitstar", "OMPL geometric ABIT* on a Dubins space, tracked by pure pursuit, anytime",
+       [] { return std::make_unique<DubinsPlanner>(DubinsPlanner::Algorithm::kAbitStar); }},
+      {"dubins-sst", "OMPL geometric SST on a Dubins space, tracked by pure pursuit, anytime",
+       [] { return std::make_unique<DubinsPlanner>(DubinsPlanner::Algorithm::kSst); }},
       {"nlopt-slsqp", "NLopt LD_SLSQP direct shooting, adjoint gradients",
        [] { return std::make_unique<TrajectoryOptimizer>("slsqp"); }},
       {"nlopt-mma", "NLopt LD_MMA direct shooting, adjoint gradients",

@@ -16,6 +16,9 @@ using Action = std::function<int()>;
 void add_scenes_command(CLI::App& app, Action& action);
 void add_scene_command(CLI::App& app, Action& action);
 void add_rollout_command(CLI::App& app, Action& action);
+void add_plan_command(CLI::App& app, Action& action);
+void add_planners_command(CLI::App& app, Action& action);
+void add_plan_bench_command(CLI::App& app, Action& action);
 void add_eval_command(CLI::App& app, Action& action);
 
 // Prints "uavbench: error: <message>" on stderr: one line, for bad input.

@@ -1,0 +1,230 @@
+// `uavbench plan`, `uavbench planners` and `uavbench plan-bench`: run the
+// registered planners on a scene and score their paths by replay.
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "command.hpp"
+#include "uavbench/env/error.hpp"
+#include "uavbench/env/io.hpp"
+#include "uavbench/env/replay.hpp"
+#include "uavbench/env/scene_file.hpp"
+#include "uavbench/planners/plan_bench.hpp"
+#include "uavbench/planners/planner_registry.hpp"
+
+namespace uavbench::cli {
+
+namespace {
+
+// Exit codes beyond the CLI's 0 / 2 (bad input) / 3 (internal error).
+constexpr int kExitNoSolution = 4;      // approximate or timeout: nothing lands
+constexpr int kExitInvalidProblem = 5;  // the problem cannot be posed (e.g. the start collides)
+
+// JSON has no infinity or NaN.
+nlohmann::json number(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr); }
+
+struct PlanOptions {
+  std::string planner;               // registry name
+  std::string scene;                 // built-in name or YAML file
+  double time_limit_s = 10.0;        // every planner stops by then
+  std::uint64_t seed = 0;            // seeds the planner's random numbers
+  std::string out;                   // directory for path.csv and run.json
+  std::vector<std::string> settings; // key=value for the planner's settings
+};
+
+void apply_settings(Planner& planner, const std::vector<std::string>& assignments) {
+  for (const std::string& assignment : assignments) planner.settings().assign(assignment, planner.name());
+}
+
+nlohmann::json settings_json(const Planner& planner) {
+  nlohmann::json settings = nlohmann::json::object();
+  for (const auto& [key, value] : planner.settings().values()) settings[key] = value;
+  return settings;
+}
+
+int exit_code(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kExactSolution: return 0;
+    case PlanStatus::kInvalidProblem: return kExitInvalidProblem;
+    default: return kExitNoSolution;
+  }
+}
+
+int run_plan(const PlanOptions& options) {
+  if (!(options.time_limit_s > 0.0)) throw InputError("--time-limit must be > 0 seconds");
+  const Scene scene = load_scene(options.scene);
+  std::unique_ptr<Planner> planner = make_planner(options.planner);
+  apply_settings(*planner, options.settings);
+  std::filesystem::create_directories(options.out);
+  std::cerr << "uavbench plan: planner " << planner->name() << ", scene " << scene.name << ", time limit "
+            << options.time_limit_s << " s, seed " << options.seed << ", settings " << settings_json(*planner).dump()
+            << '\n';
+
+  const PlanResult result = planner->plan(scene, PlanBudget{options.time_limit_s}, options.seed);
+
+  nlohmann::json run;
+  run["command"] = "plan";
+  run["planner"] = planner->name();
+  run["scene"] = scene.name;
+  run["scene_source"] = options.scene;
+  run["seed"] = options.seed;
+  run["time_limit_s"] = options.time_limit_s;
+  run["settings"] = settings_json(*planner);
+  run["status"] = to_string(result.status);
+  run["message"] = result.message;
+  run["planning_time_s"] = result.planning_time_s;
+  run["time_to_first_solution_s"] = result.time_to_first_solution_s >= 0.0
+                                        ? nlohmann::json(result.time_to_first_solution_s)
+                                        : nlohmann::json(nullptr);
+  nlohmann::json statistics = nlohmann::json::object();
+  for (const auto& [key, value] : result.statistics) statistics[key] = number(value);
+  run["statistics"] = statistics;
+  run["uavbench_version"] = "0.1.0";
+
+  nlohmann::json summary;
+  summary["planner"] = planner->name();
+  summary["scene"] = scene.name;
+  summary["status"] = to_string(result.status);
+  summary["planning_time_s"] = result.planning_time_s;
+  if (!result.path.empty()) {
+    // Re-scored by replay, never by the planner's own numbers.
+    const Flight flight = replay(scene, result.path);
+    nlohmann::json scored;
+    scored["return"] = flight.total_return;
+    scored["success"] = flight.success;
+    scored["collided"] = flight.collided;
+    scored["collision_steps"] = flight.collision_steps;
+    scored["steps"] = flight.steps;
+    scored["min_clearance"] = number(flight.min_clearance);
+    scored["max_state_difference"] = number(max_state_difference(result.path, flight.path));
+    run["replay"] = scored;
+    for (const char* key : {"return", "success", "collided", "min_clearance"}) summary[key] = scored[key];
+    write_path_csv(result.path, (std::filesystem::path(options.out) / "path.csv").string());
+  } else {
+    std::filesystem::remove(std::filesystem::path(options.out) / "path.csv");
+  }
+  if (!result.message.empty()) summary["message"] = result.message;
+  write_file_atomically((std::filesystem::path(options.out) / "run.json").string(), run.dump(2) + "\n");
+  std::cout << summary.dump() << '\n';
+  return exit_code(result.status);
+}
+
+struct PlannersOptions {
+  bool settings = false;  // also list every planner's settings
+};
+
+int run_planners(const PlannersOptions& options) {
+  for (const PlannerInfo& info : planner_registry()) {
+    std::cout << info.name << "  " << info.description << '\n';
+    if (!options.settings) continue;
+    const std::unique_ptr<Planner> planner = info.make();
+    for (const auto& [key, entry] : planner->settings().entries()) {
+      std::cout << "    " << key << " = " << entry.get() << "  " << entry.range << "  " << entry.help << '\n';
+    }
+  }
+  return 0;
+}
+
+struct PlanBenchOptions {
+  std::string scene;
+  std::string planners;               // comma-separated registry names
+  int runs = 10;                      // seeds seed, seed + 1, ...
+  double time_limit_s = 10.0;
+  std::uint64_t seed = 0;
+  std::string out;                    // OMPL benchmark log
+  std::string csv;                    // optional: one row per run
+  std::vector<std::string> settings;  // key=value, or planner:key=value for one planner
+};
+
+std::vector<std::string> split_commas(const std::string& text) {
+  std::vector<std::string> parts;
+  std::stringstream in(text);
+  for (std::string part; std::getline(in, part, ',');) {
+    if (!part.empty()) parts.push_back(part);
+  }
+  return parts;
+}
+
+int run_plan_bench(const PlanBenchOptions& options) {
+  if (!(options.time_limit_s > 0.0)) throw InputError("--time-limit must be > 0 seconds");
+  if (options.runs < 1) throw InputError("--runs must be >= 1");
+  PlanBenchConfig config;
+  config.scene = load_scene(options.scene);
+  config.planners = split_commas(options.planners);
+  if (config.planners.empty()) throw InputError("--planners: give at least one planner name");
+  if (config.planners.size() == 1 && config.planners[0] == "all") {
+    config.planners.clear();
+    for (const PlannerInfo& info : planner_registry()) config.planners.push_back(info.name);
+  }
+  config.runs = options.runs;
+  config.time_limit_s = options.time_limit_s;
+  config.seed = options.seed;
+  config.settings = options.settings;
+  // Fail on a bad name or setting before spending any time planning.
+  for (const std::string& name : config.planners) make_configured_planner(name, config.settings);
+  std::cerr << "uavbench plan-bench: scene " << config.scene.name << ", planners " << options.planners << ", "
+            << config.runs << " runs from seed " << config.seed << ", time limit " << config.time_limit_s << " s\n";
+
+  const PlanBenchResult result = run_plan_bench(config, [](const PlanBenchRun& run) {
+    std::cerr << "  " << run.planner << " seed " << run.seed << ": " << to_string(run.result.status) << ", return "
+              << run.flight.total_return << ", " << run.result.planning_time_s << " s\n";
+  });
+  write_file_atomically(options.out, ompl_benchmark_log(config, result));
+  if (!options.csv.empty()) write_file_atomically(options.csv, plan_bench_csv(result));
+  nlohmann::json summary;
+  summary["log"] = options.out;
+  summary["runs"] = result.runs.size();
+  summary["total_time_s"] = result.total_time_s;
+  std::cout << summary.dump() << '\n';
+  return 0;
+}
+
+}  // namespace
+
+void add_plan_command(CLI::App& app, Action& action) {
+  auto options = std::make_shared<PlanOptions>();
+  CLI::App* command = app.add_subcommand(
+      "plan", "Run one planner on a scene; write path.csv and run.json to --out. Exit 0 when the path lands, " +
+                  std::to_string(kExitNoSolution) + " when no landing path was found, " +
+                  std::to_string(kExitInvalidProblem) + " when the problem is invalid");
+  command->add_option("--planner", options->planner, "Planner name (see `uavbench planners`)")->required();
+  command->add_option("--scene", options->scene, "Built-in scene name or scene YAML file")->required();
+  command->add_option("--time-limit", options->time_limit_s, "Planning time limit [s]; every planner stops by then")
+      ->capture_default_str();
+  command->add_option("--seed", options->seed, "Seed of the planner's random numbers")->capture_default_str();
+  command->add_option("--out", options->out, "Output directory (path.csv, run.json)")->required();
+  command->add_option("--set", options->settings,
+                      "key=value for a planner setting (repeatable; `uavbench planners --settings` lists them)");
+  command->callback([&action, options] { action = [options] { return run_plan(*options); }; });
+}
+
+void add_planners_command(CLI::App& app, Action& action) {
+  auto options = std::make_shared<PlannersOptions>();
+  CLI::App* command = app.add_subcommand("planners", "List the registered planners");
+  command->add_flag("--settings", options->settings, "Also list each planner's settings: value, range, meaning");
+  command->callback([&action, options] { action = [options] { return run_planners(*options); }; });
+}
+
+void add_plan_bench_command(CLI::App& app, Action& action) {
+  auto options = std::make_shared<PlanBenchOptions>();
+  CLI::App* command = app.add_subcommand(
+      "plan-bench",
+      "Run planners for several seeds on a scene; write an OMPL benchmark log (ompl_benchmark_statistics.py, "
+      "Planner Arena) with the replayed return, success and min clearance as extra properties");
+  command->add_option("--scene", options->scene, "Built-in scene name or scene YAML file")->required();
+  command->add_option("--planners", options->planners, "Comma-separated planner names, or 'all'")->required();
+  command->add_option("--runs", options->runs, "Runs per planner (seeds seed, seed+1, ...)")->capture_default_str();
+  command->add_option("--time-limit", options->time_limit_s, "Time limit per run [s]")->capture_default_str();
+  command->add_option("--seed", options->seed, "Seed of the first run")->capture_default_str();
+  command->add_option("--out", options->out, "Benchmark log file (OMPL format)")->required();
+  command->add_option("--csv", options->csv, "Also write one CSV row per run to this file");
+  command->add_option("--set", options->settings,
+                      "key=value for every planner that has the setting, or planner:key=value for one (repeatable)");
+  command->callback([&action, options] { action = [options] { return run_plan_bench(*options); }; });
+}
+
+}  // namespace uavbench::cli

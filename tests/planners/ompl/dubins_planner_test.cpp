@@ -1,0 +1,59 @@
+#include "uavbench/planners/dubins_planner.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "uavbench/env/scene_file.hpp"
+
+namespace uavbench {
+namespace {
+
+// A straight reference from the start to the goal of env1 (the start
+// already heads there): the tracker flies it with zero torque.
+TEST(TrackReferenceTest, StraightReferenceIsFlownStraightAndLands) {
+  const Scene scene = load_scene("env1");
+  const UavState start = scene.start.nominal();
+  std::vector<PlanarPoint> reference;
+  for (int i = 0; i <= 100; ++i) {
+    const double a = i / 100.0;
+    reference.push_back({start.x * (1.0 - a), start.y * (1.0 - a)});
+  }
+  const Tracking tracking = track_reference(scene, reference, TrackingOptions{});
+  EXPECT_TRUE(tracking.flight.success);
+  EXPECT_LT(tracking.max_deviation, 1e-9);
+  for (double tau : tracking.flight.path.torques()) EXPECT_NEAR(tau, 0.0, 1e-9);
+}
+
+// An L-shaped reference: a corner of infinite curvature. The torques stay
+// within their bounds (they are clipped), the flight cuts the corner by a
+// bounded amount and still lands.
+TEST(TrackReferenceTest, CornerIsCutWithinBoundsAndTheFlightLands) {
+  Scene scene = load_scene("env1");
+  scene.start.psi = Range::fixed(3.14159265358979323846);  // heading -x
+  scene.start.x = Range::fixed(15.0);
+  scene.start.y = Range::fixed(8.0);
+  std::vector<PlanarPoint> reference;
+  for (int i = 0; i <= 150; ++i) reference.push_back({15.0 - 0.1 * i, 8.0});  // to (0, 8)
+  for (int i = 1; i <= 80; ++i) reference.push_back({0.0, 8.0 - 0.1 * i});    // then down to (0, 0)
+  TrackingOptions options;
+  const Tracking tracking = track_reference(scene, reference, options);
+  for (double tau : tracking.flight.path.torques()) {
+    EXPECT_LE(std::abs(tau), scene.kinematics.tau_max);
+  }
+  EXPECT_TRUE(tracking.flight.success);
+  EXPECT_GT(tracking.max_deviation, 0.05) << "a corner cannot be flown exactly";
+  EXPECT_LT(tracking.max_deviation, 3.0);
+}
+
+TEST(DubinsPlannerTest, TurningRadiusFollowsSpeedAndYawRateBound) {
+  const Scene scene = load_scene("env2");
+  DubinsPlanner planner(DubinsPlanner::Algorithm::kBitStar);
+  planner.settings().set("max_yaw_rate", "0.25");
+  planner.settings().set("stop_at_first_solution", "true");
+  const PlanResult result = planner.plan(scene, PlanBudget{20.0}, 0);
+  EXPECT_DOUBLE_EQ(result.statistics.at("turning_radius_m"), scene.kinematics.v1 / 0.25);
+}
+
+}  // namespace
+}  // namespace uavbench

@@ -1,0 +1,105 @@
+// `uavbench plan`, `planners` and `plan-bench` as a user runs them.
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "planner_test_util.hpp"
+
+namespace uavbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out;
+};
+
+CliRun run_cli(const std::string& arguments) {
+  const char* cli = std::getenv("UAVBENCH_CLI");
+  if (cli == nullptr) return {};
+  const fs::path out = fs::temp_directory_path() / ("uavbench_plan_cli_" + std::to_string(::getpid()) + ".txt");
+  const std::string command = std::string(cli) + " " + arguments + " > " + out.string() + " 2>/dev/null";
+  const int status = std::system(command.c_str());
+  std::ifstream in(out);
+  std::stringstream text;
+  text << in.rdbuf();
+  fs::remove(out);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
+}
+
+std::string read(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+class PlanCommandTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (std::getenv("UAVBENCH_CLI") == nullptr) GTEST_SKIP() << "UAVBENCH_CLI not set (run through ctest)";
+    dir_ = fs::temp_directory_path() / ("uavbench_plan_test_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(PlanCommandTest, PlanWritesPathAndRunJsonAndExitsZeroWhenItLands) {
+  const CliRun run = run_cli("plan --planner ompl-rrt --scene env2 --time-limit 20 --seed 0 --set goal_bias=0.1 --out " +
+                          dir_.string());
+  EXPECT_EQ(run.exit_code, 0) << run.out;
+  EXPECT_NE(run.out.find("\"status\":\"exact\""), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("\"success\":true"), std::string::npos) << run.out;
+  EXPECT_EQ(read(dir_ / "path.csv").rfind("t,x,y,z,psi,psi_dot,tau\n", 0), 0u);
+  const std::string json = read(dir_ / "run.json");
+  for (const char* key : {"\"settings\"", "\"goal_bias\": \"0.1\"", "\"planning_time_s\"", "\"tree_size\"",
+                          "\"max_state_difference\": 0.0", "\"seed\": 0"}) {
+    EXPECT_NE(json.find(key), std::string::npos) << key << " in " << json;
+  }
+}
+
+TEST_F(PlanCommandTest, WalledInGoalExitsWithTheNoSolutionCode) {
+  const CliRun run =
+      run_cli("plan --planner ompl-sst --scene " + testing::walled_goal_scene() + " --time-limit 0.5 --out " + dir_.string());
+  EXPECT_EQ(run.exit_code, 4) << run.out;
+  EXPECT_NE(run.out.find("no solution"), std::string::npos) << run.out;
+  EXPECT_NE(read(dir_ / "run.json").find("\"status\": \"approximate\""), std::string::npos);
+}
+
+TEST_F(PlanCommandTest, BadInputIsRefusedWithExitCodeTwo) {
+  EXPECT_EQ(run_cli("plan --planner no-such --scene env2 --out " + dir_.string()).exit_code, 2);
+  EXPECT_EQ(run_cli("plan --planner ompl-sst --scene env2 --set goal_bias=7 --out " + dir_.string()).exit_code, 2);
+  EXPECT_EQ(run_cli("plan --planner ompl-sst --scene env2 --time-limit -1 --out " + dir_.string()).exit_code, 2);
+}
+
+TEST_F(PlanCommandTest, PlannersListsEveryOmplPlanner) {
+  const CliRun run = run_cli("planners --settings");
+  EXPECT_EQ(run.exit_code, 0);
+  for (const std::string& name : testing::ompl_planner_names()) EXPECT_NE(run.out.find(name + "  "), std::string::npos) << name;
+  EXPECT_NE(run.out.find("selection_radius"), std::string::npos);
+}
+
+TEST_F(PlanCommandTest, PlanBenchWritesAnOmplLogAndCsv) {
+  fs::create_directories(dir_);
+  const fs::path log = dir_ / "bench.log";
+  const fs::path csv = dir_ / "bench.csv";
+  const CliRun run = run_cli("plan-bench --scene env2 --planners ompl-est,ompl-kpiece1 --runs 2 --time-limit 20 --out " +
+                          log.string() + " --csv " + csv.string());
+  EXPECT_EQ(run.exit_code, 0);
+  const std::string text = read(log);
+  EXPECT_EQ(text.rfind("OMPL version", 0), 0u);
+  EXPECT_NE(text.find("\n2 planners\nompl-est\n"), std::string::npos);
+  EXPECT_NE(text.find("\nreturn REAL\n"), std::string::npos);
+  EXPECT_NE(read(csv).find("ompl-kpiece1,1,"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace uavbench
