@@ -21,6 +21,7 @@ set(UAVBENCH_RL_UPDATE_SOURCES ${UAVBENCH_RL_UPDATE_SOURCES} PARENT_SCOPE)
 add_library(uavbench_rl
   ${UAVBENCH_RL_UPDATE_SOURCES}
   agent_registry.cpp
+  td3.cpp
   settings_file.cpp
   math_backend.cpp
   observation_normalizer.cpp

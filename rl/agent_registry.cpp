@@ -13,6 +13,8 @@ std::unique_ptr<Agent> make() {
 }
 }  // namespace
 
+std::unique_ptr<Agent> make_td3();  // rl/td3.cpp
+
 const std::vector<AgentEntry>& agent_entries() {
   // To add an agent: write its file (docs/adding-an-agent.md) and add one line here.
   static const std::vector<AgentEntry> entries = {
@@ -20,6 +22,7 @@ const std::vector<AgentEntry>& agent_entries() {
       {"ddpg", "deep deterministic policy gradient (Lillicrap et al. 2016)", make<Ddpg>, {}},
       {"sacher", "SAC + hindsight experience replay, the paper's Algorithm 1", make<Sac>, {{"her", "episode"}}},
       {"ddpg-her", "DDPG + hindsight experience replay (Andrychowicz et al. 2017)", make<Ddpg>, {{"her", "episode"}}},
+      {"td3", "TD3 (Fujimoto et al. 2018): twin critics, target smoothing, delayed actor", make_td3, {}},
   };
   return entries;
 }

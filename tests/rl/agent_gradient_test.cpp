@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "gradient_check.hpp"
+#include "uavbench/rl/agent_registry.hpp"
 #include "uavbench/rl/ddpg.hpp"
 #include "uavbench/rl/sac.hpp"
 
@@ -179,6 +180,44 @@ TEST(DdpgTest, ExplorationNoiseKeepsActionsInRange) {
     differs = differs || action != deterministic;
   }
   EXPECT_TRUE(differs);
+}
+
+}  // namespace
+}  // namespace uavbench::rl
+
+namespace uavbench::rl {
+namespace {
+
+// Every registered agent (including docs/adding-an-agent.md's TD3) acts in
+// [-1, 1], updates to finite losses, and its saved state loads back to the
+// same deterministic action.
+TEST(AgentRegistryTest, EveryAgentUpdatesAndRoundTripsItsState) {
+  std::mt19937_64 rng(9);
+  for (const AgentEntry& entry : agent_entries()) {
+    auto agent = entry.make();
+    agent->settings().set("hidden_units", "12");
+    agent->settings().set("batch_size", std::to_string(kBatch));
+    agent->setup({kObservation, kAction, 4});
+    const Batch batch = random_batch(rng);
+    for (int i = 0; i < 3; ++i) EXPECT_TRUE(agent->update(batch).finite()) << entry.name;
+    const float observation[kObservation] = {0.2f, -0.1f, 0.4f};
+    float action = 0.0f;
+    agent->act(observation, false, &action);
+    EXPECT_LE(std::abs(action), 1.0f) << entry.name;
+    BinaryWriter out;
+    agent->save_state(out);
+    auto copy = entry.make();
+    copy->settings().set("hidden_units", "12");
+    copy->settings().set("batch_size", std::to_string(kBatch));
+    copy->setup({kObservation, kAction, 5});
+    BinaryReader in(out.bytes(), entry.name);
+    copy->load_state(in);
+    EXPECT_EQ(in.remaining(), 0u) << entry.name;
+    float a = 0.0f, b = 1.0f;
+    agent->act(observation, true, &a);
+    copy->act(observation, true, &b);
+    EXPECT_EQ(a, b) << entry.name;
+  }
 }
 
 }  // namespace
