@@ -6,6 +6,8 @@ function(uavbench_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  # Shared test helpers: #include "support/temp_dir.hpp", "support/cli_run.hpp".
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     UAVBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     UAVBENCH_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "scene_test_support.hpp"
+#include "support/cli_run.hpp"
 #include "uavbench/env/io.hpp"
 #include "uavbench/env/path.hpp"
 #include "uavbench/env/replay.hpp"
@@ -19,23 +19,9 @@
 namespace uavbench {
 namespace {
 
+using testing::CliRun;
+using testing::run_cli;
 using testing::TempDir;
-
-struct CliRun {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
-
-CliRun run_cli(const std::string& arguments) {
-  const char* cli = std::getenv("UAVBENCH_CLI");
-  const std::string program = cli ? cli : UAVBENCH_BINARY_DIR "/uavbench";
-  TempDir dir;
-  const std::string command =
-      program + " " + arguments + " > " + dir.file("out") + " 2> " + dir.file("err") + " < /dev/null";
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(dir.file("out")), read_file(dir.file("err"))};
-}
 
 int line_count(const std::string& text) {
   return static_cast<int>(std::count(text.begin(), text.end(), '\n'));

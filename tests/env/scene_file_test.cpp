@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "scene_test_support.hpp"
+#include "support/temp_dir.hpp"
 #include "uavbench/env/error.hpp"
 
 namespace uavbench {

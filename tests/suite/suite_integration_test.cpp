@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "scene_test_support.hpp"
+#include "support/cli_run.hpp"
 #include "uavbench/env/csv_table.hpp"
 #include "uavbench/env/io.hpp"
 #include "uavbench/eval/suite.hpp"
@@ -17,23 +17,9 @@ namespace uavbench {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::CliRun;
+using testing::run_cli;
 using testing::TempDir;
-
-struct CliRun {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
-
-CliRun run_cli(const std::string& arguments) {
-  const char* cli = std::getenv("UAVBENCH_CLI");
-  const std::string program = cli ? cli : UAVBENCH_BINARY_DIR "/uavbench";
-  TempDir logs;
-  const std::string command =
-      program + " " + arguments + " > " + logs.file("out") + " 2> " + logs.file("err") + " < /dev/null";
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(logs.file("out")), read_file(logs.file("err"))};
-}
 
 // One run of the smoke suite shared by the tests below: it takes a while.
 class SmokeSuiteTest : public ::testing::Test {
@@ -159,6 +145,9 @@ TEST(SuiteRunTest, ReportOfANonSuiteDirectoryIsAClearError) {
 
 namespace uavbench {
 namespace {
+
+using testing::run_cli;
+using testing::TempDir;
 
 TEST(SuiteRunTest, AnInterruptedTrainingCellContinuesFromItsCheckpoint) {
   TempDir dir;
