@@ -126,6 +126,9 @@ TrajectoryOptimizer::TrajectoryOptimizer(const std::string& algorithm) : algorit
                     "beta of the smooth maximum in the refinement [1/m]: tighter than the restarts'", 1.0, 1e5);
   settings_.declare("refine_share", &refine_share_, "Share of the time limit kept for the refinement", 0.0, 1.0);
   settings_.declare("max_evaluations", &max_evaluations_, "Objective evaluations per NLopt run", 1, 100000000);
+  settings_.declare("mma_dual_ftol_rel", &mma_dual_ftol_rel_, "MMA restarts: relative tolerance of the dual subproblem (NLopt: 1e-14)", 0.0,
+                    1.0);
+  settings_.declare("mma_dual_maxeval", &mma_dual_maxeval_, "MMA restarts: iterations of the dual subproblem (NLopt: 100000)", 1, 1000000);
   settings_.declare("trace", &trace_, "Print one line per NLopt run on standard error");
   settings_.declare("xtol_rel", &xtol_rel_, "NLopt relative tolerance on the decision vector", 0.0, 1.0);
   settings_.declare("ftol_rel", &ftol_rel_, "NLopt relative tolerance on the objective", 0.0, 1.0);
@@ -153,6 +156,14 @@ TrajectoryOptimizer::Candidate TrajectoryOptimizer::solve(Search& search, int la
   opt.set_min_objective(cost_callback, &problem);
   // Feasibility tolerance in metres of penetration: far below the margins.
   opt.add_inequality_mconstraint(constraints_callback, &problem, std::vector<double>(problem.constraints(), 1e-9));
+  if (algorithm_ == "mma" && knots != 0) {
+    // MMA solves a dual subproblem per iteration, by default to 1e-14 with
+    // up to 100000 steps: most of its time here. The restarts only need to
+    // find the homotopy and the landing step, so they solve it loosely; the
+    // refinement keeps NLopt's defaults, which end at a better optimum.
+    opt.set_param("dual_ftol_rel", mma_dual_ftol_rel_);
+    opt.set_param("dual_maxeval", mma_dual_maxeval_);
+  }
   opt.set_xtol_rel(xtol_rel_);
   opt.set_ftol_rel(ftol_rel_);
   opt.set_maxeval(max_evaluations_);

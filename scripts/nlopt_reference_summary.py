@@ -8,6 +8,7 @@ usage: nlopt_reference_summary.py RUNS.csv PATHS_DIR OUT_DIR
 """
 import csv
 import math
+import os
 import shutil
 import statistics
 import sys
@@ -31,6 +32,7 @@ def fmt(value, digits=3):
 
 def main():
     runs_file, paths_dir, out_dir = sys.argv[1:4]
+    os.makedirs(out_dir, exist_ok=True)
     with open(runs_file, newline="") as f:
         runs = list(csv.DictReader(f))
     for r in runs:

@@ -78,6 +78,8 @@ class TrajectoryOptimizer : public Planner {
   int max_evaluations_ = 1000;        // per NLopt run
   double xtol_rel_ = 1e-8;            // NLopt's relative step tolerance
   double ftol_rel_ = 1e-12;           // NLopt's relative objective tolerance
+  double mma_dual_ftol_rel_ = 1e-8;   // of the restarts (NLopt: 1e-14)
+  int mma_dual_maxeval_ = 1000;       // of the restarts (NLopt: 100000)
   bool trace_ = false;                // one line per NLopt run on stderr
 };
 

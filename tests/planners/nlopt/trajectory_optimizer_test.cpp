@@ -177,6 +177,18 @@ TEST(TrajectoryOptimizerTest, StartInCollisionIsAnInvalidProblem) {
   EXPECT_EQ(result.status, PlanStatus::kInvalidProblem);
 }
 
+TEST(TrajectoryOptimizerTest, TimeLimitStopsTheRestarts) {
+  // Ten thousand restarts take minutes; a 0.3 s limit ends them early and
+  // still returns the best path found so far.
+  const Scene scene = load_scene("env2b");
+  std::unique_ptr<Planner> planner = make_planner("nlopt-slsqp");
+  planner->settings().set("starts", "10000");
+  const PlanResult result = planner->plan(scene, PlanBudget{0.3}, 0);
+  EXPECT_LT(result.statistics.at("starts"), 10000.0);
+  EXPECT_NE(result.status, PlanStatus::kInvalidProblem);
+  expect_replays_exactly(scene, result);
+}
+
 TEST(TrajectoryOptimizerTest, ZeroTimeLimitTimesOutWithAReplayablePath) {
   const Scene scene = load_scene("env2");
   const PlanResult result = make_planner("nlopt-slsqp")->plan(scene, PlanBudget{0.0}, 0);
