@@ -83,7 +83,7 @@ void PathTracker::track(const Reference& reference, const CollisionWorld* world,
       TrackingSample row;
       row.t = t;
       row.reference_position = ref.position;
-      row.reference_yaw = wrap_angle(ref.yaw);
+      row.reference_yaw = ref.yaw;
       row.position = state.position;
       row.euler = euler;
       row.position_error = position_error;

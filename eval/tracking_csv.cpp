@@ -23,7 +23,9 @@ std::string tracking_csv(const std::vector<TrackingSample>& series) {
     for (int i = 0; i < 3; ++i) put(s.reference_position[i]);
     put(s.reference_yaw);
     for (int i = 0; i < 3; ++i) put(s.position[i]);
-    put(s.euler[2]);
+    // The vehicle's yaw on the reference's unwrapped branch, so that both
+    // yaw columns are continuous (plots) and yaw_ref - yaw = yaw_error.
+    put(s.reference_yaw - s.yaw_error);
     put(s.euler[0]);
     put(s.euler[1]);
     for (int i = 0; i < 3; ++i) put(s.position_error[i]);

@@ -103,6 +103,21 @@ TEST(EvalCommandTest, PolicyIsFlownLikeItsTrainingRunsFinalPath) {
   EXPECT_EQ(a["source"], dir.file("run") + "/policy.bin");
 }
 
+TEST(EvalCommandTest, TrackingFigureScriptWritesPngAndSvg) {
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+  TempDir dir;
+  ASSERT_EQ(run_cli(dir, "rollout --scene env1 --out " + dir.file("traj.csv")).exit_code, 0);
+  ASSERT_EQ(run_cli(dir, "eval --path " + dir.file("traj.csv") + " --scene env1 --out " + dir.file("eval")).exit_code, 0);
+  const std::string script = UAVBENCH_SOURCE_DIR "/eval/tracking_figure.sh";
+  const int status = std::system((script + " " + dir.file("eval") + " " + dir.file("fig7") + " > /dev/null").c_str());
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  EXPECT_EQ(read_file(dir.file("fig7.png")).substr(1, 3), "PNG");
+  EXPECT_NE(read_file(dir.file("fig7.svg")).find("<svg"), std::string::npos);
+  for (const auto& entry : std::filesystem::directory_iterator(dir.file(""))) {
+    EXPECT_NE(entry.path().extension(), ".tmp") << "temporary file left: " << entry.path();
+  }
+}
+
 TEST(EvalCommandTest, BadInputIsOneLineError) {
   TempDir dir;
   std::ofstream(dir.file("bad.yaml")) << "hexarotor: {mass: -2}\n";

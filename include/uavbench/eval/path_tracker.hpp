@@ -29,7 +29,7 @@ struct TrackerOptions {
 struct TrackingSample {
   double t = 0.0;
   Eigen::Vector3d reference_position = Eigen::Vector3d::Zero();
-  double reference_yaw = 0.0;
+  double reference_yaw = 0.0;  // unwrapped, as the reference
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   Eigen::Vector3d euler = Eigen::Vector3d::Zero();  // roll, pitch, yaw (wrapped)
   Eigen::Vector3d position_error = Eigen::Vector3d::Zero();  // p_d - p

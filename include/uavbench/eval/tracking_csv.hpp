@@ -7,8 +7,9 @@
 
 namespace uavbench::eval {
 
-// Header of tracking.csv: time, reference and actual position and yaw,
-// attitude, the errors, the rotor speeds.
+// Header of tracking.csv: time, reference and actual position and yaw
+// (both unwrapped, continuous), roll and pitch, the errors (reference minus
+// vehicle; yaw_error wrapped into (-pi, pi]), the rotor speeds.
 std::string tracking_csv_header();
 
 // The time series as CSV text (max_digits10 digits, DESIGN.md).
