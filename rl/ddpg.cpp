@@ -158,6 +158,7 @@ void Ddpg::save_state(BinaryWriter& out) const {
   nets_.actor_optimizer.save(out);
   nets_.q_optimizer.save(out);
   save_generator(out, noise_rng_);
+  save_distribution(out, normal_);
 }
 
 void Ddpg::load_state(BinaryReader& in) {
@@ -168,6 +169,7 @@ void Ddpg::load_state(BinaryReader& in) {
   nets_.actor_optimizer.load(in, "actor");
   nets_.q_optimizer.load(in, "q");
   load_generator(in, &noise_rng_);
+  load_distribution(in, &normal_);
 }
 
 }  // namespace uavbench::rl

@@ -24,4 +24,17 @@ void load_generator(BinaryReader& in, std::mt19937_64* generator) {
   if (!text) in.fail("corrupt random generator state");
 }
 
+void save_distribution(BinaryWriter& out, const std::normal_distribution<float>& distribution) {
+  std::ostringstream text;
+  text.precision(9);  // float round trip
+  text << distribution;
+  out.write_string(text.str());
+}
+
+void load_distribution(BinaryReader& in, std::normal_distribution<float>* distribution) {
+  std::istringstream text(in.read_string());
+  text >> *distribution;
+  if (!text) in.fail("corrupt normal distribution state");
+}
+
 }  // namespace uavbench::rl

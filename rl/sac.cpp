@@ -242,6 +242,7 @@ void Sac::save_state(BinaryWriter& out) const {
   nets_.q2_optimizer.save(out);
   nets_.alpha_optimizer.save(out);
   save_generator(out, noise_rng_);
+  save_distribution(out, normal_);
 }
 
 void Sac::load_state(BinaryReader& in) {
@@ -256,6 +257,7 @@ void Sac::load_state(BinaryReader& in) {
   nets_.q2_optimizer.load(in, "q2");
   nets_.alpha_optimizer.load(in, "log_alpha");
   load_generator(in, &noise_rng_);
+  load_distribution(in, &normal_);
 }
 
 }  // namespace uavbench::rl

@@ -137,6 +137,7 @@ class Td3 : public Agent {
     nets_.q2_optimizer.save(out);
     out.write_u64(updates_);
     save_generator(out, noise_rng_);
+    save_distribution(out, normal_);
   }
 
   void load_state(BinaryReader& in) override {
@@ -151,6 +152,7 @@ class Td3 : public Agent {
     nets_.q2_optimizer.load(in, "q2");
     updates_ = in.read_u64();
     load_generator(in, &noise_rng_);
+    load_distribution(in, &normal_);
   }
 
  protected:

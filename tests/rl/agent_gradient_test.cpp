@@ -190,7 +190,7 @@ namespace {
 
 // Every registered agent (including docs/adding-an-agent.md's TD3) acts in
 // [-1, 1], updates to finite losses, and its saved state loads back to the
-// same deterministic action.
+// same deterministic and stochastic actions.
 TEST(AgentRegistryTest, EveryAgentUpdatesAndRoundTripsItsState) {
   std::mt19937_64 rng(9);
   for (const AgentEntry& entry : agent_entries()) {
@@ -217,6 +217,11 @@ TEST(AgentRegistryTest, EveryAgentUpdatesAndRoundTripsItsState) {
     agent->act(observation, true, &a);
     copy->act(observation, true, &b);
     EXPECT_EQ(a, b) << entry.name;
+    // The exploring action too: one draw before saving left a normal
+    // distribution holding its cached second value, which must carry over.
+    agent->act(observation, false, &a);
+    copy->act(observation, false, &b);
+    EXPECT_EQ(a, b) << entry.name << " (stochastic)";
   }
 }
 

@@ -41,8 +41,10 @@ class TrainerTest : public ::testing::Test {
   }
   static void TearDownTestSuite() { std::filesystem::remove_all(root); }
 
-  // A small SACHER on env1: tiny networks, short warm-up, frequent
-  // evaluations and checkpoints, so four episodes exercise everything.
+  // A small SACHER on env1: tiny networks, a warm-up shorter than the first
+  // episode (so that a stop after it has acted and updated: the agent's
+  // noise state then matters for an exact resume), frequent evaluations and
+  // checkpoints, so four episodes exercise everything.
   static TrainRequest request(const std::string& name) {
     TrainRequest r;
     r.agent = "sacher";
@@ -51,7 +53,7 @@ class TrainerTest : public ::testing::Test {
     r.seed = 3;
     r.seed_given = true;
     r.out_dir = (root / name).string();
-    r.settings = {{"hidden_units", "16"}, {"batch_size", "32"}, {"warmup_steps", "200"},
+    r.settings = {{"hidden_units", "16"}, {"batch_size", "32"}, {"warmup_steps", "50"},
                   {"eval_every", "2"},    {"checkpoint_every", "2"}, {"buffer_capacity", "20000"}};
     r.quiet = true;
     return r;

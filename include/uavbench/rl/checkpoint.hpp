@@ -24,7 +24,8 @@ namespace uavbench::rl {
 // corrupted, foreign or newer file is a one-line InputError, never garbage
 // weights. Files are written atomically (temporary file, then rename), so a
 // crash leaves the previous checkpoint intact.
-inline constexpr std::uint32_t kCheckpointFormatVersion = 1;
+// Version 2: agents also store their normal distributions' cached draw.
+inline constexpr std::uint32_t kCheckpointFormatVersion = 2;
 enum class CheckpointKind : std::uint32_t { kPolicy = 1, kTrainingState = 2 };
 
 std::string encode_checkpoint(CheckpointKind kind, const std::string& payload);

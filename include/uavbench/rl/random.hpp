@@ -29,4 +29,10 @@ inline std::mt19937_64 make_generator(std::uint64_t seed, RandomStream stream) {
 void save_generator(BinaryWriter& out, const std::mt19937_64& generator);
 void load_generator(BinaryReader& in, std::mt19937_64* generator);
 
+// A normal distribution's state: it draws values in pairs and keeps the
+// second for the next call, so resuming exactly needs it as well as the
+// generator's.
+void save_distribution(BinaryWriter& out, const std::normal_distribution<float>& distribution);
+void load_distribution(BinaryReader& in, std::normal_distribution<float>* distribution);
+
 }  // namespace uavbench::rl
