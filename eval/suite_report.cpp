@@ -6,6 +6,8 @@
 #include <map>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "report_figures.hpp"
 #include "report_statistics.hpp"
 #include "uavbench/env/error.hpp"
@@ -211,6 +213,18 @@ std::string write_suite_report(const std::string& dir) {
   md << "Made by `uavbench report " << dir << "` from " << results.size() << " finished cells";
   if (fs::exists(root / "suite.yaml")) md << " of the suite in `suite.yaml`";
   md << ". Tables are also in `tables/` as CSV.\n\n";
+  if (fs::exists(root / "suite.json")) {
+    // Provenance: which build of which commit ran each session of the suite.
+    const auto provenance = nlohmann::json::parse(read_file((root / "suite.json").string()));
+    md << "Runs of this suite:\n\n";
+    for (const auto& session : provenance.value("sessions", nlohmann::json::array())) {
+      const auto source = session.value("source", nlohmann::json::object());
+      md << "- " << session.value("started_at", "?") << ": commit `" << source.value("commit", "unknown") << "`"
+         << (source.value("dirty", false) ? " with uncommitted changes" : "") << ", " << session.value("jobs", 1)
+         << " jobs" << (session.value("resume", false) ? ", resumed" : "") << "\n";
+    }
+    md << "\n";
+  }
   if (results.empty()) md << "No cell has finished yet.\n";
 
   std::string comparison_csv, learning_csv, tracking_csv;

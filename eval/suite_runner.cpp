@@ -1,6 +1,7 @@
 #include "uavbench/eval/suite_runner.hpp"
 
 #include <csignal>
+#include <ctime>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -151,6 +152,54 @@ int run_cell(const SuiteSpec& spec, const SuiteCell& cell, const fs::path& dir, 
   return 0;
 }
 
+// The commit of the source tree this program was built from, and whether
+// it had uncommitted changes: a suite's results name what made them.
+nlohmann::json source_revision() {
+  nlohmann::json revision = {{"commit", "unknown"}, {"dirty", nullptr}};
+  const std::string git = std::string("git -C '") + UAVBENCH_SOURCE_DIR + "' ";
+  auto capture = [](const std::string& command) {
+    std::string text;
+    if (FILE* pipe = popen((command + " 2>/dev/null").c_str(), "r")) {
+      char buffer[256];
+      while (std::fgets(buffer, sizeof(buffer), pipe)) text += buffer;
+      if (pclose(pipe) != 0) return std::string();
+    }
+    return text;
+  };
+  std::string commit = capture(git + "rev-parse HEAD");
+  if (!commit.empty()) {
+    commit.pop_back();
+    revision["commit"] = commit;
+    revision["dirty"] = !capture(git + "status --porcelain --untracked-files=no").empty();
+  }
+  return revision;
+}
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  char text[32];
+  std::strftime(text, sizeof(text), "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return text;
+}
+
+// suite.json: one entry per run of the suite into this directory.
+void record_session(const fs::path& out, const SuiteSpec& spec, const SuiteRunOptions& options) {
+  nlohmann::json provenance = {{"suite", spec.name}, {"suite_file", spec.origin}, {"sessions", nlohmann::json::array()}};
+  if (fs::exists(out / "suite.json")) {
+    try {
+      provenance = nlohmann::json::parse(read_file((out / "suite.json").string()));
+    } catch (const nlohmann::json::exception&) {
+      // An unreadable record is replaced, not fatal: the cells are the results.
+    }
+  }
+  provenance["sessions"].push_back({{"started_at", utc_now()},
+                                    {"program", options.program},
+                                    {"source", source_revision()},
+                                    {"jobs", options.jobs},
+                                    {"resume", options.resume}});
+  write_file_atomically((out / "suite.json").string(), provenance.dump(2) + "\n");
+}
+
 std::string format_duration(double seconds) {
   const long s = static_cast<long>(seconds + 0.5);
   std::ostringstream out;
@@ -172,6 +221,7 @@ SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options)
   fs::create_directories(out, ec);
   if (ec) throw InputError(options.out + ": cannot create: " + ec.message());
   write_file_atomically((out / "suite.yaml").string(), read_file(spec.origin));
+  record_session(out, spec, options);
 
   SuiteRunSummary summary;
   summary.cells = static_cast<int>(cells.size());
