@@ -18,6 +18,7 @@ add_executable(uavbench
   cli/main.cpp
   cli/scene_commands.cpp
   cli/rollout_command.cpp
+  cli/train_command.cpp
   cli/plan_command.cpp
   cli/eval_command.cpp)
 target_link_libraries(uavbench PRIVATE uavbench_eval uavbench_planners CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -16,6 +16,7 @@ using Action = std::function<int()>;
 void add_scenes_command(CLI::App& app, Action& action);
 void add_scene_command(CLI::App& app, Action& action);
 void add_rollout_command(CLI::App& app, Action& action);
+void add_train_command(CLI::App& app, Action& action);
 void add_plan_command(CLI::App& app, Action& action);
 void add_planners_command(CLI::App& app, Action& action);
 void add_plan_bench_command(CLI::App& app, Action& action);

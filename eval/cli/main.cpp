@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   add_scenes_command(app, action);
   add_scene_command(app, action);
   add_rollout_command(app, action);
+  add_train_command(app, action);
   add_plan_command(app, action);
   add_planners_command(app, action);
   add_plan_bench_command(app, action);

@@ -1,0 +1,164 @@
+// `uavbench train`: train an agent on a scene (rl/trainer.hpp does the work).
+#include <csignal>
+#include <cstring>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include <unistd.h>
+
+#include "command.hpp"
+#include "uavbench/env/error.hpp"
+#include "uavbench/rl/agent_registry.hpp"
+#include "uavbench/rl/settings_file.hpp"
+#include "uavbench/rl/trainer.hpp"
+
+namespace uavbench::cli {
+
+namespace {
+
+struct TrainOptions {
+  std::string agent;                  // registry name
+  std::string scene;                  // built-in name or YAML file
+  int episodes = 0;                   // training episodes (with --resume: the new total; 0 keeps the old)
+  std::optional<std::uint64_t> seed;  // seeds everything of the run
+  std::string out;                    // output directory
+  std::vector<std::string> config;    // YAML files of settings, applied in order
+  std::vector<std::string> set;       // key=value, after the config files
+  int threads = 1;                    // math threads
+  bool quiet = false;                 // no progress lines
+  std::string resume;                 // directory of a run to continue
+  bool list_settings = false;         // print the agent's and the loop's tunables and exit
+};
+
+extern "C" void on_stop_signal(int) {
+  static const char message[] = "\nuavbench: stopping after this episode and saving a checkpoint "
+                                "(signal again to abort without saving)\n";
+  ssize_t ignored = write(STDERR_FILENO, message, sizeof message - 1);
+  (void)ignored;
+  rl::request_training_stop();
+}
+
+void install_stop_handlers() {
+  struct sigaction action;
+  std::memset(&action, 0, sizeof action);
+  action.sa_handler = on_stop_signal;
+  action.sa_flags = SA_RESETHAND;  // a second signal ends the process at once
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+int list_settings(const TrainOptions& options) {
+  if (options.agent.empty()) throw InputError("--list-settings needs --agent");
+  const rl::AgentEntry& entry = rl::find_agent(options.agent);
+  auto agent = entry.make();
+  Settings loop;
+  rl::TrainerConfig config;
+  config.declare(loop);
+  for (const auto& [key, value] : entry.defaults) {
+    if (loop.has(key)) loop.set(key, value);
+  }
+  std::cout << "# " << entry.name << ": " << entry.summary << "\n# training loop\n";
+  for (const auto& [name, e] : loop.entries()) {
+    std::cout << name << ": " << e.get() << "  # " << e.range << " " << e.help << "\n";
+  }
+  std::cout << "# agent\n";
+  for (const auto& [name, e] : agent->settings().entries()) {
+    std::cout << name << ": " << e.get() << "  # " << e.range << " " << e.help << "\n";
+  }
+  return 0;
+}
+
+int run_train(const TrainOptions& options) {
+  if (options.list_settings) return list_settings(options);
+  rl::TrainRequest request;
+  request.resume = !options.resume.empty();
+  if (request.resume && !options.out.empty() && options.out != options.resume) {
+    throw InputError("--resume DIR continues the run in DIR; leave out --out or give the same directory");
+  }
+  request.out_dir = request.resume ? options.resume : options.out;
+  if (!request.resume) {
+    if (options.agent.empty()) throw InputError("--agent is required (one of: sac, ddpg, sacher, ddpg-her)");
+    if (options.scene.empty()) throw InputError("--scene is required");
+    if (options.episodes <= 0) throw InputError("--episodes must be a positive number");
+    if (!options.seed) throw InputError("--seed is required (every run is reproducible from its seed)");
+    if (options.out.empty()) throw InputError("--out DIR is required");
+  }
+  request.agent = options.agent;
+  request.scene = options.scene;
+  request.episodes = options.episodes;
+  request.seed = options.seed.value_or(0);
+  request.seed_given = options.seed.has_value();
+  for (const std::string& file : options.config) {
+    for (auto& setting : rl::read_settings_yaml(file)) request.settings.push_back(std::move(setting));
+  }
+  for (const std::string& assignment : options.set) {
+    const auto equals = assignment.find('=');
+    if (equals == std::string::npos || equals == 0) {
+      throw InputError("--set expects key=value, got '" + assignment + "'");
+    }
+    request.settings.emplace_back(assignment.substr(0, equals), assignment.substr(equals + 1));
+  }
+  request.threads = options.threads;
+  request.quiet = options.quiet;
+  // The command that reproduces this run, for run.json.
+  std::string line = "uavbench train";
+  if (request.resume) line += " --resume " + options.resume;
+  if (!options.agent.empty()) line += " --agent " + options.agent;
+  if (!options.scene.empty()) line += " --scene " + options.scene;
+  if (options.episodes > 0) line += " --episodes " + std::to_string(options.episodes);
+  if (options.seed) line += " --seed " + std::to_string(*options.seed);
+  if (!options.out.empty()) line += " --out " + options.out;
+  for (const auto& file : options.config) line += " --config " + file;
+  for (const auto& assignment : options.set) line += " --set " + assignment;
+  line += " --threads " + std::to_string(options.threads);
+  request.command_line = line;
+
+  install_stop_handlers();
+  const rl::TrainResult result = rl::train(request);
+  switch (result.status) {
+    case rl::TrainStatus::kComplete:
+      if (!options.quiet) {
+        std::cerr << "train: done, " << result.episodes_done << " episodes, " << result.training_successes
+                  << " successful; final deterministic path: return " << result.final_return
+                  << (result.final_success ? ", lands" : ", misses") << "; outputs in " << request.out_dir << "\n";
+      }
+      return 0;
+    case rl::TrainStatus::kInterrupted:
+      std::cerr << "uavbench: " << result.message << "\n";
+      return 130;
+    case rl::TrainStatus::kDiverged:
+      print_error(result.message);
+      return 4;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_train_command(CLI::App& app, Action& action) {
+  auto options = std::make_shared<TrainOptions>();
+  CLI::App* command = app.add_subcommand(
+      "train",
+      "Train an agent (sac, ddpg, sacher, ddpg-her) on a scene; writes curve.csv, evals.csv, policy.bin, best.bin, "
+      "path.csv, run.json into --out");
+  command->add_option("--agent", options->agent, "Agent: sac, ddpg, sacher (SAC + HER) or ddpg-her");
+  command->add_option("--scene", options->scene, "Built-in scene name or scene YAML file");
+  command->add_option("--episodes", options->episodes,
+                      "Training episodes (with --resume: the new total; default keeps the run's own)");
+  command->add_option("--seed", options->seed, "Seed of everything random in the run");
+  command->add_option("--out", options->out, "Output directory (must not hold a run already)");
+  command->add_option("--config", options->config, "YAML file of settings (key: value), see --list-settings");
+  command->add_option("--set", options->set, "One setting as key=value (after --config); repeatable");
+  command->add_option("--threads", options->threads, "Threads of the matrix products (same threads + seed: same run)")
+      ->check(CLI::Range(1, 256));
+  command->add_flag("--quiet", options->quiet, "No progress lines on stderr");
+  command->add_option("--resume", options->resume,
+                      "Continue the run in this directory from its last checkpoint (Ctrl-C saves one)");
+  command->add_flag("--list-settings", options->list_settings,
+                    "Print the tunables of --agent and of the training loop, with defaults, and exit");
+  command->callback([&action, options] { action = [options] { return run_train(*options); }; });
+}
+
+}  // namespace uavbench::cli
