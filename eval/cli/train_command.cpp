@@ -79,7 +79,7 @@ int run_train(const TrainOptions& options) {
   }
   request.out_dir = request.resume ? options.resume : options.out;
   if (!request.resume) {
-    if (options.agent.empty()) throw InputError("--agent is required (one of: sac, ddpg, sacher, ddpg-her)");
+    if (options.agent.empty()) throw InputError("--agent is required (one of: sac, ddpg, sacher, ddpg-her, td3)");
     if (options.scene.empty()) throw InputError("--scene is required");
     if (options.episodes <= 0) throw InputError("--episodes must be a positive number");
     if (!options.seed) throw InputError("--seed is required (every run is reproducible from its seed)");
@@ -141,9 +141,9 @@ void add_train_command(CLI::App& app, Action& action) {
   auto options = std::make_shared<TrainOptions>();
   CLI::App* command = app.add_subcommand(
       "train",
-      "Train an agent (sac, ddpg, sacher, ddpg-her) on a scene; writes curve.csv, evals.csv, policy.bin, best.bin, "
-      "path.csv, run.json into --out");
-  command->add_option("--agent", options->agent, "Agent: sac, ddpg, sacher (SAC + HER) or ddpg-her");
+      "Train an agent (sac, ddpg, sacher, ddpg-her, td3) on a scene; writes curve.csv, evals.csv, policy.bin, "
+      "best.bin, path.csv, run.json into --out");
+  command->add_option("--agent", options->agent, "Agent: sac, ddpg, sacher (SAC + HER), ddpg-her or td3");
   command->add_option("--scene", options->scene, "Built-in scene name or scene YAML file");
   command->add_option("--episodes", options->episodes,
                       "Training episodes (with --resume: the new total; default keeps the run's own)");
