@@ -13,6 +13,7 @@ configure_file(builtin_scenes.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes.
 add_library(uavbench_env
   io.cpp
   settings.cpp
+  yaml_reader.cpp
   scene.cpp
   scene_file.cpp
   reward.cpp
@@ -23,4 +24,4 @@ add_library(uavbench_env
   replay.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes.cpp)
 target_include_directories(uavbench_env PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(uavbench_env PUBLIC Eigen3::Eigen PRIVATE fcl yaml-cpp)
+target_link_libraries(uavbench_env PUBLIC Eigen3::Eigen yaml-cpp PRIVATE fcl)

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <set>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
@@ -12,6 +11,7 @@
 #include "uavbench/env/error.hpp"
 #include "uavbench/env/io.hpp"
 #include "uavbench/env/reward.hpp"
+#include "uavbench/env/yaml_reader.hpp"
 
 namespace uavbench {
 
@@ -21,79 +21,17 @@ namespace {
 // takes millions of steps to land is a typo, not an experiment.
 constexpr int kMaxEpisodeSteps = 1000000;
 
-// Reads one YAML document strictly: every field has a known name and type,
-// and every error names the origin, the field and the reason.
-class SceneReader {
- public:
-  explicit SceneReader(std::string origin) : origin_(std::move(origin)) {}
-
-  [[noreturn]] void fail(const std::string& field, const std::string& reason) const {
-    throw InputError(origin_ + ": field '" + field + "': " + reason);
-  }
-
-  void expect_map(const YAML::Node& node, const std::string& field, std::initializer_list<const char*> known) const {
-    if (!node.IsMap()) fail(field, "expected a mapping of {" + join(known) + "}");
-    for (const auto& entry : node) {
-      const std::string key = entry.first.as<std::string>();
-      if (std::none_of(known.begin(), known.end(), [&](const char* k) { return key == k; })) {
-        fail(qualified(field, key), "unknown field (expected one of: " + join(known) + ")");
-      }
-    }
-  }
-
-  double number(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) fail(field, "expected a number");
-    double value = 0.0;
-    if (!parse_finite_double(node.Scalar(), &value)) {
-      fail(field, "expected a finite number, got '" + node.Scalar() + "'");
-    }
-    return value;
-  }
-
-  // A number (fixed value) or [lo, hi] (drawn uniformly per episode).
-  Range range(const YAML::Node& node, const std::string& field) const {
-    if (node.IsScalar()) return Range::fixed(number(node, field));
-    if (!node.IsSequence() || node.size() != 2) fail(field, "expected a number or a range [lo, hi]");
-    const Range r{number(node[0], field + "[0]"), number(node[1], field + "[1]")};
-    if (r.lo > r.hi) fail(field, "empty range [" + format_double(r.lo) + ", " + format_double(r.hi) + "]: lo > hi");
-    return r;
-  }
-
-  bool boolean(const YAML::Node& node, const std::string& field) const {
-    if (node.IsScalar() && (node.Scalar() == "true" || node.Scalar() == "false")) return node.Scalar() == "true";
-    fail(field, "expected true or false");
-  }
-
-  std::string text(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar() || node.Scalar().empty()) fail(field, "expected a non-empty string");
-    return node.Scalar();
-  }
-
-  static std::string qualified(const std::string& parent, const std::string& key) {
-    return parent.empty() ? key : parent + "." + key;
-  }
-
- private:
-  static std::string join(std::initializer_list<const char*> names) {
-    std::string out;
-    for (const char* n : names) out += (out.empty() ? "" : ", ") + std::string(n);
-    return out;
-  }
-  std::string origin_;
-};
-
 // Sets `*target` from `map[key]` through `read` when the key is present.
 template <typename T, typename Read>
 void optional_field(const YAML::Node& map, const char* key, const std::string& parent, T* target, Read read) {
   const YAML::Node node = map[key];
-  if (node) *target = read(node, SceneReader::qualified(parent, key));
+  if (node) *target = read(node, YamlReader::qualified(parent, key));
 }
 
-Scene read_scene(const YAML::Node& root, const SceneReader& r) {
+Scene read_scene(const YAML::Node& root, const YamlReader& r) {
   Scene scene;
   r.expect_map(root, "", {"name", "bounds", "start", "goal", "landing", "kinematics", "reward", "obstacles",
                           "body_radius", "terminate_on_collision"});
-  if (!root["name"]) r.fail("name", "missing (every scene is named)");
   scene.name = r.text(root["name"], "name");
   auto range = [&](const YAML::Node& n, const std::string& f) { return r.range(n, f); };
   auto number = [&](const YAML::Node& n, const std::string& f) { return r.number(n, f); };
@@ -174,7 +112,7 @@ std::string describe(const Range& r) {
 }  // namespace
 
 void validate_scene(const Scene& s, const std::string& origin) {
-  const SceneReader r(origin);
+  const YamlReader r(origin);
   auto positive = [&](double v, const char* field) {
     if (!(v > 0.0)) r.fail(field, "must be > 0, got " + format_double(v));
   };
@@ -224,16 +162,11 @@ void validate_scene(const Scene& s, const std::string& origin) {
 }
 
 Scene parse_scene_yaml(const std::string& yaml_text, const std::string& origin) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(origin + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
-  }
+  const YAML::Node root = YamlReader(origin).load(yaml_text);
   if (!root || root.IsNull()) throw InputError(origin + ": empty scene file");
   Scene scene;
   try {
-    scene = read_scene(root, SceneReader(origin));
+    scene = read_scene(root, YamlReader(origin));
   } catch (const YAML::Exception& e) {
     // yaml-cpp throws on shapes read_scene did not expect (e.g. a key that is a list).
     throw InputError(origin + ":" + std::to_string(e.mark.line + 1) + ": malformed scene: " + e.msg);

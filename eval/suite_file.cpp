@@ -8,6 +8,7 @@
 #include "uavbench/env/error.hpp"
 #include "uavbench/env/io.hpp"
 #include "uavbench/env/scene_file.hpp"
+#include "uavbench/env/yaml_reader.hpp"
 #include "uavbench/planners/planner_registry.hpp"
 #include "uavbench/rl/agent_registry.hpp"
 
@@ -15,65 +16,22 @@ namespace uavbench {
 
 namespace {
 
-class SuiteReader {
- public:
-  explicit SuiteReader(std::string origin) : origin_(std::move(origin)) {}
-
-  [[noreturn]] void fail(const std::string& field, const std::string& reason) const {
-    throw InputError(origin_ + ": field '" + field + "': " + reason);
+// Settings as "key=value" from a mapping of setting: value.
+std::vector<std::string> read_settings(const YamlReader& r, const YAML::Node& node, const std::string& field) {
+  std::vector<std::string> result;
+  if (!node) return result;
+  if (!node.IsMap()) r.fail(field, "expected a mapping of setting: value");
+  for (const auto& entry : node) {
+    const std::string key = entry.first.as<std::string>();
+    if (!entry.second.IsScalar()) r.fail(field + "." + key, "expected a single value");
+    result.push_back(key + "=" + entry.second.Scalar());
   }
-
-  void expect_keys(const YAML::Node& node, const std::string& field, const std::set<std::string>& known) const {
-    if (!node.IsMap()) fail(field, "expected a mapping");
-    for (const auto& entry : node) {
-      const std::string key = entry.first.as<std::string>();
-      if (!known.count(key)) {
-        std::string list;
-        for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-        fail(field.empty() ? key : field + "." + key, "unknown field (expected one of: " + list + ")");
-      }
-    }
-  }
-
-  std::string text(const YAML::Node& node, const std::string& field) const {
-    if (!node) fail(field, "missing");
-    if (!node.IsScalar() || node.Scalar().empty()) fail(field, "expected a non-empty string");
-    return node.Scalar();
-  }
-
-  double positive_number(const YAML::Node& node, const std::string& field) const {
-    double value = 0.0;
-    if (!node) fail(field, "missing");
-    if (!node.IsScalar() || !parse_finite_double(node.Scalar(), &value)) fail(field, "expected a finite number");
-    if (!(value > 0.0)) fail(field, "must be > 0");
-    return value;
-  }
-
-  int positive_integer(const YAML::Node& node, const std::string& field) const {
-    const double value = positive_number(node, field);
-    if (value != static_cast<int>(value)) fail(field, "expected a whole number");
-    return static_cast<int>(value);
-  }
-
-  std::vector<std::string> settings(const YAML::Node& node, const std::string& field) const {
-    std::vector<std::string> result;
-    if (!node) return result;
-    if (!node.IsMap()) fail(field, "expected a mapping of setting: value");
-    for (const auto& entry : node) {
-      const std::string key = entry.first.as<std::string>();
-      if (!entry.second.IsScalar()) fail(field + "." + key, "expected a single value");
-      result.push_back(key + "=" + entry.second.Scalar());
-    }
-    return result;
-  }
-
- private:
-  std::string origin_;
-};
+  return result;
+}
 
 SuiteSpec read_suite(const YAML::Node& root, const std::string& origin) {
-  const SuiteReader r(origin);
-  r.expect_keys(root, "", {"name", "scenes", "seeds", "learners", "planners", "eval"});
+  const YamlReader r(origin);
+  r.expect_map(root, "", {"name", "scenes", "seeds", "learners", "planners", "eval"});
   SuiteSpec spec;
   spec.origin = origin;
   spec.name = r.text(root["name"], "name");
@@ -119,7 +77,7 @@ SuiteSpec read_suite(const YAML::Node& root, const std::string& origin) {
     if (!learners.IsSequence()) r.fail("learners", "expected a list");
     for (std::size_t i = 0; i < learners.size(); ++i) {
       const std::string field = "learners[" + std::to_string(i) + "]";
-      r.expect_keys(learners[i], field, {"agent", "label", "episodes", "set"});
+      r.expect_map(learners[i], field, {"agent", "label", "episodes", "set"});
       SuiteMethod m;
       m.kind = SuiteMethod::Kind::kLearner;
       m.name = r.text(learners[i]["agent"], field + ".agent");
@@ -130,7 +88,7 @@ SuiteSpec read_suite(const YAML::Node& root, const std::string& origin) {
       }
       if (learners[i]["label"]) m.label = r.text(learners[i]["label"], field + ".label");
       m.episodes = r.positive_integer(learners[i]["episodes"], field + ".episodes");
-      m.settings = r.settings(learners[i]["set"], field + ".set");
+      m.settings = read_settings(r, learners[i]["set"], field + ".set");
       add_method(std::move(m), field);
     }
   }
@@ -138,7 +96,7 @@ SuiteSpec read_suite(const YAML::Node& root, const std::string& origin) {
     if (!planners.IsSequence()) r.fail("planners", "expected a list");
     for (std::size_t i = 0; i < planners.size(); ++i) {
       const std::string field = "planners[" + std::to_string(i) + "]";
-      r.expect_keys(planners[i], field, {"planner", "label", "time_limit", "set"});
+      r.expect_map(planners[i], field, {"planner", "label", "time_limit", "set"});
       SuiteMethod m;
       m.kind = SuiteMethod::Kind::kPlanner;
       m.name = r.text(planners[i]["planner"], field + ".planner");
@@ -148,15 +106,15 @@ SuiteSpec read_suite(const YAML::Node& root, const std::string& origin) {
         r.fail(field + ".planner", e.what());
       }
       if (planners[i]["label"]) m.label = r.text(planners[i]["label"], field + ".label");
-      m.time_limit_s = r.positive_number(planners[i]["time_limit"], field + ".time_limit");
-      m.settings = r.settings(planners[i]["set"], field + ".set");
+      m.time_limit_s = r.positive(planners[i]["time_limit"], field + ".time_limit");
+      m.settings = read_settings(r, planners[i]["set"], field + ".set");
       add_method(std::move(m), field);
     }
   }
   if (spec.methods.empty()) r.fail("learners", "a suite needs at least one learner or planner");
 
   if (const YAML::Node eval = root["eval"]) {
-    r.expect_keys(eval, "eval", {"vehicle"});
+    r.expect_map(eval, "eval", {"vehicle"});
     if (eval["vehicle"]) {
       const std::filesystem::path vehicle = r.text(eval["vehicle"], "eval.vehicle");
       spec.vehicle_file = vehicle.is_absolute() ? vehicle.string()
@@ -169,13 +127,7 @@ SuiteSpec read_suite(const YAML::Node& root, const std::string& origin) {
 }  // namespace
 
 SuiteSpec load_suite(const std::string& file) {
-  const std::string text = read_file(file);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
-  }
+  const YAML::Node root = YamlReader(file).load(read_file(file));
   if (!root || root.IsNull()) throw InputError(file + ": empty suite file");
   try {
     return read_suite(root, file);
