@@ -1,11 +1,10 @@
 #include "uavbench/planners/trajectory_optimizer.hpp"
 
 #include <cmath>
-#include <filesystem>
-
-#include <unistd.h>
 
 #include <gtest/gtest.h>
+
+#include "support/temp_dir.hpp"
 
 #include "uavbench/env/error.hpp"
 #include "uavbench/env/replay.hpp"
@@ -117,8 +116,8 @@ TEST(TrajectoryOptimizerTest, WarmStartFromALandingPathIsNeverWorse) {
   std::unique_ptr<Planner> first = quick_planner("nlopt-slsqp", 2);
   const PlanResult seeded = first->plan(scene, PlanBudget{kGenerousTimeLimit}, 2);
   ASSERT_EQ(seeded.status, PlanStatus::kExactSolution) << seeded.message;
-  const std::string file =
-      (std::filesystem::temp_directory_path() / ("uavbench_nlopt_warm_" + std::to_string(::getpid()) + ".csv")).string();
+  const testing::TempDir dir;
+  const std::string file = dir.file("warm.csv");
   write_path_csv(seeded.path, file);
 
   TrajectoryOptimizer optimizer("slsqp");
@@ -126,7 +125,6 @@ TEST(TrajectoryOptimizerTest, WarmStartFromALandingPathIsNeverWorse) {
   optimizer.settings().set("refine", "false");
   optimizer.set_warm_start_file(file);
   const PlanResult warm = optimizer.plan(scene, PlanBudget{kGenerousTimeLimit}, 0);
-  std::filesystem::remove(file);
   ASSERT_EQ(warm.status, PlanStatus::kExactSolution) << warm.message;
   EXPECT_GE(replay(scene, warm.path).total_return, replay(scene, seeded.path).total_return);
   EXPECT_FALSE(replay(scene, warm.path).collided);
