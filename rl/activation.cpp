@@ -1,5 +1,7 @@
 #include "uavbench/rl/activation.hpp"
 
+#include <cmath>
+
 #include "uavbench/env/error.hpp"
 
 namespace uavbench::rl {
@@ -24,7 +26,14 @@ void apply_activation(Activation activation, Eigen::Ref<Matrix> values) {
   switch (activation) {
     case Activation::kIdentity: return;
     case Activation::kRelu: values = values.cwiseMax(0.0f); return;
-    case Activation::kTanh: values = values.array().tanh().matrix(); return;
+    case Activation::kTanh:
+      // Scalar std::tanh: tanh layers are small here (DDPG's output), and
+      // Eigen's AVX-512 tanh trips GCC 12's false -Wuninitialized under
+      // sanitizers (GCC bug 105593).
+      for (Eigen::Index j = 0; j < values.cols(); ++j) {
+        for (Eigen::Index i = 0; i < values.rows(); ++i) values(i, j) = std::tanh(values(i, j));
+      }
+      return;
   }
 }
 
