@@ -55,8 +55,4 @@ void SquashedGaussian::backward(const Matrix& action_gradient, const RowVector& 
   }
 }
 
-void squashed_gaussian_mean(const Matrix& actor_output, int action_size, Matrix* action) {
-  *action = actor_output.topRows(action_size).array().tanh().matrix();
-}
-
 }  // namespace uavbench::rl

@@ -49,6 +49,12 @@ struct TrackingResult {
   bool collided = false;              // the tracked vehicle's body sphere hit an obstacle (FCL)
   int collision_ticks = 0;
   double min_clearance = 0.0;         // of the tracked vehicle; +infinity without obstacles
+  // The smooth reference itself checked at every tick: a path that keeps
+  // its clearance only at its 0.1 s samples may cut an obstacle between
+  // them, which is no tracking error. Compare with `collided`.
+  bool reference_collided = false;
+  int reference_collision_ticks = 0;
+  double reference_min_clearance = 0.0;
   bool lost = false;                  // stopped at TrackerOptions::lost_position_error
   int control_ticks = 0;
   double duration = 0.0;              // [s] flown

@@ -50,7 +50,4 @@ class SquashedGaussian {
   RowVector log_prob_;
 };
 
-// The deterministic action of a squashed Gaussian: tanh(mu).
-void squashed_gaussian_mean(const Matrix& actor_output, int action_size, Matrix* action);
-
 }  // namespace uavbench::rl
