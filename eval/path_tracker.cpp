@@ -47,6 +47,7 @@ void PathTracker::track(const Reference& reference, const CollisionWorld* world,
   double sum_position = 0.0, sum_yaw = 0.0;
   int saturated = 0, tilt_limited = 0, measured = 0;
   result->min_clearance = std::numeric_limits<double>::infinity();
+  result->reference_min_clearance = std::numeric_limits<double>::infinity();
   ControlOutput out;
   for (int tick = 0; tick <= ticks; ++tick) {
     const double t = t0 + tick * control_dt;
@@ -78,6 +79,12 @@ void PathTracker::track(const Reference& reference, const CollisionWorld* world,
         ++result->collision_ticks;
       }
       result->min_clearance = std::min(result->min_clearance, world->clearance(p.x(), p.y(), p.z()));
+      const Eigen::Vector3d& r = ref.position;
+      if (world->collides(r.x(), r.y(), r.z())) {
+        result->reference_collided = true;
+        ++result->reference_collision_ticks;
+      }
+      result->reference_min_clearance = std::min(result->reference_min_clearance, world->clearance(r.x(), r.y(), r.z()));
     }
     if (record_every > 0 && tick % record_every == 0) {
       TrackingSample row;

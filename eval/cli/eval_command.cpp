@@ -143,6 +143,8 @@ int run_eval(const EvalOptions& options) {
   summary["track_collided"] = tracking.collided;
   summary["track_collision_ticks"] = tracking.collision_ticks;
   summary["track_min_clearance"] = finite_or_null(tracking.min_clearance);
+  summary["track_reference_collided"] = tracking.reference_collided;
+  summary["track_reference_min_clearance"] = finite_or_null(tracking.reference_min_clearance);
   summary["track_lost"] = tracking.lost;
   summary["track_duration_s"] = tracking.duration;
   summary["track_mode"] = eval::to_string(vehicle.tracker.mode);

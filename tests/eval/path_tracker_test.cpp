@@ -98,6 +98,21 @@ TEST(PathTrackerTest, TrackedVehicleCollisionIsDetected) {
   EXPECT_TRUE(r.collided);
   EXPECT_GT(r.collision_ticks, 0);
   EXPECT_EQ(r.min_clearance, 0.0);
+  EXPECT_TRUE(r.reference_collided);
+}
+
+TEST(PathTrackerTest, ReferenceCheckedBetweenSamples) {
+  // A straight path is tracked exactly, so the vehicle and the reference
+  // agree on collision and clearance tick by tick; env1 has no obstacles.
+  const Scene env2 = load_scene("env2");
+  std::vector<double> torques(20, 0.3);  // turn away from the obstacle diagonal first
+  const TrackingResult r = track(env2, fly(env2, torques).path);
+  EXPECT_EQ(r.collided, r.reference_collided);
+  EXPECT_NEAR(r.min_clearance, r.reference_min_clearance, 0.01);
+  const Scene env1 = load_scene("env1");
+  const TrackingResult free = track(env1, fly(env1, {}).path);
+  EXPECT_FALSE(free.reference_collided);
+  EXPECT_TRUE(std::isinf(free.reference_min_clearance));
 }
 
 TEST(PathTrackerTest, TimeSeriesHasTheRecordRate) {
