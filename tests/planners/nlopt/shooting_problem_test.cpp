@@ -56,7 +56,7 @@ TEST(ShootingProblemTest, StatesAreTheEnvironmentsReplay) {
 }
 
 TEST(ShootingProblemTest, CostOfTheStraightLineIsMinusItsReturn) {
-  // Zero torque lands at step 141 on env1 (DESIGN.md: the straight path),
+  // Zero torque lands at step 141 on env1 (docs/scene.md: the straight path),
   // where the surrogate is exact: J = -(sum of shaping + c1) = -return.
   const Scene scene = load_scene("env1");
   ShootingProblem problem = make_problem(scene, 141, 0);

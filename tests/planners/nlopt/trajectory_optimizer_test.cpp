@@ -14,7 +14,7 @@
 namespace uavbench {
 namespace {
 
-// DESIGN.md: zero torque from the default start flies the straight path,
+// docs/scene.md: zero torque from the default start flies the straight path,
 // landing after 141 steps with this return; nothing lands earlier (the
 // nearest corner of the square is 28.0014 m away, 140 steps fly 28.0 m).
 constexpr double kStraightPathReturn = -28.768296966663634;
