@@ -7,6 +7,7 @@ add_library(uavbench_planners
   ompl_control_planner.cpp
   dubins_planner.cpp
   plan_bench.cpp
+  zero_torque_planner.cpp
   # NLopt trajectory optimisation (direct shooting)
   torque_knots.cpp
   shooting_problem.cpp

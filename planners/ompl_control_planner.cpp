@@ -1,5 +1,6 @@
 #include "uavbench/planners/ompl_control_planner.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -179,9 +180,14 @@ PlanResult OmplControlPlanner::plan(const Scene& scene, const PlanBudget& budget
     }
   }
 
+  const auto begin = std::chrono::steady_clock::now();
   const ompl_uav::SolveRecord record = ompl_uav::solve_with_record(*planner, problem.pdef, budget.time_limit_s);
   result.planning_time_s = record.planning_time_s;
   result.time_to_first_solution_s = record.time_to_first_solution_s;
+  const auto* goal = problem.pdef->getGoal()->as<ompl_uav::LandingSquareGoal>();
+  if (record.time_to_first_solution_s >= 0.0 && goal->first_satisfied()) {
+    result.time_to_first_solution_s = std::chrono::duration<double>(*goal->first_satisfied() - begin).count();
+  }
   result.statistics["tree_size"] = tree_size();
   result.statistics["solutions_reported"] = record.improvements;
   if (record.time_to_best_solution_s >= 0.0) result.statistics["time_to_best_solution_s"] = record.time_to_best_solution_s;

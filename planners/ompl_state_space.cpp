@@ -143,7 +143,9 @@ LandingSquareGoal::LandingSquareGoal(const ob::SpaceInformationPtr& si, const Sc
 }
 
 bool LandingSquareGoal::isSatisfied(const ob::State* state) const {
-  return in_landing_square(scene_.landing, UavStateSpace::to_uav_state(state), goal_);
+  const bool landed = in_landing_square(scene_.landing, UavStateSpace::to_uav_state(state), goal_);
+  if (landed && !first_satisfied_) first_satisfied_ = std::chrono::steady_clock::now();
+  return landed;
 }
 
 bool LandingSquareGoal::isSatisfied(const ob::State* state, double* distance) const {

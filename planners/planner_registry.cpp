@@ -4,12 +4,15 @@
 #include "uavbench/planners/dubins_planner.hpp"
 #include "uavbench/planners/ompl_control_planner.hpp"
 #include "uavbench/planners/trajectory_optimizer.hpp"
+#include "uavbench/planners/zero_torque_planner.hpp"
 
 namespace uavbench {
 
 const std::vector<PlannerInfo>& planner_registry() {
   // One line per planner: name, description, factory.
   static const std::vector<PlannerInfo> planners = {
+      {"zero-torque", "constant (zero) torque from the start: the paper's straight reference flight",
+       [] { return std::make_unique<ZeroTorquePlanner>(); }},
       {"ompl-rrt", "OMPL control RRT on the exact kinematics, stops at the first landing path",
        [] { return std::make_unique<OmplControlPlanner>(OmplControlPlanner::Algorithm::kRrt); }},
       {"ompl-sst", "OMPL control SST minimising the negative return, anytime (uses the whole time limit)",
@@ -26,8 +29,6 @@ const std::vector<PlannerInfo>& planner_registry() {
        [] { return std::make_unique<DubinsPlanner>(DubinsPlanner::Algorithm::kBitStar); }},
       {"dubins-abitstar", "OMPL geometric ABIT* on a Dubins space, tracked by pure pursuit, anytime",
        [] { return std::make_unique<DubinsPlanner>(DubinsPlanner::Algorithm::kAbitStar); }},
-      {"dubins-sst", "OMPL geometric SST on a Dubins space, tracked by pure pursuit, anytime",
-       [] { return std::make_unique<DubinsPlanner>(DubinsPlanner::Algorithm::kSst); }},
       {"nlopt-slsqp", "NLopt LD_SLSQP direct shooting, adjoint gradients",
        [] { return std::make_unique<TrajectoryOptimizer>("slsqp"); }},
       {"nlopt-mma", "NLopt LD_MMA direct shooting, adjoint gradients",

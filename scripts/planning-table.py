@@ -12,6 +12,8 @@ deviation of the flown path from the geometric one.
         [--scenes env1,env2,env2a,env2b] [--planners all] [--seeds 10] [--time-limit 10] [--jobs 2]
 
 --summarise-only rebuilds the tables from the runs CSVs already in --out.
+--rerun TAG reruns some planners (--planners a,b) into <scene>-runs-TAG.csv and
+<scene>-TAG.log; their rows then replace those planners' rows in the tables.
 Only the Python standard library is used.
 """
 import argparse
@@ -26,8 +28,9 @@ import sys
 
 
 def run_scene(args, scene):
-    log = os.path.join(args.out, f"{scene}.log")
-    runs = os.path.join(args.out, f"{scene}-runs.csv")
+    suffix = f"-{args.rerun}" if args.rerun else ""
+    log = os.path.join(args.out, f"{scene}{suffix}.log")
+    runs = os.path.join(args.out, f"{scene}-runs{suffix}.csv")
     command = [args.uavbench, "plan-bench", "--scene", scene, "--planners", args.planners, "--runs", str(args.seeds),
                "--time-limit", str(args.time_limit), "--out", log, "--csv", runs]
     for setting in args.set:
@@ -112,6 +115,9 @@ def main():
     parser.add_argument("--jobs", type=int, default=1, help="scenes run in parallel")
     parser.add_argument("--set", action="append", default=[], help="key=value or planner:key=value (repeatable)")
     parser.add_argument("--summarise-only", action="store_true")
+    parser.add_argument("--note", action="append", default=[], help="a paragraph added to README.md (repeatable)")
+    parser.add_argument("--rerun", default="", help="tag: write <scene>-runs-<tag>.csv / <scene>-<tag>.log; their rows "
+                        "replace those planners' rows of <scene>-runs.csv in the tables")
     args = parser.parse_args()
     os.makedirs(args.out, exist_ok=True)
     scenes = [s for s in args.scenes.split(",") if s]
@@ -125,6 +131,13 @@ def main():
     for scene in scenes:
         with open(os.path.join(args.out, f"{scene}-runs.csv")) as f:
             rows = list(csv.DictReader(f))
+        # A rerun of some planners (<scene>-runs-<tag>.csv, from --rerun) replaces their rows.
+        for name in sorted(os.listdir(args.out)):
+            if name.startswith(f"{scene}-runs-") and name.endswith(".csv"):
+                with open(os.path.join(args.out, name)) as f:
+                    rerun = list(csv.DictReader(f))
+                replaced = {r["planner"] for r in rerun}
+                rows = [r for r in rows if r["planner"] not in replaced] + rerun
         sections.append(write_tables(args, scene, summarise(rows)))
 
     header = [
@@ -140,7 +153,7 @@ def main():
         "the flown path from the geometric Dubins path. Raw runs: `<scene>-runs.csv`; OMPL benchmark logs "
         "(for `ompl_benchmark_statistics.py` / Planner Arena): `<scene>.log`.", "",
         "Times are wall-clock on a shared 2-core machine that was running other builds and trainings at the "
-        "same time: read them as upper bounds.", ""]
+        "same time: read them as upper bounds.", ""] + [line for note in args.note for line in (note, "")]
     with open(os.path.join(args.out, "README.md"), "w") as f:
         f.write("\n".join(header) + "\n" + "\n".join(sections))
     print(f"wrote {args.out}/README.md")

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <chrono>
 #include <memory>
+#include <optional>
 
 #include <ompl/base/Goal.h>
 #include <ompl/base/OptimizationObjective.h>
@@ -123,7 +125,13 @@ class LandingSquareGoal : public ob::GoalSampleableRegion {
   void sampleGoal(ob::State* state) const override;
   unsigned int maxSampleCount() const override { return 1000000000u; }
 
+  // When a state first satisfied the goal: planners test only the states
+  // they add, so this is the time of the first solution even for planners
+  // that report no intermediate solutions (SST in OMPL 1.5.2).
+  std::optional<std::chrono::steady_clock::time_point> first_satisfied() const { return first_satisfied_; }
+
  private:
+  mutable std::optional<std::chrono::steady_clock::time_point> first_satisfied_;
   Scene scene_;
   uavbench::Goal goal_;
   ob::StateSamplerPtr sampler_;

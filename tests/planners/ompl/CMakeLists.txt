@@ -6,4 +6,5 @@ uavbench_add_test(ompl_planners_test
     dubins_planner_test.cpp
     plan_bench_test.cpp
     plan_command_test.cpp
+    zero_torque_planner_test.cpp
   LIBS uavbench_planners uavbench_env)
