@@ -73,6 +73,10 @@ void Settings::declare(const std::string& name, std::string* target, const std::
        }});
 }
 
+void Settings::declare_text(const std::string& name, std::string* target, const std::string& help) {
+  add({name, help, "text", [target] { return *target; }, [target](const std::string& text) { *target = text; }});
+}
+
 void Settings::set(const std::string& name, const std::string& value, const std::string& owner) const {
   const std::string who = owner.empty() ? "" : owner + ": ";
   auto it = entries_.find(name);

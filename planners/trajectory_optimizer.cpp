@@ -106,6 +106,8 @@ TrajectoryOptimizer::TrajectoryOptimizer(const std::string& algorithm) : algorit
                     {"slsqp", "mma", "cobyla"});
   settings_.declare("knots", &knots_,
                     "Torque knots of the restarts, joined linearly over the steps; 0 = one variable per step", 0, 1000);
+  settings_.declare_text("warm_start", &warm_start_file_,
+                         "path.csv of any planner or agent whose torques are the first start (empty: zero torque)");
   settings_.declare("starts", &starts_, "Restarts: the warm start, then seeded random torque profiles", 1, 10000);
   settings_.declare("random_start_scale", &random_start_scale_,
                     "Random start torques lie within this share of the torque bounds", 0.0, 1.0);

@@ -12,12 +12,14 @@ struct Tunables {
   int count = 3;
   bool flag = false;
   std::string mode = "fast";
+  std::string file;
   Settings settings;
   Tunables() {
     settings.declare("rate", &rate, "a rate", 0.0, 1.0);
     settings.declare("count", &count, "a count", 1, 10);
     settings.declare("flag", &flag, "a flag");
     settings.declare("mode", &mode, "a mode", {"fast", "slow"});
+    settings.declare_text("file", &file, "a file");
   }
 };
 
@@ -32,6 +34,8 @@ TEST(SettingsTest, SetsEveryKindByString) {
   EXPECT_TRUE(t.flag);
   EXPECT_EQ(t.mode, "slow");
   EXPECT_EQ(t.settings.get("rate"), "0.25");
+  t.settings.assign("file=runs/a=b/path.csv");  // only the first '=' separates
+  EXPECT_EQ(t.file, "runs/a=b/path.csv");
 }
 
 TEST(SettingsTest, RefusesUnknownMalformedAndOutOfRangeValuesWithoutChangingThem) {

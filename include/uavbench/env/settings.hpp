@@ -29,6 +29,8 @@ class Settings {
   void declare(const std::string& name, bool* target, const std::string& help);
   void declare(const std::string& name, std::string* target, const std::string& help,
                const std::vector<std::string>& choices);
+  // Free text, e.g. a file name; "" is a valid value (usually "none").
+  void declare_text(const std::string& name, std::string* target, const std::string& help);
 
   // Sets one value; InputError for an unknown name, a malformed value or one
   // out of its range. `owner` names the component in the message.
