@@ -21,6 +21,8 @@ void add_plan_command(CLI::App& app, Action& action);
 void add_planners_command(CLI::App& app, Action& action);
 void add_plan_bench_command(CLI::App& app, Action& action);
 void add_eval_command(CLI::App& app, Action& action);
+void add_suite_command(CLI::App& app, Action& action);
+void add_report_command(CLI::App& app, Action& action);
 
 // Prints "uavbench: error: <message>" on stderr: one line, for bad input.
 void print_error(const std::string& message);

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "uavbench 0.1.0");
 
   Action action;
+  // In the order of a user's work: the scene, the methods, the evaluation.
   add_scenes_command(app, action);
   add_scene_command(app, action);
   add_rollout_command(app, action);
@@ -22,6 +23,8 @@ int main(int argc, char** argv) {
   add_planners_command(app, action);
   add_plan_bench_command(app, action);
   add_eval_command(app, action);
+  add_suite_command(app, action);
+  add_report_command(app, action);
 
   try {
     app.parse(argc, argv);
