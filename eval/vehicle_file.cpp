@@ -8,6 +8,7 @@
 
 #include "uavbench/env/error.hpp"
 #include "uavbench/env/io.hpp"
+#include "uavbench/env/yaml_reader.hpp"
 #include "uavbench/eval/backstepping_controller.hpp"
 
 namespace uavbench::eval {
@@ -16,64 +17,28 @@ namespace {
 
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
-// Strict reading: every field has a known name and type, and every error
-// names the origin, the field and the reason (as scene files do).
-class VehicleReader {
+// Optional fields set in place: the shared strict reader (YamlReader: one
+// line naming file, field and reason) with the vehicle file's defaults
+// kept where a key is absent.
+class VehicleReader : public YamlReader {
  public:
-  explicit VehicleReader(std::string origin) : origin_(std::move(origin)) {}
+  using YamlReader::YamlReader;
 
-  [[noreturn]] void fail(const std::string& field, const std::string& reason) const {
-    throw InputError(origin_ + ": field '" + field + "': " + reason);
-  }
-
-  void expect_map(const YAML::Node& node, const std::string& field, std::initializer_list<const char*> known) const {
-    std::string names;
-    for (const char* k : known) names += (names.empty() ? "" : ", ") + std::string(k);
-    if (!node.IsMap()) fail(field.empty() ? "(top level)" : field, "expected a mapping of {" + names + "}");
-    for (const auto& entry : node) {
-      const std::string key = entry.first.as<std::string>();
-      if (std::none_of(known.begin(), known.end(), [&](const char* k) { return key == k; })) {
-        fail(field.empty() ? key : field + "." + key, "unknown field (expected one of: " + names + ")");
-      }
-    }
-  }
-
-  // Sets *value from map[key] when present; the value must be a finite number.
   void number(const YAML::Node& map, const std::string& section, const char* key, double* value) const {
-    const YAML::Node node = map[key];
-    if (!node) return;
-    const std::string field = section + "." + key;
-    if (!node.IsScalar() || !parse_finite_double(node.Scalar(), value)) {
-      fail(field, "expected a finite number" + (node.IsScalar() ? ", got '" + node.Scalar() + "'" : std::string()));
-    }
+    if (map[key]) *value = YamlReader::number(map[key], section + "." + key);
   }
-
   void positive(const YAML::Node& map, const std::string& section, const char* key, double* value) const {
-    number(map, section, key, value);
-    if (map[key] && !(*value > 0.0)) fail(section + "." + key, "must be > 0, got " + format_double(*value));
+    if (map[key]) *value = YamlReader::positive(map[key], section + "." + key);
   }
-
   void integer(const YAML::Node& map, const std::string& section, const char* key, int* value) const {
-    const YAML::Node node = map[key];
-    if (!node) return;
-    double v = 0.0;
-    if (!node.IsScalar() || !parse_finite_double(node.Scalar(), &v) || v != std::floor(v) || v < 1 || v > 1e6) {
-      fail(section + "." + key, "expected a whole number in [1, 1000000]");
-    }
-    *value = static_cast<int>(v);
+    if (!map[key]) return;
+    const int v = positive_integer(map[key], section + "." + key);
+    if (v > 1000000) fail(section + "." + key, "expected a whole number in [1, 1000000]");
+    *value = v;
   }
-
   void boolean(const YAML::Node& map, const std::string& section, const char* key, bool* value) const {
-    const YAML::Node node = map[key];
-    if (!node) return;
-    if (!node.IsScalar() || (node.Scalar() != "true" && node.Scalar() != "false")) {
-      fail(section + "." + key, "expected true or false");
-    }
-    *value = node.Scalar() == "true";
+    if (map[key]) *value = YamlReader::boolean(map[key], section + "." + key);
   }
-
- private:
-  std::string origin_;
 };
 
 void read_hexarotor(const YAML::Node& h, const VehicleReader& r, HexarotorParams* p) {
