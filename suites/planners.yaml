@@ -16,7 +16,6 @@ planners:
   - {planner: dubins-rrtstar, time_limit: 5}
   - {planner: dubins-bitstar, time_limit: 5}
   - {planner: dubins-abitstar, time_limit: 5}
-  - {planner: dubins-sst, time_limit: 5}
   - {planner: nlopt-slsqp, time_limit: 10}
   - {planner: nlopt-mma, time_limit: 10}
   - {planner: nlopt-cobyla, time_limit: 10}
