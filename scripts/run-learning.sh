@@ -7,13 +7,13 @@
 # Then regenerates the tables (scripts/learning-tables.py).
 #
 # Usage: scripts/run-learning.sh [BUILD_DIR]      (default: build)
-# Environment: JOBS=2 EPISODES=2000 AGENTS="sacher sac ddpg" SCENES="env1 env2"
+# Environment: UAVBENCH=path/to/uavbench (instead of BUILD_DIR/uavbench) JOBS=2 EPISODES=2000 AGENTS="sacher sac ddpg" SCENES="env1 env2"
 #              SEEDS="1 2 3" OUT=results/learning/runs
 set -euo pipefail
 
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${1:-$root/build}"
-cli="$build/uavbench"
+cli="${UAVBENCH:-$build/uavbench}"
 [ -x "$cli" ] || { echo "run-learning: no $cli; build the uavbench target first" >&2; exit 2; }
 jobs="${JOBS:-2}"
 episodes="${EPISODES:-2000}"
