@@ -1,0 +1,20 @@
+set terminal pngcairo size 860,560 font 'Sans,10'
+set output 'results/planners/figures/.tracking_env2a.tmp.png'
+set datafile separator ','
+set grid
+set key outside right top
+set multiplot layout 2,1 title 'Tracking errors of the hexarotor, env2a (position errors under 1e-7 m drawn at 1e-7)'
+set ylabel 'position error [m]'
+unset xlabel
+set logscale y
+set format y '10^{%L}'
+set yrange [1e-7:0.1]
+plot 'results/planners/cells/ompl-rrt/env2a/seed-1/eval/tracking.csv' using (column('t')):((column('pos_error')) > 1e-7 ? (column('pos_error')) : 1e-7) with lines lw 1.5 lc rgb '#1f77b4' title 'ompl-rrt', 'results/planners/cells/ompl-sst/env2a/seed-1/eval/tracking.csv' using (column('t')):((column('pos_error')) > 1e-7 ? (column('pos_error')) : 1e-7) with lines lw 1.5 lc rgb '#d62728' title 'ompl-sst', 'results/planners/cells/ompl-kpiece1/env2a/seed-1/eval/tracking.csv' using (column('t')):((column('pos_error')) > 1e-7 ? (column('pos_error')) : 1e-7) with lines lw 1.5 lc rgb '#2ca02c' title 'ompl-kpiece1', 'results/planners/cells/ompl-est/env2a/seed-1/eval/tracking.csv' using (column('t')):((column('pos_error')) > 1e-7 ? (column('pos_error')) : 1e-7) with lines lw 1.5 lc rgb '#9467bd' title 'ompl-est', 'results/planners/cells/ompl-pdst/env2a/seed-1/eval/tracking.csv' using (column('t')):((column('pos_error')) > 1e-7 ? (column('pos_error')) : 1e-7) with lines lw 1.5 lc rgb '#ff7f0e' title 'ompl-pdst', 'results/planners/cells/dubins-rrtstar/env2a/seed-1/eval/tracking.csv' using (column('t')):((column('pos_error')) > 1e-7 ? (column('pos_error')) : 1e-7) with lines lw 1.5 lc rgb '#17becf' title 'dubins-rrtstar', 'results/planners/cells/nlopt-slsqp/env2a/seed-1/eval/tracking.csv' using (column('t')):((column('pos_error')) > 1e-7 ? (column('pos_error')) : 1e-7) with lines lw 1.5 lc rgb '#8c564b' title 'nlopt-slsqp', 'results/planners/cells/nlopt-mma/env2a/seed-1/eval/tracking.csv' using (column('t')):((column('pos_error')) > 1e-7 ? (column('pos_error')) : 1e-7) with lines lw 1.5 lc rgb '#e377c2' title 'nlopt-mma', 'results/planners/cells/nlopt-cobyla/env2a/seed-1/eval/tracking.csv' using (column('t')):((column('pos_error')) > 1e-7 ? (column('pos_error')) : 1e-7) with lines lw 1.5 lc rgb '#7f7f7f' title 'nlopt-cobyla'
+unset logscale y
+set format y '%g'
+set ylabel 'yaw error [rad]'
+set xlabel 'time [s]'
+plot 'results/planners/cells/ompl-rrt/env2a/seed-1/eval/tracking.csv' using (column('t')):(column('yaw_error')) with lines lw 1.5 lc rgb '#1f77b4' title 'ompl-rrt', 'results/planners/cells/ompl-sst/env2a/seed-1/eval/tracking.csv' using (column('t')):(column('yaw_error')) with lines lw 1.5 lc rgb '#d62728' title 'ompl-sst', 'results/planners/cells/ompl-kpiece1/env2a/seed-1/eval/tracking.csv' using (column('t')):(column('yaw_error')) with lines lw 1.5 lc rgb '#2ca02c' title 'ompl-kpiece1', 'results/planners/cells/ompl-est/env2a/seed-1/eval/tracking.csv' using (column('t')):(column('yaw_error')) with lines lw 1.5 lc rgb '#9467bd' title 'ompl-est', 'results/planners/cells/ompl-pdst/env2a/seed-1/eval/tracking.csv' using (column('t')):(column('yaw_error')) with lines lw 1.5 lc rgb '#ff7f0e' title 'ompl-pdst', 'results/planners/cells/dubins-rrtstar/env2a/seed-1/eval/tracking.csv' using (column('t')):(column('yaw_error')) with lines lw 1.5 lc rgb '#17becf' title 'dubins-rrtstar', 'results/planners/cells/nlopt-slsqp/env2a/seed-1/eval/tracking.csv' using (column('t')):(column('yaw_error')) with lines lw 1.5 lc rgb '#8c564b' title 'nlopt-slsqp', 'results/planners/cells/nlopt-mma/env2a/seed-1/eval/tracking.csv' using (column('t')):(column('yaw_error')) with lines lw 1.5 lc rgb '#e377c2' title 'nlopt-mma', 'results/planners/cells/nlopt-cobyla/env2a/seed-1/eval/tracking.csv' using (column('t')):(column('yaw_error')) with lines lw 1.5 lc rgb '#7f7f7f' title 'nlopt-cobyla'
+unset multiplot
+
+unset output
