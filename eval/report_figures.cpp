@@ -20,7 +20,8 @@ namespace {
 
 constexpr int kMovingAverageWindow = 20;  // the paper's "average of the last 20 rewards"
 const char* const kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
-                                "#17becf", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22"};
+                                "#17becf", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22",
+                                "#000000", "#aec7e8", "#98df8a", "#ff9896"};
 
 std::string colour(std::size_t i) { return kColours[i % (sizeof(kColours) / sizeof(kColours[0]))]; }
 
