@@ -105,6 +105,7 @@ double distance_to_rectangle(double px, double py, const Range& x, const Range& 
   return std::hypot(dx, dy);
 }
 
+// A fixed range as its number, any other as [lo, hi].
 std::string describe(const Range& r) {
   return r.is_fixed() ? format_double(r.lo) : "[" + format_double(r.lo) + ", " + format_double(r.hi) + "]";
 }
@@ -195,9 +196,8 @@ Scene load_scene(const std::string& name_or_path) {
 }
 
 std::string scene_to_yaml(const Scene& s) {
-  auto range = [](const Range& r) {
-    return r.is_fixed() ? format_double(r.lo) : "[" + format_double(r.lo) + ", " + format_double(r.hi) + "]";
-  };
+  // The same text that error messages use, which is also valid YAML.
+  const auto range = describe;
   auto num = [](double v) { return format_double(v); };
   std::ostringstream y;
   y << "name: " << YAML::Dump(YAML::Node(s.name)) << "\n";
