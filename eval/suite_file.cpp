@@ -145,14 +145,17 @@ std::string resolve_suite_scene(const SuiteSpec& spec, const std::string& scene)
   return (std::filesystem::absolute(spec.origin).parent_path() / path).lexically_normal().string();
 }
 
+// Scene-major, then seed, then method: a suite stopped part-way has every
+// method on its first scenes and seeds, a complete comparison so far, rather
+// than one method on every scene and nothing to compare it with.
 std::vector<SuiteCell> suite_cells(const SuiteSpec& spec) {
   std::vector<SuiteCell> cells;
-  for (std::size_t m = 0; m < spec.methods.size(); ++m) {
-    const SuiteMethod& method = spec.methods[m];
-    for (std::size_t s = 0; s < spec.scenes.size(); ++s) {
-      const std::string& scene = spec.scenes[s];
-      const std::string scene_key = std::filesystem::path(scene).stem().string();
-      for (std::uint64_t seed : spec.seeds) {
+  for (std::size_t s = 0; s < spec.scenes.size(); ++s) {
+    const std::string& scene = spec.scenes[s];
+    const std::string scene_key = std::filesystem::path(scene).stem().string();
+    for (std::uint64_t seed : spec.seeds) {
+      for (std::size_t m = 0; m < spec.methods.size(); ++m) {
+        const SuiteMethod& method = spec.methods[m];
         cells.push_back({&method, static_cast<int>(m), static_cast<int>(s), scene, seed,
                          "cells/" + method.label + "/" + scene_key + "/seed-" + std::to_string(seed)});
       }

@@ -46,6 +46,10 @@ TEST(SuiteFileTest, EveryMethodSceneAndSeedIsACell) {
   const std::vector<SuiteCell> cells = suite_cells(spec);
   ASSERT_EQ(cells.size(), 3u * 2u * 3u);
   EXPECT_EQ(cells.front().dir, "cells/sacher/env1/seed-3");
+  // Every method on a scene and seed before the next seed, every seed before the next scene.
+  EXPECT_EQ(cells[1].dir, "cells/sac-long/env1/seed-3");
+  EXPECT_EQ(cells[3].dir, "cells/sacher/env1/seed-4");
+  EXPECT_EQ(cells[9].dir, "cells/sacher/env2/seed-3");
   EXPECT_EQ(cells.back().dir, "cells/ompl-sst/env2/seed-5");
 }
 
