@@ -70,7 +70,7 @@ std::vector<const CellResult*> first_seed_per_method(const std::vector<const Cel
   return chosen;
 }
 
-std::string learning_figure(const fs::path& root, const std::string& scene, const std::vector<const CellResult*>& cells) {
+std::string learning_figure(const fs::path& root, const fs::path& out, const std::string& scene, const std::vector<const CellResult*>& cells) {
   // Mean return over seeds per episode, per learner.
   std::vector<std::string> learners;
   std::map<std::string, std::vector<std::vector<double>>> returns;  // method -> seed -> episode
@@ -82,7 +82,7 @@ std::string learning_figure(const fs::path& root, const std::string& scene, cons
     returns[c->method].push_back(CsvTable::read(curve.string()).numbers("return"));
   }
   if (learners.empty()) return "";
-  const fs::path figures = root / "figures";
+  const fs::path figures = out / "figures";
   std::ostringstream plot;
   plot << "set multiplot layout 1," << learners.size() << " title " << quoted("Learning curves, " + scene) << "\n"
        << "set grid\nset xlabel 'episode'\nset key bottom right\n";
@@ -135,10 +135,10 @@ std::string learning_figure(const fs::path& root, const std::string& scene, cons
   return name;
 }
 
-std::string paths_figure(const fs::path& root, const std::string& scene, const std::vector<const CellResult*>& cells) {
+std::string paths_figure(const fs::path& root, const fs::path& out, const std::string& scene, const std::vector<const CellResult*>& cells) {
   const std::vector<const CellResult*> chosen = first_seed_per_method(cells);
   const Scene geometry = load_scene(chosen.front()->scene_ref);
-  const fs::path figures = root / "figures";
+  const fs::path figures = out / "figures";
   std::ostringstream plot;
   plot << "set title " << quoted("Paths, " + scene + " (top view; lowest seed of each method)") << "\n"
        << "set size ratio -1\nset grid\nset xlabel 'x [m]'\nset ylabel 'y [m]'\nset key outside right top\n"
@@ -187,14 +187,14 @@ double largest_error(const std::vector<std::pair<const CellResult*, fs::path>>& 
   return std::pow(10.0, std::ceil(std::log10(largest)) + 0.0);
 }
 
-std::string tracking_figure(const fs::path& root, const std::string& scene, const std::vector<const CellResult*>& cells) {
+std::string tracking_figure(const fs::path& root, const fs::path& out, const std::string& scene, const std::vector<const CellResult*>& cells) {
   std::vector<std::pair<const CellResult*, fs::path>> tracked;
   for (const CellResult* c : first_seed_per_method(cells)) {
     const fs::path file = root / c->dir / "eval" / "tracking.csv";
     if (fs::exists(file)) tracked.emplace_back(c, file);
   }
   if (tracked.empty()) return "";
-  const fs::path figures = root / "figures";
+  const fs::path figures = out / "figures";
   std::ostringstream plot;
   plot << "set datafile separator ','\nset grid\nset key outside right top\n"
        << "set multiplot layout 2,1 title " << quoted("Tracking errors of the hexarotor, " + scene + " (position errors under 1e-7 m drawn at 1e-7)") << "\n"
@@ -223,11 +223,10 @@ std::string tracking_figure(const fs::path& root, const std::string& scene, cons
 
 }  // namespace
 
-std::string figures_section(const std::string& dir, const std::vector<CellResult>& cells) {
-  const fs::path root = dir;
+std::string figures_section(const fs::path& root, const fs::path& out, const std::vector<CellResult>& cells) {
   std::error_code ec;
-  fs::create_directories(root / "figures" / "data", ec);
-  if (ec) throw InputError(dir + "/figures: cannot create: " + ec.message());
+  fs::create_directories(out / "figures" / "data", ec);
+  if (ec) throw InputError((out / "figures").string() + ": cannot create: " + ec.message());
   std::vector<std::string> scenes;
   CellsByScene by_scene;
   for (const CellResult& c : cells) {
@@ -239,8 +238,8 @@ std::string figures_section(const std::string& dir, const std::vector<CellResult
   for (const std::string& scene : scenes) {
     const std::vector<const CellResult*>& in_scene = by_scene[scene];
     md << "### " << scene << "\n\n";
-    for (const std::string& name : {learning_figure(root, scene, in_scene), paths_figure(root, scene, in_scene),
-                                    tracking_figure(root, scene, in_scene)}) {
+    for (const std::string& name : {learning_figure(root, out, scene, in_scene), paths_figure(root, out, scene, in_scene),
+                                    tracking_figure(root, out, scene, in_scene)}) {
       if (!name.empty()) md << "![" << name << "](figures/" << name << ".png) ([SVG](figures/" << name << ".svg))\n\n";
     }
   }

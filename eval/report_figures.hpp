@@ -1,5 +1,6 @@
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -7,7 +8,7 @@
 
 namespace uavbench::report {
 
-// Draws the report's figures with gnuplot, as PNG and SVG in DIR/figures/
+// Draws the report's figures with gnuplot, as PNG and SVG in OUT/figures/
 // (each written to a temporary name and renamed), and returns the Markdown
 // that shows them:
 //  - learning curves: return per episode, mean over seeds, with the
@@ -15,6 +16,8 @@ namespace uavbench::report {
 //  - top views: obstacles, their reward margins, the landing square and each
 //    method's path (the paper's Figs. 5, 8, 9, 10);
 //  - tracking errors over time (the paper's Fig. 7).
-std::string figures_section(const std::string& dir, const std::vector<CellResult>& cells);
+// from the cells of the suite in `root`,
+std::string figures_section(const std::filesystem::path& root, const std::filesystem::path& out,
+                            const std::vector<CellResult>& cells);
 
 }  // namespace uavbench::report

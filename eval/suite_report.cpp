@@ -8,8 +8,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "paper_reference.hpp"
 #include "report_figures.hpp"
 #include "report_statistics.hpp"
+#include "uavbench/env/csv_table.hpp"
 #include "uavbench/env/error.hpp"
 #include "uavbench/env/io.hpp"
 
@@ -119,12 +121,13 @@ std::string comparison_section(const Grouping& g, std::string* csv) {
 }
 
 // The paper's learning results: Table III (learning time) and the counts
-// of successful training episodes, plus the stability of the final policy.
+// of successful training episodes, plus the stability of the final policy,
+// each beside the paper's figure where the paper has one.
 std::string learning_section(const Grouping& g, std::string* csv) {
   std::ostringstream md;
   *csv = "scene,method,seeds,episodes,training_successes_mean,training_successes_std,learning_time_min_mean,"
          "learning_time_min_std,final_return_mean,final_return_std,final_successes,last10_landed_mean,"
-         "first_landing_episode_mean\n";
+         "first_landing_episode_mean,paper_training_successes,paper_learning_time_min,paper_final_return\n";
   bool any = false;
   std::ostringstream tables;
   for (const std::string& scene : g.scenes) {
@@ -145,18 +148,28 @@ std::string learning_section(const Grouping& g, std::string* csv) {
       }));
       const int final_successes = count(c, [](const CellResult& r) { return r.success; });
       const int episodes = c.front()->training_episodes;
-      rows.push_back({method, std::to_string(episodes), plus_minus(successes, 1), plus_minus(minutes, 2),
-                      plus_minus(ret, 3), fraction(final_successes, c.size()), plus_minus(last10, 1),
+      // The paper's counts are out of 2000 episodes: beside a shorter run they would mislead.
+      const auto paper = episodes == 2000 ? report::paper_learning_result(c.front()->name, scene) : std::nullopt;
+      const bool paper_return = paper && paper->final_return;
+      rows.push_back({method, std::to_string(episodes), plus_minus(successes, 1),
+                      paper ? std::to_string(paper->training_successes) : "–", plus_minus(minutes, 2),
+                      paper ? fixed(paper->learning_time_h * 60, 0) : "–", plus_minus(ret, 3),
+                      paper_return ? "≈ " + fixed(*paper->final_return, 0) : "–", fraction(final_successes, c.size()),
+                      plus_minus(last10, 1),
                       first.n ? plus_minus(first, 0) + " (" + std::to_string(first.n) + " seeds)" : "never"});
       *csv += scene + "," + method + "," + std::to_string(c.size()) + "," + std::to_string(episodes) + "," +
               csv_number(successes.mean) + "," + csv_number(successes.std) + "," + csv_number(minutes.mean) + "," +
               csv_number(minutes.std) + "," + csv_number(ret.mean) + "," + csv_number(ret.std) + "," +
-              std::to_string(final_successes) + "," + csv_number(last10.mean) + "," + csv_number(first.mean) + "\n";
+              std::to_string(final_successes) + "," + csv_number(last10.mean) + "," + csv_number(first.mean) + "," +
+              (paper ? std::to_string(paper->training_successes) : "") + "," +
+              (paper ? csv_number(paper->learning_time_h * 60) : "") + "," +
+              (paper_return ? csv_number(*paper->final_return) : "") + "\n";
     }
     if (rows.empty()) continue;
     tables << "### " << scene << "\n\n"
-           << markdown_table({"learner", "episodes", "successful training episodes", "learning time [min]",
-                              "final return", "final success", "last 10 evals landed", "first landing (episode)"},
+           << markdown_table({"learner", "episodes", "successful training episodes", "paper", "learning time [min]",
+                              "paper [min]", "final return", "paper", "final success", "last 10 evals landed",
+                              "first landing (episode)"},
                              rows)
            << "\n";
   }
@@ -164,9 +177,34 @@ std::string learning_section(const Grouping& g, std::string* csv) {
   md << "## Learning\n\n"
         "The paper's Table III (learning time) and its counts of successful training episodes; the final return "
         "and success are the deterministic policy's path replayed; \"last 10 evals landed\" counts how many of the "
-        "last ten periodic deterministic evaluations landed (stability). Mean ± std over seeds.\n\n"
+        "last ten periodic deterministic evaluations landed (stability). Mean ± std over seeds. The \"paper\" "
+        "columns are the SACHER paper's single runs (Section IV, Table III) where it has the agent and scene; its "
+        "learning times are on its own hardware. Every training episode is in `tables/curves.csv`.\n\n"
      << tables.str();
   return md.str();
+}
+
+// Every learner's training curve in one long table, for plotting elsewhere.
+std::string curves_csv(const fs::path& root, const Grouping& g) {
+  std::string csv = "scene,method,seed,episode,steps,return,success,collided,wall_s\n";
+  for (const std::string& scene : g.scenes) {
+    for (const std::string& method : g.methods) {
+      auto it = g.cells.find({scene, method});
+      if (it == g.cells.end() || it->second.front()->kind != "learner") continue;
+      for (const CellResult* c : it->second) {
+        const fs::path file = root / c->dir / "train" / "curve.csv";
+        if (!fs::exists(file)) continue;
+        const CsvTable curve = CsvTable::read(file.string());
+        const std::string prefix = scene + "," + method + "," + std::to_string(c->seed) + ",";
+        for (std::size_t i = 0; i < curve.rows(); ++i) {
+          csv += prefix + csv_number(curve.number(i, "episode")) + "," + csv_number(curve.number(i, "steps")) + "," +
+                 csv_number(curve.number(i, "return")) + "," + csv_number(curve.number(i, "success")) + "," +
+                 csv_number(curve.number(i, "collided")) + "," + csv_number(curve.number(i, "wall_s")) + "\n";
+        }
+      }
+    }
+  }
+  return csv;
 }
 
 std::string tracking_section(const Grouping& g, std::string* csv) {
@@ -199,19 +237,58 @@ std::string tracking_section(const Grouping& g, std::string* csv) {
 
 }  // namespace
 
-std::string write_suite_report(const std::string& dir) {
-  const std::vector<CellResult> results = read_suite_results(dir);
-  const fs::path root = dir;
+namespace {
+
+// Keeps the cells whose scene and method are listed (an empty list keeps
+// all); a listed name that no cell has is a typo, not an empty table.
+std::vector<CellResult> select_cells(std::vector<CellResult> results, const ReportRequest& request) {
+  auto check = [&](const std::vector<std::string>& wanted, const char* option, auto field) {
+    for (const std::string& name : wanted) {
+      if (std::none_of(results.begin(), results.end(), [&](const CellResult& r) { return field(r) == name; })) {
+        throw InputError(std::string(option) + ": no finished cell of '" + name + "' in " + request.dir);
+      }
+    }
+  };
+  auto scene = [](const CellResult& r) { return r.scene; };
+  auto method = [](const CellResult& r) { return r.method; };
+  check(request.scenes, "--scenes", scene);
+  check(request.methods, "--methods", method);
+  auto listed = [](const std::vector<std::string>& names, const std::string& name) {
+    return names.empty() || std::find(names.begin(), names.end(), name) != names.end();
+  };
+  std::erase_if(results, [&](const CellResult& r) {
+    return !listed(request.scenes, r.scene) || !listed(request.methods, r.method);
+  });
+  return results;
+}
+
+}  // namespace
+
+std::string write_suite_report(const std::string& dir) { return write_suite_report(ReportRequest{dir, "", {}, {}}); }
+
+std::string write_suite_report(const ReportRequest& request) {
+  const fs::path root = request.dir;
+  const fs::path out = request.out.empty() ? root : fs::path(request.out);
+  const std::vector<CellResult> results = select_cells(read_suite_results(request.dir), request);
   std::error_code ec;
-  fs::create_directories(root / "tables", ec);
-  fs::create_directories(root / "figures", ec);
-  if (ec) throw InputError(dir + ": cannot create tables/ and figures/: " + ec.message());
+  fs::create_directories(out / "tables", ec);
+  fs::create_directories(out / "figures", ec);
+  if (ec) throw InputError(out.string() + ": cannot create tables/ and figures/: " + ec.message());
   const Grouping g = group(results);
 
   std::ostringstream md;
-  md << "# Suite report: " << fs::absolute(root).filename().string() << "\n\n";
-  md << "Made by `uavbench report " << dir << "` from " << results.size() << " finished cells";
-  if (fs::exists(root / "suite.yaml")) md << " of the suite in `suite.yaml`";
+  md << "# Suite report: " << fs::absolute(root).lexically_normal().filename().string() << "\n\n";
+  md << "Made by `uavbench report " << request.dir;
+  if (!request.out.empty()) md << " --out " << request.out;
+  auto join = [](const std::vector<std::string>& names) {
+    std::string joined;
+    for (const std::string& n : names) joined += (joined.empty() ? "" : ",") + n;
+    return joined;
+  };
+  if (!request.scenes.empty()) md << " --scenes " << join(request.scenes);
+  if (!request.methods.empty()) md << " --methods " << join(request.methods);
+  md << "` from " << results.size() << " finished cells";
+  if (fs::exists(root / "suite.yaml")) md << " of the suite in `" << (root / "suite.yaml").string() << "`";
   md << ". Tables are also in `tables/` as CSV.\n\n";
   if (fs::exists(root / "suite.json")) {
     // Provenance: which build of which commit ran each session of the suite.
@@ -230,13 +307,14 @@ std::string write_suite_report(const std::string& dir) {
   std::string comparison_csv, learning_csv, tracking_csv;
   md << comparison_section(g, &comparison_csv);
   md << learning_section(g, &learning_csv);
-  md << report::figures_section(dir, results);
+  md << report::figures_section(root, out, results);
   md << tracking_section(g, &tracking_csv);
 
-  write_file_atomically((root / "tables" / "comparison.csv").string(), comparison_csv);
-  write_file_atomically((root / "tables" / "learning.csv").string(), learning_csv);
-  write_file_atomically((root / "tables" / "cells.csv").string(), tracking_csv);
-  const std::string report_file = (root / "report.md").string();
+  write_file_atomically((out / "tables" / "comparison.csv").string(), comparison_csv);
+  write_file_atomically((out / "tables" / "learning.csv").string(), learning_csv);
+  write_file_atomically((out / "tables" / "curves.csv").string(), curves_csv(root, g));
+  write_file_atomically((out / "tables" / "cells.csv").string(), tracking_csv);
+  const std::string report_file = (out / "report.md").string();
   write_file_atomically(report_file, md.str());
   return report_file;
 }

@@ -1,4 +1,5 @@
-// `uavbench suite FILE.yaml --out DIR [--jobs N] [--resume]` and `uavbench report DIR`.
+// `uavbench suite FILE.yaml --out DIR [--jobs N] [--resume]` and
+// `uavbench report DIR [--out OUT] [--scenes a,b] [--methods a,b]`.
 #include <filesystem>
 #include <iostream>
 
@@ -22,7 +23,7 @@ struct SuiteOptions {
 };
 
 struct ReportOptions {
-  std::string dir;
+  ReportRequest request;
 };
 
 int run_suite_command(const SuiteOptions& options) {
@@ -53,7 +54,7 @@ int run_suite_command(const SuiteOptions& options) {
 }
 
 int run_report_command(const ReportOptions& options) {
-  std::cout << write_suite_report(options.dir) << "\n";
+  std::cout << write_suite_report(options.request) << "\n";
   return 0;
 }
 
@@ -78,7 +79,11 @@ void add_report_command(CLI::App& app, Action& action) {
   auto options = std::make_shared<ReportOptions>();
   CLI::App* command =
       app.add_subcommand("report", "Write DIR/report.md, DIR/tables/*.csv and DIR/figures/ from a suite's cells");
-  command->add_option("DIR", options->dir, "A suite output directory")->required();
+  command->add_option("DIR", options->request.dir, "A suite output directory")->required();
+  command->add_option("--out", options->request.out, "Write the report here instead of DIR (a report on part of a suite)");
+  command->add_option("--scenes", options->request.scenes, "Only these scenes (comma-separated)")->delimiter(',');
+  command->add_option("--methods", options->request.methods, "Only these methods, by suite label (comma-separated)")
+      ->delimiter(',');
   command->callback([&action, options] { action = [options] { return run_report_command(*options); }; });
 }
 

@@ -48,12 +48,14 @@ CliRun* SmokeSuiteTest::first_run_ = nullptr;
 void expect_every_cell_finished_with_its_outputs(const std::string& out_, const CliRun& first_run);
 void expect_report_with_every_table_and_figure(const std::string& out_);
 void expect_resume_recomputes_nothing(const std::string& out_);
+void expect_a_report_on_part_of_the_suite(const std::string& out_);
 
 TEST_F(SmokeSuiteTest, RunsEndToEndWithEveryOutputAndResumes) {
   ASSERT_EQ(first_run_->exit_code, 0) << first_run_->err;
   expect_every_cell_finished_with_its_outputs(out_, *first_run_);
   expect_report_with_every_table_and_figure(out_);
   expect_resume_recomputes_nothing(out_);
+  expect_a_report_on_part_of_the_suite(out_);
 }
 
 void expect_every_cell_finished_with_its_outputs(const std::string& out_, const CliRun& first_run) {
@@ -90,6 +92,7 @@ void expect_report_with_every_table_and_figure(const std::string& out_) {
   EXPECT_EQ(comparison.rows(), 5u * 4u);  // methods x scenes
   EXPECT_EQ(CsvTable::read(out_ + "/tables/learning.csv").rows(), 3u * 4u);
   EXPECT_EQ(CsvTable::read(out_ + "/tables/cells.csv").rows(), 20u);
+  EXPECT_EQ(CsvTable::read(out_ + "/tables/curves.csv").rows(), 3u * 4u * 6u);  // learners x scenes x episodes
   for (const char* scene : {"env1", "env2", "env2a", "env2b"}) {
     for (const char* kind : {"learning_", "paths_", "tracking_"}) {
       for (const char* extension : {".png", ".svg"}) {
@@ -170,6 +173,26 @@ learners:
   EXPECT_EQ(record["resumed_training"], true);
   EXPECT_EQ(read_file((cell / "train" / "curve.csv").string()), curve_before);  // nothing trained twice
   EXPECT_TRUE(fs::exists(cell / "eval" / "summary.json"));
+}
+
+// How results/learning/ is made from the paper suite: a subset, elsewhere.
+void expect_a_report_on_part_of_the_suite(const std::string& out_) {
+  const std::string part = out_ + "-part";
+  const CliRun r = run_cli("report " + out_ + " --out " + part + " --scenes env1,env2 --methods sac,sacher");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string report = read_file(part + "/report.md");
+  EXPECT_NE(report.find("### env2\n"), std::string::npos);
+  EXPECT_EQ(report.find("### env2b"), std::string::npos);
+  EXPECT_EQ(report.find("| ddpg |"), std::string::npos);
+  EXPECT_EQ(CsvTable::read(part + "/tables/learning.csv").rows(), 2u * 2u);
+  EXPECT_EQ(CsvTable::read(part + "/tables/curves.csv").rows(), 2u * 2u * 6u);
+  EXPECT_TRUE(fs::exists(part + "/figures/learning_env2.png"));
+  EXPECT_FALSE(fs::exists(part + "/figures/learning_env2b.png"));
+
+  const CliRun typo = run_cli("report " + out_ + " --out " + out_ + "-typo --methods sachr");
+  EXPECT_EQ(typo.exit_code, 2);
+  EXPECT_NE(typo.err.find("'sachr'"), std::string::npos) << typo.err;
+  EXPECT_FALSE(fs::exists(out_ + "-typo"));
 }
 
 }  // namespace
