@@ -5,52 +5,26 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <random>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/cli_run.hpp"
 #include "uavbench/env/io.hpp"
 #include "uavbench/eval/tracking_csv.hpp"
 
 namespace uavbench::eval {
 namespace {
 
-// A fresh directory under the system's temporary directory, removed after.
-class TempDir {
- public:
-  TempDir() {
-    std::random_device seed;
-    path_ = std::filesystem::temp_directory_path() / ("uavbench-eval-test-" + std::to_string(seed()));
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
-
-struct CliRun {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
-
-CliRun run_cli(const TempDir& dir, const std::string& arguments) {
-  const char* cli = std::getenv("UAVBENCH_CLI");
-  const std::string program = cli ? cli : UAVBENCH_BINARY_DIR "/uavbench";
-  const std::string command =
-      program + " " + arguments + " > " + dir.file("stdout") + " 2> " + dir.file("stderr") + " < /dev/null";
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(dir.file("stdout")), read_file(dir.file("stderr"))};
-}
+using testing::CliRun;
+using testing::run_cli;
+using testing::TempDir;
 
 TEST(EvalCommandTest, ZeroTorqueEnv1PathGivesSummaryAndTrackingFiles) {
   // The integration check of the issue: env1's straight diagonal, 141 steps.
   TempDir dir;
-  ASSERT_EQ(run_cli(dir, "rollout --scene env1 --out " + dir.file("traj.csv")).exit_code, 0);
-  const CliRun r = run_cli(dir, "eval --path " + dir.file("traj.csv") + " --scene env1 --out " + dir.file("eval"));
+  ASSERT_EQ(run_cli("rollout --scene env1 --out " + dir.file("traj.csv")).exit_code, 0);
+  const CliRun r = run_cli("eval --path " + dir.file("traj.csv") + " --scene env1 --out " + dir.file("eval"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto summary = nlohmann::json::parse(read_file(dir.file("eval/summary.json")));
   for (const char* key : {"return", "success", "collided", "min_clearance", "track_rms_pos", "track_max_pos",
@@ -75,8 +49,8 @@ TEST(EvalCommandTest, ZeroTorqueEnv1PathGivesSummaryAndTrackingFiles) {
 
 TEST(EvalCommandTest, CollidingEnv2PathIsReportedForPathAndVehicle) {
   TempDir dir;
-  ASSERT_EQ(run_cli(dir, "rollout --scene env2 --out " + dir.file("traj.csv")).exit_code, 0);
-  const CliRun r = run_cli(dir, "eval --path " + dir.file("traj.csv") + " --scene env2 --out " + dir.file("eval"));
+  ASSERT_EQ(run_cli("rollout --scene env2 --out " + dir.file("traj.csv")).exit_code, 0);
+  const CliRun r = run_cli("eval --path " + dir.file("traj.csv") + " --scene env2 --out " + dir.file("eval"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto summary = nlohmann::json::parse(read_file(dir.file("eval/summary.json")));
   EXPECT_EQ(summary["collided"], true);
@@ -89,11 +63,11 @@ TEST(EvalCommandTest, PolicyIsFlownLikeItsTrainingRunsFinalPath) {
   // A two-episode training run: `eval --policy DIR` flies policy.bin from
   // the scene's start, which is the run's own final path.csv.
   TempDir dir;
-  const CliRun train = run_cli(dir, "train --agent sacher --scene env1 --episodes 2 --seed 3 --quiet --out " + dir.file("run"));
+  const CliRun train = run_cli("train --agent sacher --scene env1 --episodes 2 --seed 3 --quiet --out " + dir.file("run"));
   ASSERT_EQ(train.exit_code, 0) << train.err;
-  const CliRun by_policy = run_cli(dir, "eval --policy " + dir.file("run") + " --scene env1 --out " + dir.file("a"));
+  const CliRun by_policy = run_cli("eval --policy " + dir.file("run") + " --scene env1 --out " + dir.file("a"));
   ASSERT_EQ(by_policy.exit_code, 0) << by_policy.err;
-  const CliRun by_path = run_cli(dir, "eval --path " + dir.file("run/path.csv") + " --scene env1 --out " + dir.file("b"));
+  const CliRun by_path = run_cli("eval --path " + dir.file("run/path.csv") + " --scene env1 --out " + dir.file("b"));
   ASSERT_EQ(by_path.exit_code, 0) << by_path.err;
   const auto a = nlohmann::json::parse(read_file(dir.file("a/summary.json")));
   const auto b = nlohmann::json::parse(read_file(dir.file("b/summary.json")));
@@ -106,8 +80,8 @@ TEST(EvalCommandTest, PolicyIsFlownLikeItsTrainingRunsFinalPath) {
 TEST(EvalCommandTest, TrackingFigureScriptWritesPngAndSvg) {
   if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
   TempDir dir;
-  ASSERT_EQ(run_cli(dir, "rollout --scene env1 --out " + dir.file("traj.csv")).exit_code, 0);
-  ASSERT_EQ(run_cli(dir, "eval --path " + dir.file("traj.csv") + " --scene env1 --out " + dir.file("eval")).exit_code, 0);
+  ASSERT_EQ(run_cli("rollout --scene env1 --out " + dir.file("traj.csv")).exit_code, 0);
+  ASSERT_EQ(run_cli("eval --path " + dir.file("traj.csv") + " --scene env1 --out " + dir.file("eval")).exit_code, 0);
   const std::string script = UAVBENCH_SOURCE_DIR "/eval/tracking_figure.sh";
   const int status = std::system((script + " " + dir.file("eval") + " " + dir.file("fig7") + " > /dev/null").c_str());
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
@@ -121,7 +95,7 @@ TEST(EvalCommandTest, TrackingFigureScriptWritesPngAndSvg) {
 TEST(EvalCommandTest, BadInputIsOneLineError) {
   TempDir dir;
   std::ofstream(dir.file("bad.yaml")) << "hexarotor: {mass: -2}\n";
-  ASSERT_EQ(run_cli(dir, "rollout --scene env1 --out " + dir.file("traj.csv")).exit_code, 0);
+  ASSERT_EQ(run_cli("rollout --scene env1 --out " + dir.file("traj.csv")).exit_code, 0);
   struct Case {
     std::string arguments, expected;
   };
@@ -135,7 +109,7 @@ TEST(EvalCommandTest, BadInputIsOneLineError) {
       {"eval --policy " + dir.file("no-run") + " --scene env1 --out " + dir.file("o"), "policy.bin"},
   };
   for (const Case& c : cases) {
-    const CliRun r = run_cli(dir, c.arguments);
+    const CliRun r = run_cli(c.arguments);
     EXPECT_NE(r.exit_code, 0) << c.arguments;
     EXPECT_EQ(r.out, "") << c.arguments;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.arguments << ": " << r.err;

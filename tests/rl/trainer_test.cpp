@@ -1,6 +1,5 @@
 #include "uavbench/rl/trainer.hpp"
 
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +13,7 @@
 #include "uavbench/env/path.hpp"
 #include "uavbench/env/replay.hpp"
 #include "uavbench/env/scene_file.hpp"
+#include "support/cli_run.hpp"
 #include "uavbench/rl/checkpoint.hpp"
 
 namespace uavbench::rl {
@@ -164,22 +164,8 @@ TEST_F(TrainerTest, BestPolicyIsTheBestEvaluated) {
 
 // --- The command line ------------------------------------------------------
 
-struct CliResult {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
-
-CliResult run_cli(const std::string& arguments) {
-  const char* cli = std::getenv("UAVBENCH_CLI");
-  std::string command = std::string(cli ? cli : "") + " " + arguments + " 2>&1";
-  CliResult result{-1, ""};
-  FILE* pipe = popen(command.c_str(), "r");
-  char buffer[4096];
-  while (pipe && fgets(buffer, sizeof buffer, pipe)) result.output += buffer;
-  const int status = pipe ? pclose(pipe) : -1;
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
+using testing::CliRun;
+using testing::run_cli;
 
 class TrainCommandTest : public ::testing::Test {
  protected:
@@ -196,20 +182,21 @@ TEST_F(TrainCommandTest, BadInputGivesOneErrorLineAndNonZeroExit) {
         std::string("train --agent sac --scene env1 --episodes 1 --seed 1 --out /tmp/uavbench_x --set gamma=2"),
         std::string("train --agent sac --scene env1 --episodes 1 --seed 1 --out /tmp/uavbench_x --set gamma"),
         std::string("train --resume /nonexistent/run")}) {
-    const CliResult r = run_cli(arguments);
+    const CliRun r = run_cli(arguments);
     EXPECT_NE(r.exit_code, 0) << arguments;
-    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << arguments << "\n" << r.output;
-    EXPECT_EQ(r.output.rfind("uavbench: error: ", 0), 0u) << r.output;
+    EXPECT_TRUE(r.out.empty()) << arguments << "\n" << r.out;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << arguments << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind("uavbench: error: ", 0), 0u) << r.err;
   }
   EXPECT_FALSE(std::filesystem::exists("/tmp/uavbench_x/run.json"));
 }
 
 TEST_F(TrainCommandTest, HelpListsTheContractFlags) {
-  const CliResult r = run_cli("train --help");
+  const CliRun r = run_cli("train --help");
   EXPECT_EQ(r.exit_code, 0);
   for (const char* flag : {"--agent", "--scene", "--episodes", "--seed", "--out", "--config", "--set", "--threads",
                            "--quiet", "--resume"}) {
-    EXPECT_NE(r.output.find(flag), std::string::npos) << flag;
+    EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
   }
 }
 

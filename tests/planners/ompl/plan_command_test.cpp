@@ -1,55 +1,27 @@
 // `uavbench plan`, `planners` and `plan-bench` as a user runs them.
-#include <sys/wait.h>
-
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "planner_test_util.hpp"
+#include "support/cli_run.hpp"
 
 namespace uavbench {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-};
+using testing::CliRun;
+using testing::run_cli;
 
-CliRun run_cli(const std::string& arguments) {
-  const char* cli = std::getenv("UAVBENCH_CLI");
-  if (cli == nullptr) return {};
-  const fs::path out = fs::temp_directory_path() / ("uavbench_plan_cli_" + std::to_string(::getpid()) + ".txt");
-  const std::string command = std::string(cli) + " " + arguments + " > " + out.string() + " 2>/dev/null";
-  const int status = std::system(command.c_str());
-  std::ifstream in(out);
-  std::stringstream text;
-  text << in.rdbuf();
-  fs::remove(out);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
-}
-
-std::string read(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+std::string read(const fs::path& file) { return read_file(file.string()); }
 
 class PlanCommandTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    if (std::getenv("UAVBENCH_CLI") == nullptr) GTEST_SKIP() << "UAVBENCH_CLI not set (run through ctest)";
-    dir_ = fs::temp_directory_path() / ("uavbench_plan_test_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  testing::TempDir tmp_;
+  fs::path dir_ = tmp_.path() / "out";  // made by the command under test
 };
 
 TEST_F(PlanCommandTest, PlanWritesPathAndRunJsonAndExitsZeroWhenItLands) {
