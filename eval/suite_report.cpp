@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -14,6 +15,7 @@
 #include "uavbench/env/csv_table.hpp"
 #include "uavbench/env/error.hpp"
 #include "uavbench/env/io.hpp"
+#include "uavbench/eval/suite.hpp"
 
 namespace uavbench {
 
@@ -239,20 +241,38 @@ std::string tracking_section(const Grouping& g, std::string* csv) {
 
 namespace {
 
+// The scenes and method labels a suite directory knows: those of its suite
+// file (so that a report can name what has not finished yet) and of its
+// finished cells (a copied suite file whose scene files were relative to
+// the original may not load).
+std::pair<std::set<std::string>, std::set<std::string>> known_names(const std::vector<CellResult>& results,
+                                                                    const fs::path& root) {
+  std::set<std::string> scenes, methods;
+  for (const CellResult& r : results) {
+    scenes.insert(r.scene);
+    methods.insert(r.method);
+  }
+  try {
+    const SuiteSpec spec = load_suite((root / "suite.yaml").string());
+    scenes.insert(spec.scenes.begin(), spec.scenes.end());
+    for (const SuiteMethod& m : spec.methods) methods.insert(m.label);
+  } catch (const InputError&) {
+  }
+  return {scenes, methods};
+}
+
 // Keeps the cells whose scene and method are listed (an empty list keeps
-// all); a listed name that no cell has is a typo, not an empty table.
+// all); a listed name that the suite does not have is a typo, not an empty
+// table.
 std::vector<CellResult> select_cells(std::vector<CellResult> results, const ReportRequest& request) {
-  auto check = [&](const std::vector<std::string>& wanted, const char* option, auto field) {
+  const auto [scenes, methods] = known_names(results, request.dir);
+  auto check = [&](const std::vector<std::string>& wanted, const std::set<std::string>& known, const char* option) {
     for (const std::string& name : wanted) {
-      if (std::none_of(results.begin(), results.end(), [&](const CellResult& r) { return field(r) == name; })) {
-        throw InputError(std::string(option) + ": no finished cell of '" + name + "' in " + request.dir);
-      }
+      if (!known.count(name)) throw InputError(std::string(option) + ": the suite in " + request.dir + " has no '" + name + "'");
     }
   };
-  auto scene = [](const CellResult& r) { return r.scene; };
-  auto method = [](const CellResult& r) { return r.method; };
-  check(request.scenes, "--scenes", scene);
-  check(request.methods, "--methods", method);
+  check(request.scenes, scenes, "--scenes");
+  check(request.methods, methods, "--methods");
   auto listed = [](const std::vector<std::string>& names, const std::string& name) {
     return names.empty() || std::find(names.begin(), names.end(), name) != names.end();
   };
