@@ -1,5 +1,7 @@
 #include "report_figures.hpp"
 
+#include "report_statistics.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -7,6 +9,7 @@
 #include <map>
 #include <sstream>
 
+#include "report_statistics.hpp"
 #include "uavbench/env/csv_table.hpp"
 #include "uavbench/env/error.hpp"
 #include "uavbench/env/io.hpp"
@@ -110,7 +113,7 @@ std::string learning_figure(const fs::path& root, const fs::path& out, const std
     all_means.insert(all_means.end(), means.begin(), means.end());
     const fs::path file = figures / "data" / ("learning_" + scene + "_" + learners[m] + ".dat");
     write_file_atomically(file.string(), data.str());
-    plot << "set title " << quoted(learners[m] + " (" + std::to_string(seeds.size()) + " seeds)") << "\n"
+    plot << "set title " << quoted(learners[m] + " (" + count_of(seeds.size(), "seed") + ")") << "\n"
          << (m == 0 ? "set ylabel 'return'\n" : "unset ylabel\n");
     if (m == 0) {
       // One shared scale; the worst episodes (hundreds of obstacle hits)

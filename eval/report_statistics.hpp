@@ -44,6 +44,11 @@ inline std::string fixed(double value, int decimals) {
 }
 
 // "mean ± std" (just "mean" for a single seed), "–" when nothing was measured.
+// "1 seed", "3 seeds".
+inline std::string count_of(std::size_t n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
 inline std::string plus_minus(const Summary& s, int decimals) {
   if (s.n == 0) return "–";
   if (s.n == 1 || std::isinf(s.mean)) return fixed(s.mean, decimals);

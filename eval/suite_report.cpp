@@ -158,7 +158,7 @@ std::string learning_section(const Grouping& g, std::string* csv) {
                       paper ? fixed(paper->learning_time_h * 60, 0) : "–", plus_minus(ret, 3),
                       paper_return ? "≈ " + fixed(*paper->final_return, 0) : "–", fraction(final_successes, c.size()),
                       plus_minus(last10, 1),
-                      first.n ? plus_minus(first, 0) + " (" + std::to_string(first.n) + " seeds)" : "never"});
+                      first.n ? plus_minus(first, 0) + " (" + report::count_of(first.n, "seed") + ")" : "never"});
       *csv += scene + "," + method + "," + std::to_string(c.size()) + "," + std::to_string(episodes) + "," +
               csv_number(successes.mean) + "," + csv_number(successes.std) + "," + csv_number(minutes.mean) + "," +
               csv_number(minutes.std) + "," + csv_number(ret.mean) + "," + csv_number(ret.std) + "," +
