@@ -1,7 +1,5 @@
 #include "report_figures.hpp"
 
-#include "report_statistics.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
