@@ -1,6 +1,7 @@
 #include "uavbench/eval/suite_report.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -209,10 +210,39 @@ std::string curves_csv(const fs::path& root, const Grouping& g) {
   return csv;
 }
 
+// The bar for "negligible" tracking errors (the paper's Fig. 7).
+constexpr double kTrackedRmsPosition = 0.05;  // m
+constexpr double kTrackedRmsYaw = 0.05;       // rad
+
+// Whether the hexarotor flew the path, and if not, why: the first thing a
+// reader of a bad tracking number wants to know.
+std::string tracking_verdict(const CellResult& r) {
+  if (r.status == "no_path") return "no path";
+  if (!r.evaluated || std::isnan(r.track_rms_pos)) return "not tracked";
+  std::vector<std::string> reasons;
+  if (r.track_lost) reasons.push_back("lost");
+  if (r.collided) {
+    reasons.push_back("path hits an obstacle");
+  } else if (r.track_reference_collided) {
+    // Collision-free at its samples, but the smooth curve through them cuts a corner of an obstacle.
+    reasons.push_back("path clips an obstacle between its samples");
+  } else if (r.track_collided) {
+    reasons.push_back("vehicle strays into an obstacle");
+  }
+  if (r.tilt_limited_fraction > 0.01) reasons.push_back("tilt limit " + fixed(100 * r.tilt_limited_fraction, 0) + "% of ticks");
+  if (r.saturated_fraction > 0.01) reasons.push_back("rotors saturated " + fixed(100 * r.saturated_fraction, 0) + "% of ticks");
+  if (r.track_rms_pos > kTrackedRmsPosition) reasons.push_back("RMS position > 5 cm");
+  if (r.track_rms_yaw > kTrackedRmsYaw) reasons.push_back("RMS yaw > 0.05 rad");
+  if (reasons.empty()) return "tracked";
+  std::string joined;
+  for (const std::string& reason : reasons) joined += (joined.empty() ? "" : "; ") + reason;
+  return joined;
+}
+
 std::string tracking_section(const Grouping& g, std::string* csv) {
   std::ostringstream md;
   *csv = "scene,method,seed,success,return,track_rms_pos,track_max_pos,track_rms_yaw,track_max_yaw,"
-         "saturated_fraction,track_collided\n";
+         "saturated_fraction,tilt_limited_fraction,track_collided,reference_collided,lost,verdict\n";
   std::vector<std::vector<std::string>> rows;
   for (const std::string& scene : g.scenes) {
     for (const std::string& method : g.methods) {
@@ -221,17 +251,24 @@ std::string tracking_section(const Grouping& g, std::string* csv) {
       for (const CellResult* r : it->second) {
         rows.push_back({scene, method, std::to_string(r->seed), r->success ? "yes" : "no", fixed(r->total_return, 3),
                         fixed(r->track_rms_pos * 100, 2), fixed(r->track_max_pos * 100, 2), fixed(r->track_rms_yaw, 4),
-                        fixed(r->track_max_yaw, 4), fixed(r->saturated_fraction, 3), r->track_collided ? "yes" : "no"});
+                        fixed(r->track_max_yaw, 4), fixed(r->saturated_fraction, 3), r->track_collided ? "yes" : "no",
+                        tracking_verdict(*r)});
         *csv += scene + "," + method + "," + std::to_string(r->seed) + "," + (r->success ? "1" : "0") + "," +
                 csv_number(r->total_return) + "," + csv_number(r->track_rms_pos) + "," + csv_number(r->track_max_pos) +
                 "," + csv_number(r->track_rms_yaw) + "," + csv_number(r->track_max_yaw) + "," +
-                csv_number(r->saturated_fraction) + "," + (r->track_collided ? "1" : "0") + "\n";
+                csv_number(r->saturated_fraction) + "," + csv_number(r->tilt_limited_fraction) + "," +
+                (r->track_collided ? "1" : "0") + "," + (r->track_reference_collided ? "1" : "0") + "," +
+                (r->track_lost ? "1" : "0") + "," + tracking_verdict(*r) + "\n";
       }
     }
   }
   md << "## Tracking, cell by cell\n\n"
+        "The tilted hexarotor under backstepping control flying each cell's path. \"tracked\" means no collision, "
+        "RMS errors within 5 cm and 0.05 rad (the bar for the paper's \"negligible\" errors of Fig. 7) and neither "
+        "the tilt limit nor the rotor limits active on more than 1% of the control ticks; otherwise the verdict says "
+        "what went wrong. A path that itself runs through an obstacle is not the vehicle's fault.\n\n"
      << markdown_table({"scene", "method", "seed", "success", "return", "RMS pos [cm]", "max pos [cm]",
-                        "RMS yaw [rad]", "max yaw [rad]", "saturated", "tracked collision"},
+                        "RMS yaw [rad]", "max yaw [rad]", "saturated", "tracked collision", "verdict"},
                        rows)
      << "\n";
   return md.str();

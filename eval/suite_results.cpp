@@ -89,7 +89,10 @@ std::vector<CellResult> read_suite_results(const std::string& dir) {
       r.track_rms_yaw = json_number(s, "track_rms_yaw");
       r.track_max_yaw = json_number(s, "track_max_yaw");
       r.saturated_fraction = json_number(s, "track_saturated_fraction");
+      r.tilt_limited_fraction = json_number(s, "track_tilt_limited_fraction");
       r.track_collided = s.value("track_collided", false);
+      r.track_reference_collided = s.value("track_reference_collided", false);
+      r.track_lost = s.value("track_lost", false);
     }
     if (r.kind == "learner") read_training(cell_dir / "train", &r);
     if (r.kind == "planner" && fs::exists(cell_dir / "plan" / "run.json")) {

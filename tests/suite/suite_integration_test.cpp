@@ -93,6 +93,11 @@ void expect_report_with_every_table_and_figure(const std::string& out_) {
   EXPECT_EQ(CsvTable::read(out_ + "/tables/learning.csv").rows(), 3u * 4u);
   EXPECT_EQ(CsvTable::read(out_ + "/tables/cells.csv").rows(), 20u);
   EXPECT_EQ(CsvTable::read(out_ + "/tables/curves.csv").rows(), 3u * 4u * 6u);  // learners x scenes x episodes
+  // NLopt's env1 path is the straight diagonal: the hexarotor flies it within the bar.
+  EXPECT_NE(report.find("| env1 | nlopt-slsqp | 1 | yes | -28.768 |"), std::string::npos);
+  const std::string env1_nlopt = report.substr(report.find("| env1 | nlopt-slsqp | 1 |"));
+  EXPECT_EQ(env1_nlopt.substr(0, env1_nlopt.find('\n')).rfind("| tracked |"),
+            env1_nlopt.find('\n') - std::string("| tracked |").size());
   for (const char* scene : {"env1", "env2", "env2a", "env2b"}) {
     for (const char* kind : {"learning_", "paths_", "tracking_"}) {
       for (const char* extension : {".png", ".svg"}) {

@@ -35,7 +35,10 @@ struct CellResult {
   double track_rms_yaw = kMissing;
   double track_max_yaw = kMissing;
   double saturated_fraction = kMissing;
+  double tilt_limited_fraction = kMissing;  // controller capped the commanded tilt
   bool track_collided = false;
+  bool track_reference_collided = false;  // the path itself runs through an obstacle
+  bool track_lost = false;                // error grew past the tracker's limit; tracking stopped
 
   // Learners (train/curve.csv, train/evals.csv).
   int training_episodes = 0;
