@@ -130,7 +130,8 @@ std::string learning_section(const Grouping& g, std::string* csv) {
   std::ostringstream md;
   *csv = "scene,method,seeds,episodes,training_successes_mean,training_successes_std,learning_time_min_mean,"
          "learning_time_min_std,final_return_mean,final_return_std,final_successes,last10_landed_mean,"
-         "first_landing_episode_mean,paper_training_successes,paper_learning_time_min,paper_final_return\n";
+         "first_landing_episode_mean,paper_training_successes,paper_learning_time_min,paper_final_return,"
+         "steps_per_s_mean\n";
   bool any = false;
   std::ostringstream tables;
   for (const std::string& scene : g.scenes) {
@@ -142,6 +143,7 @@ std::string learning_section(const Grouping& g, std::string* csv) {
       any = true;
       const auto successes = summarise(collect(c, [](const CellResult& r) { return double(r.training_successes); }));
       const auto minutes = summarise(collect(c, [](const CellResult& r) { return r.training_wall_s / 60.0; }));
+      const auto steps_per_s = summarise(collect(c, [](const CellResult& r) { return r.training_steps / r.training_wall_s; }));
       const auto ret = summarise(collect(c, [](const CellResult& r) { return r.total_return; }));
       const auto last10 = summarise(collect(c, [](const CellResult& r) {
         return r.evaluations ? double(r.last10_evaluations_landed) : CellResult::kMissing;
@@ -156,7 +158,8 @@ std::string learning_section(const Grouping& g, std::string* csv) {
       const bool paper_return = paper && paper->final_return;
       rows.push_back({method, std::to_string(episodes), plus_minus(successes, 1),
                       paper ? std::to_string(paper->training_successes) : "–", plus_minus(minutes, 2),
-                      paper ? fixed(paper->learning_time_h * 60, 0) : "–", plus_minus(ret, 3),
+                      paper ? fixed(paper->learning_time_h * 60, 0) : "–", plus_minus(steps_per_s, 0),
+                      plus_minus(ret, 3),
                       paper_return ? "≈ " + fixed(*paper->final_return, 0) : "–", fraction(final_successes, c.size()),
                       plus_minus(last10, 1),
                       first.n ? plus_minus(first, 0) + " (" + report::count_of(first.n, "seed") + ")" : "never"});
@@ -166,12 +169,12 @@ std::string learning_section(const Grouping& g, std::string* csv) {
               std::to_string(final_successes) + "," + csv_number(last10.mean) + "," + csv_number(first.mean) + "," +
               (paper ? std::to_string(paper->training_successes) : "") + "," +
               (paper ? csv_number(paper->learning_time_h * 60) : "") + "," +
-              (paper_return ? csv_number(*paper->final_return) : "") + "\n";
+              (paper_return ? csv_number(*paper->final_return) : "") + "," + csv_number(steps_per_s.mean) + "\n";
     }
     if (rows.empty()) continue;
     tables << "### " << scene << "\n\n"
            << markdown_table({"learner", "episodes", "successful training episodes", "paper", "learning time [min]",
-                              "paper [min]", "final return", "paper", "final success", "last 10 evals landed",
+                              "paper [min]", "env steps/s", "final return", "paper", "final success", "last 10 evals landed",
                               "first landing (episode)"},
                              rows)
            << "\n";
@@ -182,7 +185,9 @@ std::string learning_section(const Grouping& g, std::string* csv) {
         "and success are the deterministic policy's path replayed; \"last 10 evals landed\" counts how many of the "
         "last ten periodic deterministic evaluations landed (stability). Mean ± std over seeds. The \"paper\" "
         "columns are the SACHER paper's single runs (Section IV, Table III) where it has the agent and scene; its "
-        "learning times are on its own hardware. Every training episode is in `tables/curves.csv`.\n\n"
+        "learning times are on its own hardware. \"env steps/s\" is the training throughput: environment steps, each "
+        "followed by one gradient update after the warm-up, per second of wall time. Every training episode is in "
+        "`tables/curves.csv`.\n\n"
      << tables.str();
   return md.str();
 }

@@ -36,6 +36,7 @@ void read_training(const fs::path& train, CellResult* r) {
     const CsvTable curve = CsvTable::read((train / "curve.csv").string());
     r->training_episodes = static_cast<int>(curve.rows());
     for (double s : curve.numbers("success")) r->training_successes += s != 0.0;
+    for (double n : curve.numbers("steps")) r->training_steps += n;
     if (curve.rows() > 0) r->training_wall_s = curve.number(curve.rows() - 1, "wall_s");
   }
   if (fs::exists(train / "evals.csv")) {

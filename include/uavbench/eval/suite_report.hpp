@@ -44,6 +44,7 @@ struct CellResult {
   int training_episodes = 0;
   int training_successes = 0;
   double training_wall_s = kMissing;
+  double training_steps = 0;  // environment steps, one gradient update each after the warm-up
   int evaluations = 0;
   int last10_evaluations_landed = 0;
   int first_landing_episode = -1;  // first deterministic evaluation that landed
