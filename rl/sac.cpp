@@ -20,7 +20,13 @@ Sac::Sac() {
   s.declare("target_entropy", &config_.target_entropy,
             "target entropy of the temperature loss (Table II: -dim(A) = -1); higher keeps exploring longer",
             -100.0, 100.0);
+  s.declare("policy_average_tau", &config_.policy_average_tau,
+            "not in the paper: > 0 makes the deterministic policy a Polyak average of the actor at this rate "
+            "(1e-4 averages over ~10^4 updates); 0 = the paper's SAC",
+            0.0, 1.0);
 }
+
+bool Sac::averages_policy() const { return config_.policy_average_tau > 0.0; }
 
 void Sac::DoSetup(const AgentContext& context) {
   const int obs = context.observation_size;
@@ -42,6 +48,7 @@ void Sac::DoSetup(const AgentContext& context) {
   nets_.q2.initialize(init_rng);
   nets_.q1_target = nets_.q1;  // Algorithm 1, line 2: theta_i_target <- theta_i
   nets_.q2_target = nets_.q2;
+  if (averages_policy()) nets_.actor_average = nets_.actor;
   nets_.log_alpha = Vector::Constant(1, static_cast<float>(std::log(config_.initial_alpha)));
   AdamConfig adam;
   adam.learning_rate = config_.learning_rate;
@@ -56,6 +63,7 @@ void Sac::DoSetup(const AgentContext& context) {
   scratch_.q1_target = MlpWorkspace(critic_spec, batch);
   scratch_.q2_target = MlpWorkspace(critic_spec, batch);
   scratch_.actor_single = MlpWorkspace(actor_spec, 1);
+  if (averages_policy()) scratch_.actor_average_single = MlpWorkspace(actor_spec, 1);
   scratch_.policy = SquashedGaussian(act, batch);
   scratch_.policy_single = SquashedGaussian(act, 1);
   scratch_.next_noise = Matrix::Zero(act, batch);
@@ -76,6 +84,13 @@ float Sac::alpha() const { return std::exp(nets_.log_alpha[0]); }
 void Sac::act(const float* observation, bool deterministic, float* action) {
   const int obs = context().observation_size;
   const int act = context().action_size;
+  if (deterministic && averages_policy()) {
+    scratch_.actor_average_single.input() = Eigen::Map<const Matrix>(observation, obs, 1);
+    nets_.actor_average.forward(scratch_.actor_average_single);
+    const Matrix& out = scratch_.actor_average_single.output();
+    for (int j = 0; j < act; ++j) action[j] = std::tanh(out(j, 0));  // a = tanh(mu_avg)
+    return;
+  }
   scratch_.actor_single.input() = Eigen::Map<const Matrix>(observation, obs, 1);
   nets_.actor.forward(scratch_.actor_single);
   const Matrix& out = scratch_.actor_single.output();
@@ -117,6 +132,11 @@ UpdateLosses Sac::update_with_noise(const Batch& batch, const Matrix& next_noise
   const float tau = static_cast<float>(config_.tau);
   nets_.q1_target.polyak_update(nets_.q1, tau);
   nets_.q2_target.polyak_update(nets_.q2, tau);
+
+  // 6. The averaged deterministic policy: the current actor's weights move
+  // by a few percent between evaluations, enough to flip a path that must hit a
+  // 0.4 m square 28 m away between landing and missing; their average does not.
+  if (averages_policy()) nets_.actor_average.polyak_update(nets_.actor, static_cast<float>(config_.policy_average_tau));
   return losses;
 }
 
@@ -243,6 +263,7 @@ void Sac::save_state(BinaryWriter& out) const {
   nets_.alpha_optimizer.save(out);
   save_generator(out, noise_rng_);
   save_distribution(out, normal_);
+  if (averages_policy()) nets_.actor_average.save(out);  // after the rest: older checkpoints stay readable
 }
 
 void Sac::load_state(BinaryReader& in) {
@@ -258,6 +279,7 @@ void Sac::load_state(BinaryReader& in) {
   nets_.alpha_optimizer.load(in, "log_alpha");
   load_generator(in, &noise_rng_);
   load_distribution(in, &normal_);
+  if (averages_policy()) nets_.actor_average.load(in, "actor_average");
 }
 
 }  // namespace uavbench::rl

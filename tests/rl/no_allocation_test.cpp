@@ -10,6 +10,9 @@
 // its threads share, once per product (gemm_functor::initParallelSession ->
 // gemm_blocking_space::allocateA), which no caller can avoid.
 #include <random>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -37,9 +40,10 @@ Batch filled_batch(int size) {
 // Runs `update` twice with allocation forbidden; an Eigen allocation would
 // fail an eigen_assert and abort the test.
 template <typename AgentType>
-void expect_update_without_allocation() {
+void expect_update_without_allocation(const std::vector<std::pair<std::string, std::string>>& settings = {}) {
   Eigen::setNbThreads(1);
   AgentType agent;  // Table II sizes: 2 x 256, batch 256
+  for (const auto& [key, value] : settings) agent.settings().set(key, value);
   agent.setup({kObservation, kAction, 3});
   const Batch batch = filled_batch(agent.batch_size());
   agent.update(batch);  // warm: nothing is lazily sized on a first call either
@@ -55,6 +59,10 @@ void expect_update_without_allocation() {
 }
 
 TEST(NoAllocationTest, SacUpdateAllocatesNothing) { expect_update_without_allocation<Sac>(); }
+
+TEST(NoAllocationTest, SacWithAnAveragedPolicyAllocatesNothing) {
+  expect_update_without_allocation<Sac>({{"policy_average_tau", "0.001"}});
+}
 
 TEST(NoAllocationTest, DdpgUpdateAllocatesNothing) { expect_update_without_allocation<Ddpg>(); }
 

@@ -20,6 +20,10 @@ struct SacConfig {
   int batch_size = 256;
   double initial_alpha = 1.0;   // SB3's and CleanRL's start (log alpha = 0)
   double target_entropy = -1.0; // -dim(A) for the one yaw torque
+  // Not in the paper: when > 0, the deterministic policy (evaluations and
+  // the saved policy) is a Polyak average of the actor's weights with this
+  // rate, while exploration keeps the current actor. 0 = the paper's SAC.
+  double policy_average_tau = 0.0;
 };
 
 // Soft actor-critic (Haarnoja et al. 2018; paper, Section II-A) with twin
@@ -33,6 +37,7 @@ struct SacConfig {
 //   3. actor loss      J_pi = mean (alpha log pi(a~|s) - min_i Q_i(s, a~)),  a~ ~ pi(.|s)   (eq. loss2)
 //   4. temperature     J(alpha) = mean (-alpha (log pi(a~|s) + H_target))      (Section II-C)
 //   5. Polyak          theta_i_target <- tau theta_i + (1 - tau) theta_i_target
+//   6. (optional)      phi_avg <- tau_avg phi + (1 - tau_avg) phi_avg, the deterministic policy
 class Sac : public Agent {
  public:
   Sac();
@@ -58,6 +63,7 @@ class Sac : public Agent {
   double temperature_loss(bool gradient);
 
   const SacConfig& config() const { return config_; }
+  bool averages_policy() const;
   Mlp& actor() { return nets_.actor; }
   Mlp& q1() { return nets_.q1; }
   Mlp& q2() { return nets_.q2; }
@@ -74,6 +80,7 @@ class Sac : public Agent {
   // Learned state: saved in checkpoints.
   struct Networks {
     Mlp actor, q1, q2, q1_target, q2_target;
+    Mlp actor_average;  // used and saved only when policy_average_tau > 0
     Vector log_alpha;  // one entry; alpha = exp(log_alpha) stays positive
     Adam actor_optimizer, q1_optimizer, q2_optimizer, alpha_optimizer;
   };
@@ -81,6 +88,7 @@ class Sac : public Agent {
   struct Scratch {
     MlpWorkspace actor, q1, q2, q1_target, q2_target;
     MlpWorkspace actor_single;  // batch of one, for act()
+    MlpWorkspace actor_average_single;
     SquashedGaussian policy, policy_single;
     Matrix next_noise, noise, single_noise;
     RowVector soft_target, min_q, log_prob_gradient;
