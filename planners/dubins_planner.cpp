@@ -301,7 +301,9 @@ PlanResult DubinsPlanner::plan(const Scene& scene, const PlanBudget& budget, std
       break;
     }
     case Algorithm::kAbitStar: {
-      auto p = std::make_shared<og::ABITstar>(si);
+      // OMPL 1.5.2's ABIT* is k-nearest by default, and renames itself with a
+      // warning on every construction unless it has the k-nearest name.
+      auto p = std::make_shared<og::ABITstar>(si, "kABITstar");
       p->setSamplesPerBatch(static_cast<unsigned>(samples_per_batch_));
       planner = p;
       break;
