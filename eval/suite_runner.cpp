@@ -94,8 +94,15 @@ int run_process(const std::vector<std::string>& argv, const fs::path& dir, const
     _exit(127);
   }
   int status = 0;
+  bool passed_on = false;
   while (waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR) return -1;
+    // The suite stops its workers with SIGTERM; a worker passes it on to
+    // the step it waits for, so that a trainer checkpoints and stops.
+    if (g_stop_signal && !passed_on) {
+      kill(pid, g_stop_signal);
+      passed_on = true;
+    }
   }
   return status;
 }
@@ -107,6 +114,41 @@ std::string last_line(const fs::path& log) {
     if (!line.empty()) last = line;
   }
   return last;
+}
+
+// What a cell's result depends on besides scene and seed: a cell made
+// with other settings is not this suite's cell.
+nlohmann::json method_config(const SuiteMethod& m) {
+  nlohmann::json config = {{"name", m.name}, {"settings", m.settings}};
+  if (m.kind == SuiteMethod::Kind::kLearner) {
+    config["episodes"] = m.episodes;
+  } else {
+    config["time_limit_s"] = m.time_limit_s;
+  }
+  return config;
+}
+
+// The configuration an existing cell directory was made with: config.json
+// (written when the cell starts), else read back from the command line in
+// an older cell.json; null when it cannot be known.
+nlohmann::json recorded_config(const fs::path& dir) {
+  try {
+    if (fs::exists(dir / "config.json")) return nlohmann::json::parse(read_file((dir / "config.json").string()));
+    if (!fs::exists(dir / "cell.json")) return nullptr;
+    const auto cell = nlohmann::json::parse(read_file((dir / "cell.json").string()));
+    if (cell.value("resumed_training", false) || !cell.contains("steps") || cell["steps"].empty()) return nullptr;
+    const std::vector<std::string> argv = cell["steps"][0]["argv"];
+    nlohmann::json config = {{"settings", nlohmann::json::array()}};
+    for (std::size_t i = 1; i + 1 < argv.size(); ++i) {
+      if (argv[i] == "--agent" || argv[i] == "--planner") config["name"] = argv[i + 1];
+      if (argv[i] == "--episodes") config["episodes"] = std::stoi(argv[i + 1]);
+      if (argv[i] == "--time-limit") config["time_limit_s"] = std::stod(argv[i + 1]);
+      if (argv[i] == "--set") config["settings"].push_back(argv[i + 1]);
+    }
+    return config;
+  } catch (const std::exception&) {
+    return nullptr;  // unreadable: the cell is re-run or kept as before, not judged
+  }
 }
 
 // The body of a cell's worker process: runs the steps in order and writes
@@ -124,6 +166,8 @@ int run_cell(const SuiteSpec& spec, const SuiteCell& cell, const fs::path& dir, 
   record["scene_index"] = cell.scene_index;
   record["status"] = "finished";
   record["resumed_training"] = resume_training;
+  record["config"] = method_config(*cell.method);
+  if (!resume_training) write_file_atomically((dir / "config.json").string(), record["config"].dump(2) + "\n");
   for (const Step& step : cell_steps(spec, cell, program, resume_training)) {
     const auto start = Clock::now();
     const int status = run_process(step.argv, dir, dir / (step.name + ".log"));
@@ -217,6 +261,17 @@ SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options)
   if (!options.resume && fs::exists(out / "cells") && !fs::is_empty(out / "cells")) {
     throw InputError(options.out + ": already holds a suite run; continue it with --resume or choose another --out");
   }
+  // A cell kept by --resume must be the cell this suite file asks for.
+  for (const SuiteCell& cell : cells) {
+    const nlohmann::json recorded = recorded_config(out / cell.dir);
+    const nlohmann::json wanted = method_config(*cell.method);
+    if (!recorded.is_null() && recorded != wanted) {
+      throw InputError((fs::path(options.out) / cell.dir).string() + ": made with " + recorded.dump() +
+                       ", but the suite now asks for " + wanted.dump() +
+                       "; delete that cell directory to recompute it, or choose another --out");
+    }
+  }
+
   std::error_code ec;
   fs::create_directories(out, ec);
   if (ec) throw InputError(options.out + ": cannot create: " + ec.message());

@@ -1,9 +1,12 @@
 // Runs suites/smoke.yaml end to end through the `uavbench` program and checks
 // every output a user relies on: cells, report, tables, figures, resume.
+#include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -141,6 +144,29 @@ planners:
   EXPECT_TRUE(fs::exists(dir.file("out/report.md")));
 }
 
+TEST(SuiteRunTest, ResumeRefusesACellMadeWithOtherSettings) {
+  TempDir dir;
+  const std::string suite = dir.write("suite.yaml", R"(name: edited
+scenes: [env1]
+seeds: [1]
+planners:
+  - {planner: nlopt-slsqp, time_limit: 1}
+)");
+  ASSERT_EQ(run_cli("suite " + suite + " --out " + dir.file("out") + " --no-report").exit_code, 0);
+  const std::string cell = dir.file("out/cells/nlopt-slsqp/env1/seed-1/cell.json");
+  const std::string record_before = read_file(cell);
+  const std::string suite_before = read_file(dir.file("out/suite.yaml"));
+  // The same suite resumes; an edited one does not keep the stale cell.
+  EXPECT_EQ(run_cli("suite " + suite + " --out " + dir.file("out") + " --resume --no-report").exit_code, 0);
+  dir.write("suite.yaml", read_file(suite).replace(read_file(suite).find("time_limit: 1"), 13, "time_limit: 2"));
+  const CliRun edited = run_cli("suite " + suite + " --out " + dir.file("out") + " --resume --no-report");
+  EXPECT_EQ(edited.exit_code, 2);
+  EXPECT_NE(edited.err.find("cells/nlopt-slsqp/env1/seed-1: made with"), std::string::npos) << edited.err;
+  EXPECT_NE(edited.err.find("\"time_limit_s\":2.0"), std::string::npos) << edited.err;
+  EXPECT_EQ(read_file(cell), record_before);
+  EXPECT_EQ(read_file(dir.file("out/suite.yaml")), suite_before);  // nothing written before the check
+}
+
 TEST(SuiteRunTest, ReportOfANonSuiteDirectoryIsAClearError) {
   TempDir dir;
   const CliRun r = run_cli("report " + dir.path().string());
@@ -156,6 +182,42 @@ namespace {
 
 using testing::run_cli;
 using testing::TempDir;
+
+// SIGTERM to the suite alone (what a session's end or `kill` sends) must
+// reach the trainer through its worker, so that it checkpoints and stops.
+TEST(SuiteRunTest, SigtermToTheSuiteCheckpointsTheRunningTrainer) {
+  TempDir dir;
+  const std::string suite = dir.write("suite.yaml", R"(name: stopped
+scenes: [env1]
+seeds: [1]
+learners:
+  - {agent: sacher, episodes: 100000, set: {hidden_units: 16, checkpoint_every: 100000}}
+)");
+  const char* cli = std::getenv("UAVBENCH_CLI");
+  const std::string program = cli ? cli : UAVBENCH_BINARY_DIR "/uavbench";
+  // Its own process group, so that a suite that does not stop is killed whole.
+  const std::string command = "setsid " + program + " suite " + suite + " --out " + dir.file("out") + " --no-report > " +
+                              dir.file("log") + " 2>&1 & echo $!";
+  FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  int pid = 0;
+  ASSERT_EQ(fscanf(pipe, "%d", &pid), 1);
+  pclose(pipe);
+  const fs::path train = dir.file("out/cells/sacher/env1/seed-1/train");
+  for (int i = 0; i < 600 && !fs::exists(train / "curve.csv"); ++i) usleep(100000);  // training has begun
+  ASSERT_TRUE(fs::exists(train / "curve.csv"));
+  EXPECT_FALSE(fs::exists(train / "training_state.bin"));
+  ASSERT_EQ(kill(pid, SIGTERM), 0);
+  for (int i = 0; i < 1200 && kill(pid, 0) == 0; ++i) usleep(100000);
+  if (kill(pid, 0) == 0) {
+    kill(-pid, SIGKILL);
+    FAIL() << "the suite did not stop";
+  }
+  EXPECT_TRUE(fs::exists(train / "training_state.bin"));
+  EXPECT_FALSE(fs::exists(dir.file("out/cells/sacher/env1/seed-1/cell.json")));
+  EXPECT_NE(read_file(dir.file("log")).find("interrupted cells/sacher/env1/seed-1"), std::string::npos)
+      << read_file(dir.file("log"));
+}
 
 TEST(SuiteRunTest, AnInterruptedTrainingCellContinuesFromItsCheckpoint) {
   TempDir dir;
