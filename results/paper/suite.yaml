@@ -10,10 +10,14 @@
 name: paper
 scenes: [env1, env2, env2a, env2b]
 seeds: [1, 2, 3]
+# SAC and SACHER evaluate a Polyak average of their actor (policy_average_tau,
+# not in the paper; docs/learners.md): their training is bit for bit the
+# paper's, but the deterministic path no longer flips between landing and
+# missing from one evaluation to the next (suites/policy-average.yaml).
 learners:
-  - {agent: sac, episodes: 2000}
+  - {agent: sac, episodes: 2000, set: {policy_average_tau: 1e-4}}
   - {agent: ddpg, episodes: 2000}
-  - {agent: sacher, episodes: 2000}
+  - {agent: sacher, episodes: 2000, set: {policy_average_tau: 1e-4}}
 planners:
   - {planner: ompl-rrt, time_limit: 10}
   - {planner: ompl-sst, time_limit: 10}
