@@ -12,6 +12,8 @@
 //   build/bench/planners/ompl/ompl_planners_bench --benchmark_filter=FirstSolution
 #include <benchmark/benchmark.h>
 
+#include <functional>
+#include <optional>
 #include <string>
 
 #include "uavbench/env/replay.hpp"
@@ -26,53 +28,56 @@ constexpr double kConvergenceBudget = 10.0;
 
 bool is_ompl(const std::string& name) { return name.rfind("ompl-", 0) == 0 || name.rfind("dubins-", 0) == 0; }
 
-void first_solution(benchmark::State& state, const std::string& planner_name, const std::string& scene_name) {
+// Plans once per iteration (seeds 0, 1, ...) and replays each path outside
+// the timed region. Of the runs whose path lands without collision (and for
+// which `time_of` knows a time), it averages the replayed return and that time.
+struct Landings {
+  double landed = 0.0, return_sum = 0.0, time_sum = 0.0;
+  double mean_return() const { return landed > 0.0 ? return_sum / landed : 0.0; }
+  double mean_time() const { return landed > 0.0 ? time_sum / landed : 0.0; }
+};
+
+Landings plan_and_replay(benchmark::State& state, const std::string& planner_name, const std::string& scene_name,
+                         double budget_s, bool stop_at_first_solution,
+                         const std::function<std::optional<double>(const PlanResult&)>& time_of) {
   const Scene scene = load_scene(scene_name);
   std::uint64_t seed = 0;
-  double successes = 0.0;
-  double return_sum = 0.0;
-  double first_sum = 0.0;
+  Landings landings;
   for (auto _ : state) {
     std::unique_ptr<Planner> planner = make_planner(planner_name);
-    if (planner->settings().has("stop_at_first_solution")) planner->settings().set("stop_at_first_solution", "true");
-    const PlanResult result = planner->plan(scene, PlanBudget{kFirstSolutionCap}, seed++);
+    if (stop_at_first_solution && planner->settings().has("stop_at_first_solution")) {
+      planner->settings().set("stop_at_first_solution", "true");
+    }
+    const PlanResult result = planner->plan(scene, PlanBudget{budget_s}, seed++);
     state.PauseTiming();
     const Flight flight = replay(scene, result.path);
-    if (flight.success && !flight.collided) {
-      successes += 1.0;
-      return_sum += flight.total_return;
-      first_sum += result.time_to_first_solution_s;
+    const std::optional<double> time = time_of(result);
+    if (flight.success && !flight.collided && time) {
+      landings.landed += 1.0;
+      landings.return_sum += flight.total_return;
+      landings.time_sum += *time;
     }
     state.ResumeTiming();
   }
-  const double runs = static_cast<double>(state.iterations());
-  state.counters["success_rate"] = successes / runs;
-  state.counters["return_mean"] = successes > 0.0 ? return_sum / successes : 0.0;
-  state.counters["first_solution_s"] = successes > 0.0 ? first_sum / successes : 0.0;
+  state.counters["success_rate"] = landings.landed / static_cast<double>(state.iterations());
+  return landings;
+}
+
+void first_solution(benchmark::State& state, const std::string& planner_name, const std::string& scene_name) {
+  const Landings landings = plan_and_replay(state, planner_name, scene_name, kFirstSolutionCap, true,
+                                            [](const PlanResult& r) { return std::optional(r.time_to_first_solution_s); });
+  state.counters["return_mean"] = landings.mean_return();
+  state.counters["first_solution_s"] = landings.mean_time();
 }
 
 void convergence(benchmark::State& state, const std::string& planner_name, const std::string& scene_name) {
-  const Scene scene = load_scene(scene_name);
-  std::uint64_t seed = 0;
-  double best_time_sum = 0.0;
-  double return_sum = 0.0;
-  double landed = 0.0;
-  for (auto _ : state) {
-    std::unique_ptr<Planner> planner = make_planner(planner_name);
-    const PlanResult result = planner->plan(scene, PlanBudget{kConvergenceBudget}, seed++);
-    state.PauseTiming();
-    const Flight flight = replay(scene, result.path);
-    const auto best = result.statistics.find("time_to_best_solution_s");
-    if (flight.success && !flight.collided && best != result.statistics.end()) {
-      landed += 1.0;
-      best_time_sum += best->second;
-      return_sum += flight.total_return;
-    }
-    state.ResumeTiming();
-  }
-  state.counters["success_rate"] = landed / static_cast<double>(state.iterations());
-  state.counters["time_to_best_s"] = landed > 0.0 ? best_time_sum / landed : 0.0;
-  state.counters["best_return"] = landed > 0.0 ? return_sum / landed : 0.0;
+  const Landings landings =
+      plan_and_replay(state, planner_name, scene_name, kConvergenceBudget, false, [](const PlanResult& r) {
+        const auto best = r.statistics.find("time_to_best_solution_s");
+        return best == r.statistics.end() ? std::nullopt : std::optional(best->second);
+      });
+  state.counters["time_to_best_s"] = landings.mean_time();
+  state.counters["best_return"] = landings.mean_return();
 }
 
 // Registered at start-up from the planner registry: a new OMPL planner is
