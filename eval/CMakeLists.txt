@@ -12,6 +12,7 @@ add_library(uavbench_eval
   vehicle_file.cpp
   suite_file.cpp
   suite_runner.cpp
+  suite_progress.cpp
   suite_results.cpp
   suite_report.cpp
   report_figures.cpp)

@@ -18,6 +18,7 @@
 
 #include "uavbench/env/error.hpp"
 #include "uavbench/env/io.hpp"
+#include "uavbench/eval/suite_progress.hpp"
 
 namespace uavbench {
 
@@ -297,22 +298,61 @@ SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options)
   sigaction(SIGINT, &action, &previous_int);
   sigaction(SIGTERM, &action, &previous_term);
 
+  // Cell times for the ETA: every finished cell, from earlier runs too.
+  std::vector<FinishedCellTime> finished_times;
+  for (const SuiteCell& cell : cells) {
+    if (fs::exists(out / cell.dir / "cell.json")) {
+      if (auto time = read_finished_cell_time(out / cell.dir)) finished_times.push_back(*time);
+    }
+  }
+
   const auto start = Clock::now();
-  std::map<pid_t, const SuiteCell*> running;
+  auto seconds_since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  struct Running {
+    const SuiteCell* cell;
+    Clock::time_point started;
+  };
+  std::map<pid_t, Running> running;
   std::size_t next = 0;
+  auto is_learner = [](const SuiteCell& cell) { return cell.method->kind == SuiteMethod::Kind::kLearner; };
+  auto work_left = [&] {
+    SuiteWorkLeft left;
+    for (std::size_t i = next; i < pending.size(); ++i) {
+      ++(is_learner(*pending[i]) ? left.pending_learners : left.pending_planners);
+    }
+    for (const auto& [pid, run] : running) {
+      RunningCellProgress cell;
+      cell.dir = run.cell->dir;
+      cell.learner = is_learner(*run.cell);
+      cell.elapsed_s = seconds_since(run.started);
+      if (cell.learner) read_training_progress(out / run.cell->dir, cell);
+      left.running.push_back(cell);
+    }
+    return left;
+  };
   auto progress = [&](const std::string& event) {
     if (options.quiet) return;
-    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
     const int done = summary.finished + summary.failed;
     std::cerr << "suite " << spec.name << ": " << summary.skipped + done << "/" << summary.cells << " cells";
     if (summary.failed) std::cerr << " (" << summary.failed << " failed)";
-    std::cerr << ", " << running.size() << " running, " << format_duration(elapsed) << " elapsed";
-    if (done > 0 && static_cast<std::size_t>(done) < pending.size()) {
-      // Cells finish at elapsed / done apiece with all workers busy.
-      std::cerr << ", ETA " << format_duration(static_cast<double>(pending.size() - done) * elapsed / done);
+    std::cerr << ", " << running.size() << " running, " << format_duration(seconds_since(start)) << " elapsed";
+    if (const auto eta = estimate_remaining_s(finished_times, work_left(), options.jobs)) {
+      std::cerr << ", ETA " << format_duration(*eta);
     }
     std::cerr << " | " << event << std::endl;
   };
+  // Between events, a line now and then on what the running cells are at:
+  // a learning cell is silent for tens of minutes otherwise.
+  auto heartbeat = [&] {
+    std::string event = "running";
+    const SuiteWorkLeft left = work_left();
+    for (std::size_t i = 0; i < left.running.size(); ++i) {
+      event += (i == 0 ? " " : ", ") + describe_running_cell(left.running[i]);
+    }
+    progress(event);
+  };
+  auto last_line_at = Clock::now();
+  bool stop_passed_on = false;
 
   while ((next < pending.size() && !g_stop_signal) || !running.empty()) {
     while (!g_stop_signal && next < pending.size() && static_cast<int>(running.size()) < std::max(1, options.jobs)) {
@@ -337,27 +377,37 @@ SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options)
         std::cout.flush();
         _exit(code);
       }
-      running[pid] = &cell;
+      running[pid] = {&cell, Clock::now()};
+      last_line_at = Clock::now();
       progress((resume_training ? "resumed " : "started ") + cell.dir);
     }
     int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
-    if (pid < 0) {
-      if (errno == EINTR) {
-        // Ctrl-C reached the workers through the terminal; a SIGTERM sent to
-        // the suite alone is passed on so that trainers checkpoint and stop.
-        for (const auto& [child, cell] : running) kill(child, g_stop_signal ? g_stop_signal : SIGTERM);
-        continue;
+    const pid_t pid = waitpid(-1, &status, WNOHANG);
+    if (pid < 0 && errno == EINTR) continue;
+    if (pid < 0) break;
+    if (pid == 0) {
+      // Ctrl-C reaches the workers through the terminal; a SIGTERM sent to
+      // the suite alone is passed on so that trainers checkpoint and stop.
+      if (g_stop_signal && !stop_passed_on) {
+        for (const auto& [child, run] : running) kill(child, g_stop_signal);
+        stop_passed_on = true;
       }
-      break;
+      if (options.progress_every_s > 0 && seconds_since(last_line_at) >= options.progress_every_s) {
+        heartbeat();
+        last_line_at = Clock::now();
+      }
+      usleep(100000);
+      continue;
     }
     auto it = running.find(pid);
     if (it == running.end()) continue;
-    const SuiteCell& cell = *it->second;
+    const SuiteCell& cell = *it->second.cell;
     running.erase(it);
+    last_line_at = Clock::now();
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 2;
     if (code == 0) {
       ++summary.finished;
+      if (auto time = read_finished_cell_time(out / cell.dir)) finished_times.push_back(*time);
       progress("finished " + cell.dir);
     } else if (code == 2 || g_stop_signal) {
       summary.interrupted = true;

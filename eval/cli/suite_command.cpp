@@ -20,6 +20,7 @@ struct SuiteOptions {
   bool resume = false;    // keep the finished cells of an earlier run
   bool no_report = false; // skip the report at the end
   bool quiet = false;
+  double progress_every_s = 60.0;
 };
 
 struct ReportOptions {
@@ -33,6 +34,7 @@ int run_suite_command(const SuiteOptions& options) {
   run.jobs = options.jobs;
   run.resume = options.resume;
   run.quiet = options.quiet;
+  run.progress_every_s = options.progress_every_s;
   // Each cell's steps run this very program, so a suite never mixes builds.
   run.program = std::filesystem::read_symlink("/proc/self/exe").string();
   if (!options.quiet) {
@@ -72,6 +74,9 @@ void add_suite_command(CLI::App& app, Action& action) {
   command->add_flag("--resume", options->resume, "Continue an earlier run in --out; finished cells are not recomputed");
   command->add_flag("--no-report", options->no_report, "Do not write the report at the end");
   command->add_flag("--quiet", options->quiet, "No progress lines");
+  command->add_option("--progress-every", options->progress_every_s,
+                      "Seconds between lines on what the running cells are at (0: only when a cell starts or ends)")
+      ->check(CLI::Range(0.0, 86400.0));
   command->callback([&action, options] { action = [options] { return run_suite_command(*options); }; });
 }
 

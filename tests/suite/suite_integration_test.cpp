@@ -196,7 +196,8 @@ learners:
   const char* cli = std::getenv("UAVBENCH_CLI");
   const std::string program = cli ? cli : UAVBENCH_BINARY_DIR "/uavbench";
   // Its own process group, so that a suite that does not stop is killed whole.
-  const std::string command = "setsid " + program + " suite " + suite + " --out " + dir.file("out") + " --no-report > " +
+  const std::string command = "setsid " + program + " suite " + suite + " --out " + dir.file("out") +
+                              " --no-report --progress-every 0.2 > " +
                               dir.file("log") + " 2>&1 & echo $!";
   FILE* pipe = popen(command.c_str(), "r");
   ASSERT_NE(pipe, nullptr);
@@ -207,6 +208,10 @@ learners:
   for (int i = 0; i < 600 && !fs::exists(train / "curve.csv"); ++i) usleep(100000);  // training has begun
   ASSERT_TRUE(fs::exists(train / "curve.csv"));
   EXPECT_FALSE(fs::exists(train / "training_state.bin"));
+  // Between cell events the suite says how far the running trainer is.
+  for (int i = 0; i < 100 && read_file(dir.file("log")).find(" episode ") == std::string::npos; ++i) usleep(100000);
+  EXPECT_NE(read_file(dir.file("log")).find("running sacher/env1/seed-1 episode "), std::string::npos)
+      << read_file(dir.file("log"));
   ASSERT_EQ(kill(pid, SIGTERM), 0);
   for (int i = 0; i < 1200 && kill(pid, 0) == 0; ++i) usleep(100000);
   if (kill(pid, 0) == 0) {

@@ -13,6 +13,7 @@ struct SuiteRunOptions {
   bool resume = false;   // keep finished cells of an earlier run of `out`
   std::string program;   // the uavbench executable that runs each step
   bool quiet = false;    // no progress lines
+  double progress_every_s = 60.0;  // between "running ..." lines; 0 = only when a cell starts or ends
 };
 
 struct SuiteRunSummary {
