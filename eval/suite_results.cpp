@@ -35,7 +35,12 @@ void read_training(const fs::path& train, CellResult* r) {
   if (fs::exists(train / "curve.csv")) {
     const CsvTable curve = CsvTable::read((train / "curve.csv").string());
     r->training_episodes = static_cast<int>(curve.rows());
-    for (double s : curve.numbers("success")) r->training_successes += s != 0.0;
+    // Episodes from a random start (exploring_starts) are not the scene's
+    // task: successes count those flown from the scene's start.
+    const std::vector<double> success = curve.numbers("success");
+    const std::vector<double> random_start =
+        curve.has_column("random_start") ? curve.numbers("random_start") : std::vector<double>(success.size(), 0.0);
+    for (std::size_t i = 0; i < success.size(); ++i) r->training_successes += success[i] != 0.0 && random_start[i] == 0.0;
     for (double n : curve.numbers("steps")) r->training_steps += n;
     if (curve.rows() > 0) r->training_wall_s = curve.number(curve.rows() - 1, "wall_s");
   }

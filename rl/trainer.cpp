@@ -9,12 +9,14 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <random>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "uavbench/env/error.hpp"
 #include "uavbench/env/io.hpp"
+#include "uavbench/env/reward.hpp"
 #include "uavbench/env/scene_file.hpp"
 #include "uavbench/env/uav_environment.hpp"
 #include "uavbench/rl/agent_registry.hpp"
@@ -72,6 +74,7 @@ class TrainingRun {
   void apply_settings(const SettingList& settings);
   void build(const std::string& scene_yaml);
   int fly_and_store_episode();
+  std::optional<UavState> exploring_start(int episode) const;
   bool run_updates(int count);
   void evaluate();
   PolicyInfo policy_info() const;
@@ -324,9 +327,36 @@ void TrainingRun::resume_from(const std::string& state_file) {
 
 // --- One episode (Algorithm 1, lines 5-18) ------------------------------
 
+// Drawn from the episode's index alone, so that a resumed run draws the same
+// starts and curve.csv can say which episodes had one without storing it.
+std::optional<UavState> TrainingRun::exploring_start(int episode) const {
+  if (config_.exploring_starts <= 0.0) return std::nullopt;
+  std::mt19937_64 rng(derive_seed(seed_, RandomStream::kExploringStarts) + static_cast<std::uint64_t>(episode));
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  if (unit(rng) >= config_.exploring_starts) return std::nullopt;
+  const Scene& scene = environment_->scene();
+  UavState start = scene.start.nominal();
+  start.psi_dot = 0.0;
+  const Goal goal = scene.goal.nominal();
+  for (int attempt = 0; attempt < 1000; ++attempt) {
+    start.x = scene.bounds.x.lo + unit(rng) * (scene.bounds.x.hi - scene.bounds.x.lo);
+    start.y = scene.bounds.y.lo + unit(rng) * (scene.bounds.y.hi - scene.bounds.y.lo);
+    start.psi = (2.0 * unit(rng) - 1.0) * M_PI;
+    // Not inside an obstacle's reward margin, not already landed.
+    if (reward_terms::obstacle_penalty(scene.reward, scene.obstacles, start) == 0.0 &&
+        !in_landing_square(scene.landing, start, goal)) {
+      return start;
+    }
+  }
+  return std::nullopt;  // a scene with no free room keeps its own start
+}
+
 int TrainingRun::fly_and_store_episode() {
   UavEnvironment& env = *environment_;
-  const UavState start = env.reset(derive_seed(seed_, RandomStream::kEpisodeStarts) + static_cast<std::uint64_t>(episode_));
+  const std::optional<UavState> explore = exploring_start(episode_);
+  const UavState start =
+      explore ? env.reset_to(*explore, env.scene().goal.nominal())
+              : env.reset(derive_seed(seed_, RandomStream::kEpisodeStarts) + static_cast<std::uint64_t>(episode_));
   EpisodeRecord record;
   record.goal = env.goal();
   record.states.push_back(start);
@@ -402,10 +432,15 @@ void TrainingRun::evaluate() {
 // --- Outputs --------------------------------------------------------------
 
 void TrainingRun::write_tables() const {
-  std::string curve = "episode,steps,return,success,collided,wall_s\n";
+  // With exploring starts, a last column tells their episodes from those
+  // flown from the scene's start (the ones comparable with the paper's).
+  const bool explores = config_.exploring_starts > 0.0;
+  std::string curve = std::string("episode,steps,return,success,collided,") + (explores ? "random_start," : "") + "wall_s\n";
   for (const CurveRow& row : curve_) {
     curve += std::to_string(row.episode) + "," + std::to_string(row.steps) + "," + format_double(row.episode_return) +
-             "," + (row.success ? "1" : "0") + "," + (row.collided ? "1" : "0") + "," + format_double(row.wall_s) + "\n";
+             "," + (row.success ? "1" : "0") + "," + (row.collided ? "1" : "0") + ",";
+    if (explores) curve += exploring_start(row.episode - 1) ? "1," : "0,";
+    curve += format_double(row.wall_s) + "\n";
   }
   write_file_atomically(file("curve.csv"), curve);
   std::string evals = "episode,return,success,steps\n";
@@ -576,6 +611,9 @@ void TrainerConfig::declare(Settings& s) {
   s.declare("her_goals", &her_goals, "m: relabelled copies per transition (Table II: 4)", 0, 64);
   s.declare("buffer_capacity", &buffer_capacity, "replay buffer capacity (Table II: 1e6)", 1, 100000000);
   s.declare("progress_every", &progress_every, "episodes between progress lines", 1, 1000000);
+  s.declare("exploring_starts", &exploring_starts,
+            "fraction of episodes started at a random obstacle-free (x, y, heading); evaluations keep the scene's start",
+            0.0, 1.0);
 }
 
 std::string to_string(TrainStatus status) {

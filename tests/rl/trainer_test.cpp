@@ -1,5 +1,6 @@
 #include "uavbench/rl/trainer.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -8,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "uavbench/env/csv_table.hpp"
 #include "uavbench/env/error.hpp"
 #include "uavbench/env/io.hpp"
 #include "uavbench/env/path.hpp"
@@ -117,6 +119,40 @@ TEST_F(TrainerTest, StopSavesACheckpointAndResumeContinuesExactly) {
   EXPECT_EQ(resumed.status, TrainStatus::kComplete);
   EXPECT_EQ(curve_without_wall_time(dir("stopped")), curve_without_wall_time(dir("straight")));
   EXPECT_EQ(read_file(dir("stopped") + "/path.csv"), read_file(dir("straight") + "/path.csv"));
+}
+
+TEST_F(TrainerTest, ExploringStartsMarkTheirEpisodesAndResumeExactly) {
+  // env2 (obstacles), half the episodes from a random free start: they are
+  // marked in curve.csv and drawn the same when a run is resumed.
+  auto explore = [&](const std::string& name, int episodes) {
+    TrainRequest r = request(name);
+    r.scene = "env2";
+    r.episodes = episodes;
+    r.settings.push_back({"exploring_starts", "0.5"});
+    return r;
+  };
+  const TrainResult full = train(explore("explore", 12));
+  ASSERT_EQ(full.status, TrainStatus::kComplete);
+  const CsvTable curve = CsvTable::read(dir("explore") + "/curve.csv");
+  ASSERT_TRUE(curve.has_column("random_start"));
+  const std::vector<double> marked = curve.numbers("random_start");
+  const int random_starts = static_cast<int>(std::count(marked.begin(), marked.end(), 1.0));
+  EXPECT_GE(random_starts, 2);
+  EXPECT_LE(random_starts, 10);
+  EXPECT_EQ(std::count(marked.begin(), marked.end(), 0.0), 12 - random_starts);
+  // The same seed stopped after 6 episodes and resumed: the same curve.
+  train(explore("explore-part", 6));
+  TrainRequest resume;
+  resume.out_dir = dir("explore-part");
+  resume.resume = true;
+  resume.episodes = 12;
+  resume.quiet = true;
+  train(resume);
+  EXPECT_EQ(curve_without_wall_time(dir("explore-part")), curve_without_wall_time(dir("explore")));
+  // Evaluations fly from the scene's start: the final path begins there.
+  const Path path = read_path_csv(dir("explore") + "/path.csv");
+  EXPECT_DOUBLE_EQ(path.samples.front().state.x, 20.0);
+  EXPECT_DOUBLE_EQ(path.samples.front().state.y, 20.0);
 }
 
 TEST_F(TrainerTest, ADirectoryWithARunIsNotOverwritten) {

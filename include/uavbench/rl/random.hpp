@@ -18,6 +18,7 @@ enum class RandomStream : std::uint64_t {
   kHindsightGoals = 4,
   kWarmupActions = 5,
   kEpisodeStarts = 6,
+  kExploringStarts = 7,
 };
 
 std::uint64_t derive_seed(std::uint64_t seed, RandomStream stream);

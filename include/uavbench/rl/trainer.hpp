@@ -18,6 +18,11 @@ struct TrainerConfig {
   int her_goals = 4;           // m: relabelled copies per transition (Table II: 4)
   int buffer_capacity = 1000000;  // Table II: 1e6
   int progress_every = 10;     // episodes between progress lines on stderr
+  // Fraction of episodes started from a uniformly drawn obstacle-free (x, y)
+  // and heading at the start altitude instead of the scene's start (0: the
+  // paper's experiments; its Algorithm 1 draws s_0 at random). Evaluations
+  // always fly from the scene's start.
+  double exploring_starts = 0.0;
 
   void declare(Settings& settings);
 };
