@@ -4,14 +4,14 @@ set multiplot layout 1,3 title 'Learning curves, env1'
 set grid
 set xlabel 'episode'
 set key bottom right
-set title 'sac (1 seed)'
+set title 'sac (2 seeds)'
 set ylabel 'return'
-set yrange [-90.8156:-25.8149]
+set yrange [-84.3455:-26.124]
 plot 'results/learning/figures/data/learning_env1_sac.dat' using 1:2 with lines lc rgb '#b0b0b0' title 'return (mean over seeds)', 'results/learning/figures/data/learning_env1_sac.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4' title '20-episode average'
 set title 'ddpg (2 seeds)'
 unset ylabel
 plot 'results/learning/figures/data/learning_env1_ddpg.dat' using 1:2 with lines lc rgb '#b0b0b0' title 'return (mean over seeds)', 'results/learning/figures/data/learning_env1_ddpg.dat' using 1:3 with lines lw 2 lc rgb '#d62728' title '20-episode average'
-set title 'sacher (1 seed)'
+set title 'sacher (2 seeds)'
 unset ylabel
 plot 'results/learning/figures/data/learning_env1_sacher.dat' using 1:2 with lines lc rgb '#b0b0b0' title 'return (mean over seeds)', 'results/learning/figures/data/learning_env1_sacher.dat' using 1:3 with lines lw 2 lc rgb '#2ca02c' title '20-episode average'
 unset multiplot
