@@ -360,7 +360,7 @@ std::string write_suite_report(const ReportRequest& request) {
       const auto source = session.value("source", nlohmann::json::object());
       md << "- " << session.value("started_at", "?") << ": commit `" << source.value("commit", "unknown") << "`"
          << (source.value("dirty", false) ? " with uncommitted changes" : "") << ", " << session.value("jobs", 1)
-         << " jobs" << (session.value("resume", false) ? ", resumed" : "") << "\n";
+         << (session.value("jobs", 1) == 1 ? " job" : " jobs") << (session.value("resume", false) ? ", resumed" : "") << "\n";
     }
     md << "\n";
   }

@@ -215,7 +215,8 @@ nlohmann::json source_revision() {
   if (!commit.empty()) {
     commit.pop_back();
     revision["commit"] = commit;
-    revision["dirty"] = !capture(git + "status --porcelain --untracked-files=no").empty();
+    // Results the suites write (results/) are not the source that made them.
+    revision["dirty"] = !capture(git + "status --porcelain --untracked-files=no -- . ':!results'").empty();
   }
   return revision;
 }
