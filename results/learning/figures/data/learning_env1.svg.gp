@@ -4,9 +4,9 @@ set multiplot layout 1,3 title 'Learning curves, env1'
 set grid
 set xlabel 'episode'
 set key bottom right
-set title 'sac (2 seeds)'
+set title 'sac (3 seeds)'
 set ylabel 'return'
-set yrange [-84.3455:-26.124]
+set yrange [-84.6844:-26.1078]
 plot 'results/learning/figures/data/learning_env1_sac.dat' using 1:2 with lines lc rgb '#b0b0b0' title 'return (mean over seeds)', 'results/learning/figures/data/learning_env1_sac.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4' title '20-episode average'
 set title 'ddpg (2 seeds)'
 unset ylabel
