@@ -1,0 +1,20 @@
+set terminal pngcairo size 860,560 font 'Sans,10'
+set output 'results/learning/figures/.tracking_env2.tmp.png'
+set datafile separator ','
+set grid
+set key outside right top
+set multiplot layout 2,1 title 'Tracking errors of the hexarotor, env2 (position errors under 1e-7 m drawn at 1e-7)'
+set ylabel 'position error [m]'
+unset xlabel
+set logscale y
+set format y '10^{%L}'
+set yrange [1e-7:0.001]
+plot 'results/paper/cells/sac/env2/seed-1/eval/tracking.csv' using (column('t')):((column('pos_error')) > 1e-7 ? (column('pos_error')) : 1e-7) with lines lw 1.5 lc rgb '#1f77b4' title 'sac', 'results/paper/cells/ddpg/env2/seed-1/eval/tracking.csv' using (column('t')):((column('pos_error')) > 1e-7 ? (column('pos_error')) : 1e-7) with lines lw 1.5 lc rgb '#d62728' title 'ddpg'
+unset logscale y
+set format y '%g'
+set ylabel 'yaw error [rad]'
+set xlabel 'time [s]'
+plot 'results/paper/cells/sac/env2/seed-1/eval/tracking.csv' using (column('t')):(column('yaw_error')) with lines lw 1.5 lc rgb '#1f77b4' title 'sac', 'results/paper/cells/ddpg/env2/seed-1/eval/tracking.csv' using (column('t')):(column('yaw_error')) with lines lw 1.5 lc rgb '#d62728' title 'ddpg'
+unset multiplot
+
+unset output
