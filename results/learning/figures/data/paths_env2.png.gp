@@ -30,6 +30,6 @@ set object 19 rectangle from -0.2,-0.2 to 0.2,0.2 fc rgb '#40a040' fs solid 0.8 
 set label 1 'start' at 20,20 offset 1,0.5
 set label 2 'landing' at 0,0 offset 1,-0.8
 set datafile separator ','
-plot 'results/paper/cells/sac/env2/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'sac, no landing', 'results/paper/cells/ddpg/env2/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'ddpg, no landing'
+plot 'results/paper/cells/sac/env2/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'sac, no landing', 'results/paper/cells/ddpg/env2/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'ddpg, no landing', 'results/paper/cells/sacher/env2/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'sacher, no landing'
 
 unset output

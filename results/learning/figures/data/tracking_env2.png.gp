@@ -9,12 +9,12 @@ unset xlabel
 set logscale y
 set format y '10^{%L}'
 set yrange [1e-7:0.001]
-plot 'results/paper/cells/sac/env2/seed-1/eval/tracking.csv' using (column('t')):((column('pos_error')) > 1e-7 ? (column('pos_error')) : 1e-7) with lines lw 1.5 lc rgb '#1f77b4' title 'sac', 'results/paper/cells/ddpg/env2/seed-1/eval/tracking.csv' using (column('t')):((column('pos_error')) > 1e-7 ? (column('pos_error')) : 1e-7) with lines lw 1.5 lc rgb '#d62728' title 'ddpg'
+plot 'results/paper/cells/sac/env2/seed-1/eval/tracking.csv' using (column('t')):((column('pos_error')) > 1e-7 ? (column('pos_error')) : 1e-7) with lines lw 1.5 lc rgb '#1f77b4' title 'sac', 'results/paper/cells/ddpg/env2/seed-1/eval/tracking.csv' using (column('t')):((column('pos_error')) > 1e-7 ? (column('pos_error')) : 1e-7) with lines lw 1.5 lc rgb '#d62728' title 'ddpg', 'results/paper/cells/sacher/env2/seed-1/eval/tracking.csv' using (column('t')):((column('pos_error')) > 1e-7 ? (column('pos_error')) : 1e-7) with lines lw 1.5 lc rgb '#2ca02c' title 'sacher'
 unset logscale y
 set format y '%g'
 set ylabel 'yaw error [rad]'
 set xlabel 'time [s]'
-plot 'results/paper/cells/sac/env2/seed-1/eval/tracking.csv' using (column('t')):(column('yaw_error')) with lines lw 1.5 lc rgb '#1f77b4' title 'sac', 'results/paper/cells/ddpg/env2/seed-1/eval/tracking.csv' using (column('t')):(column('yaw_error')) with lines lw 1.5 lc rgb '#d62728' title 'ddpg'
+plot 'results/paper/cells/sac/env2/seed-1/eval/tracking.csv' using (column('t')):(column('yaw_error')) with lines lw 1.5 lc rgb '#1f77b4' title 'sac', 'results/paper/cells/ddpg/env2/seed-1/eval/tracking.csv' using (column('t')):(column('yaw_error')) with lines lw 1.5 lc rgb '#d62728' title 'ddpg', 'results/paper/cells/sacher/env2/seed-1/eval/tracking.csv' using (column('t')):(column('yaw_error')) with lines lw 1.5 lc rgb '#2ca02c' title 'sacher'
 unset multiplot
 
 unset output
