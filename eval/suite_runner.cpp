@@ -331,26 +331,30 @@ SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options)
     }
     return left;
   };
-  auto progress = [&](const std::string& event) {
+  auto progress_with = [&](const std::string& event, const SuiteWorkLeft& left) {
     if (options.quiet) return;
     const int done = summary.finished + summary.failed;
     std::cerr << "suite " << spec.name << ": " << summary.skipped + done << "/" << summary.cells << " cells";
     if (summary.failed) std::cerr << " (" << summary.failed << " failed)";
     std::cerr << ", " << running.size() << " running, " << format_duration(seconds_since(start)) << " elapsed";
-    if (const auto eta = estimate_remaining_s(finished_times, work_left(), options.jobs)) {
+    if (const auto eta = estimate_remaining_s(finished_times, left, options.jobs)) {
       std::cerr << ", ETA " << format_duration(*eta);
     }
     std::cerr << " | " << event << std::endl;
   };
+  auto progress = [&](const std::string& event) {
+    if (!options.quiet) progress_with(event, work_left());
+  };
   // Between events, a line now and then on what the running cells are at:
   // a learning cell is silent for tens of minutes otherwise.
   auto heartbeat = [&] {
+    if (options.quiet) return;
     std::string event = "running";
     const SuiteWorkLeft left = work_left();
     for (std::size_t i = 0; i < left.running.size(); ++i) {
       event += (i == 0 ? " " : ", ") + describe_running_cell(left.running[i]);
     }
-    progress(event);
+    progress_with(event, left);  // the same look at the trainers for both
   };
   auto last_line_at = Clock::now();
   bool stop_passed_on = false;
@@ -361,8 +365,7 @@ SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options)
       const fs::path dir = out / cell.dir;
       // An unfinished earlier attempt starts over, except a training run
       // that left a checkpoint: that one continues where it stopped.
-      const bool resume_training = cell.method->kind == SuiteMethod::Kind::kLearner &&
-                                   fs::exists(dir / "train" / "training_state.bin");
+      const bool resume_training = is_learner(cell) && fs::exists(dir / "train" / "training_state.bin");
       if (!resume_training) fs::remove_all(dir, ec);
       fs::create_directories(dir, ec);
       if (ec) throw InputError((out / cell.dir).string() + ": cannot create: " + ec.message());
