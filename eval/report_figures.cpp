@@ -197,25 +197,28 @@ std::string tracking_figure(const fs::path& root, const fs::path& out, const std
   if (tracked.empty()) return "";
   const fs::path figures = out / "figures";
   std::ostringstream plot;
-  plot << "set datafile separator ','\nset grid\nset key outside right top\n"
+  plot << "set datafile separator ','\nset grid\nset key outside right top\nset lmargin at screen 0.1\nset rmargin at screen 0.78\n"
        << "set multiplot layout 2,1 title " << quoted("Tracking errors of the hexarotor, " + scene + " (position errors under 1e-7 m drawn at 1e-7)") << "\n"
        << "set ylabel 'position error [m]'\nunset xlabel\n"
        // Good tracking is millimetres, a lost vehicle metres: one log scale shows both.
        << "set logscale y\nset format y '10^{%L}'\nset yrange [1e-7:" << largest_error(tracked) << "]\n";
   // `floor` lifts values below it onto it: a perfectly tracked straight
   // path has errors of 1e-14 m, which a log axis cannot show at all.
-  auto series = [&](const std::string& column, const std::string& floor) {
+  auto series = [&](const std::string& column, const std::string& floor, bool titled) {
     std::string value = "(column('" + column + "'))";
     if (!floor.empty()) value = "(" + value + " > " + floor + " ? " + value + " : " + floor + ")";
     std::string s = "plot ";
     for (std::size_t i = 0; i < tracked.size(); ++i) {
       s += (i ? ", " : "") + quoted(tracked[i].second.string()) + " using (column('t')):" + value +
-           " with lines lw 1.5 lc rgb " + quoted(colour(i)) + " title " + quoted(tracked[i].first->method);
+           " with lines lw 1.5 lc rgb " + quoted(colour(i)) +
+           (titled ? " title " + quoted(tracked[i].first->method) : std::string(" notitle"));
     }
     return s + "\n";
   };
-  plot << series("pos_error", "1e-7") << "unset logscale y\nset format y '%g'\nset ylabel 'yaw error [rad]'\nset xlabel 'time [s]'\n"
-       << series("yaw_error", "")
+  // One key for both panels (the colours are the same), and the same right
+  // margin for both, so that their time axes line up.
+  plot << series("pos_error", "1e-7", true) << "unset logscale y\nset format y '%g'\nset ylabel 'yaw error [rad]'\nset xlabel 'time [s]'\n"
+       << series("yaw_error", "", false)
        << "unset multiplot\n";
   const std::string name = "tracking_" + scene;
   render(figures, name, "860,560", plot.str());
