@@ -153,10 +153,15 @@ std::string learning_section(const Grouping& g, std::string* csv) {
       }));
       const int final_successes = count(c, [](const CellResult& r) { return r.success; });
       const int episodes = c.front()->training_episodes;
-      // The paper's counts are out of 2000 episodes: beside a shorter run they would mislead.
-      const auto paper = episodes == 2000 ? report::paper_learning_result(c.front()->name, scene) : std::nullopt;
+      const int scene_starts = c.front()->scene_start_episodes;
+      // The paper's counts are out of 2000 episodes from its start: beside
+      // fewer they would mislead.
+      const auto paper = scene_starts == 2000 ? report::paper_learning_result(c.front()->name, scene) : std::nullopt;
+      const std::string episodes_text =
+          std::to_string(episodes) +
+          (scene_starts != episodes ? " (" + std::to_string(scene_starts) + " from the scene's start)" : "");
       const bool paper_return = paper && paper->final_return;
-      rows.push_back({method, std::to_string(episodes), plus_minus(successes, 1),
+      rows.push_back({method, episodes_text, plus_minus(successes, 1),
                       paper ? std::to_string(paper->training_successes) : "–", plus_minus(minutes, 2),
                       paper ? fixed(paper->learning_time_h * 60, 0) : "–", plus_minus(steps_per_s, 0),
                       plus_minus(ret, 3),

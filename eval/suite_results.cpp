@@ -40,7 +40,11 @@ void read_training(const fs::path& train, CellResult* r) {
     const std::vector<double> success = curve.numbers("success");
     const std::vector<double> random_start =
         curve.has_column("random_start") ? curve.numbers("random_start") : std::vector<double>(success.size(), 0.0);
-    for (std::size_t i = 0; i < success.size(); ++i) r->training_successes += success[i] != 0.0 && random_start[i] == 0.0;
+    for (std::size_t i = 0; i < success.size(); ++i) {
+      if (random_start[i] != 0.0) continue;
+      ++r->scene_start_episodes;
+      r->training_successes += success[i] != 0.0;
+    }
     for (double n : curve.numbers("steps")) r->training_steps += n;
     if (curve.rows() > 0) r->training_wall_s = curve.number(curve.rows() - 1, "wall_s");
   }

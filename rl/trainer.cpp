@@ -21,6 +21,7 @@
 #include "uavbench/env/uav_environment.hpp"
 #include "uavbench/rl/agent_registry.hpp"
 #include "uavbench/rl/checkpoint.hpp"
+#include "uavbench/rl/exploring_start.hpp"
 #include "uavbench/rl/hindsight_relabeller.hpp"
 #include "uavbench/rl/math_backend.hpp"
 #include "uavbench/rl/observation_normalizer.hpp"
@@ -45,6 +46,7 @@ struct CurveRow {
   double episode_return = 0.0;
   bool success = false;
   bool collided = false;
+  bool random_start = false;  // exploring starts: not from the scene's start
   double wall_s = 0.0;
 };
 
@@ -73,8 +75,8 @@ class TrainingRun {
   void resume_from(const std::string& file);
   void apply_settings(const SettingList& settings);
   void build(const std::string& scene_yaml);
+  std::optional<UavState> random_start_of(int episode);
   int fly_and_store_episode();
-  std::optional<UavState> exploring_start(int episode) const;
   bool run_updates(int count);
   void evaluate();
   PolicyInfo policy_info() const;
@@ -303,6 +305,8 @@ void TrainingRun::resume_from(const std::string& state_file) {
     row.success = flags & 1u;
     row.collided = flags & 2u;
     row.wall_s = in.read_f64();
+    // Not stored (the format predates it): drawn again, as it was then.
+    row.random_start = random_start_of(row.episode - 1).has_value();
     curve_.push_back(row);
   }
   const std::uint64_t eval_rows = in.read_u64();
@@ -327,41 +331,28 @@ void TrainingRun::resume_from(const std::string& state_file) {
 
 // --- One episode (Algorithm 1, lines 5-18) ------------------------------
 
-// Drawn from the episode's index alone, so that a resumed run draws the same
-// starts and curve.csv can say which episodes had one without storing it.
-std::optional<UavState> TrainingRun::exploring_start(int episode) const {
+// After the episode's reset, which also draws its goal: the goal stays
+// that one, so that a scene's goal range is kept.
+std::optional<UavState> TrainingRun::random_start_of(int episode) {
   if (config_.exploring_starts <= 0.0) return std::nullopt;
-  std::mt19937_64 rng(derive_seed(seed_, RandomStream::kExploringStarts) + static_cast<std::uint64_t>(episode));
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  if (unit(rng) >= config_.exploring_starts) return std::nullopt;
-  const Scene& scene = environment_->scene();
-  UavState start = scene.start.nominal();
-  start.psi_dot = 0.0;
-  const Goal goal = scene.goal.nominal();
-  for (int attempt = 0; attempt < 1000; ++attempt) {
-    start.x = scene.bounds.x.lo + unit(rng) * (scene.bounds.x.hi - scene.bounds.x.lo);
-    start.y = scene.bounds.y.lo + unit(rng) * (scene.bounds.y.hi - scene.bounds.y.lo);
-    start.psi = (2.0 * unit(rng) - 1.0) * M_PI;
-    // Not inside an obstacle's reward margin, not already landed.
-    if (reward_terms::obstacle_penalty(scene.reward, scene.obstacles, start) == 0.0 &&
-        !in_landing_square(scene.landing, start, goal)) {
-      return start;
-    }
-  }
-  return std::nullopt;  // a scene with no free room keeps its own start
+  UavEnvironment& env = *environment_;
+  env.reset(derive_seed(seed_, RandomStream::kEpisodeStarts) + static_cast<std::uint64_t>(episode));
+  return draw_exploring_start(env.scene(), env.collision_world(), env.goal(), config_.exploring_starts,
+                              derive_seed(seed_, RandomStream::kExploringStarts), episode);
 }
 
 int TrainingRun::fly_and_store_episode() {
   UavEnvironment& env = *environment_;
-  const std::optional<UavState> explore = exploring_start(episode_);
+  const std::optional<UavState> explore = random_start_of(episode_);
   const UavState start =
-      explore ? env.reset_to(*explore, env.scene().goal.nominal())
+      explore ? env.reset_to(*explore, env.goal())
               : env.reset(derive_seed(seed_, RandomStream::kEpisodeStarts) + static_cast<std::uint64_t>(episode_));
   EpisodeRecord record;
   record.goal = env.goal();
   record.states.push_back(start);
   CurveRow row;
   row.episode = episode_ + 1;
+  row.random_start = explore.has_value();
   row.episode_return = env.start_reward();  // R counts r(s_0, g) too
   row.collided = env.collision_world().collides(start);
   float observation[kObservationSize];
@@ -439,7 +430,7 @@ void TrainingRun::write_tables() const {
   for (const CurveRow& row : curve_) {
     curve += std::to_string(row.episode) + "," + std::to_string(row.steps) + "," + format_double(row.episode_return) +
              "," + (row.success ? "1" : "0") + "," + (row.collided ? "1" : "0") + ",";
-    if (explores) curve += exploring_start(row.episode - 1) ? "1," : "0,";
+    if (explores) curve += row.random_start ? "1," : "0,";
     curve += format_double(row.wall_s) + "\n";
   }
   write_file_atomically(file("curve.csv"), curve);

@@ -141,13 +141,13 @@ TEST_F(TrainerTest, ExploringStartsMarkTheirEpisodesAndResumeExactly) {
   EXPECT_LE(random_starts, 10);
   EXPECT_EQ(std::count(marked.begin(), marked.end(), 0.0), 12 - random_starts);
   // The same seed stopped after 6 episodes and resumed: the same curve.
-  train(explore("explore-part", 6));
+  ASSERT_EQ(train(explore("explore-part", 6)).status, TrainStatus::kComplete);
   TrainRequest resume;
   resume.out_dir = dir("explore-part");
   resume.resume = true;
   resume.episodes = 12;
   resume.quiet = true;
-  train(resume);
+  ASSERT_EQ(train(resume).status, TrainStatus::kComplete);
   EXPECT_EQ(curve_without_wall_time(dir("explore-part")), curve_without_wall_time(dir("explore")));
   // Evaluations fly from the scene's start: the final path begins there.
   const Path path = read_path_csv(dir("explore") + "/path.csv");

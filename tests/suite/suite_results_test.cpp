@@ -28,6 +28,7 @@ TEST(SuiteResultsTest, TrainingSuccessesCountOnlyEpisodesFromTheScenesStart) {
   ASSERT_EQ(results.size(), 1u);
   EXPECT_EQ(results[0].training_successes, 1);
   EXPECT_EQ(results[0].training_episodes, 4);
+  EXPECT_EQ(results[0].scene_start_episodes, 2);
 }
 
 }  // namespace

@@ -42,7 +42,8 @@ struct CellResult {
 
   // Learners (train/curve.csv, train/evals.csv).
   int training_episodes = 0;
-  int training_successes = 0;
+  int scene_start_episodes = 0;  // of them, flown from the scene's start (all but exploring starts)
+  int training_successes = 0;    // among the scene-start episodes
   double training_wall_s = kMissing;
   double training_steps = 0;  // environment steps, one gradient update each after the warm-up
   int evaluations = 0;

@@ -1,0 +1,33 @@
+#include "uavbench/rl/exploring_start.hpp"
+
+#include <cmath>
+#include <random>
+
+#include "uavbench/env/reward.hpp"
+
+namespace uavbench::rl {
+
+std::optional<UavState> draw_exploring_start(const Scene& scene, const CollisionWorld& world, const Goal& goal,
+                                             double fraction, std::uint64_t stream_seed, int episode) {
+  if (fraction <= 0.0) return std::nullopt;
+  std::mt19937_64 rng(stream_seed + static_cast<std::uint64_t>(episode));
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  if (unit(rng) >= fraction) return std::nullopt;
+  UavState start = scene.start.nominal();
+  start.psi_dot = 0.0;
+  constexpr int kTries = 1000;
+  for (int attempt = 0; attempt < kTries; ++attempt) {
+    start.x = scene.bounds.x.lo + unit(rng) * (scene.bounds.x.hi - scene.bounds.x.lo);
+    start.y = scene.bounds.y.lo + unit(rng) * (scene.bounds.y.hi - scene.bounds.y.lo);
+    start.psi = (2.0 * unit(rng) - 1.0) * M_PI;
+    // The margin alone is not enough: it can be thinner than the body, and
+    // a scene may set its penalty to 0.
+    if (!world.collides(start) && reward_terms::obstacle_penalty(scene.reward, scene.obstacles, start) == 0.0 &&
+        !in_landing_square(scene.landing, start, goal)) {
+      return start;
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace uavbench::rl
