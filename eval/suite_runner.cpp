@@ -263,8 +263,15 @@ SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options)
   if (!options.resume && fs::exists(out / "cells") && !fs::is_empty(out / "cells")) {
     throw InputError(options.out + ": already holds a suite run; continue it with --resume or choose another --out");
   }
-  // A cell kept by --resume must be the cell this suite file asks for.
+  // A cell kept by --resume must be a finished cell (cell.json is written
+  // atomically, so an unreadable one was edited by hand) and the cell this
+  // suite file asks for.
   for (const SuiteCell& cell : cells) {
+    const fs::path cell_json = out / cell.dir / "cell.json";
+    if (fs::exists(cell_json) && !nlohmann::json::accept(read_file(cell_json.string()))) {
+      throw InputError((fs::path(options.out) / cell.dir / "cell.json").string() +
+                       ": not valid JSON; delete that cell directory to recompute it");
+    }
     const nlohmann::json recorded = recorded_config(out / cell.dir);
     const nlohmann::json wanted = method_config(*cell.method);
     if (!recorded.is_null() && recorded != wanted) {
@@ -319,12 +326,13 @@ SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options)
   auto work_left = [&] {
     SuiteWorkLeft left;
     for (std::size_t i = next; i < pending.size(); ++i) {
-      ++(is_learner(*pending[i]) ? left.pending_learners : left.pending_planners);
+      left.pending.push_back({is_learner(*pending[i]), pending[i]->method->episodes});
     }
     for (const auto& [pid, run] : running) {
       RunningCellProgress cell;
       cell.dir = run.cell->dir;
       cell.learner = is_learner(*run.cell);
+      cell.episodes = run.cell->method->episodes;
       cell.elapsed_s = seconds_since(run.started);
       if (cell.learner) read_training_progress(out / run.cell->dir, cell);
       left.running.push_back(cell);

@@ -165,6 +165,12 @@ planners:
   EXPECT_NE(edited.err.find("\"time_limit_s\":2.0"), std::string::npos) << edited.err;
   EXPECT_EQ(read_file(cell), record_before);
   EXPECT_EQ(read_file(dir.file("out/suite.yaml")), suite_before);  // nothing written before the check
+  // A cell.json edited by hand is not taken for a finished cell.
+  dir.write("suite.yaml", suite_before);
+  write_file_atomically(cell, "{\"kind\": \"planner\",");
+  const CliRun broken = run_cli("suite " + suite + " --out " + dir.file("out") + " --resume --no-report");
+  EXPECT_EQ(broken.exit_code, 2);
+  EXPECT_NE(broken.err.find("seed-1/cell.json: not valid JSON"), std::string::npos) << broken.err;
 }
 
 TEST(SuiteRunTest, ReportOfANonSuiteDirectoryIsAClearError) {

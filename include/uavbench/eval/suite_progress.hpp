@@ -13,7 +13,9 @@ namespace uavbench {
 
 struct FinishedCellTime {
   bool learner = false;
-  double wall_s = 0.0;  // the whole cell: training across every session, then eval
+  int episodes = 0;      // learners: training episodes
+  double train_s = 0.0;  // learners: training, across every session
+  double rest_s = 0.0;   // the rest of the cell: planning, replay, tracking
 };
 
 struct RunningCellProgress {
@@ -27,24 +29,34 @@ struct RunningCellProgress {
   double train_wall_s = 0.0;
 };
 
+struct PendingCell {
+  bool learner = false;
+  int episodes = 0;  // learners
+};
+
 struct SuiteWorkLeft {
-  int pending_learners = 0;
-  int pending_planners = 0;
+  std::vector<PendingCell> pending;  // in the order the suite starts them
   std::vector<RunningCellProgress> running;
 };
 
-// Seconds until the last cell finishes with `jobs` cells at a time, from
-// the finished cells' times and the running trainers' rates; nullopt while
-// a kind of cell still to run has no time to go by.
+// Seconds until the last cell finishes with `jobs` cells at a time. Each
+// cell is timed from the finished cells of its kind (a learner by seconds
+// per training episode, since suites mix budgets), a running trainer by its
+// own pace, and the pending cells are handed out in order to whichever
+// worker frees up first: at the tail of a suite a long cell cannot be
+// shared between workers. nullopt while a kind of cell still to run has no
+// time to go by.
 std::optional<double> estimate_remaining_s(const std::vector<FinishedCellTime>& finished, const SuiteWorkLeft& left,
                                            int jobs);
 
 // A finished cell's time from its cell.json (and train/run.json, whose wall
-// time covers every session of a resumed training); nullopt if unreadable.
+// time covers every session of a resumed training); nullopt if unreadable,
+// since an estimate does without it.
 std::optional<FinishedCellTime> read_finished_cell_time(const std::filesystem::path& cell_dir);
 
 // A running cell's training progress from train/run.json, which the trainer
-// rewrites at every evaluation; the fields stay unset until it exists.
+// rewrites at every evaluation; the fields stay unset until it exists and
+// has all three of them.
 void read_training_progress(const std::filesystem::path& cell_dir, RunningCellProgress& cell);
 
 // "sac/env1/seed-2 episode 1125/2000" or "ompl-rrt/env2/seed-1".
