@@ -104,8 +104,11 @@ TEST(OmplControlPlannerTest, SameSeedSamePath) {
   const Scene scene = load_scene("env2");
   OmplControlPlanner first(OmplControlPlanner::Algorithm::kRrt);
   OmplControlPlanner second(OmplControlPlanner::Algorithm::kRrt);
-  const PlanResult a = first.plan(scene, PlanBudget{kFirstSolutionBudget}, 5);
-  const PlanResult b = second.plan(scene, PlanBudget{kFirstSolutionBudget}, 5);
+  // Seed 1 lands after a tree of ~2000 motions (0.05 s in Release); seed 5
+  // needs ~30000, which under the sanitizers on a loaded machine can take
+  // longer than the budget.
+  const PlanResult a = first.plan(scene, PlanBudget{kFirstSolutionBudget}, 1);
+  const PlanResult b = second.plan(scene, PlanBudget{kFirstSolutionBudget}, 1);
   ASSERT_EQ(a.status, PlanStatus::kExactSolution);
   EXPECT_EQ(a.path.torques(), b.path.torques());
 }
