@@ -3,6 +3,8 @@ set output 'results/learning/figures/.tracking_env1.tmp.png'
 set datafile separator ','
 set grid
 set key outside right top
+set lmargin at screen 0.1
+set rmargin at screen 0.78
 set multiplot layout 2,1 title 'Tracking errors of the hexarotor, env1 (position errors under 1e-7 m drawn at 1e-7)'
 set ylabel 'position error [m]'
 unset xlabel
@@ -14,7 +16,7 @@ unset logscale y
 set format y '%g'
 set ylabel 'yaw error [rad]'
 set xlabel 'time [s]'
-plot 'results/paper/cells/sac/env1/seed-1/eval/tracking.csv' using (column('t')):(column('yaw_error')) with lines lw 1.5 lc rgb '#1f77b4' title 'sac', 'results/paper/cells/ddpg/env1/seed-1/eval/tracking.csv' using (column('t')):(column('yaw_error')) with lines lw 1.5 lc rgb '#d62728' title 'ddpg', 'results/paper/cells/sacher/env1/seed-1/eval/tracking.csv' using (column('t')):(column('yaw_error')) with lines lw 1.5 lc rgb '#2ca02c' title 'sacher'
+plot 'results/paper/cells/sac/env1/seed-1/eval/tracking.csv' using (column('t')):(column('yaw_error')) with lines lw 1.5 lc rgb '#1f77b4' notitle, 'results/paper/cells/ddpg/env1/seed-1/eval/tracking.csv' using (column('t')):(column('yaw_error')) with lines lw 1.5 lc rgb '#d62728' notitle, 'results/paper/cells/sacher/env1/seed-1/eval/tracking.csv' using (column('t')):(column('yaw_error')) with lines lw 1.5 lc rgb '#2ca02c' notitle
 unset multiplot
 
 unset output
