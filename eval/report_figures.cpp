@@ -136,13 +136,11 @@ std::string learning_figure(const fs::path& root, const fs::path& out, const std
   return name;
 }
 
-std::string paths_figure(const fs::path& root, const fs::path& out, const std::string& scene, const std::vector<const CellResult*>& cells) {
-  const std::vector<const CellResult*> chosen = first_seed_per_method(cells);
-  const Scene geometry = load_scene(chosen.front()->scene_ref);
-  const fs::path figures = out / "figures";
+// The scene in gnuplot: axes at its bounds, each obstacle with its reward
+// margin, the landing square, the start and goal labels.
+std::string scene_geometry(const Scene& geometry) {
   std::ostringstream plot;
-  plot << "set title " << quoted("Paths, " + scene + " (top view; lowest seed of each method)") << "\n"
-       << "set size ratio -1\nset grid\nset xlabel 'x [m]'\nset ylabel 'y [m]'\nset key outside right top\n"
+  plot << "set size ratio -1\nset grid\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
        << "set xrange [" << geometry.bounds.x.lo << ":" << geometry.bounds.x.hi << "]\n"
        << "set yrange [" << geometry.bounds.y.lo << ":" << geometry.bounds.y.hi << "]\n";
   int object = 1;
@@ -160,13 +158,31 @@ std::string paths_figure(const fs::path& root, const fs::path& out, const std::s
   const UavState start = geometry.start.nominal();
   plot << "set label 1 'start' at " << start.x << "," << start.y << " offset 1,0.5\n"
        << "set label 2 'landing' at " << goal.x << "," << goal.y << " offset 1,-0.8\n";
+  return plot.str();
+}
+
+fs::path final_path_file(const fs::path& root, const CellResult& c) {
+  return root / c.dir / (c.kind == "learner" ? "train" : "plan") / "path.csv";
+}
+
+std::string path_title(const std::string& name, const CellResult& c) {
+  return name + (c.success ? "" : ", no landing") + (c.collided ? ", collided" : "");
+}
+
+std::string paths_figure(const fs::path& root, const fs::path& out, const std::string& scene, const std::vector<const CellResult*>& cells) {
+  const std::vector<const CellResult*> chosen = first_seed_per_method(cells);
+  const Scene geometry = load_scene(chosen.front()->scene_ref);
+  const fs::path figures = out / "figures";
+  std::ostringstream plot;
+  plot << "set title " << quoted("Paths, " + scene + " (top view; lowest seed of each method)") << "\n"
+       << scene_geometry(geometry) << "set key outside right top\n";
   std::vector<std::string> series;
   for (std::size_t m = 0; m < chosen.size(); ++m) {
     const CellResult& c = *chosen[m];
-    const fs::path path = root / c.dir / (c.kind == "learner" ? "train" : "plan") / "path.csv";
+    const fs::path path = final_path_file(root, c);
     if (!fs::exists(path)) continue;
     series.push_back(quoted(path.string()) + " using 'x':'y' with lines lw 2 lc rgb " + quoted(colour(m)) +
-                     " title " + quoted(c.method + (c.success ? "" : ", no landing") + (c.collided ? ", collided" : "")));
+                     " title " + quoted(path_title(c.method, c)));
   }
   if (series.empty()) return "";
   plot << "set datafile separator ','\n";
@@ -175,6 +191,42 @@ std::string paths_figure(const fs::path& root, const fs::path& out, const std::s
   plot << "\n";
   const std::string name = "paths_" + scene;
   render(figures, name, "760,560", plot.str());
+  return name;
+}
+
+// One panel per learner with the final path of every seed: where the
+// learners end up varies from seed to seed far more than where planners do.
+std::string learner_paths_figure(const fs::path& root, const fs::path& out, const std::string& scene,
+                                 const std::vector<const CellResult*>& cells) {
+  std::vector<std::string> learners;
+  std::map<std::string, std::vector<const CellResult*>> seeds;  // method -> its cells with a path
+  for (const CellResult* c : cells) {
+    if (c->kind != "learner" || !fs::exists(final_path_file(root, *c))) continue;
+    if (!seeds.count(c->method)) learners.push_back(c->method);
+    seeds[c->method].push_back(c);
+  }
+  if (learners.empty()) return "";
+  const Scene geometry = load_scene(seeds[learners.front()].front()->scene_ref);
+  std::ostringstream plot;
+  plot << "set multiplot layout 1," << learners.size() << " title "
+       << quoted("Final paths of the learners, " + scene + " (top view; every seed)") << "\n"
+       << scene_geometry(geometry) << "set key bottom right font ',9'\nset datafile separator ','\n";
+  for (std::size_t m = 0; m < learners.size(); ++m) {
+    std::vector<const CellResult*>& in_method = seeds[learners[m]];
+    std::sort(in_method.begin(), in_method.end(), [](const CellResult* a, const CellResult* b) { return a->seed < b->seed; });
+    const int landed = static_cast<int>(std::count_if(in_method.begin(), in_method.end(), [](const CellResult* c) { return c->success; }));
+    plot << "set title " << quoted(learners[m] + " (landed: " + std::to_string(landed) + " of " + count_of(in_method.size(), "seed") + ")") << "\n"
+         << (m == 0 ? "set ylabel 'y [m]'\n" : "unset ylabel\n") << "plot ";
+    for (std::size_t i = 0; i < in_method.size(); ++i) {
+      const CellResult& c = *in_method[i];
+      plot << (i ? ", " : "") << quoted(final_path_file(root, c).string()) << " using 'x':'y' with lines lw 2 lc rgb "
+           << quoted(colour(i)) << " title " << quoted(path_title("seed " + std::to_string(c.seed), c));
+    }
+    plot << "\n";
+  }
+  plot << "unset multiplot\n";
+  const std::string name = "learner_paths_" + scene;
+  render(out / "figures", name, std::to_string(400 * learners.size() + 40) + ",440", plot.str());
   return name;
 }
 
@@ -243,6 +295,7 @@ std::string figures_section(const fs::path& root, const fs::path& out, const std
     const std::vector<const CellResult*>& in_scene = by_scene[scene];
     md << "### " << scene << "\n\n";
     for (const std::string& name : {learning_figure(root, out, scene, in_scene), paths_figure(root, out, scene, in_scene),
+                                    learner_paths_figure(root, out, scene, in_scene),
                                     tracking_figure(root, out, scene, in_scene)}) {
       if (!name.empty()) md << "![" << name << "](figures/" << name << ".png) ([SVG](figures/" << name << ".svg))\n\n";
     }

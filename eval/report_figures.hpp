@@ -14,7 +14,8 @@ namespace uavbench::report {
 //  - learning curves: return per episode, mean over seeds, with the
 //    20-episode moving average (the paper's Figs. 4 and 6);
 //  - top views: obstacles, their reward margins, the landing square and each
-//    method's path (the paper's Figs. 5, 8, 9, 10);
+//    method's path (the paper's Figs. 5, 8, 9, 10), and the learners' final
+//    paths of every seed, a panel per learner;
 //  - tracking errors over time (the paper's Fig. 7).
 // from the cells of the suite in `root`,
 std::string figures_section(const std::filesystem::path& root, const std::filesystem::path& out,

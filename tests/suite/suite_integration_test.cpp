@@ -102,7 +102,7 @@ void expect_report_with_every_table_and_figure(const std::string& out_) {
   EXPECT_EQ(env1_nlopt.substr(0, env1_nlopt.find('\n')).rfind("| tracked |"),
             env1_nlopt.find('\n') - std::string("| tracked |").size());
   for (const char* scene : {"env1", "env2", "env2a", "env2b"}) {
-    for (const char* kind : {"learning_", "paths_", "tracking_"}) {
+    for (const char* kind : {"learning_", "paths_", "learner_paths_", "tracking_"}) {
       for (const char* extension : {".png", ".svg"}) {
         const fs::path figure = fs::path(out_) / "figures" / (kind + std::string(scene) + extension);
         ASSERT_TRUE(fs::exists(figure)) << figure;
