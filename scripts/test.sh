@@ -9,4 +9,8 @@ bash scripts/build.sh "$@"
 # (tests/lsan.supp says which); without a sanitizer this does nothing.
 export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 cd "${UAVBENCH_BUILD_DIR:-build}"
-ctest --output-on-failure -j "$(nproc)" --timeout 600
+# A test's time limit. Sanitized code runs several times slower: the smoke
+# suite alone took 15 minutes under them on the 2 loaded cores here.
+timeout=600
+if grep -q '^UAVBENCH_SANITIZE:BOOL=ON' CMakeCache.txt; then timeout=2400; fi
+ctest --output-on-failure -j "$(nproc)" --timeout "$timeout"
