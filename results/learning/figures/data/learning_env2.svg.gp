@@ -6,12 +6,12 @@ set xlabel 'episode'
 set key bottom right
 set title 'sac (3 seeds)'
 set ylabel 'return'
-set yrange [-283.171:-18.094]
+set yrange [-293.648:-17.5952]
 plot 'results/learning/figures/data/learning_env2_sac.dat' using 1:2 with lines lc rgb '#b0b0b0' title 'return (mean over seeds)', 'results/learning/figures/data/learning_env2_sac.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4' title '20-episode average'
-set title 'ddpg (2 seeds)'
+set title 'ddpg (3 seeds)'
 unset ylabel
 plot 'results/learning/figures/data/learning_env2_ddpg.dat' using 1:2 with lines lc rgb '#b0b0b0' title 'return (mean over seeds)', 'results/learning/figures/data/learning_env2_ddpg.dat' using 1:3 with lines lw 2 lc rgb '#d62728' title '20-episode average'
-set title 'sacher (2 seeds)'
+set title 'sacher (3 seeds)'
 unset ylabel
 plot 'results/learning/figures/data/learning_env2_sacher.dat' using 1:2 with lines lc rgb '#b0b0b0' title 'return (mean over seeds)', 'results/learning/figures/data/learning_env2_sacher.dat' using 1:3 with lines lw 2 lc rgb '#2ca02c' title '20-episode average'
 unset multiplot

@@ -33,12 +33,12 @@ set datafile separator ','
 set title 'sac (landed: 0 of 3 seeds)'
 set ylabel 'y [m]'
 plot 'results/paper/cells/sac/env2/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing', 'results/paper/cells/sac/env2/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing', 'results/paper/cells/sac/env2/seed-3/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'seed 3, no landing'
-set title 'ddpg (landed: 0 of 2 seeds)'
+set title 'ddpg (landed: 0 of 3 seeds)'
 unset ylabel
-plot 'results/paper/cells/ddpg/env2/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing', 'results/paper/cells/ddpg/env2/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing'
-set title 'sacher (landed: 0 of 2 seeds)'
+plot 'results/paper/cells/ddpg/env2/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing', 'results/paper/cells/ddpg/env2/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing', 'results/paper/cells/ddpg/env2/seed-3/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'seed 3, no landing'
+set title 'sacher (landed: 0 of 3 seeds)'
 unset ylabel
-plot 'results/paper/cells/sacher/env2/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing', 'results/paper/cells/sacher/env2/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing'
+plot 'results/paper/cells/sacher/env2/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing', 'results/paper/cells/sacher/env2/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing', 'results/paper/cells/sacher/env2/seed-3/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'seed 3, no landing'
 unset multiplot
 
 unset output
