@@ -175,7 +175,7 @@ std::string paths_figure(const fs::path& root, const fs::path& out, const std::s
   const fs::path figures = out / "figures";
   std::ostringstream plot;
   plot << "set title " << quoted("Paths, " + scene + " (top view; lowest seed of each method)") << "\n"
-       << scene_geometry(geometry) << "set key outside right top\n";
+       << scene_geometry(geometry) << "set key outside right top font ',9'\n";
   std::vector<std::string> series;
   for (std::size_t m = 0; m < chosen.size(); ++m) {
     const CellResult& c = *chosen[m];
@@ -190,7 +190,9 @@ std::string paths_figure(const fs::path& root, const fs::path& out, const std::s
   for (std::size_t i = 0; i < series.size(); ++i) plot << (i ? ", " : "") << series[i];
   plot << "\n";
   const std::string name = "paths_" + scene;
-  render(figures, name, "760,560", plot.str());
+  // Wide enough that a key of long labels ("…, no landing, collided")
+  // leaves the square top view its room.
+  render(figures, name, "900,600", plot.str());
   return name;
 }
 
@@ -269,7 +271,7 @@ std::string tracking_figure(const fs::path& root, const fs::path& out, const std
   };
   // One key for both panels (the colours are the same), and the same right
   // margin for both, so that their time axes line up.
-  plot << series("pos_error", "1e-7", true) << "unset logscale y\nset format y '%g'\nset ylabel 'yaw error [rad]'\nset xlabel 'time [s]'\n"
+  plot << series("pos_error", "1e-7", true) << "unset logscale y\nset yrange [0:*]\nset format y '%g'\nset ylabel 'yaw error [rad]'\nset xlabel 'time [s]'\n"
        << series("yaw_error", "", false)
        << "unset multiplot\n";
   const std::string name = "tracking_" + scene;
