@@ -1,4 +1,4 @@
-set terminal pngcairo size 760,560 font 'Sans,10'
+set terminal pngcairo size 900,600 font 'Sans,10'
 set output 'results/learning/figures/.paths_env1.tmp.png'
 set title 'Paths, env1 (top view; lowest seed of each method)'
 set size ratio -1
@@ -10,7 +10,7 @@ set yrange [-5:25]
 set object 1 rectangle from -0.2,-0.2 to 0.2,0.2 fc rgb '#40a040' fs solid 0.8 noborder
 set label 1 'start' at 20,20 offset 1,0.5
 set label 2 'landing' at 0,0 offset 1,-0.8
-set key outside right top
+set key outside right top font ',9'
 set datafile separator ','
 plot 'results/paper/cells/sac/env1/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'sac', 'results/paper/cells/ddpg/env1/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'ddpg, no landing', 'results/paper/cells/sacher/env1/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'sacher'
 

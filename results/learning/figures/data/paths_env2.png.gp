@@ -1,4 +1,4 @@
-set terminal pngcairo size 760,560 font 'Sans,10'
+set terminal pngcairo size 900,600 font 'Sans,10'
 set output 'results/learning/figures/.paths_env2.tmp.png'
 set title 'Paths, env2 (top view; lowest seed of each method)'
 set size ratio -1
@@ -28,7 +28,7 @@ set object 18 circle at 15,15 size 1.09545 fs empty border lc rgb '#e06060' dt 2
 set object 19 rectangle from -0.2,-0.2 to 0.2,0.2 fc rgb '#40a040' fs solid 0.8 noborder
 set label 1 'start' at 20,20 offset 1,0.5
 set label 2 'landing' at 0,0 offset 1,-0.8
-set key outside right top
+set key outside right top font ',9'
 set datafile separator ','
 plot 'results/paper/cells/sac/env2/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'sac, no landing', 'results/paper/cells/ddpg/env2/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'ddpg, no landing', 'results/paper/cells/sacher/env2/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'sacher, no landing'
 

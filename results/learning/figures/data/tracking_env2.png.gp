@@ -13,6 +13,7 @@ set format y '10^{%L}'
 set yrange [1e-7:0.001]
 plot 'results/paper/cells/sac/env2/seed-1/eval/tracking.csv' using (column('t')):((column('pos_error')) > 1e-7 ? (column('pos_error')) : 1e-7) with lines lw 1.5 lc rgb '#1f77b4' title 'sac', 'results/paper/cells/ddpg/env2/seed-1/eval/tracking.csv' using (column('t')):((column('pos_error')) > 1e-7 ? (column('pos_error')) : 1e-7) with lines lw 1.5 lc rgb '#d62728' title 'ddpg', 'results/paper/cells/sacher/env2/seed-1/eval/tracking.csv' using (column('t')):((column('pos_error')) > 1e-7 ? (column('pos_error')) : 1e-7) with lines lw 1.5 lc rgb '#2ca02c' title 'sacher'
 unset logscale y
+set yrange [0:*]
 set format y '%g'
 set ylabel 'yaw error [rad]'
 set xlabel 'time [s]'

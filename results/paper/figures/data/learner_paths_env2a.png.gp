@@ -1,6 +1,6 @@
-set terminal pngcairo size 840,440 font 'Sans,10'
+set terminal pngcairo size 1240,440 font 'Sans,10'
 set output 'results/paper/figures/.learner_paths_env2a.tmp.png'
-set multiplot layout 1,2 title 'Final paths of the learners, env2a (top view; every seed)'
+set multiplot layout 1,3 title 'Final paths of the learners, env2a (top view; every seed)'
 set size ratio -1
 set grid
 set xlabel 'x [m]'
@@ -30,12 +30,15 @@ set label 1 'start' at 20,20 offset 1,0.5
 set label 2 'landing' at 0,0 offset 1,-0.8
 set key bottom right font ',9'
 set datafile separator ','
-set title 'sac (landed: 0 of 1 seed)'
+set title 'sac (landed: 0 of 2 seeds)'
 set ylabel 'y [m]'
-plot 'results/paper/cells/sac/env2a/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing, collided'
+plot 'results/paper/cells/sac/env2a/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing, collided', 'results/paper/cells/sac/env2a/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing, collided'
 set title 'ddpg (landed: 0 of 1 seed)'
 unset ylabel
 plot 'results/paper/cells/ddpg/env2a/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing, collided'
+set title 'sacher (landed: 0 of 1 seed)'
+unset ylabel
+plot 'results/paper/cells/sacher/env2a/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing, collided'
 unset multiplot
 
 unset output

@@ -1,16 +1,19 @@
-set terminal pngcairo size 900,380 font 'Sans,10'
+set terminal pngcairo size 1320,380 font 'Sans,10'
 set output 'results/paper/figures/.learning_env2a.tmp.png'
-set multiplot layout 1,2 title 'Learning curves, env2a'
+set multiplot layout 1,3 title 'Learning curves, env2a'
 set grid
 set xlabel 'episode'
 set key bottom right
-set title 'sac (1 seed)'
+set title 'sac (2 seeds)'
 set ylabel 'return'
-set yrange [-453.341:-17.3366]
+set yrange [-354.786:-14.7556]
 plot 'results/paper/figures/data/learning_env2a_sac.dat' using 1:2 with lines lc rgb '#b0b0b0' title 'return (mean over seeds)', 'results/paper/figures/data/learning_env2a_sac.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4' title '20-episode average'
 set title 'ddpg (1 seed)'
 unset ylabel
 plot 'results/paper/figures/data/learning_env2a_ddpg.dat' using 1:2 with lines lc rgb '#b0b0b0' title 'return (mean over seeds)', 'results/paper/figures/data/learning_env2a_ddpg.dat' using 1:3 with lines lw 2 lc rgb '#d62728' title '20-episode average'
+set title 'sacher (1 seed)'
+unset ylabel
+plot 'results/paper/figures/data/learning_env2a_sacher.dat' using 1:2 with lines lc rgb '#b0b0b0' title 'return (mean over seeds)', 'results/paper/figures/data/learning_env2a_sacher.dat' using 1:3 with lines lw 2 lc rgb '#2ca02c' title '20-episode average'
 unset multiplot
 
 unset output
