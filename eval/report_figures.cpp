@@ -212,7 +212,7 @@ std::string learner_paths_figure(const fs::path& root, const fs::path& out, cons
   std::ostringstream plot;
   plot << "set multiplot layout 1," << learners.size() << " title "
        << quoted("Final paths of the learners, " + scene + " (top view; every seed)") << "\n"
-       << scene_geometry(geometry) << "set key bottom right font ',9'\nset datafile separator ','\n";
+       << scene_geometry(geometry) << "set key outside below font ',9'\nset datafile separator ','\n";
   for (std::size_t m = 0; m < learners.size(); ++m) {
     std::vector<const CellResult*>& in_method = seeds[learners[m]];
     std::sort(in_method.begin(), in_method.end(), [](const CellResult* a, const CellResult* b) { return a->seed < b->seed; });
@@ -228,7 +228,7 @@ std::string learner_paths_figure(const fs::path& root, const fs::path& out, cons
   }
   plot << "unset multiplot\n";
   const std::string name = "learner_paths_" + scene;
-  render(out / "figures", name, std::to_string(400 * learners.size() + 40) + ",440", plot.str());
+  render(out / "figures", name, std::to_string(400 * learners.size() + 40) + ",500", plot.str());
   return name;
 }
 
