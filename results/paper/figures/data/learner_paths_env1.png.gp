@@ -1,4 +1,4 @@
-set terminal pngcairo size 1240,440 font 'Sans,10'
+set terminal pngcairo size 1240,500 font 'Sans,10'
 set output 'results/paper/figures/.learner_paths_env1.tmp.png'
 set multiplot layout 1,3 title 'Final paths of the learners, env1 (top view; every seed)'
 set size ratio -1
@@ -10,7 +10,7 @@ set yrange [-5:25]
 set object 1 rectangle from -0.2,-0.2 to 0.2,0.2 fc rgb '#40a040' fs solid 0.8 noborder
 set label 1 'start' at 20,20 offset 1,0.5
 set label 2 'landing' at 0,0 offset 1,-0.8
-set key bottom right font ',9'
+set key outside below font ',9'
 set datafile separator ','
 set title 'sac (landed: 2 of 3 seeds)'
 set ylabel 'y [m]'

@@ -1,4 +1,4 @@
-set terminal pngcairo size 1240,440 font 'Sans,10'
+set terminal pngcairo size 1240,500 font 'Sans,10'
 set output 'results/paper/figures/.learner_paths_env2a.tmp.png'
 set multiplot layout 1,3 title 'Final paths of the learners, env2a (top view; every seed)'
 set size ratio -1
@@ -28,7 +28,7 @@ set object 18 circle at 15,15 size 1.09545 fs empty border lc rgb '#e06060' dt 2
 set object 19 rectangle from -0.2,-0.2 to 0.2,0.2 fc rgb '#40a040' fs solid 0.8 noborder
 set label 1 'start' at 20,20 offset 1,0.5
 set label 2 'landing' at 0,0 offset 1,-0.8
-set key bottom right font ',9'
+set key outside below font ',9'
 set datafile separator ','
 set title 'sac (landed: 0 of 2 seeds)'
 set ylabel 'y [m]'
