@@ -339,8 +339,8 @@ SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options)
     }
     return left;
   };
+  // Its callers skip it when quiet, before reading the trainers' files.
   auto progress_with = [&](const std::string& event, const SuiteWorkLeft& left) {
-    if (options.quiet) return;
     const int done = summary.finished + summary.failed;
     std::cerr << "suite " << spec.name << ": " << summary.skipped + done << "/" << summary.cells << " cells";
     if (summary.failed) std::cerr << " (" << summary.failed << " failed)";

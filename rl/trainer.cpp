@@ -75,7 +75,7 @@ class TrainingRun {
   void resume_from(const std::string& file);
   void apply_settings(const SettingList& settings);
   void build(const std::string& scene_yaml);
-  std::optional<UavState> random_start_of(int episode);
+  std::optional<UavState> reset_for_episode(int episode);
   int fly_and_store_episode();
   bool run_updates(int count);
   void evaluate();
@@ -306,7 +306,7 @@ void TrainingRun::resume_from(const std::string& state_file) {
     row.collided = flags & 2u;
     row.wall_s = in.read_f64();
     // Not stored (the format predates it): drawn again, as it was then.
-    row.random_start = random_start_of(row.episode - 1).has_value();
+    row.random_start = config_.exploring_starts > 0.0 && reset_for_episode(row.episode - 1).has_value();
     curve_.push_back(row);
   }
   const std::uint64_t eval_rows = in.read_u64();
@@ -331,10 +331,10 @@ void TrainingRun::resume_from(const std::string& state_file) {
 
 // --- One episode (Algorithm 1, lines 5-18) ------------------------------
 
-// After the episode's reset, which also draws its goal: the goal stays
-// that one, so that a scene's goal range is kept.
-std::optional<UavState> TrainingRun::random_start_of(int episode) {
-  if (config_.exploring_starts <= 0.0) return std::nullopt;
+// Resets the environment to the episode's own start and goal; with
+// exploring starts, also draws the random start that replaces that start
+// (the goal stays the one just drawn, so that a scene's goal range is kept).
+std::optional<UavState> TrainingRun::reset_for_episode(int episode) {
   UavEnvironment& env = *environment_;
   env.reset(derive_seed(seed_, RandomStream::kEpisodeStarts) + static_cast<std::uint64_t>(episode));
   return draw_exploring_start(env.scene(), env.collision_world(), env.goal(), config_.exploring_starts,
@@ -343,10 +343,8 @@ std::optional<UavState> TrainingRun::random_start_of(int episode) {
 
 int TrainingRun::fly_and_store_episode() {
   UavEnvironment& env = *environment_;
-  const std::optional<UavState> explore = random_start_of(episode_);
-  const UavState start =
-      explore ? env.reset_to(*explore, env.goal())
-              : env.reset(derive_seed(seed_, RandomStream::kEpisodeStarts) + static_cast<std::uint64_t>(episode_));
+  const std::optional<UavState> explore = reset_for_episode(episode_);
+  const UavState start = explore ? env.reset_to(*explore, env.goal()) : env.state();
   EpisodeRecord record;
   record.goal = env.goal();
   record.states.push_back(start);
