@@ -136,13 +136,13 @@ std::string learning_figure(const fs::path& root, const fs::path& out, const std
   return name;
 }
 
-// The scene in gnuplot: axes at its bounds, each obstacle with its reward
+// The scene in gnuplot: axes over `view`, each obstacle with its reward
 // margin, the landing square, the start and goal labels.
-std::string scene_geometry(const Scene& geometry) {
+std::string scene_geometry(const Scene& geometry, const Bounds& view) {
   std::ostringstream plot;
   plot << "set size ratio -1\nset grid\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
-       << "set xrange [" << geometry.bounds.x.lo << ":" << geometry.bounds.x.hi << "]\n"
-       << "set yrange [" << geometry.bounds.y.lo << ":" << geometry.bounds.y.hi << "]\n";
+       << "set xrange [" << view.x.lo << ":" << view.x.hi << "]\n"
+       << "set yrange [" << view.y.lo << ":" << view.y.hi << "]\n";
   int object = 1;
   for (const Cylinder& o : geometry.obstacles) {
     plot << "set object " << object++ << " circle at " << o.x << "," << o.y << " size " << o.radius
@@ -173,18 +173,20 @@ std::string paths_figure(const fs::path& root, const fs::path& out, const std::s
   const std::vector<const CellResult*> chosen = first_seed_per_method(cells);
   const Scene geometry = load_scene(chosen.front()->scene_ref);
   const fs::path figures = out / "figures";
-  std::ostringstream plot;
-  plot << "set title " << quoted("Paths, " + scene + " (top view; lowest seed of each method)") << "\n"
-       << scene_geometry(geometry) << "set key outside right top font ',9'\n";
   std::vector<std::string> series;
+  std::vector<fs::path> drawn;
   for (std::size_t m = 0; m < chosen.size(); ++m) {
     const CellResult& c = *chosen[m];
     const fs::path path = final_path_file(root, c);
     if (!fs::exists(path)) continue;
+    drawn.push_back(path);
     series.push_back(quoted(path.string()) + " using 'x':'y' with lines lw 2 lc rgb " + quoted(colour(m)) +
                      " title " + quoted(path_title(c.method, c)));
   }
   if (series.empty()) return "";
+  std::ostringstream plot;
+  plot << "set title " << quoted("Paths, " + scene + " (top view; lowest seed of each method)") << "\n"
+       << scene_geometry(geometry, top_view_extent(geometry.bounds, drawn)) << "set key outside right top font ',9'\n";
   plot << "set datafile separator ','\n";
   plot << "plot ";
   for (std::size_t i = 0; i < series.size(); ++i) plot << (i ? ", " : "") << series[i];
@@ -209,10 +211,15 @@ std::string learner_paths_figure(const fs::path& root, const fs::path& out, cons
   }
   if (learners.empty()) return "";
   const Scene geometry = load_scene(seeds[learners.front()].front()->scene_ref);
+  std::vector<fs::path> drawn;
+  for (const auto& [method, in_method] : seeds) {
+    for (const CellResult* c : in_method) drawn.push_back(final_path_file(root, *c));
+  }
   std::ostringstream plot;
   plot << "set multiplot layout 1," << learners.size() << " title "
        << quoted("Final paths of the learners, " + scene + " (top view; every seed)") << "\n"
-       << scene_geometry(geometry) << "set key outside below font ',9'\nset datafile separator ','\n";
+       << scene_geometry(geometry, top_view_extent(geometry.bounds, drawn))
+       << "set key outside below font ',9'\nset datafile separator ','\n";
   for (std::size_t m = 0; m < learners.size(); ++m) {
     std::vector<const CellResult*>& in_method = seeds[learners[m]];
     std::sort(in_method.begin(), in_method.end(), [](const CellResult* a, const CellResult* b) { return a->seed < b->seed; });
@@ -280,6 +287,28 @@ std::string tracking_figure(const fs::path& root, const fs::path& out, const std
 }
 
 }  // namespace
+
+// The region a top view shows: the scene's bounds, widened in 5 m steps to
+// take in paths that leave them (the paper has no walls, and a learner's
+// final path may circle outside), but by no more than a third of the bounds'
+// span per side, so that paths that flew off do not shrink the scene.
+Bounds top_view_extent(const Bounds& bounds, const std::vector<fs::path>& paths) {
+  constexpr double kStep = 5.0;
+  Bounds view = bounds;
+  auto widen = [&](Range& range, const Range& limit, double value) {
+    const double most = (limit.hi - limit.lo) / 3.0;
+    if (value < range.lo) range.lo = std::max(limit.lo - most, kStep * std::floor(value / kStep));
+    if (value > range.hi) range.hi = std::min(limit.hi + most, kStep * std::ceil(value / kStep));
+  };
+  for (const fs::path& path : paths) {
+    const CsvTable table = CsvTable::read(path.string());
+    const std::vector<double> xs = table.numbers("x");
+    const std::vector<double> ys = table.numbers("y");
+    for (double x : xs) widen(view.x, bounds.x, x);
+    for (double y : ys) widen(view.y, bounds.y, y);
+  }
+  return view;
+}
 
 std::string figures_section(const fs::path& root, const fs::path& out, const std::vector<CellResult>& cells) {
   std::error_code ec;

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "uavbench/env/scene.hpp"
 #include "uavbench/eval/suite_report.hpp"
 
 namespace uavbench::report {
@@ -20,5 +21,10 @@ namespace uavbench::report {
 // from the cells of the suite in `root`,
 std::string figures_section(const std::filesystem::path& root, const std::filesystem::path& out,
                             const std::vector<CellResult>& cells);
+
+// The region a top view shows: `bounds`, widened in 5 m steps to take in
+// every point of the path CSVs in `paths`, by at most a third of the bounds'
+// span per side.
+Bounds top_view_extent(const Bounds& bounds, const std::vector<std::filesystem::path>& paths);
 
 }  // namespace uavbench::report
