@@ -5,8 +5,8 @@ set size ratio -1
 set grid
 set xlabel 'x [m]'
 set ylabel 'y [m]'
-set xrange [-5:25]
-set yrange [-5:25]
+set xrange [-10:25]
+set yrange [-10:25]
 set object 1 rectangle from -0.2,-0.2 to 0.2,0.2 fc rgb '#40a040' fs solid 0.8 noborder
 set label 1 'start' at 20,20 offset 1,0.5
 set label 2 'landing' at 0,0 offset 1,-0.8

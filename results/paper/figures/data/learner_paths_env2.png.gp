@@ -5,8 +5,8 @@ set size ratio -1
 set grid
 set xlabel 'x [m]'
 set ylabel 'y [m]'
-set xrange [-5:25]
-set yrange [-5:25]
+set xrange [-10:30]
+set yrange [-10:25]
 set object 1 circle at 5,5 size 1 fc rgb '#e06060' fs solid 0.6 noborder
 set object 2 circle at 5,5 size 1.09545 fs empty border lc rgb '#e06060' dt 2
 set object 3 circle at 5,10 size 1 fc rgb '#e06060' fs solid 0.6 noborder

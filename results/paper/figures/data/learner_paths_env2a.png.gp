@@ -5,8 +5,8 @@ set size ratio -1
 set grid
 set xlabel 'x [m]'
 set ylabel 'y [m]'
-set xrange [-5:25]
-set yrange [-5:25]
+set xrange [-15:25]
+set yrange [-15:30]
 set object 1 circle at 5,5 size 1 fc rgb '#e06060' fs solid 0.6 noborder
 set object 2 circle at 5,5 size 1.09545 fs empty border lc rgb '#e06060' dt 2
 set object 3 circle at 5,10 size 1 fc rgb '#e06060' fs solid 0.6 noborder
@@ -33,12 +33,12 @@ set datafile separator ','
 set title 'sac (landed: 0 of 2 seeds)'
 set ylabel 'y [m]'
 plot 'results/paper/cells/sac/env2a/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing, collided', 'results/paper/cells/sac/env2a/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing, collided'
-set title 'ddpg (landed: 0 of 1 seed)'
+set title 'ddpg (landed: 0 of 2 seeds)'
 unset ylabel
-plot 'results/paper/cells/ddpg/env2a/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing, collided'
-set title 'sacher (landed: 0 of 1 seed)'
+plot 'results/paper/cells/ddpg/env2a/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing, collided', 'results/paper/cells/ddpg/env2a/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing, collided'
+set title 'sacher (landed: 0 of 2 seeds)'
 unset ylabel
-plot 'results/paper/cells/sacher/env2a/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing, collided'
+plot 'results/paper/cells/sacher/env2a/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing, collided', 'results/paper/cells/sacher/env2a/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing, collided'
 unset multiplot
 
 unset output

@@ -6,12 +6,12 @@ set xlabel 'episode'
 set key bottom right
 set title 'sac (2 seeds)'
 set ylabel 'return'
-set yrange [-354.786:-14.7556]
+set yrange [-359.982:-14.5044]
 plot 'results/paper/figures/data/learning_env2a_sac.dat' using 1:2 with lines lc rgb '#b0b0b0' title 'return (mean over seeds)', 'results/paper/figures/data/learning_env2a_sac.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4' title '20-episode average'
-set title 'ddpg (1 seed)'
+set title 'ddpg (2 seeds)'
 unset ylabel
 plot 'results/paper/figures/data/learning_env2a_ddpg.dat' using 1:2 with lines lc rgb '#b0b0b0' title 'return (mean over seeds)', 'results/paper/figures/data/learning_env2a_ddpg.dat' using 1:3 with lines lw 2 lc rgb '#d62728' title '20-episode average'
-set title 'sacher (1 seed)'
+set title 'sacher (2 seeds)'
 unset ylabel
 plot 'results/paper/figures/data/learning_env2a_sacher.dat' using 1:2 with lines lc rgb '#b0b0b0' title 'return (mean over seeds)', 'results/paper/figures/data/learning_env2a_sacher.dat' using 1:3 with lines lw 2 lc rgb '#2ca02c' title '20-episode average'
 unset multiplot
