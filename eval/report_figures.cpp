@@ -24,7 +24,7 @@ const char* const kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff
                                 "#17becf", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22",
                                 "#000000", "#aec7e8", "#98df8a", "#ff9896"};
 
-std::string colour(std::size_t i) { return kColours[i % (sizeof(kColours) / sizeof(kColours[0]))]; }
+std::string colour(int i) { return kColours[static_cast<std::size_t>(i) % (sizeof(kColours) / sizeof(kColours[0]))]; }
 
 std::string quoted(const std::string& text) {
   std::string out = "'";
@@ -72,62 +72,71 @@ std::vector<const CellResult*> first_seed_per_method(const std::vector<const Cel
 }
 
 std::string learning_figure(const fs::path& root, const fs::path& out, const std::string& scene, const std::vector<const CellResult*>& cells) {
-  // Mean return over seeds per episode, per learner.
   std::vector<std::string> learners;
   std::map<std::string, std::vector<std::vector<double>>> returns;  // method -> seed -> episode
+  std::map<std::string, int> method_index;  // the method's colour, the same in every figure
   for (const CellResult* c : cells) {
     if (c->kind != "learner") continue;
     const fs::path curve = root / c->dir / "train" / "curve.csv";
     if (!fs::exists(curve)) continue;
     if (!returns.count(c->method)) learners.push_back(c->method);
+    method_index[c->method] = c->method_index;
     returns[c->method].push_back(CsvTable::read(curve.string()).numbers("return"));
   }
   if (learners.empty()) return "";
-  const fs::path figures = out / "figures";
-  std::ostringstream plot;
-  plot << "set multiplot layout 1," << learners.size() << " title " << quoted("Learning curves, " + scene) << "\n"
-       << "set grid\nset xlabel 'episode'\nset key bottom right\n";
-  std::vector<double> all_means;
+  // Mean return over seeds per episode, per learner: what is drawn.
+  std::vector<std::vector<double>> means(learners.size());
+  std::vector<double> drawn;
   for (std::size_t m = 0; m < learners.size(); ++m) {
     const auto& seeds = returns[learners[m]];
     std::size_t episodes = 0;
     for (const auto& s : seeds) episodes = std::max(episodes, s.size());
-    std::ostringstream data;
-    data << "# episode mean_return moving_average_" << kMovingAverageWindow << " seeds\n";
-    std::vector<double> means;
     for (std::size_t e = 0; e < episodes; ++e) {
       double sum = 0.0;
       int n = 0;
       for (const auto& s : seeds) {
         if (e < s.size()) sum += s[e], ++n;
       }
-      means.push_back(sum / n);
+      means[m].push_back(sum / n);
+    }
+    drawn.insert(drawn.end(), means[m].begin(), means[m].end());
+  }
+  const fs::path figures = out / "figures";
+  std::string title = "Learning curves, " + scene;
+  std::ostringstream range;
+  if (!drawn.empty()) {
+    // One shared scale; the worst episodes (hundreds of obstacle hits) would
+    // squash the interesting part, so the axis starts at the 2nd percentile
+    // of the drawn means, and the title says so.
+    std::sort(drawn.begin(), drawn.end());
+    const double low = drawn[static_cast<std::size_t>(0.02 * static_cast<double>(drawn.size() - 1))];
+    const double high = drawn.back();
+    const double pad = 0.05 * std::max(1.0, high - low);
+    range << "set yrange [" << low - pad << ":" << high + pad << "]\n";
+    if (drawn.front() < low - pad) title += " (the lowest 2% of the mean returns lie below the axis)";
+  }
+  std::ostringstream plot;
+  plot << "set multiplot layout 1," << learners.size() << " title " << quoted(title) << "\n"
+       << "set grid\nset xlabel 'episode'\nset key bottom right\n" << range.str();
+  for (std::size_t m = 0; m < learners.size(); ++m) {
+    const std::size_t seeds = returns[learners[m]].size();
+    std::ostringstream data;
+    data << "# episode mean_return moving_average_" << kMovingAverageWindow << " seeds\n";
+    for (std::size_t e = 0; e < means[m].size(); ++e) {
       const std::size_t from = e + 1 >= kMovingAverageWindow ? e + 1 - kMovingAverageWindow : 0;
       double window = 0.0;
-      for (std::size_t k = from; k <= e; ++k) window += means[k];
-      data << e + 1 << " " << format_double(means.back()) << " " << format_double(window / (e + 1 - from)) << " " << n
+      for (std::size_t k = from; k <= e; ++k) window += means[m][k];
+      int n = 0;
+      for (const auto& s : returns[learners[m]]) n += e < s.size();
+      data << e + 1 << " " << format_double(means[m][e]) << " " << format_double(window / (e + 1 - from)) << " " << n
            << "\n";
     }
-    all_means.insert(all_means.end(), means.begin(), means.end());
     const fs::path file = figures / "data" / ("learning_" + scene + "_" + learners[m] + ".dat");
     write_file_atomically(file.string(), data.str());
-    plot << "set title " << quoted(learners[m] + " (" + count_of(seeds.size(), "seed") + ")") << "\n"
+    plot << "set title " << quoted(learners[m] + " (" + count_of(seeds, "seed") + ")") << "\n"
          << (m == 0 ? "set ylabel 'return'\n" : "unset ylabel\n");
-    if (m == 0) {
-      // One shared scale; the worst episodes (hundreds of obstacle hits)
-      // would squash the interesting part, so clip at the 2nd percentile.
-      std::vector<double> sorted = all_means;
-      for (std::size_t k = 1; k < learners.size(); ++k) {
-        for (const auto& s : returns[learners[k]]) sorted.insert(sorted.end(), s.begin(), s.end());
-      }
-      std::sort(sorted.begin(), sorted.end());
-      const double low = sorted[static_cast<std::size_t>(0.02 * (sorted.size() - 1))];
-      const double high = sorted.back();
-      const double pad = 0.05 * std::max(1.0, high - low);
-      plot << "set yrange [" << low - pad << ":" << high + pad << "]\n";
-    }
     plot << "plot " << quoted(file.string()) << " using 1:2 with lines lc rgb '#b0b0b0' title 'return (mean over seeds)', "
-         << quoted(file.string()) << " using 1:3 with lines lw 2 lc rgb " << quoted(colour(m)) << " title "
+         << quoted(file.string()) << " using 1:3 with lines lw 2 lc rgb " << quoted(colour(method_index[learners[m]])) << " title "
          << quoted(std::to_string(kMovingAverageWindow) + "-episode average") << "\n";
   }
   plot << "unset multiplot\n";
@@ -175,12 +184,12 @@ std::string paths_figure(const fs::path& root, const fs::path& out, const std::s
   const fs::path figures = out / "figures";
   std::vector<std::string> series;
   std::vector<fs::path> drawn;
-  for (std::size_t m = 0; m < chosen.size(); ++m) {
-    const CellResult& c = *chosen[m];
+  for (const CellResult* cell : chosen) {
+    const CellResult& c = *cell;
     const fs::path path = final_path_file(root, c);
     if (!fs::exists(path)) continue;
     drawn.push_back(path);
-    series.push_back(quoted(path.string()) + " using 'x':'y' with lines lw 2 lc rgb " + quoted(colour(m)) +
+    series.push_back(quoted(path.string()) + " using 'x':'y' with lines lw 2 lc rgb " + quoted(colour(c.method_index)) +
                      " title " + quoted(path_title(c.method, c)));
   }
   if (series.empty()) return "";
@@ -229,7 +238,7 @@ std::string learner_paths_figure(const fs::path& root, const fs::path& out, cons
     for (std::size_t i = 0; i < in_method.size(); ++i) {
       const CellResult& c = *in_method[i];
       plot << (i ? ", " : "") << quoted(final_path_file(root, c).string()) << " using 'x':'y' with lines lw 2 lc rgb "
-           << quoted(colour(i)) << " title " << quoted(path_title("seed " + std::to_string(c.seed), c));
+           << quoted(colour(static_cast<int>(i))) << " title " << quoted(path_title("seed " + std::to_string(c.seed), c));
     }
     plot << "\n";
   }
@@ -259,26 +268,27 @@ std::string tracking_figure(const fs::path& root, const fs::path& out, const std
   const fs::path figures = out / "figures";
   std::ostringstream plot;
   plot << "set datafile separator ','\nset grid\nset key outside right top\nset lmargin at screen 0.1\nset rmargin at screen 0.78\n"
-       << "set multiplot layout 2,1 title " << quoted("Tracking errors of the hexarotor, " + scene + " (position errors under 1e-7 m drawn at 1e-7)") << "\n"
+       << "set multiplot layout 2,1 title " << quoted("Tracking errors of the hexarotor, " + scene + " (lowest seed of each method; position errors under 1e-7 m drawn at 1e-7)") << "\n"
        << "set ylabel 'position error [m]'\nunset xlabel\n"
        // Good tracking is millimetres, a lost vehicle metres: one log scale shows both.
        << "set logscale y\nset format y '10^{%L}'\nset yrange [1e-7:" << largest_error(tracked) << "]\n";
   // `floor` lifts values below it onto it: a perfectly tracked straight
   // path has errors of 1e-14 m, which a log axis cannot show at all.
+  // The yaw error is signed; its size is what the table's max and RMS speak of.
   auto series = [&](const std::string& column, const std::string& floor, bool titled) {
-    std::string value = "(column('" + column + "'))";
+    std::string value = "(abs(column('" + column + "')))";
     if (!floor.empty()) value = "(" + value + " > " + floor + " ? " + value + " : " + floor + ")";
     std::string s = "plot ";
     for (std::size_t i = 0; i < tracked.size(); ++i) {
       s += (i ? ", " : "") + quoted(tracked[i].second.string()) + " using (column('t')):" + value +
-           " with lines lw 1.5 lc rgb " + quoted(colour(i)) +
+           " with lines lw 1.5 lc rgb " + quoted(colour(tracked[i].first->method_index)) +
            (titled ? " title " + quoted(tracked[i].first->method) : std::string(" notitle"));
     }
     return s + "\n";
   };
   // One key for both panels (the colours are the same), and the same right
   // margin for both, so that their time axes line up.
-  plot << series("pos_error", "1e-7", true) << "unset logscale y\nset yrange [0:*]\nset format y '%g'\nset ylabel 'yaw error [rad]'\nset xlabel 'time [s]'\n"
+  plot << series("pos_error", "1e-7", true) << "unset logscale y\nset yrange [0:*]\nset format y '%g'\nset ylabel '|yaw error| [rad]'\nset xlabel 'time [s]'\n"
        << series("yaw_error", "", false)
        << "unset multiplot\n";
   const std::string name = "tracking_" + scene;

@@ -43,16 +43,25 @@ inline std::string fixed(double value, int decimals) {
   return buffer;
 }
 
-// "mean ± std" (just "mean" for a single seed), "–" when nothing was measured.
 // "1 seed", "3 seeds".
 inline std::string count_of(std::size_t n, const std::string& noun) {
   return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
 }
 
+// "mean ± std" (just "mean" for a single seed), "–" when nothing was measured.
 inline std::string plus_minus(const Summary& s, int decimals) {
   if (s.n == 0) return "–";
   if (s.n == 1 || std::isinf(s.mean)) return fixed(s.mean, decimals);
   return fixed(s.mean, decimals) + " ± " + fixed(s.std, decimals);
+}
+
+// plus_minus over `cells` seeds, saying "(n of N)" when only n of them had
+// a value (a planner that found no path on some seeds), so that a mean over
+// fewer seeds is not read as one over all.
+inline std::string plus_minus_of(const Summary& s, std::size_t cells, int decimals) {
+  const std::string text = plus_minus(s, decimals);
+  if (s.n == 0 || static_cast<std::size_t>(s.n) == cells) return text;
+  return text + " (" + std::to_string(s.n) + " of " + std::to_string(cells) + ")";
 }
 
 }  // namespace uavbench::report

@@ -81,15 +81,26 @@ std::string markdown_table(const std::vector<std::string>& header, const std::ve
   return out.str();
 }
 
+// Empty for a single seed: a spread of zero would claim a precision that one
+// run cannot have.
+std::string csv_std(const report::Summary& s) { return s.n > 1 ? csv_number(s.std) : ""; }
+
+// "k/n", or "–" when there is nothing to count among.
+std::string fraction_of(int k, int n) { return n > 0 ? fraction(k, n) : "–"; }
+
 // Per scene, every method side by side: the comparison this tool is for.
 std::string comparison_section(const Grouping& g, std::string* csv) {
   std::ostringstream md;
-  *csv = "scene,method,kind,cells,successes,collisions,return_mean,return_std,min_clearance_mean,compute_time_s_mean,"
-         "compute_time_s_std,track_rms_pos_mean,track_rms_yaw_mean,tracked_collisions\n";
+  *csv = "scene,method,kind,cells,paths,successes,clean_successes,collisions,return_mean,return_std,"
+         "min_clearance_mean,compute_time_s_mean,compute_time_s_std,track_rms_pos_mean,track_rms_yaw_mean,"
+         "tracked_collisions\n";
   md << "## Planners and learners side by side\n\n"
         "Landing, collisions and return are the replay of each method's final path in the scene (the same scoring for all); "
-        "compute time is training wall time for learners and planning time for planners; tracking is the tilted "
-        "hexarotor under backstepping control flying that path. Mean ± std over seeds.\n\n";
+        "\"paths\" counts the seeds on which the method produced a path at all, and \"collided\" and \"tracked "
+        "collisions\" count among those. A path lands when it ends in the landing square, even after hitting an "
+        "obstacle; \"landed clean\" counts the landings without a collision. Compute time is training wall time for "
+        "learners and planning time for planners; tracking is the tilted hexarotor under backstepping control flying "
+        "that path. Mean ± std over seeds, \"(n of N)\" where only n seeds had a value.\n\n";
   for (const std::string& scene : g.scenes) {
     std::vector<std::vector<std::string>> rows;
     for (const std::string& method : g.methods) {
@@ -99,24 +110,29 @@ std::string comparison_section(const Grouping& g, std::string* csv) {
       const auto ret = summarise(collect(c, [](const CellResult& r) { return r.total_return; }));
       const auto clearance = summarise(collect(c, [](const CellResult& r) { return r.min_clearance; }));
       const auto compute = summarise(collect(c, [](const CellResult& r) { return r.compute_time_s(); }));
-      const auto rms_pos = summarise(collect(c, [](const CellResult& r) { return r.track_rms_pos; }));
+      const auto rms_pos = summarise(collect(c, [](const CellResult& r) { return r.track_rms_pos * 100; }));
       const auto rms_yaw = summarise(collect(c, [](const CellResult& r) { return r.track_rms_yaw; }));
+      const int paths = count(c, [](const CellResult& r) { return r.evaluated; });
       const int successes = count(c, [](const CellResult& r) { return r.success; });
-      const int collisions = count(c, [](const CellResult& r) { return r.collided; });
-      const int tracked_collisions = count(c, [](const CellResult& r) { return r.track_collided; });
-      rows.push_back({method, c.front()->kind, fraction(successes, c.size()), fraction(collisions, c.size()),
-                      plus_minus(ret, 3),
-                      plus_minus(clearance, 3), plus_minus(compute, 1),
-                      rms_pos.n ? plus_minus({rms_pos.mean * 100, rms_pos.std * 100, rms_pos.n}, 2) : "–",
-                      plus_minus(rms_yaw, 4), fraction(tracked_collisions, c.size())});
-      *csv += scene + "," + method + "," + c.front()->kind + "," + std::to_string(c.size()) + "," +
-              std::to_string(successes) + "," + std::to_string(collisions) + "," + csv_number(ret.mean) + "," + csv_number(ret.std) + "," +
-              csv_number(clearance.mean) + "," + csv_number(compute.mean) + "," + csv_number(compute.std) + "," +
-              csv_number(rms_pos.mean) + "," + csv_number(rms_yaw.mean) + "," + std::to_string(tracked_collisions) + "\n";
+      const int clean = count(c, [](const CellResult& r) { return r.success && !r.collided; });
+      const int collisions = count(c, [](const CellResult& r) { return r.evaluated && r.collided; });
+      const int tracked_collisions = count(c, [](const CellResult& r) { return r.evaluated && r.track_collided; });
+      const std::size_t n = c.size();
+      rows.push_back({method, c.front()->kind, fraction(paths, n), fraction(successes, n), fraction(clean, n),
+                      fraction_of(collisions, paths), report::plus_minus_of(ret, n, 3),
+                      report::plus_minus_of(clearance, n, 3), report::plus_minus_of(compute, n, 1),
+                      report::plus_minus_of(rms_pos, n, 2), report::plus_minus_of(rms_yaw, n, 4),
+                      fraction_of(tracked_collisions, paths)});
+      *csv += scene + "," + method + "," + c.front()->kind + "," + std::to_string(n) + "," + std::to_string(paths) + "," +
+              std::to_string(successes) + "," + std::to_string(clean) + "," + std::to_string(collisions) + "," +
+              csv_number(ret.mean) + "," + csv_std(ret) + "," + csv_number(clearance.mean) + "," +
+              csv_number(compute.mean) + "," + csv_std(compute) + "," + csv_number(rms_pos.mean / 100) + "," +
+              csv_number(rms_yaw.mean) + "," + std::to_string(tracked_collisions) + "\n";
     }
     md << "### " << scene << "\n\n"
-       << markdown_table({"method", "kind", "landed", "collided", "return", "min clearance [m]", "compute [s]",
-                          "track RMS pos [cm]", "track RMS yaw [rad]", "tracked collisions"},
+       << markdown_table({"method", "kind", "paths", "landed", "landed clean", "collided", "return",
+                          "min clearance [m]", "compute [s]", "track RMS pos [cm]", "track RMS yaw [rad]",
+                          "tracked collisions"},
                          rows)
        << "\n";
   }
@@ -131,7 +147,7 @@ std::string learning_section(const Grouping& g, std::string* csv) {
   *csv = "scene,method,seeds,episodes,training_successes_mean,training_successes_std,learning_time_min_mean,"
          "learning_time_min_std,final_return_mean,final_return_std,final_successes,last10_landed_mean,"
          "first_landing_episode_mean,paper_training_successes,paper_learning_time_min,paper_final_return,"
-         "steps_per_s_mean\n";
+         "steps_per_s_mean,training_clean_successes_mean\n";
   bool any = false;
   std::ostringstream tables;
   for (const std::string& scene : g.scenes) {
@@ -141,7 +157,8 @@ std::string learning_section(const Grouping& g, std::string* csv) {
       if (it == g.cells.end() || it->second.front()->kind != "learner") continue;
       const Cells& c = it->second;
       any = true;
-      const auto successes = summarise(collect(c, [](const CellResult& r) { return double(r.training_successes); }));
+      const auto successes = summarise(collect(c, [](const CellResult& r) { return r.training_successes; }));
+      const auto clean = summarise(collect(c, [](const CellResult& r) { return r.training_clean_successes; }));
       const auto minutes = summarise(collect(c, [](const CellResult& r) { return r.training_wall_s / 60.0; }));
       const auto steps_per_s = summarise(collect(c, [](const CellResult& r) { return r.training_steps / r.training_wall_s; }));
       const auto ret = summarise(collect(c, [](const CellResult& r) { return r.total_return; }));
@@ -152,33 +169,48 @@ std::string learning_section(const Grouping& g, std::string* csv) {
         return r.first_landing_episode >= 0 ? double(r.first_landing_episode) : CellResult::kMissing;
       }));
       const int final_successes = count(c, [](const CellResult& r) { return r.success; });
-      const int episodes = c.front()->training_episodes;
-      const int scene_starts = c.front()->scene_start_episodes;
+      // Seeds of one cell share their budget; should they not (a suite file
+      // edited between sessions), the range shows it and the paper's counts
+      // are left out.
+      auto range = [&](int CellResult::*field) {
+        const auto [low, high] = std::minmax_element(c.begin(), c.end(), [&](const CellResult* a, const CellResult* b) { return a->*field < b->*field; });
+        return std::pair<int, int>{(*low)->*field, (*high)->*field};
+      };
+      const auto [episodes, most_episodes] = range(&CellResult::training_episodes);
+      const auto [scene_starts, most_scene_starts] = range(&CellResult::scene_start_episodes);
+      auto spell = [](int low, int high) { return low == high ? std::to_string(low) : std::to_string(low) + "–" + std::to_string(high); };
       // The paper's counts are out of 2000 episodes from its start: beside
       // fewer they would mislead.
-      const auto paper = scene_starts == 2000 ? report::paper_learning_result(c.front()->name, scene) : std::nullopt;
+      const auto paper = scene_starts == 2000 && most_scene_starts == 2000
+                             ? report::paper_learning_result(c.front()->name, scene)
+                             : std::nullopt;
       const std::string episodes_text =
-          std::to_string(episodes) +
-          (scene_starts != episodes ? " (" + std::to_string(scene_starts) + " from the scene's start)" : "");
+          spell(episodes, most_episodes) +
+          (scene_starts != episodes || most_scene_starts != most_episodes
+               ? " (" + spell(scene_starts, most_scene_starts) + " from the scene's start)"
+               : "");
+      const std::size_t n = c.size();
       const bool paper_return = paper && paper->final_return;
-      rows.push_back({method, episodes_text, plus_minus(successes, 1),
-                      paper ? std::to_string(paper->training_successes) : "–", plus_minus(minutes, 2),
-                      paper ? fixed(paper->learning_time_h * 60, 0) : "–", plus_minus(steps_per_s, 0),
-                      plus_minus(ret, 3),
-                      paper_return ? "≈ " + fixed(*paper->final_return, 0) : "–", fraction(final_successes, c.size()),
-                      plus_minus(last10, 1),
+      rows.push_back({method, episodes_text, report::plus_minus_of(successes, n, 1),
+                      paper ? std::to_string(paper->training_successes) : "–", report::plus_minus_of(clean, n, 1),
+                      report::plus_minus_of(minutes, n, 2),
+                      paper ? fixed(paper->learning_time_h * 60, 0) : "–", report::plus_minus_of(steps_per_s, n, 0),
+                      report::plus_minus_of(ret, n, 3),
+                      paper_return ? "≈ " + fixed(*paper->final_return, 0) : "–", fraction(final_successes, n),
+                      report::plus_minus_of(last10, n, 1),
                       first.n ? plus_minus(first, 0) + " (" + report::count_of(first.n, "seed") + ")" : "never"});
       *csv += scene + "," + method + "," + std::to_string(c.size()) + "," + std::to_string(episodes) + "," +
-              csv_number(successes.mean) + "," + csv_number(successes.std) + "," + csv_number(minutes.mean) + "," +
-              csv_number(minutes.std) + "," + csv_number(ret.mean) + "," + csv_number(ret.std) + "," +
+              csv_number(successes.mean) + "," + csv_std(successes) + "," + csv_number(minutes.mean) + "," +
+              csv_std(minutes) + "," + csv_number(ret.mean) + "," + csv_std(ret) + "," +
               std::to_string(final_successes) + "," + csv_number(last10.mean) + "," + csv_number(first.mean) + "," +
               (paper ? std::to_string(paper->training_successes) : "") + "," +
               (paper ? csv_number(paper->learning_time_h * 60) : "") + "," +
-              (paper_return ? csv_number(*paper->final_return) : "") + "," + csv_number(steps_per_s.mean) + "\n";
+              (paper_return ? csv_number(*paper->final_return) : "") + "," + csv_number(steps_per_s.mean) + "," +
+              csv_number(clean.mean) + "\n";
     }
     if (rows.empty()) continue;
     tables << "### " << scene << "\n\n"
-           << markdown_table({"learner", "episodes", "successful training episodes", "paper", "learning time [min]",
+           << markdown_table({"learner", "episodes", "successful training episodes", "paper", "of them without collision", "learning time [min]",
                               "paper [min]", "env steps/s", "final return", "paper", "final success", "last 10 evals landed",
                               "first landing (episode)"},
                              rows)
@@ -186,9 +218,12 @@ std::string learning_section(const Grouping& g, std::string* csv) {
   }
   if (!any) return "";
   md << "## Learning\n\n"
-        "The paper's Table III (learning time) and its counts of successful training episodes; the final return "
+        "The paper's Table III (learning time) and its counts of successful training episodes (those that end in "
+        "the landing square, as the paper counts them, whether or not they hit an obstacle on the way; the next "
+        "column counts those that did not); the final return "
         "and success are the deterministic policy's path replayed; \"last 10 evals landed\" counts how many of the "
-        "last ten periodic deterministic evaluations landed (stability). Mean ± std over seeds. The \"paper\" "
+        "last ten periodic deterministic evaluations landed (stability); evaluations, like \"first landing\", "
+        "count endings in the square (evals.csv does not record collisions). Mean ± std over seeds. The \"paper\" "
         "columns are the SACHER paper's single runs (Section IV, Table III) where it has the agent and scene; its "
         "learning times are on its own hardware. \"env steps/s\" is the training throughput: environment steps, each "
         "followed by one gradient update after the warm-up, per second of wall time. Every training episode is in "
@@ -239,6 +274,7 @@ std::string tracking_verdict(const CellResult& r) {
   } else if (r.track_collided) {
     reasons.push_back("vehicle strays into an obstacle");
   }
+  if (std::isnan(r.tilt_limited_fraction) || std::isnan(r.saturated_fraction)) reasons.push_back("limits not recorded");
   if (r.tilt_limited_fraction > 0.01) reasons.push_back("tilt limit " + fixed(100 * r.tilt_limited_fraction, 0) + "% of ticks");
   if (r.saturated_fraction > 0.01) reasons.push_back("rotors saturated " + fixed(100 * r.saturated_fraction, 0) + "% of ticks");
   if (r.track_rms_pos > kTrackedRmsPosition) reasons.push_back("RMS position > 5 cm");
@@ -261,7 +297,8 @@ std::string tracking_section(const Grouping& g, std::string* csv) {
       for (const CellResult* r : it->second) {
         rows.push_back({scene, method, std::to_string(r->seed), r->success ? "yes" : "no", fixed(r->total_return, 3),
                         fixed(r->track_rms_pos * 100, 2), fixed(r->track_max_pos * 100, 2), fixed(r->track_rms_yaw, 4),
-                        fixed(r->track_max_yaw, 4), fixed(r->saturated_fraction, 3), r->track_collided ? "yes" : "no",
+                        fixed(r->track_max_yaw, 4), fixed(100 * r->tilt_limited_fraction, 1),
+                        fixed(100 * r->saturated_fraction, 1), r->track_collided ? "yes" : "no",
                         tracking_verdict(*r)});
         *csv += scene + "," + method + "," + std::to_string(r->seed) + "," + (r->success ? "1" : "0") + "," +
                 csv_number(r->total_return) + "," + csv_number(r->track_rms_pos) + "," + csv_number(r->track_max_pos) +
@@ -278,7 +315,8 @@ std::string tracking_section(const Grouping& g, std::string* csv) {
         "the tilt limit nor the rotor limits active on more than 1% of the control ticks; otherwise the verdict says "
         "what went wrong. A path that itself runs through an obstacle is not the vehicle's fault.\n\n"
      << markdown_table({"scene", "method", "seed", "success", "return", "RMS pos [cm]", "max pos [cm]",
-                        "RMS yaw [rad]", "max yaw [rad]", "saturated", "tracked collision", "verdict"},
+                        "RMS yaw [rad]", "max yaw [rad]", "tilt-limited [%]", "rotor-saturated [%]",
+                        "tracked collision", "verdict"},
                        rows)
      << "\n";
   return md.str();
@@ -329,6 +367,25 @@ std::vector<CellResult> select_cells(std::vector<CellResult> results, const Repo
   return results;
 }
 
+// Which build of which commit ran each session of the suite (suite.json).
+std::string provenance_section(const fs::path& file) {
+  std::ostringstream md;
+  try {
+    const auto provenance = nlohmann::json::parse(read_file(file.string()));
+    md << "Runs of this suite:\n\n";
+    for (const auto& session : provenance.value("sessions", nlohmann::json::array())) {
+      const auto source = session.value("source", nlohmann::json::object());
+      const int jobs = session.value("jobs", 1);
+      md << "- " << session.value("started_at", "?") << ": commit `" << source.value("commit", "unknown") << "`"
+         << (source.value("dirty", false) ? " with uncommitted changes" : "") << ", " << report::count_of(static_cast<std::size_t>(jobs), "job")
+         << (session.value("resume", false) ? ", resumed" : "") << "\n";
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file.string() + ": not a suite record: " + e.what());
+  }
+  return md.str() + "\n";
+}
+
 }  // namespace
 
 std::string write_suite_report(const std::string& dir) { return write_suite_report(ReportRequest{dir, "", {}, {}}); }
@@ -357,18 +414,7 @@ std::string write_suite_report(const ReportRequest& request) {
   md << "` from " << results.size() << " finished cells";
   if (fs::exists(root / "suite.yaml")) md << " of the suite in `" << (root / "suite.yaml").string() << "`";
   md << ". Tables are also in `tables/` as CSV.\n\n";
-  if (fs::exists(root / "suite.json")) {
-    // Provenance: which build of which commit ran each session of the suite.
-    const auto provenance = nlohmann::json::parse(read_file((root / "suite.json").string()));
-    md << "Runs of this suite:\n\n";
-    for (const auto& session : provenance.value("sessions", nlohmann::json::array())) {
-      const auto source = session.value("source", nlohmann::json::object());
-      md << "- " << session.value("started_at", "?") << ": commit `" << source.value("commit", "unknown") << "`"
-         << (source.value("dirty", false) ? " with uncommitted changes" : "") << ", " << session.value("jobs", 1)
-         << (session.value("jobs", 1) == 1 ? " job" : " jobs") << (session.value("resume", false) ? ", resumed" : "") << "\n";
-    }
-    md << "\n";
-  }
+  if (fs::exists(root / "suite.json")) md << provenance_section(root / "suite.json");
   if (results.empty()) md << "No cell has finished yet.\n";
 
   std::string comparison_csv, learning_csv, tracking_csv;

@@ -40,10 +40,14 @@ void read_training(const fs::path& train, CellResult* r) {
     const std::vector<double> success = curve.numbers("success");
     const std::vector<double> random_start =
         curve.has_column("random_start") ? curve.numbers("random_start") : std::vector<double>(success.size(), 0.0);
+    const std::vector<double> collided = curve.numbers("collided");
+    r->training_successes = 0;
+    r->training_clean_successes = 0;
     for (std::size_t i = 0; i < success.size(); ++i) {
       if (random_start[i] != 0.0) continue;
       ++r->scene_start_episodes;
       r->training_successes += success[i] != 0.0;
+      r->training_clean_successes += success[i] != 0.0 && collided[i] == 0.0;
     }
     for (double n : curve.numbers("steps")) r->training_steps += n;
     if (curve.rows() > 0) r->training_wall_s = curve.number(curve.rows() - 1, "wall_s");
@@ -60,6 +64,76 @@ void read_training(const fs::path& train, CellResult* r) {
   }
 }
 
+// The cell.json of each cell (cells/METHOD/SCENE/seed-K/), sorted. A suite
+// running beside the report removes the directories of cells it restarts,
+// so a directory that vanishes during the walk is skipped, not an error.
+std::vector<fs::path> cell_files(const fs::path& cells) {
+  auto subdirectories = [](const fs::path& dir) {
+    std::vector<fs::path> dirs;
+    std::error_code ec;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+      if (it->is_directory(ec)) dirs.push_back(it->path());
+    }
+    return dirs;
+  };
+  std::vector<fs::path> files;
+  for (const fs::path& method : subdirectories(cells)) {
+    for (const fs::path& scene : subdirectories(method)) {
+      for (const fs::path& seed : subdirectories(scene)) {
+        std::error_code ec;
+        if (fs::is_regular_file(seed / "cell.json", ec)) files.push_back(seed / "cell.json");
+      }
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// `reading` names the file whose fields are being read, for the error
+// message when one has the wrong type.
+CellResult read_cell(const fs::path& root, const fs::path& file, fs::path* reading) {
+  *reading = file;
+  const nlohmann::json cell = read_json(file);
+  const fs::path cell_dir = file.parent_path();
+  CellResult r;
+  r.dir = fs::relative(cell_dir, root).string();
+  r.method = cell.value("method", "");
+  r.kind = cell.value("kind", "");
+  r.name = cell.value("name", "");
+  r.scene = cell.value("scene", "");
+  r.scene_ref = cell.value("scene_ref", r.scene);
+  r.seed = cell.value("seed", std::uint64_t{0});
+  r.method_index = cell.value("method_index", 0);
+  r.scene_index = cell.value("scene_index", 0);
+  r.status = cell.value("status", "");
+  if (fs::exists(cell_dir / "eval" / "summary.json")) {
+    *reading = cell_dir / "eval" / "summary.json";
+    const nlohmann::json s = read_json(*reading);
+    r.evaluated = true;
+    r.success = s.value("success", false);
+    r.collided = s.value("collided", false);
+    r.total_return = json_number(s, "return");
+    r.min_clearance = json_number(s, "min_clearance", std::numeric_limits<double>::infinity());
+    r.track_rms_pos = json_number(s, "track_rms_pos");
+    r.track_max_pos = json_number(s, "track_max_pos");
+    r.track_rms_yaw = json_number(s, "track_rms_yaw");
+    r.track_max_yaw = json_number(s, "track_max_yaw");
+    r.saturated_fraction = json_number(s, "track_saturated_fraction");
+    r.tilt_limited_fraction = json_number(s, "track_tilt_limited_fraction");
+    r.track_collided = s.value("track_collided", false);
+    r.track_reference_collided = s.value("track_reference_collided", false);
+    r.track_lost = s.value("track_lost", false);
+  }
+  if (r.kind == "learner") read_training(cell_dir / "train", &r);
+  if (r.kind == "planner" && fs::exists(cell_dir / "plan" / "run.json")) {
+    *reading = cell_dir / "plan" / "run.json";
+    const nlohmann::json run = read_json(*reading);
+    r.planning_time_s = json_number(run, "planning_time_s");
+    if (run.contains("status") && run["status"].is_string()) r.plan_status = run["status"];
+  }
+  return r;
+}
+
 }  // namespace
 
 std::vector<CellResult> read_suite_results(const std::string& dir) {
@@ -67,50 +141,15 @@ std::vector<CellResult> read_suite_results(const std::string& dir) {
   if (!fs::is_directory(root / "cells")) {
     throw InputError(dir + ": not a suite directory (no cells/; run `uavbench suite FILE.yaml --out " + dir + "` first)");
   }
-  std::vector<fs::path> cell_files;
-  for (const auto& entry : fs::recursive_directory_iterator(root / "cells")) {
-    if (entry.path().filename() == "cell.json") cell_files.push_back(entry.path());
-  }
-  std::sort(cell_files.begin(), cell_files.end());
   std::vector<CellResult> results;
-  for (const fs::path& file : cell_files) {
-    const nlohmann::json cell = read_json(file);
-    const fs::path cell_dir = file.parent_path();
-    CellResult r;
-    r.dir = fs::relative(cell_dir, root).string();
-    r.method = cell.value("method", "");
-    r.kind = cell.value("kind", "");
-    r.name = cell.value("name", "");
-    r.scene = cell.value("scene", "");
-    r.scene_ref = cell.value("scene_ref", r.scene);
-    r.seed = cell.value("seed", std::uint64_t{0});
-    r.method_index = cell.value("method_index", 0);
-    r.scene_index = cell.value("scene_index", 0);
-    r.status = cell.value("status", "");
-    if (fs::exists(cell_dir / "eval" / "summary.json")) {
-      const nlohmann::json s = read_json(cell_dir / "eval" / "summary.json");
-      r.evaluated = true;
-      r.success = s.value("success", false);
-      r.collided = s.value("collided", false);
-      r.total_return = json_number(s, "return");
-      r.min_clearance = json_number(s, "min_clearance", std::numeric_limits<double>::infinity());
-      r.track_rms_pos = json_number(s, "track_rms_pos");
-      r.track_max_pos = json_number(s, "track_max_pos");
-      r.track_rms_yaw = json_number(s, "track_rms_yaw");
-      r.track_max_yaw = json_number(s, "track_max_yaw");
-      r.saturated_fraction = json_number(s, "track_saturated_fraction");
-      r.tilt_limited_fraction = json_number(s, "track_tilt_limited_fraction");
-      r.track_collided = s.value("track_collided", false);
-      r.track_reference_collided = s.value("track_reference_collided", false);
-      r.track_lost = s.value("track_lost", false);
+  for (const fs::path& file : cell_files(root / "cells")) {
+    fs::path reading;
+    try {
+      results.push_back(read_cell(root, file, &reading));
+    } catch (const nlohmann::json::exception& e) {
+      // A field of the wrong type: the file is as much at fault as bad JSON.
+      throw InputError(reading.string() + ": a field has the wrong type: " + e.what());
     }
-    if (r.kind == "learner") read_training(cell_dir / "train", &r);
-    if (r.kind == "planner" && fs::exists(cell_dir / "plan" / "run.json")) {
-      const nlohmann::json run = read_json(cell_dir / "plan" / "run.json");
-      r.planning_time_s = json_number(run, "planning_time_s");
-      if (run.contains("status") && run["status"].is_string()) r.plan_status = run["status"];
-    }
-    results.push_back(std::move(r));
   }
   // Tables and figures follow the suite file's order, not the file system's.
   std::stable_sort(results.begin(), results.end(), [](const CellResult& a, const CellResult& b) {

@@ -20,5 +20,11 @@ TEST(ReportStatisticsTest, OneSeedHasNoSpreadAndNothingMeasuredIsADash) {
   EXPECT_EQ(plus_minus(summarise({}), 3), "–");
 }
 
+TEST(ReportStatisticsTest, AMeanOverFewerSeedsThanCellsSaysHowMany) {
+  EXPECT_EQ(plus_minus_of(summarise({1.0, std::nan(""), 3.0}), 3, 1), "2.0 ± 1.4 (2 of 3)");
+  EXPECT_EQ(plus_minus_of(summarise({1.0, 3.0}), 2, 1), "2.0 ± 1.4");
+  EXPECT_EQ(plus_minus_of(summarise({std::nan(""), std::nan("")}), 2, 1), "–");
+}
+
 }  // namespace
 }  // namespace uavbench::report

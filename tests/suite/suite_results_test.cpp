@@ -1,3 +1,4 @@
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -5,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "uavbench/env/error.hpp"
 #include "uavbench/env/io.hpp"
 #include "uavbench/eval/suite_report.hpp"
 
@@ -29,6 +31,54 @@ TEST(SuiteResultsTest, TrainingSuccessesCountOnlyEpisodesFromTheScenesStart) {
   EXPECT_EQ(results[0].training_successes, 1);
   EXPECT_EQ(results[0].training_episodes, 4);
   EXPECT_EQ(results[0].scene_start_episodes, 2);
+  EXPECT_EQ(results[0].training_clean_successes, 1);
+}
+
+class SuiteResultsFilesTest : public testing::Test {
+ protected:
+  void TearDown() override { std::filesystem::remove_all(root_); }
+  std::filesystem::path cell(const std::string& method) {
+    const std::filesystem::path dir = root_ / "cells" / method / "env2a" / "seed-1";
+    std::filesystem::create_directories(dir);
+    return dir;
+  }
+  const std::filesystem::path root_ =
+      std::filesystem::temp_directory_path() / ("uavbench_results_files_test_" + std::to_string(::getpid()));
+};
+
+// On env2a every landing flies through an obstacle's margin first: those
+// are successes as the paper counts them, but not clean ones.
+TEST_F(SuiteResultsFilesTest, LandingsAfterACollisionAreCountedApart) {
+  const auto dir = cell("sac");
+  write_file_atomically((dir / "cell.json").string(), R"({"method": "sac", "kind": "learner", "scene": "env2a", "seed": 1})");
+  std::filesystem::create_directories(dir / "train");
+  write_file_atomically((dir / "train" / "curve.csv").string(),
+                        "episode,steps,return,success,collided,wall_s\n1,40,-50,1,1,1\n2,40,-30,1,0,2\n3,40,-60,1,1,3\n");
+  const std::vector<CellResult> results = read_suite_results(root_.string());
+  ASSERT_EQ(results.size(), 1u);
+  EXPECT_EQ(results[0].training_successes, 3);
+  EXPECT_EQ(results[0].training_clean_successes, 1);
+}
+
+TEST_F(SuiteResultsFilesTest, ALearnerWithoutACurveHasNoSuccessCountRatherThanZero) {
+  const auto dir = cell("sac");
+  write_file_atomically((dir / "cell.json").string(), R"({"method": "sac", "kind": "learner", "scene": "env2a", "seed": 1})");
+  const std::vector<CellResult> results = read_suite_results(root_.string());
+  ASSERT_EQ(results.size(), 1u);
+  EXPECT_TRUE(std::isnan(results[0].training_successes));
+}
+
+TEST_F(SuiteResultsFilesTest, AFieldOfTheWrongTypeNamesItsFile) {
+  const auto dir = cell("nlopt-slsqp");
+  write_file_atomically((dir / "cell.json").string(), R"({"method": "nlopt-slsqp", "kind": "planner", "scene": "env2a", "seed": 1})");
+  std::filesystem::create_directories(dir / "eval");
+  write_file_atomically((dir / "eval" / "summary.json").string(), R"({"success": 1, "return": -30.3})");
+  try {
+    read_suite_results(root_.string());
+    FAIL() << "a number where a boolean belongs was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find((dir / "eval" / "summary.json").string()), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -43,7 +43,10 @@ struct CellResult {
   // Learners (train/curve.csv, train/evals.csv).
   int training_episodes = 0;
   int scene_start_episodes = 0;  // of them, flown from the scene's start (all but exploring starts)
-  int training_successes = 0;    // among the scene-start episodes
+  // Among the scene-start episodes; NaN without a curve.csv. A success ends
+  // in the landing square, whether or not it hit an obstacle on the way.
+  double training_successes = kMissing;
+  double training_clean_successes = kMissing;  // successes without a collision
   double training_wall_s = kMissing;
   double training_steps = 0;  // environment steps, one gradient update each after the warm-up
   int evaluations = 0;
