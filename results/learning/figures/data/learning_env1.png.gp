@@ -1,12 +1,12 @@
 set terminal pngcairo size 1320,380 font 'Sans,10'
 set output 'results/learning/figures/.learning_env1.tmp.png'
-set multiplot layout 1,3 title 'Learning curves, env1'
+set multiplot layout 1,3 title "Learning curves, env1 (the lowest 2% of the mean returns lie below the axis)"
 set grid
 set xlabel 'episode'
 set key bottom right
+set yrange [-68.11:-26.9059]
 set title 'sac (3 seeds)'
 set ylabel 'return'
-set yrange [-81.9403:-26.2376]
 plot 'results/learning/figures/data/learning_env1_sac.dat' using 1:2 with lines lc rgb '#b0b0b0' title 'return (mean over seeds)', 'results/learning/figures/data/learning_env1_sac.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4' title '20-episode average'
 set title 'ddpg (3 seeds)'
 unset ylabel
