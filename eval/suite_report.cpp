@@ -16,7 +16,9 @@
 #include "uavbench/env/csv_table.hpp"
 #include "uavbench/env/error.hpp"
 #include "uavbench/env/io.hpp"
+#include "uavbench/env/scene_file.hpp"
 #include "uavbench/eval/suite.hpp"
+#include "uavbench/eval/vehicle_file.hpp"
 
 namespace uavbench {
 
@@ -259,9 +261,23 @@ std::string curves_csv(const fs::path& root, const Grouping& g) {
 constexpr double kTrackedRmsPosition = 0.05;  // m
 constexpr double kTrackedRmsYaw = 0.05;       // rad
 
+// Why the tilt limit was hit, when it can be said: a steady turn at speed
+// v1 and yaw rate psi_dot needs tan(tilt) = v1 psi_dot / g (docs/hexarotor.md),
+// so the default 60° cap holds turns up to g tan(60°) / v1. Only for the
+// default vehicle, whose cap and g the report knows.
+std::string tilt_limit_cause(const CellResult& r, double speed) {
+  if (r.vehicle != "default" || std::isnan(r.path_max_yaw_rate) || !(speed > 0.0)) return "";
+  const eval::VehicleConfig vehicle;
+  const double cap_deg = vehicle.tracker.gains.max_tilt * 180.0 / 3.14159265358979323846;
+  const double held = vehicle.hexarotor.gravity * std::tan(vehicle.tracker.gains.max_tilt) / speed;
+  return " (the path turns at up to " + fixed(r.path_max_yaw_rate, 1) + " rad/s; at " + fixed(speed, 0) +
+         " m/s the " + fixed(cap_deg, 0) + "° cap holds " + fixed(held, 1) + " rad/s)";
+}
+
 // Whether the hexarotor flew the path, and if not, why: the first thing a
-// reader of a bad tracking number wants to know.
-std::string tracking_verdict(const CellResult& r) {
+// reader of a bad tracking number wants to know. `speed` is the scene's v1
+// (NaN when its scene cannot be loaded). No commas: it is a CSV field too.
+std::string tracking_verdict(const CellResult& r, double speed) {
   if (r.status == "no_path") return "no path";
   if (!r.evaluated || std::isnan(r.track_rms_pos)) return "not tracked";
   std::vector<std::string> reasons;
@@ -275,7 +291,9 @@ std::string tracking_verdict(const CellResult& r) {
     reasons.push_back("vehicle strays into an obstacle");
   }
   if (std::isnan(r.tilt_limited_fraction) || std::isnan(r.saturated_fraction)) reasons.push_back("limits not recorded");
-  if (r.tilt_limited_fraction > 0.01) reasons.push_back("tilt limit " + fixed(100 * r.tilt_limited_fraction, 0) + "% of ticks");
+  if (r.tilt_limited_fraction > 0.01) {
+    reasons.push_back("tilt limit " + fixed(100 * r.tilt_limited_fraction, 0) + "% of ticks" + tilt_limit_cause(r, speed));
+  }
   if (r.saturated_fraction > 0.01) reasons.push_back("rotors saturated " + fixed(100 * r.saturated_fraction, 0) + "% of ticks");
   if (r.track_rms_pos > kTrackedRmsPosition) reasons.push_back("RMS position > 5 cm");
   if (r.track_rms_yaw > kTrackedRmsYaw) reasons.push_back("RMS yaw > 0.05 rad");
@@ -290,22 +308,34 @@ std::string tracking_section(const Grouping& g, std::string* csv) {
   *csv = "scene,method,seed,success,return,track_rms_pos,track_max_pos,track_rms_yaw,track_max_yaw,"
          "saturated_fraction,tilt_limited_fraction,track_collided,reference_collided,lost,verdict\n";
   std::vector<std::vector<std::string>> rows;
+  std::map<std::string, double> speeds;  // scene_ref -> v1
+  auto speed_of = [&](const CellResult& r) {
+    if (!speeds.count(r.scene_ref)) {
+      try {
+        speeds[r.scene_ref] = load_scene(r.scene_ref).kinematics.v1;
+      } catch (const InputError&) {
+        speeds[r.scene_ref] = CellResult::kMissing;  // a scene file moved since: no explanation, still a verdict
+      }
+    }
+    return speeds[r.scene_ref];
+  };
   for (const std::string& scene : g.scenes) {
     for (const std::string& method : g.methods) {
       auto it = g.cells.find({scene, method});
       if (it == g.cells.end()) continue;
       for (const CellResult* r : it->second) {
+        const std::string verdict = tracking_verdict(*r, speed_of(*r));
         rows.push_back({scene, method, std::to_string(r->seed), r->success ? "yes" : "no", fixed(r->total_return, 3),
                         fixed(r->track_rms_pos * 100, 2), fixed(r->track_max_pos * 100, 2), fixed(r->track_rms_yaw, 4),
                         fixed(r->track_max_yaw, 4), fixed(100 * r->tilt_limited_fraction, 1),
                         fixed(100 * r->saturated_fraction, 1), r->track_collided ? "yes" : "no",
-                        tracking_verdict(*r)});
+                        verdict});
         *csv += scene + "," + method + "," + std::to_string(r->seed) + "," + (r->success ? "1" : "0") + "," +
                 csv_number(r->total_return) + "," + csv_number(r->track_rms_pos) + "," + csv_number(r->track_max_pos) +
                 "," + csv_number(r->track_rms_yaw) + "," + csv_number(r->track_max_yaw) + "," +
                 csv_number(r->saturated_fraction) + "," + csv_number(r->tilt_limited_fraction) + "," +
                 (r->track_collided ? "1" : "0") + "," + (r->track_reference_collided ? "1" : "0") + "," +
-                (r->track_lost ? "1" : "0") + "," + tracking_verdict(*r) + "\n";
+                (r->track_lost ? "1" : "0") + "," + verdict + "\n";
       }
     }
   }

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <tuple>
 
@@ -123,6 +124,16 @@ CellResult read_cell(const fs::path& root, const fs::path& file, fs::path* readi
     r.track_collided = s.value("track_collided", false);
     r.track_reference_collided = s.value("track_reference_collided", false);
     r.track_lost = s.value("track_lost", false);
+    r.vehicle = s.value("vehicle", "");
+  }
+  // How hard the path turns: what a tilt-limited verdict is explained by.
+  const fs::path path = cell_dir / (r.kind == "learner" ? "train" : "plan") / "path.csv";
+  if (fs::exists(path)) {
+    const CsvTable table = CsvTable::read(path.string());
+    if (table.has_column("psi_dot") && table.rows() > 0) {
+      r.path_max_yaw_rate = 0.0;
+      for (double rate : table.numbers("psi_dot")) r.path_max_yaw_rate = std::max(r.path_max_yaw_rate, std::abs(rate));
+    }
   }
   if (r.kind == "learner") read_training(cell_dir / "train", &r);
   if (r.kind == "planner" && fs::exists(cell_dir / "plan" / "run.json")) {

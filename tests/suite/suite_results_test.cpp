@@ -81,5 +81,28 @@ TEST_F(SuiteResultsFilesTest, AFieldOfTheWrongTypeNamesItsFile) {
   }
 }
 
+// env2a flies at v1 = 8 m/s: the default 60° tilt cap holds steady turns up
+// to 9.81 tan(60°) / 8 = 2.1 rad/s, and this path turns at 3.0.
+TEST_F(SuiteResultsFilesTest, ATiltLimitedVerdictSaysHowHardThePathTurnsAndWhatTheCapHolds) {
+  const auto dir = cell("nlopt-slsqp");
+  write_file_atomically((dir / "cell.json").string(),
+                        R"({"method": "nlopt-slsqp", "kind": "planner", "scene": "env2a", "seed": 1, "status": "finished"})");
+  std::filesystem::create_directories(dir / "eval");
+  write_file_atomically((dir / "eval" / "summary.json").string(),
+                        R"({"success": false, "collided": false, "return": -60, "track_rms_pos": 1.2, "track_rms_yaw": 0.003,
+                            "track_max_pos": 3, "track_max_yaw": 0.01, "track_saturated_fraction": 0,
+                            "track_tilt_limited_fraction": 0.4, "vehicle": "default"})");
+  std::filesystem::create_directories(dir / "plan");
+  write_file_atomically((dir / "plan" / "path.csv").string(),
+                        "t,x,y,z,psi,psi_dot,tau\n0,20,20,10,3.9,0,0.5\n0.1,19.4,19.4,10,3.9,-3.0,0.5\n0.2,18.8,18.9,10,3.6,1.0,0\n");
+  const std::vector<CellResult> results = read_suite_results(root_.string());
+  ASSERT_EQ(results.size(), 1u);
+  EXPECT_DOUBLE_EQ(results[0].path_max_yaw_rate, 3.0);
+  const std::string report = read_file(write_suite_report(root_.string()));
+  EXPECT_NE(report.find("tilt limit 40% of ticks (the path turns at up to 3.0 rad/s; at 8 m/s the 60° cap holds 2.1 rad/s)"),
+            std::string::npos)
+      << report;
+}
+
 }  // namespace
 }  // namespace uavbench

@@ -39,6 +39,8 @@ struct CellResult {
   bool track_collided = false;
   bool track_reference_collided = false;  // the path itself runs through an obstacle
   bool track_lost = false;                // error grew past the tracker's limit; tracking stopped
+  std::string vehicle;                    // "default" or the vehicle file the tracking used
+  double path_max_yaw_rate = kMissing;    // largest |psi_dot| along the final path [rad/s]
 
   // Learners (train/curve.csv, train/evals.csv).
   int training_episodes = 0;
