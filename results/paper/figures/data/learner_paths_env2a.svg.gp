@@ -36,9 +36,9 @@ plot 'results/paper/cells/sac/env2a/seed-1/train/path.csv' using 'x':'y' with li
 set title 'ddpg (landed: 0 of 3 seeds)'
 unset ylabel
 plot 'results/paper/cells/ddpg/env2a/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing, collided', 'results/paper/cells/ddpg/env2a/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing, collided', 'results/paper/cells/ddpg/env2a/seed-3/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'seed 3, no landing, collided'
-set title 'sacher (landed: 0 of 2 seeds)'
+set title 'sacher (landed: 0 of 3 seeds)'
 unset ylabel
-plot 'results/paper/cells/sacher/env2a/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing, collided', 'results/paper/cells/sacher/env2a/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing, collided'
+plot 'results/paper/cells/sacher/env2a/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing, collided', 'results/paper/cells/sacher/env2a/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing, collided', 'results/paper/cells/sacher/env2a/seed-3/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'seed 3, no landing, collided'
 unset multiplot
 
 unset output
