@@ -3,7 +3,7 @@
 #
 #   uavbench suite suites/planners.yaml --out results/planners --jobs 2
 #
-# About 15 minutes on two cores.
+# About 4 minutes on two idle cores (results/planners: 132 cells).
 name: planners
 scenes: [env1, env2, env2a, env2b]
 seeds: [1, 2, 3]
