@@ -49,7 +49,7 @@ def row(scene, label, summaries):
 steps = 200
 sinusoids = [(a, w) for a in (0.1, 0.3, 0.5) for w in (0.05, 0.1, 0.3)]
 bang_bang = [0.5 if (k // 10) % 2 == 0 else -0.5 for k in range(steps)]
-print("Made by `scripts/hexarotor-table.py` (default vehicle, cascade control).\n")
+print("Made by `scripts/hexarotor-table.py`: the default vehicle, under cascade control unless a table says otherwise.\n")
 print("| scene | path | RMS pos | max pos | RMS yaw | rotor-saturated ticks | tilt-limited ticks | max tilt |")
 print("| --- | --- | --- | --- | --- | --- | --- | --- |")
 for scene in ("env1", "env2a"):
