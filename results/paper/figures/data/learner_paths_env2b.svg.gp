@@ -1,12 +1,12 @@
-set terminal svg size 440,500 dynamic font 'Sans,10'
+set terminal svg size 1240,500 dynamic font 'Sans,10'
 set output 'results/paper/figures/.learner_paths_env2b.tmp.svg'
-set multiplot layout 1,1 title 'Final paths of the learners, env2b (top view; every seed)'
+set multiplot layout 1,3 title 'Final paths of the learners, env2b (top view; every seed)'
 set size ratio -1
 set grid
 set xlabel 'x [m]'
 set ylabel 'y [m]'
-set xrange [-5:25]
-set yrange [-5:25]
+set xrange [-5:30]
+set yrange [-15:25]
 set object 1 circle at 4,4 size 1 fc rgb '#e06060' fs solid 0.6 noborder
 set object 2 circle at 4,4 size 1.09545 fs empty border lc rgb '#e06060' dt 2
 set object 3 circle at 4,8 size 1 fc rgb '#e06060' fs solid 0.6 noborder
@@ -44,9 +44,15 @@ set label 1 'start' at 20,20 offset 1,0.5
 set label 2 'landing' at 0,0 offset 1,-0.8
 set key outside below font ',9'
 set datafile separator ','
-set title 'sac (landed: 0 of 1 seed)'
+set title 'sac (landed: 0 of 2 seeds)'
 set ylabel 'y [m]'
-plot 'results/paper/cells/sac/env2b/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing'
+plot 'results/paper/cells/sac/env2b/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing', 'results/paper/cells/sac/env2b/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing'
+set title 'ddpg (landed: 0 of 2 seeds)'
+unset ylabel
+plot 'results/paper/cells/ddpg/env2b/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing', 'results/paper/cells/ddpg/env2b/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing'
+set title 'sacher (landed: 0 of 2 seeds)'
+unset ylabel
+plot 'results/paper/cells/sacher/env2b/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing', 'results/paper/cells/sacher/env2b/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing'
 unset multiplot
 
 unset output

@@ -5,8 +5,8 @@ set size ratio -1
 set grid
 set xlabel 'x [m]'
 set ylabel 'y [m]'
-set xrange [-5:25]
-set yrange [-5:25]
+set xrange [-5:30]
+set yrange [-15:25]
 set object 1 circle at 4,4 size 1 fc rgb '#e06060' fs solid 0.6 noborder
 set object 2 circle at 4,4 size 1.09545 fs empty border lc rgb '#e06060' dt 2
 set object 3 circle at 4,8 size 1 fc rgb '#e06060' fs solid 0.6 noborder
@@ -44,6 +44,6 @@ set label 1 'start' at 20,20 offset 1,0.5
 set label 2 'landing' at 0,0 offset 1,-0.8
 set key outside right top font ',9'
 set datafile separator ','
-plot 'results/paper/cells/sac/env2b/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'sac, no landing'
+plot 'results/paper/cells/sac/env2b/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'sac, no landing', 'results/paper/cells/ddpg/env2b/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'ddpg, no landing', 'results/paper/cells/sacher/env2b/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'sacher, no landing', 'results/paper/cells/ompl-rrt/env2b/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#9467bd' title 'ompl-rrt', 'results/paper/cells/ompl-sst/env2b/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#ff7f0e' title 'ompl-sst', 'results/paper/cells/ompl-kpiece1/env2b/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#17becf' title 'ompl-kpiece1', 'results/paper/cells/ompl-est/env2b/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#8c564b' title 'ompl-est', 'results/paper/cells/ompl-pdst/env2b/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#e377c2' title 'ompl-pdst', 'results/paper/cells/dubins-rrtstar/env2b/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#7f7f7f' title 'dubins-rrtstar', 'results/paper/cells/dubins-bitstar/env2b/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#bcbd22' title 'dubins-bitstar', 'results/paper/cells/dubins-abitstar/env2b/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#000000' title 'dubins-abitstar', 'results/paper/cells/nlopt-slsqp/env2b/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#aec7e8' title 'nlopt-slsqp', 'results/paper/cells/nlopt-mma/env2b/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#98df8a' title 'nlopt-mma', 'results/paper/cells/nlopt-cobyla/env2b/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#ff9896' title 'nlopt-cobyla'
 
 unset output
