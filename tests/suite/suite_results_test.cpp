@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/temp_dir.hpp"
 #include "uavbench/env/error.hpp"
 #include "uavbench/env/io.hpp"
 #include "uavbench/eval/suite_report.hpp"
@@ -34,71 +35,66 @@ TEST(SuiteResultsTest, TrainingSuccessesCountOnlyEpisodesFromTheScenesStart) {
   EXPECT_EQ(results[0].training_clean_successes, 1);
 }
 
-class SuiteResultsFilesTest : public testing::Test {
+// Each test builds a suite directory of one env2a cell in a TempDir.
+class SuiteResultsFilesTest : public ::testing::Test {
  protected:
-  void TearDown() override { std::filesystem::remove_all(root_); }
-  std::filesystem::path cell(const std::string& method) {
-    const std::filesystem::path dir = root_ / "cells" / method / "env2a" / "seed-1";
-    std::filesystem::create_directories(dir);
-    return dir;
+  // Writes `content` to cells/METHOD/env2a/seed-1/RELATIVE, making the
+  // directories on the way; returns the file.
+  std::filesystem::path write(const std::string& method, const std::string& relative, const std::string& content) {
+    const std::filesystem::path file = dir_.path() / "cells" / method / "env2a" / "seed-1" / relative;
+    std::filesystem::create_directories(file.parent_path());
+    write_file_atomically(file.string(), content);
+    return file;
   }
-  const std::filesystem::path root_ =
-      std::filesystem::temp_directory_path() / ("uavbench_results_files_test_" + std::to_string(::getpid()));
+  std::vector<CellResult> results() const { return read_suite_results(dir_.path().string()); }
+  testing::TempDir dir_;
 };
 
 // On env2a every landing flies through an obstacle's margin first: those
 // are successes as the paper counts them, but not clean ones.
 TEST_F(SuiteResultsFilesTest, LandingsAfterACollisionAreCountedApart) {
-  const auto dir = cell("sac");
-  write_file_atomically((dir / "cell.json").string(), R"({"method": "sac", "kind": "learner", "scene": "env2a", "seed": 1})");
-  std::filesystem::create_directories(dir / "train");
-  write_file_atomically((dir / "train" / "curve.csv").string(),
-                        "episode,steps,return,success,collided,wall_s\n1,40,-50,1,1,1\n2,40,-30,1,0,2\n3,40,-60,1,1,3\n");
-  const std::vector<CellResult> results = read_suite_results(root_.string());
-  ASSERT_EQ(results.size(), 1u);
-  EXPECT_EQ(results[0].training_successes, 3);
-  EXPECT_EQ(results[0].training_clean_successes, 1);
+  write("sac", "cell.json", R"({"method": "sac", "kind": "learner", "scene": "env2a", "seed": 1})");
+  write("sac", "train/curve.csv",
+        "episode,steps,return,success,collided,wall_s\n1,40,-50,1,1,1\n2,40,-30,1,0,2\n3,40,-60,1,1,3\n");
+  const std::vector<CellResult> cells = results();
+  ASSERT_EQ(cells.size(), 1u);
+  EXPECT_EQ(cells[0].training_successes, 3);
+  EXPECT_EQ(cells[0].training_clean_successes, 1);
 }
 
 TEST_F(SuiteResultsFilesTest, ALearnerWithoutACurveHasNoSuccessCountRatherThanZero) {
-  const auto dir = cell("sac");
-  write_file_atomically((dir / "cell.json").string(), R"({"method": "sac", "kind": "learner", "scene": "env2a", "seed": 1})");
-  const std::vector<CellResult> results = read_suite_results(root_.string());
-  ASSERT_EQ(results.size(), 1u);
-  EXPECT_TRUE(std::isnan(results[0].training_successes));
+  write("sac", "cell.json", R"({"method": "sac", "kind": "learner", "scene": "env2a", "seed": 1})");
+  const std::vector<CellResult> cells = results();
+  ASSERT_EQ(cells.size(), 1u);
+  EXPECT_TRUE(std::isnan(cells[0].training_successes));
 }
 
 TEST_F(SuiteResultsFilesTest, AFieldOfTheWrongTypeNamesItsFile) {
-  const auto dir = cell("nlopt-slsqp");
-  write_file_atomically((dir / "cell.json").string(), R"({"method": "nlopt-slsqp", "kind": "planner", "scene": "env2a", "seed": 1})");
-  std::filesystem::create_directories(dir / "eval");
-  write_file_atomically((dir / "eval" / "summary.json").string(), R"({"success": 1, "return": -30.3})");
+  write("nlopt-slsqp", "cell.json", R"({"method": "nlopt-slsqp", "kind": "planner", "scene": "env2a", "seed": 1})");
+  const auto summary = write("nlopt-slsqp", "eval/summary.json", R"({"success": 1, "return": -30.3})");
   try {
-    read_suite_results(root_.string());
+    results();
     FAIL() << "a number where a boolean belongs was accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find((dir / "eval" / "summary.json").string()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(summary.string()), std::string::npos) << e.what();
   }
 }
 
 // env2a flies at v1 = 8 m/s: the default 60° tilt cap holds steady turns up
 // to 9.81 tan(60°) / 8 = 2.1 rad/s, and this path turns at 3.0.
 TEST_F(SuiteResultsFilesTest, ATiltLimitedVerdictSaysHowHardThePathTurnsAndWhatTheCapHolds) {
-  const auto dir = cell("nlopt-slsqp");
-  write_file_atomically((dir / "cell.json").string(),
-                        R"({"method": "nlopt-slsqp", "kind": "planner", "scene": "env2a", "seed": 1, "status": "finished"})");
-  std::filesystem::create_directories(dir / "eval");
-  write_file_atomically((dir / "eval" / "summary.json").string(),
-                        R"({"success": false, "collided": false, "return": -60, "track_rms_pos": 1.2, "track_rms_yaw": 0.003,
-                            "track_max_pos": 3, "track_max_yaw": 0.01, "track_saturated_fraction": 0,
-                            "track_tilt_limited_fraction": 0.4, "vehicle": "default"})");
-  std::filesystem::create_directories(dir / "plan");
-  write_file_atomically((dir / "plan" / "path.csv").string(),
-                        "t,x,y,z,psi,psi_dot,tau\n0,20,20,10,3.9,0,0.5\n0.1,19.4,19.4,10,3.9,-3.0,0.5\n0.2,18.8,18.9,10,3.6,1.0,0\n");
-  const std::vector<CellResult> results = read_suite_results(root_.string());
-  ASSERT_EQ(results.size(), 1u);
-  EXPECT_DOUBLE_EQ(results[0].path_max_yaw_rate, 3.0);
-  const std::string report = read_file(write_suite_report(root_.string()));
+  write("nlopt-slsqp", "cell.json",
+        R"({"method": "nlopt-slsqp", "kind": "planner", "scene": "env2a", "seed": 1, "status": "finished"})");
+  write("nlopt-slsqp", "eval/summary.json",
+        R"({"success": false, "collided": false, "return": -60, "track_rms_pos": 1.2, "track_rms_yaw": 0.003,
+            "track_max_pos": 3, "track_max_yaw": 0.01, "track_saturated_fraction": 0,
+            "track_tilt_limited_fraction": 0.4, "vehicle": "default"})");
+  write("nlopt-slsqp", "plan/path.csv",
+        "t,x,y,z,psi,psi_dot,tau\n0,20,20,10,3.9,0,0.5\n0.1,19.4,19.4,10,3.9,-3.0,0.5\n0.2,18.8,18.9,10,3.6,1.0,0\n");
+  const std::vector<CellResult> cells = results();
+  ASSERT_EQ(cells.size(), 1u);
+  EXPECT_DOUBLE_EQ(cells[0].path_max_yaw_rate, 3.0);
+  const std::string report = read_file(write_suite_report(dir_.path().string()));
   EXPECT_NE(report.find("tilt limit 40% of ticks (the path turns at up to 3.0 rad/s; at 8 m/s the 60° cap holds 2.1 rad/s)"),
             std::string::npos)
       << report;
