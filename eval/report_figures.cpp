@@ -86,6 +86,7 @@ std::string learning_figure(const fs::path& root, const fs::path& out, const std
   if (learners.empty()) return "";
   // Mean return over seeds per episode, per learner: what is drawn.
   std::vector<std::vector<double>> means(learners.size());
+  std::vector<std::vector<int>> seeds_at(learners.size());  // seeds that reached each episode
   std::vector<double> drawn;
   for (std::size_t m = 0; m < learners.size(); ++m) {
     const auto& seeds = returns[learners[m]];
@@ -98,6 +99,7 @@ std::string learning_figure(const fs::path& root, const fs::path& out, const std
         if (e < s.size()) sum += s[e], ++n;
       }
       means[m].push_back(sum / n);
+      seeds_at[m].push_back(n);
     }
     drawn.insert(drawn.end(), means[m].begin(), means[m].end());
   }
@@ -116,8 +118,11 @@ std::string learning_figure(const fs::path& root, const fs::path& out, const std
     if (drawn.front() < low - pad) title += " (the lowest 2% of the mean returns lie below the axis)";
   }
   std::ostringstream plot;
-  plot << "set multiplot layout 1," << learners.size() << " title " << quoted(title) << "\n"
-       << "set grid\nset xlabel 'episode'\nset key bottom right\n" << range.str();
+  // The key is the same in every panel and has no free corner to sit in
+  // (curves fill them all on some scene), so it is the title's second line.
+  const std::string key = "grey: the mean return over seeds; colour: its " + std::to_string(kMovingAverageWindow) + "-episode average";
+  plot << "set multiplot layout 1," << learners.size() << " title " << quoted(title) << ".\"\\n\"." << quoted(key) << "\n"
+       << "set grid\nset xlabel 'episode'\nunset key\n" << range.str();
   for (std::size_t m = 0; m < learners.size(); ++m) {
     const std::size_t seeds = returns[learners[m]].size();
     std::ostringstream data;
@@ -126,22 +131,19 @@ std::string learning_figure(const fs::path& root, const fs::path& out, const std
       const std::size_t from = e + 1 >= kMovingAverageWindow ? e + 1 - kMovingAverageWindow : 0;
       double window = 0.0;
       for (std::size_t k = from; k <= e; ++k) window += means[m][k];
-      int n = 0;
-      for (const auto& s : returns[learners[m]]) n += e < s.size();
-      data << e + 1 << " " << format_double(means[m][e]) << " " << format_double(window / (e + 1 - from)) << " " << n
-           << "\n";
+      data << e + 1 << " " << format_double(means[m][e]) << " " << format_double(window / (e + 1 - from)) << " "
+           << seeds_at[m][e] << "\n";
     }
     const fs::path file = figures / "data" / ("learning_" + scene + "_" + learners[m] + ".dat");
     write_file_atomically(file.string(), data.str());
     plot << "set title " << quoted(learners[m] + " (" + count_of(seeds, "seed") + ")") << "\n"
          << (m == 0 ? "set ylabel 'return'\n" : "unset ylabel\n");
-    plot << "plot " << quoted(file.string()) << " using 1:2 with lines lc rgb '#b0b0b0' title 'return (mean over seeds)', "
-         << quoted(file.string()) << " using 1:3 with lines lw 2 lc rgb " << quoted(colour(method_index[learners[m]])) << " title "
-         << quoted(std::to_string(kMovingAverageWindow) + "-episode average") << "\n";
+    plot << "plot " << quoted(file.string()) << " using 1:2 with lines lc rgb '#b0b0b0', " << quoted(file.string())
+         << " using 1:3 with lines lw 2 lc rgb " << quoted(colour(method_index[learners[m]])) << "\n";
   }
   plot << "unset multiplot\n";
   const std::string name = "learning_" + scene;
-  render(figures, name, std::to_string(420 * learners.size() + 60) + ",380", plot.str());
+  render(figures, name, std::to_string(420 * learners.size() + 60) + ",400", plot.str());
   return name;
 }
 
