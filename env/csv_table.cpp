@@ -73,6 +73,12 @@ double CsvTable::number(std::size_t row, const std::string& column) const {
   return value;
 }
 
+std::optional<double> CsvTable::number_or_blank(std::size_t row, const std::string& column) const {
+  const int index = column_index(column);
+  if (index >= 0 && rows_.at(row)[index].empty()) return std::nullopt;
+  return number(row, column);
+}
+
 std::vector<double> CsvTable::numbers(const std::string& column) const {
   std::vector<double> values;
   values.reserve(rows_.size());

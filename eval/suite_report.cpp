@@ -149,7 +149,7 @@ std::string learning_section(const Grouping& g, std::string* csv) {
   *csv = "scene,method,seeds,episodes,training_successes_mean,training_successes_std,learning_time_min_mean,"
          "learning_time_min_std,final_return_mean,final_return_std,final_successes,last10_landed_mean,"
          "first_landing_episode_mean,paper_training_successes,paper_learning_time_min,paper_final_return,"
-         "steps_per_s_mean,training_clean_successes_mean\n";
+         "steps_per_s_mean,training_clean_successes_mean,last10_landed_clean_mean\n";
   bool any = false;
   std::ostringstream tables;
   for (const std::string& scene : g.scenes) {
@@ -167,6 +167,7 @@ std::string learning_section(const Grouping& g, std::string* csv) {
       const auto last10 = summarise(collect(c, [](const CellResult& r) {
         return r.evaluations ? double(r.last10_evaluations_landed) : CellResult::kMissing;
       }));
+      const auto last10_clean = summarise(collect(c, [](const CellResult& r) { return r.last10_evaluations_clean; }));
       const auto first = summarise(collect(c, [](const CellResult& r) {
         return r.first_landing_episode >= 0 ? double(r.first_landing_episode) : CellResult::kMissing;
       }));
@@ -199,7 +200,7 @@ std::string learning_section(const Grouping& g, std::string* csv) {
                       paper ? fixed(paper->learning_time_h * 60, 0) : "–", report::plus_minus_of(steps_per_s, n, 0),
                       report::plus_minus_of(ret, n, 3),
                       paper_return ? "≈ " + fixed(*paper->final_return, 0) : "–", fraction(final_successes, n),
-                      report::plus_minus_of(last10, n, 1),
+                      report::plus_minus_of(last10, n, 1), report::plus_minus_of(last10_clean, n, 1),
                       first.n ? plus_minus(first, 0) + " (" + report::count_of(first.n, "seed") + ")" : "never"});
       *csv += scene + "," + method + "," + std::to_string(c.size()) + "," + std::to_string(episodes) + "," +
               csv_number(successes.mean) + "," + csv_std(successes) + "," + csv_number(minutes.mean) + "," +
@@ -208,13 +209,13 @@ std::string learning_section(const Grouping& g, std::string* csv) {
               (paper ? std::to_string(paper->training_successes) : "") + "," +
               (paper ? csv_number(paper->learning_time_h * 60) : "") + "," +
               (paper_return ? csv_number(*paper->final_return) : "") + "," + csv_number(steps_per_s.mean) + "," +
-              csv_number(clean.mean) + "\n";
+              csv_number(clean.mean) + "," + csv_number(last10_clean.mean) + "\n";
     }
     if (rows.empty()) continue;
     tables << "### " << scene << "\n\n"
            << markdown_table({"learner", "episodes", "successful training episodes", "paper", "of them without collision", "learning time [min]",
                               "paper [min]", "env steps/s", "final return", "paper", "final success", "last 10 evals landed",
-                              "first landing (episode)"},
+                              "of them clean", "first landing (episode)"},
                              rows)
            << "\n";
   }
@@ -224,8 +225,9 @@ std::string learning_section(const Grouping& g, std::string* csv) {
         "the landing square, as the paper counts them, whether or not they hit an obstacle on the way; the next "
         "column counts those that did not); the final return "
         "and success are the deterministic policy's path replayed; \"last 10 evals landed\" counts how many of the "
-        "last ten periodic deterministic evaluations landed (stability); evaluations, like \"first landing\", "
-        "count endings in the square (evals.csv does not record collisions). Mean ± std over seeds. The \"paper\" "
+        "last ten periodic deterministic evaluations landed (stability), whether or not they hit an obstacle, like "
+        "\"first landing\"; \"of them clean\" counts those without a collision (– for runs whose evals.csv "
+        "predates its collided column). Mean ± std over seeds. The \"paper\" "
         "columns are the SACHER paper's single runs (Section IV, Table III) where it has the agent and scene; its "
         "learning times are on its own hardware. \"env steps/s\" is the training throughput: environment steps, each "
         "followed by one gradient update after the warm-up, per second of wall time. Every training episode is in "

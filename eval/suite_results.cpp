@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <tuple>
 
 #include <nlohmann/json.hpp>
@@ -58,10 +59,18 @@ void read_training(const fs::path& train, CellResult* r) {
     const std::vector<double> success = evals.numbers("success");
     const std::vector<double> episode = evals.numbers("episode");
     r->evaluations = static_cast<int>(success.size());
+    bool collisions_recorded = evals.has_column("collided");
+    double clean = 0;
     for (std::size_t i = 0; i < success.size(); ++i) {
       if (success[i] != 0.0 && r->first_landing_episode < 0) r->first_landing_episode = static_cast<int>(episode[i]);
-      if (i + 10 >= success.size()) r->last10_evaluations_landed += success[i] != 0.0;
+      if (i + 10 < success.size()) continue;
+      r->last10_evaluations_landed += success[i] != 0.0;
+      if (!collisions_recorded) continue;
+      const std::optional<double> collided = evals.number_or_blank(i, "collided");
+      if (!collided) collisions_recorded = false;  // a row resumed from before the column
+      else clean += success[i] != 0.0 && *collided == 0.0;
     }
+    if (collisions_recorded && !success.empty()) r->last10_evaluations_clean = clean;
   }
 }
 

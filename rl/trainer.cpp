@@ -55,7 +55,14 @@ struct EvalRow {
   double episode_return = 0.0;
   bool success = false;
   int steps = 0;
+  // Whether the path hit an obstacle; unknown for rows resumed from a
+  // training state saved before evaluations recorded it.
+  std::optional<bool> collided;
 };
+
+// Bits of an evaluation row's flags in the training state. Older states
+// wrote 0 or 1 (success only), so "collided" is only read when marked known.
+constexpr std::uint32_t kEvalLanded = 1u, kEvalCollided = 2u, kEvalCollisionKnown = 4u;
 
 std::string format_duration(double seconds) {
   const long s = std::lround(std::max(0.0, seconds));
@@ -242,7 +249,8 @@ void TrainingRun::save_training_state() const {
   for (const EvalRow& row : evals_) {
     out.write_u64(static_cast<std::uint64_t>(row.episode));
     out.write_f64(row.episode_return);
-    out.write_u32(row.success ? 1u : 0u);
+    out.write_u32((row.success ? kEvalLanded : 0u) |
+                  (row.collided ? kEvalCollisionKnown | (*row.collided ? kEvalCollided : 0u) : 0u));
     out.write_u64(static_cast<std::uint64_t>(row.steps));
   }
   buffer_->save(out);
@@ -315,7 +323,9 @@ void TrainingRun::resume_from(const std::string& state_file) {
     EvalRow row;
     row.episode = static_cast<int>(in.read_u64());
     row.episode_return = in.read_f64();
-    row.success = in.read_u32() != 0;
+    const std::uint32_t flags = in.read_u32();
+    row.success = flags & kEvalLanded;
+    if (flags & kEvalCollisionKnown) row.collided = (flags & kEvalCollided) != 0;
     row.steps = static_cast<int>(in.read_u64());
     evals_.push_back(row);
   }
@@ -408,7 +418,7 @@ bool TrainingRun::run_updates(int count) {
 
 void TrainingRun::evaluate() {
   const PolicyRollout rollout = rollout_policy(*agent_, normalizer_, scaling_, *eval_environment_);
-  evals_.push_back({episode_, rollout.total_return, rollout.success, rollout.steps});
+  evals_.push_back({episode_, rollout.total_return, rollout.success, rollout.steps, rollout.collided});
   // A standard deterministic path flips between landing and missing from one
   // evaluation to the next, so the best one evaluated is kept apart.
   if (rollout.total_return > best_return_) {
@@ -432,10 +442,10 @@ void TrainingRun::write_tables() const {
     curve += format_double(row.wall_s) + "\n";
   }
   write_file_atomically(file("curve.csv"), curve);
-  std::string evals = "episode,return,success,steps\n";
+  std::string evals = "episode,return,success,steps,collided\n";
   for (const EvalRow& row : evals_) {
     evals += std::to_string(row.episode) + "," + format_double(row.episode_return) + "," + (row.success ? "1" : "0") +
-             "," + std::to_string(row.steps) + "\n";
+             "," + std::to_string(row.steps) + "," + (row.collided ? (*row.collided ? "1" : "0") : "") + "\n";
   }
   write_file_atomically(file("evals.csv"), evals);
 }

@@ -75,7 +75,7 @@ TEST_F(TrainerTest, WritesEveryOutputOfTheContract) {
   const std::string curve = read_file(dir("straight") + "/curve.csv");
   EXPECT_EQ(curve.substr(0, curve.find('\n')), "episode,steps,return,success,collided,wall_s");
   const std::string evals = read_file(dir("straight") + "/evals.csv");
-  EXPECT_EQ(evals, evals.substr(0, evals.find('\n') + 1) + evals.substr(evals.find('\n') + 1));
+  EXPECT_EQ(evals.substr(0, evals.find('\n')), "episode,return,success,steps,collided");
   EXPECT_EQ(std::count(evals.begin(), evals.end(), '\n'), 1 + kEpisodes / 2);  // header + every 2nd episode
   const auto run = nlohmann::json::parse(read_file(dir("straight") + "/run.json"));
   EXPECT_EQ(run["status"], "complete");
@@ -149,10 +149,27 @@ TEST_F(TrainerTest, ExploringStartsMarkTheirEpisodesAndResumeExactly) {
   resume.quiet = true;
   ASSERT_EQ(train(resume).status, TrainStatus::kComplete);
   EXPECT_EQ(curve_without_wall_time(dir("explore-part")), curve_without_wall_time(dir("explore")));
+  // Its evaluations at episodes 2, 4 and 6 came back from the training state.
+  EXPECT_EQ(read_file(dir("explore-part") + "/evals.csv"), read_file(dir("explore") + "/evals.csv"));
   // Evaluations fly from the scene's start: the final path begins there.
   const Path path = read_path_csv(dir("explore") + "/path.csv");
   EXPECT_DOUBLE_EQ(path.samples.front().state.x, 20.0);
   EXPECT_DOUBLE_EQ(path.samples.front().state.y, 20.0);
+}
+
+TEST_F(TrainerTest, EvaluationsRecordWhetherThePathCollided) {
+  // On env2a (v1 = 8) no path can turn away from the obstacle at (15, 15)
+  // in time, so every evaluation collides; the last one flew the final
+  // policy, whose path replays to the same return and collision.
+  TrainRequest r = request("collides");
+  r.scene = "env2a";
+  ASSERT_EQ(train(r).status, TrainStatus::kComplete);
+  const CsvTable evals = CsvTable::read(dir("collides") + "/evals.csv");
+  ASSERT_EQ(evals.rows(), static_cast<std::size_t>(kEpisodes / 2));
+  for (std::size_t row = 0; row < evals.rows(); ++row) EXPECT_EQ(evals.number(row, "collided"), 1.0) << row;
+  const Flight flight = replay(load_scene("env2a"), read_path_csv(dir("collides") + "/path.csv"));
+  EXPECT_TRUE(flight.collided);
+  EXPECT_NEAR(evals.number(evals.rows() - 1, "return"), flight.total_return, kReplayTolerance);
 }
 
 TEST_F(TrainerTest, ADirectoryWithARunIsNotOverwritten) {

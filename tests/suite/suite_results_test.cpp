@@ -62,6 +62,35 @@ TEST_F(SuiteResultsFilesTest, LandingsAfterACollisionAreCountedApart) {
   EXPECT_EQ(cells[0].training_clean_successes, 1);
 }
 
+// Of the last ten evaluations, 12 rows in all: the first two are left out,
+// and of the 7 landings among the ten, 3 hit an obstacle on the way.
+TEST_F(SuiteResultsFilesTest, TheLastTenEvaluationsCountCleanLandingsApart) {
+  write("sac", "cell.json", R"({"method": "sac", "kind": "learner", "scene": "env2a", "seed": 1})");
+  write("sac", "train/evals.csv",
+        "episode,return,success,steps,collided\n25,-9,1,40,0\n50,-9,1,40,0\n75,-50,0,40,1\n100,-30,1,40,0\n"
+        "125,-30,1,40,1\n150,-50,0,40,0\n175,-30,1,40,0\n200,-30,1,40,1\n225,-30,1,40,0\n250,-50,0,40,1\n"
+        "275,-30,1,40,1\n300,-30,1,40,0\n");
+  const std::vector<CellResult> cells = results();
+  ASSERT_EQ(cells.size(), 1u);
+  EXPECT_EQ(cells[0].evaluations, 12);
+  EXPECT_EQ(cells[0].first_landing_episode, 25);
+  EXPECT_EQ(cells[0].last10_evaluations_landed, 7);
+  EXPECT_EQ(cells[0].last10_evaluations_clean, 4);
+}
+
+// evals.csv from before its collided column, or rows of it resumed from a
+// training state that did not keep collisions: the clean count is unknown.
+TEST_F(SuiteResultsFilesTest, EvaluationsWithoutRecordedCollisionsHaveNoCleanCount) {
+  write("sac", "cell.json", R"({"method": "sac", "kind": "learner", "scene": "env2a", "seed": 1})");
+  write("sac", "train/evals.csv", "episode,return,success,steps\n25,-30,1,40\n");
+  write("ddpg", "cell.json", R"({"method": "ddpg", "kind": "learner", "scene": "env2a", "seed": 1})");
+  write("ddpg", "train/evals.csv", "episode,return,success,steps,collided\n25,-30,1,40,\n50,-30,1,40,0\n");
+  for (const CellResult& cell : results()) {
+    EXPECT_EQ(cell.last10_evaluations_landed, cell.method == "sac" ? 1 : 2) << cell.method;
+    EXPECT_TRUE(std::isnan(cell.last10_evaluations_clean)) << cell.method;
+  }
+}
+
 TEST_F(SuiteResultsFilesTest, ALearnerWithoutACurveHasNoSuccessCountRatherThanZero) {
   write("sac", "cell.json", R"({"method": "sac", "kind": "learner", "scene": "env2a", "seed": 1})");
   const std::vector<CellResult> cells = results();

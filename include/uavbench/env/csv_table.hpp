@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,8 @@ class CsvTable {
   // file, line and column otherwise (or when the column is missing).
   double number(std::size_t row, const std::string& column) const;
   std::vector<double> numbers(const std::string& column) const;
+  // The same, but an empty field is "not recorded" (nullopt), not an error.
+  std::optional<double> number_or_blank(std::size_t row, const std::string& column) const;
 
  private:
   int column_index(const std::string& name) const;

@@ -53,6 +53,9 @@ struct CellResult {
   double training_steps = 0;  // environment steps, one gradient update each after the warm-up
   int evaluations = 0;
   int last10_evaluations_landed = 0;
+  // Of them, those without a collision; NaN when evals.csv does not record
+  // collisions (runs from before it did).
+  double last10_evaluations_clean = kMissing;
   int first_landing_episode = -1;  // first deterministic evaluation that landed
 
   // Planners (plan/run.json).
