@@ -185,12 +185,12 @@ std::string paths_figure(const fs::path& root, const fs::path& out, const std::s
   const Scene geometry = load_scene(chosen.front()->scene_ref);
   const fs::path figures = out / "figures";
   std::vector<std::string> series;
-  std::vector<fs::path> drawn;
+  std::vector<const CellResult*> drawn;
   for (const CellResult* cell : chosen) {
     const CellResult& c = *cell;
     const fs::path path = final_path_file(root, c);
     if (!fs::exists(path)) continue;
-    drawn.push_back(path);
+    drawn.push_back(cell);
     series.push_back(quoted(path.string()) + " using 'x':'y' with lines lw 2 lc rgb " + quoted(colour(c.method_index)) +
                      " title " + quoted(path_title(c.method, c)));
   }
@@ -222,10 +222,8 @@ std::string learner_paths_figure(const fs::path& root, const fs::path& out, cons
   }
   if (learners.empty()) return "";
   const Scene geometry = load_scene(seeds[learners.front()].front()->scene_ref);
-  std::vector<fs::path> drawn;
-  for (const auto& [method, in_method] : seeds) {
-    for (const CellResult* c : in_method) drawn.push_back(final_path_file(root, *c));
-  }
+  std::vector<const CellResult*> drawn;
+  for (const auto& [method, in_method] : seeds) drawn.insert(drawn.end(), in_method.begin(), in_method.end());
   std::ostringstream plot;
   plot << "set multiplot layout 1," << learners.size() << " title "
        << quoted("Final paths of the learners, " + scene + " (top view; every seed)") << "\n"
@@ -304,7 +302,7 @@ std::string tracking_figure(const fs::path& root, const fs::path& out, const std
 // take in paths that leave them (the paper has no walls, and a learner's
 // final path may circle outside), but by no more than a third of the bounds'
 // span per side, so that paths that flew off do not shrink the scene.
-Bounds top_view_extent(const Bounds& bounds, const std::vector<fs::path>& paths) {
+Bounds top_view_extent(const Bounds& bounds, const std::vector<const CellResult*>& drawn) {
   constexpr double kStep = 5.0;
   Bounds view = bounds;
   auto widen = [&](Range& range, const Range& limit, double value) {
@@ -312,12 +310,10 @@ Bounds top_view_extent(const Bounds& bounds, const std::vector<fs::path>& paths)
     if (value < range.lo) range.lo = std::max(limit.lo - most, kStep * std::floor(value / kStep));
     if (value > range.hi) range.hi = std::min(limit.hi + most, kStep * std::ceil(value / kStep));
   };
-  for (const fs::path& path : paths) {
-    const CsvTable table = CsvTable::read(path.string());
-    const std::vector<double> xs = table.numbers("x");
-    const std::vector<double> ys = table.numbers("y");
-    for (double x : xs) widen(view.x, bounds.x, x);
-    for (double y : ys) widen(view.y, bounds.y, y);
+  for (const CellResult* c : drawn) {
+    if (!c->path_x || !c->path_y) continue;
+    for (double x : {c->path_x->lo, c->path_x->hi}) widen(view.x, bounds.x, x);
+    for (double y : {c->path_y->lo, c->path_y->hi}) widen(view.y, bounds.y, y);
   }
   return view;
 }

@@ -23,8 +23,8 @@ std::string figures_section(const std::filesystem::path& root, const std::filesy
                             const std::vector<CellResult>& cells);
 
 // The region a top view shows: `bounds`, widened in 5 m steps to take in
-// every point of the path CSVs in `paths`, by at most a third of the bounds'
-// span per side.
-Bounds top_view_extent(const Bounds& bounds, const std::vector<std::filesystem::path>& paths);
+// the final paths of `drawn` (their path_x, path_y), by at most a third of
+// the bounds' span per side.
+Bounds top_view_extent(const Bounds& bounds, const std::vector<const CellResult*>& drawn);
 
 }  // namespace uavbench::report

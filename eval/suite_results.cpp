@@ -135,7 +135,8 @@ CellResult read_cell(const fs::path& root, const fs::path& file, fs::path* readi
     r.track_lost = s.value("track_lost", false);
     r.vehicle = s.value("vehicle", "");
   }
-  // How hard the path turns: what a tilt-limited verdict is explained by.
+  // How hard the path turns (what a tilt-limited verdict is explained by)
+  // and where it goes (what a top view must show).
   const fs::path path = cell_dir / (r.kind == "learner" ? "train" : "plan") / "path.csv";
   if (fs::exists(path)) {
     const CsvTable table = CsvTable::read(path.string());
@@ -143,6 +144,14 @@ CellResult read_cell(const fs::path& root, const fs::path& file, fs::path* readi
       r.path_max_yaw_rate = 0.0;
       for (double rate : table.numbers("psi_dot")) r.path_max_yaw_rate = std::max(r.path_max_yaw_rate, std::abs(rate));
     }
+    auto extent = [&](const char* column) -> std::optional<Range> {
+      if (!table.has_column(column) || table.rows() == 0) return std::nullopt;
+      const std::vector<double> values = table.numbers(column);
+      const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+      return Range{*lo, *hi};
+    };
+    r.path_x = extent("x");
+    r.path_y = extent("y");
   }
   if (r.kind == "learner") read_training(cell_dir / "train", &r);
   if (r.kind == "planner" && fs::exists(cell_dir / "plan" / "run.json")) {

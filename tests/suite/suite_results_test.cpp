@@ -123,6 +123,11 @@ TEST_F(SuiteResultsFilesTest, ATiltLimitedVerdictSaysHowHardThePathTurnsAndWhatT
   const std::vector<CellResult> cells = results();
   ASSERT_EQ(cells.size(), 1u);
   EXPECT_DOUBLE_EQ(cells[0].path_max_yaw_rate, 3.0);
+  ASSERT_TRUE(cells[0].path_x && cells[0].path_y);  // for the top views
+  EXPECT_EQ(cells[0].path_x->lo, 18.8);
+  EXPECT_EQ(cells[0].path_x->hi, 20.0);
+  EXPECT_EQ(cells[0].path_y->lo, 18.9);
+  EXPECT_EQ(cells[0].path_y->hi, 20.0);
   const std::string report = read_file(write_suite_report(dir_.path().string()));
   EXPECT_NE(report.find("tilt limit 40% of ticks (the path turns at up to 3.0 rad/s; at 8 m/s the 60° cap holds 2.1 rad/s)"),
             std::string::npos)

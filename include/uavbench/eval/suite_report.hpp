@@ -2,8 +2,11 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "uavbench/env/scene.hpp"
 
 namespace uavbench {
 
@@ -41,6 +44,7 @@ struct CellResult {
   bool track_lost = false;                // error grew past the tracker's limit; tracking stopped
   std::string vehicle;                    // "default" or the vehicle file the tracking used
   double path_max_yaw_rate = kMissing;    // largest |psi_dot| along the final path [rad/s]
+  std::optional<Range> path_x, path_y;    // the final path's extent, which the top views take in [m]
 
   // Learners (train/curve.csv, train/evals.csv).
   int training_episodes = 0;
