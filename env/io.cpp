@@ -38,6 +38,25 @@ void write_file_atomically(const std::string& file, const std::string& content) 
   }
 }
 
+void create_output_directory(const std::string& dir, const std::string& option) {
+  if (dir.empty()) throw InputError(option + ": empty; give a directory");
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir)) {
+    throw InputError(option + " " + dir + ": cannot create the directory: " + (ec ? ec.message() : "a file is in the way"));
+  }
+}
+
+void check_output_file(const std::string& file, const std::string& option) {
+  if (file.empty()) throw InputError(option + ": empty; give a file name");
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) throw InputError(option + " " + file + ": is a directory; give a file name");
+  const std::filesystem::path parent = std::filesystem::path(file).parent_path();
+  const std::string dir = parent.empty() ? "." : parent.string();
+  if (!std::filesystem::is_directory(dir, ec)) throw InputError(option + " " + file + ": the directory " + dir + " does not exist");
+  if (::access(dir.c_str(), W_OK) != 0) throw InputError(option + " " + file + ": cannot write in " + dir + ": " + std::strerror(errno));
+}
+
 std::string read_file(const std::string& file) {
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec)) {

@@ -11,6 +11,7 @@
 #include "uavbench/env/yaml_reader.hpp"
 #include "uavbench/planners/planner_registry.hpp"
 #include "uavbench/rl/agent_registry.hpp"
+#include "uavbench/rl/trainer.hpp"
 
 namespace uavbench {
 
@@ -89,6 +90,14 @@ SuiteSpec read_suite(const YAML::Node& root, const std::string& origin) {
       if (learners[i]["label"]) m.label = r.text(learners[i]["label"], field + ".label");
       m.episodes = r.positive_integer(learners[i]["episodes"], field + ".episodes");
       m.settings = read_settings(r, learners[i]["set"], field + ".set");
+      // An unknown or out-of-range setting fails here, not in every cell.
+      try {
+        rl::SettingList list;
+        for (const std::string& s : m.settings) list.emplace_back(s.substr(0, s.find('=')), s.substr(s.find('=') + 1));
+        rl::check_training_settings(m.name, list);
+      } catch (const InputError& e) {
+        r.fail(field + ".set", e.what());
+      }
       add_method(std::move(m), field);
     }
   }
@@ -107,7 +116,16 @@ SuiteSpec read_suite(const YAML::Node& root, const std::string& origin) {
       }
       if (planners[i]["label"]) m.label = r.text(planners[i]["label"], field + ".label");
       m.time_limit_s = r.positive(planners[i]["time_limit"], field + ".time_limit");
+      if (m.time_limit_s > kMaxTimeLimitS) {
+        r.fail(field + ".time_limit", "at most " + format_double(kMaxTimeLimitS) + " s (a planner's deadline must be a clock time)");
+      }
       m.settings = read_settings(r, planners[i]["set"], field + ".set");
+      try {
+        const std::unique_ptr<Planner> planner = make_planner(m.name);
+        for (const std::string& s : m.settings) planner->settings().assign(s, m.name);
+      } catch (const InputError& e) {
+        r.fail(field + ".set", e.what());
+      }
       add_method(std::move(m), field);
     }
   }

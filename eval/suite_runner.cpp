@@ -258,6 +258,7 @@ std::string format_duration(double seconds) {
 }  // namespace
 
 SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options) {
+  if (options.out.empty()) throw InputError("--out: empty; give a directory");
   const fs::path out = fs::absolute(options.out);
   const std::vector<SuiteCell> cells = suite_cells(spec);
   if (!options.resume && fs::exists(out / "cells") && !fs::is_empty(out / "cells")) {
@@ -281,9 +282,14 @@ SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options)
     }
   }
 
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) throw InputError(options.out + ": cannot create: " + ec.message());
+  create_output_directory(out.string(), "--out");
+  // Announced once the output is known to be usable, so that bad input
+  // stays a one-line error.
+  if (!options.quiet) {
+    std::cerr << "suite " << spec.name << ": " << cells.size() << " cells (" << spec.methods.size() << " methods x "
+              << spec.scenes.size() << " scenes x " << spec.seeds.size() << " seeds), " << options.jobs
+              << " at a time, into " << options.out << std::endl;
+  }
   write_file_atomically((out / "suite.yaml").string(), read_file(spec.origin));
   record_session(out, spec, options);
 
@@ -374,6 +380,7 @@ SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options)
       // An unfinished earlier attempt starts over, except a training run
       // that left a checkpoint: that one continues where it stopped.
       const bool resume_training = is_learner(cell) && fs::exists(dir / "train" / "training_state.bin");
+      std::error_code ec;
       if (!resume_training) fs::remove_all(dir, ec);
       fs::create_directories(dir, ec);
       if (ec) throw InputError((out / cell.dir).string() + ": cannot create: " + ec.message());

@@ -64,6 +64,23 @@ struct EvalRow {
 // wrote 0 or 1 (success only), so "collided" is only read when marked known.
 constexpr std::uint32_t kEvalLanded = 1u, kEvalCollided = 2u, kEvalCollisionKnown = 4u;
 
+// A setting goes to the training loop when it declares the key, else to
+// the agent; an unknown key lists every known one.
+void apply_training_settings(Settings& trainer, Settings& agent, const std::string& agent_name, const SettingList& settings) {
+  for (const auto& [key, value] : settings) {
+    if (trainer.has(key)) {
+      trainer.set(key, value, "train");
+    } else if (agent.has(key)) {
+      agent.set(key, value, agent_name);
+    } else {
+      std::string known;
+      for (const auto& [name, v] : trainer.values()) known += (known.empty() ? "" : ", ") + name;
+      for (const auto& [name, v] : agent.values()) known += ", " + name;
+      throw InputError("unknown setting '" + key + "' for agent " + agent_name + " (known: " + known + ")");
+    }
+  }
+}
+
 std::string format_duration(double seconds) {
   const long s = std::lround(std::max(0.0, seconds));
   char text[32];
@@ -155,18 +172,7 @@ TrainingRun::TrainingRun(const TrainRequest& request) : request_(request), out_d
 }
 
 void TrainingRun::apply_settings(const SettingList& settings) {
-  for (const auto& [key, value] : settings) {
-    if (trainer_settings_.has(key)) {
-      trainer_settings_.set(key, value, "train");
-    } else if (agent_->settings().has(key)) {
-      agent_->settings().set(key, value, agent_name_);
-    } else {
-      std::string known;
-      for (const auto& [name, v] : trainer_settings_.values()) known += (known.empty() ? "" : ", ") + name;
-      for (const auto& [name, v] : agent_->settings().values()) known += ", " + name;
-      throw InputError("unknown setting '" + key + "' for agent " + agent_name_ + " (known: " + known + ")");
-    }
-  }
+  apply_training_settings(trainer_settings_, agent_->settings(), agent_name_, settings);
 }
 
 void TrainingRun::start_fresh() {
@@ -524,7 +530,7 @@ void TrainingRun::print_progress(double wall_s) const {
 }
 
 TrainResult TrainingRun::run() {
-  std::filesystem::create_directories(out_dir_);
+  create_output_directory(out_dir_, "--out");
   set_math_threads(request_.threads);
   session_start_ = Clock::now();
   session_first_episode_ = episode_;
@@ -622,6 +628,16 @@ std::string to_string(TrainStatus status) {
     case TrainStatus::kDiverged: return "diverged";
   }
   return "complete";
+}
+
+void check_training_settings(const std::string& agent, const SettingList& settings) {
+  const AgentEntry& entry = find_agent(agent);
+  TrainerConfig config;
+  Settings trainer;
+  config.declare(trainer);
+  const std::unique_ptr<Agent> made = entry.make();
+  apply_training_settings(trainer, made->settings(), entry.name, entry.defaults);
+  apply_training_settings(trainer, made->settings(), entry.name, settings);
 }
 
 TrainResult train(const TrainRequest& request) {

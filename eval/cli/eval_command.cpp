@@ -105,9 +105,7 @@ int run_eval(const EvalOptions& options) {
 
   // 2. Track the replayed states with the hexarotor.
   const eval::PathReference reference(flight.path);
-  std::error_code error;
-  std::filesystem::create_directories(options.out, error);
-  if (error) throw InputError("--out " + options.out + ": cannot create the directory: " + error.message());
+  create_output_directory(options.out, "--out");
   // Logged once every input has been read, so that bad input stays a one-line error.
   std::cerr << "uavbench eval: scene " << scene.name << ", "
             << (options.path.empty() ? "policy " + options.policy + " (" + options.checkpoint + ".bin)" : "path " + options.path)

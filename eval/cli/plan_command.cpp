@@ -36,6 +36,13 @@ struct PlanOptions {
   std::vector<std::string> settings; // key=value for the planner's settings
 };
 
+void check_time_limit(double seconds) {
+  if (!(seconds > 0.0 && seconds <= kMaxTimeLimitS)) {
+    throw InputError("--time-limit " + format_double(seconds) + ": must be > 0 and at most " + format_double(kMaxTimeLimitS) +
+                     " seconds");
+  }
+}
+
 void apply_settings(Planner& planner, const std::vector<std::string>& assignments) {
   for (const std::string& assignment : assignments) planner.settings().assign(assignment, planner.name());
 }
@@ -55,11 +62,11 @@ int exit_code(PlanStatus status) {
 }
 
 int run_plan(const PlanOptions& options) {
-  if (!(options.time_limit_s > 0.0)) throw InputError("--time-limit must be > 0 seconds");
+  check_time_limit(options.time_limit_s);
   const Scene scene = load_scene(options.scene);
   std::unique_ptr<Planner> planner = make_planner(options.planner);
   apply_settings(*planner, options.settings);
-  std::filesystem::create_directories(options.out);
+  create_output_directory(options.out, "--out");
   std::cerr << "uavbench plan: planner " << planner->name() << ", scene " << scene.name << ", time limit "
             << options.time_limit_s << " s, seed " << options.seed << ", settings " << settings_json(*planner).dump()
             << '\n';
@@ -150,7 +157,10 @@ std::vector<std::string> split_commas(const std::string& text) {
 }
 
 int run_plan_bench(const PlanBenchOptions& options) {
-  if (!(options.time_limit_s > 0.0)) throw InputError("--time-limit must be > 0 seconds");
+  check_time_limit(options.time_limit_s);
+  // The log comes after every run: a bad path must fail before them.
+  check_output_file(options.out, "--out");
+  if (!options.csv.empty()) check_output_file(options.csv, "--csv");
   if (options.runs < 1) throw InputError("--runs must be >= 1");
   PlanBenchConfig config;
   config.scene = load_scene(options.scene);

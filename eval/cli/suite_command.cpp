@@ -37,11 +37,6 @@ int run_suite_command(const SuiteOptions& options) {
   run.progress_every_s = options.progress_every_s;
   // Each cell's steps run this very program, so a suite never mixes builds.
   run.program = std::filesystem::read_symlink("/proc/self/exe").string();
-  if (!options.quiet) {
-    std::cerr << "suite " << spec.name << ": " << suite_cells(spec).size() << " cells (" << spec.methods.size()
-              << " methods x " << spec.scenes.size() << " scenes x " << spec.seeds.size() << " seeds), " << options.jobs
-              << " at a time, into " << options.out << std::endl;
-  }
   const SuiteRunSummary summary = run_suite(spec, run);
   for (const std::string& failure : summary.failed_cells) std::cerr << "failed cell: " << failure << "\n";
   if (summary.interrupted) {

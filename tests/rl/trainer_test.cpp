@@ -234,7 +234,9 @@ TEST_F(TrainCommandTest, BadInputGivesOneErrorLineAndNonZeroExit) {
         std::string("train --agent sac --scene nowhere.yaml --episodes 1 --seed 1 --out /tmp/uavbench_x"),
         std::string("train --agent sac --scene env1 --episodes 1 --seed 1 --out /tmp/uavbench_x --set gamma=2"),
         std::string("train --agent sac --scene env1 --episodes 1 --seed 1 --out /tmp/uavbench_x --set gamma"),
-        std::string("train --resume /nonexistent/run")}) {
+        std::string("train --resume /nonexistent/run"),
+        // --out where a file is: the directory cannot be made.
+        std::string("train --agent sac --scene env1 --episodes 1 --seed 1 --out /proc/self/status")}) {
     const CliRun r = run_cli(arguments);
     EXPECT_NE(r.exit_code, 0) << arguments;
     EXPECT_TRUE(r.out.empty()) << arguments << "\n" << r.out;

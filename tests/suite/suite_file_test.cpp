@@ -81,6 +81,16 @@ TEST(SuiteFileTest, BadSuitesAreRefusedWithFieldAndReason) {
   EXPECT_NE(load_error("name: t\nscenes: [env1]\nseeds: [1]\n").find("at least one learner or planner"),
             std::string::npos);
   EXPECT_NE(load_error("{").find("not valid YAML"), std::string::npos);
+  EXPECT_NE(load_error(replace(kSuite, "time_limit: 0.5", "time_limit: 1e10")).find("'planners[0].time_limit': at most"),
+            std::string::npos);
+  // Settings are checked against the agent or planner before any cell runs.
+  EXPECT_NE(load_error(replace(kSuite, "batch_size: 32", "batch_sise: 32")).find("'learners[0].set': unknown setting 'batch_sise'"),
+            std::string::npos);
+  EXPECT_NE(load_error(replace(kSuite, "batch_size: 32", "batch_size: 0")).find("'learners[0].set'"), std::string::npos);
+  EXPECT_NE(load_error(replace(kSuite, "time_limit: 0.5}", "time_limit: 0.5, set: {goal_bias: 7}}")).find("'planners[0].set'"),
+            std::string::npos);
+  EXPECT_NE(load_error(replace(kSuite, "time_limit: 0.5}", "time_limit: 0.5, set: {bogus: 1}}")).find("unknown setting 'bogus'"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -127,12 +127,14 @@ void expect_resume_recomputes_nothing(const std::string& out_) {
 }
 
 TEST(SuiteRunTest, AFailedCellIsReportedAndTheOthersStillRun) {
+  // The warm start's file is read when the cell plans (a suite file's
+  // settings are checked up front, but not the files they name).
   TempDir dir;
   const std::string suite = dir.write("suite.yaml", R"(name: failing
 scenes: [env1]
 seeds: [1]
 planners:
-  - {planner: nlopt-slsqp, label: broken, time_limit: 1, set: {no_such_setting: 1}}
+  - {planner: nlopt-slsqp, label: broken, time_limit: 1, set: {warm_start: no-such-path.csv}}
   - {planner: nlopt-slsqp, time_limit: 1}
 )");
   const CliRun r = run_cli("suite " + suite + " --out " + dir.file("out"));

@@ -9,6 +9,15 @@ namespace uavbench {
 // InputError when the directory cannot be written.
 void write_file_atomically(const std::string& file, const std::string& content);
 
+// Makes the output directory `dir` (and its parents) for the command-line
+// option `option`; InputError naming both when it cannot (empty, a file in
+// the way, no permission).
+void create_output_directory(const std::string& dir, const std::string& option);
+
+// Checks up front that `file` could be written later (for `option`): not
+// empty, not a directory, in an existing writable directory.
+void check_output_file(const std::string& file, const std::string& option);
+
 // Reads a whole file; throws InputError naming it when it cannot be read.
 std::string read_file(const std::string& file);
 

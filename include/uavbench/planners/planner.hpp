@@ -23,6 +23,10 @@ struct PlanBudget {
   double time_limit_s = 10.0;  // every planner stops by then
 };
 
+// The longest budget a caller may give (about 11.6 days): planners turn it
+// into a clock deadline, and much beyond this the clock's count overflows.
+constexpr double kMaxTimeLimitS = 1e6;
+
 struct PlanResult {
   PlanStatus status = PlanStatus::kTimeout;
   // Replays torque by torque through the scene to the same states (1e-9).

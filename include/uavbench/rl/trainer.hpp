@@ -72,6 +72,11 @@ struct TrainResult {
 // Throws InputError for bad requests, before any work.
 TrainResult train(const TrainRequest& request);
 
+// Throws the InputError that train() would for `settings` (an unknown key,
+// a value out of range) with `agent`, without training: what a suite file
+// checks before it runs any cell.
+void check_training_settings(const std::string& agent, const SettingList& settings);
+
 // Asks a running train() to stop after the current episode, saving a
 // checkpoint first. Async-signal-safe: call it from SIGINT/SIGTERM handlers.
 void request_training_stop();

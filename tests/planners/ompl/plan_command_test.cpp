@@ -1,4 +1,5 @@
 // `uavbench plan`, `planners` and `plan-bench` as a user runs them.
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -50,6 +51,26 @@ TEST_F(PlanCommandTest, BadInputIsRefusedWithExitCodeTwo) {
   EXPECT_EQ(run_cli("plan --planner no-such --scene env2 --out " + dir_.string()).exit_code, 2);
   EXPECT_EQ(run_cli("plan --planner ompl-sst --scene env2 --set goal_bias=7 --out " + dir_.string()).exit_code, 2);
   EXPECT_EQ(run_cli("plan --planner ompl-sst --scene env2 --time-limit -1 --out " + dir_.string()).exit_code, 2);
+  // A budget this long would overflow the planners' clock deadline.
+  EXPECT_EQ(run_cli("plan --planner ompl-sst --scene env2 --time-limit 1e10 --out " + dir_.string()).exit_code, 2);
+  EXPECT_EQ(run_cli("plan --planner ompl-sst --scene env2 --time-limit inf --out " + dir_.string()).exit_code, 2);
+  // --out where a file is, or empty: one error line, exit 2 (not an internal error).
+  write_file_atomically((tmp_.path() / "file").string(), "x");
+  for (const std::string& out : {(tmp_.path() / "file").string(), std::string("''")}) {
+    const CliRun run = run_cli("plan --planner ompl-sst --scene env2 --time-limit 0.1 --out " + out);
+    EXPECT_EQ(run.exit_code, 2) << out;
+    EXPECT_EQ(run.err.rfind("uavbench: error: --out", 0), 0u) << run.err;
+  }
+}
+
+TEST_F(PlanCommandTest, PlanBenchRefusesAnUnwritableLogBeforeAnyRun) {
+  for (const std::string& out : {std::string("/nonexistent/x.log"), tmp_.path().string()}) {
+    const CliRun run = run_cli("plan-bench --scene env2 --planners ompl-est --runs 1 --time-limit 20 --out " + out);
+    EXPECT_EQ(run.exit_code, 2) << out;
+    // The single line is the error: no run was started.
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+    EXPECT_EQ(run.err.rfind("uavbench: error: --out", 0), 0u) << run.err;
+  }
 }
 
 TEST_F(PlanCommandTest, PlannersListsEveryOmplPlanner) {
