@@ -1,6 +1,6 @@
 # The paper's grid at a tiny budget: every learner and a sampling and an
 # optimising planner on every paper scene, one seed. Run by the README's main
-# command and by the integration test; a few minutes on two cores. Numbers
+# command and by the integration test; about a minute on two idle cores. Numbers
 # from it say that the pipeline works, not how good a method is (that is
 # suites/paper.yaml).
 name: smoke

@@ -109,7 +109,7 @@ int run_eval(const EvalOptions& options) {
   // Logged once every input has been read, so that bad input stays a one-line error.
   std::cerr << "uavbench eval: scene " << scene.name << ", "
             << (options.path.empty() ? "policy " + options.policy + " (" + options.checkpoint + ".bin)" : "path " + options.path)
-            << ", vehicle " << (options.vehicle.empty() ? "default (HEXAROTOR.md set A)" : options.vehicle) << ", mode "
+            << ", vehicle " << (options.vehicle.empty() ? "default (parameter set A, docs/hexarotor.md)" : options.vehicle) << ", mode "
             << eval::to_string(vehicle.tracker.mode) << ", seed " << options.seed << ", out " << options.out << '\n';
 
   const CollisionWorld world(scene);
@@ -183,7 +183,7 @@ void add_eval_command(CLI::App& app, Action& action) {
   command->add_option("--scene", options->scene, "Built-in scene name or scene YAML file")->required();
   command->add_option("--out", options->out, "Output directory for summary.json and tracking.csv")->required();
   command->add_option("--vehicle", options->vehicle,
-                      "Vehicle YAML (hexarotor, controller, simulation sections; docs/hexarotor.md). Default: HEXAROTOR.md set A");
+                      "Vehicle YAML (hexarotor, controller, simulation sections; docs/hexarotor.md). Default: parameter set A, the values shown in docs/hexarotor.md \"Vehicle file\"");
   command->add_option("--mode", options->mode, "Controller mode, overriding the vehicle file: cascade or fully_actuated");
   command->add_flag("--start-from-hover", options->start_from_hover,
                     "Start level and at rest at the path's first point instead of on the reference");

@@ -198,8 +198,8 @@ int run_plan_bench(const PlanBenchOptions& options) {
 void add_plan_command(CLI::App& app, Action& action) {
   auto options = std::make_shared<PlanOptions>();
   CLI::App* command = app.add_subcommand(
-      "plan", "Run one planner on a scene; write path.csv and run.json to --out. Exit 0 when the path lands, " +
-                  std::to_string(kExitNoSolution) + " when no landing path was found, " +
+      "plan", "Run one planner on a scene; write path.csv and run.json to --out. Exit 0 when the path lands without a collision, " +
+                  std::to_string(kExitNoSolution) + " when no such path was found, " +
                   std::to_string(kExitInvalidProblem) + " when the problem is invalid");
   command->add_option("--planner", options->planner, "Planner name (see `uavbench planners`)")->required();
   command->add_option("--scene", options->scene, "Built-in scene name or scene YAML file")->required();
