@@ -214,15 +214,21 @@ PlanResult OmplControlPlanner::plan(const Scene& scene, const PlanBudget& budget
   result.statistics["ompl_path_cost"] = ompl_uav::UavStateSpace::cost_to_come(path.getState(path.getStateCount() - 1));
   result.statistics["path_controls"] = static_cast<double>(path.getControlCount());
 
+  // The replay is the judge, as for every method: OMPL's goal test sees its
+  // own propagation, which can differ from the replay's by rounding either
+  // way (a kept "approximate" path may land clean, an "exact" one clip).
   const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION && !problem.pdef->hasApproximateSolution();
-  if (exact && flight.success) {
+  if (flight.success && !flight.collided) {
     result.status = PlanStatus::kExactSolution;
+    // When OMPL never saw a solution, the first landing one is known only at the end.
+    if (!exact || result.time_to_first_solution_s < 0.0) result.time_to_first_solution_s = result.planning_time_s;
   } else {
     result.status = PlanStatus::kApproximateSolution;
     result.time_to_first_solution_s = -1.0;
-    result.message = "no solution: no path lands within " + short_number(budget.time_limit_s) +
-                     " s; the best one ends " + short_number(problem.pdef->getSolutionDifference()) +
-                     " m from the landing square";
+    result.message = flight.success ? "no solution: the best path lands after hitting an obstacle"
+                                    : "no solution: no path lands within " + short_number(budget.time_limit_s) +
+                                          " s; the best one ends " + short_number(problem.pdef->getSolutionDifference()) +
+                                          " m from the landing square";
   }
   return result;
 }
