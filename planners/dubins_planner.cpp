@@ -272,6 +272,11 @@ PlanResult DubinsPlanner::plan(const Scene& scene, const PlanBudget& budget, std
     result.message = "the start is within clearance_margin of an obstacle or outside the bounds";
     return result;
   }
+  if (const std::string why = landing_out_of_reach(scene); !why.empty()) {
+    result.status = PlanStatus::kInvalidProblem;
+    result.message = why;
+    return result;
+  }
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   pdef->addStartState(start_state);
   pdef->setGoal(std::make_shared<GoalDisc>(si, scene.goal.nominal(), goal_tolerance_));

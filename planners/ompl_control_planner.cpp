@@ -15,6 +15,7 @@
 
 #include <cstdio>
 
+#include "uavbench/env/collision_world.hpp"
 #include "uavbench/env/replay.hpp"
 #include "uavbench/planners/ompl_solve.hpp"
 
@@ -123,8 +124,17 @@ PlanResult OmplControlPlanner::plan(const Scene& scene, const PlanBudget& budget
   ompl_uav::seed_ompl(seed);
   const ompl_uav::ControlProblem problem = ompl_uav::make_control_problem(scene, problem_);
   if (!problem.si->isValid(problem.pdef->getStartState(0))) {
+    // Say which of the validity checker's tests the start fails.
+    const UavState start = scene.start.nominal();
     result.status = PlanStatus::kInvalidProblem;
-    result.message = "the start state is invalid (in collision or outside the planning bounds)";
+    if (CollisionWorld(scene).collides(start)) {
+      result.message = "the start state collides with an obstacle";
+    } else if (!problem.si->satisfiesBounds(problem.pdef->getStartState(0))) {
+      result.message = "the start state is outside the planning bounds";
+    } else {
+      result.message = landing_out_of_reach(scene);
+      if (result.message.empty()) result.message = "the start state is invalid";
+    }
     return result;
   }
 

@@ -27,6 +27,11 @@ struct PlanBudget {
 // into a clock deadline, and much beyond this the clock's count overflows.
 constexpr double kMaxTimeLimitS = 1e6;
 
+// Why no path from the scene's nominal start can land ("" when one might):
+// the square's nearest point is farther than the UAV flies before z reaches
+// the ground. Planners report it as an invalid problem, in these words.
+std::string landing_out_of_reach(const Scene& scene);
+
 struct PlanResult {
   PlanStatus status = PlanStatus::kTimeout;
   // Replays torque by torque through the scene to the same states (1e-9).

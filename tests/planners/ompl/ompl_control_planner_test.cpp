@@ -79,6 +79,18 @@ TEST_P(EveryOmplPlannerTest, StartInAnObstacleIsAnInvalidProblem) {
   const PlanResult result = planner->plan(scene, PlanBudget{0.5}, 0);
   EXPECT_EQ(result.status, PlanStatus::kInvalidProblem);
   EXPECT_TRUE(result.path.empty());
+  EXPECT_NE(result.message.find("obstacle"), std::string::npos) << result.message;
+}
+
+// From 1 m up the ground comes after 20 steps, 4 m of flight, and the
+// square is 28 m away: the message says so rather than blame the start.
+TEST_P(EveryOmplPlannerTest, ALandingOutOfReachIsAnInvalidProblemThatSaysSo) {
+  Scene scene = load_scene("env1");
+  scene.start.z = Range::fixed(1.0);
+  std::unique_ptr<Planner> planner = make_planner(GetParam());
+  const PlanResult result = planner->plan(scene, PlanBudget{0.5}, 0);
+  EXPECT_EQ(result.status, PlanStatus::kInvalidProblem);
+  EXPECT_NE(result.message.find("out of reach"), std::string::npos) << result.message;
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, EveryOmplPlannerTest, ::testing::ValuesIn(testing::ompl_planner_names()),
