@@ -1,6 +1,7 @@
 #include "uavbench/env/yaml_reader.hpp"
 
 #include <algorithm>
+#include <set>
 
 #include "uavbench/env/error.hpp"
 #include "uavbench/env/io.hpp"
@@ -27,8 +28,11 @@ void YamlReader::fail(const std::string& field, const std::string& reason) const
 void YamlReader::expect_map(const YAML::Node& node, const std::string& field,
                             std::initializer_list<const char*> known) const {
   if (!node.IsMap()) fail(field, "expected a mapping of {" + join(known) + "}");
+  std::set<std::string> seen;
   for (const auto& entry : node) {
     const std::string key = entry.first.as<std::string>();
+    // yaml-cpp keeps both and reads the first: a second value would be ignored.
+    if (!seen.insert(key).second) fail(qualified(field, key), "given twice");
     if (std::none_of(known.begin(), known.end(), [&](const char* k) { return key == k; })) {
       fail(qualified(field, key), "unknown field (expected one of: " + join(known) + ")");
     }

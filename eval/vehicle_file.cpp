@@ -111,12 +111,7 @@ void read_simulation(const YAML::Node& s, const VehicleReader& r, TrackerOptions
 }  // namespace
 
 VehicleConfig parse_vehicle_yaml(const std::string& yaml_text, const std::string& origin) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(origin + ": not valid YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")");
-  }
+  const YAML::Node root = YamlReader(origin).load(yaml_text);
   VehicleConfig config;
   const VehicleReader r(origin);
   if (root.IsNull()) return config;  // an empty file: all defaults

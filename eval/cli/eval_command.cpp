@@ -179,7 +179,8 @@ void add_eval_command(CLI::App& app, Action& action) {
   policy->excludes(path);
   path->excludes(policy);
   command->add_option("--checkpoint", options->checkpoint, "With --policy: policy (final, default) or best")
-      ->check(CLI::IsMember({"policy", "best"}));
+      ->check(CLI::IsMember({"policy", "best"}))
+      ->needs(policy);
   command->add_option("--scene", options->scene, "Built-in scene name or scene YAML file")->required();
   command->add_option("--out", options->out, "Output directory for summary.json and tracking.csv")->required();
   command->add_option("--vehicle", options->vehicle,

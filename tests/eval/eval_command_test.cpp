@@ -107,6 +107,10 @@ TEST(EvalCommandTest, BadInputIsOneLineError) {
       {"eval --path " + dir.file("traj.csv") + " --scene env1 --out " + dir.file("o") + " --mode upside_down", "--mode"},
       {"eval --scene env1 --out " + dir.file("o"), "--policy"},
       {"eval --policy " + dir.file("no-run") + " --scene env1 --out " + dir.file("o"), "policy.bin"},
+      // --checkpoint picks one of a training run's policies; beside --path it would be ignored.
+      {"eval --path " + dir.file("traj.csv") + " --scene env1 --checkpoint best --out " + dir.file("o"), "--checkpoint"},
+      // --out where a file is.
+      {"eval --path " + dir.file("traj.csv") + " --scene env1 --out " + dir.file("traj.csv"), "--out"},
   };
   for (const Case& c : cases) {
     const CliRun r = run_cli(c.arguments);

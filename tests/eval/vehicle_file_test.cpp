@@ -77,6 +77,7 @@ TEST(VehicleFileTest, BadFilesAreRefusedNamingFileFieldAndReason) {
       {"vehicle: {}", "field 'vehicle': unknown field"},
       {"[1, 2]", "expected a mapping"},
       {"hexarotor: {mass: [", "not valid YAML"},
+      {"hexarotor: {mass: 4, mass: 5}", "field 'hexarotor.mass': given twice"},
   };
   for (const Case& c : cases) {
     const std::string message = error_of(c.yaml);

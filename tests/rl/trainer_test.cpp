@@ -16,6 +16,7 @@
 #include "uavbench/env/replay.hpp"
 #include "uavbench/env/scene_file.hpp"
 #include "support/cli_run.hpp"
+#include "support/temp_dir.hpp"
 #include "uavbench/rl/checkpoint.hpp"
 
 namespace uavbench::rl {
@@ -228,6 +229,8 @@ class TrainCommandTest : public ::testing::Test {
 };
 
 TEST_F(TrainCommandTest, BadInputGivesOneErrorLineAndNonZeroExit) {
+  testing::TempDir dir;
+  const std::string twice = dir.write("twice.yaml", "gamma: 0.9\ngamma: 0.95\n");
   for (const std::string& arguments :
        {std::string("train --agent nope --scene env1 --episodes 1 --seed 1 --out /tmp/uavbench_x"),
         std::string("train --agent sac --scene env1 --episodes 0 --seed 1 --out /tmp/uavbench_x"),
@@ -235,6 +238,9 @@ TEST_F(TrainCommandTest, BadInputGivesOneErrorLineAndNonZeroExit) {
         std::string("train --agent sac --scene env1 --episodes 1 --seed 1 --out /tmp/uavbench_x --set gamma=2"),
         std::string("train --agent sac --scene env1 --episodes 1 --seed 1 --out /tmp/uavbench_x --set gamma"),
         std::string("train --resume /nonexistent/run"),
+        // A --config file that gives a setting twice (yaml-cpp would keep the first).
+        std::string("train --agent sac --scene env1 --episodes 1 --seed 1 --out /tmp/uavbench_x --config ") +
+            twice,
         // --out where a file is: the directory cannot be made.
         std::string("train --agent sac --scene env1 --episodes 1 --seed 1 --out /proc/self/status")}) {
     const CliRun r = run_cli(arguments);

@@ -87,6 +87,9 @@ TEST(SuiteFileTest, BadSuitesAreRefusedWithFieldAndReason) {
   EXPECT_NE(load_error(replace(kSuite, "batch_size: 32", "batch_sise: 32")).find("'learners[0].set': unknown setting 'batch_sise'"),
             std::string::npos);
   EXPECT_NE(load_error(replace(kSuite, "batch_size: 32", "batch_size: 0")).find("'learners[0].set'"), std::string::npos);
+  EXPECT_NE(load_error(replace(kSuite, "batch_size: 32", "batch_size: 32, batch_size: 64")).find("'learners[0].set.batch_size': given twice"),
+            std::string::npos);
+  EXPECT_NE(load_error(kSuite + "name: again\n").find("'name': given twice"), std::string::npos);
   EXPECT_NE(load_error(replace(kSuite, "time_limit: 0.5}", "time_limit: 0.5, set: {goal_bias: 7}}")).find("'planners[0].set'"),
             std::string::npos);
   EXPECT_NE(load_error(replace(kSuite, "time_limit: 0.5}", "time_limit: 0.5, set: {bogus: 1}}")).find("unknown setting 'bogus'"),
