@@ -447,7 +447,26 @@ std::string write_suite_report(const ReportRequest& request) {
   if (fs::exists(root / "suite.yaml")) md << " of the suite in `" << (root / "suite.yaml").string() << "`";
   md << ". Tables are also in `tables/` as CSV.\n\n";
   if (fs::exists(root / "suite.json")) md << provenance_section(root / "suite.json");
-  if (results.empty()) md << "No cell has finished yet.\n";
+  std::vector<FailedCell> failed = read_failed_cells(request.dir);
+  std::erase_if(failed, [&](const FailedCell& f) {
+    auto listed = [](const std::vector<std::string>& names, const std::string& name) {
+      return names.empty() || std::find(names.begin(), names.end(), name) != names.end();
+    };
+    return !listed(request.scenes, f.scene) || !listed(request.methods, f.method);
+  });
+  if (!failed.empty()) {
+    md << "## Failed cells\n\n" << failed.size() << (failed.size() == 1 ? " cell failed and is" : " cells failed and are")
+       << " in no table below; once the cause is mended, `uavbench suite FILE.yaml --out " << request.dir
+       << " --resume` runs " << (failed.size() == 1 ? "it" : "them") << " again.\n\n";
+    std::vector<std::vector<std::string>> rows;
+    for (const FailedCell& f : failed) {
+      std::string why;  // a log line may hold a '|', which would end the table cell
+      for (char c : f.reason) why += c == '|' ? std::string("\\|") : std::string(1, c);
+      rows.push_back({f.dir, why});
+    }
+    md << markdown_table({"cell", "why"}, rows) << "\n";
+  }
+  if (results.empty()) md << "No cell has finished yet.\n\n";
 
   std::string comparison_csv, learning_csv, tracking_csv;
   md << comparison_section(g, &comparison_csv);

@@ -74,10 +74,11 @@ void read_training(const fs::path& train, CellResult* r) {
   }
 }
 
-// The cell.json of each cell (cells/METHOD/SCENE/seed-K/), sorted. A suite
-// running beside the report removes the directories of cells it restarts,
-// so a directory that vanishes during the walk is skipped, not an error.
-std::vector<fs::path> cell_files(const fs::path& cells) {
+// The file `name` (cell.json, failed.json) of each cell
+// (cells/METHOD/SCENE/seed-K/), sorted. A suite running beside the report
+// removes the directories of cells it restarts, so a directory that
+// vanishes during the walk is skipped, not an error.
+std::vector<fs::path> cell_files(const fs::path& cells, const char* name = "cell.json") {
   auto subdirectories = [](const fs::path& dir) {
     std::vector<fs::path> dirs;
     std::error_code ec;
@@ -91,7 +92,7 @@ std::vector<fs::path> cell_files(const fs::path& cells) {
     for (const fs::path& scene : subdirectories(method)) {
       for (const fs::path& seed : subdirectories(scene)) {
         std::error_code ec;
-        if (fs::is_regular_file(seed / "cell.json", ec)) files.push_back(seed / "cell.json");
+        if (fs::is_regular_file(seed / name, ec)) files.push_back(seed / name);
       }
     }
   }
@@ -185,6 +186,27 @@ std::vector<CellResult> read_suite_results(const std::string& dir) {
     return std::tie(a.scene_index, a.method_index, a.seed) < std::tie(b.scene_index, b.method_index, b.seed);
   });
   return results;
+}
+
+std::vector<FailedCell> read_failed_cells(const std::string& dir) {
+  const fs::path root = dir;
+  std::vector<FailedCell> failed;
+  for (const fs::path& file : cell_files(root / "cells", "failed.json")) {
+    std::error_code ec;
+    if (fs::exists(file.parent_path() / "cell.json", ec)) continue;  // finished since
+    FailedCell cell;
+    cell.dir = fs::relative(file.parent_path(), root).string();
+    try {
+      const nlohmann::json record = nlohmann::json::parse(read_file(file.string()));
+      cell.method = record.value("method", "");
+      cell.scene = record.value("scene", "");
+      cell.reason = record.value("reason", "");
+    } catch (const nlohmann::json::exception&) {
+      cell.reason = "(failed.json is not readable)";
+    }
+    failed.push_back(std::move(cell));
+  }
+  return failed;
 }
 
 }  // namespace uavbench

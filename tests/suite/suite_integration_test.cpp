@@ -143,7 +143,12 @@ planners:
   EXPECT_TRUE(fs::exists(dir.file("out/cells/broken/env1/seed-1/failed.json")));
   EXPECT_FALSE(fs::exists(dir.file("out/cells/broken/env1/seed-1/cell.json")));
   EXPECT_TRUE(fs::exists(dir.file("out/cells/nlopt-slsqp/env1/seed-1/cell.json")));
-  EXPECT_TRUE(fs::exists(dir.file("out/report.md")));
+  ASSERT_TRUE(fs::exists(dir.file("out/report.md")));
+  // The report names the failed cell and why, instead of leaving it out silently.
+  const std::string report = read_file(dir.file("out/report.md"));
+  EXPECT_NE(report.find("## Failed cells"), std::string::npos) << report;
+  EXPECT_NE(report.find("| cells/broken/env1/seed-1 | plan exited 2: "), std::string::npos) << report;
+  EXPECT_NE(report.find("no-such-path.csv"), std::string::npos) << report;
 }
 
 TEST(SuiteRunTest, ResumeRefusesACellMadeWithOtherSettings) {

@@ -72,6 +72,14 @@ struct CellResult {
 // Reads every cell of the suite in `dir` that has a cell.json.
 std::vector<CellResult> read_suite_results(const std::string& dir);
 
+// A cell that failed and has not finished since (failed.json, no cell.json).
+struct FailedCell {
+  std::string dir;  // cells/METHOD/SCENE/seed-K
+  std::string method, scene;
+  std::string reason;  // the failing step and the last line of its log
+};
+std::vector<FailedCell> read_failed_cells(const std::string& dir);
+
 // Writes DIR/report.md, DIR/tables/*.csv and DIR/figures/*.{png,svg}.
 // Returns the path of report.md.
 std::string write_suite_report(const std::string& dir);
