@@ -1,7 +1,10 @@
 #pragma once
 
+#include <charconv>
+#include <cstdint>
 #include <functional>
 #include <string>
+#include <system_error>
 
 #include <CLI/CLI.hpp>
 
@@ -23,6 +26,18 @@ void add_plan_bench_command(CLI::App& app, Action& action);
 void add_eval_command(CLI::App& app, Action& action);
 void add_suite_command(CLI::App& app, Action& action);
 void add_report_command(CLI::App& app, Action& action);
+
+// A --seed: a whole number in [0, 2^64). CLI11 reads "-1" into an unsigned
+// as 2^64 - 1 without a word (and clamps what is larger), and its own range
+// check prints a 300-digit bound.
+inline const CLI::Validator kSeedValidator(
+    [](std::string& text) {
+      std::uint64_t value = 0;
+      const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+      const bool whole = !text.empty() && error == std::errc() && end == text.data() + text.size();
+      return whole ? std::string() : "a seed is a whole number from 0 to 2^64 - 1, not '" + text + "'";
+    },
+    "SEED");
 
 // Prints "uavbench: error: <message>" on stderr: one line, for bad input.
 void print_error(const std::string& message);

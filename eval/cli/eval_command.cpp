@@ -191,7 +191,7 @@ void add_eval_command(CLI::App& app, Action& action) {
   command->add_option("--episodes", options->episodes,
                       "With --policy on a randomised scene: sampled starts/goals to score (the first is tracked)")
       ->capture_default_str();
-  command->add_option("--seed", options->seed, "Seed of the first sampled start/goal (randomised scenes)")->capture_default_str();
+  command->add_option("--seed", options->seed, "Seed of the first sampled start/goal (randomised scenes)")->check(kSeedValidator)->capture_default_str();
   command->callback([&action, options] {
     if (options->policy.empty() == options->path.empty()) throw CLI::ValidationError("eval", "give exactly one of --policy DIR or --path FILE");
     action = [options] { return run_eval(*options); };

@@ -205,7 +205,7 @@ void add_plan_command(CLI::App& app, Action& action) {
   command->add_option("--scene", options->scene, "Built-in scene name or scene YAML file")->required();
   command->add_option("--time-limit", options->time_limit_s, "Planning time limit [s]; every planner stops by then")
       ->capture_default_str();
-  command->add_option("--seed", options->seed, "Seed of the planner's random numbers")->capture_default_str();
+  command->add_option("--seed", options->seed, "Seed of the planner's random numbers")->check(kSeedValidator)->capture_default_str();
   command->add_option("--out", options->out, "Output directory (path.csv, run.json)")->required();
   command->add_option("--set", options->settings,
                       "key=value for a planner setting (repeatable; `uavbench planners --settings` lists them)");
@@ -229,7 +229,7 @@ void add_plan_bench_command(CLI::App& app, Action& action) {
   command->add_option("--planners", options->planners, "Comma-separated planner names, or 'all'")->required();
   command->add_option("--runs", options->runs, "Runs per planner (seeds seed, seed+1, ...)")->capture_default_str();
   command->add_option("--time-limit", options->time_limit_s, "Time limit per run [s]")->capture_default_str();
-  command->add_option("--seed", options->seed, "Seed of the first run")->capture_default_str();
+  command->add_option("--seed", options->seed, "Seed of the first run")->check(kSeedValidator)->capture_default_str();
   command->add_option("--out", options->out, "Benchmark log file (OMPL format)")->required();
   command->add_option("--csv", options->csv, "Also write one CSV row per run to this file");
   command->add_option("--set", options->settings,

@@ -90,7 +90,7 @@ void add_rollout_command(CLI::App& app, Action& action) {
                       "Default: zero torque throughout");
   command->add_option("--out", options->out,
                       "Write the trajectory as CSV: t,x,y,z,psi,psi_dot,tau,reward,in_landing,collision");
-  command->add_option("--seed", options->seed, "Draw start and goal of a randomised scene from this seed");
+  command->add_option("--seed", options->seed, "Draw start and goal of a randomised scene from this seed")->check(kSeedValidator);
   command->callback([&action, options] { action = [options] { return run_rollout(*options); }; });
 }
 

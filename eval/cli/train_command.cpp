@@ -147,7 +147,7 @@ void add_train_command(CLI::App& app, Action& action) {
   command->add_option("--scene", options->scene, "Built-in scene name or scene YAML file");
   command->add_option("--episodes", options->episodes,
                       "Training episodes (with --resume: the new total; default keeps the run's own)");
-  command->add_option("--seed", options->seed, "Seed of everything random in the run");
+  command->add_option("--seed", options->seed, "Seed of everything random in the run")->check(kSeedValidator);
   command->add_option("--out", options->out, "Output directory (must not hold a run already)");
   command->add_option("--config", options->config, "YAML file of settings (key: value), see --list-settings");
   command->add_option("--set", options->set, "One setting as key=value (after --config); repeatable");

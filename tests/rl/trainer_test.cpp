@@ -238,6 +238,8 @@ TEST_F(TrainCommandTest, BadInputGivesOneErrorLineAndNonZeroExit) {
         std::string("train --agent sac --scene env1 --episodes 1 --seed 1 --out /tmp/uavbench_x --set gamma=2"),
         std::string("train --agent sac --scene env1 --episodes 1 --seed 1 --out /tmp/uavbench_x --set gamma"),
         std::string("train --resume /nonexistent/run"),
+        // An unsigned option would read -1 as 2^64 - 1 without a word.
+        std::string("train --agent sac --scene env1 --episodes 1 --seed -1 --out /tmp/uavbench_x"),
         // A --config file that gives a setting twice (yaml-cpp would keep the first).
         std::string("train --agent sac --scene env1 --episodes 1 --seed 1 --out /tmp/uavbench_x --config ") +
             twice,

@@ -51,6 +51,8 @@ TEST_F(PlanCommandTest, BadInputIsRefusedWithExitCodeTwo) {
   EXPECT_EQ(run_cli("plan --planner no-such --scene env2 --out " + dir_.string()).exit_code, 2);
   EXPECT_EQ(run_cli("plan --planner ompl-sst --scene env2 --set goal_bias=7 --out " + dir_.string()).exit_code, 2);
   EXPECT_EQ(run_cli("plan --planner ompl-sst --scene env2 --time-limit -1 --out " + dir_.string()).exit_code, 2);
+  EXPECT_EQ(run_cli("plan --planner ompl-sst --scene env2 --seed -1 --out " + dir_.string()).exit_code, 2);
+  EXPECT_EQ(run_cli("plan --planner ompl-sst --scene env2 --seed 1e3 --out " + dir_.string()).exit_code, 2);
   // A budget this long would overflow the planners' clock deadline.
   EXPECT_EQ(run_cli("plan --planner ompl-sst --scene env2 --time-limit 1e10 --out " + dir_.string()).exit_code, 2);
   EXPECT_EQ(run_cli("plan --planner ompl-sst --scene env2 --time-limit inf --out " + dir_.string()).exit_code, 2);
