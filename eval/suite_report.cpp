@@ -77,7 +77,12 @@ std::string markdown_table(const std::vector<std::string>& header, const std::ve
   out << "\n";
   for (const auto& row : rows) {
     out << "|";
-    for (const std::string& cell : row) out << " " << cell << " |";
+    for (const std::string& cell : row) {
+      out << " ";
+      // A '|' inside a cell (a log line, a label) would end it early.
+      for (char c : cell) out << (c == '|' ? "\\|" : std::string(1, c));
+      out << " |";
+    }
     out << "\n";
   }
   return out.str();
@@ -381,6 +386,11 @@ std::pair<std::set<std::string>, std::set<std::string>> known_names(const std::v
 // Keeps the cells whose scene and method are listed (an empty list keeps
 // all); a listed name that the suite does not have is a typo, not an empty
 // table.
+// Whether a --scenes or --methods list takes `name` (an empty list takes all).
+bool listed(const std::vector<std::string>& names, const std::string& name) {
+  return names.empty() || std::find(names.begin(), names.end(), name) != names.end();
+}
+
 std::vector<CellResult> select_cells(std::vector<CellResult> results, const ReportRequest& request) {
   const auto [scenes, methods] = known_names(results, request.dir);
   auto check = [&](const std::vector<std::string>& wanted, const std::set<std::string>& known, const char* option) {
@@ -390,9 +400,6 @@ std::vector<CellResult> select_cells(std::vector<CellResult> results, const Repo
   };
   check(request.scenes, scenes, "--scenes");
   check(request.methods, methods, "--methods");
-  auto listed = [](const std::vector<std::string>& names, const std::string& name) {
-    return names.empty() || std::find(names.begin(), names.end(), name) != names.end();
-  };
   std::erase_if(results, [&](const CellResult& r) {
     return !listed(request.scenes, r.scene) || !listed(request.methods, r.method);
   });
@@ -449,9 +456,6 @@ std::string write_suite_report(const ReportRequest& request) {
   if (fs::exists(root / "suite.json")) md << provenance_section(root / "suite.json");
   std::vector<FailedCell> failed = read_failed_cells(request.dir);
   std::erase_if(failed, [&](const FailedCell& f) {
-    auto listed = [](const std::vector<std::string>& names, const std::string& name) {
-      return names.empty() || std::find(names.begin(), names.end(), name) != names.end();
-    };
     return !listed(request.scenes, f.scene) || !listed(request.methods, f.method);
   });
   if (!failed.empty()) {
@@ -459,11 +463,7 @@ std::string write_suite_report(const ReportRequest& request) {
        << " in no table below; once the cause is mended, `uavbench suite FILE.yaml --out " << request.dir
        << " --resume` runs " << (failed.size() == 1 ? "it" : "them") << " again.\n\n";
     std::vector<std::vector<std::string>> rows;
-    for (const FailedCell& f : failed) {
-      std::string why;  // a log line may hold a '|', which would end the table cell
-      for (char c : f.reason) why += c == '|' ? std::string("\\|") : std::string(1, c);
-      rows.push_back({f.dir, why});
-    }
+    for (const FailedCell& f : failed) rows.push_back({f.dir, f.reason});
     md << markdown_table({"cell", "why"}, rows) << "\n";
   }
   if (results.empty()) md << "No cell has finished yet.\n\n";

@@ -11,6 +11,7 @@
 
 #include "uavbench/env/kinematics.hpp"
 #include "uavbench/env/reward.hpp"
+#include "uavbench/planners/planner.hpp"
 
 namespace uavbench::ompl_uav {
 
@@ -127,12 +128,8 @@ bool UavValidityChecker::isValid(const ob::State* state) const {
   const bool landed = in_landing_square(scene_.landing, s, goal_);
   if (!landed && reached_ground(s)) return false;
   if (!landed && prune_unreachable_) {
-    // Distance to the square (Euclidean to its nearest point) against the
-    // farthest the UAV can fly before z reaches 0.
-    const double dx = std::max(0.0, std::abs(s.x - goal_.x) - scene_.landing.lx);
-    const double dy = std::max(0.0, std::abs(s.y - goal_.y) - scene_.landing.ly);
-    const double reach = scene_.kinematics.v1 * s.z / scene_.kinematics.v2 + scene_.kinematics.v1 * scene_.kinematics.dt;
-    if (std::hypot(dx, dy) > reach) return false;
+    const LandingReach r = landing_reach(scene_, s, goal_);
+    if (r.distance > r.reach) return false;
   }
   return si_->satisfiesBounds(state) && !world_.collides(s);
 }

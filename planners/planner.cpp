@@ -6,15 +6,16 @@
 
 namespace uavbench {
 
-std::string landing_out_of_reach(const Scene& scene) {
-  const UavState start = scene.start.nominal();
-  const Goal goal = scene.goal.nominal();
-  const double dx = std::max(0.0, std::abs(start.x - goal.x) - scene.landing.lx);
-  const double dy = std::max(0.0, std::abs(start.y - goal.y) - scene.landing.ly);
+LandingReach landing_reach(const Scene& scene, const UavState& s, const Goal& goal) {
+  const double dx = std::max(0.0, std::abs(s.x - goal.x) - scene.landing.lx);
+  const double dy = std::max(0.0, std::abs(s.y - goal.y) - scene.landing.ly);
   const KinematicParams& k = scene.kinematics;
   // z falls by v2 per second: the last step before the ground still counts.
-  const double reach = k.v1 * start.z / k.v2 + k.v1 * k.dt;
-  const double distance = std::hypot(dx, dy);
+  return {std::hypot(dx, dy), k.v1 * s.z / k.v2 + k.v1 * k.dt};
+}
+
+std::string landing_out_of_reach(const Scene& scene) {
+  const auto [distance, reach] = landing_reach(scene, scene.start.nominal(), scene.goal.nominal());
   if (distance <= reach) return "";
   char text[160];
   std::snprintf(text, sizeof text, "the landing square is out of reach: it is %.1f m away, and the ground comes after %.1f m",

@@ -27,9 +27,18 @@ struct PlanBudget {
 // into a clock deadline, and much beyond this the clock's count overflows.
 constexpr double kMaxTimeLimitS = 1e6;
 
+// From state `s`: how far the landing square's nearest point is, and how
+// far the UAV can fly before z reaches the ground (the last step before it
+// still counts). A landing is out of reach when distance > reach.
+struct LandingReach {
+  double distance = 0.0;  // [m]
+  double reach = 0.0;     // [m]
+};
+LandingReach landing_reach(const Scene& scene, const UavState& s, const Goal& goal);
+
 // Why no path from the scene's nominal start can land ("" when one might):
-// the square's nearest point is farther than the UAV flies before z reaches
-// the ground. Planners report it as an invalid problem, in these words.
+// the landing_reach of that start. Planners report it as an invalid
+// problem, in these words.
 std::string landing_out_of_reach(const Scene& scene);
 
 struct PlanResult {
