@@ -40,11 +40,12 @@ include(cmake/UavbenchHelpers.cmake)
 
 enable_testing()
 
-# Dependencies point one way: env <- {rl, planners} <- eval (DESIGN.md).
-foreach(part env rl planners eval)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
+# Dependencies point one way (docs/layout.md):
+#   core <- env <- {rl, planners, eval/tracking} <- eval/suite <- eval/report <- eval/cli
+# and a target links only the rooms it may use; tests/layout checks the
+# includes against the same rule.
+foreach(part core env rl planners eval)
+  add_subdirectory(${part})
 endforeach()
 add_subdirectory(tests)
 if(UAVBENCH_BUILD_BENCH)

@@ -11,17 +11,13 @@ endforeach()
 configure_file(builtin_scenes.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes.cpp @ONLY)
 
 add_library(uavbench_env
-  io.cpp
-  settings.cpp
-  yaml_reader.cpp
   scene.cpp
   scene_file.cpp
   reward.cpp
   collision_world.cpp
   uav_environment.cpp
   path.cpp
-  csv_table.cpp
   replay.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes.cpp)
 target_include_directories(uavbench_env PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(uavbench_env PUBLIC Eigen3::Eigen yaml-cpp PRIVATE fcl)
+target_link_libraries(uavbench_env PUBLIC uavbench_core Eigen3::Eigen PRIVATE fcl)

@@ -1,8 +1,8 @@
 #include "uavbench/env/path.hpp"
 
-#include "uavbench/env/csv_table.hpp"
-#include "uavbench/env/error.hpp"
-#include "uavbench/env/io.hpp"
+#include "uavbench/core/csv_table.hpp"
+#include "uavbench/core/error.hpp"
+#include "uavbench/core/io.hpp"
 
 namespace uavbench {
 

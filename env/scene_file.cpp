@@ -8,10 +8,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include "builtin_scenes.hpp"
-#include "uavbench/env/error.hpp"
-#include "uavbench/env/io.hpp"
+#include "uavbench/core/error.hpp"
+#include "uavbench/core/io.hpp"
 #include "uavbench/env/reward.hpp"
-#include "uavbench/env/yaml_reader.hpp"
+#include "uavbench/core/yaml_reader.hpp"
 
 namespace uavbench {
 

@@ -14,8 +14,8 @@
 #include <ompl/config.h>
 
 #include "uavbench/env/collision_world.hpp"
-#include "uavbench/env/error.hpp"
-#include "uavbench/env/io.hpp"
+#include "uavbench/core/error.hpp"
+#include "uavbench/core/io.hpp"
 #include "uavbench/env/scene_file.hpp"
 #include "uavbench/planners/planner_registry.hpp"
 

@@ -1,6 +1,6 @@
 #include "uavbench/planners/planner_registry.hpp"
 
-#include "uavbench/env/error.hpp"
+#include "uavbench/core/error.hpp"
 #include "uavbench/planners/dubins_planner.hpp"
 #include "uavbench/planners/ompl_control_planner.hpp"
 #include "uavbench/planners/trajectory_optimizer.hpp"

@@ -5,7 +5,7 @@
 #include <cstring>
 #include <limits>
 
-#include "uavbench/env/error.hpp"
+#include "uavbench/core/error.hpp"
 #include "uavbench/env/kinematics.hpp"
 
 namespace uavbench {

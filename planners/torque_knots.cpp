@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "uavbench/env/error.hpp"
+#include "uavbench/core/error.hpp"
 
 namespace uavbench {
 

@@ -10,7 +10,7 @@
 #include <nlopt.hpp>
 
 #include "uavbench/env/collision_world.hpp"
-#include "uavbench/env/error.hpp"
+#include "uavbench/core/error.hpp"
 #include "uavbench/env/kinematics.hpp"
 #include "uavbench/env/replay.hpp"
 #include "uavbench/env/reward.hpp"

@@ -1,5 +1,5 @@
 # The learners: Eigen networks, Adam, replay buffer, HER, SAC, DDPG, the
-# training loop and checkpoints. Depends on uavbench_env only (DESIGN.md).
+# training loop and checkpoints. Depends on uavbench_env (and so core) only.
 
 # The update path: everything an agent's update() runs. Built a second time
 # with Eigen's allocation check switched on for the no-allocation test
@@ -22,7 +22,6 @@ add_library(uavbench_rl
   ${UAVBENCH_RL_UPDATE_SOURCES}
   agent_registry.cpp
   td3.cpp
-  settings_file.cpp
   math_backend.cpp
   observation_normalizer.cpp
   hindsight_relabeller.cpp

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "uavbench/env/error.hpp"
+#include "uavbench/core/error.hpp"
 
 namespace uavbench::rl {
 

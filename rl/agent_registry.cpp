@@ -1,6 +1,6 @@
 #include "uavbench/rl/agent_registry.hpp"
 
-#include "uavbench/env/error.hpp"
+#include "uavbench/core/error.hpp"
 #include "uavbench/rl/ddpg.hpp"
 #include "uavbench/rl/sac.hpp"
 

@@ -2,7 +2,7 @@
 
 #include <cstring>
 
-#include "uavbench/env/error.hpp"
+#include "uavbench/core/error.hpp"
 
 namespace uavbench::rl {
 

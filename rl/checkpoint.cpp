@@ -2,8 +2,8 @@
 
 #include <cstring>
 
-#include "uavbench/env/error.hpp"
-#include "uavbench/env/io.hpp"
+#include "uavbench/core/error.hpp"
+#include "uavbench/core/io.hpp"
 #include "uavbench/rl/agent_registry.hpp"
 
 namespace uavbench::rl {

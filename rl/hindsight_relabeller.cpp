@@ -1,6 +1,6 @@
 #include "uavbench/rl/hindsight_relabeller.hpp"
 
-#include "uavbench/env/error.hpp"
+#include "uavbench/core/error.hpp"
 
 namespace uavbench::rl {
 

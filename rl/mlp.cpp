@@ -3,7 +3,7 @@
 #include <cmath>
 #include <utility>
 
-#include "uavbench/env/error.hpp"
+#include "uavbench/core/error.hpp"
 
 namespace uavbench::rl {
 

@@ -1,6 +1,6 @@
 #include "uavbench/rl/replay_buffer.hpp"
 
-#include "uavbench/env/error.hpp"
+#include "uavbench/core/error.hpp"
 
 namespace uavbench::rl {
 

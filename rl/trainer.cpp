@@ -14,8 +14,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "uavbench/env/error.hpp"
-#include "uavbench/env/io.hpp"
+#include "uavbench/core/error.hpp"
+#include "uavbench/core/io.hpp"
 #include "uavbench/env/reward.hpp"
 #include "uavbench/env/scene_file.hpp"
 #include "uavbench/env/uav_environment.hpp"

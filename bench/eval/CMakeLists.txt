@@ -1,3 +1,1 @@
-uavbench_add_bench(uavbench_eval_bench
-  SOURCES path_tracker_bench.cpp
-  LIBS uavbench_eval)
+uavbench_add_existing_subdirectories()

@@ -5,7 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "command.hpp"
-#include "uavbench/env/error.hpp"
+#include "uavbench/core/error.hpp"
 
 int main(int argc, char** argv) {
   using namespace uavbench::cli;

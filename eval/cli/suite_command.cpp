@@ -4,10 +4,10 @@
 #include <iostream>
 
 #include "command.hpp"
-#include "uavbench/env/error.hpp"
-#include "uavbench/eval/suite.hpp"
-#include "uavbench/eval/suite_report.hpp"
-#include "uavbench/eval/suite_runner.hpp"
+#include "uavbench/core/error.hpp"
+#include "uavbench/eval/suite/suite_file.hpp"
+#include "uavbench/eval/report/suite_report.hpp"
+#include "uavbench/eval/suite/suite_runner.hpp"
 
 namespace uavbench::cli {
 

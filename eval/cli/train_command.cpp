@@ -8,9 +8,9 @@
 #include <unistd.h>
 
 #include "command.hpp"
-#include "uavbench/env/error.hpp"
+#include "uavbench/core/error.hpp"
 #include "uavbench/rl/agent_registry.hpp"
-#include "uavbench/rl/settings_file.hpp"
+#include "uavbench/core/settings_file.hpp"
 #include "uavbench/rl/trainer.hpp"
 
 namespace uavbench::cli {
@@ -91,7 +91,7 @@ int run_train(const TrainOptions& options) {
   request.seed = options.seed.value_or(0);
   request.seed_given = options.seed.has_value();
   for (const std::string& file : options.config) {
-    for (auto& setting : rl::read_settings_yaml(file)) request.settings.push_back(std::move(setting));
+    for (auto& setting : read_settings_yaml(file)) request.settings.push_back(std::move(setting));
   }
   for (const std::string& assignment : options.set) {
     const auto equals = assignment.find('=');

@@ -7,9 +7,5 @@ uavbench_add_test(uavbench_env_tests
     scene_file_test.cpp
     settings_test.cpp
     path_test.cpp
-  LIBS uavbench_env)
+  LIBS uavbench_env uavbench_core)
 
-uavbench_add_test(uavbench_cli_tests
-  SOURCES cli_test.cpp
-  LIBS uavbench_env nlohmann_json::nlohmann_json)
-add_dependencies(uavbench_cli_tests uavbench)

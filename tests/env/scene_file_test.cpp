@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "support/temp_dir.hpp"
-#include "uavbench/env/error.hpp"
+#include "uavbench/core/error.hpp"
 
 namespace uavbench {
 namespace {

@@ -1,8 +1,8 @@
-#include "uavbench/env/settings.hpp"
+#include "uavbench/core/settings.hpp"
 
 #include <gtest/gtest.h>
 
-#include "uavbench/env/error.hpp"
+#include "uavbench/core/error.hpp"
 
 namespace uavbench {
 namespace {

@@ -1,16 +1,1 @@
-uavbench_add_test(uavbench_eval_tests
-  SOURCES
-    rotor_allocation_test.cpp
-    hexarotor_model_test.cpp
-    second_order_jet_test.cpp
-    quintic_spline_test.cpp
-    path_reference_test.cpp
-    backstepping_controller_test.cpp
-    path_tracker_test.cpp
-    vehicle_file_test.cpp
-  LIBS uavbench_eval)
-
-uavbench_add_test(uavbench_eval_cli_tests
-  SOURCES eval_command_test.cpp
-  LIBS uavbench_eval nlohmann_json::nlohmann_json)
-add_dependencies(uavbench_eval_cli_tests uavbench)
+uavbench_add_existing_subdirectories()

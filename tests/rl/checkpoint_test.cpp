@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "uavbench/env/error.hpp"
-#include "uavbench/env/io.hpp"
+#include "uavbench/core/error.hpp"
+#include "uavbench/core/io.hpp"
 #include "uavbench/env/scene_file.hpp"
 #include "uavbench/rl/agent_registry.hpp"
 

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "gradient_check.hpp"
-#include "uavbench/env/error.hpp"
+#include "uavbench/core/error.hpp"
 
 namespace uavbench::rl {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "uavbench/env/error.hpp"
+#include "uavbench/core/error.hpp"
 
 namespace uavbench::rl {
 namespace {

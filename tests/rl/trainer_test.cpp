@@ -9,9 +9,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "uavbench/env/csv_table.hpp"
-#include "uavbench/env/error.hpp"
-#include "uavbench/env/io.hpp"
+#include "uavbench/core/csv_table.hpp"
+#include "uavbench/core/error.hpp"
+#include "uavbench/core/io.hpp"
 #include "uavbench/env/path.hpp"
 #include "uavbench/env/replay.hpp"
 #include "uavbench/env/scene_file.hpp"

@@ -6,7 +6,7 @@
 #include <sys/wait.h>
 
 #include "support/temp_dir.hpp"
-#include "uavbench/env/io.hpp"
+#include "uavbench/core/io.hpp"
 
 namespace uavbench::testing {
 

@@ -9,8 +9,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "uavbench/env/error.hpp"
-#include "uavbench/env/io.hpp"
+#include "uavbench/core/error.hpp"
+#include "uavbench/core/io.hpp"
 #include "uavbench/env/path.hpp"
 #include "uavbench/env/replay.hpp"
 #include "uavbench/env/scene_file.hpp"

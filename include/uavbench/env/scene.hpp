@@ -3,20 +3,10 @@
 #include <string>
 #include <vector>
 
+#include "uavbench/core/range.hpp"
 #include "uavbench/env/uav_state.hpp"
 
 namespace uavbench {
-
-// A closed interval; lo == hi is a fixed value.
-struct Range {
-  double lo = 0.0;
-  double hi = 0.0;
-
-  static Range fixed(double v) { return {v, v}; }
-  bool is_fixed() const { return lo == hi; }
-  double mid() const { return 0.5 * (lo + hi); }
-  bool operator==(const Range&) const = default;
-};
 
 // Equation (aa) of the paper; defaults are its Table I.
 struct KinematicParams {

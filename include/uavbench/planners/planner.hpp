@@ -6,7 +6,7 @@
 
 #include "uavbench/env/path.hpp"
 #include "uavbench/env/scene.hpp"
-#include "uavbench/env/settings.hpp"
+#include "uavbench/core/settings.hpp"
 
 namespace uavbench {
 

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "uavbench/rl/binary_io.hpp"
-#include "uavbench/env/settings.hpp"
+#include "uavbench/core/settings.hpp"
 #include "uavbench/rl/replay_buffer.hpp"
 #include "uavbench/rl/tensor.hpp"
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "uavbench/rl/agent.hpp"
-#include "uavbench/rl/settings_file.hpp"
+#include "uavbench/core/settings_file.hpp"
 
 namespace uavbench::rl {
 

@@ -7,7 +7,7 @@
 #include "uavbench/rl/agent.hpp"
 #include "uavbench/rl/binary_io.hpp"
 #include "uavbench/rl/observation_normalizer.hpp"
-#include "uavbench/rl/settings_file.hpp"
+#include "uavbench/core/settings_file.hpp"
 
 namespace uavbench::rl {
 

@@ -3,8 +3,8 @@
 #include <cstdint>
 #include <string>
 
-#include "uavbench/env/settings.hpp"
-#include "uavbench/rl/settings_file.hpp"
+#include "uavbench/core/settings.hpp"
+#include "uavbench/core/settings_file.hpp"
 
 namespace uavbench::rl {
 

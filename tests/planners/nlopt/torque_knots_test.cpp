@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "uavbench/env/error.hpp"
+#include "uavbench/core/error.hpp"
 
 namespace uavbench {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "support/temp_dir.hpp"
 
-#include "uavbench/env/error.hpp"
+#include "uavbench/core/error.hpp"
 #include "uavbench/env/replay.hpp"
 #include "uavbench/env/scene_file.hpp"
 #include "uavbench/planners/planner_registry.hpp"

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "planner_test_util.hpp"
-#include "uavbench/env/error.hpp"
+#include "uavbench/core/error.hpp"
 #include "uavbench/env/replay.hpp"
 #include "uavbench/env/reward.hpp"
 #include "uavbench/env/scene_file.hpp"

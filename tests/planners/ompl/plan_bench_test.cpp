@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "uavbench/env/error.hpp"
+#include "uavbench/core/error.hpp"
 #include "uavbench/env/scene_file.hpp"
 
 namespace uavbench {

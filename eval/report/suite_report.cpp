@@ -1,0 +1,486 @@
+#include "uavbench/eval/report/suite_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "uavbench/eval/report/paper_reference.hpp"
+#include "uavbench/eval/report/report_figures.hpp"
+#include "uavbench/eval/report/report_statistics.hpp"
+#include "uavbench/core/csv_table.hpp"
+#include "uavbench/core/error.hpp"
+#include "uavbench/core/io.hpp"
+#include "uavbench/env/scene_file.hpp"
+#include "uavbench/eval/suite/suite_file.hpp"
+#include "uavbench/eval/tracking/vehicle_file.hpp"
+
+namespace uavbench {
+
+namespace fs = std::filesystem;
+using report::fixed;
+using report::plus_minus;
+using report::summarise;
+
+namespace {
+
+using Cells = std::vector<const CellResult*>;
+
+// Cells grouped by scene, then by method, both in order of first appearance
+// (the suite file's order).
+struct Grouping {
+  std::vector<std::string> scenes;
+  std::vector<std::string> methods;
+  std::map<std::pair<std::string, std::string>, Cells> cells;  // (scene, method)
+};
+
+Grouping group(const std::vector<CellResult>& results) {
+  Grouping g;
+  for (const CellResult& r : results) {
+    if (std::find(g.scenes.begin(), g.scenes.end(), r.scene) == g.scenes.end()) g.scenes.push_back(r.scene);
+    if (std::find(g.methods.begin(), g.methods.end(), r.method) == g.methods.end()) g.methods.push_back(r.method);
+    g.cells[{r.scene, r.method}].push_back(&r);
+  }
+  return g;
+}
+
+std::vector<double> collect(const Cells& cells, const std::function<double(const CellResult&)>& field) {
+  std::vector<double> values;
+  for (const CellResult* c : cells) values.push_back(field(*c));
+  return values;
+}
+
+int count(const Cells& cells, const std::function<bool(const CellResult&)>& predicate) {
+  return static_cast<int>(std::count_if(cells.begin(), cells.end(), [&](const CellResult* c) { return predicate(*c); }));
+}
+
+std::string fraction(int k, std::size_t n) { return std::to_string(k) + "/" + std::to_string(n); }
+
+std::string csv_number(double v) {
+  if (std::isnan(v)) return "";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return format_double(v);
+}
+
+// One Markdown table; `rows` are already formatted cells.
+std::string markdown_table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows) {
+  std::ostringstream out;
+  out << "|";
+  for (const std::string& h : header) out << " " << h << " |";
+  out << "\n|";
+  for (std::size_t i = 0; i < header.size(); ++i) out << (i == 0 ? " --- |" : " ---: |");
+  out << "\n";
+  for (const auto& row : rows) {
+    out << "|";
+    for (const std::string& cell : row) {
+      out << " ";
+      // A '|' inside a cell (a log line, a label) would end it early.
+      for (char c : cell) out << (c == '|' ? "\\|" : std::string(1, c));
+      out << " |";
+    }
+    out << "\n";
+  }
+  return out.str();
+}
+
+// Empty for a single seed: a spread of zero would claim a precision that one
+// run cannot have.
+std::string csv_std(const report::Summary& s) { return s.n > 1 ? csv_number(s.std) : ""; }
+
+// "k/n", or "–" when there is nothing to count among.
+std::string fraction_of(int k, int n) { return n > 0 ? fraction(k, n) : "–"; }
+
+// Per scene, every method side by side: the comparison this tool is for.
+std::string comparison_section(const Grouping& g, std::string* csv) {
+  std::ostringstream md;
+  *csv = "scene,method,kind,cells,paths,successes,clean_successes,collisions,return_mean,return_std,"
+         "min_clearance_mean,compute_time_s_mean,compute_time_s_std,track_rms_pos_mean,track_rms_yaw_mean,"
+         "tracked_collisions\n";
+  md << "## Planners and learners side by side\n\n"
+        "Landing, collisions and return are the replay of each method's final path in the scene (the same scoring for all); "
+        "\"paths\" counts the seeds on which the method produced a path at all, and \"collided\" and \"tracked "
+        "collisions\" count among those. A path lands when it ends in the landing square, even after hitting an "
+        "obstacle; \"landed clean\" counts the landings without a collision. Compute time is training wall time for "
+        "learners and planning time for planners; tracking is the tilted hexarotor under backstepping control flying "
+        "that path. Mean ± std over seeds, \"(n of N)\" where only n seeds had a value.\n\n";
+  for (const std::string& scene : g.scenes) {
+    std::vector<std::vector<std::string>> rows;
+    for (const std::string& method : g.methods) {
+      auto it = g.cells.find({scene, method});
+      if (it == g.cells.end()) continue;
+      const Cells& c = it->second;
+      const auto ret = summarise(collect(c, [](const CellResult& r) { return r.total_return; }));
+      const auto clearance = summarise(collect(c, [](const CellResult& r) { return r.min_clearance; }));
+      const auto compute = summarise(collect(c, [](const CellResult& r) { return r.compute_time_s(); }));
+      const auto rms_pos = summarise(collect(c, [](const CellResult& r) { return r.track_rms_pos * 100; }));
+      const auto rms_yaw = summarise(collect(c, [](const CellResult& r) { return r.track_rms_yaw; }));
+      const int paths = count(c, [](const CellResult& r) { return r.evaluated; });
+      const int successes = count(c, [](const CellResult& r) { return r.success; });
+      const int clean = count(c, [](const CellResult& r) { return r.success && !r.collided; });
+      const int collisions = count(c, [](const CellResult& r) { return r.evaluated && r.collided; });
+      const int tracked_collisions = count(c, [](const CellResult& r) { return r.evaluated && r.track_collided; });
+      const std::size_t n = c.size();
+      rows.push_back({method, c.front()->kind, fraction(paths, n), fraction(successes, n), fraction(clean, n),
+                      fraction_of(collisions, paths), report::plus_minus_of(ret, n, 3),
+                      report::plus_minus_of(clearance, n, 3), report::plus_minus_of(compute, n, 1),
+                      report::plus_minus_of(rms_pos, n, 2), report::plus_minus_of(rms_yaw, n, 4),
+                      fraction_of(tracked_collisions, paths)});
+      *csv += scene + "," + method + "," + c.front()->kind + "," + std::to_string(n) + "," + std::to_string(paths) + "," +
+              std::to_string(successes) + "," + std::to_string(clean) + "," + std::to_string(collisions) + "," +
+              csv_number(ret.mean) + "," + csv_std(ret) + "," + csv_number(clearance.mean) + "," +
+              csv_number(compute.mean) + "," + csv_std(compute) + "," + csv_number(rms_pos.mean / 100) + "," +
+              csv_number(rms_yaw.mean) + "," + std::to_string(tracked_collisions) + "\n";
+    }
+    md << "### " << scene << "\n\n"
+       << markdown_table({"method", "kind", "paths", "landed", "landed clean", "collided", "return",
+                          "min clearance [m]", "compute [s]", "track RMS pos [cm]", "track RMS yaw [rad]",
+                          "tracked collisions"},
+                         rows)
+       << "\n";
+  }
+  return md.str();
+}
+
+// The paper's learning results: Table III (learning time) and the counts
+// of successful training episodes, plus the stability of the final policy,
+// each beside the paper's figure where the paper has one.
+std::string learning_section(const Grouping& g, std::string* csv) {
+  std::ostringstream md;
+  *csv = "scene,method,seeds,episodes,training_successes_mean,training_successes_std,learning_time_min_mean,"
+         "learning_time_min_std,final_return_mean,final_return_std,final_successes,last10_landed_mean,"
+         "first_landing_episode_mean,paper_training_successes,paper_learning_time_min,paper_final_return,"
+         "steps_per_s_mean,training_clean_successes_mean,last10_landed_clean_mean\n";
+  bool any = false;
+  std::ostringstream tables;
+  for (const std::string& scene : g.scenes) {
+    std::vector<std::vector<std::string>> rows;
+    for (const std::string& method : g.methods) {
+      auto it = g.cells.find({scene, method});
+      if (it == g.cells.end() || it->second.front()->kind != "learner") continue;
+      const Cells& c = it->second;
+      any = true;
+      const auto successes = summarise(collect(c, [](const CellResult& r) { return r.training_successes; }));
+      const auto clean = summarise(collect(c, [](const CellResult& r) { return r.training_clean_successes; }));
+      const auto minutes = summarise(collect(c, [](const CellResult& r) { return r.training_wall_s / 60.0; }));
+      const auto steps_per_s = summarise(collect(c, [](const CellResult& r) { return r.training_steps / r.training_wall_s; }));
+      const auto ret = summarise(collect(c, [](const CellResult& r) { return r.total_return; }));
+      const auto last10 = summarise(collect(c, [](const CellResult& r) {
+        return r.evaluations ? double(r.last10_evaluations_landed) : CellResult::kMissing;
+      }));
+      const auto last10_clean = summarise(collect(c, [](const CellResult& r) { return r.last10_evaluations_clean; }));
+      const auto first = summarise(collect(c, [](const CellResult& r) {
+        return r.first_landing_episode >= 0 ? double(r.first_landing_episode) : CellResult::kMissing;
+      }));
+      const int final_successes = count(c, [](const CellResult& r) { return r.success; });
+      // Seeds of one cell share their budget; should they not (a suite file
+      // edited between sessions), the range shows it and the paper's counts
+      // are left out.
+      auto range = [&](int CellResult::*field) {
+        const auto [low, high] = std::minmax_element(c.begin(), c.end(), [&](const CellResult* a, const CellResult* b) { return a->*field < b->*field; });
+        return std::pair<int, int>{(*low)->*field, (*high)->*field};
+      };
+      const auto [episodes, most_episodes] = range(&CellResult::training_episodes);
+      const auto [scene_starts, most_scene_starts] = range(&CellResult::scene_start_episodes);
+      auto spell = [](int low, int high) { return low == high ? std::to_string(low) : std::to_string(low) + "–" + std::to_string(high); };
+      // The paper's counts are out of 2000 episodes from its start: beside
+      // fewer they would mislead.
+      const auto paper = scene_starts == 2000 && most_scene_starts == 2000
+                             ? report::paper_learning_result(c.front()->name, scene)
+                             : std::nullopt;
+      const std::string episodes_text =
+          spell(episodes, most_episodes) +
+          (scene_starts != episodes || most_scene_starts != most_episodes
+               ? " (" + spell(scene_starts, most_scene_starts) + " from the scene's start)"
+               : "");
+      const std::size_t n = c.size();
+      const bool paper_return = paper && paper->final_return;
+      rows.push_back({method, episodes_text, report::plus_minus_of(successes, n, 1),
+                      paper ? std::to_string(paper->training_successes) : "–", report::plus_minus_of(clean, n, 1),
+                      report::plus_minus_of(minutes, n, 2),
+                      paper ? fixed(paper->learning_time_h * 60, 0) : "–", report::plus_minus_of(steps_per_s, n, 0),
+                      report::plus_minus_of(ret, n, 3),
+                      paper_return ? "≈ " + fixed(*paper->final_return, 0) : "–", fraction(final_successes, n),
+                      report::plus_minus_of(last10, n, 1), report::plus_minus_of(last10_clean, n, 1),
+                      first.n ? plus_minus(first, 0) + " (" + report::count_of(first.n, "seed") + ")" : "never"});
+      *csv += scene + "," + method + "," + std::to_string(c.size()) + "," + std::to_string(episodes) + "," +
+              csv_number(successes.mean) + "," + csv_std(successes) + "," + csv_number(minutes.mean) + "," +
+              csv_std(minutes) + "," + csv_number(ret.mean) + "," + csv_std(ret) + "," +
+              std::to_string(final_successes) + "," + csv_number(last10.mean) + "," + csv_number(first.mean) + "," +
+              (paper ? std::to_string(paper->training_successes) : "") + "," +
+              (paper ? csv_number(paper->learning_time_h * 60) : "") + "," +
+              (paper_return ? csv_number(*paper->final_return) : "") + "," + csv_number(steps_per_s.mean) + "," +
+              csv_number(clean.mean) + "," + csv_number(last10_clean.mean) + "\n";
+    }
+    if (rows.empty()) continue;
+    tables << "### " << scene << "\n\n"
+           << markdown_table({"learner", "episodes", "successful training episodes", "paper", "of them without collision", "learning time [min]",
+                              "paper [min]", "env steps/s", "final return", "paper", "final success", "last 10 evals landed",
+                              "of them clean", "first landing (episode)"},
+                             rows)
+           << "\n";
+  }
+  if (!any) return "";
+  md << "## Learning\n\n"
+        "The paper's Table III (learning time) and its counts of successful training episodes (those that end in "
+        "the landing square, as the paper counts them, whether or not they hit an obstacle on the way; the next "
+        "column counts those that did not); the final return "
+        "and success are the deterministic policy's path replayed; \"last 10 evals landed\" counts how many of the "
+        "last ten periodic deterministic evaluations landed (stability), whether or not they hit an obstacle, like "
+        "\"first landing\"; \"of them clean\" counts those without a collision (– for runs whose evals.csv "
+        "predates its collided column). Mean ± std over seeds. The \"paper\" "
+        "columns are the SACHER paper's single runs (Section IV, Table III) where it has the agent and scene; its "
+        "learning times are on its own hardware. \"env steps/s\" is the training throughput: environment steps, each "
+        "followed by one gradient update after the warm-up, per second of wall time. Every training episode is in "
+        "`tables/curves.csv`.\n\n"
+     << tables.str();
+  return md.str();
+}
+
+// Every learner's training curve in one long table, for plotting elsewhere.
+std::string curves_csv(const fs::path& root, const Grouping& g) {
+  std::string csv = "scene,method,seed,episode,steps,return,success,collided,wall_s\n";
+  for (const std::string& scene : g.scenes) {
+    for (const std::string& method : g.methods) {
+      auto it = g.cells.find({scene, method});
+      if (it == g.cells.end() || it->second.front()->kind != "learner") continue;
+      for (const CellResult* c : it->second) {
+        const fs::path file = root / c->dir / "train" / "curve.csv";
+        if (!fs::exists(file)) continue;
+        const CsvTable curve = CsvTable::read(file.string());
+        const std::string prefix = scene + "," + method + "," + std::to_string(c->seed) + ",";
+        for (std::size_t i = 0; i < curve.rows(); ++i) {
+          csv += prefix + csv_number(curve.number(i, "episode")) + "," + csv_number(curve.number(i, "steps")) + "," +
+                 csv_number(curve.number(i, "return")) + "," + csv_number(curve.number(i, "success")) + "," +
+                 csv_number(curve.number(i, "collided")) + "," + csv_number(curve.number(i, "wall_s")) + "\n";
+        }
+      }
+    }
+  }
+  return csv;
+}
+
+// The issue's bar for "negligible" tracking errors (the paper's Fig. 7).
+constexpr double kTrackedRmsPosition = 0.05;  // m
+constexpr double kTrackedRmsYaw = 0.05;       // rad
+
+// Why the tilt limit was hit, when it can be said: a steady turn at speed
+// v1 and yaw rate psi_dot needs tan(tilt) = v1 psi_dot / g (docs/hexarotor.md),
+// so the default 60° cap holds turns up to g tan(60°) / v1. Only for the
+// default vehicle, whose cap and g the report knows.
+std::string tilt_limit_cause(const CellResult& r, double speed) {
+  if (r.vehicle != "default" || std::isnan(r.path_max_yaw_rate) || !(speed > 0.0)) return "";
+  const eval::VehicleConfig vehicle;
+  const double cap_deg = vehicle.tracker.gains.max_tilt * 180.0 / 3.14159265358979323846;
+  const double held = vehicle.hexarotor.gravity * std::tan(vehicle.tracker.gains.max_tilt) / speed;
+  return " (the path turns at up to " + fixed(r.path_max_yaw_rate, 1) + " rad/s; at " + fixed(speed, 0) +
+         " m/s the " + fixed(cap_deg, 0) + "° cap holds " + fixed(held, 1) + " rad/s)";
+}
+
+// Whether the hexarotor flew the path, and if not, why: the first thing a
+// reader of a bad tracking number wants to know. `speed` is the scene's v1
+// (NaN when its scene cannot be loaded). No commas: it is a CSV field too.
+std::string tracking_verdict(const CellResult& r, double speed) {
+  if (r.status == "no_path") return "no path";
+  if (!r.evaluated || std::isnan(r.track_rms_pos)) return "not tracked";
+  std::vector<std::string> reasons;
+  if (r.track_lost) reasons.push_back("lost");
+  if (r.collided) {
+    reasons.push_back("path hits an obstacle");
+  } else if (r.track_reference_collided) {
+    // Collision-free at its samples, but the smooth curve through them cuts a corner of an obstacle.
+    reasons.push_back("path clips an obstacle between its samples");
+  } else if (r.track_collided) {
+    reasons.push_back("vehicle strays into an obstacle");
+  }
+  if (std::isnan(r.tilt_limited_fraction) || std::isnan(r.saturated_fraction)) reasons.push_back("limits not recorded");
+  if (r.tilt_limited_fraction > 0.01) {
+    reasons.push_back("tilt limit " + fixed(100 * r.tilt_limited_fraction, 0) + "% of ticks" + tilt_limit_cause(r, speed));
+  }
+  if (r.saturated_fraction > 0.01) reasons.push_back("rotors saturated " + fixed(100 * r.saturated_fraction, 0) + "% of ticks");
+  if (r.track_rms_pos > kTrackedRmsPosition) reasons.push_back("RMS position > 5 cm");
+  if (r.track_rms_yaw > kTrackedRmsYaw) reasons.push_back("RMS yaw > 0.05 rad");
+  if (reasons.empty()) return "tracked";
+  std::string joined;
+  for (const std::string& reason : reasons) joined += (joined.empty() ? "" : "; ") + reason;
+  return joined;
+}
+
+std::string tracking_section(const Grouping& g, std::string* csv) {
+  std::ostringstream md;
+  *csv = "scene,method,seed,success,return,track_rms_pos,track_max_pos,track_rms_yaw,track_max_yaw,"
+         "saturated_fraction,tilt_limited_fraction,track_collided,reference_collided,lost,verdict\n";
+  std::vector<std::vector<std::string>> rows;
+  std::map<std::string, double> speeds;  // scene_ref -> v1
+  auto speed_of = [&](const CellResult& r) {
+    if (!speeds.count(r.scene_ref)) {
+      try {
+        speeds[r.scene_ref] = load_scene(r.scene_ref).kinematics.v1;
+      } catch (const InputError&) {
+        speeds[r.scene_ref] = CellResult::kMissing;  // a scene file moved since: no explanation, still a verdict
+      }
+    }
+    return speeds[r.scene_ref];
+  };
+  for (const std::string& scene : g.scenes) {
+    for (const std::string& method : g.methods) {
+      auto it = g.cells.find({scene, method});
+      if (it == g.cells.end()) continue;
+      for (const CellResult* r : it->second) {
+        const std::string verdict = tracking_verdict(*r, speed_of(*r));
+        rows.push_back({scene, method, std::to_string(r->seed), r->success ? "yes" : "no", fixed(r->total_return, 3),
+                        fixed(r->track_rms_pos * 100, 2), fixed(r->track_max_pos * 100, 2), fixed(r->track_rms_yaw, 4),
+                        fixed(r->track_max_yaw, 4), fixed(100 * r->tilt_limited_fraction, 1),
+                        fixed(100 * r->saturated_fraction, 1), r->track_collided ? "yes" : "no",
+                        verdict});
+        *csv += scene + "," + method + "," + std::to_string(r->seed) + "," + (r->success ? "1" : "0") + "," +
+                csv_number(r->total_return) + "," + csv_number(r->track_rms_pos) + "," + csv_number(r->track_max_pos) +
+                "," + csv_number(r->track_rms_yaw) + "," + csv_number(r->track_max_yaw) + "," +
+                csv_number(r->saturated_fraction) + "," + csv_number(r->tilt_limited_fraction) + "," +
+                (r->track_collided ? "1" : "0") + "," + (r->track_reference_collided ? "1" : "0") + "," +
+                (r->track_lost ? "1" : "0") + "," + verdict + "\n";
+      }
+    }
+  }
+  md << "## Tracking, cell by cell\n\n"
+        "The tilted hexarotor under backstepping control flying each cell's path. \"tracked\" means no collision, "
+        "RMS errors within 5 cm and 0.05 rad (the bar for the paper's \"negligible\" errors of Fig. 7) and neither "
+        "the tilt limit nor the rotor limits active on more than 1% of the control ticks; otherwise the verdict says "
+        "what went wrong. A path that itself runs through an obstacle is not the vehicle's fault.\n\n"
+     << markdown_table({"scene", "method", "seed", "success", "return", "RMS pos [cm]", "max pos [cm]",
+                        "RMS yaw [rad]", "max yaw [rad]", "tilt-limited [%]", "rotor-saturated [%]",
+                        "tracked collision", "verdict"},
+                       rows)
+     << "\n";
+  return md.str();
+}
+
+}  // namespace
+
+namespace {
+
+// The scenes and method labels a suite directory knows: those of its suite
+// file (so that a report can name what has not finished yet) and of its
+// finished cells (a copied suite file whose scene files were relative to
+// the original may not load).
+std::pair<std::set<std::string>, std::set<std::string>> known_names(const std::vector<CellResult>& results,
+                                                                    const fs::path& root) {
+  std::set<std::string> scenes, methods;
+  for (const CellResult& r : results) {
+    scenes.insert(r.scene);
+    methods.insert(r.method);
+  }
+  try {
+    const SuiteSpec spec = load_suite((root / "suite.yaml").string());
+    scenes.insert(spec.scenes.begin(), spec.scenes.end());
+    for (const SuiteMethod& m : spec.methods) methods.insert(m.label);
+  } catch (const InputError&) {
+  }
+  return {scenes, methods};
+}
+
+// Keeps the cells whose scene and method are listed (an empty list keeps
+// all); a listed name that the suite does not have is a typo, not an empty
+// table.
+// Whether a --scenes or --methods list takes `name` (an empty list takes all).
+bool listed(const std::vector<std::string>& names, const std::string& name) {
+  return names.empty() || std::find(names.begin(), names.end(), name) != names.end();
+}
+
+std::vector<CellResult> select_cells(std::vector<CellResult> results, const ReportRequest& request) {
+  const auto [scenes, methods] = known_names(results, request.dir);
+  auto check = [&](const std::vector<std::string>& wanted, const std::set<std::string>& known, const char* option) {
+    for (const std::string& name : wanted) {
+      if (!known.count(name)) throw InputError(std::string(option) + ": the suite in " + request.dir + " has no '" + name + "'");
+    }
+  };
+  check(request.scenes, scenes, "--scenes");
+  check(request.methods, methods, "--methods");
+  std::erase_if(results, [&](const CellResult& r) {
+    return !listed(request.scenes, r.scene) || !listed(request.methods, r.method);
+  });
+  return results;
+}
+
+// Which build of which commit ran each session of the suite (suite.json).
+std::string provenance_section(const fs::path& file) {
+  std::ostringstream md;
+  try {
+    const auto provenance = nlohmann::json::parse(read_file(file.string()));
+    md << "Runs of this suite:\n\n";
+    for (const auto& session : provenance.value("sessions", nlohmann::json::array())) {
+      const auto source = session.value("source", nlohmann::json::object());
+      const int jobs = session.value("jobs", 1);
+      md << "- " << session.value("started_at", "?") << ": commit `" << source.value("commit", "unknown") << "`"
+         << (source.value("dirty", false) ? " with uncommitted changes" : "") << ", " << report::count_of(static_cast<std::size_t>(jobs), "job")
+         << (session.value("resume", false) ? ", resumed" : "") << "\n";
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file.string() + ": not a suite record: " + e.what());
+  }
+  return md.str() + "\n";
+}
+
+}  // namespace
+
+std::string write_suite_report(const std::string& dir) { return write_suite_report(ReportRequest{dir, "", {}, {}}); }
+
+std::string write_suite_report(const ReportRequest& request) {
+  const fs::path root = request.dir;
+  const fs::path out = request.out.empty() ? root : fs::path(request.out);
+  const std::vector<CellResult> results = select_cells(read_suite_results(request.dir), request);
+  std::error_code ec;
+  fs::create_directories(out / "tables", ec);
+  fs::create_directories(out / "figures", ec);
+  if (ec) throw InputError(out.string() + ": cannot create tables/ and figures/: " + ec.message());
+  const Grouping g = group(results);
+
+  std::ostringstream md;
+  md << "# Suite report: " << fs::absolute(root).lexically_normal().filename().string() << "\n\n";
+  md << "Made by `uavbench report " << request.dir;
+  if (!request.out.empty()) md << " --out " << request.out;
+  auto join = [](const std::vector<std::string>& names) {
+    std::string joined;
+    for (const std::string& n : names) joined += (joined.empty() ? "" : ",") + n;
+    return joined;
+  };
+  if (!request.scenes.empty()) md << " --scenes " << join(request.scenes);
+  if (!request.methods.empty()) md << " --methods " << join(request.methods);
+  md << "` from " << results.size() << " finished cells";
+  if (fs::exists(root / "suite.yaml")) md << " of the suite in `" << (root / "suite.yaml").string() << "`";
+  md << ". Tables are also in `tables/` as CSV.\n\n";
+  if (fs::exists(root / "suite.json")) md << provenance_section(root / "suite.json");
+  std::vector<FailedCell> failed = read_failed_cells(request.dir);
+  std::erase_if(failed, [&](const FailedCell& f) {
+    return !listed(request.scenes, f.scene) || !listed(request.methods, f.method);
+  });
+  if (!failed.empty()) {
+    md << "## Failed cells\n\n" << failed.size() << (failed.size() == 1 ? " cell failed and is" : " cells failed and are")
+       << " in no table below; once the cause is mended, `uavbench suite FILE.yaml --out " << request.dir
+       << " --resume` runs " << (failed.size() == 1 ? "it" : "them") << " again.\n\n";
+    std::vector<std::vector<std::string>> rows;
+    for (const FailedCell& f : failed) rows.push_back({f.dir, f.reason});
+    md << markdown_table({"cell", "why"}, rows) << "\n";
+  }
+  if (results.empty()) md << "No cell has finished yet.\n\n";
+
+  std::string comparison_csv, learning_csv, tracking_csv;
+  md << comparison_section(g, &comparison_csv);
+  md << learning_section(g, &learning_csv);
+  md << report::figures_section(root, out, results);
+  md << tracking_section(g, &tracking_csv);
+
+  write_file_atomically((out / "tables" / "comparison.csv").string(), comparison_csv);
+  write_file_atomically((out / "tables" / "learning.csv").string(), learning_csv);
+  write_file_atomically((out / "tables" / "curves.csv").string(), curves_csv(root, g));
+  write_file_atomically((out / "tables" / "cells.csv").string(), tracking_csv);
+  const std::string report_file = (out / "report.md").string();
+  write_file_atomically(report_file, md.str());
+  return report_file;
+}
+
+}  // namespace uavbench

@@ -1,0 +1,187 @@
+#include "uavbench/eval/suite/suite_file.hpp"
+
+#include <filesystem>
+#include <set>
+
+#include <yaml-cpp/yaml.h>
+
+#include "uavbench/core/error.hpp"
+#include "uavbench/core/io.hpp"
+#include "uavbench/env/scene_file.hpp"
+#include "uavbench/core/yaml_reader.hpp"
+#include "uavbench/planners/planner_registry.hpp"
+#include "uavbench/rl/agent_registry.hpp"
+#include "uavbench/rl/trainer.hpp"
+
+namespace uavbench {
+
+namespace {
+
+// Settings as "key=value" from a mapping of setting: value.
+std::vector<std::string> read_settings(const YamlReader& r, const YAML::Node& node, const std::string& field) {
+  std::vector<std::string> result;
+  if (!node) return result;
+  if (!node.IsMap()) r.fail(field, "expected a mapping of setting: value");
+  std::set<std::string> seen;
+  for (const auto& entry : node) {
+    const std::string key = entry.first.as<std::string>();
+    if (!seen.insert(key).second) r.fail(field + "." + key, "given twice");
+    if (!entry.second.IsScalar()) r.fail(field + "." + key, "expected a single value");
+    result.push_back(key + "=" + entry.second.Scalar());
+  }
+  return result;
+}
+
+SuiteSpec read_suite(const YAML::Node& root, const std::string& origin) {
+  const YamlReader r(origin);
+  r.expect_map(root, "", {"name", "scenes", "seeds", "learners", "planners", "eval"});
+  SuiteSpec spec;
+  spec.origin = origin;
+  spec.name = r.text(root["name"], "name");
+
+  const YAML::Node scenes = root["scenes"];
+  if (!scenes || !scenes.IsSequence() || scenes.size() == 0) r.fail("scenes", "expected a non-empty list of scenes");
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    spec.scenes.push_back(r.text(scenes[i], "scenes[" + std::to_string(i) + "]"));
+    try {
+      load_scene(resolve_suite_scene(spec, spec.scenes.back()));  // refuse a bad scene now, not in every cell
+    } catch (const InputError& e) {
+      r.fail("scenes[" + std::to_string(i) + "]", e.what());
+    }
+  }
+
+  const YAML::Node seeds = root["seeds"];
+  if (!seeds || !seeds.IsSequence() || seeds.size() == 0) r.fail("seeds", "expected a non-empty list of seeds");
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    const std::string field = "seeds[" + std::to_string(i) + "]";
+    std::uint64_t seed = 0;
+    try {
+      seed = seeds[i].as<std::uint64_t>();
+    } catch (const YAML::Exception&) {
+      r.fail(field, "expected a non-negative whole number");
+    }
+    spec.seeds.push_back(seed);
+  }
+
+  std::set<std::string> labels;
+  auto add_method = [&](SuiteMethod method, const std::string& field) {
+    if (method.label.empty()) method.label = method.name;
+    for (char c : method.label) {
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') {
+        r.fail(field + ".label", "'" + method.label + "' may use only letters, digits, '-', '_' and '.'");
+      }
+    }
+    if (!labels.insert(method.label).second) {
+      r.fail(field, "label '" + method.label + "' is used twice (give one a 'label')");
+    }
+    spec.methods.push_back(std::move(method));
+  };
+  if (const YAML::Node learners = root["learners"]) {
+    if (!learners.IsSequence()) r.fail("learners", "expected a list");
+    for (std::size_t i = 0; i < learners.size(); ++i) {
+      const std::string field = "learners[" + std::to_string(i) + "]";
+      r.expect_map(learners[i], field, {"agent", "label", "episodes", "set"});
+      SuiteMethod m;
+      m.kind = SuiteMethod::Kind::kLearner;
+      m.name = r.text(learners[i]["agent"], field + ".agent");
+      try {
+        rl::find_agent(m.name);  // a typo fails here, not in every cell
+      } catch (const InputError& e) {
+        r.fail(field + ".agent", e.what());
+      }
+      if (learners[i]["label"]) m.label = r.text(learners[i]["label"], field + ".label");
+      m.episodes = r.positive_integer(learners[i]["episodes"], field + ".episodes");
+      m.settings = read_settings(r, learners[i]["set"], field + ".set");
+      // An unknown or out-of-range setting fails here, not in every cell.
+      try {
+        SettingList list;
+        for (const std::string& s : m.settings) list.emplace_back(s.substr(0, s.find('=')), s.substr(s.find('=') + 1));
+        rl::check_training_settings(m.name, list);
+      } catch (const InputError& e) {
+        r.fail(field + ".set", e.what());
+      }
+      add_method(std::move(m), field);
+    }
+  }
+  if (const YAML::Node planners = root["planners"]) {
+    if (!planners.IsSequence()) r.fail("planners", "expected a list");
+    for (std::size_t i = 0; i < planners.size(); ++i) {
+      const std::string field = "planners[" + std::to_string(i) + "]";
+      r.expect_map(planners[i], field, {"planner", "label", "time_limit", "set"});
+      SuiteMethod m;
+      m.kind = SuiteMethod::Kind::kPlanner;
+      m.name = r.text(planners[i]["planner"], field + ".planner");
+      try {
+        make_planner(m.name);
+      } catch (const InputError& e) {
+        r.fail(field + ".planner", e.what());
+      }
+      if (planners[i]["label"]) m.label = r.text(planners[i]["label"], field + ".label");
+      m.time_limit_s = r.positive(planners[i]["time_limit"], field + ".time_limit");
+      if (m.time_limit_s > kMaxTimeLimitS) {
+        r.fail(field + ".time_limit", "at most " + format_double(kMaxTimeLimitS) + " s (a planner's deadline must be a clock time)");
+      }
+      m.settings = read_settings(r, planners[i]["set"], field + ".set");
+      try {
+        const std::unique_ptr<Planner> planner = make_planner(m.name);
+        for (const std::string& s : m.settings) planner->settings().assign(s, m.name);
+      } catch (const InputError& e) {
+        r.fail(field + ".set", e.what());
+      }
+      add_method(std::move(m), field);
+    }
+  }
+  if (spec.methods.empty()) r.fail("learners", "a suite needs at least one learner or planner");
+
+  if (const YAML::Node eval = root["eval"]) {
+    r.expect_map(eval, "eval", {"vehicle"});
+    if (eval["vehicle"]) {
+      const std::filesystem::path vehicle = r.text(eval["vehicle"], "eval.vehicle");
+      spec.vehicle_file = vehicle.is_absolute() ? vehicle.string()
+                                                : (std::filesystem::absolute(origin).parent_path() / vehicle).string();
+    }
+  }
+  return spec;
+}
+
+}  // namespace
+
+SuiteSpec load_suite(const std::string& file) {
+  const YAML::Node root = YamlReader(file).load(read_file(file));
+  if (!root || root.IsNull()) throw InputError(file + ": empty suite file");
+  try {
+    return read_suite(root, file);
+  } catch (const YAML::Exception& e) {
+    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ": malformed suite: " + e.msg);
+  }
+}
+
+std::string resolve_suite_scene(const SuiteSpec& spec, const std::string& scene) {
+  for (const std::string& builtin : builtin_scene_names()) {
+    if (builtin == scene) return scene;
+  }
+  const std::filesystem::path path = scene;
+  if (path.is_absolute()) return scene;
+  return (std::filesystem::absolute(spec.origin).parent_path() / path).lexically_normal().string();
+}
+
+// Scene-major, then seed, then method: a suite stopped part-way has every
+// method on its first scenes and seeds, a complete comparison so far, rather
+// than one method on every scene and nothing to compare it with.
+std::vector<SuiteCell> suite_cells(const SuiteSpec& spec) {
+  std::vector<SuiteCell> cells;
+  for (std::size_t s = 0; s < spec.scenes.size(); ++s) {
+    const std::string& scene = spec.scenes[s];
+    const std::string scene_key = std::filesystem::path(scene).stem().string();
+    for (std::uint64_t seed : spec.seeds) {
+      for (std::size_t m = 0; m < spec.methods.size(); ++m) {
+        const SuiteMethod& method = spec.methods[m];
+        cells.push_back({&method, static_cast<int>(m), static_cast<int>(s), scene, seed,
+                         "cells/" + method.label + "/" + scene_key + "/seed-" + std::to_string(seed)});
+      }
+    }
+  }
+  return cells;
+}
+
+}  // namespace uavbench

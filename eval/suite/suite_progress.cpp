@@ -1,0 +1,133 @@
+#include "uavbench/eval/suite/suite_progress.hpp"
+
+#include <algorithm>
+#include <exception>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+#include "uavbench/core/io.hpp"
+
+namespace uavbench {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::optional<double> mean_of(const std::vector<double>& values) {
+  if (values.empty()) return std::nullopt;
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  return sum / static_cast<double>(values.size());
+}
+
+// What one cell of each kind takes, from the cells that finished.
+struct CellTimes {
+  std::optional<double> seconds_per_episode;  // learners' training
+  double learner_rest_s = 0.0;                // learners' replay and tracking after it
+  std::optional<double> planner_s;            // a whole planning cell
+};
+
+CellTimes cell_times(const std::vector<FinishedCellTime>& finished, const std::vector<RunningCellProgress>& running) {
+  std::vector<double> paces, learner_rests, planners;
+  for (const FinishedCellTime& cell : finished) {
+    if (!cell.learner) {
+      planners.push_back(cell.train_s + cell.rest_s);
+    } else if (cell.episodes > 0) {
+      paces.push_back(cell.train_s / cell.episodes);
+      learner_rests.push_back(cell.rest_s);
+    }
+  }
+  // Before any learning cell has finished, the running trainers' pace.
+  if (paces.empty()) {
+    for (const RunningCellProgress& cell : running) {
+      if (cell.learner && cell.episodes_done > 0) paces.push_back(cell.train_wall_s / cell.episodes_done);
+    }
+  }
+  CellTimes times;
+  times.seconds_per_episode = mean_of(paces);
+  times.learner_rest_s = mean_of(learner_rests).value_or(0.0);
+  times.planner_s = mean_of(planners);
+  return times;
+}
+
+}  // namespace
+
+std::optional<double> estimate_remaining_s(const std::vector<FinishedCellTime>& finished, const SuiteWorkLeft& left,
+                                           int jobs) {
+  const CellTimes times = cell_times(finished, left.running);
+  auto whole_cell_s = [&](bool learner, int episodes) -> std::optional<double> {
+    if (!learner) return times.planner_s;
+    if (!times.seconds_per_episode) return std::nullopt;
+    return *times.seconds_per_episode * episodes + times.learner_rest_s;
+  };
+
+  // When each worker frees up: first the running cells' rests.
+  std::vector<double> free_at(static_cast<std::size_t>(std::max<int>(1, jobs)), 0.0);
+  if (left.running.size() > free_at.size()) free_at.resize(left.running.size(), 0.0);
+  for (std::size_t i = 0; i < left.running.size(); ++i) {
+    const RunningCellProgress& cell = left.running[i];
+    if (cell.learner && cell.episodes_done > 0) {
+      const double own_pace = cell.train_wall_s / cell.episodes_done;
+      free_at[i] = own_pace * std::max(0, cell.episodes - cell.episodes_done) + times.learner_rest_s;
+    } else {
+      const std::optional<double> whole = whole_cell_s(cell.learner, cell.episodes);
+      if (!whole) return std::nullopt;
+      free_at[i] = std::max(0.0, *whole - cell.elapsed_s);
+    }
+  }
+  // Then the pending cells, in order, each to the first worker free.
+  for (const PendingCell& cell : left.pending) {
+    const std::optional<double> whole = whole_cell_s(cell.learner, cell.episodes);
+    if (!whole) return std::nullopt;
+    *std::min_element(free_at.begin(), free_at.end()) += *whole;
+  }
+  return *std::max_element(free_at.begin(), free_at.end());
+}
+
+std::optional<FinishedCellTime> read_finished_cell_time(const fs::path& cell_dir) {
+  try {
+    const auto cell = nlohmann::json::parse(read_file((cell_dir / "cell.json").string()));
+    FinishedCellTime time;
+    time.learner = cell.at("kind") == "learner";
+    for (const auto& step : cell.at("steps")) {
+      if (step.at("step") == "train") {
+        // Not the step's own wall time: a resumed run's step saw only its last session.
+        const auto run = nlohmann::json::parse(read_file((cell_dir / "train" / "run.json").string()));
+        time.train_s = run.at("timings").at("wall_s").get<double>();
+        time.episodes = run.at("episodes_done").get<int>();
+      } else {
+        time.rest_s += step.at("wall_s").get<double>();
+      }
+    }
+    return time;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+void read_training_progress(const fs::path& cell_dir, RunningCellProgress& cell) {
+  const fs::path run_file = cell_dir / "train" / "run.json";
+  if (!fs::exists(run_file)) return;
+  try {
+    const auto run = nlohmann::json::parse(read_file(run_file.string()));
+    const int episodes = run.at("episodes").get<int>();
+    const int episodes_done = run.at("episodes_done").get<int>();
+    const double wall_s = run.at("timings").at("wall_s").get<double>();
+    cell.episodes = episodes;
+    cell.episodes_done = episodes_done;
+    cell.train_wall_s = wall_s;
+  } catch (const std::exception&) {
+    // A run.json of another format: the estimate does without it. (The
+    // trainer replaces the file atomically, so it is never half-written.)
+  }
+}
+
+std::string describe_running_cell(const RunningCellProgress& cell) {
+  constexpr std::string_view kCells = "cells/";
+  const std::string name = cell.dir.rfind(kCells, 0) == 0 ? cell.dir.substr(kCells.size()) : cell.dir;
+  if (!cell.learner || cell.episodes_done < 0) return name;
+  return name + " episode " + std::to_string(cell.episodes_done) + "/" + std::to_string(cell.episodes);
+}
+
+}  // namespace uavbench

@@ -1,0 +1,212 @@
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <optional>
+#include <tuple>
+
+#include <nlohmann/json.hpp>
+
+#include "uavbench/core/csv_table.hpp"
+#include "uavbench/core/error.hpp"
+#include "uavbench/core/io.hpp"
+#include "uavbench/eval/suite/suite_results.hpp"
+
+namespace uavbench {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+nlohmann::json read_json(const fs::path& file) {
+  try {
+    return nlohmann::json::parse(read_file(file.string()));
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file.string() + ": not valid JSON: " + e.what());
+  }
+}
+
+// A number from JSON where null stands for +infinity (JSON has none) and a
+// missing key for "not measured".
+double json_number(const nlohmann::json& j, const char* key, double null_value = CellResult::kMissing) {
+  if (!j.contains(key)) return CellResult::kMissing;
+  if (j[key].is_null()) return null_value;
+  return j[key].get<double>();
+}
+
+void read_training(const fs::path& train, CellResult* r) {
+  if (fs::exists(train / "curve.csv")) {
+    const CsvTable curve = CsvTable::read((train / "curve.csv").string());
+    r->training_episodes = static_cast<int>(curve.rows());
+    // Episodes from a random start (exploring_starts) are not the scene's
+    // task: successes count those flown from the scene's start.
+    const std::vector<double> success = curve.numbers("success");
+    const std::vector<double> random_start =
+        curve.has_column("random_start") ? curve.numbers("random_start") : std::vector<double>(success.size(), 0.0);
+    const std::vector<double> collided = curve.numbers("collided");
+    r->training_successes = 0;
+    r->training_clean_successes = 0;
+    for (std::size_t i = 0; i < success.size(); ++i) {
+      if (random_start[i] != 0.0) continue;
+      ++r->scene_start_episodes;
+      r->training_successes += success[i] != 0.0;
+      r->training_clean_successes += success[i] != 0.0 && collided[i] == 0.0;
+    }
+    for (double n : curve.numbers("steps")) r->training_steps += n;
+    if (curve.rows() > 0) r->training_wall_s = curve.number(curve.rows() - 1, "wall_s");
+  }
+  if (fs::exists(train / "evals.csv")) {
+    const CsvTable evals = CsvTable::read((train / "evals.csv").string());
+    const std::vector<double> success = evals.numbers("success");
+    const std::vector<double> episode = evals.numbers("episode");
+    r->evaluations = static_cast<int>(success.size());
+    bool collisions_recorded = evals.has_column("collided");
+    double clean = 0;
+    for (std::size_t i = 0; i < success.size(); ++i) {
+      if (success[i] != 0.0 && r->first_landing_episode < 0) r->first_landing_episode = static_cast<int>(episode[i]);
+      if (i + 10 < success.size()) continue;
+      r->last10_evaluations_landed += success[i] != 0.0;
+      if (!collisions_recorded) continue;
+      const std::optional<double> collided = evals.number_or_blank(i, "collided");
+      if (!collided) collisions_recorded = false;  // a row resumed from before the column
+      else clean += success[i] != 0.0 && *collided == 0.0;
+    }
+    if (collisions_recorded && !success.empty()) r->last10_evaluations_clean = clean;
+  }
+}
+
+// The file `name` (cell.json, failed.json) of each cell
+// (cells/METHOD/SCENE/seed-K/), sorted. A suite running beside the report
+// removes the directories of cells it restarts, so a directory that
+// vanishes during the walk is skipped, not an error.
+std::vector<fs::path> cell_files(const fs::path& cells, const char* name = "cell.json") {
+  auto subdirectories = [](const fs::path& dir) {
+    std::vector<fs::path> dirs;
+    std::error_code ec;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+      if (it->is_directory(ec)) dirs.push_back(it->path());
+    }
+    return dirs;
+  };
+  std::vector<fs::path> files;
+  for (const fs::path& method : subdirectories(cells)) {
+    for (const fs::path& scene : subdirectories(method)) {
+      for (const fs::path& seed : subdirectories(scene)) {
+        std::error_code ec;
+        if (fs::is_regular_file(seed / name, ec)) files.push_back(seed / name);
+      }
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// `reading` names the file whose fields are being read, for the error
+// message when one has the wrong type.
+CellResult read_cell(const fs::path& root, const fs::path& file, fs::path* reading) {
+  *reading = file;
+  const nlohmann::json cell = read_json(file);
+  const fs::path cell_dir = file.parent_path();
+  CellResult r;
+  r.dir = fs::relative(cell_dir, root).string();
+  r.method = cell.value("method", "");
+  r.kind = cell.value("kind", "");
+  r.name = cell.value("name", "");
+  r.scene = cell.value("scene", "");
+  r.scene_ref = cell.value("scene_ref", r.scene);
+  r.seed = cell.value("seed", std::uint64_t{0});
+  r.method_index = cell.value("method_index", 0);
+  r.scene_index = cell.value("scene_index", 0);
+  r.status = cell.value("status", "");
+  if (fs::exists(cell_dir / "eval" / "summary.json")) {
+    *reading = cell_dir / "eval" / "summary.json";
+    const nlohmann::json s = read_json(*reading);
+    r.evaluated = true;
+    r.success = s.value("success", false);
+    r.collided = s.value("collided", false);
+    r.total_return = json_number(s, "return");
+    r.min_clearance = json_number(s, "min_clearance", std::numeric_limits<double>::infinity());
+    r.track_rms_pos = json_number(s, "track_rms_pos");
+    r.track_max_pos = json_number(s, "track_max_pos");
+    r.track_rms_yaw = json_number(s, "track_rms_yaw");
+    r.track_max_yaw = json_number(s, "track_max_yaw");
+    r.saturated_fraction = json_number(s, "track_saturated_fraction");
+    r.tilt_limited_fraction = json_number(s, "track_tilt_limited_fraction");
+    r.track_collided = s.value("track_collided", false);
+    r.track_reference_collided = s.value("track_reference_collided", false);
+    r.track_lost = s.value("track_lost", false);
+    r.vehicle = s.value("vehicle", "");
+  }
+  // How hard the path turns (what a tilt-limited verdict is explained by)
+  // and where it goes (what a top view must show).
+  const fs::path path = cell_dir / (r.kind == "learner" ? "train" : "plan") / "path.csv";
+  if (fs::exists(path)) {
+    const CsvTable table = CsvTable::read(path.string());
+    if (table.has_column("psi_dot") && table.rows() > 0) {
+      r.path_max_yaw_rate = 0.0;
+      for (double rate : table.numbers("psi_dot")) r.path_max_yaw_rate = std::max(r.path_max_yaw_rate, std::abs(rate));
+    }
+    auto extent = [&](const char* column) -> std::optional<Range> {
+      if (!table.has_column(column) || table.rows() == 0) return std::nullopt;
+      const std::vector<double> values = table.numbers(column);
+      const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+      return Range{*lo, *hi};
+    };
+    r.path_x = extent("x");
+    r.path_y = extent("y");
+  }
+  if (r.kind == "learner") read_training(cell_dir / "train", &r);
+  if (r.kind == "planner" && fs::exists(cell_dir / "plan" / "run.json")) {
+    *reading = cell_dir / "plan" / "run.json";
+    const nlohmann::json run = read_json(*reading);
+    r.planning_time_s = json_number(run, "planning_time_s");
+    if (run.contains("status") && run["status"].is_string()) r.plan_status = run["status"];
+  }
+  return r;
+}
+
+}  // namespace
+
+std::vector<CellResult> read_suite_results(const std::string& dir) {
+  const fs::path root = dir;
+  if (!fs::is_directory(root / "cells")) {
+    throw InputError(dir + ": not a suite directory (no cells/; run `uavbench suite FILE.yaml --out " + dir + "` first)");
+  }
+  std::vector<CellResult> results;
+  for (const fs::path& file : cell_files(root / "cells")) {
+    fs::path reading;
+    try {
+      results.push_back(read_cell(root, file, &reading));
+    } catch (const nlohmann::json::exception& e) {
+      // A field of the wrong type: the file is as much at fault as bad JSON.
+      throw InputError(reading.string() + ": a field has the wrong type: " + e.what());
+    }
+  }
+  // Tables and figures follow the suite file's order, not the file system's.
+  std::stable_sort(results.begin(), results.end(), [](const CellResult& a, const CellResult& b) {
+    return std::tie(a.scene_index, a.method_index, a.seed) < std::tie(b.scene_index, b.method_index, b.seed);
+  });
+  return results;
+}
+
+std::vector<FailedCell> read_failed_cells(const std::string& dir) {
+  const fs::path root = dir;
+  std::vector<FailedCell> failed;
+  for (const fs::path& file : cell_files(root / "cells", "failed.json")) {
+    std::error_code ec;
+    if (fs::exists(file.parent_path() / "cell.json", ec)) continue;  // finished since
+    FailedCell cell;
+    cell.dir = fs::relative(file.parent_path(), root).string();
+    try {
+      const nlohmann::json record = nlohmann::json::parse(read_file(file.string()));
+      cell.method = record.value("method", "");
+      cell.scene = record.value("scene", "");
+      cell.reason = record.value("reason", "");
+    } catch (const nlohmann::json::exception&) {
+      cell.reason = "(failed.json is not readable)";
+    }
+    failed.push_back(std::move(cell));
+  }
+  return failed;
+}
+
+}  // namespace uavbench

@@ -1,0 +1,451 @@
+#include "uavbench/eval/suite/suite_runner.hpp"
+
+#include <csignal>
+#include <ctime>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "uavbench/core/error.hpp"
+#include "uavbench/core/io.hpp"
+#include "uavbench/eval/suite/suite_progress.hpp"
+
+namespace uavbench {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+volatile std::sig_atomic_t g_stop_signal = 0;
+void remember_signal(int signal) { g_stop_signal = signal; }
+
+struct Step {
+  std::string name;  // "train", "plan", "eval": also its log file's name
+  std::vector<std::string> argv;
+  std::string required_output;  // relative to the cell; checked after the step
+};
+
+// The steps of one cell, as the CLI contract of DESIGN.md defines them.
+// `resume_training` continues a checkpointed training run left by an
+// interrupted suite instead of starting it over.
+std::vector<Step> cell_steps(const SuiteSpec& spec, const SuiteCell& cell, const std::string& program,
+                             bool resume_training) {
+  const SuiteMethod& m = *cell.method;
+  const std::string scene = resolve_suite_scene(spec, cell.scene);
+  const std::string seed = std::to_string(cell.seed);
+  std::vector<Step> steps;
+  std::vector<std::string> produce;
+  if (m.kind == SuiteMethod::Kind::kLearner) {
+    produce = {program, "train", "--agent", m.name, "--scene", scene, "--episodes", std::to_string(m.episodes),
+               "--seed", seed, resume_training ? "--resume" : "--out", "train", "--quiet", "--threads", "1"};
+  } else {
+    produce = {program, "plan", "--planner", m.name, "--scene", scene, "--time-limit", format_double(m.time_limit_s),
+               "--seed", seed, "--out", "plan"};
+  }
+  // A resumed training run keeps the settings it started with.
+  for (const std::string& setting : resume_training ? std::vector<std::string>{} : m.settings) {
+    produce.push_back("--set");
+    produce.push_back(setting);
+  }
+  const bool learner = m.kind == SuiteMethod::Kind::kLearner;
+  steps.push_back({learner ? "train" : "plan", produce, learner ? "train/path.csv" : "plan/path.csv"});
+  std::vector<std::string> eval = {program, "eval"};
+  if (learner) {
+    eval.insert(eval.end(), {"--policy", "train"});
+  } else {
+    eval.insert(eval.end(), {"--path", "plan/path.csv"});
+  }
+  eval.insert(eval.end(), {"--scene", scene, "--out", "eval"});
+  if (!spec.vehicle_file.empty()) eval.insert(eval.end(), {"--vehicle", spec.vehicle_file});
+  steps.push_back({"eval", eval, "eval/summary.json"});
+  return steps;
+}
+
+// Runs argv in `dir` with stdout and stderr to `log`; returns the wait status.
+int run_process(const std::vector<std::string>& argv, const fs::path& dir, const fs::path& log) {
+  const pid_t pid = fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    if (chdir(dir.c_str()) != 0) _exit(126);
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      dup2(fd, STDOUT_FILENO);
+      dup2(fd, STDERR_FILENO);
+      close(fd);
+    }
+    // One math thread per process: the suite parallelises over cells.
+    setenv("OMP_NUM_THREADS", "1", 1);
+    setenv("OPENBLAS_NUM_THREADS", "1", 1);
+    std::vector<char*> args;
+    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    execv(args[0], args.data());
+    _exit(127);
+  }
+  int status = 0;
+  bool passed_on = false;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return -1;
+    // The suite stops its workers with SIGTERM; a worker passes it on to
+    // the step it waits for, so that a trainer checkpoints and stops.
+    if (g_stop_signal && !passed_on) {
+      kill(pid, g_stop_signal);
+      passed_on = true;
+    }
+  }
+  return status;
+}
+
+std::string last_line(const fs::path& log) {
+  std::ifstream in(log);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (!line.empty()) last = line;
+  }
+  return last;
+}
+
+// What a cell's result depends on besides scene and seed: a cell made
+// with other settings is not this suite's cell.
+nlohmann::json method_config(const SuiteMethod& m) {
+  nlohmann::json config = {{"name", m.name}, {"settings", m.settings}};
+  if (m.kind == SuiteMethod::Kind::kLearner) {
+    config["episodes"] = m.episodes;
+  } else {
+    config["time_limit_s"] = m.time_limit_s;
+  }
+  return config;
+}
+
+// The configuration an existing cell directory was made with: config.json
+// (written when the cell starts), else read back from the command line in
+// an older cell.json; null when it cannot be known.
+nlohmann::json recorded_config(const fs::path& dir) {
+  try {
+    if (fs::exists(dir / "config.json")) return nlohmann::json::parse(read_file((dir / "config.json").string()));
+    if (!fs::exists(dir / "cell.json")) return nullptr;
+    const auto cell = nlohmann::json::parse(read_file((dir / "cell.json").string()));
+    if (cell.value("resumed_training", false) || !cell.contains("steps") || cell["steps"].empty()) return nullptr;
+    const std::vector<std::string> argv = cell["steps"][0]["argv"];
+    nlohmann::json config = {{"settings", nlohmann::json::array()}};
+    for (std::size_t i = 1; i + 1 < argv.size(); ++i) {
+      if (argv[i] == "--agent" || argv[i] == "--planner") config["name"] = argv[i + 1];
+      if (argv[i] == "--episodes") config["episodes"] = std::stoi(argv[i + 1]);
+      if (argv[i] == "--time-limit") config["time_limit_s"] = std::stod(argv[i + 1]);
+      if (argv[i] == "--set") config["settings"].push_back(argv[i + 1]);
+    }
+    return config;
+  } catch (const std::exception&) {
+    return nullptr;  // unreadable: the cell is re-run or kept as before, not judged
+  }
+}
+
+// The body of a cell's worker process: runs the steps in order and writes
+// cell.json last. Exit code 0 = finished, 1 = failed, 2 = interrupted.
+int run_cell(const SuiteSpec& spec, const SuiteCell& cell, const fs::path& dir, const std::string& program,
+             bool resume_training) {
+  nlohmann::json record;
+  record["method"] = cell.method->label;
+  record["kind"] = cell.method->kind == SuiteMethod::Kind::kLearner ? "learner" : "planner";
+  record["name"] = cell.method->name;
+  record["scene"] = cell.scene;
+  record["scene_ref"] = resolve_suite_scene(spec, cell.scene);  // what load_scene() takes
+  record["seed"] = cell.seed;
+  record["method_index"] = cell.method_index;
+  record["scene_index"] = cell.scene_index;
+  record["status"] = "finished";
+  record["resumed_training"] = resume_training;
+  record["config"] = method_config(*cell.method);
+  if (!resume_training) write_file_atomically((dir / "config.json").string(), record["config"].dump(2) + "\n");
+  for (const Step& step : cell_steps(spec, cell, program, resume_training)) {
+    const auto start = Clock::now();
+    const int status = run_process(step.argv, dir, dir / (step.name + ".log"));
+    const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+    if (WIFSIGNALED(status) && (WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM)) return 2;
+    const int exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    record["steps"].push_back({{"step", step.name}, {"argv", step.argv}, {"exit_code", exit_code}, {"wall_s", wall}});
+    if (g_stop_signal) return 2;
+    // A planner without an exact solution exits non-zero by contract yet
+    // still reports: an approximate path is scored like any other, and no
+    // path at all is a result (an unsuccessful cell), not a harness failure.
+    const bool planner_reported = step.name == "plan" && fs::exists(dir / "plan" / "run.json");
+    const bool has_output = fs::exists(dir / step.required_output);
+    if (planner_reported && !has_output) {
+      record["status"] = "no_path";
+      break;
+    }
+    if (!has_output || (exit_code != 0 && !planner_reported)) {
+      record["status"] = "failed";
+      record["reason"] = step.name + " exited " + std::to_string(exit_code) + ": " + last_line(dir / (step.name + ".log"));
+      write_file_atomically((dir / "failed.json").string(), record.dump(2) + "\n");
+      return 1;
+    }
+  }
+  write_file_atomically((dir / "cell.json").string(), record.dump(2) + "\n");
+  return 0;
+}
+
+// The commit of the source tree this program was built from, and whether
+// it had uncommitted changes: a suite's results name what made them.
+nlohmann::json source_revision() {
+  nlohmann::json revision = {{"commit", "unknown"}, {"dirty", nullptr}};
+  const std::string git = std::string("git -C '") + UAVBENCH_SOURCE_DIR + "' ";
+  auto capture = [](const std::string& command) {
+    std::string text;
+    if (FILE* pipe = popen((command + " 2>/dev/null").c_str(), "r")) {
+      char buffer[256];
+      while (std::fgets(buffer, sizeof(buffer), pipe)) text += buffer;
+      if (pclose(pipe) != 0) return std::string();
+    }
+    return text;
+  };
+  std::string commit = capture(git + "rev-parse HEAD");
+  if (!commit.empty()) {
+    commit.pop_back();
+    revision["commit"] = commit;
+    // Results the suites write (results/) are not the source that made them.
+    revision["dirty"] = !capture(git + "status --porcelain --untracked-files=no -- . ':!results'").empty();
+  }
+  return revision;
+}
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  char text[32];
+  std::strftime(text, sizeof(text), "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return text;
+}
+
+// suite.json: one entry per run of the suite into this directory.
+void record_session(const fs::path& out, const SuiteSpec& spec, const SuiteRunOptions& options) {
+  nlohmann::json provenance = {{"suite", spec.name}, {"suite_file", spec.origin}, {"sessions", nlohmann::json::array()}};
+  if (fs::exists(out / "suite.json")) {
+    try {
+      provenance = nlohmann::json::parse(read_file((out / "suite.json").string()));
+    } catch (const nlohmann::json::exception&) {
+      // An unreadable record is replaced, not fatal: the cells are the results.
+    }
+  }
+  provenance["sessions"].push_back({{"started_at", utc_now()},
+                                    {"program", options.program},
+                                    {"source", source_revision()},
+                                    {"jobs", options.jobs},
+                                    {"resume", options.resume}});
+  write_file_atomically((out / "suite.json").string(), provenance.dump(2) + "\n");
+}
+
+std::string format_duration(double seconds) {
+  const long s = static_cast<long>(seconds + 0.5);
+  std::ostringstream out;
+  if (s >= 3600) out << s / 3600 << "h";
+  if (s >= 60) out << (s % 3600) / 60 << "m";
+  out << s % 60 << "s";
+  return out.str();
+}
+
+}  // namespace
+
+SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options) {
+  if (options.out.empty()) throw InputError("--out: empty; give a directory");
+  const fs::path out = fs::absolute(options.out);
+  const std::vector<SuiteCell> cells = suite_cells(spec);
+  if (!options.resume && fs::exists(out / "cells") && !fs::is_empty(out / "cells")) {
+    throw InputError(options.out + ": already holds a suite run; continue it with --resume or choose another --out");
+  }
+  // A cell kept by --resume must be a finished cell (cell.json is written
+  // atomically, so an unreadable one was edited by hand) and the cell this
+  // suite file asks for.
+  for (const SuiteCell& cell : cells) {
+    const fs::path cell_json = out / cell.dir / "cell.json";
+    if (fs::exists(cell_json) && !nlohmann::json::accept(read_file(cell_json.string()))) {
+      throw InputError((fs::path(options.out) / cell.dir / "cell.json").string() +
+                       ": not valid JSON; delete that cell directory to recompute it");
+    }
+    const nlohmann::json recorded = recorded_config(out / cell.dir);
+    const nlohmann::json wanted = method_config(*cell.method);
+    if (!recorded.is_null() && recorded != wanted) {
+      throw InputError((fs::path(options.out) / cell.dir).string() + ": made with " + recorded.dump() +
+                       ", but the suite now asks for " + wanted.dump() +
+                       "; delete that cell directory to recompute it, or choose another --out");
+    }
+  }
+
+  create_output_directory(out.string(), "--out");
+  // Announced once the output is known to be usable, so that bad input
+  // stays a one-line error.
+  if (!options.quiet) {
+    std::cerr << "suite " << spec.name << ": " << cells.size() << " cells (" << spec.methods.size() << " methods x "
+              << spec.scenes.size() << " scenes x " << spec.seeds.size() << " seeds), " << options.jobs
+              << " at a time, into " << options.out << std::endl;
+  }
+  write_file_atomically((out / "suite.yaml").string(), read_file(spec.origin));
+  record_session(out, spec, options);
+
+  SuiteRunSummary summary;
+  summary.cells = static_cast<int>(cells.size());
+  std::vector<const SuiteCell*> pending;
+  for (const SuiteCell& cell : cells) {
+    if (fs::exists(out / cell.dir / "cell.json")) {
+      ++summary.skipped;
+    } else {
+      pending.push_back(&cell);
+    }
+  }
+
+  g_stop_signal = 0;
+  struct sigaction action {};
+  action.sa_handler = remember_signal;
+  sigemptyset(&action.sa_mask);
+  struct sigaction previous_int {}, previous_term {};
+  sigaction(SIGINT, &action, &previous_int);
+  sigaction(SIGTERM, &action, &previous_term);
+
+  // Cell times for the ETA: every finished cell, from earlier runs too.
+  std::vector<FinishedCellTime> finished_times;
+  for (const SuiteCell& cell : cells) {
+    if (fs::exists(out / cell.dir / "cell.json")) {
+      if (auto time = read_finished_cell_time(out / cell.dir)) finished_times.push_back(*time);
+    }
+  }
+
+  const auto start = Clock::now();
+  auto seconds_since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  struct Running {
+    const SuiteCell* cell;
+    Clock::time_point started;
+  };
+  std::map<pid_t, Running> running;
+  std::size_t next = 0;
+  auto is_learner = [](const SuiteCell& cell) { return cell.method->kind == SuiteMethod::Kind::kLearner; };
+  auto work_left = [&] {
+    SuiteWorkLeft left;
+    for (std::size_t i = next; i < pending.size(); ++i) {
+      left.pending.push_back({is_learner(*pending[i]), pending[i]->method->episodes});
+    }
+    for (const auto& [pid, run] : running) {
+      RunningCellProgress cell;
+      cell.dir = run.cell->dir;
+      cell.learner = is_learner(*run.cell);
+      cell.episodes = run.cell->method->episodes;
+      cell.elapsed_s = seconds_since(run.started);
+      if (cell.learner) read_training_progress(out / run.cell->dir, cell);
+      left.running.push_back(cell);
+    }
+    return left;
+  };
+  // Its callers skip it when quiet, before reading the trainers' files.
+  auto progress_with = [&](const std::string& event, const SuiteWorkLeft& left) {
+    const int done = summary.finished + summary.failed;
+    std::cerr << "suite " << spec.name << ": " << summary.skipped + done << "/" << summary.cells << " cells";
+    if (summary.failed) std::cerr << " (" << summary.failed << " failed)";
+    std::cerr << ", " << running.size() << " running, " << format_duration(seconds_since(start)) << " elapsed";
+    if (const auto eta = estimate_remaining_s(finished_times, left, options.jobs)) {
+      std::cerr << ", ETA " << format_duration(*eta);
+    }
+    std::cerr << " | " << event << std::endl;
+  };
+  auto progress = [&](const std::string& event) {
+    if (!options.quiet) progress_with(event, work_left());
+  };
+  // Between events, a line now and then on what the running cells are at:
+  // a learning cell is silent for tens of minutes otherwise.
+  auto heartbeat = [&] {
+    if (options.quiet) return;
+    std::string event = "running";
+    const SuiteWorkLeft left = work_left();
+    for (std::size_t i = 0; i < left.running.size(); ++i) {
+      event += (i == 0 ? " " : ", ") + describe_running_cell(left.running[i]);
+    }
+    progress_with(event, left);  // the same look at the trainers for both
+  };
+  auto last_line_at = Clock::now();
+  bool stop_passed_on = false;
+
+  while ((next < pending.size() && !g_stop_signal) || !running.empty()) {
+    while (!g_stop_signal && next < pending.size() && static_cast<int>(running.size()) < std::max(1, options.jobs)) {
+      const SuiteCell& cell = *pending[next++];
+      const fs::path dir = out / cell.dir;
+      // An unfinished earlier attempt starts over, except a training run
+      // that left a checkpoint: that one continues where it stopped.
+      const bool resume_training = is_learner(cell) && fs::exists(dir / "train" / "training_state.bin");
+      std::error_code ec;
+      if (!resume_training) fs::remove_all(dir, ec);
+      fs::create_directories(dir, ec);
+      if (ec) throw InputError((out / cell.dir).string() + ": cannot create: " + ec.message());
+      const pid_t pid = fork();
+      if (pid < 0) throw InputError("cannot start a worker process");
+      if (pid == 0) {
+        int code = 1;
+        try {
+          code = run_cell(spec, cell, dir, options.program, resume_training);
+        } catch (const std::exception& e) {
+          std::cerr << "uavbench: error: " << cell.dir << ": " << e.what() << std::endl;
+        }
+        std::cout.flush();
+        _exit(code);
+      }
+      running[pid] = {&cell, Clock::now()};
+      last_line_at = Clock::now();
+      progress((resume_training ? "resumed " : "started ") + cell.dir);
+    }
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, WNOHANG);
+    if (pid < 0 && errno == EINTR) continue;
+    if (pid < 0) break;
+    if (pid == 0) {
+      // Ctrl-C reaches the workers through the terminal; a SIGTERM sent to
+      // the suite alone is passed on so that trainers checkpoint and stop.
+      if (g_stop_signal && !stop_passed_on) {
+        for (const auto& [child, run] : running) kill(child, g_stop_signal);
+        stop_passed_on = true;
+      }
+      if (options.progress_every_s > 0 && seconds_since(last_line_at) >= options.progress_every_s) {
+        heartbeat();
+        last_line_at = Clock::now();
+      }
+      usleep(100000);
+      continue;
+    }
+    auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const SuiteCell& cell = *it->second.cell;
+    running.erase(it);
+    last_line_at = Clock::now();
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 2;
+    if (code == 0) {
+      ++summary.finished;
+      if (auto time = read_finished_cell_time(out / cell.dir)) finished_times.push_back(*time);
+      progress("finished " + cell.dir);
+    } else if (code == 2 || g_stop_signal) {
+      summary.interrupted = true;
+      progress("interrupted " + cell.dir);
+    } else {
+      ++summary.failed;
+      std::string reason = "failed";
+      try {
+        reason = nlohmann::json::parse(read_file((out / cell.dir / "failed.json").string())).value("reason", reason);
+      } catch (const std::exception&) {
+      }
+      summary.failed_cells.push_back(cell.dir + ": " + reason);
+      progress("FAILED " + cell.dir + ": " + reason);
+    }
+  }
+  if (g_stop_signal) summary.interrupted = true;
+  sigaction(SIGINT, &previous_int, nullptr);
+  sigaction(SIGTERM, &previous_term, nullptr);
+  return summary;
+}
+
+}  // namespace uavbench

@@ -1,0 +1,83 @@
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "uavbench/core/range.hpp"
+
+namespace uavbench {
+
+// Everything the report needs of one finished cell, read from the files the
+// cell's steps wrote (DESIGN.md "CLI contract"). NaN marks what a cell does
+// not have (a planner has no training curve, a learner no planning time).
+struct CellResult {
+  static constexpr double kMissing = std::numeric_limits<double>::quiet_NaN();
+
+  std::string dir;     // relative to the suite directory
+  std::string method;  // suite label
+  std::string kind;    // "learner" or "planner"
+  std::string name;    // agent or planner name
+  std::string scene;      // as the suite names it
+  std::string scene_ref;  // built-in name or absolute file, for load_scene()
+  std::uint64_t seed = 0;
+  int method_index = 0;  // order of the suite file
+  int scene_index = 0;
+  std::string status;  // "finished" or "no_path"
+
+  // Replay and tracking of the final path (eval/summary.json).
+  bool evaluated = false;
+  bool success = false;
+  bool collided = false;
+  double total_return = kMissing;
+  double min_clearance = kMissing;  // +inf without obstacles
+  double track_rms_pos = kMissing;
+  double track_max_pos = kMissing;
+  double track_rms_yaw = kMissing;
+  double track_max_yaw = kMissing;
+  double saturated_fraction = kMissing;
+  double tilt_limited_fraction = kMissing;  // controller capped the commanded tilt
+  bool track_collided = false;
+  bool track_reference_collided = false;  // the path itself runs through an obstacle
+  bool track_lost = false;                // error grew past the tracker's limit; tracking stopped
+  std::string vehicle;                    // "default" or the vehicle file the tracking used
+  double path_max_yaw_rate = kMissing;    // largest |psi_dot| along the final path [rad/s]
+  std::optional<Range> path_x, path_y;    // the final path's extent, which the top views take in [m]
+
+  // Learners (train/curve.csv, train/evals.csv).
+  int training_episodes = 0;
+  int scene_start_episodes = 0;  // of them, flown from the scene's start (all but exploring starts)
+  // Among the scene-start episodes; NaN without a curve.csv. A success ends
+  // in the landing square, whether or not it hit an obstacle on the way.
+  double training_successes = kMissing;
+  double training_clean_successes = kMissing;  // successes without a collision
+  double training_wall_s = kMissing;
+  double training_steps = 0;  // environment steps, one gradient update each after the warm-up
+  int evaluations = 0;
+  int last10_evaluations_landed = 0;
+  // Of them, those without a collision; NaN when evals.csv does not record
+  // collisions (runs from before it did).
+  double last10_evaluations_clean = kMissing;
+  int first_landing_episode = -1;  // first deterministic evaluation that landed
+
+  // Planners (plan/run.json).
+  double planning_time_s = kMissing;
+  std::string plan_status;
+
+  double compute_time_s() const { return kind == "learner" ? training_wall_s : planning_time_s; }
+};
+
+// Reads every cell of the suite in `dir` that has a cell.json.
+std::vector<CellResult> read_suite_results(const std::string& dir);
+
+// A cell that failed and has not finished since (failed.json, no cell.json).
+struct FailedCell {
+  std::string dir;  // cells/METHOD/SCENE/seed-K
+  std::string method, scene;
+  std::string reason;  // the failing step and the last line of its log
+};
+std::vector<FailedCell> read_failed_cells(const std::string& dir);
+
+}  // namespace uavbench

@@ -1,0 +1,35 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "uavbench/eval/suite/suite_file.hpp"
+
+namespace uavbench {
+
+struct SuiteRunOptions {
+  std::string out;       // the suite's output directory
+  int jobs = 1;          // cells run at once, each in its own processes
+  bool resume = false;   // keep finished cells of an earlier run of `out`
+  std::string program;   // the uavbench executable that runs each step
+  bool quiet = false;    // no progress lines
+  double progress_every_s = 60.0;  // between "running ..." lines; 0 = only when a cell starts or ends
+};
+
+struct SuiteRunSummary {
+  int cells = 0;
+  int skipped = 0;    // finished in an earlier run (--resume)
+  int finished = 0;   // finished now
+  int failed = 0;
+  bool interrupted = false;
+  std::vector<std::string> failed_cells;  // "dir: reason"
+};
+
+// Runs every unfinished cell: train (or plan), then eval, each step a
+// `uavbench` subprocess writing into the cell's directory, up to `jobs`
+// cells at a time. A cell is finished when its `cell.json` exists (written
+// atomically last), so an interrupted suite loses no finished cell and a
+// failed cell is reported without stopping the others.
+SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options);
+
+}  // namespace uavbench

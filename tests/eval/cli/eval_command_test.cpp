@@ -1,0 +1,126 @@
+// Runs `uavbench eval` as a user would and checks the files it writes.
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/cli_run.hpp"
+#include "uavbench/core/io.hpp"
+#include "uavbench/eval/tracking/tracking_csv.hpp"
+
+namespace uavbench::eval {
+namespace {
+
+using testing::CliRun;
+using testing::run_cli;
+using testing::TempDir;
+
+TEST(EvalCommandTest, ZeroTorqueEnv1PathGivesSummaryAndTrackingFiles) {
+  // The integration check of the issue: env1's straight diagonal, 141 steps.
+  TempDir dir;
+  ASSERT_EQ(run_cli("rollout --scene env1 --out " + dir.file("traj.csv")).exit_code, 0);
+  const CliRun r = run_cli("eval --path " + dir.file("traj.csv") + " --scene env1 --out " + dir.file("eval"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(read_file(dir.file("eval/summary.json")));
+  for (const char* key : {"return", "success", "collided", "min_clearance", "track_rms_pos", "track_max_pos",
+                          "track_rms_yaw", "track_saturated_fraction", "track_collided"}) {
+    EXPECT_TRUE(summary.contains(key)) << key;
+  }
+  EXPECT_EQ(summary["steps"], 141);
+  EXPECT_EQ(summary["success"], true);
+  EXPECT_EQ(summary["collided"], false);
+  EXPECT_TRUE(summary["min_clearance"].is_null());  // no obstacles: infinite clearance
+  EXPECT_EQ(summary["replay_mismatch"], 0.0);
+  constexpr double kStraight = 1e-6;
+  EXPECT_LT(summary["track_rms_pos"].get<double>(), kStraight);
+  EXPECT_LT(summary["track_rms_yaw"].get<double>(), kStraight);
+  EXPECT_EQ(summary["track_collided"], false);
+  EXPECT_EQ(nlohmann::json::parse(r.out), summary);  // the same summary on stdout
+
+  const std::string csv = read_file(dir.file("eval/tracking.csv"));
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), tracking_csv_header());
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 706);  // header + 14.1 s at 50 Hz
+}
+
+TEST(EvalCommandTest, CollidingEnv2PathIsReportedForPathAndVehicle) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("rollout --scene env2 --out " + dir.file("traj.csv")).exit_code, 0);
+  const CliRun r = run_cli("eval --path " + dir.file("traj.csv") + " --scene env2 --out " + dir.file("eval"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(read_file(dir.file("eval/summary.json")));
+  EXPECT_EQ(summary["collided"], true);
+  EXPECT_GT(summary["collision_steps"].get<int>(), 0);
+  EXPECT_EQ(summary["track_collided"], true);
+  EXPECT_EQ(summary["min_clearance"], 0.0);
+}
+
+TEST(EvalCommandTest, PolicyIsFlownLikeItsTrainingRunsFinalPath) {
+  // A two-episode training run: `eval --policy DIR` flies policy.bin from
+  // the scene's start, which is the run's own final path.csv.
+  TempDir dir;
+  const CliRun train = run_cli("train --agent sacher --scene env1 --episodes 2 --seed 3 --quiet --out " + dir.file("run"));
+  ASSERT_EQ(train.exit_code, 0) << train.err;
+  const CliRun by_policy = run_cli("eval --policy " + dir.file("run") + " --scene env1 --out " + dir.file("a"));
+  ASSERT_EQ(by_policy.exit_code, 0) << by_policy.err;
+  const CliRun by_path = run_cli("eval --path " + dir.file("run/path.csv") + " --scene env1 --out " + dir.file("b"));
+  ASSERT_EQ(by_path.exit_code, 0) << by_path.err;
+  const auto a = nlohmann::json::parse(read_file(dir.file("a/summary.json")));
+  const auto b = nlohmann::json::parse(read_file(dir.file("b/summary.json")));
+  EXPECT_EQ(a["return"], b["return"]);
+  EXPECT_EQ(a["steps"], b["steps"]);
+  EXPECT_EQ(a["track_rms_pos"], b["track_rms_pos"]);
+  EXPECT_EQ(a["source"], dir.file("run") + "/policy.bin");
+}
+
+TEST(EvalCommandTest, TrackingFigureScriptWritesPngAndSvg) {
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+  TempDir dir;
+  ASSERT_EQ(run_cli("rollout --scene env1 --out " + dir.file("traj.csv")).exit_code, 0);
+  ASSERT_EQ(run_cli("eval --path " + dir.file("traj.csv") + " --scene env1 --out " + dir.file("eval")).exit_code, 0);
+  const std::string script = UAVBENCH_SOURCE_DIR "/eval/tracking_figure.sh";
+  const int status = std::system((script + " " + dir.file("eval") + " " + dir.file("fig7") + " > /dev/null").c_str());
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  EXPECT_EQ(read_file(dir.file("fig7.png")).substr(1, 3), "PNG");
+  EXPECT_NE(read_file(dir.file("fig7.svg")).find("<svg"), std::string::npos);
+  for (const auto& entry : std::filesystem::directory_iterator(dir.file(""))) {
+    EXPECT_NE(entry.path().extension(), ".tmp") << "temporary file left: " << entry.path();
+  }
+}
+
+TEST(EvalCommandTest, BadInputIsOneLineError) {
+  TempDir dir;
+  std::ofstream(dir.file("bad.yaml")) << "hexarotor: {mass: -2}\n";
+  ASSERT_EQ(run_cli("rollout --scene env1 --out " + dir.file("traj.csv")).exit_code, 0);
+  struct Case {
+    std::string arguments, expected;
+  };
+  const Case cases[] = {
+      {"eval --path /nonexistent.csv --scene env1 --out " + dir.file("o"), "/nonexistent.csv"},
+      {"eval --path " + dir.file("traj.csv") + " --scene nowhere --out " + dir.file("o"), "nowhere"},
+      {"eval --path " + dir.file("traj.csv") + " --scene env1 --out " + dir.file("o") + " --vehicle " + dir.file("bad.yaml"),
+       "field 'hexarotor.mass'"},
+      {"eval --path " + dir.file("traj.csv") + " --scene env1 --out " + dir.file("o") + " --mode upside_down", "--mode"},
+      {"eval --scene env1 --out " + dir.file("o"), "--policy"},
+      {"eval --policy " + dir.file("no-run") + " --scene env1 --out " + dir.file("o"), "policy.bin"},
+      // --checkpoint picks one of a training run's policies; beside --path it would be ignored.
+      {"eval --path " + dir.file("traj.csv") + " --scene env1 --checkpoint best --out " + dir.file("o"), "--checkpoint"},
+      // --out where a file is.
+      {"eval --path " + dir.file("traj.csv") + " --scene env1 --out " + dir.file("traj.csv"), "--out"},
+  };
+  for (const Case& c : cases) {
+    const CliRun r = run_cli(c.arguments);
+    EXPECT_NE(r.exit_code, 0) << c.arguments;
+    EXPECT_EQ(r.out, "") << c.arguments;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.arguments << ": " << r.err;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.arguments << ": " << r.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.file("o/summary.json")));
+}
+
+}  // namespace
+}  // namespace uavbench::eval

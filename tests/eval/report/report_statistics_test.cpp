@@ -1,0 +1,30 @@
+#include "uavbench/eval/report/report_statistics.hpp"
+
+#include <gtest/gtest.h>
+
+namespace uavbench::report {
+namespace {
+
+TEST(ReportStatisticsTest, MeanAndSampleStandardDeviationSkipUnmeasuredValues) {
+  // Values 1, 2, 6: mean 3, sample variance ((4 + 1 + 9) / 2) = 7.
+  const Summary s = summarise({1.0, std::nan(""), 2.0, 6.0});
+  EXPECT_EQ(s.n, 3);
+  EXPECT_DOUBLE_EQ(s.mean, 3.0);
+  EXPECT_DOUBLE_EQ(s.std, std::sqrt(7.0));
+  EXPECT_EQ(plus_minus(s, 2), "3.00 ± 2.65");
+}
+
+TEST(ReportStatisticsTest, OneSeedHasNoSpreadAndNothingMeasuredIsADash) {
+  EXPECT_EQ(plus_minus(summarise({-28.768}), 3), "-28.768");
+  EXPECT_EQ(plus_minus(summarise({std::nan("")}), 3), "–");
+  EXPECT_EQ(plus_minus(summarise({}), 3), "–");
+}
+
+TEST(ReportStatisticsTest, AMeanOverFewerSeedsThanCellsSaysHowMany) {
+  EXPECT_EQ(plus_minus_of(summarise({1.0, std::nan(""), 3.0}), 3, 1), "2.0 ± 1.4 (2 of 3)");
+  EXPECT_EQ(plus_minus_of(summarise({1.0, 3.0}), 2, 1), "2.0 ± 1.4");
+  EXPECT_EQ(plus_minus_of(summarise({std::nan(""), std::nan("")}), 2, 1), "–");
+}
+
+}  // namespace
+}  // namespace uavbench::report

@@ -1,0 +1,100 @@
+#include "uavbench/eval/suite/suite_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include "support/temp_dir.hpp"
+#include "uavbench/core/error.hpp"
+
+namespace uavbench {
+namespace {
+
+using testing::TempDir;
+
+const std::string kSuite = R"(name: t
+scenes: [env1, env2]
+seeds: [3, 4, 5]
+learners:
+  - {agent: sacher, episodes: 10, set: {batch_size: 32}}
+  - {agent: sac, label: sac-long, episodes: 20}
+planners:
+  - {planner: ompl-sst, time_limit: 0.5}
+)";
+
+std::string load_error(const std::string& yaml) {
+  TempDir dir;
+  const std::string file = dir.write("suite.yaml", yaml);
+  try {
+    load_suite(file);
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(file), std::string::npos) << e.what();
+    return e.what();
+  }
+  return "";
+}
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  return text.replace(text.find(from), from.size(), to);
+}
+
+TEST(SuiteFileTest, EveryMethodSceneAndSeedIsACell) {
+  TempDir dir;
+  const SuiteSpec spec = load_suite(dir.write("suite.yaml", kSuite));
+  ASSERT_EQ(spec.methods.size(), 3u);
+  EXPECT_EQ(spec.methods[0].settings, std::vector<std::string>{"batch_size=32"});
+  EXPECT_EQ(spec.methods[1].label, "sac-long");
+  EXPECT_EQ(spec.methods[2].time_limit_s, 0.5);
+  const std::vector<SuiteCell> cells = suite_cells(spec);
+  ASSERT_EQ(cells.size(), 3u * 2u * 3u);
+  EXPECT_EQ(cells.front().dir, "cells/sacher/env1/seed-3");
+  // Every method on a scene and seed before the next seed, every seed before the next scene.
+  EXPECT_EQ(cells[1].dir, "cells/sac-long/env1/seed-3");
+  EXPECT_EQ(cells[3].dir, "cells/sacher/env1/seed-4");
+  EXPECT_EQ(cells[9].dir, "cells/sacher/env2/seed-3");
+  EXPECT_EQ(cells.back().dir, "cells/ompl-sst/env2/seed-5");
+}
+
+TEST(SuiteFileTest, SceneFilesAreFoundBesideTheSuite) {
+  TempDir dir;
+  dir.write("walls.yaml", "name: walls\n");
+  const SuiteSpec spec = load_suite(dir.write("suite.yaml", replace(kSuite, "env2]", "walls.yaml]")));
+  EXPECT_EQ(resolve_suite_scene(spec, "walls.yaml"), dir.file("walls.yaml"));
+  EXPECT_EQ(suite_cells(spec).back().dir, "cells/ompl-sst/walls/seed-5");
+}
+
+TEST(SuiteFileTest, BadSuitesAreRefusedWithFieldAndReason) {
+  EXPECT_NE(load_error(kSuite + "budget: 3\n").find("'budget': unknown field"), std::string::npos);
+  EXPECT_NE(load_error(replace(kSuite, "name: t\n", "")).find("'name': missing"), std::string::npos);
+  EXPECT_NE(load_error(replace(kSuite, "seeds: [3, 4, 5]", "seeds: []")).find("'seeds'"), std::string::npos);
+  EXPECT_NE(load_error(replace(kSuite, "seeds: [3, 4, 5]", "seeds: [-1]")).find("'seeds[0]'"), std::string::npos);
+  EXPECT_NE(load_error(replace(kSuite, "env2]", "env9]")).find("not a built-in scene"), std::string::npos);
+  EXPECT_NE(load_error(replace(kSuite, "episodes: 10,", "episodes: 0,")).find("'learners[0].episodes': must be > 0"),
+            std::string::npos);
+  EXPECT_NE(load_error(replace(kSuite, "episodes: 10,", "episodes: 2.5,")).find("whole number"), std::string::npos);
+  EXPECT_NE(load_error(replace(kSuite, "agent: sacher", "agent: sachr")).find("unknown agent 'sachr'"),
+            std::string::npos);
+  EXPECT_NE(load_error(replace(kSuite, "planner: ompl-sst", "planner: astar")).find("unknown planner 'astar'"),
+            std::string::npos);
+  EXPECT_NE(load_error(replace(kSuite, "label: sac-long", "label: sacher")).find("used twice"), std::string::npos);
+  EXPECT_NE(load_error(replace(kSuite, "label: sac-long", "label: 'a/b'")).find("may use only"), std::string::npos);
+  EXPECT_NE(load_error(replace(kSuite, "time_limit: 0.5", "time_limit: .nan")).find("finite number"),
+            std::string::npos);
+  EXPECT_NE(load_error("name: t\nscenes: [env1]\nseeds: [1]\n").find("at least one learner or planner"),
+            std::string::npos);
+  EXPECT_NE(load_error("{").find("not valid YAML"), std::string::npos);
+  EXPECT_NE(load_error(replace(kSuite, "time_limit: 0.5", "time_limit: 1e10")).find("'planners[0].time_limit': at most"),
+            std::string::npos);
+  // Settings are checked against the agent or planner before any cell runs.
+  EXPECT_NE(load_error(replace(kSuite, "batch_size: 32", "batch_sise: 32")).find("'learners[0].set': unknown setting 'batch_sise'"),
+            std::string::npos);
+  EXPECT_NE(load_error(replace(kSuite, "batch_size: 32", "batch_size: 0")).find("'learners[0].set'"), std::string::npos);
+  EXPECT_NE(load_error(replace(kSuite, "batch_size: 32", "batch_size: 32, batch_size: 64")).find("'learners[0].set.batch_size': given twice"),
+            std::string::npos);
+  EXPECT_NE(load_error(kSuite + "name: again\n").find("'name': given twice"), std::string::npos);
+  EXPECT_NE(load_error(replace(kSuite, "time_limit: 0.5}", "time_limit: 0.5, set: {goal_bias: 7}}")).find("'planners[0].set'"),
+            std::string::npos);
+  EXPECT_NE(load_error(replace(kSuite, "time_limit: 0.5}", "time_limit: 0.5, set: {bogus: 1}}")).find("unknown setting 'bogus'"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace uavbench

@@ -1,0 +1,284 @@
+// Runs suites/smoke.yaml end to end through the `uavbench` program and checks
+// every output a user relies on: cells, report, tables, figures, resume.
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/cli_run.hpp"
+#include "uavbench/core/csv_table.hpp"
+#include "uavbench/core/io.hpp"
+#include "uavbench/eval/suite/suite_file.hpp"
+
+namespace uavbench {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::CliRun;
+using testing::run_cli;
+using testing::TempDir;
+
+// One run of the smoke suite shared by the tests below: it takes a while.
+class SmokeSuiteTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir();
+    out_ = dir_->file("smoke");
+    first_run_ = new CliRun(run_cli(std::string("suite ") + kSmokeSuite + " --out " + out_ + " --jobs 2"));
+  }
+  static void TearDownTestSuite() {
+    delete first_run_;
+    delete dir_;
+  }
+  static constexpr const char* kSmokeSuite = UAVBENCH_SOURCE_DIR "/suites/smoke.yaml";
+  static TempDir* dir_;
+  static std::string out_;
+  static CliRun* first_run_;
+};
+
+TempDir* SmokeSuiteTest::dir_ = nullptr;
+std::string SmokeSuiteTest::out_;
+CliRun* SmokeSuiteTest::first_run_ = nullptr;
+
+// One test, because the suite takes a while and ctest runs every test in a
+// process of its own: the checks are the functions below.
+void expect_every_cell_finished_with_its_outputs(const std::string& out_, const CliRun& first_run);
+void expect_report_with_every_table_and_figure(const std::string& out_);
+void expect_resume_recomputes_nothing(const std::string& out_);
+void expect_a_report_on_part_of_the_suite(const std::string& out_);
+
+TEST_F(SmokeSuiteTest, RunsEndToEndWithEveryOutputAndResumes) {
+  ASSERT_EQ(first_run_->exit_code, 0) << first_run_->err;
+  expect_every_cell_finished_with_its_outputs(out_, *first_run_);
+  expect_report_with_every_table_and_figure(out_);
+  expect_resume_recomputes_nothing(out_);
+  expect_a_report_on_part_of_the_suite(out_);
+}
+
+void expect_every_cell_finished_with_its_outputs(const std::string& out_, const CliRun& first_run) {
+  const char* kSmokeSuite = UAVBENCH_SOURCE_DIR "/suites/smoke.yaml";
+  const SuiteSpec spec = load_suite(kSmokeSuite);
+  for (const SuiteCell& cell : suite_cells(spec)) {
+    const fs::path dir = fs::path(out_) / cell.dir;
+    ASSERT_TRUE(fs::exists(dir / "cell.json")) << cell.dir;
+    const auto record = nlohmann::json::parse(read_file((dir / "cell.json").string()));
+    EXPECT_EQ(record["status"], "finished") << cell.dir;
+    EXPECT_TRUE(fs::exists(dir / "eval" / "summary.json")) << cell.dir;
+    EXPECT_TRUE(fs::exists(dir / "eval" / "tracking.csv")) << cell.dir;
+    if (cell.method->kind == SuiteMethod::Kind::kLearner) {
+      for (const char* file : {"curve.csv", "evals.csv", "policy.bin", "best.bin", "path.csv", "run.json"}) {
+        EXPECT_TRUE(fs::exists(dir / "train" / file)) << cell.dir << "/train/" << file;
+      }
+      EXPECT_EQ(CsvTable::read((dir / "train" / "curve.csv").string()).rows(),
+                static_cast<std::size_t>(cell.method->episodes));
+    } else {
+      EXPECT_TRUE(fs::exists(dir / "plan" / "path.csv")) << cell.dir;
+      EXPECT_TRUE(fs::exists(dir / "plan" / "run.json")) << cell.dir;
+    }
+  }
+  EXPECT_NE(first_run.err.find("20/20 cells"), std::string::npos) << "no progress line: " << first_run.err;
+}
+
+void expect_report_with_every_table_and_figure(const std::string& out_) {
+  const std::string report = read_file(out_ + "/report.md");
+  for (const char* section : {"## Planners and learners side by side", "## Learning", "## Figures",
+                              "## Tracking, cell by cell", "### env2b"}) {
+    EXPECT_NE(report.find(section), std::string::npos) << section;
+  }
+  const CsvTable comparison = CsvTable::read(out_ + "/tables/comparison.csv");
+  EXPECT_EQ(comparison.rows(), 5u * 4u);  // methods x scenes
+  EXPECT_EQ(CsvTable::read(out_ + "/tables/learning.csv").rows(), 3u * 4u);
+  EXPECT_EQ(CsvTable::read(out_ + "/tables/cells.csv").rows(), 20u);
+  EXPECT_EQ(CsvTable::read(out_ + "/tables/curves.csv").rows(), 3u * 4u * 6u);  // learners x scenes x episodes
+  // NLopt's env1 path is the straight diagonal: the hexarotor flies it within the bar.
+  EXPECT_NE(report.find("| env1 | nlopt-slsqp | 1 | yes | -28.768 |"), std::string::npos);
+  const std::string env1_nlopt = report.substr(report.find("| env1 | nlopt-slsqp | 1 |"));
+  EXPECT_EQ(env1_nlopt.substr(0, env1_nlopt.find('\n')).rfind("| tracked |"),
+            env1_nlopt.find('\n') - std::string("| tracked |").size());
+  for (const char* scene : {"env1", "env2", "env2a", "env2b"}) {
+    for (const char* kind : {"learning_", "paths_", "learner_paths_", "tracking_"}) {
+      for (const char* extension : {".png", ".svg"}) {
+        const fs::path figure = fs::path(out_) / "figures" / (kind + std::string(scene) + extension);
+        ASSERT_TRUE(fs::exists(figure)) << figure;
+        EXPECT_GT(fs::file_size(figure), 2000u) << figure;
+        EXPECT_NE(report.find("figures/" + std::string(kind) + scene + ".png"), std::string::npos);
+      }
+    }
+  }
+}
+
+void expect_resume_recomputes_nothing(const std::string& out_) {
+  const char* kSmokeSuite = UAVBENCH_SOURCE_DIR "/suites/smoke.yaml";
+  const auto before = fs::last_write_time(fs::path(out_) / "cells/sac/env1/seed-1/cell.json");
+  const CliRun resumed = run_cli(std::string("suite ") + kSmokeSuite + " --out " + out_ + " --resume --jobs 2");
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("0 run now, 20 kept from before"), std::string::npos) << resumed.out;
+  EXPECT_EQ(fs::last_write_time(fs::path(out_) / "cells/sac/env1/seed-1/cell.json"), before);
+
+  const CliRun again = run_cli(std::string("suite ") + kSmokeSuite + " --out " + out_);
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.err.find("--resume"), std::string::npos) << again.err;
+}
+
+TEST(SuiteRunTest, AFailedCellIsReportedAndTheOthersStillRun) {
+  // The warm start's file is read when the cell plans (a suite file's
+  // settings are checked up front, but not the files they name).
+  TempDir dir;
+  const std::string suite = dir.write("suite.yaml", R"(name: failing
+scenes: [env1]
+seeds: [1]
+planners:
+  - {planner: nlopt-slsqp, label: broken, time_limit: 1, set: {warm_start: no-such-path.csv}}
+  - {planner: nlopt-slsqp, time_limit: 1}
+)");
+  const CliRun r = run_cli("suite " + suite + " --out " + dir.file("out"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("failed cell: cells/broken/env1/seed-1"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(dir.file("out/cells/broken/env1/seed-1/failed.json")));
+  EXPECT_FALSE(fs::exists(dir.file("out/cells/broken/env1/seed-1/cell.json")));
+  EXPECT_TRUE(fs::exists(dir.file("out/cells/nlopt-slsqp/env1/seed-1/cell.json")));
+  ASSERT_TRUE(fs::exists(dir.file("out/report.md")));
+  // The report names the failed cell and why, instead of leaving it out silently.
+  const std::string report = read_file(dir.file("out/report.md"));
+  EXPECT_NE(report.find("## Failed cells"), std::string::npos) << report;
+  EXPECT_NE(report.find("| cells/broken/env1/seed-1 | plan exited 2: "), std::string::npos) << report;
+  EXPECT_NE(report.find("no-such-path.csv"), std::string::npos) << report;
+}
+
+TEST(SuiteRunTest, ResumeRefusesACellMadeWithOtherSettings) {
+  TempDir dir;
+  const std::string suite = dir.write("suite.yaml", R"(name: edited
+scenes: [env1]
+seeds: [1]
+planners:
+  - {planner: nlopt-slsqp, time_limit: 1}
+)");
+  ASSERT_EQ(run_cli("suite " + suite + " --out " + dir.file("out") + " --no-report").exit_code, 0);
+  const std::string cell = dir.file("out/cells/nlopt-slsqp/env1/seed-1/cell.json");
+  const std::string record_before = read_file(cell);
+  const std::string suite_before = read_file(dir.file("out/suite.yaml"));
+  // The same suite resumes; an edited one does not keep the stale cell.
+  EXPECT_EQ(run_cli("suite " + suite + " --out " + dir.file("out") + " --resume --no-report").exit_code, 0);
+  dir.write("suite.yaml", read_file(suite).replace(read_file(suite).find("time_limit: 1"), 13, "time_limit: 2"));
+  const CliRun edited = run_cli("suite " + suite + " --out " + dir.file("out") + " --resume --no-report");
+  EXPECT_EQ(edited.exit_code, 2);
+  EXPECT_NE(edited.err.find("cells/nlopt-slsqp/env1/seed-1: made with"), std::string::npos) << edited.err;
+  EXPECT_NE(edited.err.find("\"time_limit_s\":2.0"), std::string::npos) << edited.err;
+  EXPECT_EQ(read_file(cell), record_before);
+  EXPECT_EQ(read_file(dir.file("out/suite.yaml")), suite_before);  // nothing written before the check
+  // A cell.json edited by hand is not taken for a finished cell.
+  dir.write("suite.yaml", suite_before);
+  write_file_atomically(cell, "{\"kind\": \"planner\",");
+  const CliRun broken = run_cli("suite " + suite + " --out " + dir.file("out") + " --resume --no-report");
+  EXPECT_EQ(broken.exit_code, 2);
+  EXPECT_NE(broken.err.find("seed-1/cell.json: not valid JSON"), std::string::npos) << broken.err;
+}
+
+TEST(SuiteRunTest, ReportOfANonSuiteDirectoryIsAClearError) {
+  TempDir dir;
+  const CliRun r = run_cli("report " + dir.path().string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("not a suite directory"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace uavbench
+
+namespace uavbench {
+namespace {
+
+using testing::run_cli;
+using testing::TempDir;
+
+// SIGTERM to the suite alone (what a session's end or `kill` sends) must
+// reach the trainer through its worker, so that it checkpoints and stops.
+TEST(SuiteRunTest, SigtermToTheSuiteCheckpointsTheRunningTrainer) {
+  TempDir dir;
+  const std::string suite = dir.write("suite.yaml", R"(name: stopped
+scenes: [env1]
+seeds: [1]
+learners:
+  - {agent: sacher, episodes: 100000, set: {hidden_units: 16, checkpoint_every: 100000}}
+)");
+  const char* cli = std::getenv("UAVBENCH_CLI");
+  const std::string program = cli ? cli : UAVBENCH_BINARY_DIR "/uavbench";
+  // Its own process group, so that a suite that does not stop is killed whole.
+  const std::string command = "setsid " + program + " suite " + suite + " --out " + dir.file("out") +
+                              " --no-report --progress-every 0.2 > " +
+                              dir.file("log") + " 2>&1 & echo $!";
+  FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  int pid = 0;
+  ASSERT_EQ(fscanf(pipe, "%d", &pid), 1);
+  pclose(pipe);
+  const fs::path train = dir.file("out/cells/sacher/env1/seed-1/train");
+  for (int i = 0; i < 600 && !fs::exists(train / "curve.csv"); ++i) usleep(100000);  // training has begun
+  ASSERT_TRUE(fs::exists(train / "curve.csv"));
+  EXPECT_FALSE(fs::exists(train / "training_state.bin"));
+  // Between cell events the suite says how far the running trainer is.
+  for (int i = 0; i < 100 && read_file(dir.file("log")).find(" episode ") == std::string::npos; ++i) usleep(100000);
+  EXPECT_NE(read_file(dir.file("log")).find("running sacher/env1/seed-1 episode "), std::string::npos)
+      << read_file(dir.file("log"));
+  ASSERT_EQ(kill(pid, SIGTERM), 0);
+  for (int i = 0; i < 1200 && kill(pid, 0) == 0; ++i) usleep(100000);
+  if (kill(pid, 0) == 0) {
+    kill(-pid, SIGKILL);
+    FAIL() << "the suite did not stop";
+  }
+  EXPECT_TRUE(fs::exists(train / "training_state.bin"));
+  EXPECT_FALSE(fs::exists(dir.file("out/cells/sacher/env1/seed-1/cell.json")));
+  EXPECT_NE(read_file(dir.file("log")).find("interrupted cells/sacher/env1/seed-1"), std::string::npos)
+      << read_file(dir.file("log"));
+}
+
+TEST(SuiteRunTest, AnInterruptedTrainingCellContinuesFromItsCheckpoint) {
+  TempDir dir;
+  const std::string suite = dir.write("suite.yaml", R"(name: resumable
+scenes: [env1]
+seeds: [1]
+learners:
+  - {agent: sacher, episodes: 3, set: {checkpoint_every: 1}}
+)");
+  ASSERT_EQ(run_cli("suite " + suite + " --out " + dir.file("out") + " --no-report").exit_code, 0);
+  // What a killed suite leaves: a checkpointed training run, no cell.json.
+  const fs::path cell = dir.file("out/cells/sacher/env1/seed-1");
+  fs::remove(cell / "cell.json");
+  fs::remove_all(cell / "eval");
+  const std::string curve_before = read_file((cell / "train" / "curve.csv").string());
+  const CliRun resumed = run_cli("suite " + suite + " --out " + dir.file("out") + " --resume --no-report");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("resumed cells/sacher/env1/seed-1"), std::string::npos) << resumed.err;
+  const auto record = nlohmann::json::parse(read_file((cell / "cell.json").string()));
+  EXPECT_EQ(record["resumed_training"], true);
+  EXPECT_EQ(read_file((cell / "train" / "curve.csv").string()), curve_before);  // nothing trained twice
+  EXPECT_TRUE(fs::exists(cell / "eval" / "summary.json"));
+}
+
+// How results/learning/ is made from the paper suite: a subset, elsewhere.
+void expect_a_report_on_part_of_the_suite(const std::string& out_) {
+  const std::string part = out_ + "-part";
+  const CliRun r = run_cli("report " + out_ + " --out " + part + " --scenes env1,env2 --methods sac,sacher");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string report = read_file(part + "/report.md");
+  EXPECT_NE(report.find("### env2\n"), std::string::npos);
+  EXPECT_EQ(report.find("### env2b"), std::string::npos);
+  EXPECT_EQ(report.find("| ddpg |"), std::string::npos);
+  EXPECT_EQ(CsvTable::read(part + "/tables/learning.csv").rows(), 2u * 2u);
+  EXPECT_EQ(CsvTable::read(part + "/tables/curves.csv").rows(), 2u * 2u * 6u);
+  EXPECT_TRUE(fs::exists(part + "/figures/learning_env2.png"));
+  EXPECT_FALSE(fs::exists(part + "/figures/learning_env2b.png"));
+
+  const CliRun typo = run_cli("report " + out_ + " --out " + out_ + "-typo --methods sachr");
+  EXPECT_EQ(typo.exit_code, 2);
+  EXPECT_NE(typo.err.find("'sachr'"), std::string::npos) << typo.err;
+  EXPECT_FALSE(fs::exists(out_ + "-typo"));
+}
+
+}  // namespace
+}  // namespace uavbench

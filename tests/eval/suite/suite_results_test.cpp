@@ -1,0 +1,138 @@
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "support/temp_dir.hpp"
+#include "uavbench/core/error.hpp"
+#include "uavbench/core/io.hpp"
+#include "uavbench/eval/report/suite_report.hpp"
+
+namespace uavbench {
+namespace {
+
+// A learner trained with exploring_starts: its episodes from random starts
+// are marked in curve.csv and do not count as the scene's successes.
+TEST(SuiteResultsTest, TrainingSuccessesCountOnlyEpisodesFromTheScenesStart) {
+  const std::filesystem::path root =
+      std::filesystem::temp_directory_path() / ("uavbench_results_test_" + std::to_string(::getpid()));
+  const std::filesystem::path train = root / "cells" / "sacher" / "env2" / "seed-1" / "train";
+  std::filesystem::create_directories(train);
+  write_file_atomically((train.parent_path() / "cell.json").string(),
+                        R"({"method": "sacher", "kind": "learner", "name": "sacher", "scene": "env2", "seed": 1})");
+  write_file_atomically((train / "curve.csv").string(),
+                        "episode,steps,return,success,collided,random_start,wall_s\n"
+                        "1,200,-130,0,0,0,1\n2,40,-5,1,0,1,2\n3,150,-30,1,0,0,3\n4,30,-4,1,0,1,4\n");
+  const std::vector<CellResult> results = read_suite_results(root.string());
+  std::filesystem::remove_all(root);
+  ASSERT_EQ(results.size(), 1u);
+  EXPECT_EQ(results[0].training_successes, 1);
+  EXPECT_EQ(results[0].training_episodes, 4);
+  EXPECT_EQ(results[0].scene_start_episodes, 2);
+  EXPECT_EQ(results[0].training_clean_successes, 1);
+}
+
+// Each test builds a suite directory of one env2a cell in a TempDir.
+class SuiteResultsFilesTest : public ::testing::Test {
+ protected:
+  // Writes `content` to cells/METHOD/env2a/seed-1/RELATIVE, making the
+  // directories on the way; returns the file.
+  std::filesystem::path write(const std::string& method, const std::string& relative, const std::string& content) {
+    const std::filesystem::path file = dir_.path() / "cells" / method / "env2a" / "seed-1" / relative;
+    std::filesystem::create_directories(file.parent_path());
+    write_file_atomically(file.string(), content);
+    return file;
+  }
+  std::vector<CellResult> results() const { return read_suite_results(dir_.path().string()); }
+  testing::TempDir dir_;
+};
+
+// On env2a every landing flies through an obstacle's margin first: those
+// are successes as the paper counts them, but not clean ones.
+TEST_F(SuiteResultsFilesTest, LandingsAfterACollisionAreCountedApart) {
+  write("sac", "cell.json", R"({"method": "sac", "kind": "learner", "scene": "env2a", "seed": 1})");
+  write("sac", "train/curve.csv",
+        "episode,steps,return,success,collided,wall_s\n1,40,-50,1,1,1\n2,40,-30,1,0,2\n3,40,-60,1,1,3\n");
+  const std::vector<CellResult> cells = results();
+  ASSERT_EQ(cells.size(), 1u);
+  EXPECT_EQ(cells[0].training_successes, 3);
+  EXPECT_EQ(cells[0].training_clean_successes, 1);
+}
+
+// Of the last ten evaluations, 12 rows in all: the first two are left out,
+// and of the 7 landings among the ten, 3 hit an obstacle on the way.
+TEST_F(SuiteResultsFilesTest, TheLastTenEvaluationsCountCleanLandingsApart) {
+  write("sac", "cell.json", R"({"method": "sac", "kind": "learner", "scene": "env2a", "seed": 1})");
+  write("sac", "train/evals.csv",
+        "episode,return,success,steps,collided\n25,-9,1,40,0\n50,-9,1,40,0\n75,-50,0,40,1\n100,-30,1,40,0\n"
+        "125,-30,1,40,1\n150,-50,0,40,0\n175,-30,1,40,0\n200,-30,1,40,1\n225,-30,1,40,0\n250,-50,0,40,1\n"
+        "275,-30,1,40,1\n300,-30,1,40,0\n");
+  const std::vector<CellResult> cells = results();
+  ASSERT_EQ(cells.size(), 1u);
+  EXPECT_EQ(cells[0].evaluations, 12);
+  EXPECT_EQ(cells[0].first_landing_episode, 25);
+  EXPECT_EQ(cells[0].last10_evaluations_landed, 7);
+  EXPECT_EQ(cells[0].last10_evaluations_clean, 4);
+}
+
+// evals.csv from before its collided column, or rows of it resumed from a
+// training state that did not keep collisions: the clean count is unknown.
+TEST_F(SuiteResultsFilesTest, EvaluationsWithoutRecordedCollisionsHaveNoCleanCount) {
+  write("sac", "cell.json", R"({"method": "sac", "kind": "learner", "scene": "env2a", "seed": 1})");
+  write("sac", "train/evals.csv", "episode,return,success,steps\n25,-30,1,40\n");
+  write("ddpg", "cell.json", R"({"method": "ddpg", "kind": "learner", "scene": "env2a", "seed": 1})");
+  write("ddpg", "train/evals.csv", "episode,return,success,steps,collided\n25,-30,1,40,\n50,-30,1,40,0\n");
+  for (const CellResult& cell : results()) {
+    EXPECT_EQ(cell.last10_evaluations_landed, cell.method == "sac" ? 1 : 2) << cell.method;
+    EXPECT_TRUE(std::isnan(cell.last10_evaluations_clean)) << cell.method;
+  }
+}
+
+TEST_F(SuiteResultsFilesTest, ALearnerWithoutACurveHasNoSuccessCountRatherThanZero) {
+  write("sac", "cell.json", R"({"method": "sac", "kind": "learner", "scene": "env2a", "seed": 1})");
+  const std::vector<CellResult> cells = results();
+  ASSERT_EQ(cells.size(), 1u);
+  EXPECT_TRUE(std::isnan(cells[0].training_successes));
+}
+
+TEST_F(SuiteResultsFilesTest, AFieldOfTheWrongTypeNamesItsFile) {
+  write("nlopt-slsqp", "cell.json", R"({"method": "nlopt-slsqp", "kind": "planner", "scene": "env2a", "seed": 1})");
+  const auto summary = write("nlopt-slsqp", "eval/summary.json", R"({"success": 1, "return": -30.3})");
+  try {
+    results();
+    FAIL() << "a number where a boolean belongs was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(summary.string()), std::string::npos) << e.what();
+  }
+}
+
+// env2a flies at v1 = 8 m/s: the default 60° tilt cap holds steady turns up
+// to 9.81 tan(60°) / 8 = 2.1 rad/s, and this path turns at 3.0.
+TEST_F(SuiteResultsFilesTest, ATiltLimitedVerdictSaysHowHardThePathTurnsAndWhatTheCapHolds) {
+  write("nlopt-slsqp", "cell.json",
+        R"({"method": "nlopt-slsqp", "kind": "planner", "scene": "env2a", "seed": 1, "status": "finished"})");
+  write("nlopt-slsqp", "eval/summary.json",
+        R"({"success": false, "collided": false, "return": -60, "track_rms_pos": 1.2, "track_rms_yaw": 0.003,
+            "track_max_pos": 3, "track_max_yaw": 0.01, "track_saturated_fraction": 0,
+            "track_tilt_limited_fraction": 0.4, "vehicle": "default"})");
+  write("nlopt-slsqp", "plan/path.csv",
+        "t,x,y,z,psi,psi_dot,tau\n0,20,20,10,3.9,0,0.5\n0.1,19.4,19.4,10,3.9,-3.0,0.5\n0.2,18.8,18.9,10,3.6,1.0,0\n");
+  const std::vector<CellResult> cells = results();
+  ASSERT_EQ(cells.size(), 1u);
+  EXPECT_DOUBLE_EQ(cells[0].path_max_yaw_rate, 3.0);
+  ASSERT_TRUE(cells[0].path_x && cells[0].path_y);  // for the top views
+  EXPECT_EQ(cells[0].path_x->lo, 18.8);
+  EXPECT_EQ(cells[0].path_x->hi, 20.0);
+  EXPECT_EQ(cells[0].path_y->lo, 18.9);
+  EXPECT_EQ(cells[0].path_y->hi, 20.0);
+  const std::string report = read_file(write_suite_report(dir_.path().string()));
+  EXPECT_NE(report.find("tilt limit 40% of ticks (the path turns at up to 3.0 rad/s; at 8 m/s the 60° cap holds 2.1 rad/s)"),
+            std::string::npos)
+      << report;
+}
+
+}  // namespace
+}  // namespace uavbench
