@@ -1,11 +1,10 @@
-set terminal svg size 760,560 dynamic font 'Sans,10'
+set terminal svg size 900,600 dynamic font 'Sans,10'
 set output 'results/planners/figures/.paths_env2b.tmp.svg'
 set title 'Paths, env2b (top view; lowest seed of each method)'
 set size ratio -1
 set grid
 set xlabel 'x [m]'
 set ylabel 'y [m]'
-set key outside right top
 set xrange [-5:25]
 set yrange [-5:25]
 set object 1 circle at 4,4 size 1 fc rgb '#e06060' fs solid 0.6 noborder
@@ -43,6 +42,7 @@ set object 32 circle at 16,16 size 1.09545 fs empty border lc rgb '#e06060' dt 2
 set object 33 rectangle from -0.2,-0.2 to 0.2,0.2 fc rgb '#40a040' fs solid 0.8 noborder
 set label 1 'start' at 20,20 offset 1,0.5
 set label 2 'landing' at 0,0 offset 1,-0.8
+set key outside right top font ',9'
 set datafile separator ','
 plot 'results/planners/cells/ompl-rrt/env2b/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'ompl-rrt', 'results/planners/cells/ompl-sst/env2b/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'ompl-sst', 'results/planners/cells/ompl-kpiece1/env2b/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'ompl-kpiece1', 'results/planners/cells/ompl-est/env2b/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#9467bd' title 'ompl-est', 'results/planners/cells/ompl-pdst/env2b/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#ff7f0e' title 'ompl-pdst', 'results/planners/cells/dubins-rrtstar/env2b/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#17becf' title 'dubins-rrtstar', 'results/planners/cells/dubins-bitstar/env2b/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#8c564b' title 'dubins-bitstar', 'results/planners/cells/dubins-abitstar/env2b/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#e377c2' title 'dubins-abitstar', 'results/planners/cells/nlopt-slsqp/env2b/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#7f7f7f' title 'nlopt-slsqp', 'results/planners/cells/nlopt-mma/env2b/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#bcbd22' title 'nlopt-mma', 'results/planners/cells/nlopt-cobyla/env2b/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#000000' title 'nlopt-cobyla'
 

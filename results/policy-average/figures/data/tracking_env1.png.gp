@@ -3,18 +3,21 @@ set output 'results/policy-average/figures/.tracking_env1.tmp.png'
 set datafile separator ','
 set grid
 set key outside right top
-set multiplot layout 2,1 title 'Tracking errors of the hexarotor, env1 (position errors under 1e-7 m drawn at 1e-7)'
+set lmargin at screen 0.1
+set rmargin at screen 0.78
+set multiplot layout 2,1 title 'Tracking errors of the hexarotor, env1 (lowest seed of each method; position errors under 1e-7 m drawn at 1e-7)'
 set ylabel 'position error [m]'
 unset xlabel
 set logscale y
 set format y '10^{%L}'
 set yrange [1e-7:0.01]
-plot 'results/policy-average/cells/sacher-avg/env1/seed-1/eval/tracking.csv' using (column('t')):((column('pos_error')) > 1e-7 ? (column('pos_error')) : 1e-7) with lines lw 1.5 lc rgb '#1f77b4' title 'sacher-avg', 'results/policy-average/cells/sacher/env1/seed-1/eval/tracking.csv' using (column('t')):((column('pos_error')) > 1e-7 ? (column('pos_error')) : 1e-7) with lines lw 1.5 lc rgb '#d62728' title 'sacher'
+plot 'results/policy-average/cells/sacher-avg/env1/seed-1/eval/tracking.csv' using (column('t')):((abs(column('pos_error'))) > 1e-7 ? (abs(column('pos_error'))) : 1e-7) with lines lw 1.5 lc rgb '#1f77b4' title 'sacher-avg', 'results/policy-average/cells/sacher/env1/seed-1/eval/tracking.csv' using (column('t')):((abs(column('pos_error'))) > 1e-7 ? (abs(column('pos_error'))) : 1e-7) with lines lw 1.5 lc rgb '#2ca02c' title 'sacher'
 unset logscale y
+set yrange [0:*]
 set format y '%g'
-set ylabel 'yaw error [rad]'
+set ylabel '|yaw error| [rad]'
 set xlabel 'time [s]'
-plot 'results/policy-average/cells/sacher-avg/env1/seed-1/eval/tracking.csv' using (column('t')):(column('yaw_error')) with lines lw 1.5 lc rgb '#1f77b4' title 'sacher-avg', 'results/policy-average/cells/sacher/env1/seed-1/eval/tracking.csv' using (column('t')):(column('yaw_error')) with lines lw 1.5 lc rgb '#d62728' title 'sacher'
+plot 'results/policy-average/cells/sacher-avg/env1/seed-1/eval/tracking.csv' using (column('t')):(abs(column('yaw_error'))) with lines lw 1.5 lc rgb '#1f77b4' notitle, 'results/policy-average/cells/sacher/env1/seed-1/eval/tracking.csv' using (column('t')):(abs(column('yaw_error'))) with lines lw 1.5 lc rgb '#2ca02c' notitle
 unset multiplot
 
 unset output
