@@ -18,6 +18,7 @@
 #include "uavbench/env/replay.hpp"
 #include "uavbench/env/scene_file.hpp"
 #include "uavbench/env/uav_environment.hpp"
+#include "uavbench/eval/report/path_tracking_figure.hpp"
 #include "uavbench/eval/tracking/path_reference.hpp"
 #include "uavbench/eval/tracking/path_tracker.hpp"
 #include "uavbench/eval/tracking/tracking_csv.hpp"
@@ -40,6 +41,7 @@ struct EvalOptions {
   std::string vehicle;     // vehicle YAML; empty: HEXAROTOR.md defaults
   std::string mode;        // overrides the vehicle file's controller mode
   bool start_from_hover = false;
+  bool figure = false;     // also draw OUT/tracking_fig7.{png,svg}
   int episodes = 10;       // sampled starts/goals of a randomised scene (--policy)
   std::uint64_t seed = 0;  // first sampled episode's seed
 };
@@ -164,6 +166,10 @@ int run_eval(const EvalOptions& options) {
   const std::filesystem::path out(options.out);
   eval::write_tracking_csv(tracking.series, (out / "tracking.csv").string());
   write_file_atomically((out / "summary.json").string(), summary.dump(2) + "\n");
+  if (options.figure) {
+    report::write_path_tracking_figure(out / "tracking.csv", out, "tracking_fig7",
+                                       "Tracking of " + std::filesystem::absolute(out).filename().string());
+  }
   std::cout << summary.dump() << '\n';
   return 0;
 }
@@ -188,6 +194,8 @@ void add_eval_command(CLI::App& app, Action& action) {
   command->add_option("--mode", options->mode, "Controller mode, overriding the vehicle file: cascade or fully_actuated");
   command->add_flag("--start-from-hover", options->start_from_hover,
                     "Start level and at rest at the path's first point instead of on the reference");
+  command->add_flag("--figure", options->figure,
+                    "Also draw the paper's Fig. 7 for this path: OUT/tracking_fig7.png and .svg (gnuplot; scripts in OUT/data/)");
   command->add_option("--episodes", options->episodes,
                       "With --policy on a randomised scene: sampled starts/goals to score (the first is tracked)")
       ->capture_default_str();

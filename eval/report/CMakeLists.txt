@@ -1,7 +1,9 @@
 # Reports: tables, statistics and gnuplot figures made from a suite's cells.
 add_library(uavbench_report
   suite_report.cpp
-  report_figures.cpp)
+  report_figures.cpp
+  gnuplot.cpp
+  path_tracking_figure.cpp)
 target_include_directories(uavbench_report PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(uavbench_report
   PUBLIC uavbench_suite

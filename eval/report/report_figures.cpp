@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 
+#include "uavbench/eval/report/gnuplot.hpp"
 #include "uavbench/eval/report/report_statistics.hpp"
 #include "uavbench/core/csv_table.hpp"
 #include "uavbench/core/error.hpp"
@@ -25,34 +26,6 @@ const char* const kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff
                                 "#000000", "#aec7e8", "#98df8a", "#ff9896"};
 
 std::string colour(int i) { return kColours[static_cast<std::size_t>(i) % (sizeof(kColours) / sizeof(kColours[0]))]; }
-
-std::string quoted(const std::string& text) {
-  std::string out = "'";
-  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
-
-// Runs one gnuplot script once per terminal; `body` plots into "set output".
-void render(const fs::path& figures, const std::string& name, const std::string& size, const std::string& body) {
-  for (const auto& [extension, terminal] :
-       {std::pair<std::string, std::string>{"png", "pngcairo size " + size + " font 'Sans,10'"},
-        {"svg", "svg size " + size + " dynamic font 'Sans,10'"}}) {
-    const fs::path target = figures / (name + "." + extension);
-    const fs::path temporary = figures / ("." + name + ".tmp." + extension);
-    const fs::path script = figures / "data" / (name + "." + extension + ".gp");
-    write_file_atomically(script.string(), "set terminal " + terminal + "\nset output " + quoted(temporary.string()) +
-                                               "\n" + body + "\nunset output\n");
-    const fs::path log = figures / "data" / (name + ".log");
-    const std::string command = "gnuplot " + quoted(script.string()) + " > " + quoted(log.string()) + " 2>&1";
-    if (std::system(command.c_str()) != 0) {
-      std::error_code ec;
-      fs::remove(temporary, ec);
-      throw InputError("gnuplot failed on " + script.string() + " (see " + log.string() +
-                       "; gnuplot-nox is installed by scripts/install-deps.sh)");
-    }
-    fs::rename(temporary, target);
-  }
-}
 
 using CellsByScene = std::map<std::string, std::vector<const CellResult*>>;
 

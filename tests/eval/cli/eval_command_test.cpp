@@ -11,6 +11,8 @@
 
 #include "support/cli_run.hpp"
 #include "uavbench/core/io.hpp"
+#include "uavbench/core/error.hpp"
+#include "uavbench/eval/report/path_tracking_figure.hpp"
 #include "uavbench/eval/tracking/tracking_csv.hpp"
 
 namespace uavbench::eval {
@@ -77,19 +79,30 @@ TEST(EvalCommandTest, PolicyIsFlownLikeItsTrainingRunsFinalPath) {
   EXPECT_EQ(a["source"], dir.file("run") + "/policy.bin");
 }
 
-TEST(EvalCommandTest, TrackingFigureScriptWritesPngAndSvg) {
+TEST(EvalCommandTest, FigureFlagDrawsFig7AsPngAndSvg) {
   if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
   TempDir dir;
   ASSERT_EQ(run_cli("rollout --scene env1 --out " + dir.file("traj.csv")).exit_code, 0);
-  ASSERT_EQ(run_cli("eval --path " + dir.file("traj.csv") + " --scene env1 --out " + dir.file("eval")).exit_code, 0);
-  const std::string script = UAVBENCH_SOURCE_DIR "/eval/tracking_figure.sh";
-  const int status = std::system((script + " " + dir.file("eval") + " " + dir.file("fig7") + " > /dev/null").c_str());
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
-  EXPECT_EQ(read_file(dir.file("fig7.png")).substr(1, 3), "PNG");
-  EXPECT_NE(read_file(dir.file("fig7.svg")).find("<svg"), std::string::npos);
-  for (const auto& entry : std::filesystem::directory_iterator(dir.file(""))) {
-    EXPECT_NE(entry.path().extension(), ".tmp") << "temporary file left: " << entry.path();
+  const CliRun r = run_cli("eval --path " + dir.file("traj.csv") + " --scene env1 --figure --out " + dir.file("eval"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_file(dir.file("eval/tracking_fig7.png")).substr(1, 3), "PNG");
+  const std::string svg = read_file(dir.file("eval/tracking_fig7.svg"));
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  // The eight panels: four signals with reference and hexarotor, four errors.
+  const std::string script = read_file(dir.file("eval/data/tracking_fig7.svg.gp"));
+  std::size_t plots = 0;
+  for (std::size_t at = script.find("\nplot "); at != std::string::npos; at = script.find("\nplot ", at + 1)) ++plots;
+  EXPECT_EQ(plots, 8u);
+  for (const auto& entry : std::filesystem::directory_iterator(dir.file("eval"))) {
+    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << "temporary file left: " << entry.path();
   }
+}
+
+TEST(EvalCommandTest, FigureOfATableThatIsNotTrackingRefusesWithOneLine) {
+  TempDir dir;
+  std::ofstream(dir.file("tracking.csv")) << "t,x\n0,1\n";
+  EXPECT_THROW(report::write_path_tracking_figure(dir.file("tracking.csv"), dir.file("f"), "fig", "t"), InputError);
+  EXPECT_FALSE(std::filesystem::exists(dir.file("f/fig.png")));
 }
 
 TEST(EvalCommandTest, BadInputIsOneLineError) {
