@@ -3,6 +3,8 @@ add_library(uavbench_report
   suite_report.cpp
   report_figures.cpp
   gnuplot.cpp
+  tables.cpp
+  planner_table.cpp
   path_tracking_figure.cpp)
 target_include_directories(uavbench_report PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(uavbench_report

@@ -13,6 +13,8 @@
 #include "uavbench/eval/report/paper_reference.hpp"
 #include "uavbench/eval/report/report_figures.hpp"
 #include "uavbench/eval/report/report_statistics.hpp"
+#include "uavbench/eval/report/tables.hpp"
+#include "uavbench/eval/report/planner_table.hpp"
 #include "uavbench/core/csv_table.hpp"
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
@@ -26,6 +28,9 @@ namespace fs = std::filesystem;
 using report::fixed;
 using report::plus_minus;
 using report::summarise;
+using report::csv_number;
+using report::fraction;
+using report::markdown_table;
 
 namespace {
 
@@ -57,35 +62,6 @@ std::vector<double> collect(const Cells& cells, const std::function<double(const
 
 int count(const Cells& cells, const std::function<bool(const CellResult&)>& predicate) {
   return static_cast<int>(std::count_if(cells.begin(), cells.end(), [&](const CellResult* c) { return predicate(*c); }));
-}
-
-std::string fraction(int k, std::size_t n) { return std::to_string(k) + "/" + std::to_string(n); }
-
-std::string csv_number(double v) {
-  if (std::isnan(v)) return "";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  return format_double(v);
-}
-
-// One Markdown table; `rows` are already formatted cells.
-std::string markdown_table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows) {
-  std::ostringstream out;
-  out << "|";
-  for (const std::string& h : header) out << " " << h << " |";
-  out << "\n|";
-  for (std::size_t i = 0; i < header.size(); ++i) out << (i == 0 ? " --- |" : " ---: |");
-  out << "\n";
-  for (const auto& row : rows) {
-    out << "|";
-    for (const std::string& cell : row) {
-      out << " ";
-      // A '|' inside a cell (a log line, a label) would end it early.
-      for (char c : cell) out << (c == '|' ? "\\|" : std::string(1, c));
-      out << " |";
-    }
-    out << "\n";
-  }
-  return out.str();
 }
 
 // Empty for a single seed: a spread of zero would claim a precision that one
@@ -272,11 +248,24 @@ constexpr double kTrackedRmsYaw = 0.05;       // rad
 // v1 and yaw rate psi_dot needs tan(tilt) = v1 psi_dot / g (docs/hexarotor.md),
 // so the default 60° cap holds turns up to g tan(60°) / v1. Only for the
 // default vehicle, whose cap and g the report knows.
-std::string tilt_limit_cause(const CellResult& r, double speed) {
-  if (r.vehicle != "default" || std::isnan(r.path_max_yaw_rate) || !(speed > 0.0)) return "";
+double held_turn_rate(const CellResult& r, double speed) {
+  if (r.vehicle != "default" || !(speed > 0.0)) return CellResult::kMissing;
   const eval::VehicleConfig vehicle;
-  const double cap_deg = vehicle.tracker.gains.max_tilt * 180.0 / 3.14159265358979323846;
-  const double held = vehicle.hexarotor.gravity * std::tan(vehicle.tracker.gains.max_tilt) / speed;
+  return vehicle.hexarotor.gravity * std::tan(vehicle.tracker.gains.max_tilt) / speed;
+}
+
+// The share of the path's states that turn faster than the tilt cap holds.
+double share_past_tilt_cap(const CellResult& r, double speed) {
+  const double held = held_turn_rate(r, speed);
+  if (std::isnan(held) || r.path_yaw_rates.empty()) return CellResult::kMissing;
+  const auto past = std::count_if(r.path_yaw_rates.begin(), r.path_yaw_rates.end(), [&](double rate) { return rate > held; });
+  return static_cast<double>(past) / static_cast<double>(r.path_yaw_rates.size());
+}
+
+std::string tilt_limit_cause(const CellResult& r, double speed) {
+  const double held = held_turn_rate(r, speed);
+  if (std::isnan(held) || std::isnan(r.path_max_yaw_rate)) return "";
+  const double cap_deg = eval::VehicleConfig{}.tracker.gains.max_tilt * 180.0 / 3.14159265358979323846;
   return " (the path turns at up to " + fixed(r.path_max_yaw_rate, 1) + " rad/s; at " + fixed(speed, 0) +
          " m/s the " + fixed(cap_deg, 0) + "° cap holds " + fixed(held, 1) + " rad/s)";
 }
@@ -313,7 +302,8 @@ std::string tracking_verdict(const CellResult& r, double speed) {
 std::string tracking_section(const Grouping& g, std::string* csv) {
   std::ostringstream md;
   *csv = "scene,method,seed,success,return,track_rms_pos,track_max_pos,track_rms_yaw,track_max_yaw,"
-         "saturated_fraction,tilt_limited_fraction,track_collided,reference_collided,lost,verdict\n";
+         "saturated_fraction,tilt_limited_fraction,track_collided,reference_collided,lost,path_max_yaw_rate,"
+         "share_past_tilt_cap,verdict\n";
   std::vector<std::vector<std::string>> rows;
   std::map<std::string, double> speeds;  // scene_ref -> v1
   auto speed_of = [&](const CellResult& r) {
@@ -332,17 +322,19 @@ std::string tracking_section(const Grouping& g, std::string* csv) {
       if (it == g.cells.end()) continue;
       for (const CellResult* r : it->second) {
         const std::string verdict = tracking_verdict(*r, speed_of(*r));
+        const double past_cap = share_past_tilt_cap(*r, speed_of(*r));
         rows.push_back({scene, method, std::to_string(r->seed), r->success ? "yes" : "no", fixed(r->total_return, 3),
                         fixed(r->track_rms_pos * 100, 2), fixed(r->track_max_pos * 100, 2), fixed(r->track_rms_yaw, 4),
                         fixed(r->track_max_yaw, 4), fixed(100 * r->tilt_limited_fraction, 1),
                         fixed(100 * r->saturated_fraction, 1), r->track_collided ? "yes" : "no",
-                        verdict});
+                        fixed(r->path_max_yaw_rate, 2), fixed(100 * past_cap, 0), verdict});
         *csv += scene + "," + method + "," + std::to_string(r->seed) + "," + (r->success ? "1" : "0") + "," +
                 csv_number(r->total_return) + "," + csv_number(r->track_rms_pos) + "," + csv_number(r->track_max_pos) +
                 "," + csv_number(r->track_rms_yaw) + "," + csv_number(r->track_max_yaw) + "," +
                 csv_number(r->saturated_fraction) + "," + csv_number(r->tilt_limited_fraction) + "," +
                 (r->track_collided ? "1" : "0") + "," + (r->track_reference_collided ? "1" : "0") + "," +
-                (r->track_lost ? "1" : "0") + "," + verdict + "\n";
+                (r->track_lost ? "1" : "0") + "," + csv_number(r->path_max_yaw_rate) + "," + csv_number(past_cap) + "," +
+                verdict + "\n";
       }
     }
   }
@@ -350,10 +342,13 @@ std::string tracking_section(const Grouping& g, std::string* csv) {
         "The tilted hexarotor under backstepping control flying each cell's path. \"tracked\" means no collision, "
         "RMS errors within 5 cm and 0.05 rad (the bar for the paper's \"negligible\" errors of Fig. 7) and neither "
         "the tilt limit nor the rotor limits active on more than 1% of the control ticks; otherwise the verdict says "
-        "what went wrong. A path that itself runs through an obstacle is not the vehicle's fault.\n\n"
+        "what went wrong. A path that itself runs through an obstacle is not the vehicle's fault. \"max turn\" is the "
+        "path's largest yaw rate; a steady turn at speed v1 needs tan(tilt) = v1 psi_dot / g, so the default 60° cap "
+        "holds g tan(60°) / v1, and \"past cap\" is the share of the path's states that turn faster than that "
+        "(default vehicle only).\n\n"
      << markdown_table({"scene", "method", "seed", "success", "return", "RMS pos [cm]", "max pos [cm]",
                         "RMS yaw [rad]", "max yaw [rad]", "tilt-limited [%]", "rotor-saturated [%]",
-                        "tracked collision", "verdict"},
+                        "tracked collision", "max turn [rad/s]", "past cap [%]", "verdict"},
                        rows)
      << "\n";
   return md.str();
@@ -472,12 +467,15 @@ std::string write_suite_report(const ReportRequest& request) {
   md << comparison_section(g, &comparison_csv);
   md << learning_section(g, &learning_csv);
   md << report::figures_section(root, out, results);
+  std::string planners_csv;
+  md << report::planner_section(results, &planners_csv);
   md << tracking_section(g, &tracking_csv);
 
   write_file_atomically((out / "tables" / "comparison.csv").string(), comparison_csv);
   write_file_atomically((out / "tables" / "learning.csv").string(), learning_csv);
   write_file_atomically((out / "tables" / "curves.csv").string(), curves_csv(root, g));
   write_file_atomically((out / "tables" / "cells.csv").string(), tracking_csv);
+  if (!planners_csv.empty()) write_file_atomically((out / "tables" / "planners.csv").string(), planners_csv);
   const std::string report_file = (out / "report.md").string();
   write_file_atomically(report_file, md.str());
   return report_file;

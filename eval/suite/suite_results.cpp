@@ -143,7 +143,10 @@ CellResult read_cell(const fs::path& root, const fs::path& file, fs::path* readi
     const CsvTable table = CsvTable::read(path.string());
     if (table.has_column("psi_dot") && table.rows() > 0) {
       r.path_max_yaw_rate = 0.0;
-      for (double rate : table.numbers("psi_dot")) r.path_max_yaw_rate = std::max(r.path_max_yaw_rate, std::abs(rate));
+      for (double rate : table.numbers("psi_dot")) {
+        r.path_yaw_rates.push_back(std::abs(rate));
+        r.path_max_yaw_rate = std::max(r.path_max_yaw_rate, std::abs(rate));
+      }
     }
     auto extent = [&](const char* column) -> std::optional<Range> {
       if (!table.has_column(column) || table.rows() == 0) return std::nullopt;
@@ -159,6 +162,10 @@ CellResult read_cell(const fs::path& root, const fs::path& file, fs::path* readi
     *reading = cell_dir / "plan" / "run.json";
     const nlohmann::json run = read_json(*reading);
     r.planning_time_s = json_number(run, "planning_time_s");
+    r.time_to_first_solution_s = json_number(run, "time_to_first_solution_s");
+    if (run.contains("statistics") && run["statistics"].is_object()) {
+      r.dubins_max_deviation_m = json_number(run["statistics"], "tracking_max_deviation_m");
+    }
     if (run.contains("status") && run["status"].is_string()) r.plan_status = run["status"];
   }
   return r;

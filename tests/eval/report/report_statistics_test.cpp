@@ -26,5 +26,12 @@ TEST(ReportStatisticsTest, AMeanOverFewerSeedsThanCellsSaysHowMany) {
   EXPECT_EQ(plus_minus_of(summarise({std::nan(""), std::nan("")}), 2, 1), "–");
 }
 
+TEST(ReportStatisticsTest, MedianSkipsUnmeasuredValuesAndAveragesTheMiddlePair) {
+  EXPECT_DOUBLE_EQ(median({5.0, std::nan(""), 1.0, 3.0}), 3.0);
+  EXPECT_DOUBLE_EQ(median({4.0, 1.0, 3.0, 2.0}), 2.5);
+  EXPECT_TRUE(std::isnan(median({std::nan("")})));
+  EXPECT_TRUE(std::isnan(median({})));
+}
+
 }  // namespace
 }  // namespace uavbench::report

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -33,6 +34,15 @@ inline Summary summarise(const std::vector<double>& values) {
     s.std = std::sqrt(squares / (s.n - 1));
   }
   return s;
+}
+
+// Median of the measured (non-NaN) values; NaN when there are none.
+inline double median(std::vector<double> values) {
+  std::erase_if(values, [](double v) { return std::isnan(v); });
+  if (values.empty()) return std::nan("");
+  std::sort(values.begin(), values.end());
+  const std::size_t mid = values.size() / 2;
+  return values.size() % 2 ? values[mid] : 0.5 * (values[mid - 1] + values[mid]);
 }
 
 inline std::string fixed(double value, int decimals) {

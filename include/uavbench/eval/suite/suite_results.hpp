@@ -44,6 +44,7 @@ struct CellResult {
   bool track_lost = false;                // error grew past the tracker's limit; tracking stopped
   std::string vehicle;                    // "default" or the vehicle file the tracking used
   double path_max_yaw_rate = kMissing;    // largest |psi_dot| along the final path [rad/s]
+  std::vector<double> path_yaw_rates;     // |psi_dot| of every state of the final path [rad/s]
   std::optional<Range> path_x, path_y;    // the final path's extent, which the top views take in [m]
 
   // Learners (train/curve.csv, train/evals.csv).
@@ -64,6 +65,8 @@ struct CellResult {
 
   // Planners (plan/run.json).
   double planning_time_s = kMissing;
+  double time_to_first_solution_s = kMissing;  // first landing path; = planning time for planners that stop there
+  double dubins_max_deviation_m = kMissing;    // Dubins planners: flown path's largest xy distance from the geometric one
   std::string plan_status;
 
   double compute_time_s() const { return kind == "learner" ? training_wall_s : planning_time_s; }
