@@ -28,6 +28,8 @@ add_library(uavbench_rl
   checkpoint.cpp
   policy_rollout.cpp
   exploring_start.cpp
+  demonstration.cpp
+  reverse_curriculum.cpp
   trainer.cpp)
 target_include_directories(uavbench_rl PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(uavbench_rl PUBLIC uavbench_env Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json)

@@ -1,0 +1,56 @@
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <random>
+
+#include "uavbench/rl/binary_io.hpp"
+
+namespace uavbench::rl {
+
+// Starts along a demonstration, from its end backwards (Salimans & Chen
+// 2018, "Learning Montezuma's Revenge from a single demonstration"): a
+// fraction of the episodes start from state k of the demonstration instead
+// of the scene's start. k begins `step` states before the demonstration's
+// last state and moves `step` states back towards its first whenever the
+// episodes flown from the current k have landed clean at least `threshold`
+// of the time over the last `window` of them. Once k reaches 0 it stays
+// there: the start of the demonstration is the scene's start, so the
+// curriculum has handed the learner the whole task.
+class ReverseCurriculum {
+ public:
+  struct Settings {
+    double fraction = 0.0;   // share of the episodes that start on the demonstration
+    double threshold = 0.5;  // clean-landing rate from the current start that moves it back
+    int window = 20;         // episodes from the current start that the rate is taken over
+    int step = 10;           // states moved back each time
+  };
+
+  // `states`: states in the demonstration (T + 1).
+  ReverseCurriculum(const Settings& settings, int states);
+
+  // Whether episode `episode` starts on the demonstration, and from which
+  // state; drawn from a generator seeded by (seed, episode), so a resumed run
+  // draws the same as an uninterrupted one.
+  std::optional<int> start_for_episode(std::uint64_t seed, int episode) const;
+
+  // An episode flown from start `index` ended (landed clean or not).
+  // Episodes from a start the curriculum has since left are not counted.
+  void record(int index, bool clean_landing);
+
+  int current_start() const { return current_; }
+  bool finished() const { return current_ == 0; }
+  const Settings& settings() const { return settings_; }
+
+  void save(BinaryWriter& out) const;
+  void load(BinaryReader& in);
+
+ private:
+  Settings settings_;
+  int states_;
+  int current_;
+  std::deque<bool> recent_;  // outcomes from the current start, newest last
+};
+
+}  // namespace uavbench::rl

@@ -1,0 +1,99 @@
+#include "uavbench/rl/reverse_curriculum.hpp"
+
+#include <gtest/gtest.h>
+
+#include "uavbench/core/error.hpp"
+
+namespace uavbench::rl {
+namespace {
+
+ReverseCurriculum::Settings settings(double fraction, double threshold, int window, int step) {
+  ReverseCurriculum::Settings s;
+  s.fraction = fraction;
+  s.threshold = threshold;
+  s.window = window;
+  s.step = step;
+  return s;
+}
+
+TEST(ReverseCurriculumTest, StartsOneStepBeforeTheDemonstrationsEnd) {
+  EXPECT_EQ(ReverseCurriculum(settings(1, 0.5, 4, 10), 101).current_start(), 90);
+  EXPECT_EQ(ReverseCurriculum(settings(1, 0.5, 4, 10), 5).current_start(), 0);  // shorter than one step
+}
+
+TEST(ReverseCurriculumTest, MovesBackOnlyOnceTheWindowReachesTheThreshold) {
+  ReverseCurriculum c(settings(1, 0.75, 4, 10), 101);
+  // 2 of 4 clean: below 0.75, and a full window that stays below never moves.
+  for (bool clean : {true, false, true, false, true, false}) c.record(90, clean);
+  EXPECT_EQ(c.current_start(), 90);
+  // The last four are now false, true, true, true: 3 of 4 = 0.75.
+  c.record(90, true);
+  c.record(90, true);
+  EXPECT_EQ(c.current_start(), 80);
+  // A new start begins with an empty window: three clean landings are not four.
+  for (int i = 0; i < 3; ++i) c.record(80, true);
+  EXPECT_EQ(c.current_start(), 80);
+  c.record(80, true);
+  EXPECT_EQ(c.current_start(), 70);
+}
+
+TEST(ReverseCurriculumTest, EpisodesFromAStartItLeftDoNotCount) {
+  ReverseCurriculum c(settings(1, 0.5, 2, 10), 101);
+  c.record(90, true);
+  c.record(90, true);
+  ASSERT_EQ(c.current_start(), 80);
+  c.record(90, true);  // an episode that began before the move
+  c.record(90, true);
+  EXPECT_EQ(c.current_start(), 80);
+}
+
+TEST(ReverseCurriculumTest, StopsAtTheScenesStart) {
+  ReverseCurriculum c(settings(1, 0.5, 1, 40), 101);
+  c.record(60, true);
+  c.record(20, true);
+  EXPECT_EQ(c.current_start(), 0);
+  EXPECT_TRUE(c.finished());
+  c.record(0, true);
+  EXPECT_EQ(c.current_start(), 0);
+}
+
+TEST(ReverseCurriculumTest, TheFractionOfEpisodesOnTheDemonstrationIsReproducible) {
+  const ReverseCurriculum never(settings(0, 0.5, 4, 10), 101);
+  const ReverseCurriculum always(settings(1, 0.5, 4, 10), 101);
+  const ReverseCurriculum half(settings(0.5, 0.5, 4, 10), 101);
+  int on_demo = 0;
+  for (int episode = 0; episode < 1000; ++episode) {
+    EXPECT_FALSE(never.start_for_episode(7, episode).has_value());
+    EXPECT_EQ(always.start_for_episode(7, episode), 90);
+    EXPECT_EQ(half.start_for_episode(7, episode), half.start_for_episode(7, episode));
+    on_demo += half.start_for_episode(7, episode).has_value() ? 1 : 0;
+  }
+  EXPECT_NEAR(on_demo, 500, 60);  // binomial(1000, 0.5): 4 standard deviations
+}
+
+TEST(ReverseCurriculumTest, SaveAndLoadKeepTheStartAndTheWindow) {
+  ReverseCurriculum a(settings(1, 0.75, 4, 10), 101);
+  // Four clean landings move the start to 80; two more leave [clean, not] in its window.
+  for (bool clean : {true, true, true, true, true, false}) a.record(a.current_start(), clean);
+  ASSERT_EQ(a.current_start(), 80);
+  BinaryWriter out;
+  a.save(out);
+  ReverseCurriculum b(settings(1, 0.75, 4, 10), 101);
+  BinaryReader in(out.bytes(), "state");
+  b.load(in);
+  EXPECT_EQ(b.current_start(), a.current_start());
+  // Both need the same further outcomes to move: the windows are the same.
+  for (bool clean : {true, true}) {
+    a.record(a.current_start(), clean);
+    b.record(b.current_start(), clean);
+  }
+  EXPECT_EQ(a.current_start(), 70);
+  EXPECT_EQ(b.current_start(), 70);
+}
+
+TEST(ReverseCurriculumTest, ADemonstrationWithoutStatesIsRefused) {
+  EXPECT_THROW(ReverseCurriculum(settings(1, 0.5, 4, 10), 0), InputError);
+}
+
+}  // namespace
+}  // namespace uavbench::rl
