@@ -29,6 +29,7 @@ add_library(uavbench_rl
   policy_rollout.cpp
   exploring_start.cpp
   demonstration.cpp
+  demonstration_buffer.cpp
   reverse_curriculum.cpp
   trainer.cpp)
 target_include_directories(uavbench_rl PUBLIC ${PROJECT_SOURCE_DIR}/include)

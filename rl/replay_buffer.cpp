@@ -35,9 +35,11 @@ void ReplayBuffer::add(const float* observation, const float* action, float rewa
   if (size_ < capacity_) ++size_;
 }
 
-void ReplayBuffer::sample(std::mt19937_64& rng, Batch* batch) const {
+void ReplayBuffer::sample(std::mt19937_64& rng, Batch* batch) const { sample_columns(rng, batch, 0, batch->size()); }
+
+void ReplayBuffer::sample_columns(std::mt19937_64& rng, Batch* batch, int first, int count) const {
   std::uniform_int_distribution<int> index(0, size_ - 1);
-  for (int b = 0; b < batch->size(); ++b) {
+  for (int b = first; b < first + count; ++b) {
     const int i = index(rng);
     batch->observations.col(b) = observations_.col(i);
     batch->actions.col(b) = actions_.col(i);

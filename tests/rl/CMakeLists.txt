@@ -18,7 +18,7 @@ uavbench_add_test(rl_no_allocation_test
   LIBS uavbench_rl_malloc_checked)
 
 uavbench_add_test(rl_replay_test
-  SOURCES replay_buffer_test.cpp hindsight_relabeller_test.cpp checkpoint_test.cpp
+  SOURCES replay_buffer_test.cpp hindsight_relabeller_test.cpp checkpoint_test.cpp demonstration_buffer_test.cpp
   LIBS uavbench_rl)
 
 uavbench_add_test(rl_training_test

@@ -19,6 +19,9 @@ struct Batch {
   RowVector rewards;         // r(s_{t+1}, g)               1 x B
   Matrix next_observations;  // s_{t+1} (same goal)        obs x B
   RowVector dones;           // 1 when s_{t+1} is terminal  1 x B
+  // Columns [0, demonstrations) come from the demonstration buffer: the
+  // only ones a behaviour-cloning term may look at. 0 without demonstrations.
+  int demonstrations = 0;
 };
 
 // The replay buffer D: a ring of fixed capacity (paper, Table II: 1e6) that
@@ -33,6 +36,9 @@ class ReplayBuffer {
   // Fills every column of `batch` with a uniformly drawn stored transition.
   // Needs at least one transition.
   void sample(std::mt19937_64& rng, Batch* batch) const;
+  // The same for columns [first, first + count) only: a minibatch drawn
+  // partly from this buffer and partly from another (demonstrations).
+  void sample_columns(std::mt19937_64& rng, Batch* batch, int first, int count) const;
 
   int size() const { return size_; }
   int capacity() const { return capacity_; }
