@@ -1,10 +1,15 @@
 # What every room shares and that is not the UAV scene: errors, file I/O,
-# declared settings, settings files, CSV tables and the strict YAML reader.
+# declared settings, settings files, CSV tables, the strict YAML reader, the
+# records of a suite cell's files and the version.
+configure_file(${PROJECT_SOURCE_DIR}/include/uavbench/core/version.hpp.in
+               ${PROJECT_BINARY_DIR}/include/uavbench/core/version.hpp @ONLY)
 add_library(uavbench_core
   io.cpp
   settings.cpp
   settings_file.cpp
   yaml_reader.cpp
-  csv_table.cpp)
-target_include_directories(uavbench_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(uavbench_core PUBLIC yaml-cpp)
+  csv_table.cpp
+  cell_files.cpp)
+target_include_directories(uavbench_core PUBLIC ${PROJECT_SOURCE_DIR}/include
+                           $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>)
+target_link_libraries(uavbench_core PUBLIC yaml-cpp nlohmann_json::nlohmann_json)

@@ -1,0 +1,324 @@
+#include "uavbench/core/cell_files.hpp"
+
+#include <cmath>
+
+namespace uavbench {
+
+using nlohmann::json;
+
+namespace {
+
+// A measured number: missing -> NaN (not measured); null -> `if_null`
+// (writers put null where the value was not finite).
+double number(const json& j, const char* key, double if_null = kNotMeasured) {
+  if (!j.contains(key)) return kNotMeasured;
+  if (j[key].is_null()) return if_null;
+  return j[key].get<double>();
+}
+
+// Clearances and distances: null stands for +infinity.
+double distance(const json& j, const char* key) { return number(j, key, std::numeric_limits<double>::infinity()); }
+
+template <typename T>
+std::optional<T> optional_field(const json& j, const char* key) {
+  if (!j.contains(key) || j[key].is_null()) return std::nullopt;
+  return j[key].get<T>();
+}
+
+// Settings as text; a value of another type (hand-edited files) as its JSON.
+std::map<std::string, std::string> text_map(const json& j, const char* key) {
+  std::map<std::string, std::string> map;
+  if (!j.contains(key) || !j[key].is_object()) return map;
+  for (const auto& [name, value] : j[key].items()) map[name] = value.is_string() ? value.get<std::string>() : value.dump();
+  return map;
+}
+
+}  // namespace
+
+// --- config.json -----------------------------------------------------------
+
+void to_json(json& j, const CellConfig& config) {
+  j = {{"name", config.name}, {"settings", config.settings}};
+  if (config.episodes) j["episodes"] = *config.episodes;
+  if (config.time_limit_s) j["time_limit_s"] = *config.time_limit_s;
+}
+
+void from_json(const json& j, CellConfig& config) {
+  config.name = j.at("name").get<std::string>();
+  config.settings = j.at("settings").get<std::vector<std::string>>();
+  config.episodes = optional_field<int>(j, "episodes");
+  config.time_limit_s = optional_field<double>(j, "time_limit_s");
+}
+
+// --- cell.json -------------------------------------------------------------
+
+void to_json(json& j, const CellStepRecord& step) {
+  j = {{"step", step.step}, {"argv", step.argv}, {"exit_code", step.exit_code}, {"wall_s", step.wall_s}};
+}
+
+void from_json(const json& j, CellStepRecord& step) {
+  step.step = j.value("step", "");
+  step.argv = j.value("argv", std::vector<std::string>{});
+  step.exit_code = j.value("exit_code", 0);
+  step.wall_s = j.value("wall_s", 0.0);
+}
+
+void to_json(json& j, const CellRecord& cell) {
+  j = {{"method", cell.method},
+       {"kind", cell.kind},
+       {"name", cell.name},
+       {"scene", cell.scene},
+       {"scene_ref", cell.scene_ref},
+       {"seed", cell.seed},
+       {"method_index", cell.method_index},
+       {"scene_index", cell.scene_index},
+       {"status", cell.status},
+       {"resumed_training", cell.resumed_training}};
+  if (cell.config) j["config"] = *cell.config;
+  if (!cell.steps.empty()) j["steps"] = cell.steps;
+  if (cell.reason) j["reason"] = *cell.reason;
+}
+
+void from_json(const json& j, CellRecord& cell) {
+  cell.method = j.value("method", "");
+  cell.kind = j.value("kind", "");
+  cell.name = j.value("name", "");
+  cell.scene = j.value("scene", "");
+  cell.scene_ref = j.value("scene_ref", cell.scene);
+  cell.seed = j.value("seed", std::uint64_t{0});
+  cell.method_index = j.value("method_index", 0);
+  cell.scene_index = j.value("scene_index", 0);
+  cell.status = j.value("status", "");
+  cell.resumed_training = j.value("resumed_training", false);
+  cell.config = optional_field<CellConfig>(j, "config");
+  cell.steps = j.value("steps", std::vector<CellStepRecord>{});
+  cell.reason = optional_field<std::string>(j, "reason");
+}
+
+// --- train/run.json --------------------------------------------------------
+
+void to_json(json& j, const TrainRunRecord& run) {
+  j = {
+      {"command", "train"},
+      {"command_line", run.command_line},
+      {"status", run.status},
+      {"agent", run.agent},
+      {"scene", run.scene},
+      {"seed", run.seed},
+      {"episodes", run.episodes},
+      {"episodes_done", run.episodes_done},
+      {"threads", run.threads},
+      {"config", run.config.empty() ? json::object() : json(run.config)},
+      {"versions",
+       {{"uavbench", run.versions.uavbench},
+        {"eigen", run.versions.eigen},
+        {"math_backend", run.versions.math_backend},
+        {"compiler", run.versions.compiler},
+        {"checkpoint_format", run.versions.checkpoint_format}}},
+      {"timings",
+       {{"wall_s", run.timings.wall_s},
+        {"update_s", run.timings.update_s},
+        {"updates", run.timings.updates},
+        {"env_steps", run.timings.env_steps},
+        {"update_ms_mean", run.timings.update_ms_mean}}},
+      {"results",
+       {{"training_successes", run.results.training_successes},
+        {"evaluations", run.results.evaluations},
+        {"evals_landed_last10", run.results.evals_landed_last10},
+        {"best_eval_return", run.results.best_eval_return ? json(*run.results.best_eval_return) : json(nullptr)},
+        {"best_eval_episode", run.results.best_eval_episode}}},
+  };
+  json& results = j["results"];
+  if (run.results.final_return) results["final_return"] = *run.results.final_return;
+  if (run.results.final_success) results["final_success"] = *run.results.final_success;
+  if (run.results.final_steps) results["final_steps"] = *run.results.final_steps;
+  if (run.results.final_collided) results["final_collided"] = *run.results.final_collided;
+  if (run.divergence) j["divergence"] = *run.divergence;
+}
+
+void from_json(const json& j, TrainRunRecord& run) {
+  run.episodes = j.at("episodes").get<int>();
+  run.episodes_done = j.at("episodes_done").get<int>();
+  run.timings.wall_s = j.at("timings").at("wall_s").get<double>();
+  run.command_line = j.value("command_line", "");
+  run.status = j.value("status", "");
+  run.agent = j.value("agent", "");
+  run.scene = j.value("scene", "");
+  run.seed = j.value("seed", std::uint64_t{0});
+  run.threads = j.value("threads", 1);
+  run.config = text_map(j, "config");
+  const json versions = j.value("versions", json::object());
+  run.versions.uavbench = versions.value("uavbench", "");
+  run.versions.eigen = versions.value("eigen", "");
+  run.versions.math_backend = versions.value("math_backend", "");
+  run.versions.compiler = versions.value("compiler", "");
+  run.versions.checkpoint_format = versions.value("checkpoint_format", std::uint32_t{0});
+  const json& timings = j.at("timings");
+  run.timings.update_s = timings.value("update_s", 0.0);
+  run.timings.updates = timings.value("updates", std::uint64_t{0});
+  run.timings.env_steps = timings.value("env_steps", std::uint64_t{0});
+  run.timings.update_ms_mean = timings.value("update_ms_mean", 0.0);
+  const json results = j.value("results", json::object());
+  run.results.training_successes = results.value("training_successes", 0);
+  run.results.evaluations = results.value("evaluations", std::uint64_t{0});
+  run.results.evals_landed_last10 = results.value("evals_landed_last10", 0);
+  run.results.best_eval_return = optional_field<double>(results, "best_eval_return");
+  run.results.best_eval_episode = results.value("best_eval_episode", -1);
+  run.results.final_return = optional_field<double>(results, "final_return");
+  run.results.final_success = optional_field<bool>(results, "final_success");
+  run.results.final_steps = optional_field<int>(results, "final_steps");
+  run.results.final_collided = optional_field<bool>(results, "final_collided");
+  run.divergence = optional_field<std::string>(j, "divergence");
+}
+
+// --- plan/run.json ---------------------------------------------------------
+
+void to_json(json& j, const ReplayScore& score) {
+  j = {{"return", score.total_return},
+       {"success", score.success},
+       {"collided", score.collided},
+       {"collision_steps", score.collision_steps},
+       {"steps", score.steps},
+       {"min_clearance", score.min_clearance},
+       {"max_state_difference", score.max_state_difference}};
+}
+
+void from_json(const json& j, ReplayScore& score) {
+  score.total_return = number(j, "return");
+  score.success = j.value("success", false);
+  score.collided = j.value("collided", false);
+  score.collision_steps = j.value("collision_steps", 0);
+  score.steps = j.value("steps", 0);
+  score.min_clearance = distance(j, "min_clearance");
+  score.max_state_difference = distance(j, "max_state_difference");
+}
+
+void to_json(json& j, const PlanRunRecord& run) {
+  j = {{"command", "plan"},
+       {"planner", run.planner},
+       {"scene", run.scene},
+       {"scene_source", run.scene_source},
+       {"seed", run.seed},
+       {"time_limit_s", run.time_limit_s},
+       {"settings", run.settings.empty() ? json::object() : json(run.settings)},
+       {"status", run.status},
+       {"message", run.message},
+       {"planning_time_s", run.planning_time_s},
+       {"time_to_first_solution_s", run.time_to_first_solution_s ? json(*run.time_to_first_solution_s) : json(nullptr)},
+       {"statistics", run.statistics.empty() ? json::object() : json(run.statistics)},
+       {"uavbench_version", run.uavbench_version}};
+  if (run.replay) j["replay"] = *run.replay;
+}
+
+void from_json(const json& j, PlanRunRecord& run) {
+  run.planner = j.value("planner", "");
+  run.scene = j.value("scene", "");
+  run.scene_source = j.value("scene_source", "");
+  run.seed = j.value("seed", std::uint64_t{0});
+  run.time_limit_s = number(j, "time_limit_s");
+  run.settings = text_map(j, "settings");
+  // A status of another type (older formats) reads as unknown.
+  run.status = j.contains("status") && j["status"].is_string() ? j["status"].get<std::string>() : "";
+  run.message = j.value("message", "");
+  run.planning_time_s = number(j, "planning_time_s");
+  run.time_to_first_solution_s = optional_field<double>(j, "time_to_first_solution_s");
+  run.statistics.clear();
+  if (j.contains("statistics") && j["statistics"].is_object()) {
+    for (const auto& [key, value] : j["statistics"].items()) {
+      run.statistics[key] = value.is_number() ? value.get<double>() : kNotMeasured;  // null: not finite
+    }
+  }
+  run.uavbench_version = j.value("uavbench_version", "");
+  run.replay = optional_field<ReplayScore>(j, "replay");
+}
+
+// --- eval/summary.json -----------------------------------------------------
+
+void to_json(json& j, const EvalEpisode& episode) {
+  j = {{"seed", episode.seed ? json(*episode.seed) : json(nullptr)},
+       {"return", episode.total_return},
+       {"success", episode.success},
+       {"collided", episode.collided},
+       {"steps", episode.steps}};
+}
+
+void from_json(const json& j, EvalEpisode& episode) {
+  episode.seed = optional_field<std::uint64_t>(j, "seed");
+  episode.total_return = number(j, "return");
+  episode.success = j.value("success", false);
+  episode.collided = j.value("collided", false);
+  episode.steps = j.value("steps", 0);
+}
+
+void to_json(json& j, const EvalSummary& s) {
+  j = json::object();
+  j["scene"] = s.scene;
+  j["source"] = s.source;
+  j["return"] = s.total_return;
+  j["steps"] = s.steps;
+  j["success"] = s.success;
+  j["collided"] = s.collided;
+  j["collision_steps"] = s.collision_steps;
+  j["min_clearance"] = s.min_clearance;
+  j["replay_mismatch"] = s.replay_mismatch;
+  j["track_rms_pos"] = s.track_rms_pos;
+  j["track_max_pos"] = s.track_max_pos;
+  j["track_rms_yaw"] = s.track_rms_yaw;
+  j["track_max_yaw"] = s.track_max_yaw;
+  j["track_saturated_fraction"] = s.track_saturated_fraction;
+  j["track_tilt_limited_fraction"] = s.track_tilt_limited_fraction;
+  j["track_max_tilt_deg"] = s.track_max_tilt_deg;
+  j["track_collided"] = s.track_collided;
+  j["track_collision_ticks"] = s.track_collision_ticks;
+  j["track_min_clearance"] = s.track_min_clearance;
+  j["track_reference_collided"] = s.track_reference_collided;
+  j["track_reference_min_clearance"] = s.track_reference_min_clearance;
+  j["track_lost"] = s.track_lost;
+  j["track_duration_s"] = s.track_duration_s;
+  j["track_mode"] = s.track_mode;
+  j["track_wall_s"] = s.track_wall_s;
+  j["vehicle"] = s.vehicle;
+  if (!s.episodes.empty()) {
+    j["episodes"] = s.episodes;
+    j["success_rate"] = s.success_rate;
+    j["mean_return"] = s.mean_return;
+    j["tracked_episode_seed"] = s.tracked_episode_seed;
+  }
+}
+
+void from_json(const json& j, EvalSummary& s) {
+  s.scene = j.value("scene", "");
+  s.source = j.value("source", "");
+  s.total_return = number(j, "return");
+  s.steps = j.value("steps", 0);
+  s.success = j.value("success", false);
+  s.collided = j.value("collided", false);
+  s.collision_steps = j.value("collision_steps", 0);
+  s.min_clearance = distance(j, "min_clearance");
+  s.replay_mismatch = distance(j, "replay_mismatch");
+  s.track_rms_pos = number(j, "track_rms_pos");
+  s.track_max_pos = number(j, "track_max_pos");
+  s.track_rms_yaw = number(j, "track_rms_yaw");
+  s.track_max_yaw = number(j, "track_max_yaw");
+  s.track_saturated_fraction = number(j, "track_saturated_fraction");
+  s.track_tilt_limited_fraction = number(j, "track_tilt_limited_fraction");
+  s.track_max_tilt_deg = number(j, "track_max_tilt_deg");
+  s.track_collided = j.value("track_collided", false);
+  s.track_collision_ticks = j.value("track_collision_ticks", 0);
+  s.track_min_clearance = distance(j, "track_min_clearance");
+  s.track_reference_collided = j.value("track_reference_collided", false);
+  s.track_reference_min_clearance = distance(j, "track_reference_min_clearance");
+  s.track_lost = j.value("track_lost", false);
+  s.track_duration_s = number(j, "track_duration_s");
+  s.track_mode = j.value("track_mode", "");
+  s.track_wall_s = number(j, "track_wall_s");
+  s.vehicle = j.value("vehicle", "");
+  s.episodes = j.value("episodes", std::vector<EvalEpisode>{});
+  s.success_rate = number(j, "success_rate");
+  s.mean_return = number(j, "mean_return");
+  s.tracked_episode_seed = j.value("tracked_episode_seed", std::uint64_t{0});
+}
+
+std::string cell_file_text(const json& record) { return record.dump(2) + "\n"; }
+
+}  // namespace uavbench

@@ -1,0 +1,217 @@
+#pragma once
+
+// The files a suite cell holds, one struct each with its JSON mapping, used
+// by every writer and every reader (docs/suites.md, "Cell files"):
+//
+//   config.json        CellConfig      what the cell is made with (suite runner)
+//   cell.json          CellRecord      the finished cell (suite runner); failed.json too
+//   train/run.json     TrainRunRecord  a training run (rl trainer)
+//   plan/run.json      PlanRunRecord   a planning run (`uavbench plan`)
+//   eval/summary.json  EvalSummary     replay and tracking (`uavbench eval`)
+//
+// They live in core because rl writes run.json and may use only core and env.
+//
+// Writing: nlohmann's objects keep their keys sorted, so the files come out
+// in alphabetical key order whatever the order of the fields here; a number
+// keeps the C++ type of its field (an int prints as 2000, a double as
+// 2000.0), and a non-finite double is written as null (JSON has no
+// infinity).
+//
+// Reading: cells of older sessions lack fields that came later, so a missing
+// field takes its default (NaN for a measured number: "not measured"), and
+// only what a reader cannot do without throws.
+
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace uavbench {
+
+inline constexpr double kNotMeasured = std::numeric_limits<double>::quiet_NaN();
+
+// --- config.json -----------------------------------------------------------
+
+// What a cell's result depends on besides scene and seed: a cell made with
+// other settings is not the suite's cell.
+struct CellConfig {
+  std::string name;                   // agent or planner
+  std::vector<std::string> settings;  // "key=value", as the suite file gives them
+  std::optional<int> episodes;        // learners
+  std::optional<double> time_limit_s; // planners
+
+  friend bool operator==(const CellConfig&, const CellConfig&) = default;
+};
+void to_json(nlohmann::json& j, const CellConfig& config);
+void from_json(const nlohmann::json& j, CellConfig& config);
+
+// --- cell.json (and failed.json) ------------------------------------------
+
+// One step of a cell as it ran.
+struct CellStepRecord {
+  std::string step;               // "train", "plan", "eval"
+  std::vector<std::string> argv;  // the command line, program first
+  int exit_code = 0;
+  double wall_s = 0.0;
+};
+void to_json(nlohmann::json& j, const CellStepRecord& step);
+void from_json(const nlohmann::json& j, CellStepRecord& step);
+
+struct CellRecord {
+  std::string method;  // the suite's label
+  std::string kind;    // "learner" or "planner"
+  std::string name;    // agent or planner
+  std::string scene;   // as the suite names it
+  std::string scene_ref;  // what load_scene() takes; old cells: the scene
+  std::uint64_t seed = 0;
+  int method_index = 0;  // order of the suite file
+  int scene_index = 0;
+  std::string status;  // "finished", "no_path", "failed"
+  bool resumed_training = false;
+  std::optional<CellConfig> config;  // absent in cells older than config.json
+  std::vector<CellStepRecord> steps;  // not written while empty
+  std::optional<std::string> reason;  // failed.json: the failing step and its log's last line
+};
+void to_json(nlohmann::json& j, const CellRecord& cell);
+void from_json(const nlohmann::json& j, CellRecord& cell);
+
+// --- train/run.json ---------------------------------------------------------
+
+struct TrainRunRecord {
+  struct Versions {
+    std::string uavbench, eigen, math_backend, compiler;
+    std::uint32_t checkpoint_format = 0;
+  };
+  struct Timings {
+    double wall_s = 0.0;  // all sessions of a resumed run
+    double update_s = 0.0;
+    std::uint64_t updates = 0;
+    std::uint64_t env_steps = 0;
+    double update_ms_mean = 0.0;
+  };
+  struct Results {
+    int training_successes = 0;
+    std::uint64_t evaluations = 0;
+    int evals_landed_last10 = 0;
+    std::optional<double> best_eval_return;  // null before the first evaluation
+    int best_eval_episode = -1;
+    // The final deterministic rollout (path.csv), once the run is complete.
+    std::optional<double> final_return;
+    std::optional<bool> final_success;
+    std::optional<int> final_steps;
+    std::optional<bool> final_collided;
+  };
+
+  std::string command_line;
+  std::string status;  // running, complete, interrupted, diverged
+  std::string agent;
+  std::string scene;  // as given (built-in name or file)
+  std::uint64_t seed = 0;
+  int episodes = 0;       // the target
+  int episodes_done = 0;
+  int threads = 1;
+  std::map<std::string, std::string> config;  // trainer and agent settings
+  Versions versions;
+  Timings timings;
+  Results results;
+  std::optional<std::string> divergence;  // the losses that stopped a diverged run
+};
+// Reading needs episodes, episodes_done and timings.wall_s (what the suite's
+// progress is told from); the rest defaults.
+void to_json(nlohmann::json& j, const TrainRunRecord& run);
+void from_json(const nlohmann::json& j, TrainRunRecord& run);
+
+// --- plan/run.json ----------------------------------------------------------
+
+// A path re-scored by replaying its torques (never the producer's numbers).
+struct ReplayScore {
+  double total_return = 0.0;
+  bool success = false;
+  bool collided = false;
+  int collision_steps = 0;
+  int steps = 0;
+  double min_clearance = kNotMeasured;         // +infinity (null) without obstacles
+  double max_state_difference = kNotMeasured;  // +infinity (null) when the lengths differ
+};
+void to_json(nlohmann::json& j, const ReplayScore& score);
+void from_json(const nlohmann::json& j, ReplayScore& score);
+
+struct PlanRunRecord {
+  std::string planner;
+  std::string scene;         // the scene's name
+  std::string scene_source;  // as given (built-in name or file)
+  std::uint64_t seed = 0;
+  double time_limit_s = 0.0;
+  std::map<std::string, std::string> settings;
+  std::string status;  // to_string(PlanStatus)
+  std::string message;
+  double planning_time_s = kNotMeasured;
+  std::optional<double> time_to_first_solution_s;  // null: no solution found
+  std::map<std::string, double> statistics;        // non-finite: null
+  std::string uavbench_version;
+  std::optional<ReplayScore> replay;  // absent without a path
+};
+void to_json(nlohmann::json& j, const PlanRunRecord& run);
+void from_json(const nlohmann::json& j, PlanRunRecord& run);
+
+// --- eval/summary.json ------------------------------------------------------
+
+// One sampled start/goal of a randomised scene (eval --policy).
+struct EvalEpisode {
+  std::optional<std::uint64_t> seed;  // null on a fixed scene
+  double total_return = 0.0;
+  bool success = false;
+  bool collided = false;
+  int steps = 0;
+};
+void to_json(nlohmann::json& j, const EvalEpisode& episode);
+void from_json(const nlohmann::json& j, EvalEpisode& episode);
+
+// Clearances are +infinity without obstacles (null in the file); a number
+// an older summary lacks reads as NaN.
+struct EvalSummary {
+  std::string scene;
+  std::string source;  // the path file or the policy's checkpoint
+  // 1. Replay.
+  double total_return = kNotMeasured;
+  int steps = 0;
+  bool success = false;
+  bool collided = false;
+  int collision_steps = 0;
+  double min_clearance = kNotMeasured;
+  double replay_mismatch = kNotMeasured;  // producer's states vs what its torques fly
+  // 2. Tracking by the hexarotor.
+  double track_rms_pos = kNotMeasured;
+  double track_max_pos = kNotMeasured;
+  double track_rms_yaw = kNotMeasured;
+  double track_max_yaw = kNotMeasured;
+  double track_saturated_fraction = kNotMeasured;
+  double track_tilt_limited_fraction = kNotMeasured;
+  double track_max_tilt_deg = kNotMeasured;
+  bool track_collided = false;
+  int track_collision_ticks = 0;
+  double track_min_clearance = kNotMeasured;
+  bool track_reference_collided = false;
+  double track_reference_min_clearance = kNotMeasured;
+  bool track_lost = false;
+  double track_duration_s = kNotMeasured;
+  std::string track_mode;
+  double track_wall_s = kNotMeasured;
+  std::string vehicle;  // "default" or the vehicle file
+  // A randomised scene scored over several episodes (written only then).
+  std::vector<EvalEpisode> episodes;
+  double success_rate = kNotMeasured;
+  double mean_return = kNotMeasured;
+  std::uint64_t tracked_episode_seed = 0;
+};
+void to_json(nlohmann::json& j, const EvalSummary& summary);
+void from_json(const nlohmann::json& j, EvalSummary& summary);
+
+// The file as written: JSON indented by 2 and a final newline.
+std::string cell_file_text(const nlohmann::json& record);
+
+}  // namespace uavbench
