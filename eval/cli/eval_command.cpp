@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "uavbench/core/cell_files.hpp"
 #include "uavbench/env/collision_world.hpp"
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
@@ -44,14 +45,12 @@ struct EvalOptions {
   std::uint64_t seed = 0;  // first sampled episode's seed
 };
 
-nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
 // The path to track and, for a randomised scene, how the policy did over
 // several sampled starts and goals.
 struct Source {
   Path path;
   Goal goal;
-  nlohmann::json episodes = nlohmann::json::array();
+  std::vector<EvalEpisode> episodes;
 };
 
 Source path_from_policy(const EvalOptions& options, const Scene& scene) {
@@ -70,11 +69,13 @@ Source path_from_policy(const EvalOptions& options, const Scene& scene) {
     const Goal goal = randomised ? environment.goal() : scene.goal.nominal();
     const rl::PolicyRollout r = rl::rollout_policy(*policy.agent, policy.info.normalizer, policy.info.action_scaling,
                                                    environment, start, goal);
-    source.episodes.push_back({{"seed", randomised ? nlohmann::json(options.seed + i) : nlohmann::json(nullptr)},
-                               {"return", r.total_return},
-                               {"success", r.success},
-                               {"collided", r.collided},
-                               {"steps", r.steps}});
+    EvalEpisode episode;
+    if (randomised) episode.seed = options.seed + static_cast<std::uint64_t>(i);
+    episode.total_return = r.total_return;
+    episode.success = r.success;
+    episode.collided = r.collided;
+    episode.steps = r.steps;
+    source.episodes.push_back(episode);
     if (i == 0) {
       source.path = r.path;
       source.goal = goal;
@@ -119,52 +120,53 @@ int run_eval(const EvalOptions& options) {
   tracker.track(reference, &world, &tracking);
   const double track_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
-  nlohmann::json summary;
-  summary["scene"] = scene.name;
-  summary["source"] = options.path.empty() ? options.policy + "/" + options.checkpoint + ".bin" : options.path;
-  summary["return"] = flight.total_return;
-  summary["steps"] = flight.steps;
-  summary["success"] = flight.success;
-  summary["collided"] = flight.collided;
-  summary["collision_steps"] = flight.collision_steps;
-  summary["min_clearance"] = finite_or_null(flight.min_clearance);
+  EvalSummary summary;
+  summary.scene = scene.name;
+  summary.source = options.path.empty() ? options.policy + "/" + options.checkpoint + ".bin" : options.path;
+  summary.total_return = flight.total_return;
+  summary.steps = flight.steps;
+  summary.success = flight.success;
+  summary.collided = flight.collided;
+  summary.collision_steps = flight.collision_steps;
+  summary.min_clearance = flight.min_clearance;
   // How far the producer's states are from what its torques fly (0 for an
   // honest path; +infinity, i.e. null, when the lengths differ).
-  summary["replay_mismatch"] = finite_or_null(mismatch);
-  summary["track_rms_pos"] = tracking.rms_position_error;
-  summary["track_max_pos"] = tracking.max_position_error;
-  summary["track_rms_yaw"] = tracking.rms_yaw_error;
-  summary["track_max_yaw"] = tracking.max_yaw_error;
-  summary["track_saturated_fraction"] = tracking.saturated_fraction;
-  summary["track_tilt_limited_fraction"] = tracking.tilt_limited_fraction;
-  summary["track_max_tilt_deg"] = tracking.max_tilt * kRadiansToDegrees;
-  summary["track_collided"] = tracking.collided;
-  summary["track_collision_ticks"] = tracking.collision_ticks;
-  summary["track_min_clearance"] = finite_or_null(tracking.min_clearance);
-  summary["track_reference_collided"] = tracking.reference_collided;
-  summary["track_reference_min_clearance"] = finite_or_null(tracking.reference_min_clearance);
-  summary["track_lost"] = tracking.lost;
-  summary["track_duration_s"] = tracking.duration;
-  summary["track_mode"] = eval::to_string(vehicle.tracker.mode);
-  summary["track_wall_s"] = track_wall_s;
-  summary["vehicle"] = options.vehicle.empty() ? "default" : options.vehicle;
+  summary.replay_mismatch = mismatch;
+  summary.track_rms_pos = tracking.rms_position_error;
+  summary.track_max_pos = tracking.max_position_error;
+  summary.track_rms_yaw = tracking.rms_yaw_error;
+  summary.track_max_yaw = tracking.max_yaw_error;
+  summary.track_saturated_fraction = tracking.saturated_fraction;
+  summary.track_tilt_limited_fraction = tracking.tilt_limited_fraction;
+  summary.track_max_tilt_deg = tracking.max_tilt * kRadiansToDegrees;
+  summary.track_collided = tracking.collided;
+  summary.track_collision_ticks = tracking.collision_ticks;
+  summary.track_min_clearance = tracking.min_clearance;
+  summary.track_reference_collided = tracking.reference_collided;
+  summary.track_reference_min_clearance = tracking.reference_min_clearance;
+  summary.track_lost = tracking.lost;
+  summary.track_duration_s = tracking.duration;
+  summary.track_mode = eval::to_string(vehicle.tracker.mode);
+  summary.track_wall_s = track_wall_s;
+  summary.vehicle = options.vehicle.empty() ? "default" : options.vehicle;
   if (source.episodes.size() > 1) {
     int successes = 0;
     double returns = 0.0;
-    for (const auto& e : source.episodes) {
-      successes += e["success"].get<bool>() ? 1 : 0;
-      returns += e["return"].get<double>();
+    for (const EvalEpisode& e : source.episodes) {
+      successes += e.success ? 1 : 0;
+      returns += e.total_return;
     }
-    summary["episodes"] = source.episodes;
-    summary["success_rate"] = static_cast<double>(successes) / static_cast<double>(source.episodes.size());
-    summary["mean_return"] = returns / static_cast<double>(source.episodes.size());
-    summary["tracked_episode_seed"] = options.seed;
+    summary.episodes = source.episodes;
+    summary.success_rate = static_cast<double>(successes) / static_cast<double>(source.episodes.size());
+    summary.mean_return = returns / static_cast<double>(source.episodes.size());
+    summary.tracked_episode_seed = options.seed;
   }
 
   const std::filesystem::path out(options.out);
   eval::write_tracking_csv(tracking.series, (out / "tracking.csv").string());
-  write_file_atomically((out / "summary.json").string(), summary.dump(2) + "\n");
-  std::cout << summary.dump() << '\n';
+  const nlohmann::json summary_json = summary;
+  write_file_atomically((out / "summary.json").string(), cell_file_text(summary_json));
+  std::cout << summary_json.dump() << '\n';
   return 0;
 }
 

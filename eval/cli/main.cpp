@@ -6,12 +6,13 @@
 
 #include "command.hpp"
 #include "uavbench/core/error.hpp"
+#include "uavbench/core/version.hpp"
 
 int main(int argc, char** argv) {
   using namespace uavbench::cli;
   CLI::App app{"uavbench: planners and learners on the same UAV scene, the same collision checker, the same scoring"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "uavbench 0.1.0");
+  app.set_version_flag("--version", std::string("uavbench ") + uavbench::kVersion);
 
   Action action;
   // In the order of a user's work: the scene, the methods, the evaluation.

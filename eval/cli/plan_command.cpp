@@ -4,11 +4,14 @@
 #include <cstdint>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "uavbench/core/cell_files.hpp"
+#include "uavbench/core/version.hpp"
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
 #include "uavbench/env/replay.hpp"
@@ -23,9 +26,6 @@ namespace {
 // Exit codes beyond the CLI's 0 / 2 (bad input) / 3 (internal error).
 constexpr int kExitNoSolution = 4;      // approximate or timeout: nothing lands
 constexpr int kExitInvalidProblem = 5;  // the problem cannot be posed (e.g. the start collides)
-
-// JSON has no infinity or NaN.
-nlohmann::json number(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr); }
 
 struct PlanOptions {
   std::string planner;               // registry name
@@ -47,10 +47,15 @@ void apply_settings(Planner& planner, const std::vector<std::string>& assignment
   for (const std::string& assignment : assignments) planner.settings().assign(assignment, planner.name());
 }
 
-nlohmann::json settings_json(const Planner& planner) {
-  nlohmann::json settings = nlohmann::json::object();
+std::map<std::string, std::string> planner_settings(const Planner& planner) {
+  std::map<std::string, std::string> settings;
   for (const auto& [key, value] : planner.settings().values()) settings[key] = value;
   return settings;
+}
+
+nlohmann::json settings_json(const Planner& planner) {
+  const std::map<std::string, std::string> settings = planner_settings(planner);
+  return settings.empty() ? nlohmann::json::object() : nlohmann::json(settings);
 }
 
 int exit_code(PlanStatus status) {
@@ -73,24 +78,19 @@ int run_plan(const PlanOptions& options) {
 
   const PlanResult result = planner->plan(scene, PlanBudget{options.time_limit_s}, options.seed);
 
-  nlohmann::json run;
-  run["command"] = "plan";
-  run["planner"] = planner->name();
-  run["scene"] = scene.name;
-  run["scene_source"] = options.scene;
-  run["seed"] = options.seed;
-  run["time_limit_s"] = options.time_limit_s;
-  run["settings"] = settings_json(*planner);
-  run["status"] = to_string(result.status);
-  run["message"] = result.message;
-  run["planning_time_s"] = result.planning_time_s;
-  run["time_to_first_solution_s"] = result.time_to_first_solution_s >= 0.0
-                                        ? nlohmann::json(result.time_to_first_solution_s)
-                                        : nlohmann::json(nullptr);
-  nlohmann::json statistics = nlohmann::json::object();
-  for (const auto& [key, value] : result.statistics) statistics[key] = number(value);
-  run["statistics"] = statistics;
-  run["uavbench_version"] = "0.1.0";
+  PlanRunRecord run;
+  run.planner = planner->name();
+  run.scene = scene.name;
+  run.scene_source = options.scene;
+  run.seed = options.seed;
+  run.time_limit_s = options.time_limit_s;
+  run.settings = planner_settings(*planner);
+  run.status = to_string(result.status);
+  run.message = result.message;
+  run.planning_time_s = result.planning_time_s;
+  if (result.time_to_first_solution_s >= 0.0) run.time_to_first_solution_s = result.time_to_first_solution_s;
+  for (const auto& [key, value] : result.statistics) run.statistics[key] = value;
+  run.uavbench_version = kVersion;
 
   nlohmann::json summary;
   summary["planner"] = planner->name();
@@ -100,22 +100,23 @@ int run_plan(const PlanOptions& options) {
   if (!result.path.empty()) {
     // Re-scored by replay, never by the planner's own numbers.
     const Flight flight = replay(scene, result.path);
-    nlohmann::json scored;
-    scored["return"] = flight.total_return;
-    scored["success"] = flight.success;
-    scored["collided"] = flight.collided;
-    scored["collision_steps"] = flight.collision_steps;
-    scored["steps"] = flight.steps;
-    scored["min_clearance"] = number(flight.min_clearance);
-    scored["max_state_difference"] = number(max_state_difference(result.path, flight.path));
-    run["replay"] = scored;
-    for (const char* key : {"return", "success", "collided", "min_clearance"}) summary[key] = scored[key];
+    ReplayScore scored;
+    scored.total_return = flight.total_return;
+    scored.success = flight.success;
+    scored.collided = flight.collided;
+    scored.collision_steps = flight.collision_steps;
+    scored.steps = flight.steps;
+    scored.min_clearance = flight.min_clearance;
+    scored.max_state_difference = max_state_difference(result.path, flight.path);
+    run.replay = scored;
+    const nlohmann::json scored_json = scored;
+    for (const char* key : {"return", "success", "collided", "min_clearance"}) summary[key] = scored_json[key];
     write_path_csv(result.path, (std::filesystem::path(options.out) / "path.csv").string());
   } else {
     std::filesystem::remove(std::filesystem::path(options.out) / "path.csv");
   }
   if (!result.message.empty()) summary["message"] = result.message;
-  write_file_atomically((std::filesystem::path(options.out) / "run.json").string(), run.dump(2) + "\n");
+  write_file_atomically((std::filesystem::path(options.out) / "run.json").string(), cell_file_text(run));
   std::cout << summary.dump() << '\n';
   return exit_code(result.status);
 }

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "uavbench/core/cell_files.hpp"
 #include "uavbench/core/io.hpp"
 
 namespace uavbench {
@@ -87,17 +88,18 @@ std::optional<double> estimate_remaining_s(const std::vector<FinishedCellTime>& 
 
 std::optional<FinishedCellTime> read_finished_cell_time(const fs::path& cell_dir) {
   try {
-    const auto cell = nlohmann::json::parse(read_file((cell_dir / "cell.json").string()));
+    const auto cell = nlohmann::json::parse(read_file((cell_dir / "cell.json").string())).get<CellRecord>();
     FinishedCellTime time;
-    time.learner = cell.at("kind") == "learner";
-    for (const auto& step : cell.at("steps")) {
-      if (step.at("step") == "train") {
+    time.learner = cell.kind == "learner";
+    for (const CellStepRecord& step : cell.steps) {
+      if (step.step == "train") {
         // Not the step's own wall time: a resumed run's step saw only its last session.
-        const auto run = nlohmann::json::parse(read_file((cell_dir / "train" / "run.json").string()));
-        time.train_s = run.at("timings").at("wall_s").get<double>();
-        time.episodes = run.at("episodes_done").get<int>();
+        const auto run =
+            nlohmann::json::parse(read_file((cell_dir / "train" / "run.json").string())).get<TrainRunRecord>();
+        time.train_s = run.timings.wall_s;
+        time.episodes = run.episodes_done;
       } else {
-        time.rest_s += step.at("wall_s").get<double>();
+        time.rest_s += step.wall_s;
       }
     }
     return time;
@@ -110,13 +112,10 @@ void read_training_progress(const fs::path& cell_dir, RunningCellProgress& cell)
   const fs::path run_file = cell_dir / "train" / "run.json";
   if (!fs::exists(run_file)) return;
   try {
-    const auto run = nlohmann::json::parse(read_file(run_file.string()));
-    const int episodes = run.at("episodes").get<int>();
-    const int episodes_done = run.at("episodes_done").get<int>();
-    const double wall_s = run.at("timings").at("wall_s").get<double>();
-    cell.episodes = episodes;
-    cell.episodes_done = episodes_done;
-    cell.train_wall_s = wall_s;
+    const auto run = nlohmann::json::parse(read_file(run_file.string())).get<TrainRunRecord>();
+    cell.episodes = run.episodes;
+    cell.episodes_done = run.episodes_done;
+    cell.train_wall_s = run.timings.wall_s;
   } catch (const std::exception&) {
     // A run.json of another format: the estimate does without it. (The
     // trainer replaces the file atomically, so it is never half-written.)

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "uavbench/core/cell_files.hpp"
 #include "uavbench/core/csv_table.hpp"
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
@@ -23,14 +24,6 @@ nlohmann::json read_json(const fs::path& file) {
   } catch (const nlohmann::json::exception& e) {
     throw InputError(file.string() + ": not valid JSON: " + e.what());
   }
-}
-
-// A number from JSON where null stands for +infinity (JSON has none) and a
-// missing key for "not measured".
-double json_number(const nlohmann::json& j, const char* key, double null_value = CellResult::kMissing) {
-  if (!j.contains(key)) return CellResult::kMissing;
-  if (j[key].is_null()) return null_value;
-  return j[key].get<double>();
 }
 
 void read_training(const fs::path& train, CellResult* r) {
@@ -104,37 +97,37 @@ std::vector<fs::path> cell_files(const fs::path& cells, const char* name = "cell
 // message when one has the wrong type.
 CellResult read_cell(const fs::path& root, const fs::path& file, fs::path* reading) {
   *reading = file;
-  const nlohmann::json cell = read_json(file);
+  const CellRecord cell = read_json(file).get<CellRecord>();
   const fs::path cell_dir = file.parent_path();
   CellResult r;
   r.dir = fs::relative(cell_dir, root).string();
-  r.method = cell.value("method", "");
-  r.kind = cell.value("kind", "");
-  r.name = cell.value("name", "");
-  r.scene = cell.value("scene", "");
-  r.scene_ref = cell.value("scene_ref", r.scene);
-  r.seed = cell.value("seed", std::uint64_t{0});
-  r.method_index = cell.value("method_index", 0);
-  r.scene_index = cell.value("scene_index", 0);
-  r.status = cell.value("status", "");
+  r.method = cell.method;
+  r.kind = cell.kind;
+  r.name = cell.name;
+  r.scene = cell.scene;
+  r.scene_ref = cell.scene_ref;
+  r.seed = cell.seed;
+  r.method_index = cell.method_index;
+  r.scene_index = cell.scene_index;
+  r.status = cell.status;
   if (fs::exists(cell_dir / "eval" / "summary.json")) {
     *reading = cell_dir / "eval" / "summary.json";
-    const nlohmann::json s = read_json(*reading);
+    const EvalSummary s = read_json(*reading).get<EvalSummary>();
     r.evaluated = true;
-    r.success = s.value("success", false);
-    r.collided = s.value("collided", false);
-    r.total_return = json_number(s, "return");
-    r.min_clearance = json_number(s, "min_clearance", std::numeric_limits<double>::infinity());
-    r.track_rms_pos = json_number(s, "track_rms_pos");
-    r.track_max_pos = json_number(s, "track_max_pos");
-    r.track_rms_yaw = json_number(s, "track_rms_yaw");
-    r.track_max_yaw = json_number(s, "track_max_yaw");
-    r.saturated_fraction = json_number(s, "track_saturated_fraction");
-    r.tilt_limited_fraction = json_number(s, "track_tilt_limited_fraction");
-    r.track_collided = s.value("track_collided", false);
-    r.track_reference_collided = s.value("track_reference_collided", false);
-    r.track_lost = s.value("track_lost", false);
-    r.vehicle = s.value("vehicle", "");
+    r.success = s.success;
+    r.collided = s.collided;
+    r.total_return = s.total_return;
+    r.min_clearance = s.min_clearance;
+    r.track_rms_pos = s.track_rms_pos;
+    r.track_max_pos = s.track_max_pos;
+    r.track_rms_yaw = s.track_rms_yaw;
+    r.track_max_yaw = s.track_max_yaw;
+    r.saturated_fraction = s.track_saturated_fraction;
+    r.tilt_limited_fraction = s.track_tilt_limited_fraction;
+    r.track_collided = s.track_collided;
+    r.track_reference_collided = s.track_reference_collided;
+    r.track_lost = s.track_lost;
+    r.vehicle = s.vehicle;
   }
   // How hard the path turns (what a tilt-limited verdict is explained by)
   // and where it goes (what a top view must show).
@@ -157,9 +150,9 @@ CellResult read_cell(const fs::path& root, const fs::path& file, fs::path* readi
   if (r.kind == "learner") read_training(cell_dir / "train", &r);
   if (r.kind == "planner" && fs::exists(cell_dir / "plan" / "run.json")) {
     *reading = cell_dir / "plan" / "run.json";
-    const nlohmann::json run = read_json(*reading);
-    r.planning_time_s = json_number(run, "planning_time_s");
-    if (run.contains("status") && run["status"].is_string()) r.plan_status = run["status"];
+    const PlanRunRecord run = read_json(*reading).get<PlanRunRecord>();
+    r.planning_time_s = run.planning_time_s;
+    r.plan_status = run.status;
   }
   return r;
 }
@@ -197,10 +190,10 @@ std::vector<FailedCell> read_failed_cells(const std::string& dir) {
     FailedCell cell;
     cell.dir = fs::relative(file.parent_path(), root).string();
     try {
-      const nlohmann::json record = nlohmann::json::parse(read_file(file.string()));
-      cell.method = record.value("method", "");
-      cell.scene = record.value("scene", "");
-      cell.reason = record.value("reason", "");
+      const CellRecord record = nlohmann::json::parse(read_file(file.string())).get<CellRecord>();
+      cell.method = record.method;
+      cell.scene = record.scene;
+      cell.reason = record.reason.value_or("");
     } catch (const nlohmann::json::exception&) {
       cell.reason = "(failed.json is not readable)";
     }
