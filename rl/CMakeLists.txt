@@ -28,6 +28,10 @@ add_library(uavbench_rl
   checkpoint.cpp
   policy_rollout.cpp
   exploring_start.cpp
+  trainer_config.cpp
+  training_log.cpp
+  training_state.cpp
+  resume_check.cpp
   trainer.cpp)
 target_include_directories(uavbench_rl PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(uavbench_rl PUBLIC uavbench_env Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json)

@@ -27,6 +27,11 @@ struct TrainerConfig {
   void declare(Settings& settings);
 };
 
+// A setting goes to the training loop when `trainer` declares the key, else
+// to the agent; an unknown key is an InputError listing every known one.
+void apply_training_settings(Settings& trainer, Settings& agent, const std::string& agent_name,
+                             const SettingList& settings);
+
 // One `uavbench train` run.
 struct TrainRequest {
   std::string agent;   // registry name (agent_registry.hpp)
@@ -59,11 +64,13 @@ struct TrainResult {
   std::string message;  // one line for the user when not complete
 };
 
-// The training loop of Algorithm 1, once for every agent:
+// The training loop of Algorithm 1, once for every agent (rl/trainer.cpp):
 //   for each episode: fly it with the stochastic policy (random actions
 //   during warm-up); store it through the HER relabeller; then as many
 //   gradient steps as the episode had environment steps; every K episodes a
-//   deterministic evaluation.
+//   deterministic evaluation. Its outputs are written by training_log.hpp
+//   (curve.csv, evals.csv, progress), training_state.hpp (--resume) and
+//   core/cell_files.hpp (run.json); resume_check.hpp refuses bad requests.
 // Writes into out_dir: curve.csv, evals.csv, policy.bin, best.bin,
 // path.csv, run.json (DESIGN.md, "CLI contract") and training_state.bin
 // (for --resume). Same seed and thread count give the same curve.csv

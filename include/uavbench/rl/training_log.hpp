@@ -1,0 +1,72 @@
+#pragma once
+
+// What a training run has done so far and the files and lines that tell it:
+// curve.csv, evals.csv (DESIGN.md, "CLI contract") and the progress line on
+// stderr. The history is saved with the training state (training_state.hpp).
+
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace uavbench::rl {
+
+// One training episode: a row of curve.csv.
+struct CurveRow {
+  int episode = 0;
+  int steps = 0;
+  double episode_return = 0.0;
+  bool success = false;
+  bool collided = false;
+  bool random_start = false;  // exploring starts: not from the scene's start
+  double wall_s = 0.0;
+};
+
+// One deterministic evaluation: a row of evals.csv.
+struct EvalRow {
+  int episode = 0;
+  double episode_return = 0.0;
+  bool success = false;
+  int steps = 0;
+  // Whether the path hit an obstacle; unknown for rows resumed from a
+  // training state saved before evaluations recorded it.
+  std::optional<bool> collided;
+};
+
+// Progress of a run across its sessions (what --resume continues from).
+struct TrainingHistory {
+  int episode = 0;  // episodes done
+  std::uint64_t total_steps = 0;
+  std::uint64_t updates = 0;
+  double wall_before_s = 0.0;  // wall time of earlier sessions of a resumed run
+  double update_s = 0.0;
+  double best_return = -std::numeric_limits<double>::infinity();  // of the best evaluation (best.bin)
+  int best_episode = -1;            // -1: no evaluation yet
+  std::vector<CurveRow> curve;
+  std::vector<EvalRow> evals;
+
+  int training_successes() const;
+  // Of the last `count` evaluations, those that landed.
+  int evaluations_landed(std::size_t count) const;
+};
+
+// curve.csv; the random_start column only when the run explores
+// (`explores`), so that runs without exploring starts keep the contract's
+// columns.
+void write_curve_csv(const std::string& file, const std::vector<CurveRow>& rows, bool explores);
+// evals.csv; `collided` is blank for rows that do not know it.
+void write_evals_csv(const std::string& file, const std::vector<EvalRow>& rows);
+
+// One progress line on stderr.
+struct ProgressLine {
+  std::string agent, scene;
+  std::uint64_t seed = 0;
+  int target_episodes = 0;
+  double wall_s = 0.0;           // of the whole run
+  double episodes_per_s = 0.0;   // of this session, for the ETA
+  double alpha = 0.0;            // the agent's last temperature
+};
+void print_progress(const ProgressLine& line, const TrainingHistory& history);
+
+}  // namespace uavbench::rl

@@ -1,0 +1,70 @@
+#pragma once
+
+// training_state.bin: everything --resume needs to continue a run bit for
+// bit (docs/learners.md, "Reproducibility"): what the run is, the agent
+// (networks, Adam moments, temperature), the history, every random
+// generator and the replay buffer. A checkpoint of kind kTrainingState
+// (checkpoint.hpp) whose payload is, in this order:
+//
+//   scene source, scene YAML, seed, target episodes, trainer settings
+//   the policy (write_policy)
+//   episode, env steps, updates, wall time, update time, best return,
+//   best episode + 1, replay / HER / warm-up generators
+//   curve rows (episode, steps, return, flags, wall_s)
+//   evaluation rows (episode, return, flags, steps)
+//   the replay buffer
+//
+// The format is frozen: files of earlier sessions must keep loading.
+
+#include <cstdint>
+#include <random>
+#include <string>
+
+#include "uavbench/core/settings_file.hpp"
+#include "uavbench/rl/binary_io.hpp"
+#include "uavbench/rl/checkpoint.hpp"
+#include "uavbench/rl/replay_buffer.hpp"
+#include "uavbench/rl/training_log.hpp"
+
+namespace uavbench::rl {
+
+// What the run is, fixed when it starts.
+struct TrainingIdentity {
+  std::string scene_source;  // as given (built-in name or file)
+  std::string scene_yaml;    // the resolved scene, so a resumed run flies the same one
+  std::uint64_t seed = 0;
+  int target_episodes = 0;
+  SettingList trainer_settings;
+};
+
+// The run's own random streams (the agent's are inside the agent).
+struct TrainingGenerators {
+  std::mt19937_64 replay, her, warmup;
+};
+
+// Everything at once, written atomically. `wall_s` is the run's wall time so
+// far (history.wall_before_s is that of earlier sessions).
+void save_training_state(const std::string& file, const TrainingIdentity& identity, const PolicyInfo& policy,
+                         const Agent& agent, const TrainingHistory& history, double wall_s,
+                         const TrainingGenerators& generators, const ReplayBuffer& buffer);
+
+// Reads a training state in the order it was written: what the run is and
+// its agent first (so that a mismatched resume is refused before anything is
+// built), then the history and generators, then the buffer.
+class TrainingStateReader {
+ public:
+  explicit TrainingStateReader(const std::string& file);  // checks magic, kind, version, checksum
+
+  TrainingIdentity read_identity();
+  LoadedPolicy read_policy();
+  // Curve rows come without random_start (the format predates it).
+  void read_history(TrainingHistory* history, TrainingGenerators* generators);
+  // Also refuses bytes left over.
+  void read_buffer(ReplayBuffer* buffer);
+
+ private:
+  std::string payload_;
+  BinaryReader in_;
+};
+
+}  // namespace uavbench::rl

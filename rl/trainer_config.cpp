@@ -1,0 +1,49 @@
+#include <string>
+
+#include "uavbench/core/error.hpp"
+#include "uavbench/rl/trainer.hpp"
+
+namespace uavbench::rl {
+
+void TrainerConfig::declare(Settings& s) {
+  s.declare("warmup_steps", &warmup_steps, "uniformly random actions before the policy acts and learns", 0,
+            100000000);
+  s.declare("eval_every", &eval_every, "K: episodes between deterministic evaluations (evals.csv, best.bin)", 1,
+            1000000);
+  s.declare("checkpoint_every", &checkpoint_every, "episodes between resumable checkpoints", 1, 1000000);
+  s.declare("her", &her, "hindsight relabelling strategy (none: plain replay; episode: the paper's)",
+            {"none", "episode", "future", "final"});
+  s.declare("her_goals", &her_goals, "m: relabelled copies per transition (Table II: 4)", 0, 64);
+  s.declare("buffer_capacity", &buffer_capacity, "replay buffer capacity (Table II: 1e6)", 1, 100000000);
+  s.declare("progress_every", &progress_every, "episodes between progress lines", 1, 1000000);
+  s.declare("exploring_starts", &exploring_starts,
+            "fraction of episodes started at a random obstacle-free (x, y, heading); evaluations keep the scene's start",
+            0.0, 1.0);
+}
+
+void apply_training_settings(Settings& trainer, Settings& agent, const std::string& agent_name,
+                             const SettingList& settings) {
+  for (const auto& [key, value] : settings) {
+    if (trainer.has(key)) {
+      trainer.set(key, value, "train");
+    } else if (agent.has(key)) {
+      agent.set(key, value, agent_name);
+    } else {
+      std::string known;
+      for (const auto& [name, v] : trainer.values()) known += (known.empty() ? "" : ", ") + name;
+      for (const auto& [name, v] : agent.values()) known += ", " + name;
+      throw InputError("unknown setting '" + key + "' for agent " + agent_name + " (known: " + known + ")");
+    }
+  }
+}
+
+std::string to_string(TrainStatus status) {
+  switch (status) {
+    case TrainStatus::kComplete: return "complete";
+    case TrainStatus::kInterrupted: return "interrupted";
+    case TrainStatus::kDiverged: return "diverged";
+  }
+  return "complete";
+}
+
+}  // namespace uavbench::rl

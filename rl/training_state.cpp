@@ -1,0 +1,128 @@
+#include "uavbench/rl/training_state.hpp"
+
+#include "uavbench/core/io.hpp"
+#include "uavbench/rl/random.hpp"
+
+namespace uavbench::rl {
+
+namespace {
+
+// Bits of a curve row's flags.
+constexpr std::uint32_t kCurveSuccess = 1u, kCurveCollided = 2u;
+// Bits of an evaluation row's flags. Older states wrote 0 or 1 (success
+// only), so "collided" is only read when marked known.
+constexpr std::uint32_t kEvalLanded = 1u, kEvalCollided = 2u, kEvalCollisionKnown = 4u;
+
+}  // namespace
+
+void save_training_state(const std::string& file, const TrainingIdentity& identity, const PolicyInfo& policy,
+                         const Agent& agent, const TrainingHistory& history, double wall_s,
+                         const TrainingGenerators& generators, const ReplayBuffer& buffer) {
+  BinaryWriter out;
+  out.write_string(identity.scene_source);
+  out.write_string(identity.scene_yaml);
+  out.write_u64(identity.seed);
+  out.write_u64(static_cast<std::uint64_t>(identity.target_episodes));
+  out.write_u64(identity.trainer_settings.size());
+  for (const auto& [key, value] : identity.trainer_settings) {
+    out.write_string(key);
+    out.write_string(value);
+  }
+  write_policy(out, policy, agent);
+  out.write_u64(static_cast<std::uint64_t>(history.episode));
+  out.write_u64(history.total_steps);
+  out.write_u64(history.updates);
+  out.write_f64(wall_s);
+  out.write_f64(history.update_s);
+  out.write_f64(history.best_return);
+  out.write_u64(static_cast<std::uint64_t>(history.best_episode + 1));
+  save_generator(out, generators.replay);
+  save_generator(out, generators.her);
+  save_generator(out, generators.warmup);
+  out.write_u64(history.curve.size());
+  for (const CurveRow& row : history.curve) {
+    out.write_u64(static_cast<std::uint64_t>(row.episode));
+    out.write_u64(static_cast<std::uint64_t>(row.steps));
+    out.write_f64(row.episode_return);
+    out.write_u32((row.success ? kCurveSuccess : 0u) | (row.collided ? kCurveCollided : 0u));
+    out.write_f64(row.wall_s);
+  }
+  out.write_u64(history.evals.size());
+  for (const EvalRow& row : history.evals) {
+    out.write_u64(static_cast<std::uint64_t>(row.episode));
+    out.write_f64(row.episode_return);
+    out.write_u32((row.success ? kEvalLanded : 0u) |
+                  (row.collided ? kEvalCollisionKnown | (*row.collided ? kEvalCollided : 0u) : 0u));
+    out.write_u64(static_cast<std::uint64_t>(row.steps));
+  }
+  buffer.save(out);
+  write_file_atomically(file, encode_checkpoint(CheckpointKind::kTrainingState, out.bytes()));
+}
+
+TrainingStateReader::TrainingStateReader(const std::string& file)
+    : payload_(decode_checkpoint(read_file(file), CheckpointKind::kTrainingState, file)), in_(payload_, file) {}
+
+TrainingIdentity TrainingStateReader::read_identity() {
+  TrainingIdentity identity;
+  identity.scene_source = in_.read_string();
+  identity.scene_yaml = in_.read_string();
+  identity.seed = in_.read_u64();
+  identity.target_episodes = static_cast<int>(in_.read_u64());
+  const std::uint64_t count = in_.read_u64();
+  if (count > 1000) in_.fail("corrupt trainer settings");
+  for (std::uint64_t i = 0; i < count; ++i) {
+    std::string key = in_.read_string();
+    std::string value = in_.read_string();
+    identity.trainer_settings.emplace_back(std::move(key), std::move(value));
+  }
+  return identity;
+}
+
+LoadedPolicy TrainingStateReader::read_policy() { return rl::read_policy(in_); }
+
+void TrainingStateReader::read_history(TrainingHistory* history, TrainingGenerators* generators) {
+  history->episode = static_cast<int>(in_.read_u64());
+  history->total_steps = in_.read_u64();
+  history->updates = in_.read_u64();
+  history->wall_before_s = in_.read_f64();
+  history->update_s = in_.read_f64();
+  history->best_return = in_.read_f64();
+  history->best_episode = static_cast<int>(in_.read_u64()) - 1;
+  load_generator(in_, &generators->replay);
+  load_generator(in_, &generators->her);
+  load_generator(in_, &generators->warmup);
+  const std::uint64_t rows = in_.read_u64();
+  if (rows != static_cast<std::uint64_t>(history->episode)) in_.fail("corrupt training state (curve length)");
+  history->curve.clear();
+  for (std::uint64_t i = 0; i < rows; ++i) {
+    CurveRow row;
+    row.episode = static_cast<int>(in_.read_u64());
+    row.steps = static_cast<int>(in_.read_u64());
+    row.episode_return = in_.read_f64();
+    const std::uint32_t flags = in_.read_u32();
+    row.success = flags & kCurveSuccess;
+    row.collided = flags & kCurveCollided;
+    row.wall_s = in_.read_f64();
+    history->curve.push_back(row);
+  }
+  const std::uint64_t eval_rows = in_.read_u64();
+  if (eval_rows > rows + 1) in_.fail("corrupt training state (evaluations)");
+  history->evals.clear();
+  for (std::uint64_t i = 0; i < eval_rows; ++i) {
+    EvalRow row;
+    row.episode = static_cast<int>(in_.read_u64());
+    row.episode_return = in_.read_f64();
+    const std::uint32_t flags = in_.read_u32();
+    row.success = flags & kEvalLanded;
+    if (flags & kEvalCollisionKnown) row.collided = (flags & kEvalCollided) != 0;
+    row.steps = static_cast<int>(in_.read_u64());
+    history->evals.push_back(row);
+  }
+}
+
+void TrainingStateReader::read_buffer(ReplayBuffer* buffer) {
+  buffer->load(in_);
+  if (in_.remaining() != 0) in_.fail("corrupt training state (unread bytes)");
+}
+
+}  // namespace uavbench::rl
