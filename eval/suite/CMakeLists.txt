@@ -3,6 +3,7 @@
 # and planners (it checks their settings before any cell runs).
 add_library(uavbench_suite
   suite_file.cpp
+  cell_steps.cpp
   suite_runner.cpp
   suite_progress.cpp
   suite_results.cpp)

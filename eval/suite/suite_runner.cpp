@@ -16,8 +16,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "uavbench/core/cell_files.hpp"
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
+#include "uavbench/eval/suite/cell_steps.hpp"
 #include "uavbench/eval/suite/suite_progress.hpp"
 
 namespace uavbench {
@@ -31,45 +33,20 @@ using Clock = std::chrono::steady_clock;
 volatile std::sig_atomic_t g_stop_signal = 0;
 void remember_signal(int signal) { g_stop_signal = signal; }
 
-struct Step {
-  std::string name;  // "train", "plan", "eval": also its log file's name
-  std::vector<std::string> argv;
-  std::string required_output;  // relative to the cell; checked after the step
-};
-
 // The steps of one cell, as the CLI contract of DESIGN.md defines them.
 // `resume_training` continues a checkpointed training run left by an
 // interrupted suite instead of starting it over.
-std::vector<Step> cell_steps(const SuiteSpec& spec, const SuiteCell& cell, const std::string& program,
-                             bool resume_training) {
+std::vector<CellStep> cell_steps(const SuiteSpec& spec, const SuiteCell& cell, bool resume_training) {
   const SuiteMethod& m = *cell.method;
   const std::string scene = resolve_suite_scene(spec, cell.scene);
-  const std::string seed = std::to_string(cell.seed);
-  std::vector<Step> steps;
-  std::vector<std::string> produce;
-  if (m.kind == SuiteMethod::Kind::kLearner) {
-    produce = {program, "train", "--agent", m.name, "--scene", scene, "--episodes", std::to_string(m.episodes),
-               "--seed", seed, resume_training ? "--resume" : "--out", "train", "--quiet", "--threads", "1"};
-  } else {
-    produce = {program, "plan", "--planner", m.name, "--scene", scene, "--time-limit", format_double(m.time_limit_s),
-               "--seed", seed, "--out", "plan"};
-  }
-  // A resumed training run keeps the settings it started with.
-  for (const std::string& setting : resume_training ? std::vector<std::string>{} : m.settings) {
-    produce.push_back("--set");
-    produce.push_back(setting);
-  }
   const bool learner = m.kind == SuiteMethod::Kind::kLearner;
-  steps.push_back({learner ? "train" : "plan", produce, learner ? "train/path.csv" : "plan/path.csv"});
-  std::vector<std::string> eval = {program, "eval"};
+  std::vector<CellStep> steps;
   if (learner) {
-    eval.insert(eval.end(), {"--policy", "train"});
+    steps.push_back({"train", TrainStep{m.name, scene, m.episodes, cell.seed, resume_training, m.settings}, "train/path.csv"});
   } else {
-    eval.insert(eval.end(), {"--path", "plan/path.csv"});
+    steps.push_back({"plan", PlanStep{m.name, scene, m.time_limit_s, cell.seed, m.settings}, "plan/path.csv"});
   }
-  eval.insert(eval.end(), {"--scene", scene, "--out", "eval"});
-  if (!spec.vehicle_file.empty()) eval.insert(eval.end(), {"--vehicle", spec.vehicle_file});
-  steps.push_back({"eval", eval, "eval/summary.json"});
+  steps.push_back({"eval", EvalStep{learner, scene, spec.vehicle_file}, "eval/summary.json"});
   return steps;
 }
 
@@ -119,36 +96,28 @@ std::string last_line(const fs::path& log) {
 
 // What a cell's result depends on besides scene and seed: a cell made
 // with other settings is not this suite's cell.
-nlohmann::json method_config(const SuiteMethod& m) {
-  nlohmann::json config = {{"name", m.name}, {"settings", m.settings}};
+CellConfig method_config(const SuiteMethod& m) {
+  CellConfig config{m.name, m.settings, std::nullopt, std::nullopt};
   if (m.kind == SuiteMethod::Kind::kLearner) {
-    config["episodes"] = m.episodes;
+    config.episodes = m.episodes;
   } else {
-    config["time_limit_s"] = m.time_limit_s;
+    config.time_limit_s = m.time_limit_s;
   }
   return config;
 }
 
 // The configuration an existing cell directory was made with: config.json
 // (written when the cell starts), else read back from the command line in
-// an older cell.json; null when it cannot be known.
-nlohmann::json recorded_config(const fs::path& dir) {
+// an older cell.json; nullopt when it cannot be known.
+std::optional<CellConfig> recorded_config(const fs::path& dir) {
   try {
-    if (fs::exists(dir / "config.json")) return nlohmann::json::parse(read_file((dir / "config.json").string()));
-    if (!fs::exists(dir / "cell.json")) return nullptr;
-    const auto cell = nlohmann::json::parse(read_file((dir / "cell.json").string()));
-    if (cell.value("resumed_training", false) || !cell.contains("steps") || cell["steps"].empty()) return nullptr;
-    const std::vector<std::string> argv = cell["steps"][0]["argv"];
-    nlohmann::json config = {{"settings", nlohmann::json::array()}};
-    for (std::size_t i = 1; i + 1 < argv.size(); ++i) {
-      if (argv[i] == "--agent" || argv[i] == "--planner") config["name"] = argv[i + 1];
-      if (argv[i] == "--episodes") config["episodes"] = std::stoi(argv[i + 1]);
-      if (argv[i] == "--time-limit") config["time_limit_s"] = std::stod(argv[i + 1]);
-      if (argv[i] == "--set") config["settings"].push_back(argv[i + 1]);
+    if (fs::exists(dir / "config.json")) {
+      return nlohmann::json::parse(read_file((dir / "config.json").string())).get<CellConfig>();
     }
-    return config;
+    if (!fs::exists(dir / "cell.json")) return std::nullopt;
+    return config_from_recorded_steps(nlohmann::json::parse(read_file((dir / "cell.json").string())).get<CellRecord>());
   } catch (const std::exception&) {
-    return nullptr;  // unreadable: the cell is re-run or kept as before, not judged
+    return std::nullopt;  // unreadable: the cell is re-run or kept as before, not judged
   }
 }
 
@@ -156,26 +125,27 @@ nlohmann::json recorded_config(const fs::path& dir) {
 // cell.json last. Exit code 0 = finished, 1 = failed, 2 = interrupted.
 int run_cell(const SuiteSpec& spec, const SuiteCell& cell, const fs::path& dir, const std::string& program,
              bool resume_training) {
-  nlohmann::json record;
-  record["method"] = cell.method->label;
-  record["kind"] = cell.method->kind == SuiteMethod::Kind::kLearner ? "learner" : "planner";
-  record["name"] = cell.method->name;
-  record["scene"] = cell.scene;
-  record["scene_ref"] = resolve_suite_scene(spec, cell.scene);  // what load_scene() takes
-  record["seed"] = cell.seed;
-  record["method_index"] = cell.method_index;
-  record["scene_index"] = cell.scene_index;
-  record["status"] = "finished";
-  record["resumed_training"] = resume_training;
-  record["config"] = method_config(*cell.method);
-  if (!resume_training) write_file_atomically((dir / "config.json").string(), record["config"].dump(2) + "\n");
-  for (const Step& step : cell_steps(spec, cell, program, resume_training)) {
+  CellRecord record;
+  record.method = cell.method->label;
+  record.kind = cell.method->kind == SuiteMethod::Kind::kLearner ? "learner" : "planner";
+  record.name = cell.method->name;
+  record.scene = cell.scene;
+  record.scene_ref = resolve_suite_scene(spec, cell.scene);  // what load_scene() takes
+  record.seed = cell.seed;
+  record.method_index = cell.method_index;
+  record.scene_index = cell.scene_index;
+  record.status = "finished";
+  record.resumed_training = resume_training;
+  record.config = method_config(*cell.method);
+  if (!resume_training) write_file_atomically((dir / "config.json").string(), cell_file_text(*record.config));
+  for (const CellStep& step : cell_steps(spec, cell, resume_training)) {
+    const std::vector<std::string> argv = step_argv(program, step);
     const auto start = Clock::now();
-    const int status = run_process(step.argv, dir, dir / (step.name + ".log"));
+    const int status = run_process(argv, dir, dir / (step.name + ".log"));
     const double wall = std::chrono::duration<double>(Clock::now() - start).count();
     if (WIFSIGNALED(status) && (WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM)) return 2;
     const int exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    record["steps"].push_back({{"step", step.name}, {"argv", step.argv}, {"exit_code", exit_code}, {"wall_s", wall}});
+    record.steps.push_back({step.name, argv, exit_code, wall});
     if (g_stop_signal) return 2;
     // A planner without an exact solution exits non-zero by contract yet
     // still reports: an approximate path is scored like any other, and no
@@ -183,17 +153,17 @@ int run_cell(const SuiteSpec& spec, const SuiteCell& cell, const fs::path& dir, 
     const bool planner_reported = step.name == "plan" && fs::exists(dir / "plan" / "run.json");
     const bool has_output = fs::exists(dir / step.required_output);
     if (planner_reported && !has_output) {
-      record["status"] = "no_path";
+      record.status = "no_path";
       break;
     }
     if (!has_output || (exit_code != 0 && !planner_reported)) {
-      record["status"] = "failed";
-      record["reason"] = step.name + " exited " + std::to_string(exit_code) + ": " + last_line(dir / (step.name + ".log"));
-      write_file_atomically((dir / "failed.json").string(), record.dump(2) + "\n");
+      record.status = "failed";
+      record.reason = step.name + " exited " + std::to_string(exit_code) + ": " + last_line(dir / (step.name + ".log"));
+      write_file_atomically((dir / "failed.json").string(), cell_file_text(record));
       return 1;
     }
   }
-  write_file_atomically((dir / "cell.json").string(), record.dump(2) + "\n");
+  write_file_atomically((dir / "cell.json").string(), cell_file_text(record));
   return 0;
 }
 
@@ -255,32 +225,228 @@ std::string format_duration(double seconds) {
   return out.str();
 }
 
-}  // namespace
-
-SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options) {
-  if (options.out.empty()) throw InputError("--out: empty; give a directory");
-  const fs::path out = fs::absolute(options.out);
-  const std::vector<SuiteCell> cells = suite_cells(spec);
+// Before anything is written: the output directory is usable and every cell
+// kept by --resume is a finished cell (cell.json is written atomically, so
+// an unreadable one was edited by hand) of the cell this suite file asks for.
+void check_kept_cells(const std::vector<SuiteCell>& cells, const fs::path& out, const SuiteRunOptions& options) {
   if (!options.resume && fs::exists(out / "cells") && !fs::is_empty(out / "cells")) {
     throw InputError(options.out + ": already holds a suite run; continue it with --resume or choose another --out");
   }
-  // A cell kept by --resume must be a finished cell (cell.json is written
-  // atomically, so an unreadable one was edited by hand) and the cell this
-  // suite file asks for.
   for (const SuiteCell& cell : cells) {
     const fs::path cell_json = out / cell.dir / "cell.json";
     if (fs::exists(cell_json) && !nlohmann::json::accept(read_file(cell_json.string()))) {
       throw InputError((fs::path(options.out) / cell.dir / "cell.json").string() +
                        ": not valid JSON; delete that cell directory to recompute it");
     }
-    const nlohmann::json recorded = recorded_config(out / cell.dir);
-    const nlohmann::json wanted = method_config(*cell.method);
-    if (!recorded.is_null() && recorded != wanted) {
-      throw InputError((fs::path(options.out) / cell.dir).string() + ": made with " + recorded.dump() +
-                       ", but the suite now asks for " + wanted.dump() +
+    const std::optional<CellConfig> recorded = recorded_config(out / cell.dir);
+    const CellConfig wanted = method_config(*cell.method);
+    if (recorded && *recorded != wanted) {
+      throw InputError((fs::path(options.out) / cell.dir).string() + ": made with " + nlohmann::json(*recorded).dump() +
+                       ", but the suite now asks for " + nlohmann::json(wanted).dump() +
                        "; delete that cell directory to recompute it, or choose another --out");
     }
   }
+}
+
+bool is_learner(const SuiteCell& cell) { return cell.method->kind == SuiteMethod::Kind::kLearner; }
+bool is_finished(const fs::path& out, const SuiteCell& cell) { return fs::exists(out / cell.dir / "cell.json"); }
+
+// SIGINT and SIGTERM only raise g_stop_signal while the suite runs; the
+// handlers before are put back after.
+class StopSignals {
+ public:
+  StopSignals() {
+    g_stop_signal = 0;
+    struct sigaction action {};
+    action.sa_handler = remember_signal;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &previous_int_);
+    sigaction(SIGTERM, &action, &previous_term_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &previous_int_, nullptr);
+    sigaction(SIGTERM, &previous_term_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  struct sigaction previous_int_ {}, previous_term_ {};
+};
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// Runs the pending cells, up to `jobs` worker processes at a time, and
+// tells on stderr how the suite is doing.
+class CellScheduler {
+ public:
+  CellScheduler(const SuiteSpec& spec, const SuiteRunOptions& options, const fs::path& out,
+                std::vector<const SuiteCell*> pending, std::vector<FinishedCellTime> finished_times,
+                SuiteRunSummary* summary)
+      : spec_(spec), options_(options), out_(out), pending_(std::move(pending)),
+        finished_times_(std::move(finished_times)), summary_(*summary) {}
+
+  void run() {
+    while ((next_ < pending_.size() && !g_stop_signal) || !running_.empty()) {
+      start_cells();
+      int status = 0;
+      const pid_t pid = waitpid(-1, &status, WNOHANG);
+      if (pid < 0 && errno == EINTR) continue;
+      if (pid < 0) break;
+      if (pid == 0) {
+        wait_a_little();
+      } else {
+        cell_ended(pid, status);
+      }
+    }
+    if (g_stop_signal) summary_.interrupted = true;
+  }
+
+ private:
+  struct Running {
+    const SuiteCell* cell;
+    Clock::time_point started;
+  };
+
+  // Fills the free workers with the next pending cells.
+  void start_cells() {
+    while (!g_stop_signal && next_ < pending_.size() && static_cast<int>(running_.size()) < std::max(1, options_.jobs)) {
+      const SuiteCell& cell = *pending_[next_++];
+      const fs::path dir = out_ / cell.dir;
+      // An unfinished earlier attempt starts over, except a training run
+      // that left a checkpoint: that one continues where it stopped.
+      const bool resume_training = is_learner(cell) && fs::exists(dir / "train" / "training_state.bin");
+      std::error_code ec;
+      if (!resume_training) fs::remove_all(dir, ec);
+      fs::create_directories(dir, ec);
+      if (ec) throw InputError((out_ / cell.dir).string() + ": cannot create: " + ec.message());
+      const pid_t pid = fork();
+      if (pid < 0) throw InputError("cannot start a worker process");
+      if (pid == 0) {
+        int code = 1;
+        try {
+          code = run_cell(spec_, cell, dir, options_.program, resume_training);
+        } catch (const std::exception& e) {
+          std::cerr << "uavbench: error: " << cell.dir << ": " << e.what() << std::endl;
+        }
+        std::cout.flush();
+        _exit(code);
+      }
+      running_[pid] = {&cell, Clock::now()};
+      last_line_at_ = Clock::now();
+      progress((resume_training ? "resumed " : "started ") + cell.dir);
+    }
+  }
+
+  // No worker ended: pass a stop on, say now and then what runs, sleep.
+  void wait_a_little() {
+    // Ctrl-C reaches the workers through the terminal; a SIGTERM sent to
+    // the suite alone is passed on so that trainers checkpoint and stop.
+    if (g_stop_signal && !stop_passed_on_) {
+      for (const auto& [child, run] : running_) kill(child, g_stop_signal);
+      stop_passed_on_ = true;
+    }
+    if (options_.progress_every_s > 0 && seconds_since(last_line_at_) >= options_.progress_every_s) {
+      heartbeat();
+      last_line_at_ = Clock::now();
+    }
+    usleep(100000);
+  }
+
+  // Exit code of a worker: 0 finished, 2 interrupted, else failed.
+  void cell_ended(pid_t pid, int status) {
+    auto it = running_.find(pid);
+    if (it == running_.end()) return;
+    const SuiteCell& cell = *it->second.cell;
+    running_.erase(it);
+    last_line_at_ = Clock::now();
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 2;
+    if (code == 0) {
+      ++summary_.finished;
+      if (auto time = read_finished_cell_time(out_ / cell.dir)) finished_times_.push_back(*time);
+      progress("finished " + cell.dir);
+    } else if (code == 2 || g_stop_signal) {
+      summary_.interrupted = true;
+      progress("interrupted " + cell.dir);
+    } else {
+      ++summary_.failed;
+      std::string reason = "failed";
+      try {
+        const CellRecord failed =
+            nlohmann::json::parse(read_file((out_ / cell.dir / "failed.json").string())).get<CellRecord>();
+        reason = failed.reason.value_or(reason);
+      } catch (const std::exception&) {
+      }
+      summary_.failed_cells.push_back(cell.dir + ": " + reason);
+      progress("FAILED " + cell.dir + ": " + reason);
+    }
+  }
+
+  SuiteWorkLeft work_left() const {
+    SuiteWorkLeft left;
+    for (std::size_t i = next_; i < pending_.size(); ++i) {
+      left.pending.push_back({is_learner(*pending_[i]), pending_[i]->method->episodes});
+    }
+    for (const auto& [pid, run] : running_) {
+      RunningCellProgress cell;
+      cell.dir = run.cell->dir;
+      cell.learner = is_learner(*run.cell);
+      cell.episodes = run.cell->method->episodes;
+      cell.elapsed_s = seconds_since(run.started);
+      if (cell.learner) read_training_progress(out_ / run.cell->dir, cell);
+      left.running.push_back(cell);
+    }
+    return left;
+  }
+
+  // Its callers skip it when quiet, before reading the trainers' files.
+  void progress_with(const std::string& event, const SuiteWorkLeft& left) const {
+    const int done = summary_.finished + summary_.failed;
+    std::cerr << "suite " << spec_.name << ": " << summary_.skipped + done << "/" << summary_.cells << " cells";
+    if (summary_.failed) std::cerr << " (" << summary_.failed << " failed)";
+    std::cerr << ", " << running_.size() << " running, " << format_duration(seconds_since(start_)) << " elapsed";
+    if (const auto eta = estimate_remaining_s(finished_times_, left, options_.jobs)) {
+      std::cerr << ", ETA " << format_duration(*eta);
+    }
+    std::cerr << " | " << event << std::endl;
+  }
+
+  void progress(const std::string& event) const {
+    if (!options_.quiet) progress_with(event, work_left());
+  }
+
+  // Between events, a line now and then on what the running cells are at:
+  // a learning cell is silent for tens of minutes otherwise.
+  void heartbeat() const {
+    if (options_.quiet) return;
+    std::string event = "running";
+    const SuiteWorkLeft left = work_left();
+    for (std::size_t i = 0; i < left.running.size(); ++i) {
+      event += (i == 0 ? " " : ", ") + describe_running_cell(left.running[i]);
+    }
+    progress_with(event, left);  // the same look at the trainers for both
+  }
+
+  const SuiteSpec& spec_;
+  const SuiteRunOptions& options_;
+  const fs::path out_;
+  const std::vector<const SuiteCell*> pending_;
+  std::vector<FinishedCellTime> finished_times_;  // for the ETA: every finished cell, earlier runs too
+  SuiteRunSummary& summary_;
+  std::map<pid_t, Running> running_;
+  std::size_t next_ = 0;
+  const Clock::time_point start_ = Clock::now();
+  Clock::time_point last_line_at_ = Clock::now();
+  bool stop_passed_on_ = false;
+};
+
+}  // namespace
+
+SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options) {
+  if (options.out.empty()) throw InputError("--out: empty; give a directory");
+  const fs::path out = fs::absolute(options.out);
+  const std::vector<SuiteCell> cells = suite_cells(spec);
+  check_kept_cells(cells, out, options);
 
   create_output_directory(out.string(), "--out");
   // Announced once the output is known to be usable, so that bad input
@@ -296,155 +462,18 @@ SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options)
   SuiteRunSummary summary;
   summary.cells = static_cast<int>(cells.size());
   std::vector<const SuiteCell*> pending;
-  for (const SuiteCell& cell : cells) {
-    if (fs::exists(out / cell.dir / "cell.json")) {
-      ++summary.skipped;
-    } else {
-      pending.push_back(&cell);
-    }
-  }
-
-  g_stop_signal = 0;
-  struct sigaction action {};
-  action.sa_handler = remember_signal;
-  sigemptyset(&action.sa_mask);
-  struct sigaction previous_int {}, previous_term {};
-  sigaction(SIGINT, &action, &previous_int);
-  sigaction(SIGTERM, &action, &previous_term);
-
-  // Cell times for the ETA: every finished cell, from earlier runs too.
   std::vector<FinishedCellTime> finished_times;
   for (const SuiteCell& cell : cells) {
-    if (fs::exists(out / cell.dir / "cell.json")) {
-      if (auto time = read_finished_cell_time(out / cell.dir)) finished_times.push_back(*time);
-    }
-  }
-
-  const auto start = Clock::now();
-  auto seconds_since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
-  struct Running {
-    const SuiteCell* cell;
-    Clock::time_point started;
-  };
-  std::map<pid_t, Running> running;
-  std::size_t next = 0;
-  auto is_learner = [](const SuiteCell& cell) { return cell.method->kind == SuiteMethod::Kind::kLearner; };
-  auto work_left = [&] {
-    SuiteWorkLeft left;
-    for (std::size_t i = next; i < pending.size(); ++i) {
-      left.pending.push_back({is_learner(*pending[i]), pending[i]->method->episodes});
-    }
-    for (const auto& [pid, run] : running) {
-      RunningCellProgress cell;
-      cell.dir = run.cell->dir;
-      cell.learner = is_learner(*run.cell);
-      cell.episodes = run.cell->method->episodes;
-      cell.elapsed_s = seconds_since(run.started);
-      if (cell.learner) read_training_progress(out / run.cell->dir, cell);
-      left.running.push_back(cell);
-    }
-    return left;
-  };
-  // Its callers skip it when quiet, before reading the trainers' files.
-  auto progress_with = [&](const std::string& event, const SuiteWorkLeft& left) {
-    const int done = summary.finished + summary.failed;
-    std::cerr << "suite " << spec.name << ": " << summary.skipped + done << "/" << summary.cells << " cells";
-    if (summary.failed) std::cerr << " (" << summary.failed << " failed)";
-    std::cerr << ", " << running.size() << " running, " << format_duration(seconds_since(start)) << " elapsed";
-    if (const auto eta = estimate_remaining_s(finished_times, left, options.jobs)) {
-      std::cerr << ", ETA " << format_duration(*eta);
-    }
-    std::cerr << " | " << event << std::endl;
-  };
-  auto progress = [&](const std::string& event) {
-    if (!options.quiet) progress_with(event, work_left());
-  };
-  // Between events, a line now and then on what the running cells are at:
-  // a learning cell is silent for tens of minutes otherwise.
-  auto heartbeat = [&] {
-    if (options.quiet) return;
-    std::string event = "running";
-    const SuiteWorkLeft left = work_left();
-    for (std::size_t i = 0; i < left.running.size(); ++i) {
-      event += (i == 0 ? " " : ", ") + describe_running_cell(left.running[i]);
-    }
-    progress_with(event, left);  // the same look at the trainers for both
-  };
-  auto last_line_at = Clock::now();
-  bool stop_passed_on = false;
-
-  while ((next < pending.size() && !g_stop_signal) || !running.empty()) {
-    while (!g_stop_signal && next < pending.size() && static_cast<int>(running.size()) < std::max(1, options.jobs)) {
-      const SuiteCell& cell = *pending[next++];
-      const fs::path dir = out / cell.dir;
-      // An unfinished earlier attempt starts over, except a training run
-      // that left a checkpoint: that one continues where it stopped.
-      const bool resume_training = is_learner(cell) && fs::exists(dir / "train" / "training_state.bin");
-      std::error_code ec;
-      if (!resume_training) fs::remove_all(dir, ec);
-      fs::create_directories(dir, ec);
-      if (ec) throw InputError((out / cell.dir).string() + ": cannot create: " + ec.message());
-      const pid_t pid = fork();
-      if (pid < 0) throw InputError("cannot start a worker process");
-      if (pid == 0) {
-        int code = 1;
-        try {
-          code = run_cell(spec, cell, dir, options.program, resume_training);
-        } catch (const std::exception& e) {
-          std::cerr << "uavbench: error: " << cell.dir << ": " << e.what() << std::endl;
-        }
-        std::cout.flush();
-        _exit(code);
-      }
-      running[pid] = {&cell, Clock::now()};
-      last_line_at = Clock::now();
-      progress((resume_training ? "resumed " : "started ") + cell.dir);
-    }
-    int status = 0;
-    const pid_t pid = waitpid(-1, &status, WNOHANG);
-    if (pid < 0 && errno == EINTR) continue;
-    if (pid < 0) break;
-    if (pid == 0) {
-      // Ctrl-C reaches the workers through the terminal; a SIGTERM sent to
-      // the suite alone is passed on so that trainers checkpoint and stop.
-      if (g_stop_signal && !stop_passed_on) {
-        for (const auto& [child, run] : running) kill(child, g_stop_signal);
-        stop_passed_on = true;
-      }
-      if (options.progress_every_s > 0 && seconds_since(last_line_at) >= options.progress_every_s) {
-        heartbeat();
-        last_line_at = Clock::now();
-      }
-      usleep(100000);
+    if (!is_finished(out, cell)) {
+      pending.push_back(&cell);
       continue;
     }
-    auto it = running.find(pid);
-    if (it == running.end()) continue;
-    const SuiteCell& cell = *it->second.cell;
-    running.erase(it);
-    last_line_at = Clock::now();
-    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 2;
-    if (code == 0) {
-      ++summary.finished;
-      if (auto time = read_finished_cell_time(out / cell.dir)) finished_times.push_back(*time);
-      progress("finished " + cell.dir);
-    } else if (code == 2 || g_stop_signal) {
-      summary.interrupted = true;
-      progress("interrupted " + cell.dir);
-    } else {
-      ++summary.failed;
-      std::string reason = "failed";
-      try {
-        reason = nlohmann::json::parse(read_file((out / cell.dir / "failed.json").string())).value("reason", reason);
-      } catch (const std::exception&) {
-      }
-      summary.failed_cells.push_back(cell.dir + ": " + reason);
-      progress("FAILED " + cell.dir + ": " + reason);
-    }
+    ++summary.skipped;
+    if (auto time = read_finished_cell_time(out / cell.dir)) finished_times.push_back(*time);
   }
-  if (g_stop_signal) summary.interrupted = true;
-  sigaction(SIGINT, &previous_int, nullptr);
-  sigaction(SIGTERM, &previous_term, nullptr);
+
+  const StopSignals stop_signals;
+  CellScheduler(spec, options, out, std::move(pending), std::move(finished_times), &summary).run();
   return summary;
 }
 

@@ -1,0 +1,59 @@
+#pragma once
+
+// The steps of a suite cell (docs/suites.md): what each runs, with which
+// fields, turned into a `uavbench` command line in one place. A cell's
+// cell.json records those command lines, so that any cell can be rerun by
+// hand.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "uavbench/core/cell_files.hpp"
+
+namespace uavbench {
+
+// `uavbench train`, into the cell's train/.
+struct TrainStep {
+  std::string agent;
+  std::string scene;  // as load_scene() takes it
+  int episodes = 0;
+  std::uint64_t seed = 0;
+  bool resume = false;  // continue the checkpoint a stopped suite left (keeps its settings)
+  std::vector<std::string> settings;  // "key=value"
+};
+
+// `uavbench plan`, into the cell's plan/.
+struct PlanStep {
+  std::string planner;
+  std::string scene;
+  double time_limit_s = 0.0;
+  std::uint64_t seed = 0;
+  std::vector<std::string> settings;
+};
+
+// `uavbench eval` of the trained policy (train/) or the planned path
+// (plan/path.csv), into the cell's eval/.
+struct EvalStep {
+  bool policy = true;  // false: the planner's path
+  std::string scene;
+  std::string vehicle_file;  // "" = the vehicle defaults
+};
+
+struct CellStep {
+  std::string name;  // "train", "plan", "eval": also its log file's name
+  std::variant<TrainStep, PlanStep, EvalStep> command;
+  std::string required_output;  // relative to the cell; checked after the step
+};
+
+// The command line of `step` run by `program` (the uavbench executable).
+std::vector<std::string> step_argv(const std::string& program, const CellStep& step);
+
+// The configuration read back from the first step of a cell written before
+// config.json existed; nullopt when that cannot be known (no steps, or a
+// resumed training, whose command line has no settings).
+std::optional<CellConfig> config_from_recorded_steps(const CellRecord& cell);
+
+}  // namespace uavbench
