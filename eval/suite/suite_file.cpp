@@ -32,26 +32,24 @@ std::vector<std::string> read_settings(const YamlReader& r, const YAML::Node& no
   return result;
 }
 
-SuiteSpec read_suite(const YAML::Node& root, const std::string& origin) {
-  const YamlReader r(origin);
-  r.expect_map(root, "", {"name", "scenes", "seeds", "learners", "planners", "eval"});
-  SuiteSpec spec;
-  spec.origin = origin;
-  spec.name = r.text(root["name"], "name");
-
-  const YAML::Node scenes = root["scenes"];
+// scenes: a non-empty list; each one loads (a bad scene is refused now, not
+// in every cell).
+void read_scenes(const YamlReader& r, const YAML::Node& scenes, SuiteSpec* spec) {
   if (!scenes || !scenes.IsSequence() || scenes.size() == 0) r.fail("scenes", "expected a non-empty list of scenes");
   for (std::size_t i = 0; i < scenes.size(); ++i) {
-    spec.scenes.push_back(r.text(scenes[i], "scenes[" + std::to_string(i) + "]"));
+    spec->scenes.push_back(r.text(scenes[i], "scenes[" + std::to_string(i) + "]"));
     try {
-      load_scene(resolve_suite_scene(spec, spec.scenes.back()));  // refuse a bad scene now, not in every cell
+      load_scene(resolve_suite_scene(*spec, spec->scenes.back()));
     } catch (const InputError& e) {
       r.fail("scenes[" + std::to_string(i) + "]", e.what());
     }
   }
+}
 
-  const YAML::Node seeds = root["seeds"];
+// seeds: a non-empty list of whole numbers.
+std::vector<std::uint64_t> read_seeds(const YamlReader& r, const YAML::Node& seeds) {
   if (!seeds || !seeds.IsSequence() || seeds.size() == 0) r.fail("seeds", "expected a non-empty list of seeds");
+  std::vector<std::uint64_t> result;
   for (std::size_t i = 0; i < seeds.size(); ++i) {
     const std::string field = "seeds[" + std::to_string(i) + "]";
     std::uint64_t seed = 0;
@@ -60,9 +58,25 @@ SuiteSpec read_suite(const YAML::Node& root, const std::string& origin) {
     } catch (const YAML::Exception&) {
       r.fail(field, "expected a non-negative whole number");
     }
-    spec.seeds.push_back(seed);
+    result.push_back(seed);
   }
+  return result;
+}
 
+// eval: {vehicle: FILE}, the file relative to the suite file; "" = the
+// vehicle defaults.
+std::string read_vehicle_file(const YamlReader& r, const YAML::Node& eval, const std::string& origin) {
+  if (!eval) return "";
+  r.expect_map(eval, "eval", {"vehicle"});
+  if (!eval["vehicle"]) return "";
+  const std::filesystem::path vehicle = r.text(eval["vehicle"], "eval.vehicle");
+  return vehicle.is_absolute() ? vehicle.string() : (std::filesystem::absolute(origin).parent_path() / vehicle).string();
+}
+
+// learners and planners, each checked against its registry and settings;
+// labels are unique and safe as directory names.
+void read_methods(const YamlReader& r, const YAML::Node& root, SuiteSpec* out) {
+  SuiteSpec& spec = *out;
   std::set<std::string> labels;
   auto add_method = [&](SuiteMethod method, const std::string& field) {
     if (method.label.empty()) method.label = method.name;
@@ -131,16 +145,19 @@ SuiteSpec read_suite(const YAML::Node& root, const std::string& origin) {
       add_method(std::move(m), field);
     }
   }
-  if (spec.methods.empty()) r.fail("learners", "a suite needs at least one learner or planner");
+}
 
-  if (const YAML::Node eval = root["eval"]) {
-    r.expect_map(eval, "eval", {"vehicle"});
-    if (eval["vehicle"]) {
-      const std::filesystem::path vehicle = r.text(eval["vehicle"], "eval.vehicle");
-      spec.vehicle_file = vehicle.is_absolute() ? vehicle.string()
-                                                : (std::filesystem::absolute(origin).parent_path() / vehicle).string();
-    }
-  }
+SuiteSpec read_suite(const YAML::Node& root, const std::string& origin) {
+  const YamlReader r(origin);
+  r.expect_map(root, "", {"name", "scenes", "seeds", "learners", "planners", "eval"});
+  SuiteSpec spec;
+  spec.origin = origin;
+  spec.name = r.text(root["name"], "name");
+  read_scenes(r, root["scenes"], &spec);
+  spec.seeds = read_seeds(r, root["seeds"]);
+  read_methods(r, root, &spec);
+  if (spec.methods.empty()) r.fail("learners", "a suite needs at least one learner or planner");
+  spec.vehicle_file = read_vehicle_file(r, root["eval"], origin);
   return spec;
 }
 
