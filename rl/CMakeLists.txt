@@ -31,6 +31,10 @@ add_library(uavbench_rl
   demonstration.cpp
   demonstration_buffer.cpp
   reverse_curriculum.cpp
+  trainer_config.cpp
+  training_log.cpp
+  training_state.cpp
+  resume_check.cpp
   trainer.cpp)
 target_include_directories(uavbench_rl PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(uavbench_rl PUBLIC uavbench_env Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
