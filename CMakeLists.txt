@@ -19,7 +19,9 @@ add_compile_options(-Wall -Wextra)
 # Eigen's packing buffers on the stack instead of fresh mmap memory per
 # product: 4x faster products and no allocation in an update (DESIGN.md).
 # Set for every target so that all translation units agree on Eigen's code.
-add_compile_definitions(EIGEN_STACK_ALLOCATION_LIMIT=4194304)
+# An installed uavbench passes it on to its users (cmake/UavbenchInstall.cmake).
+set(UAVBENCH_EIGEN_STACK_ALLOCATION_LIMIT 4194304)
+add_compile_definitions(EIGEN_STACK_ALLOCATION_LIMIT=${UAVBENCH_EIGEN_STACK_ALLOCATION_LIMIT})
 if(UAVBENCH_NATIVE)
   add_compile_options(-march=native)
 endif()
@@ -47,6 +49,8 @@ enable_testing()
 foreach(part core env rl planners eval)
   add_subdirectory(${part})
 endforeach()
+# Headers and the CMake package for projects outside the tree (examples/).
+include(cmake/UavbenchInstall.cmake)
 add_subdirectory(tests)
 if(UAVBENCH_BUILD_BENCH)
   find_package(benchmark REQUIRED)

@@ -1,4 +1,5 @@
 include(GoogleTest)
+include(GNUInstallDirs)
 
 # uavbench_add_test(NAME SOURCES src... LIBS lib...)
 # One GoogleTest executable whose tests are discovered by ctest.
@@ -31,4 +32,17 @@ function(uavbench_add_existing_subdirectories)
       add_subdirectory(${child})
     endif()
   endforeach()
+endfunction()
+
+# uavbench_install_target(TARGET NAME)
+# Installs a room's library (or the program) into the export set
+# uavbenchTargets, where it is uavbench::NAME, the name of its in-tree alias
+# (cmake/UavbenchInstall.cmake installs the headers and the package files).
+function(uavbench_install_target target name)
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
+  install(TARGETS ${target} EXPORT uavbenchTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+    INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endfunction()

@@ -6,5 +6,7 @@ add_library(uavbench_core
   settings_file.cpp
   yaml_reader.cpp
   csv_table.cpp)
-target_include_directories(uavbench_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(uavbench_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(uavbench_core PUBLIC yaml-cpp)
+add_library(uavbench::core ALIAS uavbench_core)
+uavbench_install_target(uavbench_core core)

@@ -19,5 +19,7 @@ add_library(uavbench_env
   path.cpp
   replay.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes.cpp)
-target_include_directories(uavbench_env PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(uavbench_env PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(uavbench_env PUBLIC uavbench_core Eigen3::Eigen PRIVATE fcl)
+add_library(uavbench::env ALIAS uavbench_env)
+uavbench_install_target(uavbench_env env)

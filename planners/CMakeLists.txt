@@ -12,12 +12,16 @@ add_library(uavbench_planners
   torque_knots.cpp
   shooting_problem.cpp
   trajectory_optimizer.cpp)
-target_include_directories(uavbench_planners PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(uavbench_planners PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(uavbench_planners PUBLIC uavbench_env)
 # NLopt trajectory optimisation
 find_package(NLopt REQUIRED)
 target_link_libraries(uavbench_planners PRIVATE NLopt::nlopt)
-# OMPL control and geometric (Dubins) planners; its headers appear in ours
+# OMPL control and geometric (Dubins) planners; its headers appear in ours.
+# ompl::ompl wraps Debian's OMPL 1.5 variables in a target (cmake/UavbenchOmpl.cmake),
+# so that an installed uavbench names it instead of this machine's paths.
 find_package(ompl REQUIRED)
-target_include_directories(uavbench_planners SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
-target_link_libraries(uavbench_planners PUBLIC ${OMPL_LIBRARIES})
+include(${PROJECT_SOURCE_DIR}/cmake/UavbenchOmpl.cmake)
+target_link_libraries(uavbench_planners PUBLIC ompl::ompl)
+add_library(uavbench::planners ALIAS uavbench_planners)
+uavbench_install_target(uavbench_planners planners)

@@ -29,7 +29,7 @@ add_library(uavbench_rl
   policy_rollout.cpp
   exploring_start.cpp
   trainer.cpp)
-target_include_directories(uavbench_rl PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(uavbench_rl PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(uavbench_rl PUBLIC uavbench_env Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 
 # The backend of Eigen's large products (DESIGN.md, "Learners"); the
@@ -54,3 +54,5 @@ uavbench_rl_configure_backend(uavbench_rl)
 # products (tests, benchmarks) meets it. Only for the affected compilers.
 target_compile_options(uavbench_rl PUBLIC
   $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-maybe-uninitialized>)
+add_library(uavbench::rl ALIAS uavbench_rl)
+uavbench_install_target(uavbench_rl rl)

@@ -2,7 +2,9 @@
 add_library(uavbench_report
   suite_report.cpp
   report_figures.cpp)
-target_include_directories(uavbench_report PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(uavbench_report PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(uavbench_report
   PUBLIC uavbench_suite
   PRIVATE uavbench_tracking nlohmann_json::nlohmann_json)
+add_library(uavbench::report ALIAS uavbench_report)
+uavbench_install_target(uavbench_report report)

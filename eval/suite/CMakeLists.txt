@@ -6,9 +6,11 @@ add_library(uavbench_suite
   suite_runner.cpp
   suite_progress.cpp
   suite_results.cpp)
-target_include_directories(uavbench_suite PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(uavbench_suite PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 # Suites record the commit of this source tree in their suite.json.
 set_source_files_properties(suite_runner.cpp PROPERTIES COMPILE_DEFINITIONS UAVBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(uavbench_suite
   PUBLIC uavbench_env
   PRIVATE uavbench_rl uavbench_planners uavbench_tracking yaml-cpp nlohmann_json::nlohmann_json)
+add_library(uavbench::suite ALIAS uavbench_suite)
+uavbench_install_target(uavbench_suite suite)

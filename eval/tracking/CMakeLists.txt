@@ -12,5 +12,7 @@ add_library(uavbench_tracking
   path_tracker.cpp
   tracking_csv.cpp
   vehicle_file.cpp)
-target_include_directories(uavbench_tracking PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(uavbench_tracking PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(uavbench_tracking PUBLIC uavbench_env Eigen3::Eigen PRIVATE yaml-cpp)
+add_library(uavbench::tracking ALIAS uavbench_tracking)
+uavbench_install_target(uavbench_tracking tracking)
