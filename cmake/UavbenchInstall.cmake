@@ -6,14 +6,16 @@
 # Each room installs its target (uavbench_install_target); this file the rest.
 include(CMakePackageConfigHelpers)
 
+# The headers are C++20 (the tree sets CMAKE_CXX_STANDARD to it already, so
+# its own flags stay as they are).
+target_compile_features(uavbench_core INTERFACE cxx_std_20)
 # What every unit of the tree is compiled with (CMakeLists.txt) and a user of
 # the installed libraries must share: Eigen's stack limit and, with -march,
 # its SIMD width change Eigen's inline code and the alignment of fixed-size
-# types, so a unit compiled without them would disagree with ours.
+# types, so a unit compiled without them would disagree with ours. Only for
+# the installed targets: the tree has them from add_compile_*.
 target_compile_definitions(uavbench_core INTERFACE
   $<INSTALL_INTERFACE:EIGEN_STACK_ALLOCATION_LIMIT=${UAVBENCH_EIGEN_STACK_ALLOCATION_LIMIT}>)
-# The headers are C++20 (the tree sets CMAKE_CXX_STANDARD, so no flag changes here).
-target_compile_features(uavbench_core INTERFACE cxx_std_20)
 if(UAVBENCH_NATIVE)
   target_compile_options(uavbench_core INTERFACE $<INSTALL_INTERFACE:-march=native>)
 endif()

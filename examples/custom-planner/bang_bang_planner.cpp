@@ -2,11 +2,13 @@
 // is the whole method; CMakeLists.txt links it with uavbench::cli_main, which
 // makes the program a full `uavbench` (train, plan, suite, report, ...) that
 // also knows `bang-bang`.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <memory>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "uavbench/env/kinematics.hpp"
