@@ -4,6 +4,7 @@
 
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
+#include "uavbench/core/settings_file.hpp"
 
 namespace uavbench {
 
@@ -93,11 +94,11 @@ void Settings::set(const std::string& name, const std::string& value, const std:
 }
 
 void Settings::assign(const std::string& assignment, const std::string& owner) const {
-  const auto equals = assignment.find('=');
-  if (equals == std::string::npos || equals == 0) {
+  const std::optional<Setting> setting = split_setting(assignment);
+  if (!setting || setting->first.empty()) {
     throw InputError((owner.empty() ? "" : owner + ": ") + "expected key=value, got '" + assignment + "'");
   }
-  set(assignment.substr(0, equals), assignment.substr(equals + 1), owner);
+  set(setting->first, setting->second, owner);
 }
 
 std::string Settings::get(const std::string& name) const {

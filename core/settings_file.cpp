@@ -10,6 +10,12 @@
 
 namespace uavbench {
 
+std::optional<Setting> split_setting(const std::string& assignment) {
+  const std::size_t equals = assignment.find('=');
+  if (equals == std::string::npos) return std::nullopt;
+  return Setting{assignment.substr(0, equals), assignment.substr(equals + 1)};
+}
+
 SettingList read_settings_yaml(const std::string& file) {
   const std::string text = read_file(file);
   const YAML::Node root = YamlReader(file).load(text);

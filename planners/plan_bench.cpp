@@ -97,7 +97,7 @@ double mean_clearance(const Scene& scene, const Path& path) {
 }  // namespace
 
 std::unique_ptr<Planner> make_configured_planner(const std::string& name, const std::vector<std::string>& settings) {
-  std::unique_ptr<Planner> planner = make_planner(name);
+  std::unique_ptr<Planner> planner = PlannerRegistry::instance().find(name).make();
   for (const std::string& text : settings) {
     const Assignment a = parse_assignment(text);
     if (!a.planner.empty() && a.planner != name) continue;
@@ -114,7 +114,7 @@ PlanBenchResult run_plan_bench(const PlanBenchConfig& config, const std::functio
     bool used = false;
     for (const std::string& name : config.planners) {
       if (!a.planner.empty() && a.planner != name) continue;
-      used = used || make_planner(name)->settings().has(a.key);
+      used = used || PlannerRegistry::instance().find(name).make()->settings().has(a.key);
     }
     if (!used) throw InputError("--set '" + text + "': no planner of the list has a setting '" + a.key + "'");
   }

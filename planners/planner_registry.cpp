@@ -1,6 +1,5 @@
 #include "uavbench/planners/planner_registry.hpp"
 
-#include "uavbench/core/error.hpp"
 #include "uavbench/planners/dubins_planner.hpp"
 #include "uavbench/planners/ompl_control_planner.hpp"
 #include "uavbench/planners/trajectory_optimizer.hpp"
@@ -8,44 +7,41 @@
 
 namespace uavbench {
 
-const std::vector<PlannerInfo>& planner_registry() {
-  // One line per planner: name, description, factory.
-  static const std::vector<PlannerInfo> planners = {
-      {"zero-torque", "constant (zero) torque from the start: the paper's straight reference flight",
-       [] { return std::make_unique<ZeroTorquePlanner>(); }},
-      {"ompl-rrt", "OMPL control RRT on the exact kinematics, stops at the first landing path",
-       [] { return std::make_unique<OmplControlPlanner>(OmplControlPlanner::Algorithm::kRrt); }},
-      {"ompl-sst", "OMPL control SST minimising the negative return, anytime (uses the whole time limit)",
-       [] { return std::make_unique<OmplControlPlanner>(OmplControlPlanner::Algorithm::kSst); }},
-      {"ompl-kpiece1", "OMPL control KPIECE1 on the (x, y) projection, stops at the first landing path",
-       [] { return std::make_unique<OmplControlPlanner>(OmplControlPlanner::Algorithm::kKpiece1); }},
-      {"ompl-est", "OMPL control EST on the (x, y) projection, stops at the first landing path",
-       [] { return std::make_unique<OmplControlPlanner>(OmplControlPlanner::Algorithm::kEst); }},
-      {"ompl-pdst", "OMPL control PDST on the (x, y) projection, stops at the first landing path",
-       [] { return std::make_unique<OmplControlPlanner>(OmplControlPlanner::Algorithm::kPdst); }},
-      {"dubins-rrtstar", "OMPL geometric RRT* on a Dubins space, tracked by pure pursuit, anytime",
-       [] { return std::make_unique<DubinsPlanner>(DubinsPlanner::Algorithm::kRrtStar); }},
-      {"dubins-bitstar", "OMPL geometric BIT* on a Dubins space, tracked by pure pursuit, anytime",
-       [] { return std::make_unique<DubinsPlanner>(DubinsPlanner::Algorithm::kBitStar); }},
-      {"dubins-abitstar", "OMPL geometric ABIT* on a Dubins space, tracked by pure pursuit, anytime",
-       [] { return std::make_unique<DubinsPlanner>(DubinsPlanner::Algorithm::kAbitStar); }},
-      {"nlopt-slsqp", "NLopt LD_SLSQP direct shooting, adjoint gradients",
-       [] { return std::make_unique<TrajectoryOptimizer>("slsqp"); }},
-      {"nlopt-mma", "NLopt LD_MMA direct shooting, adjoint gradients",
-       [] { return std::make_unique<TrajectoryOptimizer>("mma"); }},
-      {"nlopt-cobyla", "NLopt LN_COBYLA direct shooting on 20 torque knots, derivative-free",
-       [] { return std::make_unique<TrajectoryOptimizer>("cobyla"); }},
-  };
-  return planners;
+namespace {
+
+// An entry named by its planner's name(), so that the name is written once,
+// in the planner's class.
+template <typename PlannerType, typename... Arguments>
+PlannerRegistry::Entry entry(const std::string& summary, Arguments... arguments) {
+  auto make = [=]() -> std::unique_ptr<Planner> { return std::make_unique<PlannerType>(arguments...); };
+  return {make()->name(), summary, make};
 }
 
-std::unique_ptr<Planner> make_planner(const std::string& name) {
-  std::string known;
-  for (const PlannerInfo& info : planner_registry()) {
-    if (info.name == name) return info.make();
-    known += (known.empty() ? "" : ", ") + info.name;
-  }
-  throw InputError("unknown planner '" + name + "' (known: " + (known.empty() ? "none" : known) + ")");
+}  // namespace
+
+std::vector<PlannerRegistry::Entry> RegistryTraits<Planner>::builtins() {
+  using Ompl = OmplControlPlanner::Algorithm;
+  using Dubins = DubinsPlanner::Algorithm;
+  // To add a planner: write its file (docs/adding-a-planner.md) and add one line here.
+  return {
+      entry<ZeroTorquePlanner>("constant (zero) torque from the start: the paper's straight reference flight"),
+      entry<OmplControlPlanner>("OMPL control RRT on the exact kinematics, stops at the first landing path", Ompl::kRrt),
+      entry<OmplControlPlanner>("OMPL control SST minimising the negative return, anytime (uses the whole time limit)",
+                                Ompl::kSst),
+      entry<OmplControlPlanner>("OMPL control KPIECE1 on the (x, y) projection, stops at the first landing path",
+                                Ompl::kKpiece1),
+      entry<OmplControlPlanner>("OMPL control EST on the (x, y) projection, stops at the first landing path", Ompl::kEst),
+      entry<OmplControlPlanner>("OMPL control PDST on the (x, y) projection, stops at the first landing path",
+                                Ompl::kPdst),
+      entry<DubinsPlanner>("OMPL geometric RRT* on a Dubins space, tracked by pure pursuit, anytime", Dubins::kRrtStar),
+      entry<DubinsPlanner>("OMPL geometric BIT* on a Dubins space, tracked by pure pursuit, anytime", Dubins::kBitStar),
+      entry<DubinsPlanner>("OMPL geometric ABIT* on a Dubins space, tracked by pure pursuit, anytime", Dubins::kAbitStar),
+      entry<DubinsPlanner>("OMPL geometric SST on a Dubins space, tracked by pure pursuit, anytime", Dubins::kSst),
+      entry<TrajectoryOptimizer>("NLopt LD_SLSQP direct shooting, adjoint gradients", std::string("slsqp")),
+      entry<TrajectoryOptimizer>("NLopt LD_MMA direct shooting, adjoint gradients", std::string("mma")),
+      entry<TrajectoryOptimizer>("NLopt LN_COBYLA direct shooting on 20 torque knots, derivative-free",
+                                 std::string("cobyla")),
+  };
 }
 
 }  // namespace uavbench

@@ -14,14 +14,15 @@ set(UAVBENCH_RL_UPDATE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/random.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/replay_buffer.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/agent.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/actor_critic.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sac.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/ddpg.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/ddpg.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/td3.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/agent_registry.cpp)
 set(UAVBENCH_RL_UPDATE_SOURCES ${UAVBENCH_RL_UPDATE_SOURCES} PARENT_SCOPE)
 
 add_library(uavbench_rl
   ${UAVBENCH_RL_UPDATE_SOURCES}
-  agent_registry.cpp
-  td3.cpp
   math_backend.cpp
   observation_normalizer.cpp
   hindsight_relabeller.cpp

@@ -81,8 +81,8 @@ LoadedPolicy read_policy(BinaryReader& in) {
   LoadedPolicy loaded;
   PolicyInfo& info = loaded.info;
   info.agent_name = in.read_string();
-  const AgentEntry* entry = nullptr;
-  for (const auto& e : agent_entries()) {
+  const AgentRegistry::Entry* entry = nullptr;
+  for (const auto& e : AgentRegistry::instance().entries()) {
     if (e.name == info.agent_name) entry = &e;
   }
   if (!entry) in.fail("agent '" + info.agent_name + "' is not known to this build");

@@ -8,14 +8,7 @@ namespace uavbench::rl {
 
 Sac::Sac() {
   auto& s = settings_;  // defaults are SacConfig's initialisers (Table II)
-  s.declare("hidden_layers", &config_.hidden_layers, "hidden layers of actor and critics (Table II: 2)", 1, 16);
-  s.declare("hidden_units", &config_.hidden_units, "units per hidden layer (Table II: 256)", 1, 4096);
-  s.declare("activation", &config_.activation, "hidden activation (Table II: ReLU)", {"relu", "tanh"});
-  s.declare("learning_rate", &config_.learning_rate,
-            "Adam step size of critics, actor and temperature (Table II: 3e-4)", 1e-7, 1.0);
-  s.declare("gamma", &config_.gamma, "discount factor (Table II: 0.99)", 0.0, 1.0);
-  s.declare("tau", &config_.tau, "target smoothing coefficient (Table II: 0.005)", 0.0, 1.0);
-  s.declare("batch_size", &config_.batch_size, "minibatch size (Table II: 256)", 1, 65536);
+  declare_network_settings(s, &config_, "actor and critics", "critics, actor and temperature");
   s.declare("initial_alpha", &config_.initial_alpha, "entropy temperature at the start (SB3, CleanRL: 1)", 1e-6, 1e3);
   s.declare("target_entropy", &config_.target_entropy,
             "target entropy of the temperature loss (Table II: -dim(A) = -1); higher keeps exploring longer",
@@ -32,38 +25,33 @@ void Sac::DoSetup(const AgentContext& context) {
   const int obs = context.observation_size;
   const int act = context.action_size;
   const int batch = config_.batch_size;
-  const Activation hidden = parse_activation(config_.activation);
   // Actor: s -> [mu; l] (2A outputs, squashed_gaussian.hpp). Critics: [s; a] -> Q.
-  const MlpSpec actor_spec =
-      MlpSpec::uniform(obs, config_.hidden_layers, config_.hidden_units, 2 * act, hidden, Activation::kIdentity);
-  const MlpSpec critic_spec =
-      MlpSpec::uniform(obs + act, config_.hidden_layers, config_.hidden_units, 1, hidden, Activation::kIdentity);
+  const MlpSpec actor = actor_spec(config_, obs, 2 * act, Activation::kIdentity);
+  const MlpSpec critic = critic_spec(config_, obs, act);
 
   std::mt19937_64 init_rng = make_generator(context.seed, RandomStream::kNetworkInit);
-  nets_.actor = Mlp(actor_spec);
-  nets_.q1 = Mlp(critic_spec);
-  nets_.q2 = Mlp(critic_spec);
+  nets_.actor = Mlp(actor);
   nets_.actor.initialize(init_rng);
-  nets_.q1.initialize(init_rng);
-  nets_.q2.initialize(init_rng);
-  nets_.q1_target = nets_.q1;  // Algorithm 1, line 2: theta_i_target <- theta_i
-  nets_.q2_target = nets_.q2;
+  for (Mlp& q : nets_.q) {
+    q = Mlp(critic);
+    q.initialize(init_rng);
+  }
+  nets_.q_target = nets_.q;  // Algorithm 1, line 2: theta_i_target <- theta_i
   if (averages_policy()) nets_.actor_average = nets_.actor;
   nets_.log_alpha = Vector::Constant(1, static_cast<float>(std::log(config_.initial_alpha)));
+  nets_.actor_optimizer = make_optimizer(config_, nets_.actor);
+  for (int i = 0; i < 2; ++i) nets_.q_optimizer[i] = make_optimizer(config_, nets_.q[i]);
   AdamConfig adam;
   adam.learning_rate = config_.learning_rate;
-  nets_.actor_optimizer = Adam(nets_.actor.parameter_count(), adam);
-  nets_.q1_optimizer = Adam(nets_.q1.parameter_count(), adam);
-  nets_.q2_optimizer = Adam(nets_.q2.parameter_count(), adam);
   nets_.alpha_optimizer = Adam(1, adam);
 
-  scratch_.actor = MlpWorkspace(actor_spec, batch);
-  scratch_.q1 = MlpWorkspace(critic_spec, batch);
-  scratch_.q2 = MlpWorkspace(critic_spec, batch);
-  scratch_.q1_target = MlpWorkspace(critic_spec, batch);
-  scratch_.q2_target = MlpWorkspace(critic_spec, batch);
-  scratch_.actor_single = MlpWorkspace(actor_spec, 1);
-  if (averages_policy()) scratch_.actor_average_single = MlpWorkspace(actor_spec, 1);
+  scratch_.actor = MlpWorkspace(actor, batch);
+  for (int i = 0; i < 2; ++i) {
+    scratch_.q[i] = MlpWorkspace(critic, batch);
+    scratch_.q_target[i] = MlpWorkspace(critic, batch);
+  }
+  scratch_.actor_single = MlpWorkspace(actor, 1);
+  if (averages_policy()) scratch_.actor_average_single = MlpWorkspace(actor, 1);
   scratch_.policy = SquashedGaussian(act, batch);
   scratch_.policy_single = SquashedGaussian(act, 1);
   scratch_.next_noise = Matrix::Zero(act, batch);
@@ -116,8 +104,7 @@ UpdateLosses Sac::update_with_noise(const Batch& batch, const Matrix& next_noise
 
   // 2. Critic loss J_Q and one Adam step per critic (Algorithm 1, line 20).
   losses.critic = critic_loss(batch, true);
-  nets_.q1_optimizer.step(nets_.q1.parameters(), nets_.q1.gradients());
-  nets_.q2_optimizer.step(nets_.q2.parameters(), nets_.q2.gradients());
+  step(nets_.q_optimizer, nets_.q);
 
   // 3. Actor loss J_pi through the freshly updated critics (line 21).
   losses.actor = actor_loss(batch, noise, true);
@@ -129,9 +116,7 @@ UpdateLosses Sac::update_with_noise(const Batch& batch, const Matrix& next_noise
   losses.alpha = alpha();
 
   // 5. Polyak averaging of the target critics (line 23).
-  const float tau = static_cast<float>(config_.tau);
-  nets_.q1_target.polyak_update(nets_.q1, tau);
-  nets_.q2_target.polyak_update(nets_.q2, tau);
+  polyak_update(nets_.q_target, nets_.q, static_cast<float>(config_.tau));
 
   // 6. The averaged deterministic policy: the current actor's weights move
   // by a few percent between evaluations, enough to flip a path that must hit a
@@ -141,8 +126,6 @@ UpdateLosses Sac::update_with_noise(const Batch& batch, const Matrix& next_noise
 }
 
 void Sac::compute_soft_target(const Batch& batch, const Matrix& next_noise) {
-  const int obs = context().observation_size;
-  const int act = context().action_size;
   const float gamma = static_cast<float>(config_.gamma);
   const float alpha_now = alpha();
   Scratch& s = scratch_;
@@ -155,13 +138,9 @@ void Sac::compute_soft_target(const Batch& batch, const Matrix& next_noise) {
   const RowVector& next_log_pi = s.policy.log_prob();
 
   // Q_i_target(s', a'): the actor's actions go straight into the critics' input rows.
-  s.q1_target.input().topRows(obs) = batch.next_observations;
-  s.q1_target.input().bottomRows(act) = next_action;
-  s.q2_target.input() = s.q1_target.input();
-  nets_.q1_target.forward(s.q1_target);
-  nets_.q2_target.forward(s.q2_target);
-  const auto q1_next_target = s.q1_target.output().row(0).array();
-  const auto q2_next_target = s.q2_target.output().row(0).array();
+  forward_critics(nets_.q_target, s.q_target, batch.next_observations, next_action);
+  const auto q1_next_target = s.q_target[0].output().row(0).array();
+  const auto q2_next_target = s.q_target[1].output().row(0).array();
 
   // y = r + gamma (1 - d) (min_i Q_i_target(s', a') - alpha log pi(a'|s'))
   const auto min_q_next_target = q1_next_target.min(q2_next_target);
@@ -171,34 +150,11 @@ void Sac::compute_soft_target(const Batch& batch, const Matrix& next_noise) {
 }
 
 double Sac::critic_loss(const Batch& batch, bool gradients) {
-  const int obs = context().observation_size;
-  const int act = context().action_size;
-  const float inverse_batch = 1.0f / static_cast<float>(batch.size());
-  Scratch& s = scratch_;
-  const auto y = s.soft_target.array();
-
-  s.q1.input().topRows(obs) = batch.observations;
-  s.q1.input().bottomRows(act) = batch.actions;
-  s.q2.input() = s.q1.input();
-  nets_.q1.forward(s.q1);
-  nets_.q2.forward(s.q2);
-  const auto q1 = s.q1.output().row(0).array();
-  const auto q2 = s.q2.output().row(0).array();
-
-  // J_Q = mean 1/2 (Q_1 - y)² + mean 1/2 (Q_2 - y)²
-  const double loss = 0.5 * inverse_batch * ((q1 - y).square().sum() + (q2 - y).square().sum());
-  if (gradients) {
-    // dJ_Q/dQ_i = (Q_i - y) / B
-    s.q1.output_gradient().row(0) = ((q1 - y) * inverse_batch).matrix();
-    s.q2.output_gradient().row(0) = ((q2 - y) * inverse_batch).matrix();
-    nets_.q1.backward(s.q1, BackwardMode::kParameters);
-    nets_.q2.backward(s.q2, BackwardMode::kParameters);
-  }
-  return loss;
+  // J_Q = mean 1/2 (Q_1 - y)² + mean 1/2 (Q_2 - y)²;  dJ_Q/dQ_i = (Q_i - y) / B
+  return rl::critic_loss(nets_.q, scratch_.q, batch, scratch_.soft_target, gradients);
 }
 
 double Sac::actor_loss(const Batch& batch, const Matrix& noise, bool gradients) {
-  const int obs = context().observation_size;
   const int act = context().action_size;
   const float inverse_batch = 1.0f / static_cast<float>(batch.size());
   const float alpha_now = alpha();
@@ -212,13 +168,9 @@ double Sac::actor_loss(const Batch& batch, const Matrix& noise, bool gradients) 
   s.last_log_prob = log_pi;
 
   // Q_i(s, a~), the actions written straight into the critics' input rows.
-  s.q1.input().topRows(obs) = batch.observations;
-  s.q1.input().bottomRows(act) = s.policy.action();
-  s.q2.input() = s.q1.input();
-  nets_.q1.forward(s.q1);
-  nets_.q2.forward(s.q2);
-  const auto q1_pi = s.q1.output().row(0).array();
-  const auto q2_pi = s.q2.output().row(0).array();
+  forward_critics(nets_.q, s.q, batch.observations, s.policy.action());
+  const auto q1_pi = s.q[0].output().row(0).array();
+  const auto q2_pi = s.q[1].output().row(0).array();
   s.min_q = q1_pi.min(q2_pi).matrix();
 
   // J_pi = mean (alpha log pi(a~|s) - min_i Q_i(s, a~))
@@ -228,11 +180,11 @@ double Sac::actor_loss(const Batch& batch, const Matrix& noise, bool gradients) 
   // dJ/dQ_i = -1/B where Q_i is the minimum (Q_1 on ties), 0 elsewhere;
   // back through each critic to its action input (critic weights untouched).
   const auto q1_is_min = (q1_pi <= q2_pi).cast<float>();
-  s.q1.output_gradient().row(0) = (-inverse_batch * q1_is_min).matrix();
-  s.q2.output_gradient().row(0) = (-inverse_batch * (1.0f - q1_is_min)).matrix();
-  nets_.q1.backward(s.q1, BackwardMode::kInput);
-  nets_.q2.backward(s.q2, BackwardMode::kInput);
-  s.action_gradient = s.q1.input_gradient().bottomRows(act) + s.q2.input_gradient().bottomRows(act);
+  s.q[0].output_gradient().row(0) = (-inverse_batch * q1_is_min).matrix();
+  s.q[1].output_gradient().row(0) = (-inverse_batch * (1.0f - q1_is_min)).matrix();
+  nets_.q[0].backward(s.q[0], BackwardMode::kInput);
+  nets_.q[1].backward(s.q[1], BackwardMode::kInput);
+  s.action_gradient = s.q[0].input_gradient().bottomRows(act) + s.q[1].input_gradient().bottomRows(act);
 
   // dJ/dlog pi = alpha / B; then through the squashed Gaussian to [mu; l], and the actor.
   s.log_prob_gradient.setConstant(alpha_now * inverse_batch);
@@ -250,36 +202,40 @@ double Sac::temperature_loss(bool gradient) {
   return -alpha_now * mean_log_pi_plus_target;
 }
 
-void Sac::save_state(BinaryWriter& out) const {
-  nets_.actor.save(out);
-  nets_.q1.save(out);
-  nets_.q2.save(out);
-  nets_.q1_target.save(out);
-  nets_.q2_target.save(out);
-  out.write_vector(nets_.log_alpha);
-  nets_.actor_optimizer.save(out);
-  nets_.q1_optimizer.save(out);
-  nets_.q2_optimizer.save(out);
-  nets_.alpha_optimizer.save(out);
-  save_generator(out, noise_rng_);
-  save_distribution(out, normal_);
-  if (averages_policy()) nets_.actor_average.save(out);  // after the rest: older checkpoints stay readable
+std::vector<LossProbe> Sac::loss_probes(const Batch& batch) {
+  for (Eigen::Index i = 0; i < scratch_.next_noise.size(); ++i) scratch_.next_noise.data()[i] = normal_(noise_rng_);
+  for (Eigen::Index i = 0; i < scratch_.noise.size(); ++i) scratch_.noise.data()[i] = normal_(noise_rng_);
+  compute_soft_target(batch, scratch_.next_noise);
+  const auto critic = [this, &batch](bool gradients) { return critic_loss(batch, gradients); };
+  const auto actor = [this, &batch](bool gradients) { return actor_loss(batch, scratch_.noise, gradients); };
+  // J(alpha) reads log pi of the last actor loss.
+  const auto temperature = [this, &batch](bool gradient) {
+    actor_loss(batch, scratch_.noise, false);
+    return temperature_loss(gradient);
+  };
+  return {{"sac q1", &nets_.q[0].parameters(), &nets_.q[0].gradients(), critic},
+          {"sac q2", &nets_.q[1].parameters(), &nets_.q[1].gradients(), critic},
+          {"sac actor", &nets_.actor.parameters(), &nets_.actor.gradients(), actor},
+          {"sac log_alpha", &nets_.log_alpha, &scratch_.log_alpha_gradient, temperature}};
 }
 
-void Sac::load_state(BinaryReader& in) {
-  nets_.actor.load(in, "actor");
-  nets_.q1.load(in, "q1");
-  nets_.q2.load(in, "q2");
-  nets_.q1_target.load(in, "q1_target");
-  nets_.q2_target.load(in, "q2_target");
-  in.read_vector(&nets_.log_alpha, "log_alpha");
-  nets_.actor_optimizer.load(in, "actor");
-  nets_.q1_optimizer.load(in, "q1");
-  nets_.q2_optimizer.load(in, "q2");
-  nets_.alpha_optimizer.load(in, "log_alpha");
-  load_generator(in, &noise_rng_);
-  load_distribution(in, &normal_);
-  if (averages_policy()) nets_.actor_average.load(in, "actor_average");
+template <typename Self, typename Visit>
+void Sac::visit_state(Self& self, const Visit& visit) {
+  auto& nets = self.nets_;
+  visit(nets.actor, "actor");
+  for (int i = 0; i < 2; ++i) visit(nets.q[i], kCriticNames[i]);
+  for (int i = 0; i < 2; ++i) visit(nets.q_target[i], kTargetCriticNames[i]);
+  visit(nets.log_alpha, "log_alpha");
+  visit(nets.actor_optimizer, "actor");
+  for (int i = 0; i < 2; ++i) visit(nets.q_optimizer[i], kCriticNames[i]);
+  visit(nets.alpha_optimizer, "log_alpha");
+  visit(self.noise_rng_, "noise generator");
+  visit(self.normal_, "noise distribution");
+  if (self.averages_policy()) visit(nets.actor_average, "actor_average");  // after the rest: older checkpoints stay readable
 }
+
+void Sac::save_state(BinaryWriter& out) const { visit_state(*this, StateWriter{out}); }
+
+void Sac::load_state(BinaryReader& in) { visit_state(*this, StateReader{in}); }
 
 }  // namespace uavbench::rl

@@ -177,7 +177,7 @@ void TrainingRun::apply_settings(const SettingList& settings) {
 
 void TrainingRun::start_fresh() {
   if (request_.episodes <= 0) throw InputError("--episodes must be a positive number");
-  const AgentEntry& entry = find_agent(request_.agent);
+  const AgentRegistry::Entry& entry = AgentRegistry::instance().find(request_.agent);
   agent_name_ = entry.name;
   scene_source_ = request_.scene;
   const Scene scene = load_scene(request_.scene);
@@ -631,7 +631,7 @@ std::string to_string(TrainStatus status) {
 }
 
 void check_training_settings(const std::string& agent, const SettingList& settings) {
-  const AgentEntry& entry = find_agent(agent);
+  const AgentRegistry::Entry& entry = AgentRegistry::instance().find(agent);
   TrainerConfig config;
   Settings trainer;
   config.declare(trainer);

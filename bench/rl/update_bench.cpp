@@ -44,7 +44,7 @@ Batch random_batch() {
 
 void update(benchmark::State& state, const std::string& agent_name) {
   set_math_threads(static_cast<int>(state.range(0)));
-  auto agent = find_agent(agent_name).make();
+  auto agent = AgentRegistry::instance().find(agent_name).make();
   agent->setup({kObservation, kAction, 1});
   const Batch batch = random_batch();
   for (int i = 0; i < 3; ++i) agent->update(batch);

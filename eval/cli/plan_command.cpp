@@ -64,7 +64,7 @@ int exit_code(PlanStatus status) {
 int run_plan(const PlanOptions& options) {
   check_time_limit(options.time_limit_s);
   const Scene scene = load_scene(options.scene);
-  std::unique_ptr<Planner> planner = make_planner(options.planner);
+  std::unique_ptr<Planner> planner = PlannerRegistry::instance().find(options.planner).make();
   apply_settings(*planner, options.settings);
   create_output_directory(options.out, "--out");
   std::cerr << "uavbench plan: planner " << planner->name() << ", scene " << scene.name << ", time limit "
@@ -125,8 +125,8 @@ struct PlannersOptions {
 };
 
 int run_planners(const PlannersOptions& options) {
-  for (const PlannerInfo& info : planner_registry()) {
-    std::cout << info.name << "  " << info.description << '\n';
+  for (const PlannerRegistry::Entry& info : PlannerRegistry::instance().entries()) {
+    std::cout << info.name << "  " << info.summary << '\n';
     if (!options.settings) continue;
     const std::unique_ptr<Planner> planner = info.make();
     for (const auto& [key, entry] : planner->settings().entries()) {
@@ -168,7 +168,7 @@ int run_plan_bench(const PlanBenchOptions& options) {
   if (config.planners.empty()) throw InputError("--planners: give at least one planner name");
   if (config.planners.size() == 1 && config.planners[0] == "all") {
     config.planners.clear();
-    for (const PlannerInfo& info : planner_registry()) config.planners.push_back(info.name);
+    config.planners = PlannerRegistry::instance().names();
   }
   config.runs = options.runs;
   config.time_limit_s = options.time_limit_s;

@@ -51,7 +51,7 @@ void install_stop_handlers() {
 
 int list_settings(const TrainOptions& options) {
   if (options.agent.empty()) throw InputError("--list-settings needs --agent");
-  const rl::AgentEntry& entry = rl::find_agent(options.agent);
+  const rl::AgentRegistry::Entry& entry = rl::AgentRegistry::instance().find(options.agent);
   auto agent = entry.make();
   Settings loop;
   rl::TrainerConfig config;
@@ -94,11 +94,11 @@ int run_train(const TrainOptions& options) {
     for (auto& setting : read_settings_yaml(file)) request.settings.push_back(std::move(setting));
   }
   for (const std::string& assignment : options.set) {
-    const auto equals = assignment.find('=');
-    if (equals == std::string::npos || equals == 0) {
+    std::optional<Setting> setting = split_setting(assignment);
+    if (!setting || setting->first.empty()) {
       throw InputError("--set expects key=value, got '" + assignment + "'");
     }
-    request.settings.emplace_back(assignment.substr(0, equals), assignment.substr(equals + 1));
+    request.settings.push_back(std::move(*setting));
   }
   request.threads = options.threads;
   request.quiet = options.quiet;

@@ -85,7 +85,7 @@ SuiteSpec read_suite(const YAML::Node& root, const std::string& origin) {
       m.kind = SuiteMethod::Kind::kLearner;
       m.name = r.text(learners[i]["agent"], field + ".agent");
       try {
-        rl::find_agent(m.name);  // a typo fails here, not in every cell
+        rl::AgentRegistry::instance().find(m.name);  // a typo fails here, not in every cell
       } catch (const InputError& e) {
         r.fail(field + ".agent", e.what());
       }
@@ -95,7 +95,7 @@ SuiteSpec read_suite(const YAML::Node& root, const std::string& origin) {
       // An unknown or out-of-range setting fails here, not in every cell.
       try {
         SettingList list;
-        for (const std::string& s : m.settings) list.emplace_back(s.substr(0, s.find('=')), s.substr(s.find('=') + 1));
+        for (const std::string& s : m.settings) list.push_back(*split_setting(s));  // "key=value" by read_settings
         rl::check_training_settings(m.name, list);
       } catch (const InputError& e) {
         r.fail(field + ".set", e.what());
@@ -112,7 +112,7 @@ SuiteSpec read_suite(const YAML::Node& root, const std::string& origin) {
       m.kind = SuiteMethod::Kind::kPlanner;
       m.name = r.text(planners[i]["planner"], field + ".planner");
       try {
-        make_planner(m.name);
+        PlannerRegistry::instance().find(m.name);
       } catch (const InputError& e) {
         r.fail(field + ".planner", e.what());
       }
@@ -123,7 +123,7 @@ SuiteSpec read_suite(const YAML::Node& root, const std::string& origin) {
       }
       m.settings = read_settings(r, planners[i]["set"], field + ".set");
       try {
-        const std::unique_ptr<Planner> planner = make_planner(m.name);
+        const std::unique_ptr<Planner> planner = PlannerRegistry::instance().find(m.name).make();
         for (const std::string& s : m.settings) planner->settings().assign(s, m.name);
       } catch (const InputError& e) {
         r.fail(field + ".set", e.what());

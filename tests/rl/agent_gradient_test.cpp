@@ -1,13 +1,16 @@
-// Gradient checks of every loss of SAC and DDPG against central finite
-// differences: the critic losses, SAC's actor loss through the twin critics
-// and the squashed Gaussian, the temperature loss, DDPG's actor loss
-// through its critic. Small tanh networks (smooth, so finite differences
+// Gradient checks of every loss of every registered agent against central
+// finite differences (Agent::loss_probes): the critic losses, SAC's actor
+// loss through the twin critics and the squashed Gaussian, the temperature
+// loss, the deterministic actors' losses through their critic. Small tanh networks (smooth, so finite differences
 // are exact up to rounding) with the noise injected.
 #include <cmath>
 #include <random>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
+#include "registry_param.hpp"
 #include "gradient_check.hpp"
 #include "uavbench/rl/agent_registry.hpp"
 #include "uavbench/rl/ddpg.hpp"
@@ -40,57 +43,36 @@ Batch random_batch(std::mt19937_64& rng) {
   return batch;
 }
 
-template <typename AgentType>
-void configure_small(AgentType& agent) {
+void configure_small(Agent& agent) {
   agent.settings().set("hidden_units", "12");
   agent.settings().set("activation", "tanh");
   agent.settings().set("batch_size", std::to_string(kBatch));
   agent.setup({kObservation, kAction, 99});
 }
 
-TEST(SacGradientTest, CriticLossGradientMatchesFiniteDifferences) {
+class AgentGradientTest : public ::testing::TestWithParam<std::string> {};
+
+// Every loss of every registered agent (critics, actor, SAC's temperature)
+// has the gradient of its finite differences, on small tanh networks with
+// the noise drawn once.
+TEST_P(AgentGradientTest, EveryLossGradientMatchesFiniteDifferences) {
   std::mt19937_64 rng(1);
-  Sac sac;
-  configure_small(sac);
+  auto agent = AgentRegistry::instance().find(GetParam()).make();
+  configure_small(*agent);
   const Batch batch = random_batch(rng);
-  sac.compute_soft_target(batch, random_matrix(kAction, kBatch, rng));
-  sac.critic_loss(batch, true);
-  const Vector q1_gradient = sac.q1().gradients();
-  const Vector q2_gradient = sac.q2().gradients();
-  auto loss = [&] { return sac.critic_loss(batch, false); };
-  expect_gradient_matches("q1", sac.q1().parameters(), q1_gradient, loss);
-  expect_gradient_matches("q2", sac.q2().parameters(), q2_gradient, loss);
+  const std::vector<LossProbe> probes = agent->loss_probes(batch);
+  EXPECT_GE(probes.size(), 2u) << "a critic and an actor at least";
+  for (const LossProbe& probe : probes) {
+    probe.loss(true);
+    const Vector analytic = *probe.gradients;
+    const int checked =
+        expect_gradient_matches(probe.name, *probe.parameters, analytic, [&] { return probe.loss(false); });
+    EXPECT_EQ(checked, probe.parameters->size()) << probe.name;
+  }
 }
 
-TEST(SacGradientTest, ActorLossGradientThroughTheCriticsMatchesFiniteDifferences) {
-  // J_pi = mean(alpha log pi(a~|s) - min_i Q_i(s, a~)), a~ = tanh(mu + sigma eps).
-  std::mt19937_64 rng(2);
-  Sac sac;
-  configure_small(sac);
-  sac.log_alpha()[0] = std::log(0.3f);  // both terms matter
-  const Batch batch = random_batch(rng);
-  const Matrix noise = random_matrix(kAction, kBatch, rng);
-  sac.actor_loss(batch, noise, true);
-  const Vector analytic = sac.actor().gradients();
-  const Vector q1_before = sac.q1().parameters();
-  auto loss = [&] { return sac.actor_loss(batch, noise, false); };
-  const int checked = expect_gradient_matches("actor", sac.actor().parameters(), analytic, loss);
-  EXPECT_EQ(checked, sac.actor().parameter_count());
-  EXPECT_EQ(sac.q1().parameters(), q1_before);  // the actor's loss never moves a critic
-}
-
-TEST(SacGradientTest, TemperatureLossGradientMatchesFiniteDifferences) {
-  // J(alpha) = mean(-alpha (log pi + H)), differentiated in log alpha.
-  std::mt19937_64 rng(3);
-  Sac sac;
-  configure_small(sac);
-  const Batch batch = random_batch(rng);
-  sac.actor_loss(batch, random_matrix(kAction, kBatch, rng), false);
-  sac.temperature_loss(true);
-  const Vector analytic = sac.log_alpha_gradient();
-  auto loss = [&] { return sac.temperature_loss(false); };
-  expect_gradient_matches("log_alpha", sac.log_alpha(), analytic, loss);
-}
+INSTANTIATE_TEST_SUITE_P(Registry, AgentGradientTest, ::testing::ValuesIn(AgentRegistry::instance().names()),
+                         testing::registry_test_name);
 
 TEST(SacTest, SoftTargetOfATerminalTransitionIsItsReward) {
   // y = r + gamma (1 - d)(...): with d = 1 nothing is bootstrapped.
@@ -140,31 +122,6 @@ TEST(SacTest, TargetCriticsMoveByTauTowardsTheCritics) {
   EXPECT_LT((sac.q1_target().parameters() - expected).norm(), 1e-5f);
 }
 
-TEST(DdpgGradientTest, CriticLossGradientMatchesFiniteDifferences) {
-  std::mt19937_64 rng(7);
-  Ddpg ddpg;
-  configure_small(ddpg);
-  const Batch batch = random_batch(rng);
-  ddpg.compute_target(batch);
-  ddpg.critic_loss(batch, true);
-  const Vector analytic = ddpg.q().gradients();
-  auto loss = [&] { return ddpg.critic_loss(batch, false); };
-  expect_gradient_matches("q", ddpg.q().parameters(), analytic, loss);
-}
-
-TEST(DdpgGradientTest, ActorLossGradientThroughTheCriticMatchesFiniteDifferences) {
-  // J_mu = -mean Q(s, mu(s)).
-  std::mt19937_64 rng(8);
-  Ddpg ddpg;
-  configure_small(ddpg);
-  const Batch batch = random_batch(rng);
-  ddpg.actor_loss(batch, true);
-  const Vector analytic = ddpg.actor().gradients();
-  auto loss = [&] { return ddpg.actor_loss(batch, false); };
-  const int checked = expect_gradient_matches("actor", ddpg.actor().parameters(), analytic, loss);
-  EXPECT_EQ(checked, ddpg.actor().parameter_count());
-}
-
 TEST(DdpgTest, ExplorationNoiseKeepsActionsInRange) {
   Ddpg ddpg;
   ddpg.settings().set("exploration_noise", "3");
@@ -193,7 +150,7 @@ namespace {
 // same deterministic and stochastic actions.
 TEST(AgentRegistryTest, EveryAgentUpdatesAndRoundTripsItsState) {
   std::mt19937_64 rng(9);
-  for (const AgentEntry& entry : agent_entries()) {
+  for (const AgentRegistry::Entry& entry : AgentRegistry::instance().entries()) {
     auto agent = entry.make();
     agent->settings().set("hidden_units", "12");
     agent->settings().set("batch_size", std::to_string(kBatch));

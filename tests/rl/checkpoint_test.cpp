@@ -2,12 +2,15 @@
 
 #include <filesystem>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
 #include "uavbench/env/scene_file.hpp"
 #include "uavbench/rl/agent_registry.hpp"
+#include "registry_param.hpp"
 
 namespace uavbench::rl {
 namespace {
@@ -19,7 +22,7 @@ class CheckpointTest : public ::testing::Test {
           ("uavbench_checkpoint_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::create_directories(dir);
-    agent = find_agent("sacher").make();
+    agent = AgentRegistry::instance().find("sacher").make();
     agent->settings().set("hidden_units", "16");
     agent->setup({7, 1, 5});
     const Scene scene = load_scene("env1");
@@ -100,6 +103,41 @@ TEST_F(CheckpointTest, MismatchedNetworkShapeIsRefused) {
   write_policy(out, lying, *agent);
   expect_refused(encode_checkpoint(CheckpointKind::kPolicy, out.bytes()), "mismatched network");
 }
+
+// Every registered agent's policy file loads back into an agent that acts
+// as the saved one did, deterministic and exploring.
+class AgentCheckpointTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(AgentCheckpointTest, PolicyFileRoundTripActsIdentically) {
+  const std::string file = (std::filesystem::temp_directory_path() /
+                            ("uavbench_agent_checkpoint_test_" + std::to_string(::getpid()) + "_" + GetParam() + ".bin"))
+                               .string();
+  std::unique_ptr<Agent> agent = AgentRegistry::instance().find(GetParam()).make();
+  agent->settings().set("hidden_units", "16");
+  agent->setup({7, 1, 5});
+  const Scene scene = load_scene("env1");
+  PolicyInfo info;
+  info.agent_name = GetParam();
+  info.agent_settings = agent->settings().values();
+  info.context = agent->context();
+  info.normalizer = ObservationNormalizer::for_scene(scene);
+  info.action_scaling = ActionScaling::for_scene(scene);
+  save_policy_file(file, info, *agent);
+  LoadedPolicy loaded = load_policy_file(file);
+  std::filesystem::remove(file);
+  EXPECT_EQ(loaded.info.agent_name, GetParam());
+  const float observation[7] = {0.3f, 0.2f, 0.1f, 0.0f, -0.1f, 0.4f, -0.5f};
+  float a = 0.0f, b = 1.0f;
+  agent->act(observation, true, &a);
+  loaded.agent->act(observation, true, &b);
+  EXPECT_EQ(a, b);
+  agent->act(observation, false, &a);
+  loaded.agent->act(observation, false, &b);
+  EXPECT_EQ(a, b) << "exploring";
+}
+
+INSTANTIATE_TEST_SUITE_P(Registry, AgentCheckpointTest, ::testing::ValuesIn(AgentRegistry::instance().names()),
+                         testing::registry_test_name);
 
 }  // namespace
 }  // namespace uavbench::rl

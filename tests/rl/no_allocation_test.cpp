@@ -9,6 +9,7 @@
 // threads Eigen 3.4 itself heap-allocates the packed left-hand block that
 // its threads share, once per product (gemm_functor::initParallelSession ->
 // gemm_blocking_space::allocateA), which no caller can avoid.
+#include <memory>
 #include <random>
 #include <string>
 #include <utility>
@@ -16,7 +17,8 @@
 
 #include <gtest/gtest.h>
 
-#include "uavbench/rl/ddpg.hpp"
+#include "registry_param.hpp"
+#include "uavbench/rl/agent_registry.hpp"
 #include "uavbench/rl/replay_buffer.hpp"
 #include "uavbench/rl/sac.hpp"
 
@@ -39,10 +41,10 @@ Batch filled_batch(int size) {
 
 // Runs `update` twice with allocation forbidden; an Eigen allocation would
 // fail an eigen_assert and abort the test.
-template <typename AgentType>
-void expect_update_without_allocation(const std::vector<std::pair<std::string, std::string>>& settings = {}) {
+void expect_update_without_allocation(const std::string& name, const SettingList& settings = {}) {
   Eigen::setNbThreads(1);
-  AgentType agent;  // Table II sizes: 2 x 256, batch 256
+  const std::unique_ptr<Agent> made = AgentRegistry::instance().find(name).make();
+  Agent& agent = *made;  // Table II sizes: 2 x 256, batch 256
   for (const auto& [key, value] : settings) agent.settings().set(key, value);
   agent.setup({kObservation, kAction, 3});
   const Batch batch = filled_batch(agent.batch_size());
@@ -58,13 +60,16 @@ void expect_update_without_allocation(const std::vector<std::pair<std::string, s
   EXPECT_TRUE(losses.finite());
 }
 
-TEST(NoAllocationTest, SacUpdateAllocatesNothing) { expect_update_without_allocation<Sac>(); }
+class AgentNoAllocationTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(AgentNoAllocationTest, UpdateAndActAllocateNothing) { expect_update_without_allocation(GetParam()); }
+
+INSTANTIATE_TEST_SUITE_P(Registry, AgentNoAllocationTest, ::testing::ValuesIn(AgentRegistry::instance().names()),
+                         testing::registry_test_name);
 
 TEST(NoAllocationTest, SacWithAnAveragedPolicyAllocatesNothing) {
-  expect_update_without_allocation<Sac>({{"policy_average_tau", "0.001"}});
+  expect_update_without_allocation("sac", {{"policy_average_tau", "0.001"}});
 }
-
-TEST(NoAllocationTest, DdpgUpdateAllocatesNothing) { expect_update_without_allocation<Ddpg>(); }
 
 TEST(NoAllocationTest, ReplaySamplingAllocatesNothing) {
   ReplayBuffer buffer(1000, kObservation, kAction);

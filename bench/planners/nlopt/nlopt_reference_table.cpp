@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
       const Scene scene = load_scene(scene_name);
       for (const std::string& planner_name : split(planners)) {
         for (const std::string& seed_text : split(seeds)) {
-          std::unique_ptr<Planner> planner = make_planner(planner_name);
+          std::unique_ptr<Planner> planner = PlannerRegistry::instance().find(planner_name).make();
           for (const std::string& a : assignments) planner->settings().assign(a, planner_name);
           if (!warm_start.empty()) {
             auto* optimizer = dynamic_cast<TrajectoryOptimizer*>(planner.get());

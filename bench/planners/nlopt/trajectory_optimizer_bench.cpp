@@ -63,7 +63,7 @@ void BM_Plan(benchmark::State& state, const std::string& planner_name, const std
   const Scene scene = load_scene(scene_name);
   double first_solution = 0.0, total_return = 0.0, landed = 0.0;
   for (auto _ : state) {
-    std::unique_ptr<Planner> planner = make_planner(planner_name);
+    std::unique_ptr<Planner> planner = PlannerRegistry::instance().find(planner_name).make();
     const PlanResult result = planner->plan(scene, PlanBudget{10.0}, 0);
     const Flight flight = replay(scene, result.path);
     first_solution = result.time_to_first_solution_s;

@@ -44,7 +44,7 @@ Landings plan_and_replay(benchmark::State& state, const std::string& planner_nam
   std::uint64_t seed = 0;
   Landings landings;
   for (auto _ : state) {
-    std::unique_ptr<Planner> planner = make_planner(planner_name);
+    std::unique_ptr<Planner> planner = PlannerRegistry::instance().find(planner_name).make();
     if (stop_at_first_solution && planner->settings().has("stop_at_first_solution")) {
       planner->settings().set("stop_at_first_solution", "true");
     }
@@ -83,9 +83,9 @@ void convergence(benchmark::State& state, const std::string& planner_name, const
 // Registered at start-up from the planner registry: a new OMPL planner is
 // benchmarked without editing this file.
 const bool registered = [] {
-  for (const PlannerInfo& info : planner_registry()) {
+  for (const PlannerRegistry::Entry& info : PlannerRegistry::instance().entries()) {
     if (!is_ompl(info.name)) continue;
-    const bool anytime = make_planner(info.name)->settings().has("stop_at_first_solution");
+    const bool anytime = PlannerRegistry::instance().find(info.name).make()->settings().has("stop_at_first_solution");
     for (const char* scene : {"env2", "env2b"}) {
       benchmark::RegisterBenchmark(("FirstSolution/" + info.name + "/" + scene).c_str(), first_solution, info.name,
                                    std::string(scene))

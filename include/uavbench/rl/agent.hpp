@@ -1,7 +1,9 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "uavbench/rl/binary_io.hpp"
 #include "uavbench/core/settings.hpp"
@@ -27,6 +29,15 @@ struct UpdateLosses {
   double temperature = 0.0;
   double alpha = 0.0;  // SAC's entropy temperature after the update
   bool finite() const;
+};
+
+// One differentiable loss of an agent and the parameters it differentiates,
+// for the registry-wide gradient check (tests/rl/agent_gradient_test.cpp).
+struct LossProbe {
+  std::string name;
+  Vector* parameters = nullptr;                // perturbed in place by the check
+  const Vector* gradients = nullptr;           // written by loss(true)
+  std::function<double(bool gradients)> loss;  // on the batch given to loss_probes(), noise fixed
 };
 
 // An off-policy agent (SB3's small API; the loop lives once, in trainer.hpp;
@@ -69,6 +80,11 @@ class Agent {
   // the agent's noise generator), so that a resumed run continues exactly.
   virtual void save_state(BinaryWriter& out) const = 0;
   virtual void load_state(BinaryReader& in) = 0;
+
+  // Every loss of update() on `batch` (kept alive by the caller), with its
+  // noise drawn once, so that a test can compare each gradient with finite
+  // differences. Empty for an agent without analytic gradients.
+  virtual std::vector<LossProbe> loss_probes(const Batch& /*batch*/) { return {}; }
 
  protected:
   virtual void DoSetup(const AgentContext& context) = 0;

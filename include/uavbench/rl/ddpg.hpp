@@ -2,22 +2,14 @@
 
 #include <random>
 
-#include "uavbench/rl/adam.hpp"
+#include "uavbench/rl/actor_critic.hpp"
 #include "uavbench/rl/agent.hpp"
-#include "uavbench/rl/mlp.hpp"
 
 namespace uavbench::rl {
 
 // Tunables of DDPG; network sizes, optimiser and smoothing as the paper's
 // Table II (the paper trains its DDPG baseline with the same values).
-struct DdpgConfig {
-  int hidden_layers = 2;
-  int hidden_units = 256;
-  std::string activation = "relu";
-  double learning_rate = 3e-4;
-  double gamma = 0.99;
-  double tau = 0.005;
-  int batch_size = 256;
+struct DdpgConfig : NetworkConfig {
   double exploration_noise = 0.1;  // std of the Gaussian action noise, in [-1, 1] units (CleanRL's 0.1)
 };
 
@@ -40,6 +32,7 @@ class Ddpg : public Agent {
   int batch_size() const override { return config_.batch_size; }
   void save_state(BinaryWriter& out) const override;
   void load_state(BinaryReader& in) override;
+  std::vector<LossProbe> loss_probes(const Batch& batch) override;
 
   // The steps of update(), public for the gradient checks.
   void compute_target(const Batch& batch);
@@ -64,6 +57,10 @@ class Ddpg : public Agent {
     MlpWorkspace actor_single;
     RowVector target;
   };
+
+  // The saved state, in file order, for save_state and load_state alike.
+  template <typename Self, typename Visit>
+  static void visit_state(Self& self, const Visit& visit);
 
   DdpgConfig config_;
   Networks nets_;

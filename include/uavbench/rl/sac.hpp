@@ -2,22 +2,14 @@
 
 #include <random>
 
-#include "uavbench/rl/adam.hpp"
+#include "uavbench/rl/actor_critic.hpp"
 #include "uavbench/rl/agent.hpp"
-#include "uavbench/rl/mlp.hpp"
 #include "uavbench/rl/squashed_gaussian.hpp"
 
 namespace uavbench::rl {
 
 // Tunables of SAC; defaults are the paper's Table II.
-struct SacConfig {
-  int hidden_layers = 2;
-  int hidden_units = 256;
-  std::string activation = "relu";
-  double learning_rate = 3e-4;  // lambda_Q = lambda_pi = lambda
-  double gamma = 0.99;          // discount
-  double tau = 0.005;           // target smoothing
-  int batch_size = 256;
+struct SacConfig : NetworkConfig {
   double initial_alpha = 1.0;   // SB3's and CleanRL's start (log alpha = 0)
   double target_entropy = -1.0; // -dim(A) for the one yaw torque
   // Not in the paper: when > 0, the deterministic policy (evaluations and
@@ -47,6 +39,7 @@ class Sac : public Agent {
   int batch_size() const override { return config_.batch_size; }
   void save_state(BinaryWriter& out) const override;
   void load_state(BinaryReader& in) override;
+  std::vector<LossProbe> loss_probes(const Batch& batch) override;
 
   // The update with its Gaussian noise given (A x B each): `next_noise`
   // draws a' ~ pi(.|s'), `noise` draws a~ ~ pi(.|s). update() draws both.
@@ -65,10 +58,10 @@ class Sac : public Agent {
   const SacConfig& config() const { return config_; }
   bool averages_policy() const;
   Mlp& actor() { return nets_.actor; }
-  Mlp& q1() { return nets_.q1; }
-  Mlp& q2() { return nets_.q2; }
-  const Mlp& q1_target() const { return nets_.q1_target; }
-  const Mlp& q2_target() const { return nets_.q2_target; }
+  Mlp& q1() { return nets_.q[0]; }
+  Mlp& q2() { return nets_.q[1]; }
+  const Mlp& q1_target() const { return nets_.q_target[0]; }
+  const Mlp& q2_target() const { return nets_.q_target[1]; }
   float alpha() const;
   Vector& log_alpha() { return nets_.log_alpha; }
   const Vector& log_alpha_gradient() const { return scratch_.log_alpha_gradient; }
@@ -79,14 +72,18 @@ class Sac : public Agent {
  private:
   // Learned state: saved in checkpoints.
   struct Networks {
-    Mlp actor, q1, q2, q1_target, q2_target;
+    Mlp actor;
+    Twin<Mlp> q, q_target;
     Mlp actor_average;  // used and saved only when policy_average_tau > 0
     Vector log_alpha;  // one entry; alpha = exp(log_alpha) stays positive
-    Adam actor_optimizer, q1_optimizer, q2_optimizer, alpha_optimizer;
+    Adam actor_optimizer;
+    Twin<Adam> q_optimizer;
+    Adam alpha_optimizer;
   };
   // Per-update storage: sized in setup, never saved.
   struct Scratch {
-    MlpWorkspace actor, q1, q2, q1_target, q2_target;
+    MlpWorkspace actor;
+    Twin<MlpWorkspace> q, q_target;
     MlpWorkspace actor_single;  // batch of one, for act()
     MlpWorkspace actor_average_single;
     SquashedGaussian policy, policy_single;
@@ -96,6 +93,10 @@ class Sac : public Agent {
     Vector log_alpha_gradient;
     RowVector last_log_prob;
   };
+
+  // The saved state, in file order, for save_state and load_state alike.
+  template <typename Self, typename Visit>
+  static void visit_state(Self& self, const Visit& visit);
 
   SacConfig config_;
   Networks nets_;

@@ -26,7 +26,7 @@ constexpr double kGenerousTimeLimit = 120.0;
 
 // A fast configuration for tests: few restarts, no per-step refinement.
 std::unique_ptr<Planner> quick_planner(const std::string& name, int starts) {
-  std::unique_ptr<Planner> planner = make_planner(name);
+  std::unique_ptr<Planner> planner = PlannerRegistry::instance().find(name).make();
   planner->settings().set("starts", std::to_string(starts));
   planner->settings().set("refine", "false");
   return planner;
@@ -40,9 +40,9 @@ void expect_replays_exactly(const Scene& scene, const PlanResult& result) {
 
 TEST(TrajectoryOptimizerTest, RegistersThreeAlgorithms) {
   for (const std::string name : {"nlopt-slsqp", "nlopt-mma", "nlopt-cobyla"}) {
-    EXPECT_EQ(make_planner(name)->name(), name);
+    EXPECT_EQ(PlannerRegistry::instance().find(name).make()->name(), name);
   }
-  EXPECT_EQ(make_planner("nlopt-cobyla")->settings().get("knots"), "20");
+  EXPECT_EQ(PlannerRegistry::instance().find("nlopt-cobyla").make()->settings().get("knots"), "20");
 }
 
 TEST(TrajectoryOptimizerTest, SettingsAreSetByString) {
@@ -59,7 +59,7 @@ TEST(TrajectoryOptimizerTest, SettingsAreSetByString) {
 TEST(TrajectoryOptimizerTest, Env1ReachesTheStraightPathOptimum) {
   // Per step, with refinement: the reference optimum of Environment I.
   const Scene scene = load_scene("env1");
-  std::unique_ptr<Planner> planner = make_planner("nlopt-slsqp");
+  std::unique_ptr<Planner> planner = PlannerRegistry::instance().find("nlopt-slsqp").make();
   planner->settings().set("starts", "2");
   const PlanResult result = planner->plan(scene, PlanBudget{kGenerousTimeLimit}, 0);
   ASSERT_EQ(result.status, PlanStatus::kExactSolution) << result.message;
@@ -98,7 +98,7 @@ TEST(TrajectoryOptimizerTest, RefinementPerStepDoesNotLoseReturn) {
   // unless its replay is better.
   const Scene scene = load_scene("env2b");
   std::unique_ptr<Planner> coarse = quick_planner("nlopt-slsqp", 2);
-  std::unique_ptr<Planner> refined = make_planner("nlopt-slsqp");
+  std::unique_ptr<Planner> refined = PlannerRegistry::instance().find("nlopt-slsqp").make();
   refined->settings().set("starts", "2");
   refined->settings().set("max_evaluations", "150");
   const PlanResult a = coarse->plan(scene, PlanBudget{kGenerousTimeLimit}, 4);
@@ -146,7 +146,7 @@ TEST(TrajectoryOptimizerTest, WalledInGoalIsNotAnExactSolution) {
     const double angle = 2.0 * 3.14159265358979323846 * i / 18.0;
     scene.obstacles.push_back({3.0 * std::cos(angle), 3.0 * std::sin(angle), 0.5});
   }
-  std::unique_ptr<Planner> planner = make_planner("nlopt-slsqp");
+  std::unique_ptr<Planner> planner = PlannerRegistry::instance().find("nlopt-slsqp").make();
   planner->settings().set("starts", "2");
   planner->settings().set("max_landing_delay", "3");
   const PlanResult result = planner->plan(scene, PlanBudget{20.0}, 0);
@@ -162,7 +162,7 @@ TEST(TrajectoryOptimizerTest, GoalBeyondTheGroundIsAnInvalidProblem) {
   Scene scene = load_scene("env1");
   scene.goal.x = Range::fixed(-100.0);
   scene.goal.y = Range::fixed(-100.0);
-  const PlanResult result = make_planner("nlopt-slsqp")->plan(scene, PlanBudget{10.0}, 0);
+  const PlanResult result = PlannerRegistry::instance().find("nlopt-slsqp").make()->plan(scene, PlanBudget{10.0}, 0);
   EXPECT_EQ(result.status, PlanStatus::kInvalidProblem);
   EXPECT_NE(result.message.find("out of reach"), std::string::npos) << result.message;
   expect_replays_exactly(scene, result);
@@ -171,7 +171,7 @@ TEST(TrajectoryOptimizerTest, GoalBeyondTheGroundIsAnInvalidProblem) {
 TEST(TrajectoryOptimizerTest, StartInCollisionIsAnInvalidProblem) {
   Scene scene = load_scene("env1");
   scene.obstacles.push_back({20.0, 20.0, 1.0});
-  const PlanResult result = make_planner("nlopt-slsqp")->plan(scene, PlanBudget{10.0}, 0);
+  const PlanResult result = PlannerRegistry::instance().find("nlopt-slsqp").make()->plan(scene, PlanBudget{10.0}, 0);
   EXPECT_EQ(result.status, PlanStatus::kInvalidProblem);
 }
 
@@ -179,7 +179,7 @@ TEST(TrajectoryOptimizerTest, TimeLimitStopsTheRestarts) {
   // Ten thousand restarts take minutes; a 0.3 s limit ends them early and
   // still returns the best path found so far.
   const Scene scene = load_scene("env2b");
-  std::unique_ptr<Planner> planner = make_planner("nlopt-slsqp");
+  std::unique_ptr<Planner> planner = PlannerRegistry::instance().find("nlopt-slsqp").make();
   planner->settings().set("starts", "10000");
   const PlanResult result = planner->plan(scene, PlanBudget{0.3}, 0);
   EXPECT_LT(result.statistics.at("starts"), 10000.0);
@@ -189,7 +189,7 @@ TEST(TrajectoryOptimizerTest, TimeLimitStopsTheRestarts) {
 
 TEST(TrajectoryOptimizerTest, ZeroTimeLimitTimesOutWithAReplayablePath) {
   const Scene scene = load_scene("env2");
-  const PlanResult result = make_planner("nlopt-slsqp")->plan(scene, PlanBudget{0.0}, 0);
+  const PlanResult result = PlannerRegistry::instance().find("nlopt-slsqp").make()->plan(scene, PlanBudget{0.0}, 0);
   EXPECT_EQ(result.status, PlanStatus::kTimeout);
   EXPECT_EQ(result.time_to_first_solution_s, -1.0);
   expect_replays_exactly(scene, result);

@@ -10,7 +10,7 @@ namespace uavbench::testing {
 // The OMPL planners of the registry (the NLopt ones have their own tests).
 inline std::vector<std::string> ompl_planner_names() {
   std::vector<std::string> names;
-  for (const PlannerInfo& info : planner_registry()) {
+  for (const PlannerRegistry::Entry& info : PlannerRegistry::instance().entries()) {
     if (info.name.rfind("ompl-", 0) == 0 || info.name.rfind("dubins-", 0) == 0) names.push_back(info.name);
   }
   return names;

@@ -1,0 +1,103 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <random>
+#include <string>
+
+#include "uavbench/core/settings.hpp"
+#include "uavbench/rl/adam.hpp"
+#include "uavbench/rl/binary_io.hpp"
+#include "uavbench/rl/mlp.hpp"
+#include "uavbench/rl/replay_buffer.hpp"
+
+// The pieces SAC, DDPG and TD3 share, so that each agent's file holds only
+// its algorithm: the network settings, the critics' forward pass and loss,
+// the deterministic actor's loss, and one walk over the saved state.
+namespace uavbench::rl {
+
+// Network and learning settings of every actor-critic agent; the defaults
+// are the paper's Table II, with which it trains its baselines too.
+struct NetworkConfig {
+  int hidden_layers = 2;
+  int hidden_units = 256;
+  std::string activation = "relu";
+  double learning_rate = 3e-4;  // lambda_Q = lambda_pi = lambda
+  double gamma = 0.99;          // discount
+  double tau = 0.005;           // target smoothing
+  int batch_size = 256;
+};
+
+// Declares NetworkConfig's fields on `settings`. The help names the
+// agent's networks ("actor and critics") and what Adam steps ("critic and actor").
+void declare_network_settings(Settings& settings, NetworkConfig* config, const std::string& networks,
+                              const std::string& optimised);
+
+// Actor s -> `outputs` (through `output`), critic [s; a] -> Q, with the configured hidden layers.
+MlpSpec actor_spec(const NetworkConfig& config, int observation_size, int outputs, Activation output);
+MlpSpec critic_spec(const NetworkConfig& config, int observation_size, int action_size);
+// Adam over a network's parameters at the configured learning rate.
+Adam make_optimizer(const NetworkConfig& config, const Mlp& network);
+
+// Twin critics (SAC, TD3): Q_1 and Q_2, the minimum of the two against
+// overestimation (Fujimoto et al. 2018).
+template <typename T>
+using Twin = std::array<T, 2>;
+
+// Q(s, a) of a batch: s and a written straight into the critic's input rows.
+void forward_critic(const Mlp& q, MlpWorkspace& workspace, const Matrix& observations, const Matrix& actions);
+void forward_critics(const Twin<Mlp>& q, Twin<MlpWorkspace>& workspaces, const Matrix& observations,
+                     const Matrix& actions);
+
+// J_Q = sum_i mean 1/2 (Q_i(s, a) - y)² over the given critics, and with
+// `gradients` dJ_Q/dQ_i = (Q_i - y) / B back to each critic's parameters.
+double critic_loss(Mlp* q, MlpWorkspace* workspaces, int count, const Batch& batch, const RowVector& y,
+                   bool gradients);
+inline double critic_loss(Twin<Mlp>& q, Twin<MlpWorkspace>& workspaces, const Batch& batch, const RowVector& y,
+                          bool gradients) {
+  return critic_loss(q.data(), workspaces.data(), 2, batch, y, gradients);
+}
+
+// J_mu = -mean Q(s, mu(s)) of a deterministic actor (DDPG, TD3), and with
+// `gradients` dJ/dQ = -1/B back through the critic to its action input
+// (critic untouched), then through the actor to its parameters.
+double deterministic_actor_loss(Mlp& actor, MlpWorkspace& actor_workspace, Mlp& q, MlpWorkspace& q_workspace,
+                                const Batch& batch, bool gradients);
+
+// One Adam step per network, and theta_target <- tau theta + (1 - tau) theta_target.
+void step(Twin<Adam>& optimizers, Twin<Mlp>& networks);
+void polyak_update(Twin<Mlp>& targets, const Twin<Mlp>& networks, float tau);
+
+// An agent's saved state is one list, walked by both directions:
+//
+//   template <typename Self, typename Visit> void visit_state(Self& self, Visit& visit) {
+//     visit(self.nets_.actor, "actor"); ...
+//   }
+//   save_state: visit_state(*this, StateWriter{out});  load_state: visit_state(*this, StateReader{in});
+//
+// The name appears in the message when a loaded field does not fit.
+struct StateWriter {
+  BinaryWriter& out;
+  void operator()(const Mlp& network, const char*) const { network.save(out); }
+  void operator()(const Adam& optimizer, const char*) const { optimizer.save(out); }
+  void operator()(const Vector& vector, const char*) const { out.write_vector(vector); }
+  void operator()(const std::uint64_t& count, const char*) const { out.write_u64(count); }
+  void operator()(const std::mt19937_64& generator, const char*) const;
+  void operator()(const std::normal_distribution<float>& distribution, const char*) const;
+};
+
+struct StateReader {
+  BinaryReader& in;
+  void operator()(Mlp& network, const char* name) const { network.load(in, name); }
+  void operator()(Adam& optimizer, const char* name) const { optimizer.load(in, name); }
+  void operator()(Vector& vector, const char* name) const { in.read_vector(&vector, name); }
+  void operator()(std::uint64_t& count, const char*) const { count = in.read_u64(); }
+  void operator()(std::mt19937_64& generator, const char*) const;
+  void operator()(std::normal_distribution<float>& distribution, const char*) const;
+};
+
+// Names of the twin critics in checkpoint messages.
+inline constexpr Twin<const char*> kCriticNames = {"q1", "q2"};
+inline constexpr Twin<const char*> kTargetCriticNames = {"q1_target", "q2_target"};
+
+}  // namespace uavbench::rl

@@ -1,0 +1,95 @@
+#include "uavbench/rl/actor_critic.hpp"
+
+#include "uavbench/rl/random.hpp"
+
+namespace uavbench::rl {
+
+void declare_network_settings(Settings& s, NetworkConfig* config, const std::string& networks,
+                              const std::string& optimised) {
+  s.declare("hidden_layers", &config->hidden_layers, "hidden layers of " + networks + " (Table II: 2)", 1, 16);
+  s.declare("hidden_units", &config->hidden_units, "units per hidden layer (Table II: 256)", 1, 4096);
+  s.declare("activation", &config->activation, "hidden activation (Table II: ReLU)", {"relu", "tanh"});
+  s.declare("learning_rate", &config->learning_rate, "Adam step size of " + optimised + " (Table II: 3e-4)", 1e-7,
+            1.0);
+  s.declare("gamma", &config->gamma, "discount factor (Table II: 0.99)", 0.0, 1.0);
+  s.declare("tau", &config->tau, "target smoothing coefficient (Table II: 0.005)", 0.0, 1.0);
+  s.declare("batch_size", &config->batch_size, "minibatch size (Table II: 256)", 1, 65536);
+}
+
+MlpSpec actor_spec(const NetworkConfig& config, int observation_size, int outputs, Activation output) {
+  return MlpSpec::uniform(observation_size, config.hidden_layers, config.hidden_units, outputs,
+                          parse_activation(config.activation), output);
+}
+
+MlpSpec critic_spec(const NetworkConfig& config, int observation_size, int action_size) {
+  return MlpSpec::uniform(observation_size + action_size, config.hidden_layers, config.hidden_units, 1,
+                          parse_activation(config.activation), Activation::kIdentity);
+}
+
+Adam make_optimizer(const NetworkConfig& config, const Mlp& network) {
+  AdamConfig adam;
+  adam.learning_rate = config.learning_rate;
+  return Adam(network.parameter_count(), adam);
+}
+
+void forward_critic(const Mlp& q, MlpWorkspace& workspace, const Matrix& observations, const Matrix& actions) {
+  workspace.input().topRows(observations.rows()) = observations;
+  workspace.input().bottomRows(actions.rows()) = actions;
+  q.forward(workspace);
+}
+
+void forward_critics(const Twin<Mlp>& q, Twin<MlpWorkspace>& workspaces, const Matrix& observations,
+                     const Matrix& actions) {
+  for (std::size_t i = 0; i < q.size(); ++i) forward_critic(q[i], workspaces[i], observations, actions);
+}
+
+double critic_loss(Mlp* q, MlpWorkspace* workspaces, int count, const Batch& batch, const RowVector& y,
+                   bool gradients) {
+  const float inverse_batch = 1.0f / static_cast<float>(batch.size());
+  float squared_errors = 0.0f;
+  for (int i = 0; i < count; ++i) {
+    forward_critic(q[i], workspaces[i], batch.observations, batch.actions);
+    const auto q_i = workspaces[i].output().row(0).array();
+    squared_errors += (q_i - y.array()).square().sum();
+    if (!gradients) continue;
+    workspaces[i].output_gradient().row(0) = ((q_i - y.array()) * inverse_batch).matrix();  // (Q_i - y) / B
+    q[i].backward(workspaces[i], BackwardMode::kParameters);
+  }
+  return 0.5 * inverse_batch * squared_errors;
+}
+
+double deterministic_actor_loss(Mlp& actor, MlpWorkspace& actor_workspace, Mlp& q, MlpWorkspace& q_workspace,
+                                const Batch& batch, bool gradients) {
+  const float inverse_batch = 1.0f / static_cast<float>(batch.size());
+  const int act = static_cast<int>(batch.actions.rows());
+  // mu(s), written straight into the critic's input rows.
+  actor_workspace.input() = batch.observations;
+  actor.forward(actor_workspace);
+  forward_critic(q, q_workspace, batch.observations, actor_workspace.output());
+  const double loss = -inverse_batch * q_workspace.output().row(0).sum();
+  if (!gradients) return loss;
+  q_workspace.output_gradient().setConstant(-inverse_batch);
+  q.backward(q_workspace, BackwardMode::kInput);
+  actor_workspace.output_gradient() = q_workspace.input_gradient().bottomRows(act);
+  actor.backward(actor_workspace, BackwardMode::kParameters);
+  return loss;
+}
+
+void step(Twin<Adam>& optimizers, Twin<Mlp>& networks) {
+  for (std::size_t i = 0; i < networks.size(); ++i) optimizers[i].step(networks[i].parameters(), networks[i].gradients());
+}
+
+void polyak_update(Twin<Mlp>& targets, const Twin<Mlp>& networks, float tau) {
+  for (std::size_t i = 0; i < networks.size(); ++i) targets[i].polyak_update(networks[i], tau);
+}
+
+void StateWriter::operator()(const std::mt19937_64& generator, const char*) const { save_generator(out, generator); }
+void StateWriter::operator()(const std::normal_distribution<float>& distribution, const char*) const {
+  save_distribution(out, distribution);
+}
+void StateReader::operator()(std::mt19937_64& generator, const char*) const { load_generator(in, &generator); }
+void StateReader::operator()(std::normal_distribution<float>& distribution, const char*) const {
+  load_distribution(in, &distribution);
+}
+
+}  // namespace uavbench::rl
