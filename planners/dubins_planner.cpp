@@ -237,45 +237,40 @@ DubinsPlanner::DubinsPlanner(Algorithm algorithm) : algorithm_(algorithm) {
 }
 
 std::string DubinsPlanner::name() const {
-  switch (algorithm_) {
-    case Algorithm::kRrtStar: return "dubins-rrtstar";
-    case Algorithm::kBitStar: return "dubins-bitstar";
-    case Algorithm::kAbitStar: return "dubins-abitstar";
-    case Algorithm::kSst: return "dubins-sst";
-  }
-  return "unknown";
+  static const char* const names[] = {"dubins-rrtstar", "dubins-bitstar", "dubins-abitstar", "dubins-sst"};
+  return names[static_cast<int>(algorithm_)];
 }
 
-PlanResult DubinsPlanner::plan(const Scene& scene, const PlanBudget& budget, std::uint64_t seed) {
-  PlanResult result;
-  ompl_uav::seed_ompl(seed);
-  const double turning_radius = scene.kinematics.v1 / max_yaw_rate_;
-  auto space = std::make_shared<ob::DubinsStateSpace>(turning_radius);
+DubinsPlanner::SpaceInformationPtr DubinsPlanner::make_space_information(const Scene& scene) const {
+  auto space = std::make_shared<ob::DubinsStateSpace>(scene.kinematics.v1 / max_yaw_rate_);
   ob::RealVectorBounds bounds(2);
   bounds.setLow(0, scene.bounds.x.lo);
   bounds.setHigh(0, scene.bounds.x.hi);
   bounds.setLow(1, scene.bounds.y.lo);
   bounds.setHigh(1, scene.bounds.y.hi);
   space->setBounds(bounds);
-
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker(std::make_shared<GrownBodyValidity>(si, scene, clearance_margin_));
   si->setStateValidityCheckingResolution(check_resolution_ / space->getMaximumExtent());
   si->setup();
+  return si;
+}
 
+ob::ProblemDefinitionPtr DubinsPlanner::make_problem(const SpaceInformationPtr& si, const Scene& scene,
+                                                     PlanResult* result) const {
   const UavState start = scene.start.nominal();
-  ob::ScopedState<ob::SE2StateSpace> start_state(space);
+  ob::ScopedState<ob::SE2StateSpace> start_state(si->getStateSpace());
   start_state->setXY(start.x, start.y);
   start_state->setYaw(wrap_angle(start.psi));
   if (!si->isValid(start_state.get())) {
-    result.status = PlanStatus::kInvalidProblem;
-    result.message = "the start is within clearance_margin of an obstacle or outside the bounds";
-    return result;
+    result->status = PlanStatus::kInvalidProblem;
+    result->message = "the start is within clearance_margin of an obstacle or outside the bounds";
+    return nullptr;
   }
   if (const std::string why = landing_out_of_reach(scene); !why.empty()) {
-    result.status = PlanStatus::kInvalidProblem;
-    result.message = why;
-    return result;
+    result->status = PlanStatus::kInvalidProblem;
+    result->message = why;
+    return nullptr;
   }
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   pdef->addStartState(start_state);
@@ -286,77 +281,96 @@ PlanResult DubinsPlanner::plan(const Scene& scene, const PlanBudget& budget, std
   // (v1 z0 / v2, less 3 % for tracking): a longer one reaches the ground
   // before the goal, so it is no solution of ours.
   const double longest_flyable = 0.97 * scene.kinematics.v1 * start.z / scene.kinematics.v2;
-  result.statistics["longest_flyable_length_m"] = longest_flyable;
+  result->statistics["longest_flyable_length_m"] = longest_flyable;
   objective->setCostThreshold(ob::Cost(stop_at_first_solution_ ? longest_flyable : 0.0));
   pdef->setOptimizationObjective(objective);
+  return pdef;
+}
 
-  std::shared_ptr<ob::Planner> planner;
+std::shared_ptr<ob::Planner> DubinsPlanner::make_geometric_planner(const SpaceInformationPtr& si) const {
   switch (algorithm_) {
     case Algorithm::kRrtStar: {
       auto p = std::make_shared<og::RRTstar>(si);
       p->setRange(range_);
       p->setGoalBias(goal_bias_);
-      planner = p;
-      break;
+      return p;
     }
     case Algorithm::kBitStar: {
       auto p = std::make_shared<og::BITstar>(si);
       p->setSamplesPerBatch(static_cast<unsigned>(samples_per_batch_));
-      planner = p;
-      break;
+      return p;
     }
     case Algorithm::kAbitStar: {
       // OMPL 1.5.2's ABIT* is k-nearest by default, and renames itself with a
       // warning on every construction unless it has the k-nearest name.
       auto p = std::make_shared<og::ABITstar>(si, "kABITstar");
       p->setSamplesPerBatch(static_cast<unsigned>(samples_per_batch_));
-      planner = p;
-      break;
+      return p;
     }
-    case Algorithm::kSst: {
-      auto p = std::make_shared<og::SST>(si);
-      p->setRange(range_);
-      p->setGoalBias(goal_bias_);
-      p->setSelectionRadius(selection_radius_);
-      p->setPruningRadius(pruning_radius_);
-      planner = p;
-      break;
-    }
+    case Algorithm::kSst: break;
   }
+  auto p = std::make_shared<og::SST>(si);
+  p->setRange(range_);
+  p->setGoalBias(goal_bias_);
+  p->setSelectionRadius(selection_radius_);
+  p->setPruningRadius(pruning_radius_);
+  return p;
+}
 
-  const ompl_uav::SolveRecord record = ompl_uav::solve_with_record(*planner, pdef, budget.time_limit_s);
-  result.planning_time_s = record.planning_time_s;
-  result.statistics["solutions_reported"] = record.improvements;
-  result.statistics["turning_radius_m"] = turning_radius;
-  if (record.time_to_best_solution_s >= 0.0) result.statistics["time_to_best_solution_s"] = record.time_to_best_solution_s;
-  for (const auto& [key, value] : record.progress) result.statistics["ompl_" + key] = value;
+namespace {
 
-  if (!pdef->hasSolution()) {
-    result.status = PlanStatus::kTimeout;
-    result.message = "no geometric path within " + short_number(budget.time_limit_s) + " s";
-    return result;
-  }
-  const bool geometric_exact = record.status == ob::PlannerStatus::EXACT_SOLUTION && !pdef->hasApproximateSolution();
-  auto geometric = *pdef->getSolutionPath()->as<og::PathGeometric>();
+// The geometric solution densely interpolated (every 2 cm) as the tracker's reference.
+std::vector<PlanarPoint> dense_reference(const ob::ProblemDefinition& pdef, PlanResult* result) {
+  auto geometric = *pdef.getSolutionPath()->as<og::PathGeometric>();
   const double length = geometric.length();
-  result.statistics["geometric_length_m"] = length;
+  result->statistics["geometric_length_m"] = length;
   geometric.interpolate(std::max<unsigned>(2, static_cast<unsigned>(std::ceil(length / 0.02))));
   std::vector<PlanarPoint> reference;
   for (std::size_t i = 0; i < geometric.getStateCount(); ++i) {
     const auto* s = geometric.getState(i)->as<ob::SE2StateSpace::StateType>();
     reference.push_back({s->getX(), s->getY()});
   }
+  return reference;
+}
 
+}  // namespace
+
+Tracking DubinsPlanner::track(const Scene& scene, const std::vector<PlanarPoint>& reference) const {
   TrackingOptions tracking = tracking_;
   tracking.lookaheads.clear();
   for (int i = 0; i < lookahead_count_; ++i) tracking.lookaheads.push_back(first_lookahead_ + i * lookahead_step_);
-  const Tracking tracked = track_reference(scene, reference, tracking);
-  result.path = tracked.flight.path;
+  return track_reference(scene, reference, tracking);
+}
+
+PlanResult DubinsPlanner::plan(const Scene& scene, const PlanBudget& budget, std::uint64_t seed) {
+  PlanResult result;
+  // 1. The geometric problem. Every RNG of OMPL is created below this line, from this seed.
+  ompl_uav::seed_ompl(seed);
+  const SpaceInformationPtr si = make_space_information(scene);
+  const ob::ProblemDefinitionPtr pdef = make_problem(si, scene, &result);
+  if (!pdef) return result;
+
+  // 2. Solve.
+  const std::shared_ptr<ob::Planner> planner = make_geometric_planner(si);
+  const ompl_uav::SolveRecord record = ompl_uav::solve_with_record(*planner, pdef, budget.time_limit_s);
   result.planning_time_s = record.planning_time_s;
+  result.statistics["turning_radius_m"] = scene.kinematics.v1 / max_yaw_rate_;
+  ompl_uav::add_solve_statistics(record, &result.statistics);
+  if (!pdef->hasSolution()) {
+    result.status = PlanStatus::kTimeout;
+    result.message = "no geometric path within " + short_number(budget.time_limit_s) + " s";
+    return result;
+  }
+  const bool geometric_exact = record.status == ob::PlannerStatus::EXACT_SOLUTION && !pdef->hasApproximateSolution();
+
+  // 3. Track the geometric path by pure pursuit: the flight is the path.
+  const Tracking tracked = track(scene, dense_reference(*pdef, &result));
+  result.path = tracked.flight.path;
   result.statistics["tracking_max_deviation_m"] = tracked.max_deviation;
   result.statistics["tracking_rms_deviation_m"] = tracked.rms_deviation;
   result.statistics["tracking_lookahead_m"] = tracked.lookahead;
 
+  // 4. Judge the flight.
   if (geometric_exact && tracked.flight.success && !tracked.flight.collided) {
     result.status = PlanStatus::kExactSolution;
     result.time_to_first_solution_s = record.time_to_first_solution_s;

@@ -103,14 +103,84 @@ OmplControlPlanner::OmplControlPlanner(Algorithm algorithm) : algorithm_(algorit
 }
 
 std::string OmplControlPlanner::name() const {
-  switch (algorithm_) {
-    case Algorithm::kRrt: return "ompl-rrt";
-    case Algorithm::kSst: return "ompl-sst";
-    case Algorithm::kKpiece1: return "ompl-kpiece1";
-    case Algorithm::kEst: return "ompl-est";
-    case Algorithm::kPdst: return "ompl-pdst";
+  static const char* const names[] = {"ompl-rrt", "ompl-sst", "ompl-kpiece1", "ompl-est", "ompl-pdst"};
+  return names[static_cast<int>(algorithm_)];
+}
+
+namespace {
+
+// Which of the validity checker's tests the start fails ("" when it passes).
+std::string invalid_start_reason(const Scene& scene, const ompl_uav::ControlProblem& problem) {
+  if (problem.si->isValid(problem.pdef->getStartState(0))) return "";
+  if (CollisionWorld(scene).collides(scene.start.nominal())) return "the start state collides with an obstacle";
+  if (!problem.si->satisfiesBounds(problem.pdef->getStartState(0))) {
+    return "the start state is outside the planning bounds";
   }
-  return "unknown";
+  const std::string reason = landing_out_of_reach(scene);
+  return reason.empty() ? "the start state is invalid" : reason;
+}
+
+// The replay is the judge, as for every method: OMPL's goal test sees its
+// own propagation, which can differ from the replay's by rounding either
+// way (a kept "approximate" path may land clean, an "exact" one clip).
+void judge_flight(const Flight& flight, bool exact, double best_difference, const PlanBudget& budget,
+                  PlanResult* result) {
+  if (flight.success && !flight.collided) {
+    result->status = PlanStatus::kExactSolution;
+    // When OMPL never saw a solution, the first landing one is known only at the end.
+    if (!exact || result->time_to_first_solution_s < 0.0) result->time_to_first_solution_s = result->planning_time_s;
+    return;
+  }
+  result->status = PlanStatus::kApproximateSolution;
+  result->time_to_first_solution_s = -1.0;
+  result->message = flight.success ? "no solution: the best path lands after hitting an obstacle"
+                                   : "no solution: no path lands within " + short_number(budget.time_limit_s) +
+                                         " s; the best one ends " + short_number(best_difference) +
+                                         " m from the landing square";
+}
+
+}  // namespace
+
+OmplControlPlanner::ConfiguredPlanner OmplControlPlanner::make_ompl_planner(
+    const ompl_uav::ControlProblem& problem) const {
+  switch (algorithm_) {
+    case Algorithm::kRrt: {
+      const unsigned samples = static_cast<unsigned>(directed_samples_);
+      problem.si->setDirectedControlSamplerAllocator([samples](const oc::SpaceInformation* si) {
+        return std::make_shared<oc::SimpleDirectedControlSampler>(si, samples);
+      });
+      auto rrt = std::make_shared<Rrt>(problem.si);
+      rrt->setGoalBias(goal_bias_);
+      return {rrt, [rrt] { return rrt->tree_size(); }};
+    }
+    case Algorithm::kSst: {
+      auto sst = std::make_shared<Sst>(problem.si);
+      sst->setGoalBias(goal_bias_);
+      sst->setSelectionRadius(selection_radius_);
+      sst->setPruningRadius(pruning_radius_);
+      if (stop_at_first_solution_) {
+        // Any finite cost satisfies an infinite threshold: SST stops there.
+        problem.pdef->getOptimizationObjective()->setCostThreshold(
+            ob::Cost(std::numeric_limits<double>::infinity()));
+      }
+      return {sst, [sst] { return sst->tree_size(); }};
+    }
+    case Algorithm::kKpiece1: {
+      auto kpiece = std::make_shared<Kpiece1>(problem.si);
+      kpiece->setGoalBias(goal_bias_);
+      kpiece->setBorderFraction(border_fraction_);
+      return {kpiece, [kpiece] { return kpiece->tree_size(); }};
+    }
+    case Algorithm::kEst: {
+      auto est = std::make_shared<Est>(problem.si);
+      est->setGoalBias(goal_bias_);
+      return {est, [est] { return est->tree_size(); }};
+    }
+    case Algorithm::kPdst: break;
+  }
+  auto pdst = std::make_shared<Pdst>(problem.si);
+  pdst->setGoalBias(goal_bias_);
+  return {pdst, [pdst] { return pdst->tree_size(); }};
 }
 
 PlanResult OmplControlPlanner::plan(const Scene& scene, const PlanBudget& budget, std::uint64_t seed) {
@@ -120,88 +190,27 @@ PlanResult OmplControlPlanner::plan(const Scene& scene, const PlanBudget& budget
     result.message = "min_control_steps > max_control_steps";
     return result;
   }
-  // Every RNG of OMPL is created below this line, from this seed.
+  // 1. The problem. Every RNG of OMPL is created below this line, from this seed.
   ompl_uav::seed_ompl(seed);
   const ompl_uav::ControlProblem problem = ompl_uav::make_control_problem(scene, problem_);
-  if (!problem.si->isValid(problem.pdef->getStartState(0))) {
-    // Say which of the validity checker's tests the start fails.
-    const UavState start = scene.start.nominal();
+  if (const std::string reason = invalid_start_reason(scene, problem); !reason.empty()) {
     result.status = PlanStatus::kInvalidProblem;
-    if (CollisionWorld(scene).collides(start)) {
-      result.message = "the start state collides with an obstacle";
-    } else if (!problem.si->satisfiesBounds(problem.pdef->getStartState(0))) {
-      result.message = "the start state is outside the planning bounds";
-    } else {
-      result.message = landing_out_of_reach(scene);
-      if (result.message.empty()) result.message = "the start state is invalid";
-    }
+    result.message = reason;
     return result;
   }
 
-  std::shared_ptr<ob::Planner> planner;
-  std::function<double()> tree_size;
-  switch (algorithm_) {
-    case Algorithm::kRrt: {
-      const unsigned samples = static_cast<unsigned>(directed_samples_);
-      problem.si->setDirectedControlSamplerAllocator([samples](const oc::SpaceInformation* si) {
-        return std::make_shared<oc::SimpleDirectedControlSampler>(si, samples);
-      });
-      auto rrt = std::make_shared<Rrt>(problem.si);
-      tree_size = [rrt] { return rrt->tree_size(); };
-      rrt->setGoalBias(goal_bias_);
-      planner = rrt;
-      break;
-    }
-    case Algorithm::kSst: {
-      auto sst = std::make_shared<Sst>(problem.si);
-      tree_size = [sst] { return sst->tree_size(); };
-      sst->setGoalBias(goal_bias_);
-      sst->setSelectionRadius(selection_radius_);
-      sst->setPruningRadius(pruning_radius_);
-      if (stop_at_first_solution_) {
-        // Any finite cost satisfies an infinite threshold: SST stops there.
-        problem.pdef->getOptimizationObjective()->setCostThreshold(
-            ob::Cost(std::numeric_limits<double>::infinity()));
-      }
-      planner = sst;
-      break;
-    }
-    case Algorithm::kKpiece1: {
-      auto kpiece = std::make_shared<Kpiece1>(problem.si);
-      tree_size = [kpiece] { return kpiece->tree_size(); };
-      kpiece->setGoalBias(goal_bias_);
-      kpiece->setBorderFraction(border_fraction_);
-      planner = kpiece;
-      break;
-    }
-    case Algorithm::kEst: {
-      auto est = std::make_shared<Est>(problem.si);
-      tree_size = [est] { return est->tree_size(); };
-      est->setGoalBias(goal_bias_);
-      planner = est;
-      break;
-    }
-    case Algorithm::kPdst: {
-      auto pdst = std::make_shared<Pdst>(problem.si);
-      tree_size = [pdst] { return pdst->tree_size(); };
-      pdst->setGoalBias(goal_bias_);
-      planner = pdst;
-      break;
-    }
-  }
-
+  // 2. Solve, timing the first landing from the goal test itself.
+  const ConfiguredPlanner configured = make_ompl_planner(problem);
   const auto begin = std::chrono::steady_clock::now();
-  const ompl_uav::SolveRecord record = ompl_uav::solve_with_record(*planner, problem.pdef, budget.time_limit_s);
+  const ompl_uav::SolveRecord record = ompl_uav::solve_with_record(*configured.planner, problem.pdef, budget.time_limit_s);
   result.planning_time_s = record.planning_time_s;
   result.time_to_first_solution_s = record.time_to_first_solution_s;
   const auto* goal = problem.pdef->getGoal()->as<ompl_uav::LandingSquareGoal>();
   if (record.time_to_first_solution_s >= 0.0 && goal->first_satisfied()) {
     result.time_to_first_solution_s = std::chrono::duration<double>(*goal->first_satisfied() - begin).count();
   }
-  result.statistics["tree_size"] = tree_size();
-  result.statistics["solutions_reported"] = record.improvements;
-  if (record.time_to_best_solution_s >= 0.0) result.statistics["time_to_best_solution_s"] = record.time_to_best_solution_s;
-  for (const auto& [key, value] : record.progress) result.statistics["ompl_" + key] = value;
+  result.statistics["tree_size"] = configured.tree_size();
+  ompl_uav::add_solve_statistics(record, &result.statistics);
 
   const ob::PlannerStatus::StatusType status = record.status;
   if (status == ob::PlannerStatus::INVALID_START || status == ob::PlannerStatus::INVALID_GOAL ||
@@ -216,6 +225,7 @@ PlanResult OmplControlPlanner::plan(const Scene& scene, const PlanBudget& budget
     return result;
   }
 
+  // 3. Fly the planned torques.
   const auto& path = *problem.pdef->getSolutionPath()->as<oc::PathControl>();
   const double dt = scene.kinematics.dt;
   const Flight flight = fly(scene, ompl_uav::path_torques(path, dt));
@@ -224,22 +234,9 @@ PlanResult OmplControlPlanner::plan(const Scene& scene, const PlanBudget& budget
   result.statistics["ompl_path_cost"] = ompl_uav::UavStateSpace::cost_to_come(path.getState(path.getStateCount() - 1));
   result.statistics["path_controls"] = static_cast<double>(path.getControlCount());
 
-  // The replay is the judge, as for every method: OMPL's goal test sees its
-  // own propagation, which can differ from the replay's by rounding either
-  // way (a kept "approximate" path may land clean, an "exact" one clip).
+  // 4. Judge the flight.
   const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION && !problem.pdef->hasApproximateSolution();
-  if (flight.success && !flight.collided) {
-    result.status = PlanStatus::kExactSolution;
-    // When OMPL never saw a solution, the first landing one is known only at the end.
-    if (!exact || result.time_to_first_solution_s < 0.0) result.time_to_first_solution_s = result.planning_time_s;
-  } else {
-    result.status = PlanStatus::kApproximateSolution;
-    result.time_to_first_solution_s = -1.0;
-    result.message = flight.success ? "no solution: the best path lands after hitting an obstacle"
-                                    : "no solution: no path lands within " + short_number(budget.time_limit_s) +
-                                          " s; the best one ends " + short_number(problem.pdef->getSolutionDifference()) +
-                                          " m from the landing square";
-  }
+  judge_flight(flight, exact, problem.pdef->getSolutionDifference(), budget, &result);
   return result;
 }
 

@@ -53,4 +53,10 @@ SolveRecord solve_with_record(ob::Planner& planner, const ob::ProblemDefinitionP
   return record;
 }
 
+void add_solve_statistics(const SolveRecord& record, std::map<std::string, double>* statistics) {
+  (*statistics)["solutions_reported"] = record.improvements;
+  if (record.time_to_best_solution_s >= 0.0) (*statistics)["time_to_best_solution_s"] = record.time_to_best_solution_s;
+  for (const auto& [key, value] : record.progress) (*statistics)["ompl_" + key] = value;
+}
+
 }  // namespace uavbench::ompl_uav

@@ -240,39 +240,21 @@ void TrajectoryOptimizer::run_start(Search& search, int start_index, int first_l
   }
 }
 
-PlanResult TrajectoryOptimizer::plan(const Scene& scene, const PlanBudget& budget, std::uint64_t seed) {
-  nlopt_algorithm(algorithm_);
-  Search search{scene, scene.start.nominal(), scene.goal.nominal()};
-  search.began = Clock::now();
-  search.deadline = search.began + std::chrono::duration_cast<Clock::duration>(
-                                       std::chrono::duration<double>(std::max(0.0, budget.time_limit_s)));
+std::string TrajectoryOptimizer::invalid_problem_reason(const Search& search) const {
+  const Scene& scene = search.scene;
+  const double half_width = std::min(scene.landing.lx, scene.landing.ly);
+  if (landing_margin_ >= half_width) {
+    return "landing_margin " + std::to_string(landing_margin_) + " m leaves no room in the landing square";
+  }
+  if (CollisionWorld(scene).collides(search.start)) return "the start state collides with an obstacle";
+  return "";
+}
+
+std::string TrajectoryOptimizer::set_landing_window(Search& search) const {
+  const Scene& scene = search.scene;
   const KinematicParams& k = scene.kinematics;
   const UavState& start = search.start;
   const Goal& goal = search.goal;
-
-  PlanResult result;
-  auto finish = [&](PlanStatus status, const Flight& flight, const std::string& message) {
-    result.status = status;
-    result.path = flight.path;
-    result.message = message;
-    result.planning_time_s = search.elapsed_s();
-    result.time_to_first_solution_s = search.time_to_first_solution_s;
-    result.statistics["solves"] = search.solves;
-    result.statistics["evaluations"] = static_cast<double>(search.evaluations);
-    return result;
-  };
-
-  const double half_width = std::min(scene.landing.lx, scene.landing.ly);
-  if (landing_margin_ >= half_width) {
-    return finish(PlanStatus::kInvalidProblem, fly(scene, {}),
-                  "landing_margin " + std::to_string(landing_margin_) + " m leaves no room in the landing square");
-  }
-  if (CollisionWorld(scene).collides(start)) {
-    return finish(PlanStatus::kInvalidProblem, fly(scene, {}), "the start state collides with an obstacle");
-  }
-  if (in_landing_square(scene.landing, start, goal)) {
-    return finish(PlanStatus::kExactSolution, fly(scene, {}), "");
-  }
   // The earliest landing step: the square's nearest corner is at least
   // |start - goal| - |(lx, ly)| away and each step covers v1 dt.
   const int horizon = steps_to_ground(scene, start);
@@ -280,10 +262,8 @@ PlanResult TrajectoryOptimizer::plan(const Scene& scene, const PlanBudget& budge
   const double reach = std::hypot(scene.landing.lx, scene.landing.ly);
   search.earliest_landing = std::max(1, static_cast<int>(std::ceil((distance - reach) / (k.v1 * k.dt) - 1e-9)));
   if (search.earliest_landing > horizon) {
-    return finish(PlanStatus::kInvalidProblem, fly(scene, {}),
-                  "the landing square is out of reach: it needs at least " +
-                      std::to_string(search.earliest_landing) + " steps, the ground comes after " +
-                      std::to_string(horizon));
+    return "the landing square is out of reach: it needs at least " + std::to_string(search.earliest_landing) +
+           " steps, the ground comes after " + std::to_string(horizon);
   }
   search.latest_landing = horizon;
   search.search_deadline =
@@ -291,19 +271,27 @@ PlanResult TrajectoryOptimizer::plan(const Scene& scene, const PlanBudget& budge
           ? search.began + std::chrono::duration_cast<Clock::duration>((search.deadline - search.began) *
                                                                           (1.0 - refine_share_))
           : search.deadline;
+  return "";
+}
 
+std::vector<double> TrajectoryOptimizer::run_first_start(Search& search) const {
   // Start 0: the warm start (a path file) or zero torque, the straight line.
   std::vector<double> warm_torques;
   int warm_landing_step = search.earliest_landing;
   if (!warm_start_file_.empty()) {
     warm_torques = read_path_csv(warm_start_file_).torques();
-    const Flight warm = fly(scene, start, goal, warm_torques);
+    const Flight warm = fly(search.scene, search.start, search.goal, warm_torques);
     if (warm.success) warm_landing_step = warm.steps;
   }
   run_start(search, 0, warm_landing_step, warm_torques);
+  return warm_torques;
+}
 
+int TrajectoryOptimizer::run_random_starts(Search& search, std::uint64_t seed) const {
   // Seeded random restarts: smooth torque profiles that bend the first
   // guess to either side of each obstacle.
+  const KinematicParams& k = search.scene.kinematics;
+  const int horizon = search.latest_landing;
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   const double middle = 0.5 * (k.tau_min + k.tau_max);
@@ -317,22 +305,61 @@ PlanResult TrajectoryOptimizer::plan(const Scene& scene, const PlanBudget& budge
     profile.expand(knot_values.data(), random_torques.data());
     run_start(search, starts_run, search.earliest_landing, random_torques);
   }
+  return starts_run;
+}
 
+bool TrajectoryOptimizer::refine_best(Search& search) const {
   // Refine the best landing with one variable per step and a tighter
   // smooth maximum: the knots only found the homotopy and the landing step.
-  if (refine_ && knots_ != 0 && rank(search.best.flight) == 2 && search.remaining_s() > 0.0) {
-    // At the step its replay lands at: a knot solution that misses the
-    // square at its own T by a little may still land one step later.
-    const Candidate& coarse = search.best;
-    Candidate refined = solve(search, coarse.flight.steps, 0, refine_sharpness_, coarse.torques, search.deadline);
-    consider(search, search.best_start, std::move(refined));
-    result.statistics["refined"] = 1;
+  if (!(refine_ && knots_ != 0 && rank(search.best.flight) == 2 && search.remaining_s() > 0.0)) return false;
+  // At the step its replay lands at: a knot solution that misses the
+  // square at its own T by a little may still land one step later.
+  const Candidate& coarse = search.best;
+  Candidate refined = solve(search, coarse.flight.steps, 0, refine_sharpness_, coarse.torques, search.deadline);
+  consider(search, search.best_start, std::move(refined));
+  return true;
+}
+
+PlanResult TrajectoryOptimizer::plan(const Scene& scene, const PlanBudget& budget, std::uint64_t seed) {
+  nlopt_algorithm(algorithm_);
+  Search search{scene, scene.start.nominal(), scene.goal.nominal()};
+  search.began = Clock::now();
+  search.deadline = search.began + std::chrono::duration_cast<Clock::duration>(
+                                       std::chrono::duration<double>(std::max(0.0, budget.time_limit_s)));
+
+  PlanResult result;
+  auto finish = [&](PlanStatus status, const Flight& flight, const std::string& message) {
+    result.status = status;
+    result.path = flight.path;
+    result.message = message;
+    result.planning_time_s = search.elapsed_s();
+    result.time_to_first_solution_s = search.time_to_first_solution_s;
+    result.statistics["solves"] = search.solves;
+    result.statistics["evaluations"] = static_cast<double>(search.evaluations);
+    return result;
+  };
+
+  // 1. The problem and the landing steps to search.
+  if (const std::string reason = invalid_problem_reason(search); !reason.empty()) {
+    return finish(PlanStatus::kInvalidProblem, fly(scene, {}), reason);
+  }
+  if (in_landing_square(scene.landing, search.start, search.goal)) {
+    return finish(PlanStatus::kExactSolution, fly(scene, {}), "");
+  }
+  if (const std::string reason = set_landing_window(search); !reason.empty()) {
+    return finish(PlanStatus::kInvalidProblem, fly(scene, {}), reason);
   }
 
+  // 2. Start 0, the seeded restarts, and the refinement of the best.
+  const std::vector<double> warm_torques = run_first_start(search);
+  const int starts_run = run_random_starts(search, seed);
+  if (refine_best(search)) result.statistics["refined"] = 1;
+
+  // 3. The best replay decides.
   result.statistics["starts"] = starts_run;
   result.statistics["earliest_landing_step"] = search.earliest_landing;
   if (!search.best.valid) {
-    return finish(PlanStatus::kTimeout, fly(scene, start, goal, warm_torques),
+    return finish(PlanStatus::kTimeout, fly(scene, search.start, search.goal, warm_torques),
                   "the time limit ended before the first NLopt run");
   }
   const Candidate& best = search.best;

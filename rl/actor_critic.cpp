@@ -83,13 +83,20 @@ void polyak_update(Twin<Mlp>& targets, const Twin<Mlp>& networks, float tau) {
   for (std::size_t i = 0; i < networks.size(); ++i) targets[i].polyak_update(networks[i], tau);
 }
 
-void StateWriter::operator()(const std::mt19937_64& generator, const char*) const { save_generator(out, generator); }
-void StateWriter::operator()(const std::normal_distribution<float>& distribution, const char*) const {
-  save_distribution(out, distribution);
+Mlp initialized_network(const MlpSpec& spec, std::mt19937_64& rng) {
+  Mlp network(spec);
+  network.initialize(rng);
+  return network;
 }
-void StateReader::operator()(std::mt19937_64& generator, const char*) const { load_generator(in, &generator); }
-void StateReader::operator()(std::normal_distribution<float>& distribution, const char*) const {
-  load_distribution(in, &distribution);
+
+void StateWriter::operator()(const GaussianNoise& noise, const char*) const {
+  save_generator(out, noise.generator);
+  save_distribution(out, noise.normal);
+}
+
+void StateReader::operator()(GaussianNoise& noise, const char*) const {
+  load_generator(in, &noise.generator);
+  load_distribution(in, &noise.normal);
 }
 
 }  // namespace uavbench::rl

@@ -22,10 +22,8 @@ void Ddpg::DoSetup(const AgentContext& context) {
   const MlpSpec critic = critic_spec(config_, obs, act);
 
   std::mt19937_64 init_rng = make_generator(context.seed, RandomStream::kNetworkInit);
-  nets_.actor = Mlp(actor);
-  nets_.q = Mlp(critic);
-  nets_.actor.initialize(init_rng);
-  nets_.q.initialize(init_rng);
+  nets_.actor = initialized_network(actor, init_rng);
+  nets_.q = initialized_network(critic, init_rng);
   nets_.actor_target = nets_.actor;
   nets_.q_target = nets_.q;
   nets_.actor_optimizer = make_optimizer(config_, nets_.actor);
@@ -37,7 +35,7 @@ void Ddpg::DoSetup(const AgentContext& context) {
   scratch_.q_target = MlpWorkspace(critic, batch);
   scratch_.actor_single = MlpWorkspace(actor, 1);
   scratch_.target = RowVector::Zero(batch);
-  noise_rng_ = make_generator(context.seed, RandomStream::kAgentNoise);
+  noise_.generator = make_generator(context.seed, RandomStream::kAgentNoise);
 }
 
 void Ddpg::act(const float* observation, bool deterministic, float* action) {
@@ -49,7 +47,7 @@ void Ddpg::act(const float* observation, bool deterministic, float* action) {
   for (int j = 0; j < act; ++j) {
     const float mu = scratch_.actor_single.output()(j, 0);
     // a = clip(mu(s) + N(0, sigma²), -1, 1) when exploring.
-    action[j] = deterministic ? mu : std::clamp(mu + noise_std * normal_(noise_rng_), -1.0f, 1.0f);
+    action[j] = deterministic ? mu : std::clamp(mu + noise_std * noise_(), -1.0f, 1.0f);
   }
 }
 
@@ -114,8 +112,7 @@ void Ddpg::visit_state(Self& self, const Visit& visit) {
   visit(nets.q_target, "q_target");
   visit(nets.actor_optimizer, "actor");
   visit(nets.q_optimizer, "q");
-  visit(self.noise_rng_, "noise generator");
-  visit(self.normal_, "noise distribution");
+  visit(self.noise_, "noise");
 }
 
 void Ddpg::save_state(BinaryWriter& out) const { visit_state(*this, StateWriter{out}); }

@@ -30,12 +30,8 @@ void Sac::DoSetup(const AgentContext& context) {
   const MlpSpec critic = critic_spec(config_, obs, act);
 
   std::mt19937_64 init_rng = make_generator(context.seed, RandomStream::kNetworkInit);
-  nets_.actor = Mlp(actor);
-  nets_.actor.initialize(init_rng);
-  for (Mlp& q : nets_.q) {
-    q = Mlp(critic);
-    q.initialize(init_rng);
-  }
+  nets_.actor = initialized_network(actor, init_rng);
+  for (Mlp& q : nets_.q) q = initialized_network(critic, init_rng);
   nets_.q_target = nets_.q;  // Algorithm 1, line 2: theta_i_target <- theta_i
   if (averages_policy()) nets_.actor_average = nets_.actor;
   nets_.log_alpha = Vector::Constant(1, static_cast<float>(std::log(config_.initial_alpha)));
@@ -64,7 +60,7 @@ void Sac::DoSetup(const AgentContext& context) {
   scratch_.actor_output_gradient = Matrix::Zero(2 * act, batch);
   scratch_.log_alpha_gradient = Vector::Zero(1);
   scratch_.last_log_prob = RowVector::Zero(batch);
-  noise_rng_ = make_generator(context.seed, RandomStream::kAgentNoise);
+  noise_.generator = make_generator(context.seed, RandomStream::kAgentNoise);
 }
 
 float Sac::alpha() const { return std::exp(nets_.log_alpha[0]); }
@@ -86,14 +82,14 @@ void Sac::act(const float* observation, bool deterministic, float* action) {
     for (int j = 0; j < act; ++j) action[j] = std::tanh(out(j, 0));  // a = tanh(mu)
     return;
   }
-  for (int j = 0; j < act; ++j) scratch_.single_noise(j, 0) = normal_(noise_rng_);
+  for (int j = 0; j < act; ++j) scratch_.single_noise(j, 0) = noise_();
   scratch_.policy_single.forward(out, scratch_.single_noise);
   for (int j = 0; j < act; ++j) action[j] = scratch_.policy_single.action()(j, 0);
 }
 
 UpdateLosses Sac::update(const Batch& batch) {
-  for (Eigen::Index i = 0; i < scratch_.next_noise.size(); ++i) scratch_.next_noise.data()[i] = normal_(noise_rng_);
-  for (Eigen::Index i = 0; i < scratch_.noise.size(); ++i) scratch_.noise.data()[i] = normal_(noise_rng_);
+  noise_.fill(&scratch_.next_noise);
+  noise_.fill(&scratch_.noise);
   return update_with_noise(batch, scratch_.next_noise, scratch_.noise);
 }
 
@@ -125,15 +121,19 @@ UpdateLosses Sac::update_with_noise(const Batch& batch, const Matrix& next_noise
   return losses;
 }
 
+void Sac::sample_policy(const Matrix& observations, const Matrix& noise) {
+  scratch_.actor.input() = observations;
+  nets_.actor.forward(scratch_.actor);
+  scratch_.policy.forward(scratch_.actor.output(), noise);
+}
+
 void Sac::compute_soft_target(const Batch& batch, const Matrix& next_noise) {
   const float gamma = static_cast<float>(config_.gamma);
   const float alpha_now = alpha();
   Scratch& s = scratch_;
 
   // a' ~ pi(.|s'), with log pi(a'|s').
-  s.actor.input() = batch.next_observations;
-  nets_.actor.forward(s.actor);
-  s.policy.forward(s.actor.output(), next_noise);
+  sample_policy(batch.next_observations, next_noise);
   const Matrix& next_action = s.policy.action();
   const RowVector& next_log_pi = s.policy.log_prob();
 
@@ -161,9 +161,7 @@ double Sac::actor_loss(const Batch& batch, const Matrix& noise, bool gradients) 
   Scratch& s = scratch_;
 
   // a~ ~ pi(.|s), reparameterised: a~ = tanh(mu(s) + sigma(s) eps).
-  s.actor.input() = batch.observations;
-  nets_.actor.forward(s.actor);
-  s.policy.forward(s.actor.output(), noise);
+  sample_policy(batch.observations, noise);
   const RowVector& log_pi = s.policy.log_prob();
   s.last_log_prob = log_pi;
 
@@ -203,8 +201,8 @@ double Sac::temperature_loss(bool gradient) {
 }
 
 std::vector<LossProbe> Sac::loss_probes(const Batch& batch) {
-  for (Eigen::Index i = 0; i < scratch_.next_noise.size(); ++i) scratch_.next_noise.data()[i] = normal_(noise_rng_);
-  for (Eigen::Index i = 0; i < scratch_.noise.size(); ++i) scratch_.noise.data()[i] = normal_(noise_rng_);
+  noise_.fill(&scratch_.next_noise);
+  noise_.fill(&scratch_.noise);
   compute_soft_target(batch, scratch_.next_noise);
   const auto critic = [this, &batch](bool gradients) { return critic_loss(batch, gradients); };
   const auto actor = [this, &batch](bool gradients) { return actor_loss(batch, scratch_.noise, gradients); };
@@ -229,8 +227,7 @@ void Sac::visit_state(Self& self, const Visit& visit) {
   visit(nets.actor_optimizer, "actor");
   for (int i = 0; i < 2; ++i) visit(nets.q_optimizer[i], kCriticNames[i]);
   visit(nets.alpha_optimizer, "log_alpha");
-  visit(self.noise_rng_, "noise generator");
-  visit(self.normal_, "noise distribution");
+  visit(self.noise_, "noise");
   if (self.averages_policy()) visit(nets.actor_average, "actor_average");  // after the rest: older checkpoints stay readable
 }
 

@@ -48,7 +48,7 @@ class Td3 : public Agent {
     nets_.actor.forward(scratch_.actor_single);
     for (int j = 0; j < act; ++j) {
       const float mu = scratch_.actor_single.output()(j, 0);
-      const float noise = static_cast<float>(config_.exploration_noise) * normal_(noise_rng_);
+      const float noise = static_cast<float>(config_.exploration_noise) * noise_();
       action[j] = deterministic ? mu : std::clamp(mu + noise, -1.0f, 1.0f);
     }
   }
@@ -99,12 +99,8 @@ class Td3 : public Agent {
     const MlpSpec actor = actor_spec(config_, obs, act, Activation::kTanh);
     const MlpSpec critic = critic_spec(config_, obs, act);
     std::mt19937_64 init_rng = make_generator(context.seed, RandomStream::kNetworkInit);
-    nets_.actor = Mlp(actor);
-    nets_.actor.initialize(init_rng);
-    for (Mlp& q : nets_.q) {
-      q = Mlp(critic);
-      q.initialize(init_rng);
-    }
+    nets_.actor = initialized_network(actor, init_rng);
+    for (Mlp& q : nets_.q) q = initialized_network(critic, init_rng);
     nets_.actor_target = nets_.actor;
     nets_.q_target = nets_.q;
     nets_.actor_optimizer = make_optimizer(config_, nets_.actor);
@@ -118,7 +114,7 @@ class Td3 : public Agent {
     }
     scratch_.next_action = Matrix::Zero(act, batch);
     scratch_.target = RowVector::Zero(batch);
-    noise_rng_ = make_generator(context.seed, RandomStream::kAgentNoise);
+    noise_.generator = make_generator(context.seed, RandomStream::kAgentNoise);
   }
 
  private:
@@ -131,7 +127,7 @@ class Td3 : public Agent {
     s.actor_target.input() = batch.next_observations;
     nets_.actor_target.forward(s.actor_target);
     for (Eigen::Index i = 0; i < s.next_action.size(); ++i) {
-      const float noise = std::clamp(static_cast<float>(config_.policy_noise) * normal_(noise_rng_), -clip, clip);
+      const float noise = std::clamp(static_cast<float>(config_.policy_noise) * noise_(), -clip, clip);
       s.next_action.data()[i] = std::clamp(s.actor_target.output().data()[i] + noise, -1.0f, 1.0f);
     }
     forward_critics(nets_.q_target, s.q_target, batch.next_observations, s.next_action);
@@ -150,8 +146,7 @@ class Td3 : public Agent {
     visit(nets.actor_optimizer, "actor");
     for (int i = 0; i < 2; ++i) visit(nets.q_optimizer[i], kCriticNames[i]);
     visit(self.updates_, "updates");
-    visit(self.noise_rng_, "noise generator");
-    visit(self.normal_, "noise distribution");
+    visit(self.noise_, "noise");
   }
 
   struct Networks {
@@ -170,8 +165,7 @@ class Td3 : public Agent {
   Networks nets_;
   Scratch scratch_;
   std::uint64_t updates_ = 0;
-  std::mt19937_64 noise_rng_;
-  std::normal_distribution<float> normal_{0.0f, 1.0f};
+  GaussianNoise noise_;
 };
 
 }  // namespace

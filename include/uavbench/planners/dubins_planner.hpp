@@ -1,10 +1,17 @@
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "uavbench/env/replay.hpp"
 #include "uavbench/planners/planner.hpp"
+
+namespace ompl::base {
+class Planner;
+class ProblemDefinition;
+class SpaceInformation;
+}  // namespace ompl::base
 
 namespace uavbench {
 
@@ -66,6 +73,16 @@ class DubinsPlanner : public Planner {
   PlanResult plan(const Scene& scene, const PlanBudget& budget, std::uint64_t seed) override;
 
  private:
+  using SpaceInformationPtr = std::shared_ptr<ompl::base::SpaceInformation>;
+  // The steps of plan(): the Dubins space with the grown-body checker, the
+  // problem with its length objective, the planner of algorithm_, and the
+  // pure-pursuit flight along the dense geometric reference.
+  SpaceInformationPtr make_space_information(const Scene& scene) const;
+  std::shared_ptr<ompl::base::ProblemDefinition> make_problem(const SpaceInformationPtr& si, const Scene& scene,
+                                                              PlanResult* result) const;
+  std::shared_ptr<ompl::base::Planner> make_geometric_planner(const SpaceInformationPtr& si) const;
+  Tracking track(const Scene& scene, const std::vector<PlanarPoint>& reference) const;
+
   Algorithm algorithm_;
   double max_yaw_rate_ = 0.4;       // turning radius v1 / max_yaw_rate; lower: gentler, easier to track
   double clearance_margin_ = 0.5;   // obstacles grown by this for planning, room for tracking error [m]

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <functional>
+#include <memory>
 #include <string>
 
 #include "uavbench/planners/ompl_state_space.hpp"
@@ -39,6 +41,13 @@ class OmplControlPlanner : public Planner {
   PlanResult plan(const Scene& scene, const PlanBudget& budget, std::uint64_t seed) override;
 
  private:
+  // The configured OMPL planner of algorithm_ and how to read its tree size.
+  struct ConfiguredPlanner {
+    std::shared_ptr<ompl::base::Planner> planner;
+    std::function<double()> tree_size;
+  };
+  ConfiguredPlanner make_ompl_planner(const ompl_uav::ControlProblem& problem) const;
+
   Algorithm algorithm_;
   ompl_uav::ControlProblemOptions problem_;
   double goal_bias_ = 0.05;           // all: fraction of samples drawn in the landing square

@@ -28,4 +28,9 @@ struct SolveRecord {
 SolveRecord solve_with_record(ompl::base::Planner& planner, const ompl::base::ProblemDefinitionPtr& pdef,
                               double time_limit_s);
 
+// The record's counters as PlanResult statistics: solutions_reported,
+// time_to_best_solution_s (when there was one) and the planner's progress
+// properties as ompl_<name>.
+void add_solve_statistics(const SolveRecord& record, std::map<std::string, double>* statistics);
+
 }  // namespace uavbench::ompl_uav

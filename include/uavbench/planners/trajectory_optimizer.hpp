@@ -61,6 +61,17 @@ class TrajectoryOptimizer : public Planner {
   // until a collision-free landing, then downwards while one is found.
   void run_start(Search& search, int start_index, int first_landing_step, const std::vector<double>& torques) const;
 
+  // The steps of plan(). Why the problem cannot be posed ("" when it can);
+  // the landing steps to search (earliest, latest = the horizon) and the
+  // deadlines, or why the square is out of reach; start 0 (its torques);
+  // the seeded random restarts (how many starts ran); the refinement of
+  // the best landing (whether it ran).
+  std::string invalid_problem_reason(const Search& search) const;
+  std::string set_landing_window(Search& search) const;
+  std::vector<double> run_first_start(Search& search) const;
+  int run_random_starts(Search& search, std::uint64_t seed) const;
+  bool refine_best(Search& search) const;
+
   std::string algorithm_;
   std::string warm_start_file_;
   // Tunables (declared in the constructor with their ranges and help).

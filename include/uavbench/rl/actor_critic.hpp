@@ -68,6 +68,20 @@ double deterministic_actor_loss(Mlp& actor, MlpWorkspace& actor_workspace, Mlp& 
 void step(Twin<Adam>& optimizers, Twin<Mlp>& networks);
 void polyak_update(Twin<Mlp>& targets, const Twin<Mlp>& networks, float tau);
 
+// An agent's own Gaussian noise, N(0, 1) from its generator; saved whole
+// (the distribution caches its second value), so a resumed run draws on.
+struct GaussianNoise {
+  std::mt19937_64 generator;
+  std::normal_distribution<float> normal{0.0f, 1.0f};
+  float operator()() { return normal(generator); }
+  void fill(Matrix* values) {
+    for (Eigen::Index i = 0; i < values->size(); ++i) values->data()[i] = normal(generator);
+  }
+};
+
+// A network of `spec`, initialised from `rng` (PyTorch's nn.Linear default).
+Mlp initialized_network(const MlpSpec& spec, std::mt19937_64& rng);
+
 // An agent's saved state is one list, walked by both directions:
 //
 //   template <typename Self, typename Visit> void visit_state(Self& self, Visit& visit) {
@@ -82,8 +96,7 @@ struct StateWriter {
   void operator()(const Adam& optimizer, const char*) const { optimizer.save(out); }
   void operator()(const Vector& vector, const char*) const { out.write_vector(vector); }
   void operator()(const std::uint64_t& count, const char*) const { out.write_u64(count); }
-  void operator()(const std::mt19937_64& generator, const char*) const;
-  void operator()(const std::normal_distribution<float>& distribution, const char*) const;
+  void operator()(const GaussianNoise& noise, const char*) const;
 };
 
 struct StateReader {
@@ -92,8 +105,7 @@ struct StateReader {
   void operator()(Adam& optimizer, const char* name) const { optimizer.load(in, name); }
   void operator()(Vector& vector, const char* name) const { in.read_vector(&vector, name); }
   void operator()(std::uint64_t& count, const char*) const { count = in.read_u64(); }
-  void operator()(std::mt19937_64& generator, const char*) const;
-  void operator()(std::normal_distribution<float>& distribution, const char*) const;
+  void operator()(GaussianNoise& noise, const char*) const;
 };
 
 // Names of the twin critics in checkpoint messages.

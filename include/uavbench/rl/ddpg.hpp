@@ -65,8 +65,7 @@ class Ddpg : public Agent {
   DdpgConfig config_;
   Networks nets_;
   Scratch scratch_;
-  std::mt19937_64 noise_rng_;
-  std::normal_distribution<float> normal_{0.0f, 1.0f};
+  GaussianNoise noise_;  // exploration and the policy's samples
 };
 
 }  // namespace uavbench::rl

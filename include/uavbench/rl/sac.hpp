@@ -94,6 +94,9 @@ class Sac : public Agent {
     RowVector last_log_prob;
   };
 
+  // a = tanh(mu(s) + sigma(s) eps) and log pi(a|s) for a batch, in scratch_.policy.
+  void sample_policy(const Matrix& observations, const Matrix& noise);
+
   // The saved state, in file order, for save_state and load_state alike.
   template <typename Self, typename Visit>
   static void visit_state(Self& self, const Visit& visit);
@@ -101,8 +104,7 @@ class Sac : public Agent {
   SacConfig config_;
   Networks nets_;
   Scratch scratch_;
-  std::mt19937_64 noise_rng_;
-  std::normal_distribution<float> normal_{0.0f, 1.0f};
+  GaussianNoise noise_;  // exploration and the policy's samples
 };
 
 }  // namespace uavbench::rl

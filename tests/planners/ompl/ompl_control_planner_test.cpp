@@ -24,7 +24,7 @@ class EveryOmplPlannerTest : public ::testing::TestWithParam<std::string> {};
 // Every OMPL planner lands on env2 without collision, and its path replays.
 TEST_P(EveryOmplPlannerTest, LandsOnEnv2AndItsPathReplaysExactly) {
   const Scene scene = load_scene("env2");
-  std::unique_ptr<Planner> planner = make_planner(GetParam());
+  std::unique_ptr<Planner> planner = PlannerRegistry::instance().find(GetParam()).make();
   // Anytime planners stop at their first solution here; their optimisation
   // is measured in bench/ and results/planning/.
   if (planner->settings().has("stop_at_first_solution")) planner->settings().set("stop_at_first_solution", "true");
@@ -52,7 +52,7 @@ TEST_P(EveryOmplPlannerTest, LandsOnEnv2AndItsPathReplaysExactly) {
 // A walled-in landing square: a clear "no solution", within the time limit.
 TEST_P(EveryOmplPlannerTest, WalledInGoalGivesNoSolutionAndStopsAtTheTimeLimit) {
   const Scene scene = load_scene(testing::walled_goal_scene());
-  std::unique_ptr<Planner> planner = make_planner(GetParam());
+  std::unique_ptr<Planner> planner = PlannerRegistry::instance().find(GetParam()).make();
   const double limit = 0.5;
   const PlanResult result = planner->plan(scene, PlanBudget{limit}, 3);
 
@@ -75,7 +75,7 @@ TEST_P(EveryOmplPlannerTest, WalledInGoalGivesNoSolutionAndStopsAtTheTimeLimit) 
 TEST_P(EveryOmplPlannerTest, StartInAnObstacleIsAnInvalidProblem) {
   Scene scene = load_scene("env2");
   scene.obstacles.push_back({20.0, 20.0, 0.5});
-  std::unique_ptr<Planner> planner = make_planner(GetParam());
+  std::unique_ptr<Planner> planner = PlannerRegistry::instance().find(GetParam()).make();
   const PlanResult result = planner->plan(scene, PlanBudget{0.5}, 0);
   EXPECT_EQ(result.status, PlanStatus::kInvalidProblem);
   EXPECT_TRUE(result.path.empty());
@@ -87,7 +87,7 @@ TEST_P(EveryOmplPlannerTest, StartInAnObstacleIsAnInvalidProblem) {
 TEST_P(EveryOmplPlannerTest, ALandingOutOfReachIsAnInvalidProblemThatSaysSo) {
   Scene scene = load_scene("env1");
   scene.start.z = Range::fixed(1.0);
-  std::unique_ptr<Planner> planner = make_planner(GetParam());
+  std::unique_ptr<Planner> planner = PlannerRegistry::instance().find(GetParam()).make();
   const PlanResult result = planner->plan(scene, PlanBudget{0.5}, 0);
   EXPECT_EQ(result.status, PlanStatus::kInvalidProblem);
   EXPECT_NE(result.message.find("out of reach"), std::string::npos) << result.message;
