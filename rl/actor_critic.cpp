@@ -16,14 +16,13 @@ void declare_network_settings(Settings& s, NetworkConfig* config, const std::str
   s.declare("batch_size", &config->batch_size, "minibatch size (Table II: 256)", 1, 65536);
 }
 
-MlpSpec actor_spec(const NetworkConfig& config, int observation_size, int outputs, Activation output) {
-  return MlpSpec::uniform(observation_size, config.hidden_layers, config.hidden_units, outputs,
-                          parse_activation(config.activation), output);
-}
-
-MlpSpec critic_spec(const NetworkConfig& config, int observation_size, int action_size) {
-  return MlpSpec::uniform(observation_size + action_size, config.hidden_layers, config.hidden_units, 1,
-                          parse_activation(config.activation), Activation::kIdentity);
+NetworkSpecs network_specs(const NetworkConfig& config, const AgentContext& context, int actor_outputs,
+                           Activation actor_output) {
+  const Activation hidden = parse_activation(config.activation);
+  const int obs = context.observation_size;
+  return {MlpSpec::uniform(obs, config.hidden_layers, config.hidden_units, actor_outputs, hidden, actor_output),
+          MlpSpec::uniform(obs + context.action_size, config.hidden_layers, config.hidden_units, 1, hidden,
+                           Activation::kIdentity)};
 }
 
 Adam make_optimizer(const NetworkConfig& config, const Mlp& network) {

@@ -15,12 +15,8 @@ Ddpg::Ddpg() {
 }
 
 void Ddpg::DoSetup(const AgentContext& context) {
-  const int obs = context.observation_size;
-  const int act = context.action_size;
   const int batch = config_.batch_size;
-  const MlpSpec actor = actor_spec(config_, obs, act, Activation::kTanh);
-  const MlpSpec critic = critic_spec(config_, obs, act);
-
+  const auto [actor, critic] = network_specs(config_, context, context.action_size, Activation::kTanh);
   std::mt19937_64 init_rng = make_generator(context.seed, RandomStream::kNetworkInit);
   nets_.actor = initialized_network(actor, init_rng);
   nets_.q = initialized_network(critic, init_rng);

@@ -22,12 +22,10 @@ Sac::Sac() {
 bool Sac::averages_policy() const { return config_.policy_average_tau > 0.0; }
 
 void Sac::DoSetup(const AgentContext& context) {
-  const int obs = context.observation_size;
   const int act = context.action_size;
   const int batch = config_.batch_size;
   // Actor: s -> [mu; l] (2A outputs, squashed_gaussian.hpp). Critics: [s; a] -> Q.
-  const MlpSpec actor = actor_spec(config_, obs, 2 * act, Activation::kIdentity);
-  const MlpSpec critic = critic_spec(config_, obs, act);
+  const auto [actor, critic] = network_specs(config_, context, 2 * act, Activation::kIdentity);
 
   std::mt19937_64 init_rng = make_generator(context.seed, RandomStream::kNetworkInit);
   nets_.actor = initialized_network(actor, init_rng);

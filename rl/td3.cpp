@@ -93,11 +93,8 @@ class Td3 : public Agent {
 
  protected:
   void DoSetup(const AgentContext& context) override {
-    const int obs = context.observation_size;
-    const int act = context.action_size;
     const int batch = config_.batch_size;
-    const MlpSpec actor = actor_spec(config_, obs, act, Activation::kTanh);
-    const MlpSpec critic = critic_spec(config_, obs, act);
+    const auto [actor, critic] = network_specs(config_, context, context.action_size, Activation::kTanh);
     std::mt19937_64 init_rng = make_generator(context.seed, RandomStream::kNetworkInit);
     nets_.actor = initialized_network(actor, init_rng);
     for (Mlp& q : nets_.q) q = initialized_network(critic, init_rng);
@@ -112,7 +109,7 @@ class Td3 : public Agent {
       scratch_.q[i] = MlpWorkspace(critic, batch);
       scratch_.q_target[i] = MlpWorkspace(critic, batch);
     }
-    scratch_.next_action = Matrix::Zero(act, batch);
+    scratch_.next_action = Matrix::Zero(context.action_size, batch);
     scratch_.target = RowVector::Zero(batch);
     noise_.generator = make_generator(context.seed, RandomStream::kAgentNoise);
   }

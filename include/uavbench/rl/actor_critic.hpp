@@ -7,6 +7,7 @@
 
 #include "uavbench/core/settings.hpp"
 #include "uavbench/rl/adam.hpp"
+#include "uavbench/rl/agent.hpp"
 #include "uavbench/rl/binary_io.hpp"
 #include "uavbench/rl/mlp.hpp"
 #include "uavbench/rl/replay_buffer.hpp"
@@ -33,9 +34,13 @@ struct NetworkConfig {
 void declare_network_settings(Settings& settings, NetworkConfig* config, const std::string& networks,
                               const std::string& optimised);
 
-// Actor s -> `outputs` (through `output`), critic [s; a] -> Q, with the configured hidden layers.
-MlpSpec actor_spec(const NetworkConfig& config, int observation_size, int outputs, Activation output);
-MlpSpec critic_spec(const NetworkConfig& config, int observation_size, int action_size);
+// Actor s -> `actor_outputs` (through `actor_output`) and critic [s; a] -> Q,
+// both with the configured hidden layers.
+struct NetworkSpecs {
+  MlpSpec actor, critic;
+};
+NetworkSpecs network_specs(const NetworkConfig& config, const AgentContext& context, int actor_outputs,
+                           Activation actor_output);
 // Adam over a network's parameters at the configured learning rate.
 Adam make_optimizer(const NetworkConfig& config, const Mlp& network);
 
