@@ -10,6 +10,9 @@ add_library(uavbench_core
   yaml_reader.cpp
   csv_table.cpp
   cell_files.cpp)
-target_include_directories(uavbench_core PUBLIC ${PROJECT_SOURCE_DIR}/include
-                           $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>)
+target_include_directories(uavbench_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>)
 target_link_libraries(uavbench_core PUBLIC yaml-cpp nlohmann_json::nlohmann_json)
+add_library(uavbench::core ALIAS uavbench_core)
+uavbench_install_target(uavbench_core core)

@@ -14,14 +14,15 @@ set(UAVBENCH_RL_UPDATE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/random.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/replay_buffer.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/agent.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/actor_critic.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sac.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/ddpg.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/ddpg.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/td3.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/agent_registry.cpp)
 set(UAVBENCH_RL_UPDATE_SOURCES ${UAVBENCH_RL_UPDATE_SOURCES} PARENT_SCOPE)
 
 add_library(uavbench_rl
   ${UAVBENCH_RL_UPDATE_SOURCES}
-  agent_registry.cpp
-  td3.cpp
   math_backend.cpp
   observation_normalizer.cpp
   hindsight_relabeller.cpp
@@ -36,7 +37,7 @@ add_library(uavbench_rl
   training_state.cpp
   resume_check.cpp
   trainer.cpp)
-target_include_directories(uavbench_rl PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(uavbench_rl PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(uavbench_rl PUBLIC uavbench_env Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 
 # The backend of Eigen's large products (DESIGN.md, "Learners"); the
@@ -61,3 +62,5 @@ uavbench_rl_configure_backend(uavbench_rl)
 # products (tests, benchmarks) meets it. Only for the affected compilers.
 target_compile_options(uavbench_rl PUBLIC
   $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-maybe-uninitialized>)
+add_library(uavbench::rl ALIAS uavbench_rl)
+uavbench_install_target(uavbench_rl rl)
