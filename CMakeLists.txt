@@ -17,7 +17,8 @@ option(UAVBENCH_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
 
 add_compile_options(-Wall -Wextra)
 # Eigen's packing buffers on the stack instead of fresh mmap memory per
-# product: 4x faster products and no allocation in an update (DESIGN.md).
+# product: 4x faster products and no allocation in an update
+# (docs/learners.md, "Math backend").
 # Set for every target so that all translation units agree on Eigen's code.
 add_compile_definitions(EIGEN_STACK_ALLOCATION_LIMIT=4194304)
 if(UAVBENCH_NATIVE)

@@ -35,7 +35,7 @@ add_library(uavbench_rl
 target_include_directories(uavbench_rl PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(uavbench_rl PUBLIC uavbench_env Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 
-# The backend of Eigen's large products (DESIGN.md, "Learners"); the
+# The backend of Eigen's large products (docs/learners.md, "Math backend"); the
 # benchmark in bench/rl decides the default. Public, so that every unit that
 # includes the rl headers compiles Eigen's products the same way.
 function(uavbench_rl_configure_backend target)

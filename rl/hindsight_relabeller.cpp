@@ -37,7 +37,8 @@ void HindsightRelabeller::store_transition(const EpisodeRecord& episode, int t, 
   float next_observation[kObservationSize];
   normalizer_.apply(make_observation(state, goal), observation);
   normalizer_.apply(make_observation(next_state, goal), next_observation);
-  // The transition carries r(s_{t+1}, g) and done(s_{t+1}, g) (DESIGN.md).
+  // The transition carries r(s_{t+1}, g) and done(s_{t+1}, g) (docs/scene.md,
+  // "Dynamics, reward, termination").
   const float reward = static_cast<float>(environment_.reward(next_state, goal));
   const bool done = environment_.done(next_state, goal);
   buffer->add(observation, &episode.actions[t], reward, next_observation, done);

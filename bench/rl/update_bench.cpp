@@ -149,7 +149,8 @@ void ddpg_bare_products(benchmark::State& state) {
   state.counters["updates/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-// One 2 x 256 MLP forward + parameter backward at batch 256 (DESIGN.md's table).
+// One 2 x 256 MLP forward + parameter backward at batch 256 (the table of
+// docs/learners.md, "Math backend").
 void mlp_forward_backward(benchmark::State& state) {
   set_math_threads(static_cast<int>(state.range(0)));
   std::mt19937_64 rng(4);

@@ -77,7 +77,8 @@ BacksteppingController::Attitude BacksteppingController::attitude_for_force(
   const SecondOrderJet psi{yaw, yaw_rate, yaw_acceleration};
   const SecondOrderJet s = sin(psi), c = cos(psi);
   const SecondOrderJet thrust = sqrt(fx * fx + fy * fy + fz * fz);
-  // R e3 = f / |f| with R = Rz(psi) Ry(theta) Rx(phi) (HEXAROTOR.md):
+  // R e3 = f / |f| with R = Rz(psi) Ry(theta) Rx(phi) (docs/hexarotor.md,
+  // "Rigid body and frames"):
   // phi_d = asin((fx s - fy c) / T), theta_d = atan2(fx c + fy s, fz).
   const SecondOrderJet roll = asin((fx * s - fy * c) / thrust);
   const SecondOrderJet pitch = atan2(fx * c + fy * s, fz);

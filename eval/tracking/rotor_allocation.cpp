@@ -13,7 +13,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 RotorAllocation::RotorAllocation(const HexarotorParams& p) : omega_min_(p.omega_min), omega_max_(p.omega_max) {
   for (int i = 0; i < 6; ++i) {
-    const int n = i + 1;  // HEXAROTOR.md numbers the rotors 1..6
+    const int n = i + 1;  // rotors 1..6 (docs/hexarotor.md, "Rotors and allocation")
     const double gamma = (n - 1) * kPi / 3.0 - kPi / 6.0;
     const double alpha = (n % 2 == 0 ? 1.0 : -1.0) * p.tilt_alpha;  // (-1)^n alpha
     const double beta = p.tilt_beta;

@@ -6,3 +6,21 @@ add_test(NAME layout.RefusesAnIncludeAgainstTheRule
   COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/violation -P ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.cmake)
 set_tests_properties(layout.RefusesAnIncludeAgainstTheRule PROPERTIES
   PASS_REGULAR_EXPRESSION "env/reaches_up.cpp: room 'env' may not include rl")
+
+# Comments cite the project's own docs/, never notes kept outside the
+# repository, and every cited page and section exists (docs/conventions.md,
+# "Comments cite the project's docs"); and once on a fixture that breaks
+# each rule, so that the check can be seen to fail.
+add_test(NAME layout.DocsCitationsStayInTheRepository
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_citations.cmake)
+foreach(case
+    "RefusesANoteOutsideTheRepository|env/cites_outside.cpp: cites a note outside the repository"
+    "RefusesACitedPageThatDoesNotExist|env/cites_outside.cpp: cites docs/missing[.]md, which does not exist"
+    "RefusesACitedSectionThatDoesNotExist|env/cites_outside.cpp: cites section \"No such section\" of docs/present[.]md")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 expected)
+  add_test(NAME layout.${name}
+    COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/citation_violation -P ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_citations.cmake)
+  set_tests_properties(layout.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${expected}")
+endforeach()

@@ -1,6 +1,6 @@
 // Speed of the tracking half of the evaluation harness: one RK4 step of the
 // hexarotor, one control tick, a whole env1 path. Measured here, never
-// asserted in tests (DESIGN.md).
+// asserted in tests (docs/conventions.md, "Speed is measured, not asserted").
 #include <cmath>
 
 #include <benchmark/benchmark.h>

@@ -19,10 +19,11 @@ struct StepResult {
 
 // The goal-conditioned UAV environment of the paper (Section III).
 //
-// Conventions (DESIGN.md, "The UAV scene"): a transition (s_t, tau_t, s_{t+1})
-// carries r(s_{t+1}, g) and done(s_{t+1}, g); an episode's reported return is
-// sum_{t=0..T} r(s_t, g) over every visited state, the start included, which
-// is what start_reward() + the step rewards add up to.
+// Conventions (docs/scene.md, "Dynamics, reward, termination"): a transition
+// (s_t, tau_t, s_{t+1}) carries r(s_{t+1}, g) and done(s_{t+1}, g); an
+// episode's reported return is sum_{t=0..T} r(s_t, g) over every visited
+// state, the start included, which is what start_reward() + the step rewards
+// add up to.
 class UavEnvironment {
  public:
   explicit UavEnvironment(Scene scene);

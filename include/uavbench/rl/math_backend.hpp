@@ -5,7 +5,8 @@
 namespace uavbench::rl {
 
 // How many threads the matrix products use: Eigen's own (OpenMP) or
-// OpenBLAS's, whichever backend this build has (DESIGN.md, "Learners").
+// OpenBLAS's, whichever backend this build has (docs/learners.md, "Math
+// backend").
 // The run chooses; results are reproducible for a given thread count.
 void set_math_threads(int threads);
 int math_threads();

@@ -8,9 +8,9 @@
 
 namespace uavbench::rl {
 
-// Independent streams from one run seed (seed everything in one place,
-// STYLE.md): each consumer gets its own generator, so adding a draw in one
-// place never shifts the numbers of another.
+// Independent streams from one run seed (docs/conventions.md, "One seed, one
+// generator per consumer"): each consumer gets its own generator, so adding a
+// draw in one place never shifts the numbers of another.
 enum class RandomStream : std::uint64_t {
   kNetworkInit = 1,
   kAgentNoise = 2,

@@ -18,7 +18,8 @@ namespace uavbench::rl {
 // SB3, log pi is the density of that normalised action, so the target
 // entropy -dim(A) means the same thing as in SB3 whatever the torque range.
 //
-// The noise eps is passed in (STYLE.md: tests inject it).
+// The noise eps is passed in, so tests inject it (docs/conventions.md,
+// "Noise is passed in").
 class SquashedGaussian {
  public:
   static constexpr float kLogStdMin = -5.0f;  // CleanRL's bounds

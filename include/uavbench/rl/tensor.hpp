@@ -5,7 +5,7 @@
 namespace uavbench::rl {
 
 // The learners compute in float32: the matrix products decide the speed and
-// float doubles the SIMD width (DESIGN.md, "Learners").
+// float doubles the SIMD width (docs/learners.md, "Math backend").
 //
 // Convention used throughout rl/: one sample per COLUMN. A batch of B
 // observations is an (observation_size x B) matrix, so a dense layer is

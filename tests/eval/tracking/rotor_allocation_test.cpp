@@ -12,7 +12,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 TEST(RotorAllocationTest, VerticalForceRowIsKCosAlphaForEveryRotor) {
-  // HEXAROTOR.md's check value: alpha = 13.6°, beta = 0 gives f_z = 5.443e-5 per u_i.
+  // Check value of docs/hexarotor.md ("Rotors and allocation"): alpha = 13.6°,
+  // beta = 0 gives f_z = 5.443e-5 per u_i.
   const RotorAllocation allocation{HexarotorParams{}};
   constexpr double kFourDigits = 0.0005e-5;
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(allocation.matrix()(2, i), 5.443e-5, kFourDigits) << "rotor " << i + 1;
@@ -51,7 +52,8 @@ TEST(RotorAllocationTest, EqualSpeedsGiveOnlyVerticalForce) {
 }
 
 TEST(RotorAllocationTest, HoverSpeedIs381Point7) {
-  // HEXAROTOR.md: level hover at 4.85 kg needs omega ≈ 381.7 rad/s on all six.
+  // docs/hexarotor.md ("Rotors and allocation"): level hover at 4.85 kg needs
+  // omega ≈ 381.7 rad/s on all six.
   const HexarotorModel model{HexarotorParams{}};
   constexpr double kQuoted = 0.05;
   EXPECT_NEAR(model.hover_rotor_speed(), 381.7, kQuoted);

@@ -11,8 +11,9 @@
 namespace uavbench {
 
 // Everything the report needs of one finished cell, read from the files the
-// cell's steps wrote (DESIGN.md "CLI contract"). NaN marks what a cell does
-// not have (a planner has no training curve, a learner no planning time).
+// cell's steps wrote (docs/cli.md, "A suite's cell files"). NaN marks what a
+// cell does not have (a planner has no training curve, a learner no planning
+// time).
 struct CellResult {
   static constexpr double kMissing = std::numeric_limits<double>::quiet_NaN();
 

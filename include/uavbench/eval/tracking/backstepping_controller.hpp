@@ -11,7 +11,7 @@
 
 namespace uavbench::eval {
 
-// How the desired world force f_W is realised (HEXAROTOR.md).
+// How the desired world force f_W is realised (docs/hexarotor.md, "Controller").
 enum class ControlMode {
   kCascade,        // tilt the body: thrust |f_W| along body z, roll/pitch from f_W's direction (default)
   kFullyActuated,  // stay level: request f_B = Rᵀ f_W from the tilted rotors (gentle paths only)
@@ -21,11 +21,11 @@ std::string to_string(ControlMode mode);
 bool parse_control_mode(const std::string& text, ControlMode* mode);
 
 // Gains and limits of the backstepping controller. Defaults are the ones of
-// HEXAROTOR.md ("our defaults"); docs/hexarotor.md records what they give.
+// docs/hexarotor.md ("Controller", "Gains"), which also records what they give.
 struct ControllerGains {
   double c1 = 2.0;      // position error gain
   double c2 = 3.0;      // velocity error gain
-  // Integral gain. HEXAROTOR.md suggests 0.2, which leaves the integral
+  // Integral gain. First suggested as 0.2, which leaves the integral
   // mode of the error dynamics, s³ + (c1 + c2) s² + (c1 c2 + 1 + lambda) s +
   // lambda c2, at s = -0.089: an 11 s tail, nearly a whole env1 path.
   // lambda = 1 moves it to s = -0.54 (docs/hexarotor.md).
@@ -55,7 +55,7 @@ struct ControlOutput {
 // Integral backstepping for position (Bouabdallah & Siegwart 2007, "Full
 // control of a quadrotor"; structure as Flypulator's "Integral
 // Backstepping" block) and two-step backstepping for attitude on ZYX Euler
-// angles (HEXAROTOR.md, "Backstepping controller"):
+// angles (docs/hexarotor.md, "Controller"):
 //
 //   e1 = p_d - p,  chi = ∫ e1,  v_r = p_d' + c1 e1 + lambda chi,  e2 = v_r - v,
 //   a_c = p_d'' + (1 - c1² + lambda) e1 + (c1 + c2) e2 - c1 lambda chi,

@@ -32,8 +32,9 @@ struct HexarotorStateDerivative {
   RotorVector rotor_speeds;
 };
 
-// The tilted hexarotor of HEXAROTOR.md ("Rigid body", "Rotors and
-// allocation"): Newton-Euler rigid body driven by six lagged rotors,
+// The tilted hexarotor of docs/hexarotor.md ("Rigid body and frames",
+// "Rotors and allocation"): Newton-Euler rigid body driven by six lagged
+// rotors,
 //
 //   m p'' = -m g e3 + R f_B,   J w' = -w × J w + tau_B,   R' = R [w]×,
 //   [f_B; tau_B] = A omega²,   omega' = (omega_cmd - omega) / T_m,
@@ -42,7 +43,8 @@ struct HexarotorStateDerivative {
 // controller's allocation. The attitude is integrated as a unit quaternion,
 // q' = ½ q ⊗ (0, w), which is R' = R [w]× without drift off SO(3) once the
 // quaternion is renormalised after each step. Integration: classical RK4,
-// at 1 kHz in the tracker (our choice, HEXAROTOR.md).
+// at 1 kHz in the tracker (our choice, docs/hexarotor.md, "Simulation and
+// control rates").
 class HexarotorModel {
  public:
   explicit HexarotorModel(const HexarotorParams& params);

@@ -7,7 +7,8 @@
 namespace uavbench::eval {
 
 // Physical parameters of the tilted hexarotor that tracks every path
-// (HEXAROTOR.md, "Rotors and allocation"). Defaults are parameter set A:
+// (docs/hexarotor.md, "Rotors and allocation", "Parameter set A (the
+// defaults)"). Defaults are parameter set A:
 // Flypulator's hexarotor (HaloCao/Flypulator_Matlab, Hexarotor/Parameter.m
 // and IdealParameter.m) with the Rajappa-type tilt of Flypulator's code.
 // Every field can be overridden from a vehicle YAML file (vehicle_file.hpp).

@@ -9,7 +9,7 @@
 namespace uavbench::eval {
 
 // The smooth reference (p_d, psi_d)(t) through the samples of any Path
-// (HEXAROTOR.md, "Reference from a path"): a clamped quintic spline through
+// (docs/hexarotor.md, "Reference"): a clamped quintic spline through
 // every sample's (x, y, z) and its unwrapped yaw, C4 so that the cascade
 // controller's attitude feed-forward (which needs p_d'''') is continuous.
 // The end conditions are the first and second derivatives, at each end, of

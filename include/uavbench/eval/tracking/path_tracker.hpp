@@ -12,7 +12,8 @@
 
 namespace uavbench::eval {
 
-// How a reference is flown (HEXAROTOR.md: RK4 at 1 kHz, control at 250 Hz).
+// How a reference is flown: RK4 at 1 kHz, control at 250 Hz (docs/hexarotor.md,
+// "Simulation and control rates").
 struct TrackerOptions {
   ControlMode mode = ControlMode::kCascade;
   ControllerGains gains;

@@ -11,7 +11,8 @@ using Wrench = Eigen::Matrix<double, 6, 1>;  // [f_B; tau_B] in the body frame
 using AllocationMatrix = Eigen::Matrix<double, 6, 6>;
 
 // Rotor geometry and the allocation matrix of the tilted hexarotor
-// (HEXAROTOR.md; Rajappa et al. 2015, "Modeling, control and design
+// (docs/hexarotor.md, "Rotors and allocation"; Rajappa et al. 2015,
+// "Modeling, control and design
 // optimization for a fully-actuated hexarotor aerial vehicle with tilted
 // propellers"):
 //

@@ -12,7 +12,8 @@ namespace uavbench::eval {
 // vehicle; yaw_error wrapped into (-pi, pi]), the rotor speeds.
 std::string tracking_csv_header();
 
-// The time series as CSV text (max_digits10 digits, DESIGN.md).
+// The time series as CSV text (shortest round-trip form, at most max_digits10
+// digits: docs/scene.md, "Paths").
 std::string tracking_csv(const std::vector<TrackingSample>& series);
 
 // Writes tracking_csv(series) atomically (temporary file, then rename).
