@@ -20,8 +20,9 @@ std::string to_string(ControlMode mode);
 // "cascade" or "fully_actuated"; false for anything else.
 bool parse_control_mode(const std::string& text, ControlMode* mode);
 
-// Gains and limits of the backstepping controller. Defaults are the ones of
-// docs/hexarotor.md ("Controller", "Gains"), which also records what they give.
+// Gains and limits of the backstepping controller. The defaults are our own
+// choice (docs/hexarotor.md, "Controller": its "Gains" paragraph also
+// records what they give).
 struct ControllerGains {
   double c1 = 2.0;      // position error gain
   double c2 = 3.0;      // velocity error gain
