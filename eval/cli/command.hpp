@@ -13,7 +13,8 @@ namespace uavbench::cli {
 // A subcommand registers its flags on `app` and, when chosen, stores the work
 // to do in `action`; main() runs it after parsing. Each command lives in its
 // own file as an options struct plus a run…(const Options&) function, so
-// the dispatcher only parses (STYLE.md).
+// the dispatcher only parses (docs/conventions.md, "A command is an options
+// struct and a run function").
 using Action = std::function<int()>;
 
 void add_scenes_command(CLI::App& app, Action& action);

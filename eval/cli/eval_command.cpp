@@ -1,6 +1,6 @@
 // `uavbench eval`: replay a path (or a trained policy's flight) in its scene,
 // then fly it with the tilted hexarotor under backstepping and measure how
-// well a real vehicle follows it (DESIGN.md, "Evaluation harness").
+// well a real vehicle follows it (docs/hexarotor.md, "Tracking run and outputs").
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -39,7 +39,7 @@ struct EvalOptions {
   std::string path;        // path CSV (t,x,y,z,psi,psi_dot,tau; extra columns ignored)
   std::string scene;       // built-in name or YAML file
   std::string out;         // output directory
-  std::string vehicle;     // vehicle YAML; empty: HEXAROTOR.md defaults
+  std::string vehicle;     // vehicle YAML; empty: parameter set A (docs/hexarotor.md)
   std::string mode;        // overrides the vehicle file's controller mode
   bool start_from_hover = false;
   bool figure = false;     // also draw OUT/tracking_fig7.{png,svg}

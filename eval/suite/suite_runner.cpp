@@ -33,7 +33,8 @@ using Clock = std::chrono::steady_clock;
 volatile std::sig_atomic_t g_stop_signal = 0;
 void remember_signal(int signal) { g_stop_signal = signal; }
 
-// The steps of one cell, as the CLI contract of DESIGN.md defines them.
+// The steps of one cell, as the command-line contract defines them
+// (docs/cli.md, "A suite's cell files").
 // `resume_training` continues a checkpointed training run left by an
 // interrupted suite instead of starting it over.
 std::vector<CellStep> cell_steps(const SuiteSpec& spec, const SuiteCell& cell, bool resume_training) {

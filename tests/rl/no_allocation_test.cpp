@@ -1,4 +1,5 @@
-// An agent's update() allocates nothing (STYLE.md, "Buffers"): this test is
+// An agent's update() allocates nothing (docs/conventions.md, "Buffers sized
+// once; no allocation in an update"): this test is
 // built against a copy of the update path compiled with
 // EIGEN_RUNTIME_NO_MALLOC and live asserts (tests/rl/CMakeLists.txt), so any
 // Eigen heap allocation inside an update aborts it. With Eigen's packing

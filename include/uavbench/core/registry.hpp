@@ -28,8 +28,9 @@ class Registry;
 template <typename Product>
 struct RegistryTraits;
 
-// The name -> factory table of one kind of component (STYLE.md: the one
-// place that lists them, read by the CLI, the suites and the benchmarks).
+// The name -> factory table of one kind of component: the one place that
+// lists them, read by the CLI, the suites and the benchmarks alike
+// (docs/conventions.md, "One table per kind of method").
 template <typename Product>
 class Registry {
  public:

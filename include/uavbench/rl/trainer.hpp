@@ -72,7 +72,7 @@ struct TrainResult {
 //   (curve.csv, evals.csv, progress), training_state.hpp (--resume) and
 //   core/cell_files.hpp (run.json); resume_check.hpp refuses bad requests.
 // Writes into out_dir: curve.csv, evals.csv, policy.bin, best.bin,
-// path.csv, run.json (DESIGN.md, "CLI contract") and training_state.bin
+// path.csv, run.json (docs/cli.md, "What each command writes") and training_state.bin
 // (for --resume). Same seed and thread count give the same curve.csv
 // (apart from its wall_s column, which is measured time).
 //

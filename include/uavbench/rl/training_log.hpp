@@ -1,7 +1,7 @@
 #pragma once
 
 // What a training run has done so far and the files and lines that tell it:
-// curve.csv, evals.csv (DESIGN.md, "CLI contract") and the progress line on
+// curve.csv, evals.csv (docs/cli.md, "What each command writes") and the progress line on
 // stderr. The history is saved with the training state (training_state.hpp).
 
 #include <cstdint>

@@ -1,7 +1,7 @@
 #pragma once
 
 // training_state.bin: everything --resume needs to continue a run bit for
-// bit (docs/learners.md, "Reproducibility"): what the run is, the agent
+// bit (docs/learners.md, "Outputs of `uavbench train`"): what the run is, the agent
 // (networks, Adam moments, temperature), the history, every random
 // generator and the replay buffer. A checkpoint of kind kTrainingState
 // (checkpoint.hpp) whose payload is, in this order:
