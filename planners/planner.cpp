@@ -23,6 +23,22 @@ std::string landing_out_of_reach(const Scene& scene) {
   return text;
 }
 
+PlanResult result_of_flight(const Flight& flight, double planning_time_s, const std::string& flight_name) {
+  PlanResult result;
+  result.path = flight.path;
+  result.planning_time_s = planning_time_s;
+  result.statistics["steps"] = flight.steps;
+  if (flight.success && !flight.collided) {
+    result.status = PlanStatus::kExactSolution;
+    result.time_to_first_solution_s = planning_time_s;
+  } else {
+    result.status = PlanStatus::kApproximateSolution;
+    result.message = "no solution: the " + flight_name + " flight " +
+                     (flight.success ? "lands but collides" : "misses the landing square");
+  }
+  return result;
+}
+
 std::string to_string(PlanStatus status) {
   switch (status) {
     case PlanStatus::kExactSolution: return "exact";

@@ -1,5 +1,7 @@
 #include "uavbench/rl/actor_critic.hpp"
 
+#include <algorithm>
+
 #include "uavbench/rl/random.hpp"
 
 namespace uavbench::rl {
@@ -96,6 +98,33 @@ void StateWriter::operator()(const GaussianNoise& noise, const char*) const {
 void StateReader::operator()(GaussianNoise& noise, const char*) const {
   load_generator(in, &noise.generator);
   load_distribution(in, &noise.normal);
+}
+
+void DeterministicActorCritic::build(const NetworkSpecs& specs, const AdamConfig& actor_adam,
+                                     const AdamConfig& critic_adam, int batch, std::mt19937_64& init_rng,
+                                     Networks* nets, Scratch* scratch) {
+  nets->actor = initialized_network(specs.actor, init_rng);
+  nets->q = initialized_network(specs.critic, init_rng);
+  nets->actor_target = nets->actor;
+  nets->q_target = nets->q;
+  nets->actor_optimizer = Adam(nets->actor.parameter_count(), actor_adam);
+  nets->q_optimizer = Adam(nets->q.parameter_count(), critic_adam);
+  scratch->actor = MlpWorkspace(specs.actor, batch);
+  scratch->q = MlpWorkspace(specs.critic, batch);
+  scratch->actor_target = MlpWorkspace(specs.actor, batch);
+  scratch->q_target = MlpWorkspace(specs.critic, batch);
+  scratch->actor_single = MlpWorkspace(specs.actor, 1);
+  scratch->target = RowVector::Zero(batch);
+}
+
+void act_deterministic(const Mlp& actor, MlpWorkspace& workspace, const float* observation, int observation_size,
+                       int action_size, float noise_std, GaussianNoise& noise, bool deterministic, float* action) {
+  workspace.input() = Eigen::Map<const Matrix>(observation, observation_size, 1);
+  actor.forward(workspace);
+  for (int j = 0; j < action_size; ++j) {
+    const float mu = workspace.output()(j, 0);
+    action[j] = deterministic ? mu : std::clamp(mu + noise_std * noise(), -1.0f, 1.0f);
+  }
 }
 
 }  // namespace uavbench::rl

@@ -16,35 +16,17 @@ Ddpg::Ddpg() {
 
 void Ddpg::DoSetup(const AgentContext& context) {
   const int batch = config_.batch_size;
-  const auto [actor, critic] = network_specs(config_, context, context.action_size, Activation::kTanh);
   std::mt19937_64 init_rng = make_generator(context.seed, RandomStream::kNetworkInit);
-  nets_.actor = initialized_network(actor, init_rng);
-  nets_.q = initialized_network(critic, init_rng);
-  nets_.actor_target = nets_.actor;
-  nets_.q_target = nets_.q;
-  nets_.actor_optimizer = make_optimizer(config_, nets_.actor);
-  nets_.q_optimizer = make_optimizer(config_, nets_.q);
-
-  scratch_.actor = MlpWorkspace(actor, batch);
-  scratch_.q = MlpWorkspace(critic, batch);
-  scratch_.actor_target = MlpWorkspace(actor, batch);
-  scratch_.q_target = MlpWorkspace(critic, batch);
-  scratch_.actor_single = MlpWorkspace(actor, 1);
-  scratch_.target = RowVector::Zero(batch);
+  AdamConfig adam;  // one step size for actor and critic (Table II)
+  adam.learning_rate = config_.learning_rate;
+  DeterministicActorCritic::build(network_specs(config_, context, context.action_size, Activation::kTanh), adam, adam,
+                                  batch, init_rng, &nets_, &scratch_);
   noise_.generator = make_generator(context.seed, RandomStream::kAgentNoise);
 }
 
 void Ddpg::act(const float* observation, bool deterministic, float* action) {
-  const int obs = context().observation_size;
-  const int act = context().action_size;
-  scratch_.actor_single.input() = Eigen::Map<const Matrix>(observation, obs, 1);
-  nets_.actor.forward(scratch_.actor_single);
-  const float noise_std = static_cast<float>(config_.exploration_noise);
-  for (int j = 0; j < act; ++j) {
-    const float mu = scratch_.actor_single.output()(j, 0);
-    // a = clip(mu(s) + N(0, sigma²), -1, 1) when exploring.
-    action[j] = deterministic ? mu : std::clamp(mu + noise_std * noise_(), -1.0f, 1.0f);
-  }
+  act_deterministic(nets_.actor, scratch_.actor_single, observation, context().observation_size, context().action_size,
+                    static_cast<float>(config_.exploration_noise), noise_, deterministic, action);
 }
 
 UpdateLosses Ddpg::update(const Batch& batch) {
@@ -111,8 +93,8 @@ void Ddpg::visit_state(Self& self, const Visit& visit) {
   visit(self.noise_, "noise");
 }
 
-void Ddpg::save_state(BinaryWriter& out) const { visit_state(*this, StateWriter{out}); }
-
-void Ddpg::load_state(BinaryReader& in) { visit_state(*this, StateReader{in}); }
+// The two walks ActorCriticAgent makes: save (const) and load.
+template void Ddpg::visit_state(const Ddpg&, const StateWriter&);
+template void Ddpg::visit_state(Ddpg&, const StateReader&);
 
 }  // namespace uavbench::rl

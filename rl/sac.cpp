@@ -229,8 +229,8 @@ void Sac::visit_state(Self& self, const Visit& visit) {
   if (self.averages_policy()) visit(nets.actor_average, "actor_average");  // after the rest: older checkpoints stay readable
 }
 
-void Sac::save_state(BinaryWriter& out) const { visit_state(*this, StateWriter{out}); }
-
-void Sac::load_state(BinaryReader& in) { visit_state(*this, StateReader{in}); }
+// The two walks ActorCriticAgent makes: save (const) and load.
+template void Sac::visit_state(const Sac&, const StateWriter&);
+template void Sac::visit_state(Sac&, const StateReader&);
 
 }  // namespace uavbench::rl

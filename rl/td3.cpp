@@ -29,7 +29,7 @@ struct Td3Config : NetworkConfig {
 //   every policy_delay updates:
 //   3. actor     J_mu = -mean Q_1(s, mu(s))
 //   4. Polyak    all three targets
-class Td3 : public Agent {
+class Td3 : public ActorCriticAgent<Td3> {
  public:
   Td3() {
     auto& s = settings_;
@@ -39,8 +39,6 @@ class Td3 : public Agent {
     s.declare("noise_clip", &config_.noise_clip, "bound of the target smoothing noise", 0.0, 10.0);
     s.declare("policy_delay", &config_.policy_delay, "critic updates per actor update", 1, 100);
   }
-
-  int batch_size() const override { return config_.batch_size; }
 
   void act(const float* observation, bool deterministic, float* action) override {
     const int act = context().action_size;
@@ -88,9 +86,6 @@ class Td3 : public Agent {
             {"td3 actor", &nets_.actor.parameters(), &nets_.actor.gradients(), actor}};
   }
 
-  void save_state(BinaryWriter& out) const override { visit_state(*this, StateWriter{out}); }
-  void load_state(BinaryReader& in) override { visit_state(*this, StateReader{in}); }
-
  protected:
   void DoSetup(const AgentContext& context) override {
     const int batch = config_.batch_size;
@@ -115,6 +110,7 @@ class Td3 : public Agent {
   }
 
  private:
+  friend class ActorCriticAgent<Td3>;
   // y = r + gamma (1 - d) min_i Q_i_target(s', a'),
   // a' = clip(mu_target(s') + clip(N(0, policy_noise²), ±noise_clip), ±1).
   void compute_target(const Batch& batch) {

@@ -7,6 +7,7 @@
 #include <random>
 #include <string>
 
+#include "uavbench/rl/actor_critic.hpp"
 #include "uavbench/rl/adam.hpp"
 #include "uavbench/rl/agent.hpp"
 #include "uavbench/rl/agent_registry.hpp"
@@ -55,24 +56,19 @@ class LinearDpg : public Agent {
   }
 
   void act(const float* observation, bool deterministic, float* action) override {
-    const int obs = context().observation_size;
-    const int act = context().action_size;
-    scratch_.actor_single.input() = Eigen::Map<const Matrix>(observation, obs, 1);
-    nets_.actor.forward(scratch_.actor_single);
-    const float noise_std = static_cast<float>(config_.exploration_noise);
-    for (int j = 0; j < act; ++j) {
-      const float mu = scratch_.actor_single.output()(j, 0);
-      // a = clip(mu(s) + N(0, sigma²), -1, 1) when exploring.
-      action[j] = deterministic ? mu : std::clamp(mu + noise_std * normal_(noise_rng_), -1.0f, 1.0f);
-    }
+    // a = clip(mu(s) + N(0, sigma²), -1, 1) when exploring, as DDPG acts.
+    act_deterministic(nets_.actor, scratch_.actor_single, observation, context().observation_size,
+                      context().action_size, static_cast<float>(config_.exploration_noise), noise_, deterministic,
+                      action);
   }
+
 
   UpdateLosses update(const Batch& batch) override {
     const int obs = context().observation_size;
     const int act = context().action_size;
     const float inverse_batch = 1.0f / static_cast<float>(batch.size());
     const float gamma = static_cast<float>(config_.gamma);
-    Scratch& s = scratch_;
+    auto& s = scratch_;
     UpdateLosses losses;
 
     // 1. Target y = r + gamma (1 - d) Q_target(s', mu_target(s')), a' written
@@ -125,8 +121,8 @@ class LinearDpg : public Agent {
     nets_.q_target.save(out);
     nets_.actor_optimizer.save(out);
     nets_.q_optimizer.save(out);
-    save_generator(out, noise_rng_);
-    save_distribution(out, normal_);
+    save_generator(out, noise_.generator);
+    save_distribution(out, noise_.normal);
   }
 
   void load_state(BinaryReader& in) override {
@@ -136,8 +132,8 @@ class LinearDpg : public Agent {
     nets_.q_target.load(in, "q_target");
     nets_.actor_optimizer.load(in, "actor");
     nets_.q_optimizer.load(in, "q");
-    load_generator(in, &noise_rng_);
-    load_distribution(in, &normal_);
+    load_generator(in, &noise_.generator);
+    load_distribution(in, &noise_.normal);
   }
 
  protected:
@@ -151,45 +147,23 @@ class LinearDpg : public Agent {
                                                  1, Activation::kRelu, Activation::kIdentity);
 
     std::mt19937_64 init_rng = make_generator(context.seed, RandomStream::kNetworkInit);
-    nets_.actor = Mlp(actor_spec);
-    nets_.q = Mlp(critic_spec);
-    nets_.actor.initialize(init_rng);
-    nets_.q.initialize(init_rng);
-    nets_.actor_target = nets_.actor;
-    nets_.q_target = nets_.q;
     AdamConfig actor_adam;
     actor_adam.learning_rate = config_.actor_learning_rate;
     AdamConfig critic_adam;
     critic_adam.learning_rate = config_.critic_learning_rate;
-    nets_.actor_optimizer = Adam(nets_.actor.parameter_count(), actor_adam);
-    nets_.q_optimizer = Adam(nets_.q.parameter_count(), critic_adam);
-
-    scratch_.actor = MlpWorkspace(actor_spec, batch);
-    scratch_.q = MlpWorkspace(critic_spec, batch);
-    scratch_.actor_target = MlpWorkspace(actor_spec, batch);
-    scratch_.q_target = MlpWorkspace(critic_spec, batch);
-    scratch_.actor_single = MlpWorkspace(actor_spec, 1);
-    scratch_.target = RowVector::Zero(batch);
-    noise_rng_ = make_generator(context.seed, RandomStream::kAgentNoise);
+    // DDPG's networks with a linear actor: online and target copies, their
+    // optimisers, and the update's workspaces, from uavbench's rl room.
+    DeterministicActorCritic::build({actor_spec, critic_spec}, actor_adam, critic_adam, batch, init_rng, &nets_,
+                                    &scratch_);
+    noise_.generator = make_generator(context.seed, RandomStream::kAgentNoise);
   }
 
  private:
   // Saved: everything learned. Scratch: per-update buffers, sized once.
-  struct Networks {
-    Mlp actor, q, actor_target, q_target;
-    Adam actor_optimizer, q_optimizer;
-  };
-  struct Scratch {
-    MlpWorkspace actor, q, actor_target, q_target;
-    MlpWorkspace actor_single;
-    RowVector target;
-  };
-
+  DeterministicActorCritic::Networks nets_;
+  DeterministicActorCritic::Scratch scratch_;
   LinearDpgConfig config_;
-  Networks nets_;
-  Scratch scratch_;
-  std::mt19937_64 noise_rng_;
-  std::normal_distribution<float> normal_{0.0f, 1.0f};
+  GaussianNoise noise_;  // exploration
 };
 
 // One entry, added to the agent registry before main() runs.

@@ -43,11 +43,11 @@ class BangBangPlanner : public uavbench::Planner {
   PlanResult plan(const uavbench::Scene& scene, const uavbench::PlanBudget& /*budget*/,
                   std::uint64_t /*seed*/) override {
     const auto begin = std::chrono::steady_clock::now();
-    PlanResult result;
     if (const std::string reason = uavbench::landing_out_of_reach(scene); !reason.empty()) {
-      result.status = PlanStatus::kInvalidProblem;
-      result.message = reason;
-      return result;
+      PlanResult invalid;
+      invalid.status = PlanStatus::kInvalidProblem;
+      invalid.message = reason;
+      return invalid;
     }
     const uavbench::KinematicParams& k = scene.kinematics;
     const uavbench::Goal goal = scene.goal.nominal();
@@ -65,18 +65,9 @@ class BangBangPlanner : public uavbench::Planner {
       s = uavbench::step_kinematics(k, s, tau);
     }
     const uavbench::Flight flight = uavbench::fly(scene, torques);
-    result.path = flight.path;
-    result.planning_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-    result.statistics["steps"] = flight.steps;
+    PlanResult result = uavbench::result_of_flight(
+        flight, std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count(), "bang-bang");
     result.statistics["torque_sign_changes"] = switches;
-    if (flight.success && !flight.collided) {
-      result.status = PlanStatus::kExactSolution;
-      result.time_to_first_solution_s = result.planning_time_s;
-    } else {
-      result.status = PlanStatus::kApproximateSolution;
-      result.message = flight.success ? "no solution: the bang-bang flight lands but hits an obstacle"
-                                      : "no solution: the bang-bang flight misses the landing square";
-    }
     return result;
   }
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "uavbench/env/path.hpp"
+#include "uavbench/env/replay.hpp"
 #include "uavbench/env/scene.hpp"
 #include "uavbench/core/settings.hpp"
 
@@ -52,6 +53,13 @@ struct PlanResult {
   std::map<std::string, double> statistics;
   std::string message;  // one line for the user when status is not exact
 };
+
+// The answer of a planner that flies once instead of searching (a torque
+// rule, a fixed profile): the flight's path, exact when it lands without a
+// collision (its first solution is then), approximate otherwise, with a
+// message naming the flight, e.g. "the constant-torque flight misses the
+// landing square"; `statistics["steps"]` is the flight's length.
+PlanResult result_of_flight(const Flight& flight, double planning_time_s, const std::string& flight_name);
 
 // A planner turns a scene into a Path within a time budget. Implement plan()
 // and declare tunables in the constructor through settings(); register the

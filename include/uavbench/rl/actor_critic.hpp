@@ -87,6 +87,31 @@ struct GaussianNoise {
 // A network of `spec`, initialised from `rng` (PyTorch's nn.Linear default).
 Mlp initialized_network(const MlpSpec& spec, std::mt19937_64& rng);
 
+// A deterministic actor with one critic (DDPG and its kin): the online and
+// target networks with their optimisers (saved), and the workspaces of an
+// update, sized once for a minibatch (scratch, never saved).
+struct DeterministicActorCritic {
+  struct Networks {
+    Mlp actor, q, actor_target, q_target;
+    Adam actor_optimizer, q_optimizer;
+  };
+  struct Scratch {
+    MlpWorkspace actor, q, actor_target, q_target;
+    MlpWorkspace actor_single;
+    RowVector target;
+  };
+  // Actor first, then critic, from `init_rng`; the targets start as copies.
+  static void build(const NetworkSpecs& specs, const AdamConfig& actor_adam, const AdamConfig& critic_adam, int batch,
+                    std::mt19937_64& init_rng, Networks* nets, Scratch* scratch);
+};
+
+// A deterministic actor's action for one observation (DDPG and its kin):
+// a = mu(s), or a = clip(mu(s) + N(0, sigma²), -1, 1) when exploring, with
+// sigma = `noise_std` in action units. `workspace` is the actor's for a
+// batch of one.
+void act_deterministic(const Mlp& actor, MlpWorkspace& workspace, const float* observation, int observation_size,
+                       int action_size, float noise_std, GaussianNoise& noise, bool deterministic, float* action);
+
 // An agent's saved state is one list, walked by both directions:
 //
 //   template <typename Self, typename Visit> void visit_state(Self& self, Visit& visit) {
@@ -111,6 +136,21 @@ struct StateReader {
   void operator()(Vector& vector, const char* name) const { in.read_vector(&vector, name); }
   void operator()(std::uint64_t& count, const char*) const { count = in.read_u64(); }
   void operator()(GaussianNoise& noise, const char*) const;
+};
+
+// What every actor-critic agent does alike, written once: its minibatch size
+// is the network settings' `batch_size`, and save_state and load_state are
+// one walk over Derived::visit_state (above) in either direction. Derived
+// holds `config_` (a NetworkConfig) and befriends this base.
+template <typename Derived>
+class ActorCriticAgent : public Agent {
+ public:
+  int batch_size() const override { return derived().config_.batch_size; }
+  void save_state(BinaryWriter& out) const override { Derived::visit_state(derived(), StateWriter{out}); }
+  void load_state(BinaryReader& in) override { Derived::visit_state(static_cast<Derived&>(*this), StateReader{in}); }
+
+ private:
+  const Derived& derived() const { return static_cast<const Derived&>(*this); }
 };
 
 // Names of the twin critics in checkpoint messages.

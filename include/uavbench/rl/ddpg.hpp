@@ -23,15 +23,12 @@ struct DdpgConfig : NetworkConfig {
 //   2. critic loss     J_Q = mean 1/2 (Q(s, a) - y)²
 //   3. actor loss      J_mu = -mean Q(s, mu(s))
 //   4. Polyak          target <- tau online + (1 - tau) target, for critic and actor
-class Ddpg : public Agent {
+class Ddpg : public ActorCriticAgent<Ddpg> {
  public:
   Ddpg();
 
   void act(const float* observation, bool deterministic, float* action) override;
   UpdateLosses update(const Batch& batch) override;
-  int batch_size() const override { return config_.batch_size; }
-  void save_state(BinaryWriter& out) const override;
-  void load_state(BinaryReader& in) override;
   std::vector<LossProbe> loss_probes(const Batch& batch) override;
 
   // The steps of update(), public for the gradient checks.
@@ -48,24 +45,18 @@ class Ddpg : public Agent {
   void DoSetup(const AgentContext& context) override;
 
  private:
-  struct Networks {
-    Mlp actor, q, actor_target, q_target;
-    Adam actor_optimizer, q_optimizer;
-  };
-  struct Scratch {
-    MlpWorkspace actor, q, actor_target, q_target;
-    MlpWorkspace actor_single;
-    RowVector target;
-  };
-
-  // The saved state, in file order, for save_state and load_state alike.
-  template <typename Self, typename Visit>
-  static void visit_state(Self& self, const Visit& visit);
+  friend class ActorCriticAgent<Ddpg>;
+  using Networks = DeterministicActorCritic::Networks;
+  using Scratch = DeterministicActorCritic::Scratch;
 
   DdpgConfig config_;
   Networks nets_;
   Scratch scratch_;
-  GaussianNoise noise_;  // exploration and the policy's samples
+  GaussianNoise noise_;  // exploration
+
+  // The saved state, in file order, for save_state and load_state alike.
+  template <typename Self, typename Visit>
+  static void visit_state(Self& self, const Visit& visit);
 };
 
 }  // namespace uavbench::rl

@@ -30,15 +30,12 @@ struct SacConfig : NetworkConfig {
 //   4. temperature     J(alpha) = mean (-alpha (log pi(a~|s) + H_target))      (Section II-C)
 //   5. Polyak          theta_i_target <- tau theta_i + (1 - tau) theta_i_target
 //   6. (optional)      phi_avg <- tau_avg phi + (1 - tau_avg) phi_avg, the deterministic policy
-class Sac : public Agent {
+class Sac : public ActorCriticAgent<Sac> {
  public:
   Sac();
 
   void act(const float* observation, bool deterministic, float* action) override;
   UpdateLosses update(const Batch& batch) override;
-  int batch_size() const override { return config_.batch_size; }
-  void save_state(BinaryWriter& out) const override;
-  void load_state(BinaryReader& in) override;
   std::vector<LossProbe> loss_probes(const Batch& batch) override;
 
   // The update with its Gaussian noise given (A x B each): `next_noise`
@@ -70,6 +67,7 @@ class Sac : public Agent {
   void DoSetup(const AgentContext& context) override;
 
  private:
+  friend class ActorCriticAgent<Sac>;
   // Learned state: saved in checkpoints.
   struct Networks {
     Mlp actor;
