@@ -1,0 +1,35 @@
+set terminal pngcairo size 900,600 font 'Sans,10'
+set output 'results/planning/figures/.paths_env2.tmp.png'
+set title 'Paths, env2 (top view; lowest seed of each method)'
+set size ratio -1
+set grid
+set xlabel 'x [m]'
+set ylabel 'y [m]'
+set xrange [-5:25]
+set yrange [-5:25]
+set object 1 circle at 5,5 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 2 circle at 5,5 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 3 circle at 5,10 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 4 circle at 5,10 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 5 circle at 5,15 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 6 circle at 5,15 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 7 circle at 10,5 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 8 circle at 10,5 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 9 circle at 10,10 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 10 circle at 10,10 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 11 circle at 10,15 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 12 circle at 10,15 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 13 circle at 15,5 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 14 circle at 15,5 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 15 circle at 15,10 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 16 circle at 15,10 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 17 circle at 15,15 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 18 circle at 15,15 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 19 rectangle from -0.2,-0.2 to 0.2,0.2 fc rgb '#40a040' fs solid 0.8 noborder
+set label 1 'start' at 20,20 offset 1,0.5
+set label 2 'landing' at 0,0 offset 1,-0.8
+set key outside right top font ',9'
+set datafile separator ','
+plot 'results/planning/cells/ompl-rrt/env2/seed-0/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'ompl-rrt', 'results/planning/cells/ompl-sst/env2/seed-0/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'ompl-sst', 'results/planning/cells/ompl-kpiece1/env2/seed-0/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'ompl-kpiece1', 'results/planning/cells/ompl-est/env2/seed-0/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#9467bd' title 'ompl-est', 'results/planning/cells/ompl-pdst/env2/seed-0/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#ff7f0e' title 'ompl-pdst', 'results/planning/cells/dubins-rrtstar/env2/seed-0/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#17becf' title 'dubins-rrtstar', 'results/planning/cells/dubins-bitstar/env2/seed-0/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#8c564b' title 'dubins-bitstar', 'results/planning/cells/dubins-abitstar/env2/seed-0/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#e377c2' title 'dubins-abitstar', 'results/planning/cells/nlopt-slsqp/env2/seed-0/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#7f7f7f' title 'nlopt-slsqp', 'results/planning/cells/nlopt-mma/env2/seed-0/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#bcbd22' title 'nlopt-mma', 'results/planning/cells/nlopt-cobyla/env2/seed-0/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#000000' title 'nlopt-cobyla'
+
+unset output
