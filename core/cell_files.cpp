@@ -97,6 +97,35 @@ void from_json(const json& j, CellRecord& cell) {
 
 // --- train/run.json --------------------------------------------------------
 
+void to_json(json& j, const DemonstrationRecord& d) {
+  j = {{"source", d.source},
+       {"episode_return", d.episode_return},
+       {"landed", d.landed},
+       {"collided", d.collided},
+       {"steps", d.steps}};
+  if (d.planner.empty()) return;
+  j["planner"] = d.planner;
+  j["planner_settings"] = d.planner_settings.empty() ? json::object() : json(d.planner_settings);
+  j["planner_status"] = d.planner_status;
+  j["planning_time_s"] = d.planning_time_s;
+  j["time_limit_s"] = d.time_limit_s;
+  j["planner_seed"] = d.planner_seed;
+}
+
+void from_json(const json& j, DemonstrationRecord& d) {
+  d.source = j.value("source", "");
+  d.episode_return = number(j, "episode_return");
+  d.landed = j.value("landed", false);
+  d.collided = j.value("collided", false);
+  d.steps = j.value("steps", 0);
+  d.planner = j.value("planner", "");
+  d.planner_settings = text_map(j, "planner_settings");
+  d.planner_status = j.value("planner_status", "");
+  d.planning_time_s = number(j, "planning_time_s");
+  d.time_limit_s = number(j, "time_limit_s");
+  d.planner_seed = j.value("planner_seed", std::uint64_t{0});
+}
+
 void to_json(json& j, const TrainRunRecord& run) {
   j = {
       {"command", "train"},
@@ -134,6 +163,7 @@ void to_json(json& j, const TrainRunRecord& run) {
   if (run.results.final_steps) results["final_steps"] = *run.results.final_steps;
   if (run.results.final_collided) results["final_collided"] = *run.results.final_collided;
   if (run.divergence) j["divergence"] = *run.divergence;
+  if (!run.demonstrations.empty()) j["demonstrations"] = run.demonstrations;
 }
 
 void from_json(const json& j, TrainRunRecord& run) {
@@ -169,6 +199,7 @@ void from_json(const json& j, TrainRunRecord& run) {
   run.results.final_steps = optional_field<int>(results, "final_steps");
   run.results.final_collided = optional_field<bool>(results, "final_collided");
   run.divergence = optional_field<std::string>(j, "divergence");
+  if (j.contains("demonstrations")) run.demonstrations = j.at("demonstrations").get<std::vector<DemonstrationRecord>>();
 }
 
 // --- plan/run.json ---------------------------------------------------------

@@ -16,6 +16,8 @@ void declare_network_settings(Settings& s, NetworkConfig* config, const std::str
   s.declare("gamma", &config->gamma, "discount factor (Table II: 0.99)", 0.0, 1.0);
   s.declare("tau", &config->tau, "target smoothing coefficient (Table II: 0.005)", 0.0, 1.0);
   s.declare("batch_size", &config->batch_size, "minibatch size (Table II: 256)", 1, 65536);
+  s.declare("bc_weight", &config->bc_weight,
+            "weight of behaviour cloning on demonstrations, Q-filtered (Nair et al. 2018); 0: off", 0.0, 1e6);
 }
 
 NetworkSpecs network_specs(const NetworkConfig& config, const AgentContext& context, int actor_outputs,
@@ -59,19 +61,46 @@ double critic_loss(Mlp* q, MlpWorkspace* workspaces, int count, const Batch& bat
   return 0.5 * inverse_batch * squared_errors;
 }
 
+BehaviourCloning::BehaviourCloning(const MlpSpec& critic, int action_size, int batch)
+    : q(critic, batch),
+      q_demonstrated(RowVector::Zero(batch)),
+      action_gradient(Matrix::Zero(action_size, batch)),
+      deterministic_action(Matrix::Zero(action_size, batch)) {}
+
+double BehaviourCloning::loss(const Mlp& q1, const Batch& batch, const Matrix& pi, float weight, bool gradients) {
+  const int k = batch.demonstrations;
+  const float weight_per_column = weight / static_cast<float>(k);
+  // The Q-filter: Q_1(s, a_demo) against Q_1(s, pi(s)).
+  forward_critic(q1, q, batch.observations, batch.actions);
+  q_demonstrated = q.output().row(0);
+  forward_critic(q1, q, batch.observations, pi);
+  if (gradients) action_gradient.setZero();
+  double squared = 0.0;
+  for (int j = 0; j < k; ++j) {
+    if (!(q_demonstrated(j) > q.output()(0, j))) continue;  // the critic prefers pi(s): no cloning
+    squared += (pi.col(j) - batch.actions.col(j)).squaredNorm();
+    if (gradients) action_gradient.col(j) = 2.0f * weight_per_column * (pi.col(j) - batch.actions.col(j));
+  }
+  return weight_per_column * squared;
+}
+
 double deterministic_actor_loss(Mlp& actor, MlpWorkspace& actor_workspace, Mlp& q, MlpWorkspace& q_workspace,
-                                const Batch& batch, bool gradients) {
+                                const Batch& batch, bool gradients, BehaviourCloning* cloning, float bc_weight) {
   const float inverse_batch = 1.0f / static_cast<float>(batch.size());
   const int act = static_cast<int>(batch.actions.rows());
   // mu(s), written straight into the critic's input rows.
   actor_workspace.input() = batch.observations;
   actor.forward(actor_workspace);
   forward_critic(q, q_workspace, batch.observations, actor_workspace.output());
-  const double loss = -inverse_batch * q_workspace.output().row(0).sum();
+  double loss = -inverse_batch * q_workspace.output().row(0).sum();
+  const bool clones = cloning != nullptr && cloning->active(bc_weight, batch);
+  // + L_BC with pi = mu(s) (BehaviourCloning).
+  if (clones) loss += cloning->loss(q, batch, actor_workspace.output(), bc_weight, gradients);
   if (!gradients) return loss;
   q_workspace.output_gradient().setConstant(-inverse_batch);
   q.backward(q_workspace, BackwardMode::kInput);
   actor_workspace.output_gradient() = q_workspace.input_gradient().bottomRows(act);
+  if (clones) actor_workspace.output_gradient() += cloning->action_gradient;
   actor.backward(actor_workspace, BackwardMode::kParameters);
   return loss;
 }
@@ -115,6 +144,7 @@ void DeterministicActorCritic::build(const NetworkSpecs& specs, const AdamConfig
   scratch->q_target = MlpWorkspace(specs.critic, batch);
   scratch->actor_single = MlpWorkspace(specs.actor, 1);
   scratch->target = RowVector::Zero(batch);
+  scratch->cloning = BehaviourCloning(specs.critic, specs.actor.output_size(), batch);
 }
 
 void act_deterministic(const Mlp& actor, MlpWorkspace& workspace, const float* observation, int observation_size,

@@ -70,7 +70,8 @@ double Ddpg::critic_loss(const Batch& batch, bool gradients) {
 
 double Ddpg::actor_loss(const Batch& batch, bool gradients) {
   // J_mu = -mean Q(s, mu(s));  dJ/dQ = -1/B, back through the critic's action input to the actor
-  return deterministic_actor_loss(nets_.actor, scratch_.actor, nets_.q, scratch_.q, batch, gradients);
+  return deterministic_actor_loss(nets_.actor, scratch_.actor, nets_.q, scratch_.q, batch, gradients, &scratch_.cloning,
+                                  static_cast<float>(config_.bc_weight));
 }
 
 std::vector<LossProbe> Ddpg::loss_probes(const Batch& batch) {

@@ -19,6 +19,9 @@ void check_fresh_start(const TrainRequest& request) {
 }
 
 void check_resumable(const TrainRequest& request) {
+  if (!request.demonstrations.empty()) {
+    throw InputError("cannot resume with --demonstrations: a resumed run keeps the demonstrations it started with");
+  }
   const std::string state_file = training_state_file(request.out_dir);
   if (!std::filesystem::exists(state_file)) {
     throw InputError("cannot resume: " + state_file + " does not exist (start the run without --resume)");

@@ -58,6 +58,7 @@ void Sac::DoSetup(const AgentContext& context) {
   scratch_.actor_output_gradient = Matrix::Zero(2 * act, batch);
   scratch_.log_alpha_gradient = Vector::Zero(1);
   scratch_.last_log_prob = RowVector::Zero(batch);
+  scratch_.cloning = BehaviourCloning(critic, act, batch);
   noise_.generator = make_generator(context.seed, RandomStream::kAgentNoise);
 }
 
@@ -170,7 +171,14 @@ double Sac::actor_loss(const Batch& batch, const Matrix& noise, bool gradients) 
   s.min_q = q1_pi.min(q2_pi).matrix();
 
   // J_pi = mean (alpha log pi(a~|s) - min_i Q_i(s, a~))
-  const double loss = inverse_batch * (alpha_now * log_pi.array() - s.min_q.array()).sum();
+  double loss = inverse_batch * (alpha_now * log_pi.array() - s.min_q.array()).sum();
+  // + L_BC with pi(s) = tanh(mu(s)), the deterministic action (BehaviourCloning).
+  const float bc_weight = static_cast<float>(config_.bc_weight);
+  const bool clones = s.cloning.active(bc_weight, batch);
+  if (clones) {
+    s.cloning.deterministic_action = s.actor.output().topRows(act).array().tanh().matrix();
+    loss += s.cloning.loss(nets_.q[0], batch, s.cloning.deterministic_action, bc_weight, gradients);
+  }
   if (!gradients) return loss;
 
   // dJ/dQ_i = -1/B where Q_i is the minimum (Q_1 on ties), 0 elsewhere;
@@ -185,6 +193,11 @@ double Sac::actor_loss(const Batch& batch, const Matrix& noise, bool gradients) 
   // dJ/dlog pi = alpha / B; then through the squashed Gaussian to [mu; l], and the actor.
   s.log_prob_gradient.setConstant(alpha_now * inverse_batch);
   s.policy.backward(s.action_gradient, s.log_prob_gradient, &s.actor.output_gradient());
+  // dL_BC/dmu = dL_BC/dpi (1 - tanh²(mu)).
+  if (clones) {
+    s.actor.output_gradient().topRows(act).array() +=
+        s.cloning.action_gradient.array() * (1.0f - s.cloning.deterministic_action.array().square());
+  }
   nets_.actor.backward(s.actor, BackwardMode::kParameters);
   return loss;
 }

@@ -63,7 +63,8 @@ class Td3 : public ActorCriticAgent<Td3> {
     if (++updates_ % config_.policy_delay != 0) return losses;
 
     // 3. Delayed actor update through Q_1: J_mu = -mean Q_1(s, mu(s)).
-    losses.actor = deterministic_actor_loss(nets_.actor, scratch_.actor, nets_.q[0], scratch_.q[0], batch, true);
+    losses.actor = deterministic_actor_loss(nets_.actor, scratch_.actor, nets_.q[0], scratch_.q[0], batch, true,
+                                            &scratch_.cloning, static_cast<float>(config_.bc_weight));
     nets_.actor_optimizer.step(nets_.actor.parameters(), nets_.actor.gradients());
 
     // 4. Polyak averaging of the three targets.
@@ -79,7 +80,8 @@ class Td3 : public ActorCriticAgent<Td3> {
       return critic_loss(nets_.q, scratch_.q, batch, scratch_.target, gradients);
     };
     const auto actor = [this, &batch](bool gradients) {
-      return deterministic_actor_loss(nets_.actor, scratch_.actor, nets_.q[0], scratch_.q[0], batch, gradients);
+      return deterministic_actor_loss(nets_.actor, scratch_.actor, nets_.q[0], scratch_.q[0], batch, gradients,
+                                      &scratch_.cloning, static_cast<float>(config_.bc_weight));
     };
     return {{"td3 q1", &nets_.q[0].parameters(), &nets_.q[0].gradients(), critic},
             {"td3 q2", &nets_.q[1].parameters(), &nets_.q[1].gradients(), critic},
@@ -106,6 +108,7 @@ class Td3 : public ActorCriticAgent<Td3> {
     }
     scratch_.next_action = Matrix::Zero(context.action_size, batch);
     scratch_.target = RowVector::Zero(batch);
+    scratch_.cloning = BehaviourCloning(critic, context.action_size, batch);
     noise_.generator = make_generator(context.seed, RandomStream::kAgentNoise);
   }
 
@@ -153,6 +156,7 @@ class Td3 : public ActorCriticAgent<Td3> {
     Twin<MlpWorkspace> q, q_target;
     Matrix next_action;
     RowVector target;
+    BehaviourCloning cloning;
   };
   Td3Config config_;
   Networks nets_;

@@ -19,6 +19,8 @@
 #include "uavbench/env/uav_environment.hpp"
 #include "uavbench/rl/agent_registry.hpp"
 #include "uavbench/rl/checkpoint.hpp"
+#include "uavbench/rl/demonstration.hpp"
+#include "uavbench/rl/demonstration_buffer.hpp"
 #include "uavbench/rl/exploring_start.hpp"
 #include "uavbench/rl/hindsight_relabeller.hpp"
 #include "uavbench/rl/math_backend.hpp"
@@ -27,6 +29,7 @@
 #include "uavbench/rl/random.hpp"
 #include "uavbench/rl/replay_buffer.hpp"
 #include "uavbench/rl/resume_check.hpp"
+#include "uavbench/rl/reverse_curriculum.hpp"
 #include "uavbench/rl/training_log.hpp"
 #include "uavbench/rl/training_state.hpp"
 
@@ -53,6 +56,13 @@ class TrainingRun {
   void apply_settings(const SettingList& settings);
   void build(const std::string& scene_yaml);
   std::optional<UavState> reset_for_episode(int episode);
+  void replay_demonstrations(bool fresh);
+  void save_demonstrations(BinaryWriter& out) const;
+  void load_demonstrations(BinaryReader& in);
+  bool has_demonstrations() const { return !demonstration_inputs_.empty(); }
+  bool has_random_starts() const { return config_.exploring_starts > 0.0 || curriculum_ != nullptr; }
+  std::optional<int> curriculum_start(int episode) const;
+  SettingList recorded_trainer_settings() const;
   int fly_and_store_episode();
   bool run_updates(int count);
   void evaluate();
@@ -89,6 +99,15 @@ class TrainingRun {
   ObservationNormalizer normalizer_;
   ActionScaling scaling_;
   TrainingGenerators generators_;
+
+  // Demonstrations (docs/learners.md, "Demonstrations"): what was handed in
+  // (saved), their replays, their own buffer (saved) and the reverse
+  // curriculum along the best one that lands (saved). All empty without.
+  std::vector<DemonstrationInput> demonstration_inputs_;
+  std::vector<Demonstration> demonstrations_;
+  std::unique_ptr<DemonstrationBuffer> demonstration_buffer_;
+  std::unique_ptr<ReverseCurriculum> curriculum_;
+  int curriculum_demonstration_ = -1;
 
   // Progress, saved with the training state.
   TrainingHistory history_;
@@ -132,6 +151,137 @@ void TrainingRun::start_fresh() {
   apply_settings(request_.settings);
   agent_->setup({static_cast<int>(kObservationSize), static_cast<int>(kActionSize), identity_.seed});
   build(identity_.scene_yaml);
+  demonstration_inputs_ = request_.demonstrations;
+  replay_demonstrations(/*fresh=*/true);
+}
+
+// Replays every demonstration in the training environment; a fresh run
+// stores their transitions (with HER) into a buffer sized exactly for them
+// and warns once for each that does not land, a resumed one loads that
+// buffer from its state instead. The curriculum follows the landing
+// demonstration with the highest return.
+void TrainingRun::replay_demonstrations(bool fresh) {
+  if (!has_demonstrations()) return;
+  demonstrations_.clear();
+  int capacity = 0;
+  for (DemonstrationInput& input : demonstration_inputs_) {
+    const DemonstrationSource source = parse_demonstration_source(input.spec);
+    Demonstration demo = replay_demonstration(source, input.path, *environment_, scaling_);
+    input.record.source = input.spec;
+    input.record.episode_return = demo.episode_return;
+    input.record.landed = demo.landed;
+    input.record.collided = demo.collided;
+    input.record.steps = demo.steps;
+    if (fresh && !demo.landed) {
+      std::cerr << "train: warning: demonstration " << input.spec << " does not land (return " << demo.episode_return
+                << (demo.collided ? ", collided" : "") << "); it is used all the same" << std::endl;
+    }
+    capacity += demo.episode.transitions() * (1 + relabeller_->goals_per_transition());
+    demonstrations_.push_back(std::move(demo));
+  }
+  demonstration_buffer_ = std::make_unique<DemonstrationBuffer>(
+      capacity, static_cast<int>(kObservationSize), static_cast<int>(kActionSize), config_.demo_fraction);
+  if (fresh) {
+    for (const Demonstration& demo : demonstrations_) {
+      relabeller_->store(demo.episode, generators_.her, &demonstration_buffer_->transitions());
+    }
+  }
+  curriculum_demonstration_ = -1;
+  for (std::size_t i = 0; i < demonstrations_.size(); ++i) {
+    const Demonstration& demo = demonstrations_[i];
+    if (!demo.landed || demo.collided) continue;
+    if (curriculum_demonstration_ < 0 || demo.episode_return > demonstrations_[curriculum_demonstration_].episode_return) {
+      curriculum_demonstration_ = static_cast<int>(i);
+    }
+  }
+  curriculum_.reset();
+  if (curriculum_demonstration_ >= 0 && config_.demo_starts > 0.0) {
+    const ReverseCurriculum::Settings settings{config_.demo_starts, config_.demo_start_threshold,
+                                               config_.demo_start_window, config_.demo_start_step};
+    curriculum_ = std::make_unique<ReverseCurriculum>(
+        settings, static_cast<int>(demonstrations_[curriculum_demonstration_].episode.states.size()));
+  }
+}
+
+// The demonstration section of training_state.bin: for each demonstration
+// its spec, planner record and path (replayed again on resume, which gives
+// the same flight to the bit), then their buffer and the curriculum.
+void TrainingRun::save_demonstrations(BinaryWriter& out) const {
+  out.write_u64(demonstration_inputs_.size());
+  for (const DemonstrationInput& input : demonstration_inputs_) {
+    out.write_string(input.spec);
+    const DemonstrationRecord& record = input.record;
+    out.write_string(record.planner);
+    out.write_u64(record.planner_settings.size());
+    for (const auto& [key, value] : record.planner_settings) {
+      out.write_string(key);
+      out.write_string(value);
+    }
+    out.write_string(record.planner_status);
+    out.write_f64(record.planning_time_s);
+    out.write_f64(record.time_limit_s);
+    out.write_u64(record.planner_seed);
+    out.write_u64(input.path.samples.size());
+    for (const PathSample& sample : input.path.samples) {
+      for (double value : {sample.t, sample.state.x, sample.state.y, sample.state.z, sample.state.psi,
+                           sample.state.psi_dot, sample.tau}) {
+        out.write_f64(value);
+      }
+    }
+  }
+  demonstration_buffer_->transitions().save(out);
+  out.write_u32(curriculum_ ? 1u : 0u);
+  if (curriculum_) curriculum_->save(out);
+}
+
+void TrainingRun::load_demonstrations(BinaryReader& in) {
+  const std::uint64_t count = in.read_u64();
+  if (count == 0 || count > 1000) in.fail("corrupt training state (demonstrations)");
+  demonstration_inputs_.clear();
+  for (std::uint64_t i = 0; i < count; ++i) {
+    DemonstrationInput input;
+    input.spec = in.read_string();
+    DemonstrationRecord& record = input.record;
+    record.planner = in.read_string();
+    const std::uint64_t settings = in.read_u64();
+    if (settings > 1000) in.fail("corrupt training state (demonstration planner settings)");
+    for (std::uint64_t k = 0; k < settings; ++k) {
+      std::string key = in.read_string();
+      record.planner_settings[key] = in.read_string();
+    }
+    record.planner_status = in.read_string();
+    record.planning_time_s = in.read_f64();
+    record.time_limit_s = in.read_f64();
+    record.planner_seed = in.read_u64();
+    const std::uint64_t samples = in.read_u64();
+    if (samples == 0 || samples > in.remaining() / (7 * sizeof(double))) {
+      in.fail("corrupt training state (demonstration path)");
+    }
+    input.path.samples.resize(samples);
+    for (PathSample& sample : input.path.samples) {
+      for (double* value : {&sample.t, &sample.state.x, &sample.state.y, &sample.state.z, &sample.state.psi,
+                            &sample.state.psi_dot, &sample.tau}) {
+        *value = in.read_f64();
+      }
+    }
+    demonstration_inputs_.push_back(std::move(input));
+  }
+  replay_demonstrations(/*fresh=*/false);
+  demonstration_buffer_->transitions().load(in);
+  const bool curriculum = in.read_u32() != 0;
+  if (curriculum != (curriculum_ != nullptr)) in.fail("corrupt training state (curriculum)");
+  if (curriculum_) curriculum_->load(in);
+}
+
+// What the run records of the trainer's settings: without demonstrations
+// the demo_* ones are left out, so that such a run's training_state.bin and
+// run.json are what they were before demonstrations existed.
+SettingList TrainingRun::recorded_trainer_settings() const {
+  SettingList recorded;
+  for (const auto& [key, value] : trainer_settings_.values()) {
+    if (has_demonstrations() || !is_demonstration_setting(key)) recorded.emplace_back(key, value);
+  }
+  return recorded;
 }
 
 void TrainingRun::build(const std::string& scene_yaml) {
@@ -164,9 +314,14 @@ PolicyInfo TrainingRun::policy_info() const {
 // --- Checkpoints (training_state.hpp) -------------------------------------
 
 void TrainingRun::save_state() {
-  identity_.trainer_settings = trainer_settings_.values();
+  identity_.trainer_settings = recorded_trainer_settings();
+  if (!has_demonstrations()) {
+    save_training_state(file("training_state.bin"), identity_, policy_info(), *agent_, history_, wall_s(),
+                        generators_, *buffer_);
+    return;
+  }
   save_training_state(file("training_state.bin"), identity_, policy_info(), *agent_, history_, wall_s(), generators_,
-                      *buffer_);
+                      *buffer_, [this](BinaryWriter& out) { save_demonstrations(out); });
 }
 
 // The training state and the policy, the pair a stopped run continues from.
@@ -188,11 +343,14 @@ void TrainingRun::resume_from(const std::string& state_file) {
   if (request_.episodes > 0) identity_.target_episodes = request_.episodes;
   build(identity_.scene_yaml);
   state.read_history(&history_, &generators_);
+  state.read_buffer(buffer_.get());
+  if (state.has_demonstration_section()) load_demonstrations(state.demonstration_section());
+  state.finish();
   // Not stored (the format predates it): drawn again, as it was then.
   for (CurveRow& row : history_.curve) {
-    row.random_start = config_.exploring_starts > 0.0 && reset_for_episode(row.episode - 1).has_value();
+    const bool explored = config_.exploring_starts > 0.0 && reset_for_episode(row.episode - 1).has_value();
+    row.random_start = explored || curriculum_start(row.episode - 1).has_value();
   }
-  state.read_buffer(buffer_.get());
   checkpoint_episode_ = history_.episode;
   checkpoint_saved_ = true;
   check_resume_target(identity_.target_episodes, history_.episode);
@@ -210,16 +368,30 @@ std::optional<UavState> TrainingRun::reset_for_episode(int episode) {
                               derive_seed(identity_.seed, RandomStream::kExploringStarts), episode);
 }
 
+// Whether episode `episode` starts on the curriculum's demonstration, and
+// at which of its states.
+std::optional<int> TrainingRun::curriculum_start(int episode) const {
+  if (!curriculum_) return std::nullopt;
+  return curriculum_->start_for_episode(derive_seed(identity_.seed, RandomStream::kDemonstrationStarts), episode);
+}
+
 int TrainingRun::fly_and_store_episode() {
   UavEnvironment& env = *environment_;
   const std::optional<UavState> explore = reset_for_episode(history_.episode);
-  const UavState start = explore ? env.reset_to(*explore, env.goal()) : env.state();
+  // A start on the demonstration replaces an exploring one: its state
+  // towards the goal the demonstration flew to.
+  const std::optional<int> demonstration_start = curriculum_start(history_.episode);
+  UavState start = explore ? env.reset_to(*explore, env.goal()) : env.state();
+  if (demonstration_start) {
+    const EpisodeRecord& demo = demonstrations_[static_cast<std::size_t>(curriculum_demonstration_)].episode;
+    start = env.reset_to(demo.states[static_cast<std::size_t>(*demonstration_start)], demo.goal);
+  }
   EpisodeRecord record;
   record.goal = env.goal();
   record.states.push_back(start);
   CurveRow row;
   row.episode = history_.episode + 1;
-  row.random_start = explore.has_value();
+  row.random_start = explore.has_value() || demonstration_start.has_value();
   row.episode_return = env.start_reward();  // R counts r(s_0, g) too
   row.collided = env.collision_world().collides(start);
   float observation[kObservationSize];
@@ -248,6 +420,7 @@ int TrainingRun::fly_and_store_episode() {
   row.steps = record.transitions();
   // Store with the original goal and m hindsight goals (lines 10-18).
   relabeller_->store(record, generators_.her, buffer_.get());
+  if (demonstration_start) curriculum_->record(*demonstration_start, row.success && !row.collided);
   row.wall_s = history_.wall_before_s + seconds_since(session_start_);
   history_.curve.push_back(row);
   ++history_.episode;
@@ -259,7 +432,11 @@ int TrainingRun::fly_and_store_episode() {
 bool TrainingRun::run_updates(int count) {
   const auto start = Clock::now();
   for (int i = 0; i < count; ++i) {
-    buffer_->sample(generators_.replay, &batch_);
+    if (demonstration_buffer_) {
+      demonstration_buffer_->sample(*buffer_, generators_.replay, &batch_);
+    } else {
+      buffer_->sample(generators_.replay, &batch_);
+    }
     last_losses_ = agent_->update(batch_);
     ++history_.updates;
     if (!last_losses_.finite()) {
@@ -290,7 +467,7 @@ void TrainingRun::evaluate() {
 // --- Outputs (training_log.hpp, core/cell_files.hpp) ----------------------
 
 void TrainingRun::write_tables() const {
-  write_curve_csv(file("curve.csv"), history_.curve, config_.exploring_starts > 0.0);
+  write_curve_csv(file("curve.csv"), history_.curve, has_random_starts());
   write_evals_csv(file("evals.csv"), history_.evals);
 }
 
@@ -304,7 +481,7 @@ void TrainingRun::write_run_json(const std::string& status, const std::optional<
   run.episodes = identity_.target_episodes;
   run.episodes_done = history_.episode;
   run.threads = request_.threads;
-  for (const auto& [key, value] : trainer_settings_.values()) run.config[key] = value;
+  for (const auto& [key, value] : recorded_trainer_settings()) run.config[key] = value;
   for (const auto& [key, value] : agent_->settings().values()) run.config[key] = value;
   run.versions = {kVersion, eigen_version(), math_backend(), kCompiler, kCheckpointFormatVersion};
   const std::uint64_t updates = history_.updates;
@@ -322,6 +499,7 @@ void TrainingRun::write_run_json(const std::string& status, const std::optional<
     run.results.final_collided = final_rollout->collided;
   }
   if (!divergence_.empty()) run.divergence = divergence_;
+  for (const DemonstrationInput& input : demonstration_inputs_) run.demonstrations.push_back(input.record);
   write_file_atomically(file("run.json"), cell_file_text(run));
 }
 
@@ -329,7 +507,7 @@ void TrainingRun::log_start() const {
   std::cerr << "train: agent " << agent_name_ << ", scene " << identity_.scene_source << ", seed " << identity_.seed
             << ", episodes " << history_.episode << " -> " << identity_.target_episodes << ", " << request_.threads
             << " math thread(s), backend " << math_backend() << ", out " << out_dir_ << "\n  settings:";
-  for (const auto& [key, value] : trainer_settings_.values()) std::cerr << ' ' << key << '=' << value;
+  for (const auto& [key, value] : recorded_trainer_settings()) std::cerr << ' ' << key << '=' << value;
   for (const auto& [key, value] : agent_->settings().values()) std::cerr << ' ' << key << '=' << value;
   std::cerr << std::endl;
 }

@@ -19,7 +19,19 @@ void TrainerConfig::declare(Settings& s) {
   s.declare("exploring_starts", &exploring_starts,
             "fraction of episodes started at a random obstacle-free (x, y, heading); evaluations keep the scene's start",
             0.0, 1.0);
+  s.declare("demo_fraction", &demo_fraction,
+            "with --demonstrations: share of each minibatch drawn from the demonstrations' buffer", 0.0, 1.0);
+  s.declare("demo_starts", &demo_starts,
+            "with --demonstrations: share of the episodes started on a demonstration (reverse curriculum)", 0.0, 1.0);
+  s.declare("demo_start_threshold", &demo_start_threshold,
+            "with --demonstrations: clean-landing rate from the current start that moves it back", 0.0, 1.0);
+  s.declare("demo_start_window", &demo_start_window,
+            "with --demonstrations: episodes from the current start the rate is taken over", 1, 1000000);
+  s.declare("demo_start_step", &demo_start_step,
+            "with --demonstrations: states the start moves back towards the scene's start each time", 1, 1000000);
 }
+
+bool is_demonstration_setting(const std::string& key) { return key.rfind("demo_", 0) == 0; }
 
 void apply_training_settings(Settings& trainer, Settings& agent, const std::string& agent_name,
                              const SettingList& settings) {

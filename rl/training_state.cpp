@@ -17,7 +17,8 @@ constexpr std::uint32_t kEvalLanded = 1u, kEvalCollided = 2u, kEvalCollisionKnow
 
 void save_training_state(const std::string& file, const TrainingIdentity& identity, const PolicyInfo& policy,
                          const Agent& agent, const TrainingHistory& history, double wall_s,
-                         const TrainingGenerators& generators, const ReplayBuffer& buffer) {
+                         const TrainingGenerators& generators, const ReplayBuffer& buffer,
+                         const std::function<void(BinaryWriter&)>& demonstration_section) {
   BinaryWriter out;
   out.write_string(identity.scene_source);
   out.write_string(identity.scene_yaml);
@@ -56,6 +57,7 @@ void save_training_state(const std::string& file, const TrainingIdentity& identi
     out.write_u64(static_cast<std::uint64_t>(row.steps));
   }
   buffer.save(out);
+  if (demonstration_section) demonstration_section(out);
   write_file_atomically(file, encode_checkpoint(CheckpointKind::kTrainingState, out.bytes()));
 }
 
@@ -122,6 +124,9 @@ void TrainingStateReader::read_history(TrainingHistory* history, TrainingGenerat
 
 void TrainingStateReader::read_buffer(ReplayBuffer* buffer) {
   buffer->load(in_);
+}
+
+void TrainingStateReader::finish() {
   if (in_.remaining() != 0) in_.fail("corrupt training state (unread bytes)");
 }
 

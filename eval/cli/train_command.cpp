@@ -11,6 +11,8 @@
 #include "uavbench/core/error.hpp"
 #include "uavbench/rl/agent_registry.hpp"
 #include "uavbench/core/settings_file.hpp"
+#include "uavbench/env/scene_file.hpp"
+#include "uavbench/eval/suite/demonstration_source.hpp"
 #include "uavbench/rl/trainer.hpp"
 
 namespace uavbench::cli {
@@ -29,6 +31,7 @@ struct TrainOptions {
   bool quiet = false;                 // no progress lines
   std::string resume;                 // directory of a run to continue
   bool list_settings = false;         // print the agent's and the loop's tunables and exit
+  std::vector<std::string> demonstrations;  // planner:NAME[:SECONDS] or path CSVs, learned from
 };
 
 extern "C" void on_stop_signal(int) {
@@ -102,6 +105,21 @@ int run_train(const TrainOptions& options) {
   }
   request.threads = options.threads;
   request.quiet = options.quiet;
+  if (request.resume && !options.demonstrations.empty()) {
+    throw InputError("cannot resume with --demonstrations: a resumed run keeps the demonstrations it started with");
+  }
+  if (!options.demonstrations.empty()) {
+    const Scene scene = load_scene(options.scene);
+    for (const std::string& spec : options.demonstrations) {
+      rl::DemonstrationInput demonstration = make_demonstration(spec, scene, request.seed);
+      if (!options.quiet && !demonstration.record.planner.empty()) {
+        std::cerr << "train: demonstration " << spec << ": " << demonstration.record.planner_status << " in "
+                  << demonstration.record.planning_time_s << " s (planner seed " << demonstration.record.planner_seed
+                  << ")\n";
+      }
+      request.demonstrations.push_back(std::move(demonstration));
+    }
+  }
   // The command that reproduces this run, for run.json.
   std::string line = "uavbench train";
   if (request.resume) line += " --resume " + options.resume;
@@ -112,6 +130,7 @@ int run_train(const TrainOptions& options) {
   if (!options.out.empty()) line += " --out " + options.out;
   for (const auto& file : options.config) line += " --config " + file;
   for (const auto& assignment : options.set) line += " --set " + assignment;
+  for (const auto& spec : options.demonstrations) line += " --demonstrations " + spec;
   line += " --threads " + std::to_string(options.threads);
   request.command_line = line;
 
@@ -156,6 +175,9 @@ void add_train_command(CLI::App& app, Action& action) {
   command->add_flag("--quiet", options->quiet, "No progress lines on stderr");
   command->add_option("--resume", options->resume,
                       "Continue the run in this directory from its last checkpoint (Ctrl-C saves one)");
+  command->add_option("--demonstrations", options->demonstrations,
+                      "Learn also from this demonstration: planner:NAME[:SECONDS] (run on the scene first) or a "
+                      "path CSV; repeatable (docs/learners.md, \"Demonstrations\")");
   command->add_flag("--list-settings", options->list_settings,
                     "Print the tunables of --agent and of the training loop, with defaults, and exit");
   command->callback([&action, options] { action = [options] { return run_train(*options); }; });

@@ -4,6 +4,7 @@
 add_library(uavbench_suite
   suite_file.cpp
   cell_steps.cpp
+  demonstration_source.cpp
   suite_runner.cpp
   suite_progress.cpp
   suite_results.cpp)

@@ -23,4 +23,5 @@ uavbench_add_test(rl_replay_test
 
 uavbench_add_test(rl_training_test
   SOURCES tiny_goal_task_test.cpp trainer_test.cpp exploring_start_test.cpp demonstration_test.cpp reverse_curriculum_test.cpp
+    demonstration_training_test.cpp
   LIBS uavbench_rl)

@@ -81,6 +81,25 @@ void from_json(const nlohmann::json& j, CellRecord& cell);
 
 // --- train/run.json ---------------------------------------------------------
 
+// One demonstration a run learned from (docs/learners.md, "Demonstrations"):
+// where it came from and how it scored when replayed in the training scene.
+struct DemonstrationRecord {
+  std::string source;   // the --demonstrations SPEC as given
+  std::string planner;  // empty for a path file
+  std::map<std::string, std::string> planner_settings;
+  std::string planner_status;              // to_string(PlanStatus); empty for a file
+  double planning_time_s = kNotMeasured;   // the planner's time; NaN (null) for a file
+  double time_limit_s = kNotMeasured;
+  std::uint64_t planner_seed = 0;
+  // The replay in the training environment.
+  double episode_return = kNotMeasured;
+  bool landed = false;
+  bool collided = false;
+  int steps = 0;
+};
+void to_json(nlohmann::json& j, const DemonstrationRecord& demonstration);
+void from_json(const nlohmann::json& j, DemonstrationRecord& demonstration);
+
 struct TrainRunRecord {
   struct Versions {
     std::string uavbench, eigen, math_backend, compiler;
@@ -119,6 +138,8 @@ struct TrainRunRecord {
   Timings timings;
   Results results;
   std::optional<std::string> divergence;  // the losses that stopped a diverged run
+  // "demonstrations": absent from the file when empty.
+  std::vector<DemonstrationRecord> demonstrations;
 };
 // Reading needs episodes, episodes_done and timings.wall_s (what the suite's
 // progress is told from); the rest defaults.

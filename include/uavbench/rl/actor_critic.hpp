@@ -27,6 +27,7 @@ struct NetworkConfig {
   double gamma = 0.99;          // discount
   double tau = 0.005;           // target smoothing
   int batch_size = 256;
+  double bc_weight = 0.0;       // behaviour cloning on demonstrations (BehaviourCloning); 0: off
 };
 
 // Declares NetworkConfig's fields on `settings`. The help names the
@@ -63,11 +64,38 @@ inline double critic_loss(Twin<Mlp>& q, Twin<MlpWorkspace>& workspaces, const Ba
   return critic_loss(q.data(), workspaces.data(), 2, batch, y, gradients);
 }
 
+// The behaviour-cloning term with the Q-filter (Nair et al. 2018,
+// "Overcoming exploration in reinforcement learning with demonstrations",
+// eq. 4 with their Q-filter; docs/learners.md, "Demonstrations"), over the
+// first k = batch.demonstrations columns only:
+//   L_BC = w / k sum_{j<k} 1[Q_1(s_j, a_j) > Q_1(s_j, pi(s_j))] |pi(s_j) - a_j|²
+// with pi(s) the deterministic action (DDPG/TD3: mu(s), SAC: tanh of the
+// mean). Its gradient dL_BC/dpi = 2 w / k 1[...] (pi - a) flows into the
+// actor only; the filter's comparison is a constant of the step.
+// Scratch sized once; active() false (w = 0 or no demonstration columns)
+// means the caller skips it entirely, so such an update is today's.
+struct BehaviourCloning {
+  BehaviourCloning() = default;
+  BehaviourCloning(const MlpSpec& critic, int action_size, int batch);
+  bool active(float weight, const Batch& batch) const { return weight > 0.0f && batch.demonstrations > 0; }
+  // L_BC for `pi` (action_size x B); with `gradients`, dL_BC/dpi in
+  // action_gradient (zero outside the filtered demonstration columns).
+  double loss(const Mlp& q1, const Batch& batch, const Matrix& pi, float weight, bool gradients);
+
+  MlpWorkspace q;            // Q_1 of the batch, for a_demo then pi(s)
+  RowVector q_demonstrated;  // Q_1(s, a_demo)
+  Matrix action_gradient;    // dL_BC/dpi
+  Matrix deterministic_action;  // SAC's tanh(mean), action_size x B
+};
+
 // J_mu = -mean Q(s, mu(s)) of a deterministic actor (DDPG, TD3), and with
 // `gradients` dJ/dQ = -1/B back through the critic to its action input
-// (critic untouched), then through the actor to its parameters.
+// (critic untouched), then through the actor to its parameters. With
+// `cloning` active (bc_weight > 0 and demonstration columns), plus L_BC
+// of BehaviourCloning with pi = mu.
 double deterministic_actor_loss(Mlp& actor, MlpWorkspace& actor_workspace, Mlp& q, MlpWorkspace& q_workspace,
-                                const Batch& batch, bool gradients);
+                                const Batch& batch, bool gradients, BehaviourCloning* cloning = nullptr,
+                                float bc_weight = 0.0f);
 
 // One Adam step per network, and theta_target <- tau theta + (1 - tau) theta_target.
 void step(Twin<Adam>& optimizers, Twin<Mlp>& networks);
@@ -99,6 +127,7 @@ struct DeterministicActorCritic {
     MlpWorkspace actor, q, actor_target, q_target;
     MlpWorkspace actor_single;
     RowVector target;
+    BehaviourCloning cloning;
   };
   // Actor first, then critic, from `init_rng`; the targets start as copies.
   static void build(const NetworkSpecs& specs, const AdamConfig& actor_adam, const AdamConfig& critic_adam, int batch,

@@ -19,6 +19,8 @@ enum class RandomStream : std::uint64_t {
   kWarmupActions = 5,
   kEpisodeStarts = 6,
   kExploringStarts = 7,
+  kDemonstrationStarts = 8,    // which episodes start on a demonstration (reverse curriculum)
+  kDemonstrationPlanner = 9,   // the seed of a `planner:NAME` demonstration
 };
 
 std::uint64_t derive_seed(std::uint64_t seed, RandomStream stream);

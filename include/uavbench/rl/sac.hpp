@@ -90,6 +90,7 @@ class Sac : public ActorCriticAgent<Sac> {
     Matrix action_gradient, actor_output_gradient;
     Vector log_alpha_gradient;
     RowVector last_log_prob;
+    BehaviourCloning cloning;
   };
 
   // a = tanh(mu(s) + sigma(s) eps) and log pi(a|s) for a batch, in scratch_.policy.

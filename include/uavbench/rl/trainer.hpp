@@ -2,9 +2,12 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
+#include "uavbench/core/cell_files.hpp"
 #include "uavbench/core/settings.hpp"
 #include "uavbench/core/settings_file.hpp"
+#include "uavbench/env/path.hpp"
 
 namespace uavbench::rl {
 
@@ -23,14 +26,35 @@ struct TrainerConfig {
   // paper's experiments; its Algorithm 1 draws s_0 at random). Evaluations
   // always fly from the scene's start.
   double exploring_starts = 0.0;
+  // Demonstrations (docs/learners.md, "Demonstrations"); read only when the
+  // run has some, and recorded (training_state.bin, run.json) only then.
+  double demo_fraction = 0.25;        // share of each minibatch drawn from the demonstrations
+  double demo_starts = 0.5;           // share of the episodes started on a demonstration
+  double demo_start_threshold = 0.5;  // clean-landing rate that moves the start back
+  int demo_start_window = 20;         // episodes the rate is taken over
+  int demo_start_step = 10;           // states the start moves back each time
 
   void declare(Settings& settings);
 };
+
+// Whether `key` is one of the demonstration settings above, which a run
+// without demonstrations leaves out of what it records.
+bool is_demonstration_setting(const std::string& key);
 
 // A setting goes to the training loop when `trainer` declares the key, else
 // to the agent; an unknown key is an InputError listing every known one.
 void apply_training_settings(Settings& trainer, Settings& agent, const std::string& agent_name,
                              const SettingList& settings);
+
+// A demonstration handed to the trainer: the caller (CLI or suite) loaded
+// the path or ran the planner, since rl never sees a planner
+// (docs/layout.md). `record` carries the source and, for a planner, its
+// name, settings, status and time; the trainer adds the replay's numbers.
+struct DemonstrationInput {
+  std::string spec;  // as given to --demonstrations
+  Path path;
+  DemonstrationRecord record;
+};
 
 // One `uavbench train` run.
 struct TrainRequest {
@@ -50,6 +74,9 @@ struct TrainRequest {
   bool resume = false;
   bool seed_given = false;
   std::string command_line;  // for run.json
+  // Replayed into their own buffer before the first episode; a resumed run
+  // keeps the ones it was started with (giving any is refused).
+  std::vector<DemonstrationInput> demonstrations;
 };
 
 enum class TrainStatus { kComplete, kInterrupted, kDiverged };

@@ -13,10 +13,15 @@
 //   curve rows (episode, steps, return, flags, wall_s)
 //   evaluation rows (episode, return, flags, steps)
 //   the replay buffer
+//   only in a run with demonstrations: the demonstration section
+//   (rl/trainer.cpp writes and reads it: the demonstrations' records and
+//   paths, their buffer, the reverse curriculum)
 //
-// The format is frozen: files of earlier sessions must keep loading.
+// The format is frozen: files of earlier sessions must keep loading, and a
+// run without demonstrations writes exactly what it always did.
 
 #include <cstdint>
+#include <functional>
 #include <random>
 #include <string>
 
@@ -46,7 +51,8 @@ struct TrainingGenerators {
 // far (history.wall_before_s is that of earlier sessions).
 void save_training_state(const std::string& file, const TrainingIdentity& identity, const PolicyInfo& policy,
                          const Agent& agent, const TrainingHistory& history, double wall_s,
-                         const TrainingGenerators& generators, const ReplayBuffer& buffer);
+                         const TrainingGenerators& generators, const ReplayBuffer& buffer,
+                         const std::function<void(BinaryWriter&)>& demonstration_section = nullptr);
 
 // Reads a training state in the order it was written: what the run is and
 // its agent first (so that a mismatched resume is refused before anything is
@@ -59,8 +65,13 @@ class TrainingStateReader {
   LoadedPolicy read_policy();
   // Curve rows come without random_start (the format predates it).
   void read_history(TrainingHistory* history, TrainingGenerators* generators);
-  // Also refuses bytes left over.
   void read_buffer(ReplayBuffer* buffer);
+  // After the buffer: whether a demonstration section follows, and the
+  // reader it is read with.
+  bool has_demonstration_section() const { return in_.remaining() != 0; }
+  BinaryReader& demonstration_section() { return in_; }
+  // Refuses bytes left over.
+  void finish();
 
  private:
   std::string payload_;

@@ -1,0 +1,49 @@
+#include "uavbench/eval/suite/demonstration_source.hpp"
+
+#include <memory>
+
+#include "uavbench/core/error.hpp"
+#include "uavbench/env/path.hpp"
+#include "uavbench/planners/planner_registry.hpp"
+#include "uavbench/rl/demonstration.hpp"
+#include "uavbench/rl/random.hpp"
+
+namespace uavbench {
+
+std::uint64_t demonstration_planner_seed(std::uint64_t run_seed) {
+  return rl::derive_seed(run_seed, rl::RandomStream::kDemonstrationPlanner);
+}
+
+rl::DemonstrationInput make_demonstration(const std::string& spec, const Scene& scene, std::uint64_t run_seed) {
+  const rl::DemonstrationSource source = rl::parse_demonstration_source(spec);
+  rl::DemonstrationInput input;
+  input.spec = spec;
+  input.record.source = spec;
+  if (!source.from_planner()) {
+    try {
+      input.path = read_path_csv(source.file);
+    } catch (const InputError& error) {
+      throw InputError("--demonstrations " + spec + ": not a path file (" + error.what() + ")");
+    }
+    if (input.path.empty()) throw InputError("--demonstrations " + spec + ": the path file has no states");
+    return input;
+  }
+  std::unique_ptr<Planner> planner = PlannerRegistry::instance().find(source.planner).make();
+  const double seconds = source.seconds > 0.0 ? source.seconds : rl::kDefaultDemonstrationSeconds;
+  const std::uint64_t seed = demonstration_planner_seed(run_seed);
+  const PlanResult result = planner->plan(scene, PlanBudget{seconds}, seed);
+  input.record.planner = source.planner;
+  for (const auto& [key, value] : planner->settings().values()) input.record.planner_settings[key] = value;
+  input.record.planner_status = to_string(result.status);
+  input.record.planning_time_s = result.planning_time_s;
+  input.record.time_limit_s = seconds;
+  input.record.planner_seed = seed;
+  if (result.path.empty()) {
+    throw InputError("--demonstrations " + spec + ": the planner found no path (" + to_string(result.status) +
+                     (result.message.empty() ? "" : ": " + result.message) + ")");
+  }
+  input.path = result.path;
+  return input;
+}
+
+}  // namespace uavbench

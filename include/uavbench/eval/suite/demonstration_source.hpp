@@ -1,0 +1,28 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "uavbench/env/scene.hpp"
+#include "uavbench/rl/trainer.hpp"
+
+namespace uavbench {
+
+// Makes the demonstration `spec` names (`--demonstrations`, a suite
+// learner's `demonstrations:`; docs/learners.md, "Demonstrations") for a
+// run on `scene` with seed `run_seed`:
+//   FILE                    read_path_csv(FILE); InputError with one line
+//                           when the file is not a path
+//   planner:NAME[:SECONDS]  the registry's planner NAME with its default
+//                           settings, run on `scene` for SECONDS (default
+//                           kDefaultDemonstrationSeconds) with seed
+//                           demonstration_planner_seed(run_seed); InputError
+//                           when it finds no path
+// This room sees both sides, so the learner gets only the Path and a record
+// of where it came from (docs/layout.md).
+rl::DemonstrationInput make_demonstration(const std::string& spec, const Scene& scene, std::uint64_t run_seed);
+
+// The planner's seed: derive_seed(run_seed, RandomStream::kDemonstrationPlanner).
+std::uint64_t demonstration_planner_seed(std::uint64_t run_seed);
+
+}  // namespace uavbench

@@ -1,0 +1,210 @@
+// Training with demonstrations (docs/learners.md, "Demonstrations"): the
+// trainer's side of issue 14. The demonstration is env1's zero-torque
+// flight, which lands (DemonstrationTest.TheZeroTorqueFlightOfEnv1LandsWithThePapersReturn).
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/cli_run.hpp"
+#include "support/temp_dir.hpp"
+#include "uavbench/core/cell_files.hpp"
+#include "uavbench/core/csv_table.hpp"
+#include "uavbench/core/error.hpp"
+#include "uavbench/core/io.hpp"
+#include "uavbench/env/path.hpp"
+#include "uavbench/env/replay.hpp"
+#include "uavbench/env/scene_file.hpp"
+#include "uavbench/rl/trainer.hpp"
+
+namespace uavbench::rl {
+namespace {
+
+std::string curve_without_wall_time(const std::string& dir) {
+  std::istringstream in(read_file(dir + "/curve.csv"));
+  std::string line, result;
+  while (std::getline(in, line)) result += line.substr(0, line.rfind(',')) + "\n";
+  return result;
+}
+
+class DemonstrationTrainingTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const Path landing = fly(load_scene("env1"), std::vector<double>{}).path;
+    demo_file = dir.file("zero-torque.csv");
+    write_path_csv(landing, demo_file);
+  }
+
+  // A small SACHER on env1 with the landing demonstration: the first
+  // episodes start near its end (demo_starts 1 would start every one there).
+  TrainRequest request(const std::string& name, int episodes) const {
+    TrainRequest r;
+    r.agent = "sacher";
+    r.scene = "env1";
+    r.episodes = episodes;
+    r.seed = 5;
+    r.seed_given = true;
+    r.out_dir = dir.file(name);
+    r.settings = {{"hidden_units", "16"}, {"batch_size", "32"},      {"warmup_steps", "50"},
+                  {"eval_every", "2"},    {"checkpoint_every", "2"}, {"buffer_capacity", "20000"}};
+    r.quiet = true;
+    DemonstrationInput demo;
+    demo.spec = demo_file;
+    demo.path = read_path_csv(demo_file);
+    r.demonstrations.push_back(demo);
+    return r;
+  }
+
+  testing::TempDir dir;
+  std::string demo_file;
+};
+
+TEST_F(DemonstrationTrainingTest, RunJsonRecordsEveryDemonstrationWithItsReplay) {
+  ASSERT_EQ(train(request("run", 2)).status, TrainStatus::kComplete);
+  const TrainRunRecord run = nlohmann::json::parse(read_file(dir.file("run") + "/run.json")).get<TrainRunRecord>();
+  ASSERT_EQ(run.demonstrations.size(), 1u);
+  const DemonstrationRecord& demo = run.demonstrations.front();
+  EXPECT_EQ(demo.source, demo_file);
+  EXPECT_TRUE(demo.landed);
+  EXPECT_FALSE(demo.collided);
+  EXPECT_EQ(demo.steps, 141);
+  EXPECT_NEAR(demo.episode_return, -28.768, 1e-3);  // the straight ideal path of Fig. 2
+  EXPECT_TRUE(demo.planner.empty());
+  // The demonstration settings are recorded, as the run used them.
+  EXPECT_EQ(run.config.at("demo_fraction"), "0.25");
+  EXPECT_EQ(run.config.at("demo_starts"), "0.5");
+}
+
+TEST_F(DemonstrationTrainingTest, WithoutDemonstrationsNothingOfThemIsRecorded) {
+  TrainRequest r = request("plain", 2);
+  r.demonstrations.clear();
+  ASSERT_EQ(train(r).status, TrainStatus::kComplete);
+  const nlohmann::json run = nlohmann::json::parse(read_file(dir.file("plain") + "/run.json"));
+  EXPECT_FALSE(run.contains("demonstrations"));
+  for (const auto& [key, value] : run.at("config").items()) EXPECT_FALSE(is_demonstration_setting(key)) << key;
+  EXPECT_FALSE(CsvTable::read(dir.file("plain") + "/curve.csv").has_column("random_start"));
+}
+
+TEST_F(DemonstrationTrainingTest, EpisodesStartedOnTheDemonstrationAreMarked) {
+  TrainRequest r = request("starts", 6);
+  r.settings.push_back({"demo_starts", "1"});
+  ASSERT_EQ(train(r).status, TrainStatus::kComplete);
+  const CsvTable curve = CsvTable::read(dir.file("starts") + "/curve.csv");
+  ASSERT_TRUE(curve.has_column("random_start"));
+  for (double marked : curve.numbers("random_start")) EXPECT_EQ(marked, 1.0);
+  // Started 10 states before the demonstration's end, the episodes are short.
+  for (double steps : curve.numbers("steps")) EXPECT_LT(steps, 141.0);
+  // Evaluations fly from the scene's start: the final path begins there.
+  const Path path = read_path_csv(dir.file("starts") + "/path.csv");
+  const Path demo = read_path_csv(demo_file);
+  EXPECT_EQ(path.samples.front().state, demo.samples.front().state);
+}
+
+TEST_F(DemonstrationTrainingTest, TheDemonstrationsOutliveAFullRingOfTheMainBuffer) {
+  // A main buffer of 100 transitions wraps in the first episode; the
+  // demonstrations' buffer keeps its 141 (1 + m) transitions: resumed from
+  // the state, the run goes on exactly as an uninterrupted one, which it
+  // could not if they had been lost.
+  TrainRequest r = request("ring", 4);
+  for (auto& [key, value] : r.settings) {
+    if (key == "buffer_capacity") value = "100";
+  }
+  r.settings.push_back({"her", "episode"});
+  ASSERT_EQ(train(r).status, TrainStatus::kComplete);
+  const TrainRunRecord run = nlohmann::json::parse(read_file(dir.file("ring") + "/run.json")).get<TrainRunRecord>();
+  ASSERT_EQ(run.demonstrations.size(), 1u);
+  EXPECT_GT(run.timings.env_steps, 100u);
+  // The saved state holds both buffers: 100 of experience, 141 * 5 of the demonstration.
+  const std::uintmax_t with_demo = std::filesystem::file_size(dir.file("ring") + "/training_state.bin");
+  TrainRequest plain = r;
+  plain.out_dir = dir.file("ring-plain");
+  plain.demonstrations.clear();
+  ASSERT_EQ(train(plain).status, TrainStatus::kComplete);
+  const std::uintmax_t without = std::filesystem::file_size(dir.file("ring-plain") + "/training_state.bin");
+  const std::uintmax_t transition_bytes = (2 * 8 + 1 + 2) * sizeof(float);  // s, s', a, r, done at least
+  EXPECT_GE(with_demo, without + 141u * 5u * transition_bytes);
+}
+
+TEST_F(DemonstrationTrainingTest, ResumeWithDemonstrationsContinuesExactly) {
+  TrainRequest full = request("full", 6);
+  full.settings.push_back({"her", "episode"});
+  ASSERT_EQ(train(full).status, TrainStatus::kComplete);
+  TrainRequest part = request("part", 6);
+  part.settings.push_back({"her", "episode"});
+  request_training_stop();
+  const TrainResult stopped = train(part);
+  clear_training_stop();
+  ASSERT_EQ(stopped.status, TrainStatus::kInterrupted);
+  TrainRequest resume;
+  resume.out_dir = dir.file("part");
+  resume.resume = true;
+  resume.quiet = true;
+  ASSERT_EQ(train(resume).status, TrainStatus::kComplete);
+  EXPECT_EQ(curve_without_wall_time(dir.file("part")), curve_without_wall_time(dir.file("full")));
+  EXPECT_EQ(read_file(dir.file("part") + "/evals.csv"), read_file(dir.file("full") + "/evals.csv"));
+  EXPECT_EQ(read_file(dir.file("part") + "/path.csv"), read_file(dir.file("full") + "/path.csv"));
+  EXPECT_EQ(read_file(dir.file("part") + "/policy.bin"), read_file(dir.file("full") + "/policy.bin"));
+  // The resumed run still records its demonstration.
+  const TrainRunRecord run = nlohmann::json::parse(read_file(dir.file("part") + "/run.json")).get<TrainRunRecord>();
+  EXPECT_EQ(run.demonstrations.size(), 1u);
+}
+
+TEST_F(DemonstrationTrainingTest, ResumeRefusesNewDemonstrations) {
+  ASSERT_EQ(train(request("refuse", 2)).status, TrainStatus::kComplete);
+  TrainRequest resume = request("refuse", 4);
+  resume.agent.clear();
+  resume.scene.clear();
+  resume.settings.clear();
+  resume.resume = true;
+  EXPECT_THROW(train(resume), InputError);
+}
+
+class DemonstrationCommandTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!std::getenv("UAVBENCH_CLI")) GTEST_SKIP() << "UAVBENCH_CLI not set (run through ctest)";
+  }
+};
+
+TEST_F(DemonstrationCommandTest, AFileThatIsNotAPathIsRefusedWithOneLine) {
+  testing::TempDir dir;
+  const std::string not_a_path = dir.write("notes.csv", "a,b\n1,2\n");
+  const testing::CliRun r = testing::run_cli("train --agent sacher --scene env1 --episodes 1 --seed 1 --out " +
+                                             dir.file("run") + " --demonstrations " + not_a_path);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("uavbench: error: --demonstrations " + not_a_path + ": not a path file", 0), 0u) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("run") + "/run.json"));
+}
+
+TEST_F(DemonstrationCommandTest, ResumeRefusesDemonstrationsWithOneLine) {
+  testing::TempDir dir;
+  const testing::CliRun r = testing::run_cli("train --resume " + dir.file("run") + " --demonstrations planner:zero-torque");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("cannot resume with --demonstrations"), std::string::npos) << r.err;
+}
+
+TEST_F(DemonstrationCommandTest, APlannerDemonstrationIsPlannedAndRecorded) {
+  testing::TempDir dir;
+  const testing::CliRun r = testing::run_cli(
+      "train --agent sacher --scene env1 --episodes 1 --seed 1 --quiet --set hidden_units=16 --set batch_size=16 "
+      "--set warmup_steps=20 --out " +
+      dir.file("run") + " --demonstrations planner:zero-torque:1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const TrainRunRecord run = nlohmann::json::parse(read_file(dir.file("run") + "/run.json")).get<TrainRunRecord>();
+  ASSERT_EQ(run.demonstrations.size(), 1u);
+  const DemonstrationRecord& demo = run.demonstrations.front();
+  EXPECT_EQ(demo.source, "planner:zero-torque:1");
+  EXPECT_EQ(demo.planner, "zero-torque");
+  EXPECT_EQ(demo.time_limit_s, 1.0);
+  EXPECT_TRUE(demo.landed);  // env1's zero-torque flight lands
+  EXPECT_GE(demo.planning_time_s, 0.0);
+  EXPECT_NE(run.command_line.find("--demonstrations planner:zero-torque:1"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace uavbench::rl
