@@ -63,6 +63,7 @@ class TrainingRun {
   bool has_random_starts() const { return config_.exploring_starts > 0.0 || curriculum_ != nullptr; }
   std::optional<int> curriculum_start(int episode) const;
   SettingList recorded_trainer_settings() const;
+  SettingList recorded_agent_settings() const;
   int fly_and_store_episode();
   bool run_updates(int count);
   void evaluate();
@@ -303,12 +304,25 @@ void TrainingRun::build(const std::string& scene_yaml) {
 PolicyInfo TrainingRun::policy_info() const {
   PolicyInfo info;
   info.agent_name = agent_name_;
-  info.agent_settings = agent_->settings().values();
+  info.agent_settings = recorded_agent_settings();
   info.context = agent_->context();
   info.normalizer = normalizer_;
   info.action_scaling = scaling_;
   info.episode = history_.episode;
   return info;
+}
+
+// The agent's settings as the run records them (policy files, run.json):
+// bc_weight only when behaviour cloning is on, so that a run without it
+// writes the policy files it wrote before the setting existed (a missing
+// setting loads as its default, 0).
+SettingList TrainingRun::recorded_agent_settings() const {
+  SettingList recorded;
+  for (const auto& [key, value] : agent_->settings().values()) {
+    if (key == "bc_weight" && value == "0") continue;
+    recorded.emplace_back(key, value);
+  }
+  return recorded;
 }
 
 // --- Checkpoints (training_state.hpp) -------------------------------------
@@ -482,7 +496,7 @@ void TrainingRun::write_run_json(const std::string& status, const std::optional<
   run.episodes_done = history_.episode;
   run.threads = request_.threads;
   for (const auto& [key, value] : recorded_trainer_settings()) run.config[key] = value;
-  for (const auto& [key, value] : agent_->settings().values()) run.config[key] = value;
+  for (const auto& [key, value] : recorded_agent_settings()) run.config[key] = value;
   run.versions = {kVersion, eigen_version(), math_backend(), kCompiler, kCheckpointFormatVersion};
   const std::uint64_t updates = history_.updates;
   run.timings = {wall_s(), history_.update_s, updates, history_.total_steps,
@@ -508,7 +522,7 @@ void TrainingRun::log_start() const {
             << ", episodes " << history_.episode << " -> " << identity_.target_episodes << ", " << request_.threads
             << " math thread(s), backend " << math_backend() << ", out " << out_dir_ << "\n  settings:";
   for (const auto& [key, value] : recorded_trainer_settings()) std::cerr << ' ' << key << '=' << value;
-  for (const auto& [key, value] : agent_->settings().values()) std::cerr << ' ' << key << '=' << value;
+  for (const auto& [key, value] : recorded_agent_settings()) std::cerr << ' ' << key << '=' << value;
   std::cerr << std::endl;
 }
 

@@ -12,6 +12,7 @@
 
 #include "registry_param.hpp"
 #include "gradient_check.hpp"
+#include "uavbench/rl/actor_critic.hpp"
 #include "uavbench/rl/agent_registry.hpp"
 #include "uavbench/rl/ddpg.hpp"
 #include "uavbench/rl/sac.hpp"
@@ -71,8 +72,82 @@ TEST_P(AgentGradientTest, EveryLossGradientMatchesFiniteDifferences) {
   }
 }
 
+// The same with the behaviour-cloning term on (bc_weight > 0, half the
+// columns demonstrations): its gradient, which flows into the actor only,
+// matches finite differences too.
+TEST_P(AgentGradientTest, WithBehaviourCloningEveryLossGradientMatchesFiniteDifferences) {
+  std::mt19937_64 rng(2);
+  auto agent = AgentRegistry::instance().find(GetParam()).make();
+  if (!agent->settings().has("bc_weight")) GTEST_SKIP() << GetParam() << " has no behaviour-cloning term";
+  agent->settings().set("bc_weight", "2");
+  configure_small(*agent);
+  Batch batch = random_batch(rng);
+  batch.demonstrations = kBatch / 2;
+  const std::vector<LossProbe> probes = agent->loss_probes(batch);
+  for (const LossProbe& probe : probes) {
+    probe.loss(true);
+    const Vector analytic = *probe.gradients;
+    const int checked =
+        expect_gradient_matches(probe.name, *probe.parameters, analytic, [&] { return probe.loss(false); });
+    EXPECT_EQ(checked, probe.parameters->size()) << probe.name;
+  }
+}
+
+// With bc_weight 2 and demonstration columns, the actor's loss differs from
+// the one without (the term is on), and equals it with bc_weight 0.
+TEST_P(AgentGradientTest, BehaviourCloningChangesOnlyTheActorLoss) {
+  auto agent = AgentRegistry::instance().find(GetParam()).make();
+  if (!agent->settings().has("bc_weight")) GTEST_SKIP() << GetParam() << " has no behaviour-cloning term";
+  auto cloning = AgentRegistry::instance().find(GetParam()).make();
+  cloning->settings().set("bc_weight", "2");
+  configure_small(*agent);
+  configure_small(*cloning);
+  std::mt19937_64 rng(3);
+  Batch batch = random_batch(rng);
+  batch.demonstrations = kBatch;
+  const std::vector<LossProbe> plain = agent->loss_probes(batch);
+  const std::vector<LossProbe> cloned = cloning->loss_probes(batch);
+  ASSERT_EQ(plain.size(), cloned.size());
+  for (std::size_t i = 0; i < plain.size(); ++i) {
+    const double a = plain[i].loss(false), b = cloned[i].loss(false);
+    if (plain[i].name.find("actor") == std::string::npos) {
+      EXPECT_EQ(a, b) << plain[i].name;
+    } else {
+      EXPECT_GE(b, a) << plain[i].name;  // L_BC >= 0 is added
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Registry, AgentGradientTest, ::testing::ValuesIn(AgentRegistry::instance().names()),
                          testing::registry_test_name);
+
+// The Q-filter (Nair et al. 2018): with the linear critic Q(s, a) = -a, a
+// demonstrated a = 0 is preferred to pi = 0.5 (Q 0 > -0.5), so column 0 is
+// cloned with dL/dpi = 2 w / k (pi - a); it is not preferred to pi = -0.5
+// (Q(s, pi) = 0.5 >= 0), so column 1 gets no gradient; column 2 is no
+// demonstration.
+TEST(BehaviourCloningTest, TheQFilterKeepsTheGradientOffWhereTheCriticPrefersThePolicy) {
+  MlpSpec spec;
+  spec.sizes = {kObservation + kAction, 1};
+  spec.output = Activation::kIdentity;
+  Mlp q1(spec);
+  q1.parameters().setZero();
+  q1.weight(0)(0, kObservation) = -1.0f;
+  Batch batch(kObservation, kAction, 3);
+  batch.observations.setOnes();
+  batch.actions.setZero();
+  batch.demonstrations = 2;
+  Matrix pi(kAction, 3);
+  pi << 0.5f, -0.5f, 0.9f;
+  BehaviourCloning cloning(spec, kAction, 3);
+  constexpr float kWeight = 3.0f;
+  const double loss = cloning.loss(q1, batch, pi, kWeight, true);
+  constexpr double kTolerance = 1e-6;
+  EXPECT_NEAR(loss, kWeight / 2 * 0.25, kTolerance);  // w / k |0.5 - 0|², column 0 only
+  EXPECT_NEAR(cloning.action_gradient(0, 0), 2 * kWeight / 2 * 0.5, kTolerance);
+  EXPECT_EQ(cloning.action_gradient(0, 1), 0.0f);  // Q(s, pi) >= Q(s, a_demo): filtered off
+  EXPECT_EQ(cloning.action_gradient(0, 2), 0.0f);  // not a demonstration column
+}
 
 TEST(SacTest, SoftTargetOfATerminalTransitionIsItsReward) {
   // y = r + gamma (1 - d)(...): with d = 1 nothing is bootstrapped.

@@ -42,13 +42,15 @@ Batch filled_batch(int size) {
 
 // Runs `update` twice with allocation forbidden; an Eigen allocation would
 // fail an eigen_assert and abort the test.
-void expect_update_without_allocation(const std::string& name, const SettingList& settings = {}) {
+void expect_update_without_allocation(const std::string& name, const SettingList& settings = {},
+                                      int demonstrations = 0) {
   Eigen::setNbThreads(1);
   const std::unique_ptr<Agent> made = AgentRegistry::instance().find(name).make();
   Agent& agent = *made;  // Table II sizes: 2 x 256, batch 256
   for (const auto& [key, value] : settings) agent.settings().set(key, value);
   agent.setup({kObservation, kAction, 3});
-  const Batch batch = filled_batch(agent.batch_size());
+  Batch batch = filled_batch(agent.batch_size());
+  batch.demonstrations = demonstrations;
   agent.update(batch);  // warm: nothing is lazily sized on a first call either
   Eigen::internal::set_is_malloc_allowed(false);
   const UpdateLosses losses = agent.update(batch);
@@ -67,6 +69,13 @@ TEST_P(AgentNoAllocationTest, UpdateAndActAllocateNothing) { expect_update_witho
 
 INSTANTIATE_TEST_SUITE_P(Registry, AgentNoAllocationTest, ::testing::ValuesIn(AgentRegistry::instance().names()),
                          testing::registry_test_name);
+
+// With the behaviour-cloning term on a quarter of the columns.
+TEST_P(AgentNoAllocationTest, UpdateWithBehaviourCloningAllocatesNothing) {
+  const std::unique_ptr<Agent> probe = AgentRegistry::instance().find(GetParam()).make();
+  if (!probe->settings().has("bc_weight")) GTEST_SKIP() << GetParam() << " has no behaviour-cloning term";
+  expect_update_without_allocation(GetParam(), {{"bc_weight", "1"}}, 64);
+}
 
 TEST(NoAllocationTest, SacWithAnAveragedPolicyAllocatesNothing) {
   expect_update_without_allocation("sac", {{"policy_average_tau", "0.001"}});
