@@ -113,7 +113,7 @@ TEST_P(AgentGradientTest, BehaviourCloningChangesOnlyTheActorLoss) {
     if (plain[i].name.find("actor") == std::string::npos) {
       EXPECT_EQ(a, b) << plain[i].name;
     } else {
-      EXPECT_GE(b, a) << plain[i].name;  // L_BC >= 0 is added
+      EXPECT_GT(b, a) << plain[i].name;  // L_BC > 0 is added: some column passes the filter
     }
   }
 }
