@@ -158,7 +158,7 @@ void TrainingRun::start_fresh() {
 
 // Replays every demonstration in the training environment; a fresh run
 // stores their transitions (with HER) into a buffer sized exactly for them
-// and warns once for each that does not land, a resumed one loads that
+// and warns once for each that does not land clean, a resumed one loads that
 // buffer from its state instead. The curriculum follows the landing
 // demonstration with the highest return.
 void TrainingRun::replay_demonstrations(bool fresh) {
@@ -173,9 +173,10 @@ void TrainingRun::replay_demonstrations(bool fresh) {
     input.record.landed = demo.landed;
     input.record.collided = demo.collided;
     input.record.steps = demo.steps;
-    if (fresh && !demo.landed) {
-      std::cerr << "train: warning: demonstration " << input.spec << " does not land (return " << demo.episode_return
-                << (demo.collided ? ", collided" : "") << "); it is used all the same" << std::endl;
+    if (fresh && (!demo.landed || demo.collided)) {
+      std::cerr << "train: warning: demonstration " << input.spec
+                << (demo.landed ? " lands but collides" : demo.collided ? " collides and does not land" : " does not land")
+                << " (return " << demo.episode_return << "); it is used all the same" << std::endl;
     }
     capacity += demo.episode.transitions() * (1 + relabeller_->goals_per_transition());
     demonstrations_.push_back(std::move(demo));

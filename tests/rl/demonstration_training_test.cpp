@@ -78,6 +78,26 @@ TEST_F(DemonstrationTrainingTest, RunJsonRecordsEveryDemonstrationWithItsReplay)
   EXPECT_EQ(run.config.at("demo_starts"), "0.5");
 }
 
+TEST_F(DemonstrationTrainingTest, ADemonstrationThatMissesIsKeptWithOneWarningLine) {
+  // A constant turn on env1 flies past the landing square.
+  const Path missing = fly(load_scene("env1"), std::vector<double>(140, 0.3)).path;
+  const std::string file = dir.file("turn.csv");
+  write_path_csv(missing, file);
+  TrainRequest r = request("misses", 1);
+  r.demonstrations.front().spec = file;
+  r.demonstrations.front().path = missing;
+  ::testing::internal::CaptureStderr();
+  const TrainResult result = train(r);
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  ASSERT_EQ(result.status, TrainStatus::kComplete);
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_EQ(err.rfind("train: warning: demonstration " + file + " does not land", 0), 0u) << err;
+  const TrainRunRecord run =
+      nlohmann::json::parse(read_file(dir.file("misses") + "/run.json")).get<TrainRunRecord>();
+  ASSERT_EQ(run.demonstrations.size(), 1u);
+  EXPECT_FALSE(run.demonstrations.front().landed);
+}
+
 TEST_F(DemonstrationTrainingTest, WithoutDemonstrationsNothingOfThemIsRecorded) {
   TrainRequest r = request("plain", 2);
   r.demonstrations.clear();
