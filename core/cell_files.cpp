@@ -41,6 +41,7 @@ void to_json(json& j, const CellConfig& config) {
   j = {{"name", config.name}, {"settings", config.settings}};
   if (config.episodes) j["episodes"] = *config.episodes;
   if (config.time_limit_s) j["time_limit_s"] = *config.time_limit_s;
+  if (!config.demonstrations.empty()) j["demonstrations"] = config.demonstrations;
 }
 
 void from_json(const json& j, CellConfig& config) {
@@ -48,6 +49,7 @@ void from_json(const json& j, CellConfig& config) {
   config.settings = j.at("settings").get<std::vector<std::string>>();
   config.episodes = optional_field<int>(j, "episodes");
   config.time_limit_s = optional_field<double>(j, "time_limit_s");
+  if (j.contains("demonstrations")) config.demonstrations = j.at("demonstrations").get<std::vector<std::string>>();
 }
 
 // --- cell.json -------------------------------------------------------------

@@ -17,6 +17,9 @@ struct ArgvOf {
                                      s.resume ? "--resume" : "--out", "train", "--quiet", "--threads", "1"};
     // A resumed training run keeps the settings it started with.
     if (!s.resume) add_settings(s.settings, &argv);
+    if (!s.resume) {
+      for (const std::string& spec : s.demonstrations) argv.insert(argv.end(), {"--demonstrations", spec});
+    }
     return argv;
   }
 
@@ -63,6 +66,7 @@ std::optional<CellConfig> config_from_recorded_steps(const CellRecord& cell) {
     if (argv[i] == "--episodes") config.episodes = std::stoi(argv[i + 1]);
     if (argv[i] == "--time-limit") config.time_limit_s = std::stod(argv[i + 1]);
     if (argv[i] == "--set") config.settings.push_back(argv[i + 1]);
+    if (argv[i] == "--demonstrations") config.demonstrations.push_back(argv[i + 1]);
   }
   return config;
 }

@@ -11,11 +11,21 @@
 #include "uavbench/core/yaml_reader.hpp"
 #include "uavbench/planners/planner_registry.hpp"
 #include "uavbench/rl/agent_registry.hpp"
+#include "uavbench/rl/demonstration.hpp"
 #include "uavbench/rl/trainer.hpp"
 
 namespace uavbench {
 
 namespace {
+
+// A demonstration file as the cells see it: absolute, relative to the suite file.
+std::string absolute_to(const YamlReader& r, const std::string& file) {
+  const std::filesystem::path path = file;
+  if (path.is_absolute()) return file;
+  return (std::filesystem::absolute(r.origin()).parent_path() / path).lexically_normal().string();
+}
+
+std::string fs_stem(const std::string& file) { return std::filesystem::path(file).stem().string(); }
 
 // Settings as "key=value" from a mapping of setting: value.
 std::vector<std::string> read_settings(const YamlReader& r, const YAML::Node& node, const std::string& field) {
@@ -79,10 +89,17 @@ void read_methods(const YamlReader& r, const YAML::Node& root, SuiteSpec* out) {
   SuiteSpec& spec = *out;
   std::set<std::string> labels;
   auto add_method = [&](SuiteMethod method, const std::string& field) {
-    if (method.label.empty()) method.label = method.name;
+    // A learner taught by planners says so: sacher+nlopt-slsqp.
+    if (method.label.empty()) {
+      method.label = method.name;
+      for (const std::string& spec : method.demonstrations) {
+        const rl::DemonstrationSource source = rl::parse_demonstration_source(spec);
+        method.label += "+" + (source.from_planner() ? source.planner : fs_stem(source.file));
+      }
+    }
     for (char c : method.label) {
-      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') {
-        r.fail(field + ".label", "'" + method.label + "' may use only letters, digits, '-', '_' and '.'");
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.' && c != '+') {
+        r.fail(field + ".label", "'" + method.label + "' may use only letters, digits, '-', '_', '.' and '+'");
       }
     }
     if (!labels.insert(method.label).second) {
@@ -94,7 +111,7 @@ void read_methods(const YamlReader& r, const YAML::Node& root, SuiteSpec* out) {
     if (!learners.IsSequence()) r.fail("learners", "expected a list");
     for (std::size_t i = 0; i < learners.size(); ++i) {
       const std::string field = "learners[" + std::to_string(i) + "]";
-      r.expect_map(learners[i], field, {"agent", "label", "episodes", "set"});
+      r.expect_map(learners[i], field, {"agent", "label", "episodes", "set", "demonstrations"});
       SuiteMethod m;
       m.kind = SuiteMethod::Kind::kLearner;
       m.name = r.text(learners[i]["agent"], field + ".agent");
@@ -106,6 +123,24 @@ void read_methods(const YamlReader& r, const YAML::Node& root, SuiteSpec* out) {
       if (learners[i]["label"]) m.label = r.text(learners[i]["label"], field + ".label");
       m.episodes = r.positive_integer(learners[i]["episodes"], field + ".episodes");
       m.settings = read_settings(r, learners[i]["set"], field + ".set");
+      if (const YAML::Node demos = learners[i]["demonstrations"]) {
+        if (!demos.IsSequence()) r.fail(field + ".demonstrations", "expected a list of planner:NAME[:SECONDS] or path files");
+        for (std::size_t k = 0; k < demos.size(); ++k) {
+          const std::string at = field + ".demonstrations[" + std::to_string(k) + "]";
+          std::string spec = r.text(demos[k], at);
+          try {
+            const rl::DemonstrationSource source = rl::parse_demonstration_source(spec);
+            if (source.from_planner()) {
+              PlannerRegistry::instance().find(source.planner);
+            } else {
+              spec = absolute_to(r, source.file);
+            }
+          } catch (const InputError& e) {
+            r.fail(at, e.what());
+          }
+          m.demonstrations.push_back(spec);
+        }
+      }
       // An unknown or out-of-range setting fails here, not in every cell.
       try {
         SettingList list;

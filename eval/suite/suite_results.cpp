@@ -47,6 +47,15 @@ void read_training(const fs::path& train, CellResult* r) {
     for (double n : curve.numbers("steps")) r->training_steps += n;
     if (curve.rows() > 0) r->training_wall_s = curve.number(curve.rows() - 1, "wall_s");
   }
+  // A learner taught by planners also spent their time (docs/learners.md, "Demonstrations").
+  if (fs::exists(train / "run.json")) {
+    const nlohmann::json run = read_json(train / "run.json");
+    if (run.contains("demonstrations")) {
+      for (const DemonstrationRecord& d : run.at("demonstrations").get<std::vector<DemonstrationRecord>>()) {
+        if (std::isfinite(d.planning_time_s)) r->demonstration_planning_s += d.planning_time_s;
+      }
+    }
+  }
   if (fs::exists(train / "evals.csv")) {
     const CsvTable evals = CsvTable::read((train / "evals.csv").string());
     const std::vector<double> success = evals.numbers("success");

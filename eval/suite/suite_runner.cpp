@@ -43,7 +43,7 @@ std::vector<CellStep> cell_steps(const SuiteSpec& spec, const SuiteCell& cell, b
   const bool learner = m.kind == SuiteMethod::Kind::kLearner;
   std::vector<CellStep> steps;
   if (learner) {
-    steps.push_back({"train", TrainStep{m.name, scene, m.episodes, cell.seed, resume_training, m.settings}, "train/path.csv"});
+    steps.push_back({"train", TrainStep{m.name, scene, m.episodes, cell.seed, resume_training, m.settings, m.demonstrations}, "train/path.csv"});
   } else {
     steps.push_back({"plan", PlanStep{m.name, scene, m.time_limit_s, cell.seed, m.settings}, "plan/path.csv"});
   }
@@ -98,7 +98,7 @@ std::string last_line(const fs::path& log) {
 // What a cell's result depends on besides scene and seed: a cell made
 // with other settings is not this suite's cell.
 CellConfig method_config(const SuiteMethod& m) {
-  CellConfig config{m.name, m.settings, std::nullopt, std::nullopt};
+  CellConfig config{m.name, m.settings, std::nullopt, std::nullopt, m.demonstrations};
   if (m.kind == SuiteMethod::Kind::kLearner) {
     config.episodes = m.episodes;
   } else {

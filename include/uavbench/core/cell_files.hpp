@@ -43,6 +43,7 @@ struct CellConfig {
   std::vector<std::string> settings;  // "key=value", as the suite file gives them
   std::optional<int> episodes;        // learners
   std::optional<double> time_limit_s; // planners
+  std::vector<std::string> demonstrations;  // learners' --demonstrations; absent from the file when none
 
   friend bool operator==(const CellConfig&, const CellConfig&) = default;
 };

@@ -23,6 +23,7 @@ struct TrainStep {
   std::uint64_t seed = 0;
   bool resume = false;  // continue the checkpoint a stopped suite left (keeps its settings)
   std::vector<std::string> settings;  // "key=value"
+  std::vector<std::string> demonstrations;  // --demonstrations specs (kept by a resumed run)
 };
 
 // `uavbench plan`, into the cell's plan/.

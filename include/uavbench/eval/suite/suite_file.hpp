@@ -16,6 +16,9 @@ struct SuiteMethod {
   int episodes = 0;      // learners
   double time_limit_s = 0.0;  // planners
   std::vector<std::string> settings;  // "key=value"
+  // Learners: --demonstrations specs (planner:NAME[:SECONDS] or a path CSV,
+  // made absolute relative to the suite file).
+  std::vector<std::string> demonstrations;
 };
 
 // Methods x scenes x seeds, read from a suite YAML file:
@@ -25,6 +28,8 @@ struct SuiteMethod {
 //   seeds: [1, 2]
 //   learners:
 //     - {agent: sacher, episodes: 20, set: {warmup_steps: 200}}
+//     - {agent: sacher, episodes: 20, demonstrations: [planner:nlopt-slsqp]}
+//       (default label: sacher+nlopt-slsqp)
 //   planners:
 //     - {planner: sst, time_limit: 1}
 //   eval: {vehicle: vehicle.yaml}   # optional

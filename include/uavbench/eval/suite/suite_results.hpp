@@ -57,6 +57,9 @@ struct CellResult {
   double training_clean_successes = kMissing;  // successes without a collision
   double training_wall_s = kMissing;
   double training_steps = 0;  // environment steps, one gradient update each after the warm-up
+  // The planning time of its planner demonstrations (train/run.json), part
+  // of its compute time; 0 without.
+  double demonstration_planning_s = 0.0;
   int evaluations = 0;
   int last10_evaluations_landed = 0;
   // Of them, those without a collision; NaN when evals.csv does not record
@@ -70,7 +73,9 @@ struct CellResult {
   double dubins_max_deviation_m = kMissing;    // Dubins planners: flown path's largest xy distance from the geometric one
   std::string plan_status;
 
-  double compute_time_s() const { return kind == "learner" ? training_wall_s : planning_time_s; }
+  double compute_time_s() const {
+    return kind == "learner" ? training_wall_s + demonstration_planning_s : planning_time_s;
+  }
 };
 
 // Reads every cell of the suite in `dir` that has a cell.json.
