@@ -1,4 +1,5 @@
 // Learners with demonstrations in a suite (docs/learners.md, "Demonstrations").
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -8,6 +9,7 @@
 #include "support/temp_dir.hpp"
 #include "uavbench/core/cell_files.hpp"
 #include "uavbench/core/error.hpp"
+#include "uavbench/core/io.hpp"
 #include "uavbench/eval/suite/cell_steps.hpp"
 #include "uavbench/eval/suite/suite_file.hpp"
 #include "uavbench/eval/suite/suite_results.hpp"
@@ -71,11 +73,29 @@ TEST(SuiteDemonstrationsTest, TheTrainStepPassesThemOnAndTheConfigRecordsThem) {
 }
 
 TEST(SuiteDemonstrationsTest, ALearnersComputeTimeIncludesItsPlannersTime) {
-  CellResult r;
-  r.kind = "learner";
-  r.training_wall_s = 100.0;
-  r.demonstration_planning_s = 10.0;
-  EXPECT_DOUBLE_EQ(r.compute_time_s(), 110.0);
+  // 100 s of training, taught by a planner that took 10 s and by a file.
+  TempDir dir;
+  const std::filesystem::path train = dir.path() / "cells" / "sacher+nlopt-slsqp" / "env2" / "seed-1" / "train";
+  std::filesystem::create_directories(train);
+  write_file_atomically((train.parent_path() / "cell.json").string(),
+                        R"({"method": "sacher+nlopt-slsqp", "kind": "learner", "scene": "env2", "seed": 1})");
+  write_file_atomically((train / "curve.csv").string(),
+                        "episode,steps,return,success,collided,wall_s\n1,200,-130,0,0,100\n");
+  TrainRunRecord run;
+  run.episodes = run.episodes_done = 1;
+  run.timings.wall_s = 100.0;
+  DemonstrationRecord planned;
+  planned.source = "planner:nlopt-slsqp";
+  planned.planner = "nlopt-slsqp";
+  planned.planning_time_s = 10.0;
+  DemonstrationRecord file;
+  file.source = "demo.csv";
+  run.demonstrations = {planned, file};
+  write_file_atomically((train / "run.json").string(), nlohmann::json(run).dump());
+  const std::vector<CellResult> results = read_suite_results(dir.path().string());
+  ASSERT_EQ(results.size(), 1u);
+  EXPECT_DOUBLE_EQ(results[0].demonstration_planning_s, 10.0);
+  EXPECT_DOUBLE_EQ(results[0].compute_time_s(), 110.0);
 }
 
 }  // namespace
