@@ -1,0 +1,102 @@
+// Learners with demonstrations in a suite (docs/learners.md, "Demonstrations").
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/temp_dir.hpp"
+#include "uavbench/core/cell_files.hpp"
+#include "uavbench/core/error.hpp"
+#include "uavbench/core/io.hpp"
+#include "uavbench/eval/suite/cell_steps.hpp"
+#include "uavbench/eval/suite/suite_file.hpp"
+#include "uavbench/eval/suite/suite_results.hpp"
+
+namespace uavbench {
+namespace {
+
+using testing::TempDir;
+
+TEST(SuiteDemonstrationsTest, ALearnerEntryTakesDemonstrationsAndItsLabelSaysWhatItLearnedFrom) {
+  TempDir dir;
+  const SuiteSpec spec = load_suite(dir.write("suite.yaml", R"(name: t
+scenes: [env2]
+seeds: [1]
+learners:
+  - {agent: sacher, episodes: 10, demonstrations: [planner:nlopt-slsqp, demo.csv]}
+  - {agent: sacher, episodes: 10, demonstrations: [planner:ompl-rrt:2], label: taught}
+  - {agent: sacher, episodes: 10}
+)"));
+  ASSERT_EQ(spec.methods.size(), 3u);
+  EXPECT_EQ(spec.methods[0].label, "sacher+nlopt-slsqp+demo");
+  ASSERT_EQ(spec.methods[0].demonstrations.size(), 2u);
+  EXPECT_EQ(spec.methods[0].demonstrations[0], "planner:nlopt-slsqp");
+  EXPECT_EQ(spec.methods[0].demonstrations[1], dir.file("demo.csv"));  // beside the suite file
+  EXPECT_EQ(spec.methods[1].label, "taught");
+  EXPECT_EQ(spec.methods[2].label, "sacher");
+  EXPECT_TRUE(spec.methods[2].demonstrations.empty());
+}
+
+TEST(SuiteDemonstrationsTest, BadDemonstrationsAreRefusedWithTheField) {
+  TempDir dir;
+  for (const char* demos : {"[planner:nope]", "[planner:]", "planner:nlopt-slsqp"}) {
+    const std::string file = dir.write("suite.yaml", std::string("name: t\nscenes: [env2]\nseeds: [1]\nlearners:\n"
+                                                                 "  - {agent: sacher, episodes: 1, demonstrations: ") +
+                                                         demos + "}\n");
+    try {
+      load_suite(file);
+      ADD_FAILURE() << demos << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("learners[0].demonstrations"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(SuiteDemonstrationsTest, TheTrainStepPassesThemOnAndTheConfigRecordsThem) {
+  TrainStep train{"sacher", "env2", 10, 1, false, {"batch_size=32"}, {"planner:nlopt-slsqp"}};
+  const std::vector<std::string> argv = step_argv("uavbench", {"train", train, "train/path.csv"});
+  const auto at = std::find(argv.begin(), argv.end(), "--demonstrations");
+  ASSERT_NE(at, argv.end());
+  EXPECT_EQ(*(at + 1), "planner:nlopt-slsqp");
+  // A resumed run keeps those it started with.
+  train.resume = true;
+  const std::vector<std::string> resumed = step_argv("uavbench", {"train", train, "train/path.csv"});
+  EXPECT_EQ(std::find(resumed.begin(), resumed.end(), "--demonstrations"), resumed.end());
+  // config.json: the demonstrations, absent without.
+  CellConfig config{"sacher", {}, 10, std::nullopt, {"planner:nlopt-slsqp"}};
+  const nlohmann::json j = config;
+  EXPECT_EQ(j.at("demonstrations").get<std::vector<std::string>>(), config.demonstrations);
+  EXPECT_EQ(j.get<CellConfig>(), config);
+  EXPECT_FALSE(nlohmann::json(CellConfig{"sacher", {}, 10, std::nullopt, {}}).contains("demonstrations"));
+}
+
+TEST(SuiteDemonstrationsTest, ALearnersComputeTimeIncludesItsPlannersTime) {
+  // 100 s of training, taught by a planner that took 10 s and by a file.
+  TempDir dir;
+  const std::filesystem::path train = dir.path() / "cells" / "sacher+nlopt-slsqp" / "env2" / "seed-1" / "train";
+  std::filesystem::create_directories(train);
+  write_file_atomically((train.parent_path() / "cell.json").string(),
+                        R"({"method": "sacher+nlopt-slsqp", "kind": "learner", "scene": "env2", "seed": 1})");
+  write_file_atomically((train / "curve.csv").string(),
+                        "episode,steps,return,success,collided,wall_s\n1,200,-130,0,0,100\n");
+  TrainRunRecord run;
+  run.episodes = run.episodes_done = 1;
+  run.timings.wall_s = 100.0;
+  DemonstrationRecord planned;
+  planned.source = "planner:nlopt-slsqp";
+  planned.planner = "nlopt-slsqp";
+  planned.planning_time_s = 10.0;
+  DemonstrationRecord file;
+  file.source = "demo.csv";
+  run.demonstrations = {planned, file};
+  write_file_atomically((train / "run.json").string(), nlohmann::json(run).dump());
+  const std::vector<CellResult> results = read_suite_results(dir.path().string());
+  ASSERT_EQ(results.size(), 1u);
+  EXPECT_DOUBLE_EQ(results[0].demonstration_planning_s, 10.0);
+  EXPECT_DOUBLE_EQ(results[0].compute_time_s(), 110.0);
+}
+
+}  // namespace
+}  // namespace uavbench
