@@ -53,6 +53,18 @@ void configure_small(Agent& agent) {
 
 class AgentGradientTest : public ::testing::TestWithParam<std::string> {};
 
+// Every probe's analytic gradient against central differences of its loss,
+// parameter by parameter.
+void expect_every_probe_matches(const std::vector<LossProbe>& probes) {
+  for (const LossProbe& probe : probes) {
+    probe.loss(true);
+    const Vector analytic = *probe.gradients;
+    const int checked =
+        expect_gradient_matches(probe.name, *probe.parameters, analytic, [&] { return probe.loss(false); });
+    EXPECT_EQ(checked, probe.parameters->size()) << probe.name;
+  }
+}
+
 // Every loss of every registered agent (critics, actor, SAC's temperature)
 // has the gradient of its finite differences, on small tanh networks with
 // the noise drawn once.
@@ -63,13 +75,7 @@ TEST_P(AgentGradientTest, EveryLossGradientMatchesFiniteDifferences) {
   const Batch batch = random_batch(rng);
   const std::vector<LossProbe> probes = agent->loss_probes(batch);
   EXPECT_GE(probes.size(), 2u) << "a critic and an actor at least";
-  for (const LossProbe& probe : probes) {
-    probe.loss(true);
-    const Vector analytic = *probe.gradients;
-    const int checked =
-        expect_gradient_matches(probe.name, *probe.parameters, analytic, [&] { return probe.loss(false); });
-    EXPECT_EQ(checked, probe.parameters->size()) << probe.name;
-  }
+  expect_every_probe_matches(probes);
 }
 
 // The same with the behaviour-cloning term on (bc_weight > 0, half the
@@ -84,13 +90,7 @@ TEST_P(AgentGradientTest, WithBehaviourCloningEveryLossGradientMatchesFiniteDiff
   Batch batch = random_batch(rng);
   batch.demonstrations = kBatch / 2;
   const std::vector<LossProbe> probes = agent->loss_probes(batch);
-  for (const LossProbe& probe : probes) {
-    probe.loss(true);
-    const Vector analytic = *probe.gradients;
-    const int checked =
-        expect_gradient_matches(probe.name, *probe.parameters, analytic, [&] { return probe.loss(false); });
-    EXPECT_EQ(checked, probe.parameters->size()) << probe.name;
-  }
+  expect_every_probe_matches(probes);
 }
 
 // With bc_weight 2 and demonstration columns, the actor's loss differs from
