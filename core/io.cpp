@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -57,7 +58,7 @@ void check_output_file(const std::string& file, const std::string& option) {
   if (::access(dir.c_str(), W_OK) != 0) throw InputError(option + " " + file + ": cannot write in " + dir + ": " + std::strerror(errno));
 }
 
-std::string read_file(const std::string& file) {
+std::string read_file(const std::string& file, std::size_t max_bytes) {
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec)) {
     throw InputError(file + ": is a directory, expected a file");
@@ -66,9 +67,43 @@ std::string read_file(const std::string& file) {
   if (!in) {
     throw InputError(file + ": cannot read: " + std::strerror(errno));
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  // Read in chunks up to one byte past the limit: the size on disk is not
+  // known for pipes and devices, and a huge file must not be read whole.
+  std::string text;
+  char chunk[1 << 16];
+  while (in && text.size() <= max_bytes) {
+    in.read(chunk, sizeof(chunk));
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+  }
+  if (in.bad()) throw InputError(file + ": read failed: " + std::strerror(errno));
+  if (text.size() > max_bytes) {
+    throw InputError(file + ": larger than the limit of " + std::to_string(max_bytes >> 20) + " MiB for this input");
+  }
+  return text;
+}
+
+bool is_valid_utf8(const std::string& text) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto lead = static_cast<unsigned char>(text[i]);
+    // Sequence length and the smallest code point it may encode (no overlong forms).
+    int length = 0;
+    std::uint32_t code = 0, smallest = 0;
+    if (lead < 0x80) { length = 1; code = lead; }
+    else if ((lead & 0xE0) == 0xC0) { length = 2; code = lead & 0x1F; smallest = 0x80; }
+    else if ((lead & 0xF0) == 0xE0) { length = 3; code = lead & 0x0F; smallest = 0x800; }
+    else if ((lead & 0xF8) == 0xF0) { length = 4; code = lead & 0x07; smallest = 0x10000; }
+    else return false;
+    if (i + static_cast<std::size_t>(length) > text.size()) return false;
+    for (int k = 1; k < length; ++k) {
+      const auto next = static_cast<unsigned char>(text[i + static_cast<std::size_t>(k)]);
+      if ((next & 0xC0) != 0x80) return false;
+      code = (code << 6) | (next & 0x3F);
+    }
+    if (code < smallest || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return false;
+    i += static_cast<std::size_t>(length);
+  }
+  return true;
 }
 
 std::string format_double(double value) {

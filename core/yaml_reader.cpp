@@ -75,6 +75,7 @@ bool YamlReader::boolean(const YAML::Node& node, const std::string& field) const
 std::string YamlReader::text(const YAML::Node& node, const std::string& field) const {
   if (!node) fail(field, "missing");
   if (!node.IsScalar() || node.Scalar().empty()) fail(field, "expected a non-empty string");
+  if (!is_valid_utf8(node.Scalar())) fail(field, "not valid UTF-8");
   return node.Scalar();
 }
 

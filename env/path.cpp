@@ -1,5 +1,7 @@
 #include "uavbench/env/path.hpp"
 
+#include <cmath>
+
 #include "uavbench/core/csv_table.hpp"
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
@@ -24,8 +26,26 @@ Path read_path_csv(const std::string& file) {
   for (std::size_t row = 0; row < table.rows(); ++row) {
     auto v = [&](const char* column) { return table.number(row, column); };
     path.samples.push_back({v("t"), {v("x"), v("y"), v("z"), v("psi"), v("psi_dot")}, v("tau")});
+    if (row > 0 && !(path.samples[row].t > path.samples[row - 1].t)) {
+      throw InputError(file + ":" + std::to_string(table.line_number(row)) + ": column 't': " +
+                       format_double(path.samples[row].t) + " does not increase (previous " +
+                       format_double(path.samples[row - 1].t) + ")");
+    }
   }
   return path;
+}
+
+void check_path_sampling(const Path& path, double dt, const std::string& origin) {
+  // Relative tolerance far above the rounding of t = i dt written with
+  // max_digits10 digits, far below any other sampling time.
+  const double tolerance = 1e-6 * dt;
+  for (std::size_t i = 1; i < path.samples.size(); ++i) {
+    const double step = path.samples[i].t - path.samples[i - 1].t;
+    if (!(std::abs(step - dt) <= tolerance)) {
+      throw InputError(origin + ": sample " + std::to_string(i) + ": column 't' steps by " + format_double(step) +
+                       " s, the scene's dt is " + format_double(dt) + " s (a path is one sample per step)");
+    }
+  }
 }
 
 void write_path_csv(const Path& path, const std::string& file) {

@@ -21,6 +21,16 @@ namespace {
 // takes millions of steps to land is a typo, not an experiment.
 constexpr int kMaxEpisodeSteps = 1000000;
 
+// Every number of a scene is at most this in magnitude (metres, seconds,
+// radians, reward weights alike). A UAV scene is far smaller; the bound is
+// what keeps every derived quantity finite: with at most kMaxEpisodeSteps
+// steps, positions stay below 1e18 m, squared distances below 1e36 and a
+// return below 1e50, and FCL's bounding boxes never overflow.
+constexpr double kMaxSceneMagnitude = 1e6;
+// Obstacles beyond this count are refused: the collision check is linear
+// in them per step, and no scene needs more to be a hard one.
+constexpr std::size_t kMaxObstacles = 100000;
+
 // Sets `*target` from `map[key]` through `read` when the key is present.
 template <typename T, typename Read>
 void optional_field(const YAML::Node& map, const char* key, const std::string& parent, T* target, Read read) {
@@ -82,6 +92,10 @@ Scene read_scene(const YAML::Node& root, const YamlReader& r) {
   }
   if (const YAML::Node list = root["obstacles"]) {
     if (!list.IsSequence()) r.fail("obstacles", "expected a list of {x, y, radius}");
+    if (list.size() > kMaxObstacles) {
+      r.fail("obstacles", std::to_string(list.size()) + " obstacles, more than the limit of " +
+                              std::to_string(kMaxObstacles));
+    }
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::string field = "obstacles[" + std::to_string(i) + "]";
       r.expect_map(list[i], field, {"x", "y", "radius"});
@@ -112,8 +126,60 @@ std::string describe(const Range& r) {
 
 }  // namespace
 
+namespace {
+
+// Refuses any number beyond kMaxSceneMagnitude, naming its field.
+void check_magnitudes(const Scene& s, const YamlReader& r) {
+  auto check = [&](double v, const std::string& field) {
+    if (!(std::abs(v) <= kMaxSceneMagnitude)) {
+      r.fail(field, "magnitude " + format_double(v) + " is beyond the limit of " + format_double(kMaxSceneMagnitude) +
+                        " (keeps every derived position, distance and return finite)");
+    }
+  };
+  auto check_range = [&](const Range& range, const std::string& field) {
+    check(range.lo, range.is_fixed() ? field : field + "[0]");
+    if (!range.is_fixed()) check(range.hi, field + "[1]");
+  };
+  check_range(s.bounds.x, "bounds.x");
+  check_range(s.bounds.y, "bounds.y");
+  check_range(s.bounds.z, "bounds.z");
+  check_range(s.start.x, "start.x");
+  check_range(s.start.y, "start.y");
+  check_range(s.start.z, "start.z");
+  check_range(s.start.psi, "start.psi");
+  check_range(s.start.psi_dot, "start.psi_dot");
+  check_range(s.goal.x, "goal.x");
+  check_range(s.goal.y, "goal.y");
+  check(s.landing.lx, "landing.lx");
+  check(s.landing.ly, "landing.ly");
+  check(s.kinematics.v1, "kinematics.v1");
+  check(s.kinematics.v2, "kinematics.v2");
+  check(s.kinematics.dt, "kinematics.dt");
+  check(s.kinematics.tau_min, "kinematics.tau[0]");
+  check(s.kinematics.tau_max, "kinematics.tau[1]");
+  check(s.reward.k1, "reward.k1");
+  check(s.reward.k2, "reward.k2");
+  check(s.reward.c1, "reward.c1");
+  check(s.reward.c2, "reward.c2");
+  check(s.reward.c3, "reward.c3");
+  check(s.body_radius, "body_radius");
+  if (s.obstacles.size() > kMaxObstacles) {
+    r.fail("obstacles", std::to_string(s.obstacles.size()) + " obstacles, more than the limit of " +
+                            std::to_string(kMaxObstacles));
+  }
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    const std::string field = "obstacles[" + std::to_string(i) + "]";
+    check(s.obstacles[i].x, field + ".x");
+    check(s.obstacles[i].y, field + ".y");
+    check(s.obstacles[i].radius, field + ".radius");
+  }
+}
+
+}  // namespace
+
 void validate_scene(const Scene& s, const std::string& origin) {
   const YamlReader r(origin);
+  check_magnitudes(s, r);
   auto positive = [&](double v, const char* field) {
     if (!(v > 0.0)) r.fail(field, "must be > 0, got " + format_double(v));
   };

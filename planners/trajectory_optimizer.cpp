@@ -279,7 +279,9 @@ std::vector<double> TrajectoryOptimizer::run_first_start(Search& search) const {
   std::vector<double> warm_torques;
   int warm_landing_step = search.earliest_landing;
   if (!warm_start_file_.empty()) {
-    warm_torques = read_path_csv(warm_start_file_).torques();
+    const Path warm_path = read_path_csv(warm_start_file_);
+    check_path_sampling(warm_path, search.scene.kinematics.dt, warm_start_file_);
+    warm_torques = warm_path.torques();
     const Flight warm = fly(search.scene, search.start, search.goal, warm_torques);
     if (warm.success) warm_landing_step = warm.steps;
   }

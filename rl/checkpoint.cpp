@@ -123,7 +123,7 @@ void save_policy_file(const std::string& file, const PolicyInfo& info, const Age
 }
 
 LoadedPolicy load_policy_file(const std::string& file) {
-  const std::string payload = decode_checkpoint(read_file(file), CheckpointKind::kPolicy, file);
+  const std::string payload = decode_checkpoint(read_file(file, kMaxPolicyBytes), CheckpointKind::kPolicy, file);
   BinaryReader in(payload, file);
   LoadedPolicy loaded = read_policy(in);
   if (in.remaining() != 0) in.fail("corrupt checkpoint (" + std::to_string(in.remaining()) + " unread bytes)");

@@ -62,7 +62,7 @@ void save_training_state(const std::string& file, const TrainingIdentity& identi
 }
 
 TrainingStateReader::TrainingStateReader(const std::string& file)
-    : payload_(decode_checkpoint(read_file(file), CheckpointKind::kTrainingState, file)), in_(payload_, file) {}
+    : payload_(decode_checkpoint(read_file(file, kMaxTrainingStateBytes), CheckpointKind::kTrainingState, file)), in_(payload_, file) {}
 
 TrainingIdentity TrainingStateReader::read_identity() {
   TrainingIdentity identity;

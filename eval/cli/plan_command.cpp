@@ -110,7 +110,11 @@ int run_plan(const PlanOptions& options) {
     scored.max_state_difference = max_state_difference(result.path, flight.path);
     run.replay = scored;
     const nlohmann::json scored_json = scored;
-    for (const char* key : {"return", "success", "collided", "min_clearance"}) summary[key] = scored_json[key];
+    summary["return"] = scored_json["return"];
+    summary["landed"] = flight.success;
+    summary["clean"] = flight.success && !flight.collided;
+    summary["collided"] = scored_json["collided"];
+    summary["min_clearance"] = scored_json["min_clearance"];
     write_path_csv(result.path, (std::filesystem::path(options.out) / "path.csv").string());
   } else {
     std::filesystem::remove(std::filesystem::path(options.out) / "path.csv");

@@ -3,12 +3,14 @@
 #include "uavbench/eval/cli/run_cli.hpp"
 
 #include <exception>
+#include <filesystem>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 
 #include "command.hpp"
 #include "uavbench/core/error.hpp"
+#include "uavbench/core/io.hpp"
 #include "uavbench/core/version.hpp"
 
 int uavbench::run_cli(int argc, char** argv) {
@@ -30,6 +32,26 @@ int uavbench::run_cli(int argc, char** argv) {
   add_suite_command(app, action);
   add_report_command(app, action);
 
+  // Every argument reaches JSON files (run.json records them), and JSON is UTF-8.
+  for (int i = 1; i < argc; ++i) {
+    if (!uavbench::is_valid_utf8(argv[i])) {
+      print_error("argument " + std::to_string(i) + " is not valid UTF-8 (file and directory names are recorded in JSON)");
+      return 2;
+    }
+  }
+  // CLI11 would call an unknown command a missing one.
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    std::string names;
+    for (const CLI::App* command : app.get_subcommands({})) {
+      known = known || command->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + command->get_name();
+    }
+    if (!known) {
+      print_error(std::string("unknown command '") + argv[1] + "' (commands: " + names + "; see --help)");
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -46,6 +68,11 @@ int uavbench::run_cli(int argc, char** argv) {
     return action ? action() : 0;
   } catch (const uavbench::InputError& e) {
     print_error(e.what());
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path the user gave that the file system refuses (a symlink loop, a
+    // name too long): their input, not our bug.
+    print_error(e.path1().string() + ": " + e.code().message());
     return 2;
   } catch (const std::exception& e) {
     print_error(std::string("internal error: ") + e.what());

@@ -22,6 +22,7 @@ rl::DemonstrationInput make_demonstration(const std::string& spec, const Scene& 
   if (!source.from_planner()) {
     try {
       input.path = read_path_csv(source.file);
+      check_path_sampling(input.path, scene.kinematics.dt, source.file);
     } catch (const InputError& error) {
       throw InputError("--demonstrations " + spec + ": not a path file (" + error.what() + ")");
     }

@@ -130,6 +130,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"negative reward weight", kValid + "reward: {k1: -1}\n", "'reward.k1': must be >= 0"},
         BadScene{"empty landing square", kValid + "landing: {lx: 0}\n", "'landing.lx': must be > 0"},
         BadScene{"empty bounds", kValid + "bounds: {x: [3, 3]}\n", "'bounds.x': empty bounds"},
+        // Finite but extreme numbers: FCL's tree building overflowed, a return became null.
+        BadScene{"obstacle far beyond any scene", kValid + "  - {x: 1e200, y: 15, radius: 1}\n", "'obstacles[1].x': magnitude 1e+200 is beyond the limit"},
+        BadScene{"altitude bounds of 1e308", kValid + "bounds: {z: [-1e308, 1e308]}\n", "'bounds.z[0]': magnitude"},
+        BadScene{"speed of 1e308", replace(kValid, "v1: 2", "v1: 1e308"), "'kinematics.v1': magnitude"},
+        BadScene{"huge reward weight", kValid + "reward: {c2: 1e300}\n", "'reward.c2': magnitude"},
+        BadScene{"huge torque bound", replace(kValid, "tau: [-0.5, 0.5]", "tau: [-0.5, 1e10]"), "'kinematics.tau[1]': magnitude"},
         BadScene{"endless episode", replace(replace(kValid, "v2: 0.5", "v2: 1e-9"), "dt: 0.1", "dt: 0.001"), "more than 1000000 steps"}),
     [](const ::testing::TestParamInfo<BadScene>& info) {
       std::string name = info.param.what;

@@ -34,7 +34,7 @@ case $example in
     step "plan on a start that has to turn"
     "$program" plan --planner bang-bang --scene "$source/env1-turned.yaml" --time-limit 1 --seed 1 \
       --out "$out/plan" > "$build/plan.json" || fail "plan exited $? (0: landed without a collision)"
-    grep -q '"success":true' "$build/plan.json" || fail "plan's replay does not land: $(cat "$build/plan.json")"
+    grep -q '"clean":true' "$build/plan.json" || fail "plan's replay does not land: $(cat "$build/plan.json")"
     grep -q '"status": "exact"' "$out/plan/run.json" || fail "run.json: no exact solution"
     rows=$(wc -l < "$out/plan/path.csv")
     [ "$rows" -gt 100 ] || fail "path.csv has $rows lines; a flight of env1 has about 150"

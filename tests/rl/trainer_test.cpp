@@ -189,20 +189,22 @@ TEST_F(TrainerTest, UnknownSettingIsRefusedWithTheKnownOnes) {
 }
 
 TEST_F(TrainerTest, DivergenceStopsTheRunAndKeepsTheLastGoodCheckpoint) {
-  // A scene whose shaping weight overflows the rewards to -inf: the first
-  // update after the warm-up (which spans episode 1, checkpointed) has an
-  // infinite critic loss.
+  // Shaping weights at the scene's limit and the largest learning rate: the
+  // first updates after the warm-up (which spans episode 1, checkpointed)
+  // blow the losses up to non-finite numbers.
   Scene scene = load_scene("env1");
-  scene.reward.k1 = 1e300;
+  scene.reward.k1 = 1e6;
+  scene.reward.k2 = 1e6;
   const std::string scene_file = (root / "overflowing.yaml").string();
   write_file_atomically(scene_file, scene_to_yaml(scene));
   TrainRequest r = request("diverging");
   r.scene = scene_file;
-  r.settings = {{"hidden_units", "16"}, {"batch_size", "32"}, {"warmup_steps", "220"}, {"checkpoint_every", "1"}};
+  r.settings = {{"hidden_units", "16"}, {"batch_size", "32"}, {"warmup_steps", "220"}, {"checkpoint_every", "1"},
+                {"learning_rate", "1"}};
   const TrainResult result = train(r);
   EXPECT_EQ(result.status, TrainStatus::kDiverged);
-  EXPECT_NE(result.message.find("critic loss inf"), std::string::npos) << result.message;
-  EXPECT_NE(result.message.find("episode 1)"), std::string::npos) << result.message;
+  EXPECT_NE(result.message.find("nan"), std::string::npos) << result.message;
+  EXPECT_NE(result.message.find("(episode 1)"), std::string::npos) << result.message;
   const LoadedPolicy kept = load_policy_file(dir("diverging") + "/policy.bin");
   EXPECT_EQ(kept.info.episode, 1);
   const auto run = nlohmann::json::parse(read_file(dir("diverging") + "/run.json"));

@@ -1,7 +1,10 @@
 #pragma once
 
+#include <algorithm>
 #include <cstdlib>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include <sys/wait.h>
 
@@ -27,6 +30,19 @@ inline CliRun run_cli(const std::string& arguments) {
       program + " " + arguments + " > " + logs.file("out") + " 2> " + logs.file("err") + " < /dev/null";
   const int status = std::system(command.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(logs.file("out")), read_file(logs.file("err"))};
+}
+
+inline int line_count(const std::string& text) {
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+// Bad input: exit 2, nothing on stdout, one line on stderr that says `expected`.
+inline void expect_one_line_error(const CliRun& r, const std::string& expected) {
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(line_count(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("uavbench: error: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
 }
 
 }  // namespace uavbench::testing

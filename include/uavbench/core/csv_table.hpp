@@ -16,6 +16,8 @@ class CsvTable {
   bool has_column(const std::string& name) const { return column_index(name) >= 0; }
   std::size_t rows() const { return rows_.size(); }
   const std::string& origin() const { return origin_; }
+  // The file's line number of `row`, for error messages.
+  int line_number(std::size_t row) const { return line_numbers_.at(row); }
 
   // Value of `column` in row `row` as a finite double; InputError naming
   // file, line and column otherwise (or when the column is missing).

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 namespace uavbench {
@@ -18,11 +19,20 @@ void create_output_directory(const std::string& dir, const std::string& option);
 // empty, not a directory, in an existing writable directory.
 void check_output_file(const std::string& file, const std::string& option);
 
-// Reads a whole file; throws InputError naming it when it cannot be read.
-std::string read_file(const std::string& file);
+// Largest text input read (scene, suite, vehicle, settings, paths, logs):
+// far above any real one, far below what would exhaust memory once parsed.
+inline constexpr std::size_t kMaxTextInputBytes = std::size_t{32} << 20;
+
+// Reads a whole file of at most `max_bytes`; throws InputError naming it when
+// it cannot be read or is larger (a device like /dev/zero included: reading
+// stops at the limit).
+std::string read_file(const std::string& file, std::size_t max_bytes = kMaxTextInputBytes);
 
 // Shortest decimal text that reads back to the same double (max_digits10).
 std::string format_double(double value);
+
+// True when `text` is well-formed UTF-8 (what JSON requires of strings).
+bool is_valid_utf8(const std::string& text);
 
 // Parses a whole string as a finite double; false on anything else.
 bool parse_finite_double(const std::string& text, double* value);

@@ -27,9 +27,14 @@ struct Path {
 };
 
 // CSV with header t,x,y,z,psi,psi_dot,tau. Columns are found by name and
-// extra columns are ignored, so a rollout trajectory is a valid path file.
+// extra columns are ignored, so a rollout trajectory is a valid path file;
+// t must increase.
 // Throws InputError naming the file, the line and the reason.
 Path read_path_csv(const std::string& file);
+// Checks that `path` has one sample per step of `dt` (its t column), so that
+// replaying its torques flies what its producer meant; InputError naming
+// `origin` and the sample otherwise.
+void check_path_sampling(const Path& path, double dt, const std::string& origin);
 // Writes atomically (temporary file, then rename), max_digits10 digits.
 void write_path_csv(const Path& path, const std::string& file);
 

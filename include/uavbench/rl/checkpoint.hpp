@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -26,6 +27,10 @@ namespace uavbench::rl {
 // crash leaves the previous checkpoint intact.
 // Version 2: agents also store their normal distributions' cached draw.
 inline constexpr std::uint32_t kCheckpointFormatVersion = 2;
+// Largest checkpoint read: a training state holds the whole replay buffer
+// (a million transitions is a few hundred MB); a policy is a few MB.
+inline constexpr std::size_t kMaxTrainingStateBytes = std::size_t{8} << 30;
+inline constexpr std::size_t kMaxPolicyBytes = std::size_t{1} << 30;
 enum class CheckpointKind : std::uint32_t { kPolicy = 1, kTrainingState = 2 };
 
 std::string encode_checkpoint(CheckpointKind kind, const std::string& payload);

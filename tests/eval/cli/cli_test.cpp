@@ -22,19 +22,8 @@ namespace {
 using testing::CliRun;
 using testing::run_cli;
 using testing::TempDir;
-
-int line_count(const std::string& text) {
-  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
-}
-
-// Bad input: a non-zero exit, nothing on stdout, one line on stderr.
-void expect_one_line_error(const CliRun& r, const std::string& expected) {
-  EXPECT_NE(r.exit_code, 0);
-  EXPECT_EQ(r.out, "");
-  EXPECT_EQ(line_count(r.err), 1) << r.err;
-  EXPECT_NE(r.err.find("uavbench: error: "), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
-}
+using testing::expect_one_line_error;
+using testing::line_count;
 
 TEST(CliTest, ZeroTorqueRolloutInEnv1IsThePapersStraightPath) {
   const CliRun r = run_cli("rollout --scene env1");
@@ -42,7 +31,8 @@ TEST(CliTest, ZeroTorqueRolloutInEnv1IsThePapersStraightPath) {
   EXPECT_EQ(line_count(r.out), 1);
   const auto summary = nlohmann::json::parse(r.out);
   EXPECT_EQ(summary["steps"], 141);
-  EXPECT_EQ(summary["success"], true);
+  EXPECT_EQ(summary["landed"], true);
+  EXPECT_EQ(summary["clean"], true);
   EXPECT_EQ(summary["collided"], false);
   EXPECT_NEAR(summary["return"].get<double>(), -28.768, 1e-3);
 }
@@ -83,7 +73,10 @@ TEST(CliTest, BadScenesAreRefusedWithOneLine) {
 }
 
 TEST(CliTest, UnwritableOutputIsAnErrorNotACrash) {
-  expect_one_line_error(run_cli("rollout --scene env1 --out /nonexistent/dir/traj.csv"), "/nonexistent/dir/traj.csv");
+  // Below a regular file no directory can be made, even by root.
+  TempDir dir;
+  const std::string file = dir.write("a-file", "");
+  expect_one_line_error(run_cli("rollout --scene env1 --out " + file + "/dir/traj.csv"), file + "/dir");
 }
 
 TEST(CliTest, BadFlagsAreOneLineErrors) {

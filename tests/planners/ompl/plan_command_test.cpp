@@ -30,7 +30,7 @@ TEST_F(PlanCommandTest, PlanWritesPathAndRunJsonAndExitsZeroWhenItLands) {
                           dir_.string());
   EXPECT_EQ(run.exit_code, 0) << run.out;
   EXPECT_NE(run.out.find("\"status\":\"exact\""), std::string::npos) << run.out;
-  EXPECT_NE(run.out.find("\"success\":true"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("\"clean\":true"), std::string::npos) << run.out;
   EXPECT_EQ(read(dir_ / "path.csv").rfind("t,x,y,z,psi,psi_dot,tau\n", 0), 0u);
   const std::string json = read(dir_ / "run.json");
   for (const char* key : {"\"settings\"", "\"goal_bias\": \"0.1\"", "\"planning_time_s\"", "\"tree_size\"",
