@@ -9,7 +9,8 @@ add_library(uavbench_core
   settings_file.cpp
   yaml_reader.cpp
   csv_table.cpp
-  cell_files.cpp)
+  cell_files.cpp
+  file_batch.cpp)
 target_include_directories(uavbench_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>)

@@ -48,7 +48,7 @@ void check_path_sampling(const Path& path, double dt, const std::string& origin)
   }
 }
 
-void write_path_csv(const Path& path, const std::string& file) {
+std::string path_csv(const Path& path) {
   std::string text = "t,x,y,z,psi,psi_dot,tau\n";
   for (const PathSample& p : path.samples) {
     for (double v : {p.t, p.state.x, p.state.y, p.state.z, p.state.psi, p.state.psi_dot}) {
@@ -58,7 +58,9 @@ void write_path_csv(const Path& path, const std::string& file) {
     text += format_double(p.tau);
     text += '\n';
   }
-  write_file_atomically(file, text);
+  return text;
 }
+
+void write_path_csv(const Path& path, const std::string& file) { write_file_atomically(file, path_csv(path)); }
 
 }  // namespace uavbench

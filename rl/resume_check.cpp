@@ -2,7 +2,10 @@
 
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
 #include "uavbench/core/error.hpp"
+#include "uavbench/core/io.hpp"
 
 namespace uavbench::rl {
 
@@ -10,8 +13,26 @@ std::string training_state_file(const std::string& out_dir) {
   return (std::filesystem::path(out_dir) / "training_state.bin").string();
 }
 
+namespace {
+
+// A run killed before its first checkpoint left run.json saying "running"
+// and no training state: nothing of it can be continued, and nothing is
+// lost by starting it over.
+bool killed_before_first_checkpoint(const std::string& out_dir) {
+  const std::filesystem::path run_json = std::filesystem::path(out_dir) / "run.json";
+  if (std::filesystem::exists(training_state_file(out_dir)) || !std::filesystem::exists(run_json)) return false;
+  try {
+    return nlohmann::json::parse(read_file(run_json.string())).value("status", "") == "running";
+  } catch (const std::exception&) {
+    return false;  // not a run.json we wrote: leave it to the user
+  }
+}
+
+}  // namespace
+
 void check_fresh_start(const TrainRequest& request) {
   const std::string& out_dir = request.out_dir;
+  if (killed_before_first_checkpoint(out_dir)) return;
   if (std::filesystem::exists(training_state_file(out_dir)) ||
       std::filesystem::exists(std::filesystem::path(out_dir) / "run.json")) {
     throw InputError(out_dir + " already holds a run; use --resume " + out_dir + " to continue it, or another --out");
@@ -23,6 +44,10 @@ void check_resumable(const TrainRequest& request) {
     throw InputError("cannot resume with --demonstrations: a resumed run keeps the demonstrations it started with");
   }
   const std::string state_file = training_state_file(request.out_dir);
+  if (killed_before_first_checkpoint(request.out_dir)) {
+    throw InputError("cannot resume: " + request.out_dir + " holds a run stopped before its first checkpoint; " +
+                     "nothing to continue: run the same command without --resume to start it over");
+  }
   if (!std::filesystem::exists(state_file)) {
     throw InputError("cannot resume: " + state_file + " does not exist (start the run without --resume)");
   }

@@ -13,15 +13,15 @@ ReverseCurriculum::ReverseCurriculum(const Settings& settings, int states)
 }
 
 std::optional<int> ReverseCurriculum::start_for_episode(std::uint64_t seed, int episode) const {
-  if (settings_.fraction <= 0.0) return std::nullopt;
+  if (settings_.fraction <= 0.0 || finished()) return std::nullopt;
   std::mt19937_64 rng(seed + static_cast<std::uint64_t>(episode));
   if (std::uniform_real_distribution<double>(0.0, 1.0)(rng) >= settings_.fraction) return std::nullopt;
   return current_;
 }
 
-void ReverseCurriculum::record(int index, bool clean_landing) {
+void ReverseCurriculum::record(int index, bool landed) {
   if (index != current_ || current_ == 0) return;
-  recent_.push_back(clean_landing);
+  recent_.push_back(landed);
   if (static_cast<int>(recent_.size()) > settings_.window) recent_.pop_front();
   if (static_cast<int>(recent_.size()) < settings_.window) return;
   const auto clean = std::count(recent_.begin(), recent_.end(), true);

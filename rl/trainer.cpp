@@ -12,6 +12,7 @@
 
 #include "uavbench/core/cell_files.hpp"
 #include "uavbench/core/error.hpp"
+#include "uavbench/core/file_batch.hpp"
 #include "uavbench/core/io.hpp"
 #include "uavbench/core/version.hpp"
 #include "uavbench/env/reward.hpp"
@@ -76,9 +77,11 @@ class TrainingRun {
   double wall_s() const { return history_.wall_before_s + seconds_since(session_start_); }
   void log_start() const;
   void log_progress() const;
-  void write_tables() const;
+  // The tables and run.json, written together (FileBatch): a run's
+  // directory never has a path or tables that its run.json does not describe.
   // `status`: to_string(TrainStatus), or "running" while training.
-  void write_run_json(const std::string& status, const std::optional<PolicyRollout>& final_rollout) const;
+  void write_outputs(const std::string& status, const std::optional<PolicyRollout>& final_rollout = std::nullopt) const;
+  std::string run_json(const std::string& status, const std::optional<PolicyRollout>& final_rollout) const;
   std::string file(const std::string& name) const { return (std::filesystem::path(out_dir_) / name).string(); }
 
   TrainRequest request_;
@@ -435,7 +438,11 @@ int TrainingRun::fly_and_store_episode() {
   row.steps = record.transitions();
   // Store with the original goal and m hindsight goals (lines 10-18).
   relabeller_->store(record, generators_.her, buffer_.get());
-  if (demonstration_start) curriculum_->record(*demonstration_start, row.success && !row.collided);
+  // Landings move the curriculum, clean or not: NLopt's path grazes a
+  // cylinder by millimetres, and from such states a sampled policy rarely
+  // passes clean; the collision penalty teaches clearance, the curriculum
+  // only has to teach the way to the landing square.
+  if (demonstration_start) curriculum_->record(*demonstration_start, row.success);
   row.wall_s = history_.wall_before_s + seconds_since(session_start_);
   history_.curve.push_back(row);
   ++history_.episode;
@@ -481,12 +488,16 @@ void TrainingRun::evaluate() {
 
 // --- Outputs (training_log.hpp, core/cell_files.hpp) ----------------------
 
-void TrainingRun::write_tables() const {
-  write_curve_csv(file("curve.csv"), history_.curve, has_random_starts());
-  write_evals_csv(file("evals.csv"), history_.evals);
+void TrainingRun::write_outputs(const std::string& status, const std::optional<PolicyRollout>& final_rollout) const {
+  FileBatch batch;
+  if (final_rollout) batch.add(file("path.csv"), path_csv(final_rollout->path));
+  batch.add(file("curve.csv"), curve_csv(history_.curve, has_random_starts()));
+  batch.add(file("evals.csv"), evals_csv(history_.evals));
+  batch.add(file("run.json"), run_json(status, final_rollout));
+  batch.commit();
 }
 
-void TrainingRun::write_run_json(const std::string& status, const std::optional<PolicyRollout>& final_rollout) const {
+std::string TrainingRun::run_json(const std::string& status, const std::optional<PolicyRollout>& final_rollout) const {
   TrainRunRecord run;
   run.command_line = request_.command_line;
   run.status = status;
@@ -515,7 +526,7 @@ void TrainingRun::write_run_json(const std::string& status, const std::optional<
   }
   if (!divergence_.empty()) run.divergence = divergence_;
   for (const DemonstrationInput& input : demonstration_inputs_) run.demonstrations.push_back(input.record);
-  write_file_atomically(file("run.json"), cell_file_text(run));
+  return cell_file_text(run);
 }
 
 void TrainingRun::log_start() const {
@@ -547,15 +558,13 @@ TrainResult TrainingRun::stop_diverged() {
   history_.episode = checkpoint_episode_;
   history_.curve.resize(static_cast<std::size_t>(history_.episode));
   while (!history_.evals.empty() && history_.evals.back().episode > history_.episode) history_.evals.pop_back();
-  write_tables();
-  write_run_json(to_string(TrainStatus::kDiverged), std::nullopt);
+  write_outputs(to_string(TrainStatus::kDiverged));
   result.episodes_done = history_.episode;
   return result;
 }
 
 TrainResult TrainingRun::stop_interrupted() {
-  write_tables();
-  write_run_json(to_string(TrainStatus::kInterrupted), std::nullopt);
+  write_outputs(to_string(TrainStatus::kInterrupted));
   TrainResult result;
   result.status = TrainStatus::kInterrupted;
   result.episodes_done = history_.episode;
@@ -570,9 +579,7 @@ TrainResult TrainingRun::finish() {
   save_policy_file(file("policy.bin"), policy_info(), *agent_);
   if (history_.best_episode < 0) save_policy_file(file("best.bin"), policy_info(), *agent_);
   const PolicyRollout final_rollout = rollout_policy(*agent_, normalizer_, scaling_, *eval_environment_);
-  write_path_csv(final_rollout.path, file("path.csv"));
-  write_tables();
-  write_run_json(to_string(TrainStatus::kComplete), final_rollout);
+  write_outputs(to_string(TrainStatus::kComplete), final_rollout);
   TrainResult result;
   result.status = TrainStatus::kComplete;
   result.episodes_done = history_.episode;
@@ -590,7 +597,7 @@ TrainResult TrainingRun::run() {
   session_start_ = Clock::now();
   session_first_episode_ = history_.episode;
   if (!request_.quiet) log_start();
-  write_run_json("running", std::nullopt);  // marks the directory as a run from the start
+  write_file_atomically(file("run.json"), run_json("running", std::nullopt));  // marks the directory as a run from the start
 
   while (history_.episode < identity_.target_episodes) {
     // Collect an episode; store its transitions with the original goal and
@@ -601,8 +608,7 @@ TrainResult TrainingRun::run() {
     // Evaluate every K episodes.
     if (history_.episode % config_.eval_every == 0) {
       evaluate();
-      write_tables();
-      write_run_json("running", std::nullopt);
+      write_outputs("running");
     }
     if (!request_.quiet &&
         (history_.episode % config_.progress_every == 0 || history_.episode == identity_.target_episodes)) {

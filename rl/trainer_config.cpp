@@ -24,7 +24,7 @@ void TrainerConfig::declare(Settings& s) {
   s.declare("demo_starts", &demo_starts,
             "with --demonstrations: share of the episodes started on a demonstration (reverse curriculum)", 0.0, 1.0);
   s.declare("demo_start_threshold", &demo_start_threshold,
-            "with --demonstrations: clean-landing rate from the current start that moves it back", 0.0, 1.0);
+            "with --demonstrations: landing rate from the current start that moves it back", 0.0, 1.0);
   s.declare("demo_start_window", &demo_start_window,
             "with --demonstrations: episodes from the current start the rate is taken over", 1, 1000000);
   s.declare("demo_start_step", &demo_start_step,

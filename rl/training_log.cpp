@@ -34,7 +34,7 @@ int TrainingHistory::evaluations_landed(std::size_t count) const {
   return landed;
 }
 
-void write_curve_csv(const std::string& file, const std::vector<CurveRow>& rows, bool explores) {
+std::string curve_csv(const std::vector<CurveRow>& rows, bool explores) {
   // With exploring starts, a last column tells their episodes from those
   // flown from the scene's start (the ones comparable with the paper's).
   std::string curve = std::string("episode,steps,return,success,collided,") + (explores ? "random_start," : "") + "wall_s\n";
@@ -44,16 +44,16 @@ void write_curve_csv(const std::string& file, const std::vector<CurveRow>& rows,
     if (explores) curve += row.random_start ? "1," : "0,";
     curve += format_double(row.wall_s) + "\n";
   }
-  write_file_atomically(file, curve);
+  return curve;
 }
 
-void write_evals_csv(const std::string& file, const std::vector<EvalRow>& rows) {
+std::string evals_csv(const std::vector<EvalRow>& rows) {
   std::string evals = "episode,return,success,steps,collided\n";
   for (const EvalRow& row : rows) {
     evals += std::to_string(row.episode) + "," + format_double(row.episode_return) + "," + (row.success ? "1" : "0") +
              "," + std::to_string(row.steps) + "," + (row.collided ? (*row.collided ? "1" : "0") : "") + "\n";
   }
-  write_file_atomically(file, evals);
+  return evals;
 }
 
 void print_progress(const ProgressLine& line, const TrainingHistory& history) {

@@ -14,6 +14,7 @@
 #include "uavbench/core/cell_files.hpp"
 #include "uavbench/env/collision_world.hpp"
 #include "uavbench/core/error.hpp"
+#include "uavbench/core/file_batch.hpp"
 #include "uavbench/core/io.hpp"
 #include "uavbench/env/path.hpp"
 #include "uavbench/env/replay.hpp"
@@ -166,9 +167,11 @@ int run_eval(const EvalOptions& options) {
   }
 
   const std::filesystem::path out(options.out);
-  eval::write_tracking_csv(tracking.series, (out / "tracking.csv").string());
   const nlohmann::json summary_json = summary;
-  write_file_atomically((out / "summary.json").string(), cell_file_text(summary_json));
+  FileBatch outputs;  // the tracking and the summary of it, together
+  outputs.add((out / "tracking.csv").string(), eval::tracking_csv(tracking.series));
+  outputs.add((out / "summary.json").string(), cell_file_text(summary_json));
+  outputs.commit();
   if (options.figure) {
     report::write_path_tracking_figure(out / "tracking.csv", out, "tracking_fig7",
                                        "Tracking of " + std::filesystem::absolute(out).filename().string());

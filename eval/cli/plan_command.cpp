@@ -13,6 +13,7 @@
 #include "uavbench/core/cell_files.hpp"
 #include "uavbench/core/version.hpp"
 #include "uavbench/core/error.hpp"
+#include "uavbench/core/file_batch.hpp"
 #include "uavbench/core/io.hpp"
 #include "uavbench/env/replay.hpp"
 #include "uavbench/env/scene_file.hpp"
@@ -115,12 +116,15 @@ int run_plan(const PlanOptions& options) {
     summary["clean"] = flight.success && !flight.collided;
     summary["collided"] = scored_json["collided"];
     summary["min_clearance"] = scored_json["min_clearance"];
-    write_path_csv(result.path, (std::filesystem::path(options.out) / "path.csv").string());
-  } else {
-    std::filesystem::remove(std::filesystem::path(options.out) / "path.csv");
   }
   if (!result.message.empty()) summary["message"] = result.message;
-  write_file_atomically((std::filesystem::path(options.out) / "run.json").string(), cell_file_text(run));
+  // The path and the run.json that scores it, written together.
+  FileBatch outputs;
+  const std::filesystem::path out(options.out);
+  if (!result.path.empty()) outputs.add((out / "path.csv").string(), path_csv(result.path));
+  outputs.add((out / "run.json").string(), cell_file_text(run));
+  outputs.commit();
+  if (result.path.empty()) std::filesystem::remove(out / "path.csv");
   std::cout << summary.dump() << '\n';
   return exit_code(result.status);
 }

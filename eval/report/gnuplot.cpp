@@ -17,6 +17,17 @@ std::string quoted(const std::string& text) {
   return out + "'";
 }
 
+namespace {
+
+// For the shell, which (unlike gnuplot) cannot double a quote inside quotes.
+std::string shell_quoted(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+}  // namespace
+
 void render(const fs::path& figures, const std::string& name, const std::string& size, const std::string& body) {
   fs::create_directories(figures / "data");
   for (const auto& [extension, terminal] :
@@ -28,7 +39,7 @@ void render(const fs::path& figures, const std::string& name, const std::string&
     write_file_atomically(script.string(), "set terminal " + terminal + "\nset output " + quoted(temporary.string()) +
                                                "\n" + body + "\nunset output\n");
     const fs::path log = figures / "data" / (name + ".log");
-    const std::string command = "gnuplot " + quoted(script.string()) + " > " + quoted(log.string()) + " 2>&1";
+    const std::string command = "gnuplot " + shell_quoted(script.string()) + " > " + shell_quoted(log.string()) + " 2>&1";
     if (std::system(command.c_str()) != 0) {
       std::error_code ec;
       fs::remove(temporary, ec);

@@ -17,6 +17,7 @@
 #include "uavbench/eval/report/planner_table.hpp"
 #include "uavbench/core/csv_table.hpp"
 #include "uavbench/core/error.hpp"
+#include "uavbench/core/file_batch.hpp"
 #include "uavbench/core/io.hpp"
 #include "uavbench/env/scene_file.hpp"
 #include "uavbench/eval/suite/suite_file.hpp"
@@ -420,6 +421,20 @@ std::string provenance_section(const fs::path& file) {
   return md.str() + "\n";
 }
 
+// The suite's own name (suite.json), else the directory's.
+std::string suite_title(const fs::path& root) {
+  const fs::path file = root / "suite.json";
+  if (fs::exists(file)) {
+    try {
+      const auto provenance = nlohmann::json::parse(read_file(file.string()));
+      if (provenance.contains("suite") && provenance["suite"].is_string()) return provenance["suite"].get<std::string>();
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(file.string() + ": not a suite record: " + e.what());
+    }
+  }
+  return fs::absolute(root).lexically_normal().filename().string();
+}
+
 }  // namespace
 
 std::string write_suite_report(const std::string& dir) { return write_suite_report(ReportRequest{dir, "", {}, {}}); }
@@ -435,7 +450,7 @@ std::string write_suite_report(const ReportRequest& request) {
   const Grouping g = group(results);
 
   std::ostringstream md;
-  md << "# Suite report: " << fs::absolute(root).lexically_normal().filename().string() << "\n\n";
+  md << "# Suite report: " << suite_title(root) << "\n\n";
   md << "Made by `uavbench report " << request.dir;
   if (!request.out.empty()) md << " --out " << request.out;
   auto join = [](const std::vector<std::string>& names) {
@@ -471,13 +486,16 @@ std::string write_suite_report(const ReportRequest& request) {
   md << report::planner_section(results, &planners_csv);
   md << tracking_section(g, &tracking_csv);
 
-  write_file_atomically((out / "tables" / "comparison.csv").string(), comparison_csv);
-  write_file_atomically((out / "tables" / "learning.csv").string(), learning_csv);
-  write_file_atomically((out / "tables" / "curves.csv").string(), curves_csv(root, g));
-  write_file_atomically((out / "tables" / "cells.csv").string(), tracking_csv);
-  if (!planners_csv.empty()) write_file_atomically((out / "tables" / "planners.csv").string(), planners_csv);
+  // The report and its tables, together: never a report of other tables.
+  FileBatch outputs;
+  outputs.add((out / "tables" / "comparison.csv").string(), comparison_csv);
+  outputs.add((out / "tables" / "learning.csv").string(), learning_csv);
+  outputs.add((out / "tables" / "curves.csv").string(), curves_csv(root, g));
+  outputs.add((out / "tables" / "cells.csv").string(), tracking_csv);
+  if (!planners_csv.empty()) outputs.add((out / "tables" / "planners.csv").string(), planners_csv);
   const std::string report_file = (out / "report.md").string();
-  write_file_atomically(report_file, md.str());
+  outputs.add(report_file, md.str());
+  outputs.commit();
   return report_file;
 }
 

@@ -27,6 +27,19 @@ std::string absolute_to(const YamlReader& r, const std::string& file) {
 
 std::string fs_stem(const std::string& file) { return std::filesystem::path(file).stem().string(); }
 
+// Labels and scene keys name directories under cells/: they must stay there
+// (no "..", no '/') and stay one plain name on every file system.
+void check_directory_name(const YamlReader& r, const std::string& name, const std::string& field, const std::string& what) {
+  constexpr std::size_t kMaxLength = 100;
+  for (char c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.' && c != '+') {
+      r.fail(field, what + " '" + name + "' may use only letters, digits, '-', '_', '.' and '+'");
+    }
+  }
+  if (name.empty() || name.front() == '.') r.fail(field, what + " '" + name + "' must not be empty or begin with '.'");
+  if (name.size() > kMaxLength) r.fail(field, what + " is longer than " + std::to_string(kMaxLength) + " characters");
+}
+
 // Settings as "key=value" from a mapping of setting: value.
 std::vector<std::string> read_settings(const YamlReader& r, const YAML::Node& node, const std::string& field) {
   std::vector<std::string> result;
@@ -44,14 +57,25 @@ std::vector<std::string> read_settings(const YamlReader& r, const YAML::Node& no
 
 // scenes: a non-empty list; each one loads (a bad scene is refused now, not
 // in every cell).
+// Each scene's cells go in a directory named after it (its file's stem), so
+// two scenes that would share one are refused.
 void read_scenes(const YamlReader& r, const YAML::Node& scenes, SuiteSpec* spec) {
   if (!scenes || !scenes.IsSequence() || scenes.size() == 0) r.fail("scenes", "expected a non-empty list of scenes");
   for (std::size_t i = 0; i < scenes.size(); ++i) {
-    spec->scenes.push_back(r.text(scenes[i], "scenes[" + std::to_string(i) + "]"));
+    const std::string field = "scenes[" + std::to_string(i) + "]";
+    spec->scenes.push_back(r.text(scenes[i], field));
     try {
       load_scene(resolve_suite_scene(*spec, spec->scenes.back()));
     } catch (const InputError& e) {
-      r.fail("scenes[" + std::to_string(i) + "]", e.what());
+      r.fail(field, e.what());
+    }
+    const std::string key = suite_scene_key(spec->scenes.back());
+    check_directory_name(r, key, field, "scene directory name");
+    for (std::size_t k = 0; k < i; ++k) {
+      if (suite_scene_key(spec->scenes[k]) == key) {
+        r.fail(field, "'" + spec->scenes.back() + "' and scenes[" + std::to_string(k) + "] '" + spec->scenes[k] +
+                          "' would share the cell directory '" + key + "' (rename one file)");
+      }
     }
   }
 }
@@ -67,6 +91,9 @@ std::vector<std::uint64_t> read_seeds(const YamlReader& r, const YAML::Node& see
       seed = seeds[i].as<std::uint64_t>();
     } catch (const YAML::Exception&) {
       r.fail(field, "expected a non-negative whole number");
+    }
+    for (std::size_t k = 0; k < result.size(); ++k) {
+      if (result[k] == seed) r.fail(field, "seed " + std::to_string(seed) + " is listed twice (also seeds[" + std::to_string(k) + "])");
     }
     result.push_back(seed);
   }
@@ -97,11 +124,7 @@ void read_methods(const YamlReader& r, const YAML::Node& root, SuiteSpec* out) {
         method.label += "+" + (source.from_planner() ? source.planner : fs_stem(source.file));
       }
     }
-    for (char c : method.label) {
-      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.' && c != '+') {
-        r.fail(field + ".label", "'" + method.label + "' may use only letters, digits, '-', '_', '.' and '+'");
-      }
-    }
+    check_directory_name(r, method.label, field + ".label", "label");
     if (!labels.insert(method.label).second) {
       r.fail(field, "label '" + method.label + "' is used twice (give one a 'label')");
     }
@@ -208,6 +231,8 @@ SuiteSpec load_suite(const std::string& file) {
   }
 }
 
+std::string suite_scene_key(const std::string& scene) { return std::filesystem::path(scene).stem().string(); }
+
 std::string resolve_suite_scene(const SuiteSpec& spec, const std::string& scene) {
   for (const std::string& builtin : builtin_scene_names()) {
     if (builtin == scene) return scene;
@@ -224,7 +249,7 @@ std::vector<SuiteCell> suite_cells(const SuiteSpec& spec) {
   std::vector<SuiteCell> cells;
   for (std::size_t s = 0; s < spec.scenes.size(); ++s) {
     const std::string& scene = spec.scenes[s];
-    const std::string scene_key = std::filesystem::path(scene).stem().string();
+    const std::string scene_key = suite_scene_key(scene);
     for (std::uint64_t seed : spec.seeds) {
       for (std::size_t m = 0; m < spec.methods.size(); ++m) {
         const SuiteMethod& method = spec.methods[m];

@@ -4,6 +4,7 @@
 #include <ctime>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -11,6 +12,8 @@
 #include <sstream>
 
 #include <fcntl.h>
+#include <sys/file.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -20,7 +23,10 @@
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
 #include "uavbench/eval/suite/cell_steps.hpp"
+#include "uavbench/env/scene_file.hpp"
 #include "uavbench/eval/suite/suite_progress.hpp"
+#include "uavbench/rl/binary_io.hpp"
+#include "uavbench/rl/demonstration.hpp"
 
 namespace uavbench {
 
@@ -51,11 +57,23 @@ std::vector<CellStep> cell_steps(const SuiteSpec& spec, const SuiteCell& cell, b
   return steps;
 }
 
+// A process that outlives its parent would run on unwatched, hold the
+// suite's lock and race a resumed suite in the same cell: each worker and
+// step is sent SIGTERM when its parent dies (SIGKILL included), which makes
+// a trainer checkpoint and stop. `parent` closes the race of a parent that
+// died before the request.
+void die_with_parent(pid_t parent) {
+  prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (getppid() != parent) _exit(2);
+}
+
 // Runs argv in `dir` with stdout and stderr to `log`; returns the wait status.
 int run_process(const std::vector<std::string>& argv, const fs::path& dir, const fs::path& log) {
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) return -1;
   if (pid == 0) {
+    die_with_parent(parent);
     if (chdir(dir.c_str()) != 0) _exit(126);
     const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd >= 0) {
@@ -98,12 +116,34 @@ std::string last_line(const fs::path& log) {
 // What a cell's result depends on besides scene and seed: a cell made
 // with other settings is not this suite's cell.
 CellConfig method_config(const SuiteMethod& m) {
-  CellConfig config{m.name, m.settings, std::nullopt, std::nullopt, m.demonstrations};
+  CellConfig config{m.name, m.settings, std::nullopt, std::nullopt, m.demonstrations, std::nullopt};
   if (m.kind == SuiteMethod::Kind::kLearner) {
     config.episodes = m.episodes;
   } else {
     config.time_limit_s = m.time_limit_s;
   }
+  return config;
+}
+
+// A digest of every file a cell reads besides the program: the scene as
+// loaded (a built-in one too: a new build may change it), the vehicle file
+// and demonstration files.
+std::string inputs_digest(const SuiteSpec& spec, const SuiteCell& cell) {
+  std::string contents = scene_to_yaml(load_scene(resolve_suite_scene(spec, cell.scene)));
+  contents += '\0';
+  if (!spec.vehicle_file.empty()) contents += read_file(spec.vehicle_file);
+  for (const std::string& demonstration : cell.method->demonstrations) {
+    contents += '\0';
+    if (!rl::parse_demonstration_source(demonstration).from_planner()) contents += read_file(demonstration);
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(rl::fnv1a64(contents.data(), contents.size())));
+  return hex;
+}
+
+CellConfig cell_config(const SuiteSpec& spec, const SuiteCell& cell) {
+  CellConfig config = method_config(*cell.method);
+  config.inputs_digest = inputs_digest(spec, cell);
   return config;
 }
 
@@ -137,7 +177,7 @@ int run_cell(const SuiteSpec& spec, const SuiteCell& cell, const fs::path& dir, 
   record.scene_index = cell.scene_index;
   record.status = "finished";
   record.resumed_training = resume_training;
-  record.config = method_config(*cell.method);
+  record.config = cell_config(spec, cell);
   if (!resume_training) write_file_atomically((dir / "config.json").string(), cell_file_text(*record.config));
   for (const CellStep& step : cell_steps(spec, cell, resume_training)) {
     const std::vector<std::string> argv = step_argv(program, step);
@@ -229,7 +269,8 @@ std::string format_duration(double seconds) {
 // Before anything is written: the output directory is usable and every cell
 // kept by --resume is a finished cell (cell.json is written atomically, so
 // an unreadable one was edited by hand) of the cell this suite file asks for.
-void check_kept_cells(const std::vector<SuiteCell>& cells, const fs::path& out, const SuiteRunOptions& options) {
+void check_kept_cells(const SuiteSpec& spec, const std::vector<SuiteCell>& cells, const fs::path& out,
+                      const SuiteRunOptions& options) {
   if (!options.resume && fs::exists(out / "cells") && !fs::is_empty(out / "cells")) {
     throw InputError(options.out + ": already holds a suite run; continue it with --resume or choose another --out");
   }
@@ -239,12 +280,19 @@ void check_kept_cells(const std::vector<SuiteCell>& cells, const fs::path& out, 
       throw InputError((fs::path(options.out) / cell.dir / "cell.json").string() +
                        ": not valid JSON; delete that cell directory to recompute it");
     }
-    const std::optional<CellConfig> recorded = recorded_config(out / cell.dir);
-    const CellConfig wanted = method_config(*cell.method);
-    if (recorded && *recorded != wanted) {
-      throw InputError((fs::path(options.out) / cell.dir).string() + ": made with " + nlohmann::json(*recorded).dump() +
-                       ", but the suite now asks for " + nlohmann::json(wanted).dump() +
-                       "; delete that cell directory to recompute it, or choose another --out");
+    std::optional<CellConfig> recorded = recorded_config(out / cell.dir);
+    if (!recorded) continue;
+    CellConfig wanted = cell_config(spec, cell);
+    const bool inputs_changed = recorded->inputs_digest && *recorded->inputs_digest != *wanted.inputs_digest;
+    recorded->inputs_digest = wanted.inputs_digest = std::nullopt;
+    const std::string where = (fs::path(options.out) / cell.dir).string();
+    if (*recorded != wanted) {
+      throw InputError(where + ": made with " + nlohmann::json(*recorded).dump() + ", but the suite now asks for " +
+                       nlohmann::json(wanted).dump() + "; delete that cell directory to recompute it, or choose another --out");
+    }
+    if (inputs_changed) {
+      throw InputError(where + ": its scene, vehicle or demonstration file changed since the cell was made " +
+                       "(content digest differs); delete that cell directory to recompute it, or choose another --out");
     }
   }
 }
@@ -321,9 +369,11 @@ class CellScheduler {
       if (!resume_training) fs::remove_all(dir, ec);
       fs::create_directories(dir, ec);
       if (ec) throw InputError((out_ / cell.dir).string() + ": cannot create: " + ec.message());
+      const pid_t parent = getpid();
       const pid_t pid = fork();
       if (pid < 0) throw InputError("cannot start a worker process");
       if (pid == 0) {
+        die_with_parent(parent);
         int code = 1;
         try {
           code = run_cell(spec_, cell, dir, options_.program, resume_training);
@@ -441,15 +491,46 @@ class CellScheduler {
   bool stop_passed_on_ = false;
 };
 
+// Held while a suite runs into a directory: a second suite there would
+// delete and rewrite the first one's cells. flock() is released by the
+// kernel when the holders die, so a killed suite leaves no stale lock.
+class OutputLock {
+ public:
+  OutputLock(const fs::path& out, const std::string& shown) {
+    const fs::path file = out / ".suite.lock";
+    fd_ = open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw InputError(shown + ": cannot create its lock file: " + std::strerror(errno));
+    if (flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      std::string holder = read_file(file.string());
+      while (!holder.empty() && holder.back() == '\n') holder.pop_back();
+      close(fd_);
+      throw InputError(shown + ": another suite is running into this directory" +
+                       (holder.empty() ? std::string() : " (pid " + holder + ")") +
+                       "; wait for it to end or choose another --out");
+    }
+    const std::string pid = std::to_string(getpid()) + "\n";
+    if (ftruncate(fd_, 0) != 0 || write(fd_, pid.data(), pid.size()) < 0) {
+      // The pid is only shown to a second suite; the lock holds without it.
+    }
+  }
+  ~OutputLock() { close(fd_); }
+  OutputLock(const OutputLock&) = delete;
+  OutputLock& operator=(const OutputLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 }  // namespace
 
 SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options) {
   if (options.out.empty()) throw InputError("--out: empty; give a directory");
   const fs::path out = fs::absolute(options.out);
   const std::vector<SuiteCell> cells = suite_cells(spec);
-  check_kept_cells(cells, out, options);
-
   create_output_directory(out.string(), "--out");
+  const OutputLock lock(out, options.out);
+  check_kept_cells(spec, cells, out, options);
+
   // Announced once the output is known to be usable, so that bad input
   // stays a one-line error.
   if (!options.quiet) {

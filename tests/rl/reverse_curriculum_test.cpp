@@ -47,14 +47,15 @@ TEST(ReverseCurriculumTest, EpisodesFromAStartItLeftDoNotCount) {
   EXPECT_EQ(c.current_start(), 80);
 }
 
-TEST(ReverseCurriculumTest, StopsAtTheScenesStart) {
+TEST(ReverseCurriculumTest, EndsAtTheScenesStartAndThenStartsNoEpisode) {
   ReverseCurriculum c(settings(1, 0.5, 1, 40), 101);
   c.record(60, true);
+  EXPECT_EQ(c.start_for_episode(7, 0), 20);
   c.record(20, true);
   EXPECT_EQ(c.current_start(), 0);
   EXPECT_TRUE(c.finished());
-  c.record(0, true);
-  EXPECT_EQ(c.current_start(), 0);
+  // Every episode now starts from the scene's start, and counts as such.
+  for (int episode = 0; episode < 100; ++episode) EXPECT_FALSE(c.start_for_episode(7, episode).has_value());
 }
 
 TEST(ReverseCurriculumTest, TheFractionOfEpisodesOnTheDemonstrationIsReproducible) {

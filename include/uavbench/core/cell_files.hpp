@@ -44,6 +44,9 @@ struct CellConfig {
   std::optional<int> episodes;        // learners
   std::optional<double> time_limit_s; // planners
   std::vector<std::string> demonstrations;  // learners' --demonstrations; absent from the file when none
+  // Digest of the contents the cell read (scene, vehicle and demonstration
+  // files), so that a resume notices an edited file; absent in older cells.
+  std::optional<std::string> inputs_digest;
 
   friend bool operator==(const CellConfig&, const CellConfig&) = default;
 };

@@ -35,6 +35,8 @@ Path read_path_csv(const std::string& file);
 // replaying its torques flies what its producer meant; InputError naming
 // `origin` and the sample otherwise.
 void check_path_sampling(const Path& path, double dt, const std::string& origin);
+// The CSV text of a path (max_digits10 digits).
+std::string path_csv(const Path& path);
 // Writes atomically (temporary file, then rename), max_digits10 digits.
 void write_path_csv(const Path& path, const std::string& file);
 

@@ -14,15 +14,16 @@ namespace uavbench::rl {
 // fraction of the episodes start from state k of the demonstration instead
 // of the scene's start. k begins `step` states before the demonstration's
 // last state and moves `step` states back towards its first whenever the
-// episodes flown from the current k have landed clean at least `threshold`
-// of the time over the last `window` of them. Once k reaches 0 it stays
-// there: the start of the demonstration is the scene's start, so the
-// curriculum has handed the learner the whole task.
+// episodes flown from the current k have landed at least `threshold`
+// of the time over the last `window` of them. Once k reaches 0 the
+// curriculum is over: the start of the demonstration is the scene's start,
+// so the learner has the whole task, and every later episode starts from
+// the scene's start (and counts as one).
 class ReverseCurriculum {
  public:
   struct Settings {
     double fraction = 0.0;   // share of the episodes that start on the demonstration
-    double threshold = 0.5;  // clean-landing rate from the current start that moves it back
+    double threshold = 0.5;  // landing rate from the current start that moves it back
     int window = 20;         // episodes from the current start that the rate is taken over
     int step = 10;           // states moved back each time
   };
@@ -32,12 +33,12 @@ class ReverseCurriculum {
 
   // Whether episode `episode` starts on the demonstration, and from which
   // state; drawn from a generator seeded by (seed, episode), so a resumed run
-  // draws the same as an uninterrupted one.
+  // draws the same as an uninterrupted one. Never once finished().
   std::optional<int> start_for_episode(std::uint64_t seed, int episode) const;
 
-  // An episode flown from start `index` ended (landed clean or not).
+  // An episode flown from start `index` ended (landed or not).
   // Episodes from a start the curriculum has since left are not counted.
-  void record(int index, bool clean_landing);
+  void record(int index, bool landed);
 
   int current_start() const { return current_; }
   bool finished() const { return current_ == 0; }

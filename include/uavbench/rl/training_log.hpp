@@ -54,9 +54,9 @@ struct TrainingHistory {
 // curve.csv; the random_start column only when the run explores
 // (`explores`), so that runs without exploring starts keep the contract's
 // columns.
-void write_curve_csv(const std::string& file, const std::vector<CurveRow>& rows, bool explores);
+std::string curve_csv(const std::vector<CurveRow>& rows, bool explores);
 // evals.csv; `collided` is blank for rows that do not know it.
-void write_evals_csv(const std::string& file, const std::vector<EvalRow>& rows);
+std::string evals_csv(const std::vector<EvalRow>& rows);
 
 // One progress line on stderr.
 struct ProgressLine {

@@ -61,4 +61,7 @@ std::vector<SuiteCell> suite_cells(const SuiteSpec& spec);
 // paths are made absolute relative to the suite file.
 std::string resolve_suite_scene(const SuiteSpec& spec, const std::string& scene);
 
+// The directory name of a scene's cells: the built-in name, or the file's stem.
+std::string suite_scene_key(const std::string& scene);
+
 }  // namespace uavbench
