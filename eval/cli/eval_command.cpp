@@ -87,8 +87,24 @@ Source path_from_policy(const EvalOptions& options, const Scene& scene) {
   return source;
 }
 
+// The scene to fly: --scene, else (with --policy) the one the policy was
+// trained on, as its run.json records it.
+std::string scene_to_fly(const EvalOptions& options) {
+  if (!options.scene.empty()) return options.scene;
+  if (options.policy.empty()) throw InputError("--scene: required with --path (a path file does not name its scene)");
+  const std::string run_json = (std::filesystem::path(options.policy) / "run.json").string();
+  if (!std::filesystem::exists(run_json)) {
+    throw InputError("--policy " + options.policy + ": no run.json to take the scene from; give --scene");
+  }
+  try {
+    return nlohmann::json::parse(read_file(run_json)).get<TrainRunRecord>().scene;
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(run_json + ": not a training run's record (" + e.what() + "); give --scene");
+  }
+}
+
 int run_eval(const EvalOptions& options) {
-  const Scene scene = load_scene(options.scene);
+  const Scene scene = load_scene(scene_to_fly(options));
   eval::VehicleConfig vehicle = options.vehicle.empty() ? eval::VehicleConfig{} : eval::load_vehicle_file(options.vehicle);
   if (!options.mode.empty() && !eval::parse_control_mode(options.mode, &vehicle.tracker.mode)) {
     throw InputError("--mode: expected cascade or fully_actuated, got '" + options.mode + "'");
@@ -193,7 +209,8 @@ void add_eval_command(CLI::App& app, Action& action) {
   command->add_option("--checkpoint", options->checkpoint, "With --policy: policy (final, default) or best")
       ->check(CLI::IsMember({"policy", "best"}))
       ->needs(policy);
-  command->add_option("--scene", options->scene, "Built-in scene name or scene YAML file")->required();
+  command->add_option("--scene", options->scene,
+                      "Built-in scene name or scene YAML file. Default with --policy: the scene it was trained on (its run.json)");
   command->add_option("--out", options->out, "Output directory for summary.json and tracking.csv")->required();
   command->add_option("--vehicle", options->vehicle,
                       "Vehicle YAML (hexarotor, controller, simulation sections; docs/hexarotor.md). Default: parameter set A, the values shown in docs/hexarotor.md \"Vehicle file\"");

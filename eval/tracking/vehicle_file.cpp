@@ -106,6 +106,20 @@ void read_simulation(const YAML::Node& s, const VehicleReader& r, TrackerOptions
   r.boolean(s, "simulation", "start_from_hover", &t->start_from_hover);
   r.number(s, "simulation", "record_rate", &t->record_rate);
   if (s["record_rate"] && !(t->record_rate >= 0.0)) r.fail("simulation.record_rate", "must be >= 0 (0: no time series)");
+  // Rates a hexarotor simulation can mean: below these the controller acts
+  // less than once a second and a path is tracked by a handful of ticks (or
+  // none); above, one path takes hours.
+  if (!(t->physics_rate >= 10.0 && t->physics_rate <= 1e6)) {
+    r.fail("simulation.physics_rate", "must lie in [10, 1e6] Hz, got " + format_double(t->physics_rate));
+  }
+  const double control_rate = t->physics_rate / t->physics_steps_per_control;
+  if (!(control_rate >= 1.0)) {
+    r.fail("simulation.physics_steps_per_control", "gives a control rate of " + format_double(control_rate) +
+                                                       " Hz; the controller must act at least once a second");
+  }
+  if (t->record_rate > t->physics_rate) {
+    r.fail("simulation.record_rate", "exceeds the physics rate (" + format_double(t->physics_rate) + " Hz)");
+  }
 }
 
 }  // namespace

@@ -100,5 +100,17 @@ TEST(HostileInputTest, APathWhoseClockDoesNotMatchTheSceneIsRefused) {
       "backwards.csv:3: column 't': -1 does not increase");
 }
 
+TEST(HostileInputTest, EvalOfAPolicyFliesTheSceneItWasTrainedOn) {
+  TempDir dir;
+  const CliRun train = run_cli("train --agent sac --scene env2 --episodes 1 --seed 1 --set hidden_units=8 --out " +
+                               dir.file("run"));
+  ASSERT_EQ(train.exit_code, 0) << train.err;
+  const CliRun r = run_cli("eval --policy " + dir.file("run") + " --out " + dir.file("eval"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["scene"], "env2");
+  expect_one_line_error(run_cli("eval --path " + dir.file("run/path.csv") + " --out " + dir.file("eval2")),
+                        "--scene: required with --path");
+}
+
 }  // namespace
 }  // namespace uavbench

@@ -1,5 +1,7 @@
 #include "uavbench/eval/suite/suite_file.hpp"
 
+#include <filesystem>
+
 #include <gtest/gtest.h>
 
 #include "support/temp_dir.hpp"
@@ -94,6 +96,37 @@ TEST(SuiteFileTest, BadSuitesAreRefusedWithFieldAndReason) {
             std::string::npos);
   EXPECT_NE(load_error(replace(kSuite, "time_limit: 0.5}", "time_limit: 0.5, set: {bogus: 1}}")).find("unknown setting 'bogus'"),
             std::string::npos);
+}
+
+// Cell directories are named from labels, scene files and seeds: none of
+// them may lead out of cells/ or put two cells in one directory.
+TEST(SuiteFileTest, CellDirectoriesCannotEscapeOrCollide) {
+  EXPECT_NE(load_error(replace(kSuite, "label: sac-long", "label: '..'")).find("'learners[1].label': label '..' must not"),
+            std::string::npos);
+  EXPECT_NE(load_error(replace(kSuite, "label: sac-long", "label: .hidden")).find("must not be empty or begin with '.'"),
+            std::string::npos);
+  EXPECT_NE(load_error(replace(kSuite, "seeds: [3, 4, 5]", "seeds: [3, 4, 3]")).find("'seeds[2]': seed 3 is listed twice"),
+            std::string::npos);
+  EXPECT_NE(load_error(replace(kSuite, "env2]", "env1]")).find("'scenes[1]'"), std::string::npos);
+
+  TempDir dir;
+  std::filesystem::create_directories(dir.file("a"));
+  std::filesystem::create_directories(dir.file("b"));
+  dir.write("a/walls.yaml", "name: walls\n");
+  dir.write("b/walls.yaml", "name: other walls\n");
+  dir.write("env2.yaml", "name: not the built-in\n");
+  auto error_of = [&](const std::string& scenes) {
+    try {
+      load_suite(dir.write("suite.yaml", replace(kSuite, "scenes: [env1, env2]", scenes)));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error_of("scenes: [a/walls.yaml, b/walls.yaml]").find("would share the cell directory 'walls'"),
+            std::string::npos);
+  EXPECT_NE(error_of("scenes: [env2, env2.yaml]").find("would share the cell directory 'env2'"), std::string::npos);
+  EXPECT_EQ(error_of("scenes: [env2, a/walls.yaml]"), "");
 }
 
 }  // namespace

@@ -1,10 +1,13 @@
 // Runs suites/smoke.yaml end to end through the `uavbench` program and checks
 // every output a user relies on: cells, report, tables, figures, resume.
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -258,6 +261,71 @@ learners:
   EXPECT_EQ(record["resumed_training"], true);
   EXPECT_EQ(read_file((cell / "train" / "curve.csv").string()), curve_before);  // nothing trained twice
   EXPECT_TRUE(fs::exists(cell / "eval" / "summary.json"));
+}
+
+// A second suite on the same --out would delete the first one's cells; a
+// suite killed with SIGKILL must not leave its workers and trainers running.
+TEST(SuiteRunTest, OneSuitePerOutputAndNoneOutlivesAKill) {
+  TempDir dir;
+  const std::string suite = dir.write("suite.yaml", R"(name: locked
+scenes: [env1]
+seeds: [1]
+learners:
+  - {agent: sacher, episodes: 100000, set: {hidden_units: 16, checkpoint_every: 100000}}
+)");
+  const char* cli = std::getenv("UAVBENCH_CLI");
+  const std::string program = cli ? cli : UAVBENCH_BINARY_DIR "/uavbench";
+  const std::string command = "setsid " + program + " suite " + suite + " --out " + dir.file("out") +
+                              " --no-report > " + dir.file("log") + " 2>&1 & echo $!";
+  FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  int pid = 0;
+  ASSERT_EQ(fscanf(pipe, "%d", &pid), 1);
+  pclose(pipe);
+  const fs::path train = dir.file("out/cells/sacher/env1/seed-1/train");
+  for (int i = 0; i < 600 && !fs::exists(train / "curve.csv"); ++i) usleep(100000);
+  ASSERT_TRUE(fs::exists(train / "curve.csv"));
+
+  const CliRun second = run_cli("suite " + suite + " --out " + dir.file("out") + " --resume --no-report");
+  EXPECT_EQ(second.exit_code, 2);
+  EXPECT_NE(second.err.find("another suite is running into this directory (pid " + std::to_string(pid) + ")"),
+            std::string::npos) << second.err;
+
+  ASSERT_EQ(kill(pid, SIGKILL), 0);
+  // Its worker and the trainer are told by the kernel (SIGTERM) and stop,
+  // the trainer with a checkpoint; the whole process group is gone.
+  bool gone = false;
+  for (int i = 0; i < 1200 && !gone; ++i) {
+    gone = kill(-pid, 0) != 0 && errno == ESRCH;
+    if (!gone) usleep(100000);
+  }
+  if (!gone) kill(-pid, SIGKILL);
+  ASSERT_TRUE(gone) << "processes of the killed suite are still running";
+  EXPECT_TRUE(fs::exists(train / "training_state.bin"));
+  // The lock went with them: the same output can be taken again.
+  const int fd = open(dir.file("out/.suite.lock").c_str(), O_RDWR);
+  ASSERT_GE(fd, 0);
+  EXPECT_EQ(flock(fd, LOCK_EX | LOCK_NB), 0);
+  close(fd);
+}
+
+TEST(SuiteRunTest, ResumeRefusesACellWhoseSceneFileChanged) {
+  TempDir dir;
+  dir.write("walls.yaml", "name: walls\nobstacles:\n  - {x: 10, y: 12, radius: 1}\n");
+  const std::string suite = dir.write("suite.yaml", R"(name: edited-scene
+scenes: [walls.yaml]
+seeds: [1]
+planners:
+  - {planner: nlopt-slsqp, time_limit: 1}
+)");
+  ASSERT_EQ(run_cli("suite " + suite + " --out " + dir.file("out") + " --no-report").exit_code, 0);
+  EXPECT_EQ(run_cli("suite " + suite + " --out " + dir.file("out") + " --resume --no-report").exit_code, 0);
+  // The same file name, another scene: its cell no longer answers the suite.
+  dir.write("walls.yaml", "name: walls\nobstacles:\n  - {x: 10, y: 13, radius: 1}\n");
+  const CliRun edited = run_cli("suite " + suite + " --out " + dir.file("out") + " --resume --no-report");
+  EXPECT_EQ(edited.exit_code, 2);
+  EXPECT_NE(edited.err.find("cells/nlopt-slsqp/walls/seed-1: its scene, vehicle or demonstration file changed"),
+            std::string::npos) << edited.err;
 }
 
 // How results/learning/ is made from the paper suite: a subset, elsewhere.

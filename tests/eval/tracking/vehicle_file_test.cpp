@@ -74,6 +74,12 @@ TEST(VehicleFileTest, BadFilesAreRefusedNamingFileFieldAndReason) {
       {"controller: {max_tilt_deg: 90}", "field 'controller.max_tilt_deg'"},
       {"simulation: {physics_steps_per_control: 2.5}", "field 'simulation.physics_steps_per_control'"},
       {"simulation: {start_from_hover: yes please}", "expected true or false"},
+      // Rates that tracked no sample at all, or would take hours.
+      {"simulation: {physics_rate: 1e-9}", "field 'simulation.physics_rate': must lie in [10, 1e6] Hz"},
+      {"simulation: {physics_rate: 1e12}", "field 'simulation.physics_rate': must lie in [10, 1e6] Hz"},
+      {"simulation: {physics_rate: 100, physics_steps_per_control: 1000}", "at least once a second"},
+      {"simulation: {physics_steps_per_control: 0}", "field 'simulation.physics_steps_per_control': must be > 0"},
+      {"simulation: {record_rate: 1e9}", "field 'simulation.record_rate': exceeds the physics rate"},
       {"vehicle: {}", "field 'vehicle': unknown field"},
       {"[1, 2]", "expected a mapping"},
       {"hexarotor: {mass: [", "not valid YAML"},
