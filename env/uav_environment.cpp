@@ -1,7 +1,9 @@
 #include "uavbench/env/uav_environment.hpp"
 
+#include <cmath>
 #include <random>
 
+#include "uavbench/core/error.hpp"
 #include "uavbench/env/kinematics.hpp"
 #include "uavbench/env/reward.hpp"
 
@@ -27,7 +29,20 @@ const UavState& UavEnvironment::reset(std::uint64_t seed) {
   return reset_to(start, goal);
 }
 
+namespace {
+
+// FCL calls a NaN state a collision and the reward of one is NaN: a
+// non-finite number is refused where it enters, never scored.
+bool finite(const UavState& s) {
+  return std::isfinite(s.x) && std::isfinite(s.y) && std::isfinite(s.z) && std::isfinite(s.psi) && std::isfinite(s.psi_dot);
+}
+
+}  // namespace
+
 const UavState& UavEnvironment::reset_to(const UavState& start, const Goal& goal) {
+  if (!finite(start) || !std::isfinite(goal.x) || !std::isfinite(goal.y)) {
+    throw InputError("scene " + scene_.name + ": a start or goal with a non-finite coordinate");
+  }
   state_ = start;
   goal_ = goal;
   steps_ = 0;
@@ -35,6 +50,10 @@ const UavState& UavEnvironment::reset_to(const UavState& start, const Goal& goal
 }
 
 StepResult UavEnvironment::step(double tau) {
+  if (!std::isfinite(tau)) {
+    throw InputError("scene " + scene_.name + ": torque " + std::to_string(tau) + " at step " + std::to_string(steps_) +
+                     " is not a finite number (a diverged or corrupt policy?)");
+  }
   state_ = step_kinematics(scene_.kinematics, state_, clip_torque(scene_.kinematics, tau));
   ++steps_;
   const bool collision = world_.collides(state_);

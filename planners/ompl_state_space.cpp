@@ -10,6 +10,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "uavbench/env/kinematics.hpp"
+#include "uavbench/planners/planner.hpp"
 #include "uavbench/env/reward.hpp"
 #include "uavbench/planners/planner.hpp"
 
@@ -240,7 +241,7 @@ void seed_ompl(std::uint64_t seed) {
   // reports an error then: silence it. Seed 0 is not allowed, hence + 1.
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed % 4294967291ULL) + 1);
-  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  ompl::msg::setLogLevel(planner_diagnostics() ? ompl::msg::LOG_WARN : ompl::msg::LOG_NONE);
 }
 
 }  // namespace uavbench::ompl_uav

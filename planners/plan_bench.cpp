@@ -145,7 +145,8 @@ PlanBenchResult run_plan_bench(const PlanBenchConfig& config, const std::functio
 
 std::string ompl_benchmark_log(const PlanBenchConfig& config, const PlanBenchResult& result) {
   std::ostringstream out;
-  out << "OMPL version " << OMPL_VERSION << '\n';
+  // Debian defines OMPL_VERSION as "": the numbers are in the parts.
+  out << "OMPL version " << OMPL_MAJOR_VERSION << '.' << OMPL_MINOR_VERSION << '.' << OMPL_PATCH_VERSION << '\n';
   out << "Experiment uavbench-" << config.scene.name << '\n';
   out << "1 experiment properties\n";
   out << "scene TEXT = " << config.scene.name << '\n';
@@ -203,7 +204,9 @@ std::string ompl_benchmark_log(const PlanBenchConfig& config, const PlanBenchRes
                                        ? log_number(r.result.time_to_first_solution_s)
                                        : std::string();
                           }});
-    properties.push_back({"seed INTEGER", [](const PlanBenchRun& r) { return std::to_string(r.seed); }});
+    // Not "seed": Planner Arena joins runs with experiments, whose own
+    // column of that name is the experiment's seed.
+    properties.push_back({"run seed INTEGER", [](const PlanBenchRun& r) { return std::to_string(r.seed); }});
     properties.push_back(
         {"return REAL", [=](const PlanBenchRun& r) { return scored(r) ? log_number(r.flight.total_return) : ""; }});
     properties.push_back(

@@ -49,4 +49,11 @@ std::string to_string(PlanStatus status) {
   return "unknown";
 }
 
+namespace {
+bool g_planner_diagnostics = false;
+}  // namespace
+
+void set_planner_diagnostics(bool on) { g_planner_diagnostics = on; }
+bool planner_diagnostics() { return g_planner_diagnostics; }
+
 }  // namespace uavbench

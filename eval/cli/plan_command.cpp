@@ -35,6 +35,7 @@ struct PlanOptions {
   std::uint64_t seed = 0;            // seeds the planner's random numbers
   std::string out;                   // directory for path.csv and run.json
   std::vector<std::string> settings; // key=value for the planner's settings
+  bool verbose = false;              // settings line and OMPL's own messages on stderr
 };
 
 void check_time_limit(double seconds) {
@@ -73,9 +74,12 @@ int run_plan(const PlanOptions& options) {
   std::unique_ptr<Planner> planner = PlannerRegistry::instance().find(options.planner).make();
   apply_settings(*planner, options.settings);
   create_output_directory(options.out, "--out");
-  std::cerr << "uavbench plan: planner " << planner->name() << ", scene " << scene.name << ", time limit "
-            << options.time_limit_s << " s, seed " << options.seed << ", settings " << settings_json(*planner).dump()
-            << '\n';
+  set_planner_diagnostics(options.verbose);
+  if (options.verbose) {
+    std::cerr << "uavbench plan: planner " << planner->name() << ", scene " << scene.name << ", time limit "
+              << options.time_limit_s << " s, seed " << options.seed << ", settings " << settings_json(*planner).dump()
+              << '\n';
+  }
 
   const PlanResult result = planner->plan(scene, PlanBudget{options.time_limit_s}, options.seed);
 
@@ -218,6 +222,9 @@ void add_plan_command(CLI::App& app, Action& action) {
   command->add_option("--out", options->out, "Output directory (path.csv, run.json)")->required();
   command->add_option("--set", options->settings,
                       "key=value for a planner setting (repeatable; `uavbench planners --settings` lists them)");
+  command->add_flag("--verbose", options->verbose,
+                    "Say on stderr what is planned (planner, settings) and let OMPL print its own warnings; "
+                    "run.json records the settings either way");
   command->callback([&action, options] { action = [options] { return run_plan(*options); }; });
 }
 

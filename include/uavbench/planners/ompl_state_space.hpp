@@ -183,7 +183,8 @@ std::vector<double> path_torques(const oc::PathControl& path, double dt);
 double planned_vs_flown_difference(const oc::PathControl& path, const Flight& flight, double dt);
 
 // Seeds OMPL's global seed generator (every RNG created afterwards draws
-// from it) and keeps OMPL's console quiet below warnings.
+// from it) and keeps OMPL's console quiet below warnings, or silent
+// without planner_diagnostics().
 void seed_ompl(std::uint64_t seed);
 
 }  // namespace uavbench::ompl_uav

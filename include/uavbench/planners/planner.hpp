@@ -20,6 +20,12 @@ enum class PlanStatus {
 
 std::string to_string(PlanStatus status);
 
+// Whether planners may print their libraries' own diagnostics (OMPL's
+// warnings) on stderr: off unless a command runs with --verbose, so that
+// stderr carries only what uavbench itself has to say.
+void set_planner_diagnostics(bool on);
+bool planner_diagnostics();
+
 struct PlanBudget {
   double time_limit_s = 10.0;  // every planner stops by then
 };

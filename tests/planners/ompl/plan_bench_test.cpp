@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <ompl/config.h>
 
 #include "uavbench/core/error.hpp"
 #include "uavbench/env/scene_file.hpp"
@@ -46,7 +47,8 @@ TEST(PlanBenchTest, LogHasOmplLayoutWithOurExtraProperties) {
 
   const std::vector<std::string> lines = lines_of(ompl_benchmark_log(config, result));
   std::size_t i = 0;
-  EXPECT_EQ(lines[i++].rfind("OMPL version ", 0), 0u);
+  EXPECT_EQ(lines[i++], "OMPL version " + std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) +
+                           "." + std::to_string(OMPL_PATCH_VERSION));
   EXPECT_EQ(lines[i++], "Experiment uavbench-env2");
   EXPECT_EQ(lines[i++], "1 experiment properties");
   EXPECT_EQ(lines[i++], "scene TEXT = env2");
@@ -77,6 +79,9 @@ TEST(PlanBenchTest, LogHasOmplLayoutWithOurExtraProperties) {
                                "success BOOLEAN", "min clearance REAL", "time to first solution REAL"}) {
       EXPECT_NE(std::find(names.begin(), names.end(), wanted), names.end()) << wanted;
     }
+    // Planner Arena's experiments table has a "seed" column of its own.
+    EXPECT_NE(std::find(names.begin(), names.end(), "run seed INTEGER"), names.end());
+    EXPECT_EQ(std::find(names.begin(), names.end(), "seed INTEGER"), names.end());
     EXPECT_EQ(lines[i++], "2 runs");
     for (int run = 0; run < 2; ++run) EXPECT_EQ(count_fields(lines[i++]), properties);
     EXPECT_EQ(lines[i++], ".");
