@@ -12,3 +12,7 @@ target_link_libraries(uavbench_report
   PRIVATE uavbench_tracking nlohmann_json::nlohmann_json)
 add_library(uavbench::report ALIAS uavbench_report)
 uavbench_install_target(uavbench_report report)
+# Reported numbers must not depend on the host CPU: no multiply-adds fused
+# behind the code's back (-march=native would fuse them where the CPU has
+# FMA); where a fused one is meant, the code says std::fma.
+target_compile_options(uavbench_report PRIVATE -ffp-contract=off)

@@ -16,3 +16,6 @@ target_link_libraries(uavbench_suite
   PRIVATE uavbench_rl uavbench_planners uavbench_tracking yaml-cpp nlohmann_json::nlohmann_json)
 add_library(uavbench::suite ALIAS uavbench_suite)
 uavbench_install_target(uavbench_suite suite)
+# suite_results.cpp computes numbers the report shows (rates, sums of
+# planning times): none of it may depend on the host's FMA (see eval/report).
+target_compile_options(uavbench_suite PRIVATE -ffp-contract=off)

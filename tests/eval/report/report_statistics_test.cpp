@@ -14,6 +14,17 @@ TEST(ReportStatisticsTest, MeanAndSampleStandardDeviationSkipUnmeasuredValues) {
   EXPECT_EQ(plus_minus(s, 2), "3.00 ± 2.65");
 }
 
+// Three returns whose spread differs in the last bit between fused and
+// separate multiply-adds: the committed tables must not depend on whether
+// the compiler targeted a CPU with FMA. The standard deviation is the fused
+// one on every build (this test's file is compiled with the project's flags,
+// -march=native or not, and the values are written out).
+TEST(ReportStatisticsTest, TheStandardDeviationIsTheSameOnEveryCpu) {
+  const Summary s = summarise({-29.188000000000002, -29.3413, -29.611000000000001});
+  EXPECT_EQ(s.std, 0.21415258578873075);  // fused: std::fma(d, d, sum)
+  EXPECT_NE(s.std, 0.21415258578873073);  // what separate roundings give
+}
+
 TEST(ReportStatisticsTest, OneSeedHasNoSpreadAndNothingMeasuredIsADash) {
   EXPECT_EQ(plus_minus(summarise({-28.768}), 3), "-28.768");
   EXPECT_EQ(plus_minus(summarise({std::nan("")}), 3), "–");

@@ -27,9 +27,16 @@ inline Summary summarise(const std::vector<double>& values) {
   if (s.n == 0) return s;
   s.mean = sum / s.n;
   if (s.n > 1) {
+    // An explicit fused multiply-add: the same bits on every x86-64 (the
+    // hardware instruction or glibc's exact fallback), where `squares += d * d`
+    // is fused by the compiler only when it targets a CPU with FMA, so that
+    // committed tables differed between builds. (std::fma is also what the
+    // -march=native build that made the committed tables computed.)
     double squares = 0.0;
     for (double v : values) {
-      if (!std::isnan(v)) squares += (v - s.mean) * (v - s.mean);
+      if (std::isnan(v)) continue;
+      const double d = v - s.mean;
+      squares = std::fma(d, d, squares);
     }
     s.std = std::sqrt(squares / (s.n - 1));
   }
