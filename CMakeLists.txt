@@ -14,6 +14,7 @@ option(UAVBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(UAVBENCH_USE_OPENBLAS "Route Eigen's large products through OpenBLAS (EIGEN_USE_BLAS)" OFF)
 option(UAVBENCH_OPENMP "Let Eigen's products run on several threads (OpenMP)" ON)
 option(UAVBENCH_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
+option(UAVBENCH_FUZZ "Build fuzz/ as libFuzzer programs (clang; scripts/fuzz.sh)" OFF)
 
 add_compile_options(-Wall -Wextra)
 # Eigen's packing buffers on the stack instead of fresh mmap memory per
@@ -28,6 +29,12 @@ if(UAVBENCH_NATIVE)
 endif()
 if(UAVBENCH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(UAVBENCH_FUZZ)
+  # Coverage for libFuzzer and the sanitizers in everything a harness links.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -53,6 +60,7 @@ endforeach()
 # Headers and the CMake package for projects outside the tree (examples/).
 include(cmake/UavbenchInstall.cmake)
 add_subdirectory(tests)
+add_subdirectory(fuzz)
 if(UAVBENCH_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)

@@ -19,6 +19,7 @@ packages=(
   libgtest-dev libgmock-dev googletest  # tests
   libbenchmark-dev       # bench/
   gnuplot-nox            # report figures
+  clang-14 libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer harnesses (fuzz/)
 )
 
 missing=()

@@ -1,0 +1,3 @@
+batch_size: 32
+hidden_units: 16
+learning_rate: 3e-4

@@ -1,0 +1,2 @@
+simulation: {physics_rate: 500}
+controller: {mode: fully_actuated}

@@ -1,0 +1,173 @@
+// Kill-and-resume soak (issue 15): SIGKILL a training run and a two-job
+// suite at random moments, many times, resume each time, and compare the
+// end result with an uninterrupted run, bit for bit except the wall-clock
+// columns; no process of a killed suite may be left running.
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/cli_run.hpp"
+#include "uavbench/core/csv_table.hpp"
+#include "uavbench/core/io.hpp"
+
+namespace uavbench {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_cli;
+using testing::TempDir;
+
+std::string program() {
+  const char* cli = std::getenv("UAVBENCH_CLI");
+  return cli ? cli : UAVBENCH_BINARY_DIR "/uavbench";
+}
+
+// Starts `arguments` in a process group of its own; returns its pid.
+pid_t start(const std::string& arguments, const std::string& log) {
+  const std::string command = "setsid " + program() + " " + arguments + " > " + log + " 2>&1 & echo $!";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return -1;
+  int pid = -1;
+  if (std::fscanf(pipe, "%d", &pid) != 1) pid = -1;
+  pclose(pipe);
+  return pid;
+}
+
+// Waits up to `seconds` for every process of group `group` to end.
+bool group_ends(pid_t group, double seconds) {
+  for (int i = 0; i < static_cast<int>(seconds * 20); ++i) {
+    if (kill(-group, 0) != 0 && errno == ESRCH) return true;
+    usleep(50000);
+  }
+  return false;
+}
+
+bool running(pid_t pid) {
+  // setsid's child is not ours, so it cannot be reaped here: a zombie of it
+  // is gone for this purpose once its group has no live member.
+  return kill(pid, 0) == 0;
+}
+
+// A CSV file with its wall-clock column removed (the only column a resumed
+// run may differ in).
+std::string without_wall_clock(const fs::path& file) {
+  const CsvTable table = CsvTable::read(file.string());
+  std::string text;
+  const bool has_wall = table.has_column("wall_s");
+  for (std::size_t row = 0; row < table.rows(); ++row) {
+    for (const char* column : {"episode", "steps", "return", "success", "collided", "random_start"}) {
+      if (!table.has_column(column)) continue;
+      text += format_double(table.number(row, column)) + ",";
+    }
+    text += "\n";
+  }
+  EXPECT_TRUE(has_wall) << file;
+  return text;
+}
+
+// Every output of a training directory that must not depend on kills.
+void expect_same_training(const fs::path& a, const fs::path& b) {
+  EXPECT_EQ(without_wall_clock(a / "curve.csv"), without_wall_clock(b / "curve.csv")) << b;
+  for (const char* file : {"evals.csv", "path.csv", "policy.bin", "best.bin"}) {
+    EXPECT_EQ(read_file((a / file).string(), std::size_t{1} << 30), read_file((b / file).string(), std::size_t{1} << 30))
+        << b / file;
+  }
+  const auto run_a = nlohmann::json::parse(read_file((a / "run.json").string()));
+  const auto run_b = nlohmann::json::parse(read_file((b / "run.json").string()));
+  EXPECT_EQ(run_b["status"], "complete");
+  EXPECT_EQ(run_a["results"], run_b["results"]) << b;
+}
+
+const char* const kTraining =
+    "--agent sacher --scene env1 --episodes 30 --seed 3 --set hidden_units=16 --set batch_size=32 "
+    "--set warmup_steps=300 --set eval_every=5 --set checkpoint_every=1 --set progress_every=1000";
+
+TEST(KillResumeSoakTest, ATrainingRunKilledAtRandomMomentsEndsBitForBitAsAnUninterruptedOne) {
+  TempDir dir;
+  const fs::path reference = dir.file("reference");
+  ASSERT_EQ(run_cli(std::string("train ") + kTraining + " --out " + reference.string()).exit_code, 0);
+
+  const fs::path killed = dir.file("killed");
+  std::mt19937 moments(15);  // the same moments every run of the test
+  int kills = 0;
+  for (int attempt = 0; attempt < 60; ++attempt) {
+    // Resume when there is a checkpoint; a run killed before its first one starts over.
+    const bool resume = fs::exists(killed / "training_state.bin");
+    const std::string arguments =
+        resume ? "train --resume " + killed.string() : std::string("train ") + kTraining + " --out " + killed.string();
+    const pid_t pid = start(arguments, dir.file("log"));
+    ASSERT_GT(pid, 0);
+    // Later attempts are given longer, so that a slow build (sanitizers) finishes too.
+    usleep(std::uniform_int_distribution<int>(20000, 400000 * (1 + attempt / 10))(moments));
+    if (!group_ends(pid, 0.0)) {
+      kill(-pid, SIGKILL);
+      ++kills;
+    }
+    ASSERT_TRUE(group_ends(pid, 30.0));
+    if (fs::exists(killed / "run.json") &&
+        nlohmann::json::parse(read_file((killed / "run.json").string())).value("status", "") == "complete") {
+      break;
+    }
+  }
+  EXPECT_GE(kills, 5) << "the run finished before it was killed often enough to test anything";
+  expect_same_training(reference, killed);
+}
+
+const char* const kSuite = R"(name: soak
+scenes: [env1]
+seeds: [1, 2]
+learners:
+  - {agent: sacher, episodes: 20, set: {hidden_units: 16, batch_size: 32, warmup_steps: 300, eval_every: 5, checkpoint_every: 1}}
+)";
+
+TEST(KillResumeSoakTest, ATwoJobSuiteKilledAtRandomMomentsEndsAsAnUninterruptedOneAndLeavesNoProcess) {
+  TempDir dir;
+  const std::string suite = dir.write("suite.yaml", kSuite);
+  ASSERT_EQ(run_cli("suite " + suite + " --out " + dir.file("reference") + " --jobs 2 --no-report").exit_code, 0);
+
+  const fs::path out = dir.file("killed");
+  std::mt19937 moments(16);
+  int kills = 0;
+  bool finished = false;
+  for (int attempt = 0; attempt < 60 && !finished; ++attempt) {
+    const std::string resume = fs::exists(out / "cells") ? " --resume" : "";
+    const pid_t pid = start("suite " + suite + " --out " + out.string() + " --jobs 2 --no-report --quiet" + resume,
+                            dir.file("log"));
+    ASSERT_GT(pid, 0);
+    usleep(std::uniform_int_distribution<int>(100000, 900000 * (1 + attempt / 10))(moments));
+    if (running(pid) && !group_ends(pid, 0.0)) {
+      kill(pid, SIGKILL);  // the suite alone, as `kill -9 PID` does: its workers must follow
+      ++kills;
+    }
+    ASSERT_TRUE(group_ends(pid, 60.0)) << "workers or trainers of the killed suite are still running";
+    finished = true;
+    for (const char* seed : {"seed-1", "seed-2"}) {
+      finished = finished && fs::exists(out / "cells/sacher/env1" / seed / "cell.json");
+    }
+  }
+  ASSERT_TRUE(finished);
+  EXPECT_GE(kills, 5);
+  for (const char* seed : {"seed-1", "seed-2"}) {
+    const fs::path cell = fs::path("cells/sacher/env1") / seed;
+    expect_same_training(fs::path(dir.file("reference")) / cell / "train", out / cell / "train");
+    auto summary_a = nlohmann::json::parse(read_file((fs::path(dir.file("reference")) / cell / "eval/summary.json").string()));
+    auto summary_b = nlohmann::json::parse(read_file((out / cell / "eval/summary.json").string()));
+    summary_a.erase("track_wall_s");
+    summary_b.erase("track_wall_s");
+    EXPECT_EQ(summary_a, summary_b) << cell;
+  }
+}
+
+}  // namespace
+}  // namespace uavbench
