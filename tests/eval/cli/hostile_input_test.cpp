@@ -1,8 +1,11 @@
 // Input a hostile or careless user gives: each case once crashed, printed
 // a wrong result or half-wrote its output (issue 15). Each must now be one
 // line and exit 2, or do the right thing.
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+
+#include <sys/wait.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -110,6 +113,43 @@ TEST(HostileInputTest, EvalOfAPolicyFliesTheSceneItWasTrainedOn) {
   EXPECT_EQ(nlohmann::json::parse(r.out)["scene"], "env2");
   expect_one_line_error(run_cli("eval --path " + dir.file("run/path.csv") + " --out " + dir.file("eval2")),
                         "--scene: required with --path");
+}
+
+// A full disk, as a file size limit makes it: every write past 4 KiB fails.
+TEST(HostileInputTest, AFullDiskLeavesNoPathWithoutItsRunRecord) {
+  TempDir dir;
+  const char* cli = std::getenv("UAVBENCH_CLI");
+  const std::string program = cli ? cli : UAVBENCH_BINARY_DIR "/uavbench";
+  const std::string command = "trap '' XFSZ; ulimit -f 4; " + program +
+                              " plan --planner nlopt-slsqp --scene env2 --time-limit 2 --out " + dir.file("plan") + " > " +
+                              dir.file("out") + " 2> " + dir.file("err");
+  const int status = std::system(("bash -c \"" + command + "\"").c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2) << read_file(dir.file("err"));
+  EXPECT_NE(read_file(dir.file("err")).find("File too large (none of the files written with it was changed)"),
+            std::string::npos) << read_file(dir.file("err"));
+  EXPECT_EQ(testing::line_count(read_file(dir.file("err"))), 1);
+  // Neither the path nor the record that scores it; no temporary left.
+  EXPECT_FALSE(fs::exists(dir.file("plan/path.csv")));
+  EXPECT_FALSE(fs::exists(dir.file("plan/run.json")));
+  EXPECT_TRUE(fs::is_empty(dir.file("plan")));
+}
+
+TEST(HostileInputTest, AHugePathIsRefusedBeforeItIsParsed) {
+  TempDir dir;
+  const std::string file = dir.file("huge.csv");
+  fs::resize_file(dir.write("huge.csv", "t,x,y,z,psi,psi_dot,tau\n"), std::uintmax_t{40} << 20);  // sparse
+  expect_one_line_error(run_cli("eval --scene env2 --path " + file + " --out " + dir.file("eval")),
+                        "huge.csv: larger than the limit of 32 MiB");
+}
+
+TEST(HostileInputTest, AnOutputDirectoryWithAQuoteStillGetsItsFigure) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("plan --planner nlopt-slsqp --scene env1 --time-limit 1 --out " + dir.file("plan")).exit_code, 0);
+  const std::string out = dir.file("it's here");
+  const CliRun r = run_cli("eval --scene env1 --path " + dir.file("plan/path.csv") + " --figure --out \"" + out + "\"");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(fs::path(out) / "tracking_fig7.png"));
 }
 
 }  // namespace
