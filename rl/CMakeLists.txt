@@ -62,5 +62,11 @@ uavbench_rl_configure_backend(uavbench_rl)
 # products (tests, benchmarks) meets it. Only for the affected compilers.
 target_compile_options(uavbench_rl PUBLIC
   $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-maybe-uninitialized>)
+# The same false positive, as -Wuninitialized, in the sanitizer build's
+# AVX-512 code (_mm512_min_ps under Eigen's fast tanh in rl/sac.cpp).
+if(UAVBENCH_SANITIZE)
+  target_compile_options(uavbench_rl PUBLIC
+    $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-uninitialized>)
+endif()
 add_library(uavbench::rl ALIAS uavbench_rl)
 uavbench_install_target(uavbench_rl rl)

@@ -2,8 +2,11 @@
 # The test command: installs the dependencies, builds, runs every test.
 #   scripts/test.sh                         # Release build in build/
 #   UAVBENCH_BUILD_DIR=build-asan scripts/test.sh -DUAVBENCH_SANITIZE=ON
+# then, in Release builds, every fuzz harness for 15 s (scripts/fuzz.sh;
+# UAVBENCH_FUZZ_SECONDS sets the time, 0 skips them).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+root="$PWD"
 bash scripts/build.sh "$@"
 # Sanitizer builds: leaks inside third-party libraries are theirs, not ours
 # (tests/lsan.supp says which); without a sanitizer this does nothing.
@@ -14,3 +17,9 @@ cd "${UAVBENCH_BUILD_DIR:-build}"
 timeout=600
 if grep -q '^UAVBENCH_SANITIZE:BOOL=ON' CMakeCache.txt; then timeout=2400; fi
 ctest --output-on-failure -j "$(nproc)" --timeout "$timeout"
+# The fuzzers, for a bounded time each (clang and libFuzzer; scripts/fuzz.sh
+# says more). Release runs only: a sanitizer build already replays the
+# corpora above. UAVBENCH_FUZZ_SECONDS=0 skips them.
+if ! grep -q '^UAVBENCH_SANITIZE:BOOL=ON' CMakeCache.txt && [ "${UAVBENCH_FUZZ_SECONDS:-15}" != 0 ]; then
+  bash "$root/scripts/fuzz.sh" "${UAVBENCH_FUZZ_SECONDS:-15}"
+fi
