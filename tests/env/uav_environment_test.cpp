@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "uavbench/core/error.hpp"
 #include "uavbench/env/replay.hpp"
 #include "uavbench/env/reward.hpp"
 #include "uavbench/env/scene_file.hpp"
@@ -14,6 +15,17 @@ namespace uavbench {
 namespace {
 
 constexpr double kReturnTolerance = 1e-9;
+
+// FCL calls a NaN state a collision: a non-finite torque or start must be
+// refused, not scored as one.
+TEST(UavEnvironmentTest, NonFiniteTorquesAndStartsAreRefusedNotFlown) {
+  const Scene scene = load_scene("env2");
+  UavEnvironment env(scene);
+  EXPECT_THROW(env.step(std::nan("")), InputError);
+  EXPECT_THROW(env.step(INFINITY), InputError);
+  EXPECT_THROW(env.reset_to({std::nan(""), 0.0, 5.0, 0.0, 0.0}, scene.goal.nominal()), InputError);
+  EXPECT_THROW(fly(scene, {0.1, std::nan("")}), InputError);
+}
 
 TEST(UavEnvironmentTest, StraightPathReturnInEnv1MatchesClosedFormSum) {
   // Zero torque from (20, 20, 10) at psi = 5 pi / 4 flies the diagonal: each

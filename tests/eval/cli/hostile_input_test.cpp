@@ -152,5 +152,16 @@ TEST(HostileInputTest, AnOutputDirectoryWithAQuoteStillGetsItsFigure) {
   EXPECT_TRUE(fs::exists(fs::path(out) / "tracking_fig7.png"));
 }
 
+// stderr is for what a user must read: a plan that ran prints its result on
+// stdout and nothing else, unless asked for more.
+TEST(HostileInputTest, PlanIsQuietOnStderrUnlessVerbose) {
+  TempDir dir;
+  const CliRun quiet = run_cli("plan --planner ompl-rrt --scene env2 --time-limit 0.5 --out " + dir.file("a"));
+  EXPECT_TRUE(quiet.exit_code == 0 || quiet.exit_code == 4) << quiet.err;
+  EXPECT_EQ(quiet.err, "");
+  const CliRun verbose = run_cli("plan --planner ompl-rrt --scene env2 --time-limit 0.5 --verbose --out " + dir.file("b"));
+  EXPECT_NE(verbose.err.find("uavbench plan: planner ompl-rrt"), std::string::npos) << verbose.err;
+}
+
 }  // namespace
 }  // namespace uavbench

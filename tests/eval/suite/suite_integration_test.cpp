@@ -151,6 +151,7 @@ planners:
   const std::string report = read_file(dir.file("out/report.md"));
   EXPECT_NE(report.find("## Failed cells"), std::string::npos) << report;
   EXPECT_NE(report.find("| cells/broken/env1/seed-1 | plan exited 2: "), std::string::npos) << report;
+  EXPECT_EQ(report.rfind("# Suite report: failing\n", 0), 0u) << "titled by the suite, not by the directory 'out'";
   EXPECT_NE(report.find("no-such-path.csv"), std::string::npos) << report;
 }
 
