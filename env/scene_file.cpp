@@ -31,6 +31,12 @@ constexpr double kMaxSceneMagnitude = 1e6;
 // in them per step, and no scene needs more to be a hard one.
 constexpr std::size_t kMaxObstacles = 100000;
 
+void check_obstacle_count(std::size_t count, const YamlReader& r) {
+  if (count > kMaxObstacles) {
+    r.fail("obstacles", std::to_string(count) + " obstacles, more than the limit of " + std::to_string(kMaxObstacles));
+  }
+}
+
 // Sets `*target` from `map[key]` through `read` when the key is present.
 template <typename T, typename Read>
 void optional_field(const YAML::Node& map, const char* key, const std::string& parent, T* target, Read read) {
@@ -92,10 +98,7 @@ Scene read_scene(const YAML::Node& root, const YamlReader& r) {
   }
   if (const YAML::Node list = root["obstacles"]) {
     if (!list.IsSequence()) r.fail("obstacles", "expected a list of {x, y, radius}");
-    if (list.size() > kMaxObstacles) {
-      r.fail("obstacles", std::to_string(list.size()) + " obstacles, more than the limit of " +
-                              std::to_string(kMaxObstacles));
-    }
+    check_obstacle_count(list.size(), r);  // before reading them: a huge list is refused unread
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::string field = "obstacles[" + std::to_string(i) + "]";
       r.expect_map(list[i], field, {"x", "y", "radius"});
@@ -163,10 +166,7 @@ void check_magnitudes(const Scene& s, const YamlReader& r) {
   check(s.reward.c2, "reward.c2");
   check(s.reward.c3, "reward.c3");
   check(s.body_radius, "body_radius");
-  if (s.obstacles.size() > kMaxObstacles) {
-    r.fail("obstacles", std::to_string(s.obstacles.size()) + " obstacles, more than the limit of " +
-                            std::to_string(kMaxObstacles));
-  }
+  check_obstacle_count(s.obstacles.size(), r);
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
     const std::string field = "obstacles[" + std::to_string(i) + "]";
     check(s.obstacles[i].x, field + ".x");

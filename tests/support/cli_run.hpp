@@ -1,6 +1,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -30,6 +31,21 @@ inline CliRun run_cli(const std::string& arguments) {
       program + " " + arguments + " > " + logs.file("out") + " 2> " + logs.file("err") + " < /dev/null";
   const int status = std::system(command.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(logs.file("out")), read_file(logs.file("err"))};
+}
+
+// Starts `uavbench ARGUMENTS` in the background, in a process group of its
+// own (so that what it leaves running can be found and killed), with stdout
+// and stderr to `log`; returns its pid (also the group's id), or -1.
+inline int start_cli_in_own_group(const std::string& arguments, const std::string& log) {
+  const char* cli = std::getenv("UAVBENCH_CLI");
+  const std::string program = cli ? cli : UAVBENCH_BINARY_DIR "/uavbench";
+  const std::string command = "setsid " + program + " " + arguments + " > " + log + " 2>&1 & echo $!";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return -1;
+  int pid = -1;
+  if (std::fscanf(pipe, "%d", &pid) != 1) pid = -1;
+  pclose(pipe);
+  return pid;
 }
 
 inline int line_count(const std::string& text) {

@@ -28,22 +28,6 @@ namespace fs = std::filesystem;
 using testing::run_cli;
 using testing::TempDir;
 
-std::string program() {
-  const char* cli = std::getenv("UAVBENCH_CLI");
-  return cli ? cli : UAVBENCH_BINARY_DIR "/uavbench";
-}
-
-// Starts `arguments` in a process group of its own; returns its pid.
-pid_t start(const std::string& arguments, const std::string& log) {
-  const std::string command = "setsid " + program() + " " + arguments + " > " + log + " 2>&1 & echo $!";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return -1;
-  int pid = -1;
-  if (std::fscanf(pipe, "%d", &pid) != 1) pid = -1;
-  pclose(pipe);
-  return pid;
-}
-
 // Waits up to `seconds` for every process of group `group` to end.
 bool group_ends(pid_t group, double seconds) {
   for (int i = 0; i < static_cast<int>(seconds * 20); ++i) {
@@ -106,7 +90,7 @@ TEST(KillResumeSoakTest, ATrainingRunKilledAtRandomMomentsEndsBitForBitAsAnUnint
     const bool resume = fs::exists(killed / "training_state.bin");
     const std::string arguments =
         resume ? "train --resume " + killed.string() : std::string("train ") + kTraining + " --out " + killed.string();
-    const pid_t pid = start(arguments, dir.file("log"));
+    const pid_t pid = testing::start_cli_in_own_group(arguments, dir.file("log"));
     ASSERT_GT(pid, 0);
     // Later attempts are given longer, so that a slow build (sanitizers) finishes too.
     usleep(std::uniform_int_distribution<int>(20000, 400000 * (1 + attempt / 10))(moments));
@@ -142,8 +126,8 @@ TEST(KillResumeSoakTest, ATwoJobSuiteKilledAtRandomMomentsEndsAsAnUninterruptedO
   bool finished = false;
   for (int attempt = 0; attempt < 60 && !finished; ++attempt) {
     const std::string resume = fs::exists(out / "cells") ? " --resume" : "";
-    const pid_t pid = start("suite " + suite + " --out " + out.string() + " --jobs 2 --no-report --quiet" + resume,
-                            dir.file("log"));
+    const pid_t pid = testing::start_cli_in_own_group(
+        "suite " + suite + " --out " + out.string() + " --jobs 2 --no-report --quiet" + resume, dir.file("log"));
     ASSERT_GT(pid, 0);
     usleep(std::uniform_int_distribution<int>(100000, 900000 * (1 + attempt / 10))(moments));
     if (running(pid) && !group_ends(pid, 0.0)) {

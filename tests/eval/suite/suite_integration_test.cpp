@@ -210,17 +210,10 @@ seeds: [1]
 learners:
   - {agent: sacher, episodes: 100000, set: {hidden_units: 16, checkpoint_every: 100000}}
 )");
-  const char* cli = std::getenv("UAVBENCH_CLI");
-  const std::string program = cli ? cli : UAVBENCH_BINARY_DIR "/uavbench";
   // Its own process group, so that a suite that does not stop is killed whole.
-  const std::string command = "setsid " + program + " suite " + suite + " --out " + dir.file("out") +
-                              " --no-report --progress-every 0.2 > " +
-                              dir.file("log") + " 2>&1 & echo $!";
-  FILE* pipe = popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  int pid = 0;
-  ASSERT_EQ(fscanf(pipe, "%d", &pid), 1);
-  pclose(pipe);
+  const int pid = testing::start_cli_in_own_group(
+      "suite " + suite + " --out " + dir.file("out") + " --no-report --progress-every 0.2", dir.file("log"));
+  ASSERT_GT(pid, 0);
   const fs::path train = dir.file("out/cells/sacher/env1/seed-1/train");
   for (int i = 0; i < 600 && !fs::exists(train / "curve.csv"); ++i) usleep(100000);  // training has begun
   ASSERT_TRUE(fs::exists(train / "curve.csv"));
@@ -274,15 +267,9 @@ seeds: [1]
 learners:
   - {agent: sacher, episodes: 100000, set: {hidden_units: 16, checkpoint_every: 100000}}
 )");
-  const char* cli = std::getenv("UAVBENCH_CLI");
-  const std::string program = cli ? cli : UAVBENCH_BINARY_DIR "/uavbench";
-  const std::string command = "setsid " + program + " suite " + suite + " --out " + dir.file("out") +
-                              " --no-report > " + dir.file("log") + " 2>&1 & echo $!";
-  FILE* pipe = popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  int pid = 0;
-  ASSERT_EQ(fscanf(pipe, "%d", &pid), 1);
-  pclose(pipe);
+  const int pid = testing::start_cli_in_own_group("suite " + suite + " --out " + dir.file("out") + " --no-report",
+                                                  dir.file("log"));
+  ASSERT_GT(pid, 0);
   const fs::path train = dir.file("out/cells/sacher/env1/seed-1/train");
   for (int i = 0; i < 600 && !fs::exists(train / "curve.csv"); ++i) usleep(100000);
   ASSERT_TRUE(fs::exists(train / "curve.csv"));
