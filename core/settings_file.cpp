@@ -24,10 +24,10 @@ SettingList read_settings_yaml(const std::string& file) {
   if (root.IsNull()) return settings;
   if (!root.IsMap()) throw InputError(file + ": expected a mapping of parameter: value");
   for (const auto& item : root) {
-    const std::string key = item.first.as<std::string>();
+    const std::string key = YamlReader(file).key(item.first, "");
     if (!item.second.IsScalar()) throw InputError(file + ": parameter '" + key + "' must have a single value");
     if (!seen.insert(key).second) throw InputError(file + ": parameter '" + key + "' is given twice");
-    settings.emplace_back(key, item.second.as<std::string>());
+    settings.emplace_back(key, item.second.Scalar());
   }
   return settings;
 }

@@ -30,13 +30,19 @@ void YamlReader::expect_map(const YAML::Node& node, const std::string& field,
   if (!node.IsMap()) fail(field, "expected a mapping of {" + join(known) + "}");
   std::set<std::string> seen;
   for (const auto& entry : node) {
-    const std::string key = entry.first.as<std::string>();
+    const std::string key = this->key(entry.first, field);
     // yaml-cpp keeps both and reads the first: a second value would be ignored.
     if (!seen.insert(key).second) fail(qualified(field, key), "given twice");
     if (std::none_of(known.begin(), known.end(), [&](const char* k) { return key == k; })) {
       fail(qualified(field, key), "unknown field (expected one of: " + join(known) + ")");
     }
   }
+}
+
+std::string YamlReader::key(const YAML::Node& key, const std::string& parent) const {
+  if (!key.IsScalar()) fail(parent, "a key that is a list or a mapping (keys are field names)");
+  if (!is_valid_utf8(key.Scalar())) fail(parent, "a key that is not valid UTF-8");
+  return key.Scalar();
 }
 
 double YamlReader::number(const YAML::Node& node, const std::string& field) const {

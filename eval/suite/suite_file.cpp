@@ -47,7 +47,7 @@ std::vector<std::string> read_settings(const YamlReader& r, const YAML::Node& no
   if (!node.IsMap()) r.fail(field, "expected a mapping of setting: value");
   std::set<std::string> seen;
   for (const auto& entry : node) {
-    const std::string key = entry.first.as<std::string>();
+    const std::string key = r.key(entry.first, field);
     if (!seen.insert(key).second) r.fail(field + "." + key, "given twice");
     if (!entry.second.IsScalar()) r.fail(field + "." + key, "expected a single value");
     result.push_back(key + "=" + entry.second.Scalar());

@@ -129,10 +129,15 @@ VehicleConfig parse_vehicle_yaml(const std::string& yaml_text, const std::string
   VehicleConfig config;
   const VehicleReader r(origin);
   if (root.IsNull()) return config;  // an empty file: all defaults
-  r.expect_map(root, "", {"hexarotor", "controller", "simulation"});
-  if (const YAML::Node h = root["hexarotor"]) read_hexarotor(h, r, &config.hexarotor);
-  if (const YAML::Node c = root["controller"]) read_controller(c, r, &config.tracker);
-  if (const YAML::Node s = root["simulation"]) read_simulation(s, r, &config.tracker);
+  try {
+    r.expect_map(root, "", {"hexarotor", "controller", "simulation"});
+    if (const YAML::Node h = root["hexarotor"]) read_hexarotor(h, r, &config.hexarotor);
+    if (const YAML::Node c = root["controller"]) read_controller(c, r, &config.tracker);
+    if (const YAML::Node s = root["simulation"]) read_simulation(s, r, &config.tracker);
+  } catch (const YAML::Exception& e) {
+    // yaml-cpp throws on shapes the reader did not expect.
+    throw InputError(origin + ":" + std::to_string(e.mark.line + 1) + ": malformed vehicle file: " + e.msg);
+  }
   validate_hexarotor_params(config.hexarotor, origin);
   return config;
 }

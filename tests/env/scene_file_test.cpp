@@ -105,6 +105,7 @@ INSTANTIATE_TEST_SUITE_P(
         // yaml-cpp keeps both and reads the first: the second would be ignored.
         BadScene{"a key given twice", replace(kValid, "v1: 2,", "v1: 2, v1: 3,"), "'kinematics.v1': given twice"},
         BadScene{"a top-level key given twice", kValid + "name: other\n", "'name': given twice"},
+        BadScene{"a key that is a list", replace(kValid, "dt: 0.1", "dt: 0.1, [1, 2]: 3"), "'kinematics': a key that is a list"},
         BadScene{"unknown nested field", replace(kValid, "dt: 0.1", "dt: 0.1, drag: 1"), "'kinematics.drag': unknown field"},
         BadScene{"missing name", replace(kValid, "name: test\n", ""), "'name': missing"},
         BadScene{"obstacle without radius", replace(kValid, ", radius: 1}", "}"), "'obstacles[0].radius': missing"},

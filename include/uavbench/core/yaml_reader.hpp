@@ -30,6 +30,9 @@ class YamlReader {
   Range range(const YAML::Node& node, const std::string& field) const;
   bool boolean(const YAML::Node& node, const std::string& field) const;
   std::string text(const YAML::Node& node, const std::string& field) const;  // non-empty
+  // A mapping's key as text: a key that is a list or a mapping (`[1, 2]: x`,
+  // which YAML allows) is refused, not converted.
+  std::string key(const YAML::Node& key, const std::string& parent) const;
 
   // "parent.key", or "key" at the top level.
   static std::string qualified(const std::string& parent, const std::string& key) {

@@ -81,6 +81,7 @@ TEST(VehicleFileTest, BadFilesAreRefusedNamingFileFieldAndReason) {
       {"simulation: {physics_steps_per_control: 0}", "field 'simulation.physics_steps_per_control': must be > 0"},
       {"simulation: {record_rate: 1e9}", "field 'simulation.record_rate': exceeds the physics rate"},
       {"vehicle: {}", "field 'vehicle': unknown field"},
+      {"hexarotor: {[1, 2]: 3}", "field 'hexarotor': a key that is a list or a mapping"},  // found by fuzz/
       {"[1, 2]", "expected a mapping"},
       {"hexarotor: {mass: [", "not valid YAML"},
       {"hexarotor: {mass: 4, mass: 5}", "field 'hexarotor.mass': given twice"},
