@@ -33,6 +33,10 @@ def track(scene, torques, name, vehicle=None, mode=None):
 
 
 def mm(metres):
+    # Below a nanometre an error is the rounding of the simulation: its
+    # digits differ between CPUs (fused multiply-adds), so they are not shown.
+    if metres < 1e-9:
+        return "< 1e-6 mm"
     return f"{1000 * metres:.2g} mm" if metres < 1 else f"{metres:.2f} m"
 
 
