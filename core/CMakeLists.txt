@@ -10,7 +10,8 @@ add_library(uavbench_core
   yaml_reader.cpp
   csv_table.cpp
   cell_files.cpp
-  file_batch.cpp)
+  file_batch.cpp
+  directory_lock.cpp)
 target_include_directories(uavbench_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>)

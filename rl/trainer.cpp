@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "uavbench/core/cell_files.hpp"
+#include "uavbench/core/directory_lock.hpp"
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/file_batch.hpp"
 #include "uavbench/core/io.hpp"
@@ -593,6 +594,8 @@ TrainResult TrainingRun::finish() {
 
 TrainResult TrainingRun::run() {
   create_output_directory(out_dir_, "--out");
+  // Two trainers in one directory would overwrite each other's checkpoints.
+  const DirectoryLock lock(out_dir_, ".train.lock", out_dir_, "training run");
   set_math_threads(request_.threads);
   session_start_ = Clock::now();
   session_first_episode_ = history_.episode;

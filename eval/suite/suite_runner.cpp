@@ -12,7 +12,6 @@
 #include <sstream>
 
 #include <fcntl.h>
-#include <sys/file.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -20,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "uavbench/core/cell_files.hpp"
+#include "uavbench/core/directory_lock.hpp"
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
 #include "uavbench/eval/suite/cell_steps.hpp"
@@ -491,36 +491,6 @@ class CellScheduler {
   bool stop_passed_on_ = false;
 };
 
-// Held while a suite runs into a directory: a second suite there would
-// delete and rewrite the first one's cells. flock() is released by the
-// kernel when the holders die, so a killed suite leaves no stale lock.
-class OutputLock {
- public:
-  OutputLock(const fs::path& out, const std::string& shown) {
-    const fs::path file = out / ".suite.lock";
-    fd_ = open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw InputError(shown + ": cannot create its lock file: " + std::strerror(errno));
-    if (flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-      std::string holder = read_file(file.string());
-      while (!holder.empty() && holder.back() == '\n') holder.pop_back();
-      close(fd_);
-      throw InputError(shown + ": another suite is running into this directory" +
-                       (holder.empty() ? std::string() : " (pid " + holder + ")") +
-                       "; wait for it to end or choose another --out");
-    }
-    const std::string pid = std::to_string(getpid()) + "\n";
-    if (ftruncate(fd_, 0) != 0 || write(fd_, pid.data(), pid.size()) < 0) {
-      // The pid is only shown to a second suite; the lock holds without it.
-    }
-  }
-  ~OutputLock() { close(fd_); }
-  OutputLock(const OutputLock&) = delete;
-  OutputLock& operator=(const OutputLock&) = delete;
-
- private:
-  int fd_ = -1;
-};
-
 }  // namespace
 
 SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options) {
@@ -528,7 +498,7 @@ SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options)
   const fs::path out = fs::absolute(options.out);
   const std::vector<SuiteCell> cells = suite_cells(spec);
   create_output_directory(out.string(), "--out");
-  const OutputLock lock(out, options.out);
+  const DirectoryLock lock(out.string(), ".suite.lock", options.out, "suite");
   check_kept_cells(spec, cells, out, options);
 
   // Announced once the output is known to be usable, so that bad input

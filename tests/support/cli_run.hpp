@@ -3,11 +3,15 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "support/temp_dir.hpp"
 #include "uavbench/core/io.hpp"
@@ -46,6 +50,34 @@ inline int start_cli_in_own_group(const std::string& arguments, const std::strin
   if (std::fscanf(pipe, "%d", &pid) != 1) pid = -1;
   pclose(pipe);
   return pid;
+}
+
+// Whether any process of group `group` is still running. Zombies do not
+// count: a process started by start_cli_in_own_group is reparented to PID 1,
+// which may reap it late, and kill(-group, 0) would still find it.
+inline bool group_running(int group) {
+  for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
+    std::ifstream in(entry.path() / "stat");
+    std::string stat;
+    if (!in || !std::getline(in, stat)) continue;
+    // pid (comm) state ppid pgrp ...: the comm may hold spaces, so read after ')'.
+    const auto close = stat.rfind(')');
+    if (close == std::string::npos) continue;
+    std::istringstream fields(stat.substr(close + 1));
+    char state = 0;
+    int ppid = 0, pgrp = 0;
+    if (fields >> state >> ppid >> pgrp && pgrp == group && state != 'Z' && state != 'X') return true;
+  }
+  return false;
+}
+
+// Waits up to `seconds` for group `group` to have no running process.
+inline bool group_ends(int group, double seconds) {
+  for (int i = 0; i <= static_cast<int>(seconds * 20); ++i) {
+    if (!group_running(group)) return true;
+    if (seconds > 0.0) usleep(50000);
+  }
+  return false;
 }
 
 inline int line_count(const std::string& text) {

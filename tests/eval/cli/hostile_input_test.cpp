@@ -1,11 +1,13 @@
 // Input a hostile or careless user gives: each case once crashed, printed
 // a wrong result or half-wrote its output (issue 15). Each must now be one
 // line and exit 2, or do the right thing.
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -161,6 +163,19 @@ TEST(HostileInputTest, PlanIsQuietOnStderrUnlessVerbose) {
   EXPECT_EQ(quiet.err, "");
   const CliRun verbose = run_cli("plan --planner ompl-rrt --scene env2 --time-limit 0.5 --verbose --out " + dir.file("b"));
   EXPECT_NE(verbose.err.find("uavbench plan: planner ompl-rrt"), std::string::npos) << verbose.err;
+}
+
+TEST(HostileInputTest, TwoTrainersInOneDirectoryAreRefused) {
+  TempDir dir;
+  const std::string run = dir.file("run");
+  const int pid = testing::start_cli_in_own_group(
+      "train --agent sac --scene env1 --episodes 100000 --seed 1 --set hidden_units=8 --set checkpoint_every=1 --out " + run,
+      dir.file("log"));
+  ASSERT_GT(pid, 0);
+  for (int i = 0; i < 600 && !fs::exists(run + "/training_state.bin"); ++i) usleep(50000);
+  const CliRun second = run_cli("train --resume " + run);
+  kill(-pid, SIGKILL);
+  expect_one_line_error(second, run + ": another training run is running into this directory (pid " + std::to_string(pid) + ")");
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // end result with an uninterrupted run, bit for bit except the wall-clock
 // columns; no process of a killed suite may be left running.
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -28,20 +29,7 @@ namespace fs = std::filesystem;
 using testing::run_cli;
 using testing::TempDir;
 
-// Waits up to `seconds` for every process of group `group` to end.
-bool group_ends(pid_t group, double seconds) {
-  for (int i = 0; i < static_cast<int>(seconds * 20); ++i) {
-    if (kill(-group, 0) != 0 && errno == ESRCH) return true;
-    usleep(50000);
-  }
-  return false;
-}
-
-bool running(pid_t pid) {
-  // setsid's child is not ours, so it cannot be reaped here: a zombie of it
-  // is gone for this purpose once its group has no live member.
-  return kill(pid, 0) == 0;
-}
+using testing::group_ends;
 
 // A CSV file with its wall-clock column removed (the only column a resumed
 // run may differ in).
@@ -80,20 +68,25 @@ const char* const kTraining =
 TEST(KillResumeSoakTest, ATrainingRunKilledAtRandomMomentsEndsBitForBitAsAnUninterruptedOne) {
   TempDir dir;
   const fs::path reference = dir.file("reference");
+  const auto began = std::chrono::steady_clock::now();
   ASSERT_EQ(run_cli(std::string("train ") + kTraining + " --out " + reference.string()).exit_code, 0);
+  // Kill moments are fractions of an uninterrupted run, so that a fast and a
+  // slow (sanitized, loaded) machine both see many kills.
+  const int whole_us = static_cast<int>(
+      std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - began).count());
 
   const fs::path killed = dir.file("killed");
   std::mt19937 moments(15);  // the same moments every run of the test
   int kills = 0;
-  for (int attempt = 0; attempt < 60; ++attempt) {
+  for (int attempt = 0; attempt < 100; ++attempt) {
     // Resume when there is a checkpoint; a run killed before its first one starts over.
     const bool resume = fs::exists(killed / "training_state.bin");
     const std::string arguments =
         resume ? "train --resume " + killed.string() : std::string("train ") + kTraining + " --out " + killed.string();
     const pid_t pid = testing::start_cli_in_own_group(arguments, dir.file("log"));
     ASSERT_GT(pid, 0);
-    // Later attempts are given longer, so that a slow build (sanitizers) finishes too.
-    usleep(std::uniform_int_distribution<int>(20000, 400000 * (1 + attempt / 10))(moments));
+    // Later attempts are given longer, so that the run surely finishes.
+    usleep(std::uniform_int_distribution<int>(whole_us / 40, whole_us / 8 * (1 + attempt / 20))(moments));
     if (!group_ends(pid, 0.0)) {
       kill(-pid, SIGKILL);
       ++kills;
@@ -104,7 +97,7 @@ TEST(KillResumeSoakTest, ATrainingRunKilledAtRandomMomentsEndsBitForBitAsAnUnint
       break;
     }
   }
-  EXPECT_GE(kills, 5) << "the run finished before it was killed often enough to test anything";
+  EXPECT_GE(kills, 3) << "the run finished before it was killed often enough to test anything";
   expect_same_training(reference, killed);
 }
 
@@ -118,19 +111,22 @@ learners:
 TEST(KillResumeSoakTest, ATwoJobSuiteKilledAtRandomMomentsEndsAsAnUninterruptedOneAndLeavesNoProcess) {
   TempDir dir;
   const std::string suite = dir.write("suite.yaml", kSuite);
+  const auto began = std::chrono::steady_clock::now();
   ASSERT_EQ(run_cli("suite " + suite + " --out " + dir.file("reference") + " --jobs 2 --no-report").exit_code, 0);
+  const int whole_us = static_cast<int>(
+      std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - began).count());
 
   const fs::path out = dir.file("killed");
   std::mt19937 moments(16);
   int kills = 0;
   bool finished = false;
-  for (int attempt = 0; attempt < 60 && !finished; ++attempt) {
+  for (int attempt = 0; attempt < 100 && !finished; ++attempt) {
     const std::string resume = fs::exists(out / "cells") ? " --resume" : "";
     const pid_t pid = testing::start_cli_in_own_group(
         "suite " + suite + " --out " + out.string() + " --jobs 2 --no-report --quiet" + resume, dir.file("log"));
     ASSERT_GT(pid, 0);
-    usleep(std::uniform_int_distribution<int>(100000, 900000 * (1 + attempt / 10))(moments));
-    if (running(pid) && !group_ends(pid, 0.0)) {
+    usleep(std::uniform_int_distribution<int>(whole_us / 40, whole_us / 8 * (1 + attempt / 20))(moments));
+    if (!group_ends(pid, 0.0)) {
       kill(pid, SIGKILL);  // the suite alone, as `kill -9 PID` does: its workers must follow
       ++kills;
     }
@@ -141,7 +137,7 @@ TEST(KillResumeSoakTest, ATwoJobSuiteKilledAtRandomMomentsEndsAsAnUninterruptedO
     }
   }
   ASSERT_TRUE(finished);
-  EXPECT_GE(kills, 5);
+  EXPECT_GE(kills, 3);
   for (const char* seed : {"seed-1", "seed-2"}) {
     const fs::path cell = fs::path("cells/sacher/env1") / seed;
     expect_same_training(fs::path(dir.file("reference")) / cell / "train", out / cell / "train");

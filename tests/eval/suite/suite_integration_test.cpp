@@ -223,8 +223,7 @@ learners:
   EXPECT_NE(read_file(dir.file("log")).find("running sacher/env1/seed-1 episode "), std::string::npos)
       << read_file(dir.file("log"));
   ASSERT_EQ(kill(pid, SIGTERM), 0);
-  for (int i = 0; i < 1200 && kill(pid, 0) == 0; ++i) usleep(100000);
-  if (kill(pid, 0) == 0) {
+  if (!testing::group_ends(pid, 120.0)) {
     kill(-pid, SIGKILL);
     FAIL() << "the suite did not stop";
   }
@@ -282,11 +281,7 @@ learners:
   ASSERT_EQ(kill(pid, SIGKILL), 0);
   // Its worker and the trainer are told by the kernel (SIGTERM) and stop,
   // the trainer with a checkpoint; the whole process group is gone.
-  bool gone = false;
-  for (int i = 0; i < 1200 && !gone; ++i) {
-    gone = kill(-pid, 0) != 0 && errno == ESRCH;
-    if (!gone) usleep(100000);
-  }
+  const bool gone = testing::group_ends(pid, 120.0);
   if (!gone) kill(-pid, SIGKILL);
   ASSERT_TRUE(gone) << "processes of the killed suite are still running";
   EXPECT_TRUE(fs::exists(train / "training_state.bin"));
