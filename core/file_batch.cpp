@@ -13,29 +13,28 @@ namespace uavbench {
 
 void FileBatch::commit() {
   std::vector<std::string> temporaries;
-  auto remove_temporaries = [&] {
+  // Unique per process so that parallel writers of the same file never
+  // share a temporary; rename() then replaces each target in one step.
+  auto fail = [&](const std::string& file, const std::string& what) {
+    const std::string reason = std::strerror(errno);
     for (const std::string& t : temporaries) std::remove(t.c_str());
+    throw InputError(file + ": " + what + ": " + reason +
+                     (files_.size() > 1 ? " (none of the files written with it was changed)" : ""));
   };
   for (const auto& [file, content] : files_) {
     temporaries.push_back(file + ".tmp." + std::to_string(::getpid()));
     std::ofstream out(temporaries.back(), std::ios::binary | std::ios::trunc);
-    if (out) {
-      out.write(content.data(), static_cast<std::streamsize>(content.size()));
-      out.flush();
-    }
-    if (!out) {
-      const std::string reason = std::strerror(errno);
-      remove_temporaries();
-      throw InputError(file + ": cannot write: " + reason + " (none of the files written with it was changed)");
-    }
+    if (!out) fail(file, "cannot write");
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.flush();
+    if (!out) fail(file, "write failed");
   }
   // Renames within one directory do not need space and do not fail on a
   // full disk; what could fail has failed above.
   for (std::size_t i = 0; i < files_.size(); ++i) {
     if (std::rename(temporaries[i].c_str(), files_[i].first.c_str()) != 0) {
-      const std::string reason = std::strerror(errno);
-      for (std::size_t k = i; k < temporaries.size(); ++k) std::remove(temporaries[k].c_str());
-      throw InputError(files_[i].first + ": cannot replace: " + reason);
+      temporaries.erase(temporaries.begin(), temporaries.begin() + static_cast<std::ptrdiff_t>(i));
+      fail(files_[i].first, "cannot replace");
     }
   }
   files_.clear();

@@ -3,40 +3,21 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <limits>
-#include <sstream>
 #include <unistd.h>
 
 #include "uavbench/core/error.hpp"
+#include "uavbench/core/file_batch.hpp"
 
 namespace uavbench {
 
 void write_file_atomically(const std::string& file, const std::string& content) {
-  // Unique per process so that parallel writers of the same file never share
-  // a temporary; rename() then replaces the target in one step.
-  const std::string temporary = file + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      throw InputError(file + ": cannot write: " + std::strerror(errno));
-    }
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.flush();
-    if (!out) {
-      std::remove(temporary.c_str());
-      throw InputError(file + ": write failed: " + std::strerror(errno));
-    }
-  }
-  if (std::rename(temporary.c_str(), file.c_str()) != 0) {
-    const std::string reason = std::strerror(errno);
-    std::remove(temporary.c_str());
-    throw InputError(file + ": cannot replace: " + reason);
-  }
+  FileBatch one;
+  one.add(file, content);
+  one.commit();
 }
 
 void create_output_directory(const std::string& dir, const std::string& option) {
