@@ -14,8 +14,10 @@ std::vector<double> Path::torques() const {
   return result;
 }
 
-Path read_path_csv(const std::string& file) {
-  const CsvTable table = CsvTable::read(file);
+Path read_path_csv(const std::string& file) { return read_path_csv(CsvTable::read(file)); }
+
+Path read_path_csv(const CsvTable& table) {
+  const std::string& file = table.origin();
   for (const char* column : {"t", "x", "y", "z", "psi", "psi_dot", "tau"}) {
     if (!table.has_column(column)) {
       throw InputError(file + ":1: missing column '" + column + "' (header needs t,x,y,z,psi,psi_dot,tau)");

@@ -127,10 +127,6 @@ std::string describe(const Range& r) {
   return r.is_fixed() ? format_double(r.lo) : "[" + format_double(r.lo) + ", " + format_double(r.hi) + "]";
 }
 
-}  // namespace
-
-namespace {
-
 // Refuses any number beyond kMaxSceneMagnitude, naming its field.
 void check_magnitudes(const Scene& s, const YamlReader& r) {
   auto check = [&](double v, const std::string& field) {

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <exception>
 #include <string>
+#include <typeinfo>
 
 #include <unistd.h>
 

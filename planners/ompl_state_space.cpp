@@ -10,7 +10,6 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "uavbench/env/kinematics.hpp"
-#include "uavbench/planners/planner.hpp"
 #include "uavbench/env/reward.hpp"
 #include "uavbench/planners/planner.hpp"
 

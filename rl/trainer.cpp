@@ -4,6 +4,7 @@
 #include <cmath>
 #include <csignal>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -334,13 +335,11 @@ SettingList TrainingRun::recorded_agent_settings() const {
 
 void TrainingRun::save_state() {
   identity_.trainer_settings = recorded_trainer_settings();
-  if (!has_demonstrations()) {
-    save_training_state(file("training_state.bin"), identity_, policy_info(), *agent_, history_, wall_s(),
-                        generators_, *buffer_);
-    return;
-  }
+  // Without demonstrations no section at all: the file is what it was before they existed.
+  std::function<void(BinaryWriter&)> demonstration_section;
+  if (has_demonstrations()) demonstration_section = [this](BinaryWriter& out) { save_demonstrations(out); };
   save_training_state(file("training_state.bin"), identity_, policy_info(), *agent_, history_, wall_s(), generators_,
-                      *buffer_, [this](BinaryWriter& out) { save_demonstrations(out); });
+                      *buffer_, demonstration_section);
 }
 
 // The training state and the policy, the pair a stopped run continues from.

@@ -28,12 +28,12 @@ struct RolloutOptions {
 
 // A CSV with a `tau` column: a path (its torques, one per transition) or
 // any table of torques (every row).
-std::vector<double> read_torque_column(const std::string& file) {
-  const CsvTable table = CsvTable::read(file);
+std::vector<double> read_torque_column(const std::string& text, const std::string& file) {
+  const CsvTable table = CsvTable::parse(text, file);
   if (!table.has_column("tau")) throw InputError(file + ":1: a CSV header without a 'tau' column");
   bool is_path = true;
   for (const char* column : {"t", "x", "y", "z", "psi", "psi_dot"}) is_path = is_path && table.has_column(column);
-  if (is_path) return read_path_csv(file).torques();
+  if (is_path) return read_path_csv(table).torques();
   return table.numbers("tau");
 }
 
@@ -54,7 +54,7 @@ bool looks_like_csv(const std::string& text) {
 // with a `tau` column such as a planner's path.csv.
 std::vector<double> read_torques(const std::string& file) {
   const std::string text = read_file(file);
-  if (looks_like_csv(text)) return read_torque_column(file);
+  if (looks_like_csv(text)) return read_torque_column(text, file);
   std::istringstream in(text);
   std::vector<double> torques;
   std::string line;

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -402,11 +403,21 @@ std::vector<CellResult> select_cells(std::vector<CellResult> results, const Repo
   return results;
 }
 
-// Which build of which commit ran each session of the suite (suite.json).
-std::string provenance_section(const fs::path& file) {
+// suite.json, the record of the suite's runs; nullopt when there is none.
+std::optional<nlohmann::json> read_suite_record(const fs::path& root) {
+  const fs::path file = root / "suite.json";
+  if (!fs::exists(file)) return std::nullopt;
+  try {
+    return nlohmann::json::parse(read_file(file.string()));
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file.string() + ": not a suite record: " + e.what());
+  }
+}
+
+// Which build of which commit ran each session of the suite.
+std::string provenance_section(const nlohmann::json& provenance, const fs::path& file) {
   std::ostringstream md;
   try {
-    const auto provenance = nlohmann::json::parse(read_file(file.string()));
     md << "Runs of this suite:\n\n";
     for (const auto& session : provenance.value("sessions", nlohmann::json::array())) {
       const auto source = session.value("source", nlohmann::json::object());
@@ -421,17 +432,9 @@ std::string provenance_section(const fs::path& file) {
   return md.str() + "\n";
 }
 
-// The suite's own name (suite.json), else the directory's.
-std::string suite_title(const fs::path& root) {
-  const fs::path file = root / "suite.json";
-  if (fs::exists(file)) {
-    try {
-      const auto provenance = nlohmann::json::parse(read_file(file.string()));
-      if (provenance.contains("suite") && provenance["suite"].is_string()) return provenance["suite"].get<std::string>();
-    } catch (const nlohmann::json::exception& e) {
-      throw InputError(file.string() + ": not a suite record: " + e.what());
-    }
-  }
+// The suite's own name, else the directory's.
+std::string suite_title(const fs::path& root, const std::optional<nlohmann::json>& record) {
+  if (record && record->contains("suite") && (*record)["suite"].is_string()) return (*record)["suite"].get<std::string>();
   return fs::absolute(root).lexically_normal().filename().string();
 }
 
@@ -449,8 +452,9 @@ std::string write_suite_report(const ReportRequest& request) {
   if (ec) throw InputError(out.string() + ": cannot create tables/ and figures/: " + ec.message());
   const Grouping g = group(results);
 
+  const std::optional<nlohmann::json> record = read_suite_record(root);
   std::ostringstream md;
-  md << "# Suite report: " << suite_title(root) << "\n\n";
+  md << "# Suite report: " << suite_title(root, record) << "\n\n";
   md << "Made by `uavbench report " << request.dir;
   if (!request.out.empty()) md << " --out " << request.out;
   auto join = [](const std::vector<std::string>& names) {
@@ -463,7 +467,7 @@ std::string write_suite_report(const ReportRequest& request) {
   md << "` from " << results.size() << " finished cells";
   if (fs::exists(root / "suite.yaml")) md << " of the suite in `" << (root / "suite.yaml").string() << "`";
   md << ". Tables are also in `tables/` as CSV.\n\n";
-  if (fs::exists(root / "suite.json")) md << provenance_section(root / "suite.json");
+  if (record) md << provenance_section(*record, root / "suite.json");
   std::vector<FailedCell> failed = read_failed_cells(request.dir);
   std::erase_if(failed, [&](const FailedCell& f) {
     return !listed(request.scenes, f.scene) || !listed(request.methods, f.method);

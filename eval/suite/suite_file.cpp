@@ -56,9 +56,8 @@ std::vector<std::string> read_settings(const YamlReader& r, const YAML::Node& no
 }
 
 // scenes: a non-empty list; each one loads (a bad scene is refused now, not
-// in every cell).
-// Each scene's cells go in a directory named after it (its file's stem), so
-// two scenes that would share one are refused.
+// in every cell), and each names its own cell directory (its file's stem),
+// so two scenes that would share one are refused.
 void read_scenes(const YamlReader& r, const YAML::Node& scenes, SuiteSpec* spec) {
   if (!scenes || !scenes.IsSequence() || scenes.size() == 0) r.fail("scenes", "expected a non-empty list of scenes");
   for (std::size_t i = 0; i < scenes.size(); ++i) {

@@ -4,12 +4,12 @@
 #include <ctime>
 #include <chrono>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <utility>
 
 #include <fcntl.h>
 #include <sys/prctl.h>
@@ -282,15 +282,16 @@ void check_kept_cells(const SuiteSpec& spec, const std::vector<SuiteCell>& cells
     }
     std::optional<CellConfig> recorded = recorded_config(out / cell.dir);
     if (!recorded) continue;
-    CellConfig wanted = cell_config(spec, cell);
-    const bool inputs_changed = recorded->inputs_digest && *recorded->inputs_digest != *wanted.inputs_digest;
-    recorded->inputs_digest = wanted.inputs_digest = std::nullopt;
+    // Settings first, then (where the cell recorded one: older cells did
+    // not) the digest of what it read.
+    const std::optional<std::string> recorded_digest = std::exchange(recorded->inputs_digest, std::nullopt);
+    const CellConfig wanted = method_config(*cell.method);
     const std::string where = (fs::path(options.out) / cell.dir).string();
     if (*recorded != wanted) {
       throw InputError(where + ": made with " + nlohmann::json(*recorded).dump() + ", but the suite now asks for " +
                        nlohmann::json(wanted).dump() + "; delete that cell directory to recompute it, or choose another --out");
     }
-    if (inputs_changed) {
+    if (recorded_digest && *recorded_digest != inputs_digest(spec, cell)) {
       throw InputError(where + ": its scene, vehicle or demonstration file changed since the cell was made " +
                        "(content digest differs); delete that cell directory to recompute it, or choose another --out");
     }

@@ -7,6 +7,8 @@
 
 namespace uavbench {
 
+class CsvTable;
+
 // One row of a path: the state at time t and the torque applied from it.
 struct PathSample {
   double t = 0.0;
@@ -31,6 +33,8 @@ struct Path {
 // t must increase.
 // Throws InputError naming the file, the line and the reason.
 Path read_path_csv(const std::string& file);
+// The same from a table already read (named by its origin).
+Path read_path_csv(const CsvTable& table);
 // Checks that `path` has one sample per step of `dt` (its t column), so that
 // replaying its torques flies what its producer meant; InputError naming
 // `origin` and the sample otherwise.

@@ -200,23 +200,31 @@ namespace {
 using testing::run_cli;
 using testing::TempDir;
 
-// SIGTERM to the suite alone (what a session's end or `kill` sends) must
-// reach the trainer through its worker, so that it checkpoints and stops.
-TEST(SuiteRunTest, SigtermToTheSuiteCheckpointsTheRunningTrainer) {
-  TempDir dir;
-  const std::string suite = dir.write("suite.yaml", R"(name: stopped
+// One learning cell that trains until it is stopped, checkpointing only then.
+const char* const kEndlessSuite = R"(name: endless
 scenes: [env1]
 seeds: [1]
 learners:
   - {agent: sacher, episodes: 100000, set: {hidden_units: 16, checkpoint_every: 100000}}
-)");
+)";
+
+// Whether `file` appears within `seconds` (a cell's training has begun).
+bool appears(const fs::path& file, double seconds) {
+  for (int i = 0; i < static_cast<int>(seconds * 10) && !fs::exists(file); ++i) usleep(100000);
+  return fs::exists(file);
+}
+
+// SIGTERM to the suite alone (what a session's end or `kill` sends) must
+// reach the trainer through its worker, so that it checkpoints and stops.
+TEST(SuiteRunTest, SigtermToTheSuiteCheckpointsTheRunningTrainer) {
+  TempDir dir;
+  const std::string suite = dir.write("suite.yaml", kEndlessSuite);
   // Its own process group, so that a suite that does not stop is killed whole.
   const int pid = testing::start_cli_in_own_group(
       "suite " + suite + " --out " + dir.file("out") + " --no-report --progress-every 0.2", dir.file("log"));
   ASSERT_GT(pid, 0);
   const fs::path train = dir.file("out/cells/sacher/env1/seed-1/train");
-  for (int i = 0; i < 600 && !fs::exists(train / "curve.csv"); ++i) usleep(100000);  // training has begun
-  ASSERT_TRUE(fs::exists(train / "curve.csv"));
+  ASSERT_TRUE(appears(train / "curve.csv", 60.0));  // training has begun
   EXPECT_FALSE(fs::exists(train / "training_state.bin"));
   // Between cell events the suite says how far the running trainer is.
   for (int i = 0; i < 100 && read_file(dir.file("log")).find(" episode ") == std::string::npos; ++i) usleep(100000);
@@ -260,18 +268,12 @@ learners:
 // suite killed with SIGKILL must not leave its workers and trainers running.
 TEST(SuiteRunTest, OneSuitePerOutputAndNoneOutlivesAKill) {
   TempDir dir;
-  const std::string suite = dir.write("suite.yaml", R"(name: locked
-scenes: [env1]
-seeds: [1]
-learners:
-  - {agent: sacher, episodes: 100000, set: {hidden_units: 16, checkpoint_every: 100000}}
-)");
+  const std::string suite = dir.write("suite.yaml", kEndlessSuite);
   const int pid = testing::start_cli_in_own_group("suite " + suite + " --out " + dir.file("out") + " --no-report",
                                                   dir.file("log"));
   ASSERT_GT(pid, 0);
   const fs::path train = dir.file("out/cells/sacher/env1/seed-1/train");
-  for (int i = 0; i < 600 && !fs::exists(train / "curve.csv"); ++i) usleep(100000);
-  ASSERT_TRUE(fs::exists(train / "curve.csv"));
+  ASSERT_TRUE(appears(train / "curve.csv", 60.0));
 
   const CliRun second = run_cli("suite " + suite + " --out " + dir.file("out") + " --resume --no-report");
   EXPECT_EQ(second.exit_code, 2);
