@@ -239,6 +239,10 @@ void TrainingRun::save_demonstrations(BinaryWriter& out) const {
   demonstration_buffer_->transitions().save(out);
   out.write_u32(curriculum_ ? 1u : 0u);
   if (curriculum_) curriculum_->save(out);
+  // Which episodes started on the demonstration: unlike an exploring start
+  // it cannot be drawn again, since it depends on where the curriculum was.
+  out.write_u64(history_.curve.size());
+  for (const CurveRow& row : history_.curve) out.write_u32(row.random_start ? 1u : 0u);
 }
 
 void TrainingRun::load_demonstrations(BinaryReader& in) {
@@ -278,6 +282,8 @@ void TrainingRun::load_demonstrations(BinaryReader& in) {
   const bool curriculum = in.read_u32() != 0;
   if (curriculum != (curriculum_ != nullptr)) in.fail("corrupt training state (curriculum)");
   if (curriculum_) curriculum_->load(in);
+  if (in.read_u64() != history_.curve.size()) in.fail("corrupt training state (curriculum starts)");
+  for (CurveRow& row : history_.curve) row.random_start = in.read_u32() != 0;
 }
 
 // What the run records of the trainer's settings: without demonstrations
@@ -362,13 +368,13 @@ void TrainingRun::resume_from(const std::string& state_file) {
   build(identity_.scene_yaml);
   state.read_history(&history_, &generators_);
   state.read_buffer(buffer_.get());
+  // Exploring starts are not stored (the format predates them): drawn again,
+  // as they were then. Starts on a demonstration are in its section.
+  for (CurveRow& row : history_.curve) {
+    row.random_start = config_.exploring_starts > 0.0 && reset_for_episode(row.episode - 1).has_value();
+  }
   if (state.has_demonstration_section()) load_demonstrations(state.demonstration_section());
   state.finish();
-  // Not stored (the format predates it): drawn again, as it was then.
-  for (CurveRow& row : history_.curve) {
-    const bool explored = config_.exploring_starts > 0.0 && reset_for_episode(row.episode - 1).has_value();
-    row.random_start = explored || curriculum_start(row.episode - 1).has_value();
-  }
   checkpoint_episode_ = history_.episode;
   checkpoint_saved_ = true;
   check_resume_target(identity_.target_episodes, history_.episode);

@@ -172,6 +172,34 @@ TEST_F(DemonstrationTrainingTest, ResumeWithDemonstrationsContinuesExactly) {
   EXPECT_EQ(run.demonstrations.size(), 1u);
 }
 
+// Which episodes started on the demonstration depends on where the
+// curriculum was then, so a resumed run cannot draw it again: here every
+// episode starts on it until the curriculum is over (after two), and a run
+// resumed after that must still mark those two.
+TEST_F(DemonstrationTrainingTest, ResumeKeepsWhichEpisodesStartedOnTheDemonstration) {
+  const std::vector<std::pair<std::string, std::string>> fast_curriculum = {
+      {"demo_starts", "1"}, {"demo_start_window", "1"}, {"demo_start_threshold", "0"}, {"demo_start_step", "100"}};
+  TrainRequest full = request("full", 8);
+  TrainRequest part = request("part", 4);
+  for (const auto& setting : fast_curriculum) {
+    full.settings.push_back(setting);
+    part.settings.push_back(setting);
+  }
+  ASSERT_EQ(train(full).status, TrainStatus::kComplete);
+  ASSERT_EQ(train(part).status, TrainStatus::kComplete);
+  TrainRequest resume;
+  resume.out_dir = dir.file("part");
+  resume.resume = true;
+  resume.episodes = 8;
+  resume.quiet = true;
+  ASSERT_EQ(train(resume).status, TrainStatus::kComplete);
+  const CsvTable curve = CsvTable::read(dir.file("full") + "/curve.csv");
+  ASSERT_EQ(curve.rows(), 8u);
+  EXPECT_EQ(curve.number(0, "random_start"), 1.0);
+  EXPECT_EQ(curve.number(7, "random_start"), 0.0);
+  EXPECT_EQ(CsvTable::read(dir.file("part") + "/curve.csv").numbers("random_start"), curve.numbers("random_start"));
+}
+
 TEST_F(DemonstrationTrainingTest, ResumeRefusesNewDemonstrations) {
   ASSERT_EQ(train(request("refuse", 2)).status, TrainStatus::kComplete);
   TrainRequest resume = request("refuse", 4);
