@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "uavbench/core/error.hpp"
+#include "uavbench/core/io.hpp"
 #include "uavbench/env/uav_environment.hpp"
 
 namespace uavbench {
@@ -49,6 +51,26 @@ Flight fly(const Scene& scene, const std::vector<double>& torques) {
 Flight replay(const Scene& scene, const Path& path) {
   if (path.empty()) return fly(scene, {});
   return fly(scene, path.samples.front().state, scene.goal.nominal(), path.torques());
+}
+
+void check_path_for_scene(const Path& path, const Scene& scene, const std::string& origin) {
+  check_path_sampling(path, scene.kinematics.dt, origin);
+  if (path.empty()) return;
+  const UavState& first = path.samples.front().state;
+  const StartSpec& start = scene.start;
+  const std::pair<const char*, std::pair<double, Range>> fields[] = {
+      {"x", {first.x, start.x}},       {"y", {first.y, start.y}},
+      {"z", {first.z, start.z}},       {"psi", {first.psi, start.psi}},
+      {"psi_dot", {first.psi_dot, start.psi_dot}}};
+  for (const auto& [name, value_and_range] : fields) {
+    const auto& [value, range] = value_and_range;
+    const double tolerance = 1e-9 * (1.0 + std::max(std::abs(range.lo), std::abs(range.hi)));
+    if (!(value >= range.lo - tolerance && value <= range.hi + tolerance)) {
+      throw InputError(origin + ": starts at " + name + " = " + format_double(value) + ", outside the start range [" +
+                       format_double(range.lo) + ", " + format_double(range.hi) + "] of scene '" + scene.name +
+                       "' (a path is flown from the scene's start)");
+    }
+  }
 }
 
 double max_state_difference(const Path& a, const Path& b) {

@@ -10,7 +10,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const Scene scene = load_scene("env2");
   return fuzz::expect_value_or_input_error([&] {
     const Path path = read_path_csv(fuzz::scratch_file(fuzz::as_text(data, size), "path.csv"));
-    check_path_sampling(path, scene.kinematics.dt, "path.csv");
+    check_path_for_scene(path, scene, "path.csv");
     replay(scene, path);
   });
 }

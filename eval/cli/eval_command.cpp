@@ -116,7 +116,7 @@ int run_eval(const EvalOptions& options) {
   if (!options.path.empty()) {
     source.path = read_path_csv(options.path);
     if (source.path.empty()) throw InputError(options.path + ": the path has no samples");
-    check_path_sampling(source.path, scene.kinematics.dt, options.path);
+    check_path_for_scene(source.path, scene, options.path);
     source.goal = scene.goal.nominal();
   } else {
     source = path_from_policy(options, scene);

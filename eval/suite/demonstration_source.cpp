@@ -4,6 +4,7 @@
 
 #include "uavbench/core/error.hpp"
 #include "uavbench/env/path.hpp"
+#include "uavbench/env/replay.hpp"
 #include "uavbench/planners/planner_registry.hpp"
 #include "uavbench/rl/demonstration.hpp"
 #include "uavbench/rl/random.hpp"
@@ -22,7 +23,7 @@ rl::DemonstrationInput make_demonstration(const std::string& spec, const Scene& 
   if (!source.from_planner()) {
     try {
       input.path = read_path_csv(source.file);
-      check_path_sampling(input.path, scene.kinematics.dt, source.file);
+      check_path_for_scene(input.path, scene, source.file);
     } catch (const InputError& error) {
       throw InputError("--demonstrations " + spec + ": not a path file (" + error.what() + ")");
     }

@@ -74,5 +74,30 @@ TEST(PathTest, BadFilesAreRefusedWithLineAndReason) {
   EXPECT_THROW(read_path_csv("/nonexistent/path.csv"), InputError);
 }
 
+// A path flown in a scene must start where the scene starts: a flight ends
+// when it comes down, so one from 4e20 m up (a fuzzer's input) would fly for
+// ever instead of being refused.
+TEST(PathTest, APathThatStartsOutsideTheScenesStartIsRefused) {
+  const Scene scene = load_scene("env2");
+  const Path path = fly(scene, std::vector<double>{}).path;
+  EXPECT_NO_THROW(check_path_for_scene(path, scene, "ok.csv"));
+  Path high = path;
+  high.samples.front().state.z = 4.4e20;
+  try {
+    check_path_for_scene(high, scene, "high.csv");
+    FAIL() << "a start far above the scene was accepted";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.rfind("high.csv: starts at z = ", 0), 0u) << message;
+    EXPECT_NE(message.find(", outside the start range [10, 10] of scene 'env2'"), std::string::npos) << message;
+  }
+  Path turned = path;
+  turned.samples.front().state.psi += 1e-3;
+  EXPECT_THROW(check_path_for_scene(turned, scene, "turned.csv"), InputError);
+  Path resampled = path;
+  resampled.samples[1].t += 0.5 * scene.kinematics.dt;
+  EXPECT_THROW(check_path_for_scene(resampled, scene, "resampled.csv"), InputError);
+}
+
 }  // namespace
 }  // namespace uavbench

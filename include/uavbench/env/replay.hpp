@@ -1,5 +1,6 @@
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "uavbench/env/path.hpp"
@@ -33,6 +34,13 @@ Flight fly(const Scene& scene, const std::vector<double>& torques);
 // Re-scores a path: replays its torques from its first state towards the
 // scene's nominal goal.
 Flight replay(const Scene& scene, const Path& path);
+
+// A path file that is to be flown in `scene` (eval --path, demonstrations):
+// sampled at the scene's dt (check_path_sampling) and starting where the
+// scene starts (inside its start ranges, to rounding). InputError naming
+// `origin` otherwise. The start matters beyond scoring: a flight ends when
+// it comes down, so one from far above the scene would fly for ever.
+void check_path_for_scene(const Path& path, const Scene& scene, const std::string& origin);
 
 // Largest difference between two paths' states, sample by sample; +infinity
 // when their lengths differ. Used to check that a producer's path replays.
