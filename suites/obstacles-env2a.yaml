@@ -7,4 +7,4 @@ name: obstacles-env2a
 scenes: [env2a]
 seeds: [1]
 learners:
-  - {agent: sacher, episodes: 2000, demonstrations: [planner:nlopt-slsqp], set: {policy_average_tau: 1e-4, bc_weight: 10}}
+  - {agent: sacher, episodes: 2000, demonstrations: [planner:nlopt-slsqp], set: {policy_average_tau: 1e-4, bc_weight: 10, target_entropy: -3}}
