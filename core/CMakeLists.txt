@@ -1,6 +1,6 @@
 # What every room shares and that is not the UAV scene: errors, file I/O,
 # declared settings, settings files, CSV tables, the strict YAML reader, the
-# records of a suite cell's files and the version.
+# records of a suite cell's files, other programs it runs and the version.
 configure_file(${PROJECT_SOURCE_DIR}/include/uavbench/core/version.hpp.in
                ${PROJECT_BINARY_DIR}/include/uavbench/core/version.hpp @ONLY)
 add_library(uavbench_core
@@ -11,7 +11,8 @@ add_library(uavbench_core
   csv_table.cpp
   cell_files.cpp
   file_batch.cpp
-  directory_lock.cpp)
+  directory_lock.cpp
+  subprocess.cpp)
 target_include_directories(uavbench_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>)

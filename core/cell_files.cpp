@@ -67,6 +67,19 @@ void from_json(const json& j, CellStepRecord& step) {
   step.wall_s = j.value("wall_s", 0.0);
 }
 
+void to_json(json& j, const CellPlace& place) {
+  j = {{"backend", place.backend}, {"host", place.host}};
+  if (place.slurm_job_id) j["slurm_job_id"] = *place.slurm_job_id;
+  if (place.slurm_task_id) j["slurm_task_id"] = *place.slurm_task_id;
+}
+
+void from_json(const json& j, CellPlace& place) {
+  place.backend = j.value("backend", "");
+  place.host = j.value("host", "");
+  place.slurm_job_id = optional_field<std::string>(j, "slurm_job_id");
+  place.slurm_task_id = optional_field<int>(j, "slurm_task_id");
+}
+
 void to_json(json& j, const CellRecord& cell) {
   j = {{"method", cell.method},
        {"kind", cell.kind},
@@ -81,6 +94,7 @@ void to_json(json& j, const CellRecord& cell) {
   if (cell.config) j["config"] = *cell.config;
   if (!cell.steps.empty()) j["steps"] = cell.steps;
   if (cell.reason) j["reason"] = *cell.reason;
+  if (cell.ran_on) j["ran_on"] = *cell.ran_on;
 }
 
 void from_json(const json& j, CellRecord& cell) {
@@ -97,6 +111,7 @@ void from_json(const json& j, CellRecord& cell) {
   cell.config = optional_field<CellConfig>(j, "config");
   cell.steps = j.value("steps", std::vector<CellStepRecord>{});
   cell.reason = optional_field<std::string>(j, "reason");
+  cell.ran_on = optional_field<CellPlace>(j, "ran_on");
 }
 
 // --- train/run.json --------------------------------------------------------

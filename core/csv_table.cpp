@@ -62,6 +62,12 @@ int CsvTable::column_index(const std::string& name) const {
   return -1;
 }
 
+const std::string& CsvTable::text(std::size_t row, const std::string& column) const {
+  const int index = column_index(column);
+  if (index < 0) throw InputError(origin_ + ":1: missing column '" + column + "'");
+  return rows_.at(row)[index];
+}
+
 double CsvTable::number(std::size_t row, const std::string& column) const {
   const int index = column_index(column);
   if (index < 0) throw InputError(origin_ + ":1: missing column '" + column + "'");

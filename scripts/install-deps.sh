@@ -19,6 +19,7 @@ packages=(
   libgtest-dev libgmock-dev googletest  # tests
   libbenchmark-dev       # bench/
   gnuplot-nox            # report figures
+  slurmctld slurmd slurm-client munge  # scripts/slurm-local.sh: the Slurm backend's tests run a real Slurm
   clang-14 libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer harnesses (fuzz/)
 )
 

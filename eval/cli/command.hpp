@@ -26,6 +26,7 @@ void add_planners_command(CLI::App& app, Action& action);
 void add_plan_bench_command(CLI::App& app, Action& action);
 void add_eval_command(CLI::App& app, Action& action);
 void add_suite_command(CLI::App& app, Action& action);
+void add_suite_cell_command(CLI::App& app, Action& action);
 void add_report_command(CLI::App& app, Action& action);
 
 // A --seed: a whole number in [0, 2^64). CLI11 reads "-1" into an unsigned

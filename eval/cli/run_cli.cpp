@@ -30,6 +30,7 @@ int uavbench::run_cli(int argc, char** argv) {
   add_plan_bench_command(app, action);
   add_eval_command(app, action);
   add_suite_command(app, action);
+  add_suite_cell_command(app, action);
   add_report_command(app, action);
 
   // Every argument reaches JSON files (run.json records them), and JSON is UTF-8.
@@ -45,6 +46,7 @@ int uavbench::run_cli(int argc, char** argv) {
     std::string names;
     for (const CLI::App* command : app.get_subcommands({})) {
       known = known || command->get_name() == argv[1];
+      if (command->get_description().empty()) continue;  // hidden: suite-cell
       names += (names.empty() ? "" : ", ") + command->get_name();
     }
     if (!known) {

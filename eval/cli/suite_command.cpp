@@ -1,10 +1,15 @@
-// `uavbench suite FILE.yaml --out DIR [--jobs N] [--resume]` and
+// `uavbench suite FILE.yaml --out DIR [--jobs N] [--resume] [--backend slurm ...]`,
+// the hidden `uavbench suite-cell FILE.yaml --out DIR --cell CELL` that a
+// Slurm array task runs, and
 // `uavbench report DIR [--out OUT] [--scenes a,b] [--methods a,b]`.
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
 #include "command.hpp"
 #include "uavbench/core/error.hpp"
+#include "uavbench/core/io.hpp"
+#include "uavbench/eval/suite/cell_runner.hpp"
 #include "uavbench/eval/suite/suite_file.hpp"
 #include "uavbench/eval/report/suite_report.hpp"
 #include "uavbench/eval/suite/suite_runner.hpp"
@@ -21,6 +26,14 @@ struct SuiteOptions {
   bool no_report = false; // skip the report at the end
   bool quiet = false;
   double progress_every_s = 60.0;
+  std::string backend = "local";
+  SlurmOptions slurm;
+};
+
+struct SuiteCellOptions {
+  std::string file;  // suite YAML
+  std::string out;   // the suite's output directory
+  std::string cell;  // cells/<label>/<scene>/seed-<k>
 };
 
 struct ReportOptions {
@@ -35,10 +48,19 @@ int run_suite_command(const SuiteOptions& options) {
   run.resume = options.resume;
   run.quiet = options.quiet;
   run.progress_every_s = options.progress_every_s;
+  run.backend = options.backend;
+  run.slurm = options.slurm;
   // Each cell's steps run this very program, so a suite never mixes builds.
   run.program = std::filesystem::read_symlink("/proc/self/exe").string();
   const SuiteRunSummary summary = run_suite(spec, run);
   for (const std::string& failure : summary.failed_cells) std::cerr << "failed cell: " << failure << "\n";
+  if (summary.detached) {
+    std::cout << "slurm job: " << summary.slurm_job_id << "\n";
+    std::cerr << "Slurm job " << summary.slurm_job_id << " runs the cells on (squeue -j " << summary.slurm_job_id
+              << "); once it has ended, `uavbench suite " << options.file << " --out " << options.out
+              << " --resume` (or `uavbench report " << options.out << "`) finishes the suite\n";
+    return 0;
+  }
   if (summary.interrupted) {
     std::cerr << "suite interrupted: finished cells are kept; continue with `uavbench suite " << options.file
               << " --out " << options.out << " --resume`\n";
@@ -48,6 +70,49 @@ int run_suite_command(const SuiteOptions& options) {
   std::cout << "cells: " << summary.cells << " (" << summary.finished << " run now, " << summary.skipped
             << " kept from before, " << summary.failed << " failed)\n";
   return summary.failed > 0 ? 1 : 0;
+}
+
+// One cell of a suite, as an array task of the Slurm backend runs it: the
+// code a local worker runs, recorded as having run in this Slurm task.
+int run_suite_cell_command(const SuiteCellOptions& options) {
+  const SuiteSpec spec = load_suite(options.file);
+  const std::vector<SuiteCell> cells = suite_cells(spec);
+  const auto cell = std::find_if(cells.begin(), cells.end(), [&](const SuiteCell& c) { return c.dir == options.cell; });
+  if (cell == cells.end()) throw InputError("--cell: '" + options.cell + "' is not a cell of " + options.file);
+  const std::filesystem::path out = std::filesystem::absolute(options.out);
+  if (is_finished(out, *cell)) {
+    std::cout << options.cell << ": finished before, nothing to do\n";
+    return 0;
+  }
+  const StopSignals stop_signals;
+  const std::filesystem::path dir = out / cell->dir;
+  const bool resume_training = prepare_cell_directory(*cell, dir);
+  const CellPlace place = this_place("slurm");
+  std::cout << options.cell << ": " << (resume_training ? "resuming its training" : "starting") << " on " << place.host
+            << std::endl;
+  const std::string program = std::filesystem::read_symlink("/proc/self/exe").string();
+  const int code = run_suite_cell(spec, *cell, dir, program, resume_training, place);
+  if (code == 2) {
+    // Slurm's SIGTERM (time limit, scancel, preemption): the suite that
+    // waits replaces this reason by Slurm's own; one that detached finds it.
+    CellRecord record;
+    record.method = cell->method->label;
+    record.kind = is_learner(*cell) ? "learner" : "planner";
+    record.name = cell->method->name;
+    record.scene = cell->scene;
+    record.seed = cell->seed;
+    record.status = "interrupted";
+    record.reason = "interrupted by signal " + std::to_string(stop_signal()) + " in Slurm task " +
+                    place.slurm_job_id.value_or("?") + "_" + std::to_string(place.slurm_task_id.value_or(-1)) +
+                    (resume_training || std::filesystem::exists(dir / "train" / "training_state.bin")
+                         ? "; --resume continues its checkpoint"
+                         : "");
+    record.ran_on = place;
+    write_file_atomically((dir / "failed.json").string(), cell_file_text(record));
+    std::cerr << options.cell << ": " << *record.reason << std::endl;
+  }
+  std::cout << options.cell << ": " << (code == 0 ? "finished" : code == 1 ? "failed" : "interrupted") << std::endl;
+  return code;
 }
 
 int run_report_command(const ReportOptions& options) {
@@ -72,7 +137,62 @@ void add_suite_command(CLI::App& app, Action& action) {
   command->add_option("--progress-every", options->progress_every_s,
                       "Seconds between lines on what the running cells are at (0: only when a cell starts or ends)")
       ->check(CLI::Range(0.0, 86400.0));
-  command->callback([&action, options] { action = [options] { return run_suite_command(*options); }; });
+  command->add_option("--backend", options->backend,
+                      "Where the cells run: local (a process pool, --jobs at a time) or slurm (one job array; "
+                      "the binary and --out must be on a filesystem the nodes share)")
+      ->check(CLI::IsMember({"local", "slurm"}));
+  const std::string slurm_group = "Slurm backend (--backend slurm; docs/suites.md, \"On a cluster\")";
+  command->add_option("--partition", options->slurm.partition, "Partition of the array (default: the cluster's)")
+      ->group(slurm_group);
+  command->add_option("--time", options->slurm.time,
+                      "Time limit per task in Slurm's format, e.g. 90 or 1:30:00 (default: the longest cell's "
+                      "budget with headroom)")
+      ->group(slurm_group);
+  command->add_option("--cpus-per-task", options->slurm.cpus_per_task, "CPUs per task")
+      ->check(CLI::Range(1, 1024))
+      ->group(slurm_group);
+  command->add_option("--mem", options->slurm.mem, "Memory per task, e.g. 4G (default: the cluster's)")
+      ->group(slurm_group);
+  command->add_option("--array-max", options->slurm.array_max, "Tasks running at once (Slurm's %N throttle)")
+      ->check(CLI::Range(1, 100000))
+      ->group(slurm_group);
+  command->add_option("--sbatch-arg", options->slurm.sbatch_args,
+                      "Passed to sbatch as it is, e.g. --sbatch-arg=--account=proj (repeatable)")
+      ->allow_extra_args(false)
+      ->group(slurm_group);
+  command->add_flag("--detach", options->slurm.detach,
+                    "Submit, print the job id and return; --resume or `uavbench report` finish later")
+      ->group(slurm_group);
+  command->add_option("--poll-every", options->slurm.poll_every_s, "Seconds between looks at squeue while waiting")
+      ->check(CLI::Range(0.1, 3600.0))
+      ->group(slurm_group);
+  command->callback([&action, options, command] {
+    for (const char* name : {"--partition", "--time", "--cpus-per-task", "--mem", "--array-max", "--sbatch-arg",
+                             "--detach", "--poll-every"}) {
+      if (options->backend != "slurm" && command->count(name) > 0) {
+        throw CLI::ValidationError(name, "only with --backend slurm");
+      }
+    }
+    if (!options->slurm.time.empty() && !slurm_time_minutes(options->slurm.time)) {
+      throw CLI::ValidationError("--time", "'" + options->slurm.time +
+                                               "' is not a Slurm time (MINUTES, MM:SS, HH:MM:SS, DAYS-HH, DAYS-HH:MM "
+                                               "or DAYS-HH:MM:SS)");
+    }
+    if (options->backend == "slurm" && command->count("--jobs") > 0) {
+      throw CLI::ValidationError("--jobs", "the local backend's; with --backend slurm use --array-max");
+    }
+    action = [options] { return run_suite_command(*options); };
+  });
+}
+
+void add_suite_cell_command(CLI::App& app, Action& action) {
+  auto options = std::make_shared<SuiteCellOptions>();
+  // No description: hidden from --help; the Slurm backend's batch script calls it.
+  CLI::App* command = app.add_subcommand("suite-cell", "");
+  command->add_option("FILE", options->file, "Suite YAML")->required();
+  command->add_option("--out", options->out, "The suite's output directory")->required();
+  command->add_option("--cell", options->cell, "The cell, cells/<label>/<scene>/seed-<k>")->required();
+  command->callback([&action, options] { action = [options] { return run_suite_cell_command(*options); }; });
 }
 
 void add_report_command(CLI::App& app, Action& action) {

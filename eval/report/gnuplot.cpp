@@ -6,6 +6,7 @@
 
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
+#include "uavbench/core/subprocess.hpp"
 
 namespace uavbench::report {
 
@@ -16,17 +17,6 @@ std::string quoted(const std::string& text) {
   for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
   return out + "'";
 }
-
-namespace {
-
-// For the shell, which (unlike gnuplot) cannot double a quote inside quotes.
-std::string shell_quoted(const std::string& text) {
-  std::string out = "'";
-  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-}  // namespace
 
 void render(const fs::path& figures, const std::string& name, const std::string& size, const std::string& body) {
   fs::create_directories(figures / "data");

@@ -1,11 +1,14 @@
-# Suites: the suite file, the runner of its cells, progress, and the cells'
-# results as the report reads them. The first room that sees both learners
+# Suites: the suite file, the runner of its cells and its backends (a local
+# process pool, a Slurm job array), progress, and the cells' results as the
+# report reads them. The first room that sees both learners
 # and planners (it checks their settings before any cell runs).
 add_library(uavbench_suite
   suite_file.cpp
   cell_steps.cpp
   demonstration_source.cpp
+  cell_runner.cpp
   suite_runner.cpp
+  slurm_backend.cpp
   suite_progress.cpp
   suite_results.cpp)
 target_include_directories(uavbench_suite PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)

@@ -1,7 +1,9 @@
 #include "uavbench/eval/suite/suite_progress.hpp"
 
 #include <algorithm>
+#include <ctime>
 #include <exception>
+#include <sstream>
 #include <string_view>
 
 #include <nlohmann/json.hpp>
@@ -127,6 +129,22 @@ std::string describe_running_cell(const RunningCellProgress& cell) {
   const std::string name = cell.dir.rfind(kCells, 0) == 0 ? cell.dir.substr(kCells.size()) : cell.dir;
   if (!cell.learner || cell.episodes_done < 0) return name;
   return name + " episode " + std::to_string(cell.episodes_done) + "/" + std::to_string(cell.episodes);
+}
+
+std::string format_duration(double seconds) {
+  const long s = static_cast<long>(seconds + 0.5);
+  std::ostringstream out;
+  if (s >= 3600) out << s / 3600 << "h";
+  if (s >= 60) out << (s % 3600) / 60 << "m";
+  out << s % 60 << "s";
+  return out.str();
+}
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  char text[32];
+  std::strftime(text, sizeof(text), "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return text;
 }
 
 }  // namespace uavbench

@@ -65,6 +65,18 @@ struct CellStepRecord {
 void to_json(nlohmann::json& j, const CellStepRecord& step);
 void from_json(const nlohmann::json& j, CellStepRecord& step);
 
+// Where a cell ran (docs/suites.md, "On a cluster"): the local process pool
+// or a Slurm array task, and the host.
+struct CellPlace {
+  std::string backend;  // "local" or "slurm"
+  std::string host;
+  std::optional<std::string> slurm_job_id;   // the array's job id
+  std::optional<int> slurm_task_id;          // SLURM_ARRAY_TASK_ID
+  bool operator==(const CellPlace&) const = default;
+};
+void to_json(nlohmann::json& j, const CellPlace& place);
+void from_json(const nlohmann::json& j, CellPlace& place);
+
 struct CellRecord {
   std::string method;  // the suite's label
   std::string kind;    // "learner" or "planner"
@@ -79,6 +91,7 @@ struct CellRecord {
   std::optional<CellConfig> config;  // absent in cells older than config.json
   std::vector<CellStepRecord> steps;  // not written while empty
   std::optional<std::string> reason;  // failed.json: the failing step and its log's last line
+  std::optional<CellPlace> ran_on;    // absent in cells older than the Slurm backend
 };
 void to_json(nlohmann::json& j, const CellRecord& cell);
 void from_json(const nlohmann::json& j, CellRecord& cell);

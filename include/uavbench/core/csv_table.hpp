@@ -14,6 +14,7 @@ class CsvTable {
   static CsvTable parse(const std::string& text, const std::string& origin);
 
   bool has_column(const std::string& name) const { return column_index(name) >= 0; }
+  const std::vector<std::string>& columns() const { return header_; }
   std::size_t rows() const { return rows_.size(); }
   const std::string& origin() const { return origin_; }
   // The file's line number of `row`, for error messages.
@@ -25,6 +26,8 @@ class CsvTable {
   std::vector<double> numbers(const std::string& column) const;
   // The same, but an empty field is "not recorded" (nullopt), not an error.
   std::optional<double> number_or_blank(std::size_t row, const std::string& column) const;
+  // The field as it is written; InputError when the column is missing.
+  const std::string& text(std::size_t row, const std::string& column) const;
 
  private:
   int column_index(const std::string& name) const;

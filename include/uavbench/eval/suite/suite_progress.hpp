@@ -59,6 +59,12 @@ std::optional<FinishedCellTime> read_finished_cell_time(const std::filesystem::p
 // has all three of them.
 void read_training_progress(const std::filesystem::path& cell_dir, RunningCellProgress& cell);
 
+// "1h2m3s", "4m5s", "6s".
+std::string format_duration(double seconds);
+
+// Now, as "2026-12-16T20:45:58Z", for the records of a suite's sessions.
+std::string utc_now();
+
 // "sac/env1/seed-2 episode 1125/2000" or "ompl-rrt/env2/seed-1".
 std::string describe_running_cell(const RunningCellProgress& cell);
 

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "uavbench/eval/suite/slurm_backend.hpp"
 #include "uavbench/eval/suite/suite_file.hpp"
 
 namespace uavbench {
@@ -14,6 +15,8 @@ struct SuiteRunOptions {
   std::string program;   // the uavbench executable that runs each step
   bool quiet = false;    // no progress lines
   double progress_every_s = 60.0;  // between "running ..." lines; 0 = only when a cell starts or ends
+  std::string backend = "local";   // "local" (a process pool) or "slurm" (a job array)
+  SlurmOptions slurm;              // the "slurm" backend's
 };
 
 struct SuiteRunSummary {
@@ -23,11 +26,13 @@ struct SuiteRunSummary {
   int failed = 0;
   bool interrupted = false;
   std::vector<std::string> failed_cells;  // "dir: reason"
+  std::string slurm_job_id;  // the array submitted now, if any
+  bool detached = false;     // the array runs on without this process (--detach, or it stopped waiting)
 };
 
 // Runs every unfinished cell: train (or plan), then eval, each step a
 // `uavbench` subprocess writing into the cell's directory, up to `jobs`
-// cells at a time. A cell is finished when its `cell.json` exists (written
+// cells at a time (or as one Slurm job array: slurm_backend.hpp). A cell is finished when its `cell.json` exists (written
 // atomically last), so an interrupted suite loses no finished cell and a
 // failed cell is reported without stopping the others.
 SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options);

@@ -1,0 +1,248 @@
+#include "uavbench/eval/suite/cell_runner.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <vector>
+
+#include <fcntl.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "uavbench/core/error.hpp"
+#include "uavbench/core/io.hpp"
+#include "uavbench/env/scene_file.hpp"
+#include "uavbench/eval/suite/cell_steps.hpp"
+#include "uavbench/rl/binary_io.hpp"
+#include "uavbench/rl/demonstration.hpp"
+
+namespace uavbench {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+volatile std::sig_atomic_t g_stop_signal = 0;
+void remember_signal(int signal) { g_stop_signal = signal; }
+
+// The steps of one cell, as the command-line contract defines them
+// (docs/cli.md, "A suite's cell files").
+// `resume_training` continues a checkpointed training run left by an
+// interrupted suite instead of starting it over.
+std::vector<CellStep> cell_steps(const SuiteSpec& spec, const SuiteCell& cell, bool resume_training) {
+  const SuiteMethod& m = *cell.method;
+  const std::string scene = resolve_suite_scene(spec, cell.scene);
+  const bool learner = m.kind == SuiteMethod::Kind::kLearner;
+  std::vector<CellStep> steps;
+  if (learner) {
+    steps.push_back({"train", TrainStep{m.name, scene, m.episodes, cell.seed, resume_training, m.settings, m.demonstrations}, "train/path.csv"});
+  } else {
+    steps.push_back({"plan", PlanStep{m.name, scene, m.time_limit_s, cell.seed, m.settings}, "plan/path.csv"});
+  }
+  steps.push_back({"eval", EvalStep{learner, scene, spec.vehicle_file}, "eval/summary.json"});
+  return steps;
+}
+
+// Runs argv in `dir` with stdout and stderr to `log`; returns the wait status.
+int run_process(const std::vector<std::string>& argv, const fs::path& dir, const fs::path& log) {
+  const pid_t parent = getpid();
+  const pid_t pid = fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    die_with_parent(parent);
+    if (chdir(dir.c_str()) != 0) _exit(126);
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      dup2(fd, STDOUT_FILENO);
+      dup2(fd, STDERR_FILENO);
+      close(fd);
+    }
+    // One math thread per process: the suite parallelises over cells.
+    setenv("OMP_NUM_THREADS", "1", 1);
+    setenv("OPENBLAS_NUM_THREADS", "1", 1);
+    std::vector<char*> args;
+    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    execv(args[0], args.data());
+    _exit(127);
+  }
+  int status = 0;
+  bool passed_on = false;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return -1;
+    // The suite stops its workers with SIGTERM (so does Slurm at a task's
+    // time limit); a worker passes it on to the step it waits for, so that
+    // a trainer checkpoints and stops.
+    if (g_stop_signal && !passed_on) {
+      kill(pid, g_stop_signal);
+      passed_on = true;
+    }
+  }
+  return status;
+}
+
+std::string last_line(const fs::path& log) {
+  std::ifstream in(log);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (!line.empty()) last = line;
+  }
+  return last;
+}
+
+CellConfig cell_config(const SuiteSpec& spec, const SuiteCell& cell) {
+  CellConfig config = method_config(*cell.method);
+  config.inputs_digest = inputs_digest(spec, cell);
+  return config;
+}
+
+std::string getenv_or(const char* name, const std::string& fallback) {
+  const char* value = std::getenv(name);
+  return value && *value ? value : fallback;
+}
+
+}  // namespace
+
+CellConfig method_config(const SuiteMethod& m) {
+  CellConfig config{m.name, m.settings, std::nullopt, std::nullopt, m.demonstrations, std::nullopt};
+  if (m.kind == SuiteMethod::Kind::kLearner) {
+    config.episodes = m.episodes;
+  } else {
+    config.time_limit_s = m.time_limit_s;
+  }
+  return config;
+}
+
+std::string inputs_digest(const SuiteSpec& spec, const SuiteCell& cell) {
+  std::string contents = scene_to_yaml(load_scene(resolve_suite_scene(spec, cell.scene)));
+  contents += '\0';
+  if (!spec.vehicle_file.empty()) contents += read_file(spec.vehicle_file);
+  for (const std::string& demonstration : cell.method->demonstrations) {
+    contents += '\0';
+    if (!rl::parse_demonstration_source(demonstration).from_planner()) contents += read_file(demonstration);
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(rl::fnv1a64(contents.data(), contents.size())));
+  return hex;
+}
+
+std::optional<CellConfig> recorded_config(const fs::path& dir) {
+  try {
+    if (fs::exists(dir / "config.json")) {
+      return nlohmann::json::parse(read_file((dir / "config.json").string())).get<CellConfig>();
+    }
+    if (!fs::exists(dir / "cell.json")) return std::nullopt;
+    return config_from_recorded_steps(nlohmann::json::parse(read_file((dir / "cell.json").string())).get<CellRecord>());
+  } catch (const std::exception&) {
+    return std::nullopt;  // unreadable: the cell is re-run or kept as before, not judged
+  }
+}
+
+bool is_learner(const SuiteCell& cell) { return cell.method->kind == SuiteMethod::Kind::kLearner; }
+bool is_finished(const fs::path& out, const SuiteCell& cell) { return fs::exists(out / cell.dir / "cell.json"); }
+
+bool prepare_cell_directory(const SuiteCell& cell, const fs::path& dir) {
+  const bool resume_training = is_learner(cell) && fs::exists(dir / "train" / "training_state.bin");
+  std::error_code ec;
+  if (resume_training) {
+    fs::remove(dir / "failed.json", ec);  // the failure of the attempt that left the checkpoint
+  } else {
+    fs::remove_all(dir, ec);
+  }
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError(dir.string() + ": cannot create: " + ec.message());
+  return resume_training;
+}
+
+CellPlace this_place(const std::string& backend) {
+  CellPlace place;
+  place.backend = backend;
+  char host[256] = {};
+  if (gethostname(host, sizeof(host) - 1) == 0) place.host = host;
+  if (backend == "slurm") {
+    place.slurm_job_id = getenv_or("SLURM_ARRAY_JOB_ID", getenv_or("SLURM_JOB_ID", "unknown"));
+    const std::string task = getenv_or("SLURM_ARRAY_TASK_ID", "");
+    if (!task.empty()) place.slurm_task_id = std::atoi(task.c_str());
+  }
+  return place;
+}
+
+int run_suite_cell(const SuiteSpec& spec, const SuiteCell& cell, const fs::path& dir, const std::string& program,
+                   bool resume_training, const CellPlace& place) {
+  CellRecord record;
+  record.method = cell.method->label;
+  record.kind = cell.method->kind == SuiteMethod::Kind::kLearner ? "learner" : "planner";
+  record.name = cell.method->name;
+  record.scene = cell.scene;
+  record.scene_ref = resolve_suite_scene(spec, cell.scene);  // what load_scene() takes
+  record.seed = cell.seed;
+  record.method_index = cell.method_index;
+  record.scene_index = cell.scene_index;
+  record.status = "finished";
+  record.resumed_training = resume_training;
+  record.config = cell_config(spec, cell);
+  record.ran_on = place;
+  if (!resume_training) write_file_atomically((dir / "config.json").string(), cell_file_text(*record.config));
+  for (const CellStep& step : cell_steps(spec, cell, resume_training)) {
+    const std::vector<std::string> argv = step_argv(program, step);
+    const auto start = Clock::now();
+    const int status = run_process(argv, dir, dir / (step.name + ".log"));
+    const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+    if (WIFSIGNALED(status) && (WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM)) return 2;
+    const int exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    record.steps.push_back({step.name, argv, exit_code, wall});
+    if (g_stop_signal) return 2;
+    // A planner without an exact solution exits non-zero by contract yet
+    // still reports: an approximate path is scored like any other, and no
+    // path at all is a result (an unsuccessful cell), not a harness failure.
+    const bool planner_reported = step.name == "plan" && fs::exists(dir / "plan" / "run.json");
+    const bool has_output = fs::exists(dir / step.required_output);
+    if (planner_reported && !has_output) {
+      record.status = "no_path";
+      break;
+    }
+    if (!has_output || (exit_code != 0 && !planner_reported)) {
+      record.status = "failed";
+      record.reason = step.name + " exited " + std::to_string(exit_code) + ": " + last_line(dir / (step.name + ".log"));
+      write_file_atomically((dir / "failed.json").string(), cell_file_text(record));
+      return 1;
+    }
+  }
+  write_file_atomically((dir / "cell.json").string(), cell_file_text(record));
+  return 0;
+}
+
+// A process that outlives its parent would run on unwatched, hold the
+// suite's lock and race a resumed suite in the same cell: each worker and
+// step is sent SIGTERM when its parent dies (SIGKILL included), which makes
+// a trainer checkpoint and stop. `parent` closes the race of a parent that
+// died before the request.
+void die_with_parent(int parent) {
+  prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (getppid() != parent) _exit(2);
+}
+
+StopSignals::StopSignals() {
+  g_stop_signal = 0;
+  struct sigaction action {};
+  action.sa_handler = remember_signal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, &previous_int_);
+  sigaction(SIGTERM, &action, &previous_term_);
+}
+
+StopSignals::~StopSignals() {
+  sigaction(SIGINT, &previous_int_, nullptr);
+  sigaction(SIGTERM, &previous_term_, nullptr);
+}
+
+int stop_signal() { return g_stop_signal; }
+void clear_stop_signal() { g_stop_signal = 0; }
+
+}  // namespace uavbench

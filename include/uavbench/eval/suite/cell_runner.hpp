@@ -1,0 +1,72 @@
+#pragma once
+
+// One suite cell, run the same way by every backend (docs/suites.md): the
+// local process pool forks a worker that calls run_suite_cell(); a Slurm
+// array task runs `uavbench suite-cell`, which calls it too. So a cell's
+// files do not depend on where it ran, except its timings and `ran_on`.
+
+#include <csignal>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "uavbench/core/cell_files.hpp"
+#include "uavbench/eval/suite/suite_file.hpp"
+
+namespace uavbench {
+
+// What a cell's result depends on besides scene and seed: a cell made with
+// other settings is not this suite's cell.
+CellConfig method_config(const SuiteMethod& method);
+
+// A digest of every file a cell reads besides the program: the scene as
+// loaded (a built-in one too: a new build may change it), the vehicle file
+// and demonstration files.
+std::string inputs_digest(const SuiteSpec& spec, const SuiteCell& cell);
+
+// The configuration an existing cell directory was made with: config.json
+// (written when the cell starts), else read back from the command line in
+// an older cell.json; nullopt when it cannot be known.
+std::optional<CellConfig> recorded_config(const std::filesystem::path& dir);
+
+bool is_learner(const SuiteCell& cell);
+bool is_finished(const std::filesystem::path& out, const SuiteCell& cell);
+
+// Makes the cell's directory ready to run: an unfinished earlier attempt
+// starts over, except a training run that left a checkpoint, which
+// continues where it stopped. Returns whether training resumes.
+bool prepare_cell_directory(const SuiteCell& cell, const std::filesystem::path& dir);
+
+// The place this process runs in: `backend` and the host; for "slurm" the
+// array job and task ids from Slurm's environment.
+CellPlace this_place(const std::string& backend);
+
+// Runs the cell's steps (train or plan, then eval) in `dir` with `program`,
+// each a subprocess, and writes cell.json last (failed.json when a step
+// failed). Returns 0 finished, 1 failed, 2 interrupted by SIGINT or SIGTERM
+// (the step got the signal too, so that a trainer checkpointed).
+int run_suite_cell(const SuiteSpec& spec, const SuiteCell& cell, const std::filesystem::path& dir,
+                   const std::string& program, bool resume_training, const CellPlace& place);
+
+// Processes started by the suite die with their parent (PR_SET_PDEATHSIG:
+// SIGTERM, so that a trainer checkpoints). `parent` is the pid before fork.
+void die_with_parent(int parent);
+
+// SIGINT and SIGTERM only set a flag (stop_signal()) while one of these
+// lives; the handlers before are put back after.
+class StopSignals {
+ public:
+  StopSignals();
+  ~StopSignals();
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  struct sigaction previous_int_ {}, previous_term_ {};
+};
+
+// The signal that asked to stop (0: none yet).
+int stop_signal();
+void clear_stop_signal();
+
+}  // namespace uavbench
