@@ -59,7 +59,7 @@ int run_suite_command(const SuiteOptions& options) {
     std::cerr << "Slurm job " << summary.slurm_job_id << " runs the cells on (squeue -j " << summary.slurm_job_id
               << "); once it has ended, `uavbench suite " << options.file << " --out " << options.out
               << " --resume` (or `uavbench report " << options.out << "`) finishes the suite\n";
-    return 0;
+    return summary.interrupted ? 130 : 0;  // stopped waiting (Ctrl-C), or --detach
   }
   if (summary.interrupted) {
     std::cerr << "suite interrupted: finished cells are kept; continue with `uavbench suite " << options.file
