@@ -16,7 +16,7 @@ export SLURM_LOCAL_PORT="${SLURM_LOCAL_PORT:-17817}"
 eval "$(bash "$root/scripts/slurm-local.sh" start "$work/slurm")"
 trap 'bash "$root/scripts/slurm-local.sh" stop "$work/slurm"; rm -rf "$work"' EXIT
 
-seconds() { local start end; start=$(date +%s.%N); "$@" > /dev/null 2>&1; end=$(date +%s.%N); calc "$end - $start" 3; }
+seconds() { local start end; start=$(date +%s.%N); "$@" > /dev/null 2>&1; end=$(date +%s.%N); calc "$end - $start" 3; echo; }
 calc() { awk "BEGIN {printf \"%.${2}f\", $1}"; }
 median() { sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
 
