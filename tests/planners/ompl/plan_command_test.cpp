@@ -25,8 +25,10 @@ class PlanCommandTest : public ::testing::Test {
   fs::path dir_ = tmp_.path() / "out";  // made by the command under test
 };
 
+// RRT stops at its first exact solution, so the limit only has to be out of
+// reach: 20 s ran out once under the sanitizers on two loaded cores.
 TEST_F(PlanCommandTest, PlanWritesPathAndRunJsonAndExitsZeroWhenItLands) {
-  const CliRun run = run_cli("plan --planner ompl-rrt --scene env2 --time-limit 20 --seed 0 --set goal_bias=0.1 --out " +
+  const CliRun run = run_cli("plan --planner ompl-rrt --scene env2 --time-limit 300 --seed 0 --set goal_bias=0.1 --out " +
                           dir_.string());
   EXPECT_EQ(run.exit_code, 0) << run.out;
   EXPECT_NE(run.out.find("\"status\":\"exact\""), std::string::npos) << run.out;
