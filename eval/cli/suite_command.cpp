@@ -95,13 +95,7 @@ int run_suite_cell_command(const SuiteCellOptions& options) {
   if (code == 2) {
     // Slurm's SIGTERM (time limit, scancel, preemption): the suite that
     // waits replaces this reason by Slurm's own; one that detached finds it.
-    CellRecord record;
-    record.method = cell->method->label;
-    record.kind = is_learner(*cell) ? "learner" : "planner";
-    record.name = cell->method->name;
-    record.scene = cell->scene;
-    record.seed = cell->seed;
-    record.status = "interrupted";
+    CellRecord record = cell_record(spec, *cell, "interrupted");
     record.reason = "interrupted by signal " + std::to_string(stop_signal()) + " in Slurm task " +
                     place.slurm_job_id.value_or("?") + "_" + std::to_string(place.slurm_task_id.value_or(-1)) +
                     (resume_training || std::filesystem::exists(dir / "train" / "training_state.bin")

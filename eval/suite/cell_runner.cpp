@@ -173,18 +173,23 @@ CellPlace this_place(const std::string& backend) {
   return place;
 }
 
-int run_suite_cell(const SuiteSpec& spec, const SuiteCell& cell, const fs::path& dir, const std::string& program,
-                   bool resume_training, const CellPlace& place) {
+CellRecord cell_record(const SuiteSpec& spec, const SuiteCell& cell, const std::string& status) {
   CellRecord record;
   record.method = cell.method->label;
-  record.kind = cell.method->kind == SuiteMethod::Kind::kLearner ? "learner" : "planner";
+  record.kind = is_learner(cell) ? "learner" : "planner";
   record.name = cell.method->name;
   record.scene = cell.scene;
   record.scene_ref = resolve_suite_scene(spec, cell.scene);  // what load_scene() takes
   record.seed = cell.seed;
   record.method_index = cell.method_index;
   record.scene_index = cell.scene_index;
-  record.status = "finished";
+  record.status = status;
+  return record;
+}
+
+int run_suite_cell(const SuiteSpec& spec, const SuiteCell& cell, const fs::path& dir, const std::string& program,
+                   bool resume_training, const CellPlace& place) {
+  CellRecord record = cell_record(spec, cell, "finished");
   record.resumed_training = resume_training;
   record.config = cell_config(spec, cell);
   record.ran_on = place;

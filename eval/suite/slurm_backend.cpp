@@ -227,15 +227,11 @@ class SlurmWatch {
     if (is_learner(cell) && fs::exists(out_ / cell.dir / "train" / "training_state.bin")) {
       reason += "; --resume continues its checkpoint";
     }
-    record.method = cell.method->label;
-    record.kind = is_learner(cell) ? "learner" : "planner";
-    record.name = cell.method->name;
-    record.scene = cell.scene;
-    record.seed = cell.seed;
-    record.status = "failed";
-    record.reason = reason;
+    CellRecord written = cell_record(spec_, cell, "failed");
+    written.ran_on = record.ran_on;  // an interrupted task said where it ran
+    written.reason = reason;
     fs::create_directories(out_ / cell.dir);  // a task cancelled before it started made none
-    write_file_atomically(failed.string(), cell_file_text(record));
+    write_file_atomically(failed.string(), cell_file_text(written));
     return reason;
   }
 

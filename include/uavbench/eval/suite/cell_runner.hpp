@@ -30,6 +30,11 @@ std::string inputs_digest(const SuiteSpec& spec, const SuiteCell& cell);
 std::optional<CellConfig> recorded_config(const std::filesystem::path& dir);
 
 bool is_learner(const SuiteCell& cell);
+
+// A cell's record with who it is filled in (method, kind, name, scene and
+// its reference, seed, indices) and `status`; cell.json and failed.json
+// start from it, whichever backend writes them.
+CellRecord cell_record(const SuiteSpec& spec, const SuiteCell& cell, const std::string& status);
 bool is_finished(const std::filesystem::path& out, const SuiteCell& cell);
 
 // Makes the cell's directory ready to run: an unfinished earlier attempt
