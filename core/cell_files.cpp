@@ -369,6 +369,47 @@ void from_json(const json& j, EvalSummary& s) {
   s.tracked_episode_seed = j.value("tracked_episode_seed", std::uint64_t{0});
 }
 
+void to_json(json& j, const QueriesSummary& s) {
+  j = json::object();
+  j["scene"] = s.scene;
+  j["query_file"] = s.query_file;
+  j["method"] = s.method;
+  j["source"] = s.source;
+  if (s.method == "planner") j["time_limit_s"] = s.time_limit_s;
+  j["queries"] = s.queries;
+  j["answered"] = s.answered;
+  j["landed"] = s.landed;
+  j["clean"] = s.clean;
+  j["clean_rate"] = s.clean_rate;
+  j["mean_return"] = s.mean_return;
+  j["answer_s_median"] = s.answer_s_median;
+  j["answer_s_p95"] = s.answer_s_p95;
+  j["answer_s_total"] = s.answer_s_total;
+  j["track_rms_pos_mean"] = s.track_rms_pos_mean;
+  j["track_lost"] = s.track_lost;
+  j["vehicle"] = s.vehicle;
+}
+
+void from_json(const json& j, QueriesSummary& s) {
+  s.scene = j.value("scene", "");
+  s.query_file = j.value("query_file", "");
+  s.method = j.value("method", "");
+  s.source = j.value("source", "");
+  s.time_limit_s = number(j, "time_limit_s");
+  s.queries = j.at("queries").get<int>();
+  s.answered = j.value("answered", 0);
+  s.landed = j.value("landed", 0);
+  s.clean = j.value("clean", 0);
+  s.clean_rate = number(j, "clean_rate");
+  s.mean_return = number(j, "mean_return");
+  s.answer_s_median = number(j, "answer_s_median");
+  s.answer_s_p95 = number(j, "answer_s_p95");
+  s.answer_s_total = number(j, "answer_s_total");
+  s.track_rms_pos_mean = number(j, "track_rms_pos_mean");
+  s.track_lost = j.value("track_lost", 0);
+  s.vehicle = j.value("vehicle", "");
+}
+
 std::string cell_file_text(const json& record) { return record.dump(2) + "\n"; }
 
 }  // namespace uavbench

@@ -18,6 +18,7 @@ add_library(uavbench_env
   uav_environment.cpp
   path.cpp
   replay.cpp
+  query.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes.cpp)
 target_include_directories(uavbench_env PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(uavbench_env PUBLIC uavbench_core Eigen3::Eigen PRIVATE fcl)

@@ -64,8 +64,7 @@ void check_path_for_scene(const Path& path, const Scene& scene, const std::strin
       {"psi_dot", {first.psi_dot, start.psi_dot}}};
   for (const auto& [name, value_and_range] : fields) {
     const auto& [value, range] = value_and_range;
-    const double tolerance = 1e-9 * (1.0 + std::max(std::abs(range.lo), std::abs(range.hi)));
-    if (!(value >= range.lo - tolerance && value <= range.hi + tolerance)) {
+    if (!range.contains_to_rounding(value)) {
       throw InputError(origin + ": starts at " + name + " = " + format_double(value) + ", outside the start range [" +
                        format_double(range.lo) + ", " + format_double(range.hi) + "] of scene '" + scene.name +
                        "' (a path is flown from the scene's start)");

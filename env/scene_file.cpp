@@ -241,6 +241,8 @@ Scene parse_scene_yaml(const std::string& yaml_text, const std::string& origin) 
 std::vector<std::string> builtin_scene_names() {
   std::vector<std::string> names;
   for (const auto& [name, text] : detail::builtin_scene_texts()) names.push_back(name);
+  // By name, so that env1-random follows env1 (its file sorts before it).
+  std::sort(names.begin(), names.end());
   return names;
 }
 

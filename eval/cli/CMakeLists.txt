@@ -8,13 +8,14 @@ add_library(uavbench_cli
   scene_commands.cpp
   rollout_command.cpp
   eval_command.cpp
+  queries_command.cpp
   suite_command.cpp
   train_command.cpp
   plan_command.cpp)
 target_include_directories(uavbench_cli PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 # Public: a program's registration file includes the rooms' headers.
 target_link_libraries(uavbench_cli
-  PUBLIC uavbench_report uavbench_suite uavbench_tracking uavbench_rl uavbench_planners uavbench_env uavbench_core
+  PUBLIC uavbench_report uavbench_suite uavbench_queries uavbench_tracking uavbench_rl uavbench_planners uavbench_env uavbench_core
   PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 add_library(uavbench::cli ALIAS uavbench_cli)
 uavbench_install_target(uavbench_cli cli)

@@ -17,9 +17,11 @@
 #include "uavbench/core/file_batch.hpp"
 #include "uavbench/core/io.hpp"
 #include "uavbench/env/path.hpp"
+#include "uavbench/env/query.hpp"
 #include "uavbench/env/replay.hpp"
 #include "uavbench/env/scene_file.hpp"
 #include "uavbench/env/uav_environment.hpp"
+#include "uavbench/eval/queries/query_scoring.hpp"
 #include "uavbench/eval/report/path_tracking_figure.hpp"
 #include "uavbench/eval/tracking/path_reference.hpp"
 #include "uavbench/eval/tracking/path_tracker.hpp"
@@ -38,6 +40,7 @@ struct EvalOptions {
   std::string policy;      // train directory with policy.bin / best.bin
   std::string checkpoint = "policy";  // which checkpoint of --policy: policy (final) or best
   std::string path;        // path CSV (t,x,y,z,psi,psi_dot,tau; extra columns ignored)
+  std::string queries;     // query file: score the policy on each of its queries
   std::string scene;       // built-in name or YAML file
   std::string out;         // output directory
   std::string vehicle;     // vehicle YAML; empty: parameter set A (docs/hexarotor.md)
@@ -56,12 +59,16 @@ struct Source {
   std::vector<EvalEpisode> episodes;
 };
 
-Source path_from_policy(const EvalOptions& options, const Scene& scene) {
+std::string policy_file(const EvalOptions& options) {
   const std::string file = (std::filesystem::path(options.policy) / (options.checkpoint + ".bin")).string();
   if (!std::filesystem::exists(file)) {
     throw InputError("--policy " + options.policy + ": no " + options.checkpoint + ".bin there (train with `uavbench train --out DIR`)");
   }
-  rl::LoadedPolicy policy = rl::load_policy_file(file);
+  return file;
+}
+
+Source path_from_policy(const EvalOptions& options, const Scene& scene) {
+  rl::LoadedPolicy policy = rl::load_policy_file(policy_file(options));
   UavEnvironment environment(scene);
   Source source;
   const bool randomised = !scene.start.is_fixed() || !scene.goal.is_fixed();
@@ -87,11 +94,8 @@ Source path_from_policy(const EvalOptions& options, const Scene& scene) {
   return source;
 }
 
-// The scene to fly: --scene, else (with --policy) the one the policy was
-// trained on, as its run.json records it.
-std::string scene_to_fly(const EvalOptions& options) {
-  if (!options.scene.empty()) return options.scene;
-  if (options.policy.empty()) throw InputError("--scene: required with --path (a path file does not name its scene)");
+// The scene the policy was trained on, as its run.json records it.
+std::string training_scene(const EvalOptions& options) {
   const std::string run_json = (std::filesystem::path(options.policy) / "run.json").string();
   if (!std::filesystem::exists(run_json)) {
     throw InputError("--policy " + options.policy + ": no run.json to take the scene from; give --scene");
@@ -103,13 +107,76 @@ std::string scene_to_fly(const EvalOptions& options) {
   }
 }
 
-int run_eval(const EvalOptions& options) {
-  const Scene scene = load_scene(scene_to_fly(options));
+// The scene to fly: --scene, else (with --policy) the one the policy was
+// trained on.
+std::string scene_to_fly(const EvalOptions& options) {
+  if (!options.scene.empty()) return options.scene;
+  if (options.policy.empty()) throw InputError("--scene: required with --path (a path file does not name its scene)");
+  return training_scene(options);
+}
+
+eval::VehicleConfig vehicle_config(const EvalOptions& options) {
   eval::VehicleConfig vehicle = options.vehicle.empty() ? eval::VehicleConfig{} : eval::load_vehicle_file(options.vehicle);
   if (!options.mode.empty() && !eval::parse_control_mode(options.mode, &vehicle.tracker.mode)) {
     throw InputError("--mode: expected cascade or fully_actuated, got '" + options.mode + "'");
   }
   if (options.start_from_hover) vehicle.tracker.start_from_hover = true;
+  return vehicle;
+}
+
+// `eval --policy DIR --queries FILE`: one deterministic flight per query,
+// timed, then scored like every other method's answers (query_scoring.hpp).
+int run_eval_queries(const EvalOptions& options) {
+  const Scene scene = load_scene(scene_to_fly(options));
+  const std::vector<Query> queries = read_queries_csv(options.queries);
+  check_queries_for_scene(queries, scene, options.queries);
+  const eval::VehicleConfig vehicle = vehicle_config(options);
+  const std::string file = policy_file(options);
+  rl::LoadedPolicy policy = rl::load_policy_file(file);
+  create_output_directory(options.out, "--out");
+  std::cerr << "uavbench eval: policy " << file << ", " << queries.size() << " queries of scene " << scene.name << " ("
+            << options.queries << "), out " << options.out << '\n';
+  // A policy that never saw another start or goal still answers; how well
+  // is what the numbers say, but the user should know what was asked.
+  const Scene trained_on = load_scene(training_scene(options));
+  if (!is_randomised(trained_on)) {
+    std::cerr << "uavbench eval: note: the policy was trained on " << trained_on.name
+              << ", which has one start and one goal; these queries ask for others\n";
+  }
+
+  UavEnvironment environment(scene);
+  const eval::QueryScorer scorer(scene, vehicle);
+  std::vector<eval::QueryOutcome> outcomes;
+  std::vector<std::pair<int, Path>> paths;
+  for (const Query& query : queries) {
+    const auto started = std::chrono::steady_clock::now();
+    const rl::PolicyRollout flight = rl::rollout_policy(*policy.agent, policy.info.normalizer, policy.info.action_scaling,
+                                                        environment, query.start, query.goal);
+    const double answer_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    Path flown;
+    outcomes.push_back(scorer.score(query, {flight.path, answer_s, "flown"}, &flown));
+    paths.emplace_back(query.id, std::move(flown));
+    if ((query.id + 1) % 50 == 0 || query.id + 1 == static_cast<int>(queries.size())) {
+      int clean = 0;
+      for (const eval::QueryOutcome& o : outcomes) clean += o.clean ? 1 : 0;
+      std::cerr << "uavbench eval: " << query.id + 1 << "/" << queries.size() << " queries, " << clean << " clean landings\n";
+    }
+  }
+  QueriesSummary summary = eval::summarise_queries(outcomes);
+  summary.scene = scene.name;
+  summary.query_file = options.queries;
+  summary.method = "policy";
+  summary.source = file;
+  summary.vehicle = options.vehicle.empty() ? "default" : options.vehicle;
+  eval::write_query_results(options.out, summary, outcomes, paths);
+  std::cout << nlohmann::json(summary).dump() << '\n';
+  return 0;
+}
+
+int run_eval(const EvalOptions& options) {
+  if (!options.queries.empty()) return run_eval_queries(options);
+  const Scene scene = load_scene(scene_to_fly(options));
+  const eval::VehicleConfig vehicle = vehicle_config(options);
   if (options.episodes < 1) throw InputError("--episodes: must be >= 1");
   // 1. Replay: the path is re-scored by its torques, never by its producer.
   Source source;
@@ -222,6 +289,10 @@ void add_eval_command(CLI::App& app, Action& action) {
   command->add_option("--episodes", options->episodes,
                       "With --policy on a randomised scene: sampled starts/goals to score (the first is tracked)")
       ->capture_default_str();
+  command->add_option("--queries", options->queries,
+                      "With --policy: a query file (`uavbench queries`); fly and score each query, write "
+                      "queries.csv, paths.csv and queries.json to --out (docs/generalisation.md)")
+      ->needs(policy);
   command->add_option("--seed", options->seed, "Seed of the first sampled start/goal (randomised scenes)")->check(kSeedValidator)->capture_default_str();
   command->callback([&action, options] {
     if (options->policy.empty() == options->path.empty()) throw CLI::ValidationError("eval", "give exactly one of --policy DIR or --path FILE");

@@ -15,8 +15,11 @@
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/file_batch.hpp"
 #include "uavbench/core/io.hpp"
+#include "uavbench/env/query.hpp"
 #include "uavbench/env/replay.hpp"
 #include "uavbench/env/scene_file.hpp"
+#include "uavbench/eval/queries/query_scoring.hpp"
+#include "uavbench/eval/tracking/vehicle_file.hpp"
 #include "uavbench/planners/plan_bench.hpp"
 #include "uavbench/planners/planner_registry.hpp"
 
@@ -36,6 +39,8 @@ struct PlanOptions {
   std::string out;                   // directory for path.csv and run.json
   std::vector<std::string> settings; // key=value for the planner's settings
   bool verbose = false;              // settings line and OMPL's own messages on stderr
+  std::string queries;               // query file: plan for each of its queries
+  std::string vehicle;               // with --queries: the vehicle that tracks each path
 };
 
 void check_time_limit(double seconds) {
@@ -68,7 +73,53 @@ int exit_code(PlanStatus status) {
   }
 }
 
+// `plan --queries FILE`: one planning run per query, in the scene fixed at
+// its start and goal, each with a fresh planner and seed `seed + query`,
+// scored like every other method's answers (query_scoring.hpp).
+int run_plan_queries(const PlanOptions& options) {
+  check_time_limit(options.time_limit_s);
+  const Scene scene = load_scene(options.scene);
+  const std::vector<Query> queries = read_queries_csv(options.queries);
+  check_queries_for_scene(queries, scene, options.queries);
+  const eval::VehicleConfig vehicle = options.vehicle.empty() ? eval::VehicleConfig{} : eval::load_vehicle_file(options.vehicle);
+  const PlannerRegistry::Entry& entry = PlannerRegistry::instance().find(options.planner);
+  apply_settings(*entry.make(), options.settings);  // a bad setting fails before any planning
+  create_output_directory(options.out, "--out");
+  set_planner_diagnostics(options.verbose);
+  std::cerr << "uavbench plan: planner " << options.planner << ", " << queries.size() << " queries of scene " << scene.name
+            << " (" << options.queries << "), time limit " << options.time_limit_s << " s each, out " << options.out << '\n';
+
+  const eval::QueryScorer scorer(scene, vehicle);
+  std::vector<eval::QueryOutcome> outcomes;
+  std::vector<std::pair<int, Path>> paths;
+  for (const Query& query : queries) {
+    std::unique_ptr<Planner> planner = entry.make();
+    apply_settings(*planner, options.settings);
+    const PlanResult result = planner->plan(scene_for_query(scene, query), PlanBudget{options.time_limit_s},
+                                            options.seed + static_cast<std::uint64_t>(query.id));
+    Path flown;
+    outcomes.push_back(scorer.score(query, {result.path, result.planning_time_s, to_string(result.status)}, &flown));
+    if (!flown.empty()) paths.emplace_back(query.id, std::move(flown));
+    if ((query.id + 1) % 10 == 0 || query.id + 1 == static_cast<int>(queries.size())) {
+      int clean = 0;
+      for (const eval::QueryOutcome& o : outcomes) clean += o.clean ? 1 : 0;
+      std::cerr << "uavbench plan: " << query.id + 1 << "/" << queries.size() << " queries, " << clean << " clean landings\n";
+    }
+  }
+  QueriesSummary summary = eval::summarise_queries(outcomes);
+  summary.scene = scene.name;
+  summary.query_file = options.queries;
+  summary.method = "planner";
+  summary.source = options.planner;
+  summary.time_limit_s = options.time_limit_s;
+  summary.vehicle = options.vehicle.empty() ? "default" : options.vehicle;
+  eval::write_query_results(options.out, summary, outcomes, paths);
+  std::cout << nlohmann::json(summary).dump() << '\n';
+  return 0;
+}
+
 int run_plan(const PlanOptions& options) {
+  if (!options.queries.empty()) return run_plan_queries(options);
   check_time_limit(options.time_limit_s);
   const Scene scene = load_scene(options.scene);
   std::unique_ptr<Planner> planner = PlannerRegistry::instance().find(options.planner).make();
@@ -225,6 +276,13 @@ void add_plan_command(CLI::App& app, Action& action) {
   command->add_flag("--verbose", options->verbose,
                     "Say on stderr what is planned (planner, settings) and let OMPL print its own warnings; "
                     "run.json records the settings either way");
+  auto* queries = command->add_option(
+      "--queries", options->queries,
+      "A query file (`uavbench queries`) of --scene: plan for each query (seed + query), score and track each path, "
+      "write queries.csv, paths.csv and queries.json to --out; exit 0 once every query is answered or given up "
+      "(docs/generalisation.md)");
+  command->add_option("--vehicle", options->vehicle, "With --queries: vehicle YAML of the tracking (default: parameter set A)")
+      ->needs(queries);
   command->callback([&action, options] { action = [options] { return run_plan(*options); }; });
 }
 

@@ -23,6 +23,7 @@ int uavbench::run_cli(int argc, char** argv) {
   // In the order of a user's work: the scene, the methods, the evaluation.
   add_scenes_command(app, action);
   add_scene_command(app, action);
+  add_queries_command(app, action);
   add_rollout_command(app, action);
   add_train_command(app, action);
   add_plan_command(app, action);

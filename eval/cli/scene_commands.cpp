@@ -1,7 +1,9 @@
 // `uavbench scenes` and `uavbench scene show SCENE`.
 #include <iostream>
+#include <sstream>
 
 #include "command.hpp"
+#include "uavbench/env/query.hpp"
 #include "uavbench/env/scene_file.hpp"
 
 namespace uavbench::cli {
@@ -12,11 +14,29 @@ struct SceneShowOptions {
   std::string scene;  // built-in name or YAML file
 };
 
+std::string range_text(const Range& r) {
+  std::ostringstream text;
+  text.precision(4);
+  if (r.is_fixed()) {
+    text << r.lo;
+  } else {
+    text << "[" << r.lo << ", " << r.hi << "]";
+  }
+  return text.str();
+}
+
 int run_scenes() {
   for (const std::string& name : builtin_scene_names()) {
     const Scene scene = load_scene(name);
-    std::cout << name << "\t" << scene.obstacles.size() << " obstacles, v1 = " << scene.kinematics.v1
-              << ", start (" << scene.start.nominal().x << ", " << scene.start.nominal().y << ", "
+    std::cout << name << "\t" << scene.obstacles.size() << " obstacles, v1 = " << scene.kinematics.v1;
+    if (is_randomised(scene)) {
+      // `uavbench queries` draws from these.
+      std::cout << ", start x " << range_text(scene.start.x) << ", y " << range_text(scene.start.y) << ", psi "
+                << range_text(scene.start.psi) << ", goal x " << range_text(scene.goal.x) << ", y "
+                << range_text(scene.goal.y) << " (randomised)\n";
+      continue;
+    }
+    std::cout << ", start (" << scene.start.nominal().x << ", " << scene.start.nominal().y << ", "
               << scene.start.nominal().z << "), goal (" << scene.goal.nominal().x << ", " << scene.goal.nominal().y
               << ")\n";
   }

@@ -5,11 +5,13 @@ add_library(uavbench_report
   gnuplot.cpp
   tables.cpp
   planner_table.cpp
+  generalisation_table.cpp
+  generalisation_figures.cpp
   path_tracking_figure.cpp)
 target_include_directories(uavbench_report PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(uavbench_report
   PUBLIC uavbench_suite
-  PRIVATE uavbench_tracking nlohmann_json::nlohmann_json)
+  PRIVATE uavbench_queries uavbench_tracking nlohmann_json::nlohmann_json)
 add_library(uavbench::report ALIAS uavbench_report)
 uavbench_install_target(uavbench_report report)
 # Reported numbers must not depend on the host CPU: no multiply-adds fused

@@ -120,31 +120,6 @@ std::string learning_figure(const fs::path& root, const fs::path& out, const std
   return name;
 }
 
-// The scene in gnuplot: axes over `view`, each obstacle with its reward
-// margin, the landing square, the start and goal labels.
-std::string scene_geometry(const Scene& geometry, const Bounds& view) {
-  std::ostringstream plot;
-  plot << "set size ratio -1\nset grid\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
-       << "set xrange [" << view.x.lo << ":" << view.x.hi << "]\n"
-       << "set yrange [" << view.y.lo << ":" << view.y.hi << "]\n";
-  int object = 1;
-  for (const Cylinder& o : geometry.obstacles) {
-    plot << "set object " << object++ << " circle at " << o.x << "," << o.y << " size " << o.radius
-         << " fc rgb '#e06060' fs solid 0.6 noborder\n";
-    // The reward's margin d² - r² <= c3 is a circle of radius sqrt(r² + c3).
-    plot << "set object " << object++ << " circle at " << o.x << "," << o.y << " size "
-         << std::sqrt(o.radius * o.radius + geometry.reward.c3) << " fs empty border lc rgb '#e06060' dt 2\n";
-  }
-  const Goal goal = geometry.goal.nominal();
-  plot << "set object " << object++ << " rectangle from " << goal.x - geometry.landing.lx << ","
-       << goal.y - geometry.landing.ly << " to " << goal.x + geometry.landing.lx << "," << goal.y + geometry.landing.ly
-       << " fc rgb '#40a040' fs solid 0.8 noborder\n";
-  const UavState start = geometry.start.nominal();
-  plot << "set label 1 'start' at " << start.x << "," << start.y << " offset 1,0.5\n"
-       << "set label 2 'landing' at " << goal.x << "," << goal.y << " offset 1,-0.8\n";
-  return plot.str();
-}
-
 fs::path final_path_file(const fs::path& root, const CellResult& c) {
   return root / c.dir / (c.kind == "learner" ? "train" : "plan") / "path.csv";
 }
@@ -289,6 +264,30 @@ Bounds top_view_extent(const Bounds& bounds, const std::vector<const CellResult*
     for (double y : {c->path_y->lo, c->path_y->hi}) widen(view.y, bounds.y, y);
   }
   return view;
+}
+
+std::string scene_geometry(const Scene& geometry, const Bounds& view, bool nominal_start_and_goal) {
+  std::ostringstream plot;
+  plot << "set size ratio -1\nset grid\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
+       << "set xrange [" << view.x.lo << ":" << view.x.hi << "]\n"
+       << "set yrange [" << view.y.lo << ":" << view.y.hi << "]\n";
+  int object = 1;
+  for (const Cylinder& o : geometry.obstacles) {
+    plot << "set object " << object++ << " circle at " << o.x << "," << o.y << " size " << o.radius
+         << " fc rgb '#e06060' fs solid 0.6 noborder\n";
+    // The reward's margin d² - r² <= c3 is a circle of radius sqrt(r² + c3).
+    plot << "set object " << object++ << " circle at " << o.x << "," << o.y << " size "
+         << std::sqrt(o.radius * o.radius + geometry.reward.c3) << " fs empty border lc rgb '#e06060' dt 2\n";
+  }
+  if (!nominal_start_and_goal) return plot.str();
+  const Goal goal = geometry.goal.nominal();
+  plot << "set object " << object++ << " rectangle from " << goal.x - geometry.landing.lx << ","
+       << goal.y - geometry.landing.ly << " to " << goal.x + geometry.landing.lx << "," << goal.y + geometry.landing.ly
+       << " fc rgb '#40a040' fs solid 0.8 noborder\n";
+  const UavState start = geometry.start.nominal();
+  plot << "set label 1 'start' at " << start.x << "," << start.y << " offset 1,0.5\n"
+       << "set label 2 'landing' at " << goal.x << "," << goal.y << " offset 1,-0.8\n";
+  return plot.str();
 }
 
 std::string figures_section(const fs::path& root, const fs::path& out, const std::vector<CellResult>& cells) {

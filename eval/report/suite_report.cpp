@@ -15,6 +15,8 @@
 #include "uavbench/eval/report/report_figures.hpp"
 #include "uavbench/eval/report/report_statistics.hpp"
 #include "uavbench/eval/report/tables.hpp"
+#include "uavbench/eval/report/generalisation_figures.hpp"
+#include "uavbench/eval/report/generalisation_table.hpp"
 #include "uavbench/eval/report/planner_table.hpp"
 #include "uavbench/core/csv_table.hpp"
 #include "uavbench/core/error.hpp"
@@ -489,6 +491,9 @@ std::string write_suite_report(const ReportRequest& request) {
   std::string planners_csv;
   md << report::planner_section(results, &planners_csv);
   md << tracking_section(g, &tracking_csv);
+  std::string generalisation_csv, generalisation_seeds_csv;
+  md << report::generalisation_section(results, &generalisation_csv, &generalisation_seeds_csv);
+  md << report::generalisation_figures_section(root, out, results);
 
   // The report and its tables, together: never a report of other tables.
   FileBatch outputs;
@@ -497,6 +502,10 @@ std::string write_suite_report(const ReportRequest& request) {
   outputs.add((out / "tables" / "curves.csv").string(), curves_csv(root, g));
   outputs.add((out / "tables" / "cells.csv").string(), tracking_csv);
   if (!planners_csv.empty()) outputs.add((out / "tables" / "planners.csv").string(), planners_csv);
+  if (!generalisation_csv.empty()) {
+    outputs.add((out / "tables" / "generalisation.csv").string(), generalisation_csv);
+    outputs.add((out / "tables" / "generalisation_seeds.csv").string(), generalisation_seeds_csv);
+  }
   const std::string report_file = (out / "report.md").string();
   outputs.add(report_file, md.str());
   outputs.commit();

@@ -16,7 +16,7 @@ target_include_directories(uavbench_suite PUBLIC $<BUILD_INTERFACE:${PROJECT_SOU
 set_source_files_properties(suite_runner.cpp PROPERTIES COMPILE_DEFINITIONS UAVBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(uavbench_suite
   PUBLIC uavbench_env
-  PRIVATE uavbench_rl uavbench_planners uavbench_tracking yaml-cpp nlohmann_json::nlohmann_json)
+  PRIVATE uavbench_rl uavbench_planners uavbench_queries uavbench_tracking yaml-cpp nlohmann_json::nlohmann_json)
 add_library(uavbench::suite ALIAS uavbench_suite)
 uavbench_install_target(uavbench_suite suite)
 # suite_results.cpp computes numbers the report shows (rates, sums of

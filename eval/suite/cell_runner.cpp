@@ -46,6 +46,10 @@ std::vector<CellStep> cell_steps(const SuiteSpec& spec, const SuiteCell& cell, b
     steps.push_back({"plan", PlanStep{m.name, scene, m.time_limit_s, cell.seed, m.settings}, "plan/path.csv"});
   }
   steps.push_back({"eval", EvalStep{learner, scene, spec.vehicle_file}, "eval/summary.json"});
+  if (const auto queries = spec.queries.find(cell.scene); queries != spec.queries.end()) {
+    const PlanStep planner{m.name, scene, m.time_limit_s, cell.seed, m.settings};
+    steps.push_back({"queries", QueriesStep{learner, scene, queries->second, spec.vehicle_file, planner}, "queries/queries.json"});
+  }
   return steps;
 }
 
@@ -123,6 +127,11 @@ std::string inputs_digest(const SuiteSpec& spec, const SuiteCell& cell) {
   std::string contents = scene_to_yaml(load_scene(resolve_suite_scene(spec, cell.scene)));
   contents += '\0';
   if (!spec.vehicle_file.empty()) contents += read_file(spec.vehicle_file);
+  // Only a scene with queries adds them, so older cells keep their digest.
+  if (const auto queries = spec.queries.find(cell.scene); queries != spec.queries.end()) {
+    contents += '\0';
+    contents += read_file(queries->second);
+  }
   for (const std::string& demonstration : cell.method->demonstrations) {
     contents += '\0';
     if (!rl::parse_demonstration_source(demonstration).from_planner()) contents += read_file(demonstration);
@@ -194,7 +203,10 @@ int run_suite_cell(const SuiteSpec& spec, const SuiteCell& cell, const fs::path&
   record.config = cell_config(spec, cell);
   record.ran_on = place;
   if (!resume_training) write_file_atomically((dir / "config.json").string(), cell_file_text(*record.config));
-  for (const CellStep& step : cell_steps(spec, cell, resume_training)) {
+  const std::vector<CellStep> steps = cell_steps(spec, cell, resume_training);
+  bool skip_eval = false;  // the planner found no path to evaluate
+  for (const CellStep& step : steps) {
+    if (skip_eval && step.name == "eval") continue;
     const std::vector<std::string> argv = step_argv(program, step);
     const auto start = Clock::now();
     const int status = run_process(argv, dir, dir / (step.name + ".log"));
@@ -210,7 +222,10 @@ int run_suite_cell(const SuiteSpec& spec, const SuiteCell& cell, const fs::path&
     const bool has_output = fs::exists(dir / step.required_output);
     if (planner_reported && !has_output) {
       record.status = "no_path";
-      break;
+      // Nothing to evaluate; the queries, if any, are planned all the same.
+      if (steps.back().name != "queries") break;
+      skip_eval = true;
+      continue;
     }
     if (!has_output || (exit_code != 0 && !planner_reported)) {
       record.status = "failed";

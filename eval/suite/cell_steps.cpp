@@ -43,6 +43,20 @@ struct ArgvOf {
     return argv;
   }
 
+  std::vector<std::string> operator()(const QueriesStep& s) const {
+    std::vector<std::string> argv;
+    if (s.policy) {
+      argv = {program, "eval", "--policy", "train", "--scene", s.scene};
+    } else {
+      argv = {program, "plan", "--planner", s.planner.planner, "--scene", s.scene,
+              "--time-limit", format_double(s.planner.time_limit_s), "--seed", std::to_string(s.planner.seed)};
+      add_settings(s.planner.settings, &argv);
+    }
+    argv.insert(argv.end(), {"--queries", s.query_file, "--out", "queries"});
+    if (!s.vehicle_file.empty()) argv.insert(argv.end(), {"--vehicle", s.vehicle_file});
+    return argv;
+  }
+
   static void add_settings(const std::vector<std::string>& settings, std::vector<std::string>* argv) {
     for (const std::string& setting : settings) {
       argv->push_back("--set");

@@ -1,5 +1,6 @@
 #include "uavbench/eval/suite/suite_file.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 
@@ -7,6 +8,7 @@
 
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
+#include "uavbench/env/query.hpp"
 #include "uavbench/env/scene_file.hpp"
 #include "uavbench/core/yaml_reader.hpp"
 #include "uavbench/planners/planner_registry.hpp"
@@ -79,12 +81,12 @@ void read_scenes(const YamlReader& r, const YAML::Node& scenes, SuiteSpec* spec)
   }
 }
 
-// seeds: a non-empty list of whole numbers.
-std::vector<std::uint64_t> read_seeds(const YamlReader& r, const YAML::Node& seeds) {
-  if (!seeds || !seeds.IsSequence() || seeds.size() == 0) r.fail("seeds", "expected a non-empty list of seeds");
+// seeds: a non-empty list of whole numbers (`field` names it in errors).
+std::vector<std::uint64_t> read_seeds(const YamlReader& r, const YAML::Node& seeds, const std::string& field_name = "seeds") {
+  if (!seeds || !seeds.IsSequence() || seeds.size() == 0) r.fail(field_name, "expected a non-empty list of seeds");
   std::vector<std::uint64_t> result;
   for (std::size_t i = 0; i < seeds.size(); ++i) {
-    const std::string field = "seeds[" + std::to_string(i) + "]";
+    const std::string field = field_name + "[" + std::to_string(i) + "]";
     std::uint64_t seed = 0;
     try {
       seed = seeds[i].as<std::uint64_t>();
@@ -92,7 +94,7 @@ std::vector<std::uint64_t> read_seeds(const YamlReader& r, const YAML::Node& see
       r.fail(field, "expected a non-negative whole number");
     }
     for (std::size_t k = 0; k < result.size(); ++k) {
-      if (result[k] == seed) r.fail(field, "seed " + std::to_string(seed) + " is listed twice (also seeds[" + std::to_string(k) + "])");
+      if (result[k] == seed) r.fail(field, "seed " + std::to_string(seed) + " is listed twice (also " + field_name + "[" + std::to_string(k) + "])");
     }
     result.push_back(seed);
   }
@@ -124,6 +126,11 @@ void read_methods(const YamlReader& r, const YAML::Node& root, SuiteSpec* out) {
       }
     }
     check_directory_name(r, method.label, field + ".label", "label");
+    for (std::uint64_t seed : method.seeds) {
+      if (std::find(spec.seeds.begin(), spec.seeds.end(), seed) == spec.seeds.end()) {
+        r.fail(field + ".seeds", "seed " + std::to_string(seed) + " is not one of the suite's seeds");
+      }
+    }
     if (!labels.insert(method.label).second) {
       r.fail(field, "label '" + method.label + "' is used twice (give one a 'label')");
     }
@@ -133,7 +140,7 @@ void read_methods(const YamlReader& r, const YAML::Node& root, SuiteSpec* out) {
     if (!learners.IsSequence()) r.fail("learners", "expected a list");
     for (std::size_t i = 0; i < learners.size(); ++i) {
       const std::string field = "learners[" + std::to_string(i) + "]";
-      r.expect_map(learners[i], field, {"agent", "label", "episodes", "set", "demonstrations"});
+      r.expect_map(learners[i], field, {"agent", "label", "episodes", "set", "demonstrations", "seeds"});
       SuiteMethod m;
       m.kind = SuiteMethod::Kind::kLearner;
       m.name = r.text(learners[i]["agent"], field + ".agent");
@@ -144,6 +151,7 @@ void read_methods(const YamlReader& r, const YAML::Node& root, SuiteSpec* out) {
       }
       if (learners[i]["label"]) m.label = r.text(learners[i]["label"], field + ".label");
       m.episodes = r.positive_integer(learners[i]["episodes"], field + ".episodes");
+      if (learners[i]["seeds"]) m.seeds = read_seeds(r, learners[i]["seeds"], field + ".seeds");
       m.settings = read_settings(r, learners[i]["set"], field + ".set");
       if (const YAML::Node demos = learners[i]["demonstrations"]) {
         if (!demos.IsSequence()) r.fail(field + ".demonstrations", "expected a list of planner:NAME[:SECONDS] or path files");
@@ -178,7 +186,7 @@ void read_methods(const YamlReader& r, const YAML::Node& root, SuiteSpec* out) {
     if (!planners.IsSequence()) r.fail("planners", "expected a list");
     for (std::size_t i = 0; i < planners.size(); ++i) {
       const std::string field = "planners[" + std::to_string(i) + "]";
-      r.expect_map(planners[i], field, {"planner", "label", "time_limit", "set"});
+      r.expect_map(planners[i], field, {"planner", "label", "time_limit", "set", "seeds"});
       SuiteMethod m;
       m.kind = SuiteMethod::Kind::kPlanner;
       m.name = r.text(planners[i]["planner"], field + ".planner");
@@ -189,6 +197,7 @@ void read_methods(const YamlReader& r, const YAML::Node& root, SuiteSpec* out) {
       }
       if (planners[i]["label"]) m.label = r.text(planners[i]["label"], field + ".label");
       m.time_limit_s = r.positive(planners[i]["time_limit"], field + ".time_limit");
+      if (planners[i]["seeds"]) m.seeds = read_seeds(r, planners[i]["seeds"], field + ".seeds");
       if (m.time_limit_s > kMaxTimeLimitS) {
         r.fail(field + ".time_limit", "at most " + format_double(kMaxTimeLimitS) + " s (a planner's deadline must be a clock time)");
       }
@@ -204,9 +213,32 @@ void read_methods(const YamlReader& r, const YAML::Node& root, SuiteSpec* out) {
   }
 }
 
+// queries: {SCENE: FILE}, files relative to the suite file, each read and
+// checked against its scene now rather than in every cell.
+std::map<std::string, std::string> read_query_files(const YamlReader& r, const YAML::Node& node, const SuiteSpec& spec) {
+  std::map<std::string, std::string> files;
+  if (!node) return files;
+  if (!node.IsMap()) r.fail("queries", "expected a map of scene: query file");
+  for (const auto& entry : node) {
+    const std::string scene = r.text(entry.first, "queries");
+    const std::string field = "queries." + scene;
+    if (std::find(spec.scenes.begin(), spec.scenes.end(), scene) == spec.scenes.end()) {
+      r.fail(field, "not one of the suite's scenes");
+    }
+    const std::string absolute = absolute_to(r, r.text(entry.second, field));
+    try {
+      check_queries_for_scene(read_queries_csv(absolute), load_scene(resolve_suite_scene(spec, scene)), absolute);
+    } catch (const InputError& e) {
+      r.fail(field, e.what());
+    }
+    files[scene] = absolute;
+  }
+  return files;
+}
+
 SuiteSpec read_suite(const YAML::Node& root, const std::string& origin) {
   const YamlReader r(origin);
-  r.expect_map(root, "", {"name", "scenes", "seeds", "learners", "planners", "eval"});
+  r.expect_map(root, "", {"name", "scenes", "seeds", "learners", "planners", "eval", "queries"});
   SuiteSpec spec;
   spec.origin = origin;
   spec.name = r.text(root["name"], "name");
@@ -215,6 +247,7 @@ SuiteSpec read_suite(const YAML::Node& root, const std::string& origin) {
   read_methods(r, root, &spec);
   if (spec.methods.empty()) r.fail("learners", "a suite needs at least one learner or planner");
   spec.vehicle_file = read_vehicle_file(r, root["eval"], origin);
+  spec.queries = read_query_files(r, root["queries"], spec);
   return spec;
 }
 
@@ -252,6 +285,7 @@ std::vector<SuiteCell> suite_cells(const SuiteSpec& spec) {
     for (std::uint64_t seed : spec.seeds) {
       for (std::size_t m = 0; m < spec.methods.size(); ++m) {
         const SuiteMethod& method = spec.methods[m];
+        if (!method.seeds.empty() && std::find(method.seeds.begin(), method.seeds.end(), seed) == method.seeds.end()) continue;
         cells.push_back({&method, static_cast<int>(m), static_cast<int>(s), scene, seed,
                          "cells/" + method.label + "/" + scene_key + "/seed-" + std::to_string(seed)});
       }

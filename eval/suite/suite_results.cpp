@@ -10,6 +10,7 @@
 #include "uavbench/core/csv_table.hpp"
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
+#include "uavbench/eval/queries/query_scoring.hpp"
 #include "uavbench/eval/suite/suite_results.hpp"
 
 namespace uavbench {
@@ -158,6 +159,20 @@ CellResult read_cell(const fs::path& root, const fs::path& file, fs::path* readi
     };
     r.path_x = extent("x");
     r.path_y = extent("y");
+  }
+  if (fs::exists(cell_dir / "queries" / "queries.json")) {
+    *reading = cell_dir / "queries" / "queries.json";
+    const QueriesSummary summary = read_json(*reading).get<QueriesSummary>();
+    *reading = cell_dir / "queries" / "queries.csv";
+    r.has_queries = true;
+    r.query_file = summary.query_file;
+    r.queries_answer_s_total = summary.answer_s_total;
+    for (const eval::QueryOutcome& o : eval::read_query_outcomes_csv(reading->string())) {
+      r.query_returns.push_back(o.answered ? o.total_return : CellResult::kMissing);
+      r.query_clean.push_back(o.clean);
+      r.query_answer_s.push_back(o.answer_s);
+      r.query_track_rms.push_back(o.track_rms_pos);
+    }
   }
   if (r.kind == "learner") read_training(cell_dir / "train", &r);
   if (r.kind == "planner" && fs::exists(cell_dir / "plan" / "run.json")) {

@@ -7,5 +7,6 @@ uavbench_add_test(uavbench_env_tests
     scene_file_test.cpp
     settings_test.cpp
     path_test.cpp
+    query_test.cpp
   LIBS uavbench_env uavbench_core)
 

@@ -45,7 +45,8 @@ std::string load_error(const std::string& yaml) {
 TEST(SceneFileTest, ValidTestSceneLoads) { EXPECT_EQ(load_error(kValid), ""); }
 
 TEST(SceneFileTest, BuiltinScenesMatchThePaper) {
-  EXPECT_EQ(builtin_scene_names(), (std::vector<std::string>{"env1", "env2", "env2a", "env2b"}));
+  EXPECT_EQ(builtin_scene_names(),
+            (std::vector<std::string>{"env1", "env1-random", "env2", "env2-random", "env2a", "env2b"}));
   const Scene env1 = load_scene("env1");
   EXPECT_EQ(env1.kinematics, KinematicParams{});  // Table I
   EXPECT_EQ(env1.reward, RewardParams{});
@@ -149,7 +150,7 @@ TEST(SceneFileTest, UnknownSceneNameListsTheBuiltins) {
     load_scene("env9");
     FAIL() << "env9 was accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("env1, env2, env2a, env2b"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("env1, env1-random, env2, env2-random, env2a, env2b"), std::string::npos) << e.what();
   }
 }
 

@@ -1,6 +1,6 @@
 # Checks that every source and header includes only the rooms its own room
 # may use (docs/layout.md):
-#   core <- env <- {rl, planners, eval/tracking} <- eval/suite <- eval/report <- eval/cli
+#   core <- env <- {rl, planners, eval/tracking} <- eval/queries <- eval/suite <- eval/report <- eval/cli
 # Run as: cmake -DROOT=<source tree> -P check_includes.cmake
 # Prints one line per forbidden include and fails if there is any.
 if(NOT ROOT)
@@ -14,9 +14,10 @@ set(rules
   "rl|core env rl"
   "planners|core env planners"
   "eval/tracking|core env eval/tracking"
-  "eval/suite|core env rl planners eval/tracking eval/suite"
-  "eval/report|core env rl planners eval/tracking eval/suite eval/report"
-  "eval/cli|core env rl planners eval/tracking eval/suite eval/report eval/cli")
+  "eval/queries|core env eval/tracking eval/queries"
+  "eval/suite|core env rl planners eval/tracking eval/queries eval/suite"
+  "eval/report|core env rl planners eval/tracking eval/queries eval/suite eval/report"
+  "eval/cli|core env rl planners eval/tracking eval/queries eval/suite eval/report eval/cli")
 
 set(violations 0)
 set(checked 0)

@@ -108,3 +108,46 @@ TEST_F(HindsightRelabellerTest, NoneStoresTheEpisodeOnly) {
 
 }  // namespace
 }  // namespace uavbench::rl
+
+namespace uavbench::rl {
+namespace {
+
+// On a randomised scene HER's goals are visited states, far outside the
+// scene's goal region; the policy must still see them through the scaling
+// of real goals, inside [-1, 1] wherever the flight stayed in the bounds.
+TEST(HindsightRelabellerRandomSceneTest, RelabelledGoalsOfARandomisedSceneStayInTheNormalisedRange) {
+  const Scene scene = load_scene("env2-random");
+  UavEnvironment env(scene);
+  const ObservationNormalizer normalizer = ObservationNormalizer::for_scene(scene);
+  HindsightRelabeller her(HerStrategy::kEpisode, 4, env, normalizer);
+  std::mt19937_64 rng(3);
+  int outside_goal_region = 0, stored = 0;
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    EpisodeRecord episode;
+    episode.states.push_back(env.reset(seed));
+    episode.goal = env.goal();
+    // Full torque one way: the flight spirals in within a few metres of its
+    // start, inside the bounds (a straight one would leave them).
+    const float torque = seed % 2 ? 1.0f : -1.0f;
+    for (bool done = false; !done;) {
+      episode.actions.push_back(torque);
+      const StepResult step = env.step(0.5 * torque);
+      episode.states.push_back(step.state);
+      done = step.done;
+    }
+    ReplayBuffer buffer(5000, 7, 1);
+    stored += her.store(episode, rng, &buffer);
+    for (int i = 0; i < buffer.size(); ++i) {
+      for (int k : {5, 6}) {
+        EXPECT_LE(std::abs(buffer.observation(i)[k]), 1.0f) << "episode " << seed << ", transition " << i;
+      }
+      const Goal g = stored_goal(normalizer, buffer.observation(i));
+      outside_goal_region += !(scene.goal.x.contains_to_rounding(g.x) && scene.goal.y.contains_to_rounding(g.y));
+    }
+  }
+  // Most relabelled goals lie outside [-2, 4]^2: HER teaches landing anywhere flown.
+  EXPECT_GT(outside_goal_region, stored / 2);
+}
+
+}  // namespace
+}  // namespace uavbench::rl

@@ -8,6 +8,7 @@
 //   train/run.json     TrainRunRecord  a training run (rl trainer)
 //   plan/run.json      PlanRunRecord   a planning run (`uavbench plan`)
 //   eval/summary.json  EvalSummary     replay and tracking (`uavbench eval`)
+//   queries/queries.json QueriesSummary many queries answered (`eval`/`plan --queries`)
 //
 // They live in core because rl writes run.json and may use only core and env.
 //
@@ -248,6 +249,34 @@ struct EvalSummary {
 };
 void to_json(nlohmann::json& j, const EvalSummary& summary);
 void from_json(const nlohmann::json& j, EvalSummary& summary);
+
+// --- queries/queries.json --------------------------------------------------
+
+// A method scored over a query file (docs/generalisation.md): the
+// aggregates of queries.csv, one row per query beside it.
+struct QueriesSummary {
+  std::string scene;       // the randomised scene the queries belong to
+  std::string query_file;  // as given
+  std::string method;      // "policy" or "planner"
+  std::string source;      // the policy's checkpoint or the planner's name
+  double time_limit_s = kNotMeasured;  // planners: per query
+  int queries = 0;
+  int answered = 0;  // a path came back (planners may find none)
+  int landed = 0;
+  int clean = 0;     // landed without a collision
+  double clean_rate = kNotMeasured;
+  double mean_return = kNotMeasured;  // over the answered queries
+  // Time per answer: a policy's whole flight (forward passes and steps), a
+  // planner's planning time.
+  double answer_s_median = kNotMeasured;
+  double answer_s_p95 = kNotMeasured;
+  double answer_s_total = kNotMeasured;
+  double track_rms_pos_mean = kNotMeasured;  // over the tracked (answered) queries
+  int track_lost = 0;
+  std::string vehicle;  // "default" or the vehicle file
+};
+void to_json(nlohmann::json& j, const QueriesSummary& summary);
+void from_json(const nlohmann::json& j, QueriesSummary& summary);
 
 // The file as written: JSON indented by 2 and a final newline.
 std::string cell_file_text(const nlohmann::json& record);

@@ -94,8 +94,9 @@ TEST(CliTest, SceneShowPrintsYamlThatLoadsBack) {
 TEST(CliTest, ScenesListsTheBuiltins) {
   const CliRun r = run_cli("scenes");
   ASSERT_EQ(r.exit_code, 0);
-  EXPECT_EQ(line_count(r.out), 4);
+  EXPECT_EQ(line_count(r.out), 6);
   EXPECT_NE(r.out.find("env2b"), std::string::npos);
+  EXPECT_NE(r.out.find("env2-random\t9 obstacles, v1 = 2, start x [16.5, 20], y [16.5, 20]"), std::string::npos) << r.out;
 }
 
 TEST(CliTest, EveryCommandHasHelp) {

@@ -38,6 +38,27 @@ std::string replace(std::string text, const std::string& from, const std::string
   return text.replace(text.find(from), from.size(), to);
 }
 
+TEST(SuiteFileTest, AMethodWithSeedsOfItsOwnRunsOnThoseOnly) {
+  TempDir dir;
+  const SuiteSpec spec =
+      load_suite(dir.write("suite.yaml", replace(kSuite, "time_limit: 0.5}", "time_limit: 0.5, seeds: [4]}")));
+  EXPECT_EQ(spec.methods[2].seeds, std::vector<std::uint64_t>{4});
+  const std::vector<SuiteCell> cells = suite_cells(spec);
+  ASSERT_EQ(cells.size(), 2u * 2u * 3u + 2u);  // the learners on every seed, the planner on seed 4 of each scene
+  int planner_cells = 0;
+  for (const SuiteCell& cell : cells) {
+    if (cell.method->label != "ompl-sst") continue;
+    ++planner_cells;
+    EXPECT_EQ(cell.seed, 4u) << cell.dir;
+  }
+  EXPECT_EQ(planner_cells, 2);
+  EXPECT_NE(load_error(replace(kSuite, "time_limit: 0.5}", "time_limit: 0.5, seeds: [9]}"))
+                .find("planners[0].seeds': seed 9 is not one of the suite's seeds"),
+            std::string::npos);
+  EXPECT_NE(load_error(replace(kSuite, "episodes: 20}", "episodes: 20, seeds: [3, 3]}")).find("learners[1].seeds[1]"),
+            std::string::npos);
+}
+
 TEST(SuiteFileTest, EveryMethodSceneAndSeedIsACell) {
   TempDir dir;
   const SuiteSpec spec = load_suite(dir.write("suite.yaml", kSuite));

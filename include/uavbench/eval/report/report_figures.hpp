@@ -22,6 +22,11 @@ namespace uavbench::report {
 std::string figures_section(const std::filesystem::path& root, const std::filesystem::path& out,
                             const std::vector<CellResult>& cells);
 
+// The scene in gnuplot: axes over `view`, each obstacle with its reward
+// margin and, with `nominal_start_and_goal`, the landing square and the
+// start and goal labels (a randomised scene's figures draw each query's).
+std::string scene_geometry(const Scene& geometry, const Bounds& view, bool nominal_start_and_goal = true);
+
 // The region a top view shows: `bounds`, widened in 5 m steps to take in
 // the final paths of `drawn` (their path_x, path_y), by at most a third of
 // the bounds' span per side.

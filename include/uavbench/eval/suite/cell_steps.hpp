@@ -43,9 +43,20 @@ struct EvalStep {
   std::string vehicle_file;  // "" = the vehicle defaults
 };
 
+// Every query of a query file answered by the trained policy (`eval
+// --policy train --queries`) or by the planner (`plan --queries`), into the
+// cell's queries/.
+struct QueriesStep {
+  bool policy = true;  // false: the planner
+  std::string scene;
+  std::string query_file;
+  std::string vehicle_file;
+  PlanStep planner;  // the planner's step, when not a policy
+};
+
 struct CellStep {
-  std::string name;  // "train", "plan", "eval": also its log file's name
-  std::variant<TrainStep, PlanStep, EvalStep> command;
+  std::string name;  // "train", "plan", "eval", "queries": also its log file's name
+  std::variant<TrainStep, PlanStep, EvalStep, QueriesStep> command;
   std::string required_output;  // relative to the cell; checked after the step
 };
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,9 @@ struct SuiteMethod {
   // Learners: --demonstrations specs (planner:NAME[:SECONDS] or a path CSV,
   // made absolute relative to the suite file).
   std::vector<std::string> demonstrations;
+  // The suite's seeds this method runs on; empty: all of them. A planner
+  // that barely depends on its seed need not repeat a costly run.
+  std::vector<std::uint64_t> seeds;
 };
 
 // Methods x scenes x seeds, read from a suite YAML file:
@@ -32,7 +36,13 @@ struct SuiteMethod {
 //       (default label: sacher+nlopt-slsqp)
 //   planners:
 //     - {planner: sst, time_limit: 1}
+//     - {planner: nlopt-slsqp, time_limit: 10, seeds: [1]}   # some of the seeds only
 //   eval: {vehicle: vehicle.yaml}   # optional
+//   queries: {env1-random: queries/env1-random.csv}   # optional, per scene
+//
+// A scene with a query file gets one more step per cell: every method
+// answers each query (`eval --policy --queries`, `plan --queries`), and the
+// report adds its generalisation table (docs/generalisation.md).
 struct SuiteSpec {
   std::string name;
   std::string origin;  // the file it came from
@@ -40,6 +50,9 @@ struct SuiteSpec {
   std::vector<std::uint64_t> seeds;
   std::vector<SuiteMethod> methods;
   std::string vehicle_file;  // "" = the vehicle defaults
+  // Scene (as the suite names it) -> query file, absolute; checked against
+  // the scene when the suite is read.
+  std::map<std::string, std::string> queries;
 };
 
 // One cell: a method on a scene with a seed, in directory `dir` (relative to

@@ -73,6 +73,16 @@ struct CellResult {
   double dubins_max_deviation_m = kMissing;    // Dubins planners: flown path's largest xy distance from the geometric one
   std::string plan_status;
 
+  // Queries (queries/queries.json and queries.csv), when the suite gave
+  // the scene a query file (docs/generalisation.md); per query, in id order.
+  bool has_queries = false;
+  std::string query_file;
+  std::vector<double> query_returns;   // NaN: not answered
+  std::vector<bool> query_clean;
+  std::vector<double> query_answer_s;  // the answer's time: flight or planning
+  std::vector<double> query_track_rms; // NaN: not tracked
+  double queries_answer_s_total = kMissing;
+
   double compute_time_s() const {
     return kind == "learner" ? training_wall_s + demonstration_planning_s : planning_time_s;
   }

@@ -1,0 +1,223 @@
+#include "uavbench/eval/report/generalisation_table.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <optional>
+#include <sstream>
+
+#include "uavbench/eval/queries/query_scoring.hpp"
+#include "uavbench/eval/report/report_statistics.hpp"
+#include "uavbench/eval/report/tables.hpp"
+
+namespace uavbench::report {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+struct MethodCells {
+  std::string method, kind;
+  std::vector<const CellResult*> cells;
+};
+
+double mean_of(const std::vector<double>& values) { return summarise(values).mean; }
+
+int clean_count(const CellResult& c) { return static_cast<int>(std::count(c.query_clean.begin(), c.query_clean.end(), true)); }
+
+double clean_rate(const CellResult& c) {
+  return c.query_clean.empty() ? kNaN : static_cast<double>(clean_count(c)) / static_cast<double>(c.query_clean.size());
+}
+
+// Per query, the mean return of the method's cells that answered it.
+std::vector<double> per_query_mean(const MethodCells& m, std::size_t queries) {
+  std::vector<double> means(queries, kNaN);
+  for (std::size_t q = 0; q < queries; ++q) {
+    std::vector<double> values;
+    for (const CellResult* c : m.cells) {
+      if (q < c->query_returns.size()) values.push_back(c->query_returns[q]);
+    }
+    means[q] = mean_of(values);
+  }
+  return means;
+}
+
+// The cell's mean return relative to the reference's, over the queries
+// both answered: (R - R_ref) / |R_ref|.
+double relative_to(const CellResult& c, const std::vector<double>& reference) {
+  std::vector<double> ours, theirs;
+  for (std::size_t q = 0; q < c.query_returns.size() && q < reference.size(); ++q) {
+    if (std::isnan(c.query_returns[q]) || std::isnan(reference[q])) continue;
+    ours.push_back(c.query_returns[q]);
+    theirs.push_back(reference[q]);
+  }
+  const double r = mean_of(theirs);
+  return ours.empty() ? kNaN : (mean_of(ours) - r) / std::abs(r);
+}
+
+std::string percent(double fraction, int decimals) {
+  if (std::isnan(fraction)) return "–";
+  return fixed(100.0 * fraction, decimals) + "%";
+}
+
+std::string signed_percent(double fraction) {
+  if (std::isnan(fraction)) return "–";
+  return (fraction >= 0 ? "+" : "−") + fixed(100.0 * std::abs(fraction), 2) + "%";
+}
+
+// A time in the unit that reads best.
+std::string duration(double s) {
+  if (std::isnan(s)) return "–";
+  if (s < 1e-3) return fixed(s * 1e6, 0) + " µs";
+  if (s < 1.0) return fixed(s * 1e3, 1) + " ms";
+  if (s < 600.0) return fixed(s, 1) + " s";
+  if (s < 3 * 3600.0) return fixed(s / 60.0, 1) + " min";
+  return fixed(s / 3600.0, 2) + " h";
+}
+
+}  // namespace
+
+std::string generalisation_section(const std::vector<CellResult>& results, std::string* csv, std::string* seeds_csv) {
+  csv->clear();
+  seeds_csv->clear();
+  std::vector<std::string> scenes;
+  for (const CellResult& r : results) {
+    if (r.has_queries && std::find(scenes.begin(), scenes.end(), r.scene) == scenes.end()) scenes.push_back(r.scene);
+  }
+  if (scenes.empty()) return "";
+  *csv = "scene,method,kind,cells,queries,clean_rate,clean_rate_worst_seed,mean_return,mean_gap_to_best,"
+         "return_vs_reference,reference,answer_s_median,answer_s_p95,track_rms_pos_mean,paid_s,break_even_queries\n";
+  *seeds_csv = "scene,method,seed,queries,clean,clean_rate,mean_return,return_vs_reference,answer_s_median,training_s\n";
+  std::ostringstream md;
+  md << "## Generalisation: one policy for every query, against a planner per query\n\n"
+        "Every method answered the same held-out queries (start, goal) of the scene. A policy answers with one flight "
+        "(its time: the flight's forward passes and steps); a planner plans each query anew (its time: the planning "
+        "time). Every answer is replayed in the scene fixed at its query and tracked by the hexarotor. Rates and means "
+        "pool the method's seeds; *gap to best* is the mean, over the queries a cell answered, of the best return any "
+        "cell gave to that query minus the cell's; *vs reference* compares the mean return with the reference "
+        "planner's on the queries both answered. *Paid* is the training time (with its demonstrations' planning) or "
+        "the planning time of all queries; *break-even* is the number of queries after which a learner's training is "
+        "repaid by answering faster than the reference planner (training time / (planner's mean time per query − "
+        "policy's)).\n\n";
+  for (const std::string& scene : scenes) {
+    std::vector<MethodCells> methods;
+    std::size_t queries = 0;
+    for (const CellResult& r : results) {
+      if (r.scene != scene || !r.has_queries) continue;
+      auto it = std::find_if(methods.begin(), methods.end(), [&](const MethodCells& m) { return m.method == r.method; });
+      if (it == methods.end()) {
+        methods.push_back({r.method, r.kind, {}});
+        it = methods.end() - 1;
+      }
+      it->cells.push_back(&r);
+      queries = std::max(queries, r.query_returns.size());
+    }
+    // The best answer to each query, from any cell.
+    std::vector<double> best(queries, -std::numeric_limits<double>::infinity());
+    for (const MethodCells& m : methods) {
+      for (const CellResult* c : m.cells) {
+        for (std::size_t q = 0; q < c->query_returns.size(); ++q) {
+          if (!std::isnan(c->query_returns[q])) best[q] = std::max(best[q], c->query_returns[q]);
+        }
+      }
+    }
+    // The reference planner: most clean landings, then the higher mean return.
+    const MethodCells* reference = nullptr;
+    auto score = [](const MethodCells& m) {
+      int clean = 0;
+      std::vector<double> returns;
+      for (const CellResult* c : m.cells) {
+        clean += clean_count(*c);
+        for (double v : c->query_returns) returns.push_back(v);
+      }
+      return std::make_pair(clean, mean_of(returns));
+    };
+    for (const MethodCells& m : methods) {
+      if (m.kind == "planner" && (!reference || score(m) > score(*reference))) reference = &m;
+    }
+    const std::vector<double> reference_returns = reference ? per_query_mean(*reference, queries) : std::vector<double>{};
+    double reference_time = kNaN;
+    if (reference) {
+      std::vector<double> times;
+      for (const CellResult* c : reference->cells) times.insert(times.end(), c->query_answer_s.begin(), c->query_answer_s.end());
+      reference_time = mean_of(times);
+    }
+
+    std::vector<std::vector<std::string>> rows, seed_rows;
+    for (const MethodCells& m : methods) {
+      std::vector<double> rates, returns, gaps, relative, times, tracking, paid;
+      int clean = 0, asked = 0;
+      for (const CellResult* c : m.cells) {
+        rates.push_back(clean_rate(*c));
+        clean += clean_count(*c);
+        asked += static_cast<int>(c->query_clean.size());
+        for (std::size_t q = 0; q < c->query_returns.size(); ++q) {
+          returns.push_back(c->query_returns[q]);
+          if (!std::isnan(c->query_returns[q])) gaps.push_back(best[q] - c->query_returns[q]);
+        }
+        relative.push_back(reference ? relative_to(*c, reference_returns) : kNaN);
+        times.insert(times.end(), c->query_answer_s.begin(), c->query_answer_s.end());
+        tracking.insert(tracking.end(), c->query_track_rms.begin(), c->query_track_rms.end());
+        paid.push_back(m.kind == "learner" ? c->compute_time_s() : c->queries_answer_s_total);
+      }
+      const double rate = asked ? static_cast<double>(clean) / asked : kNaN;
+      const double worst = rates.empty() ? kNaN : *std::min_element(rates.begin(), rates.end());
+      const double paid_s = mean_of(paid);
+      double break_even = kNaN;
+      std::string break_even_text = "–";
+      if (m.kind == "learner" && reference) {
+        const double saving = reference_time - mean_of(times);
+        if (saving > 0) {
+          break_even = std::ceil(paid_s / saving);
+          break_even_text = fixed(break_even, 0);
+        } else {
+          break_even_text = "never";
+        }
+      }
+      const bool is_reference = reference && &m == reference;
+      rows.push_back({m.method + (is_reference ? " (reference)" : ""), count_of(m.cells.size(), "seed"),
+                      percent(rate, 1) + " (" + std::to_string(clean) + "/" + std::to_string(asked) + ")",
+                      percent(worst, 1), fixed(mean_of(returns), 3), fixed(mean_of(gaps), 3),
+                      is_reference ? "0" : signed_percent(mean_of(relative)), duration(eval::quantile(times, 0.5)),
+                      duration(eval::quantile(times, 0.95)), fixed(mean_of(tracking), 3), duration(paid_s),
+                      break_even_text});
+      *csv += scene + "," + m.method + "," + m.kind + "," + std::to_string(m.cells.size()) + "," + std::to_string(asked) +
+              "," + csv_number(rate) + "," + csv_number(worst) + "," + csv_number(mean_of(returns)) + "," +
+              csv_number(mean_of(gaps)) + "," + csv_number(mean_of(relative)) + "," + (reference ? reference->method : "") +
+              "," + csv_number(eval::quantile(times, 0.5)) + "," + csv_number(eval::quantile(times, 0.95)) + "," +
+              csv_number(mean_of(tracking)) + "," + csv_number(paid_s) + "," +
+              (break_even_text == "never" ? "never" : csv_number(break_even)) + "\n";
+      if (m.kind != "learner") continue;
+      for (const CellResult* c : m.cells) {
+        std::vector<double> cell_returns(c->query_returns.begin(), c->query_returns.end());
+        const double vs = reference ? relative_to(*c, reference_returns) : kNaN;
+        seed_rows.push_back({m.method, std::to_string(c->seed),
+                             percent(clean_rate(*c), 1) + " (" + std::to_string(clean_count(*c)) + "/" +
+                                 std::to_string(c->query_clean.size()) + ")",
+                             fixed(mean_of(cell_returns), 3), signed_percent(vs),
+                             duration(eval::quantile(c->query_answer_s, 0.5)), duration(c->compute_time_s())});
+        *seeds_csv += scene + "," + m.method + "," + std::to_string(c->seed) + "," + std::to_string(c->query_clean.size()) +
+                      "," + std::to_string(clean_count(*c)) + "," + csv_number(clean_rate(*c)) + "," +
+                      csv_number(mean_of(cell_returns)) + "," + csv_number(vs) + "," +
+                      csv_number(eval::quantile(c->query_answer_s, 0.5)) + "," + csv_number(c->compute_time_s()) + "\n";
+      }
+    }
+    md << "### " << scene << "\n\n"
+       << queries << " queries" << (reference ? "; reference planner: " + reference->method : "; no planner answered them")
+       << ".\n\n"
+       << markdown_table({"method", "seeds", "clean landings", "worst seed", "mean return", "gap to best", "vs reference",
+                          "time per query (median)", "p95", "tracking RMS [m]", "paid", "break-even [queries]"},
+                         rows)
+       << "\n";
+    if (!seed_rows.empty()) {
+      md << "Learners seed by seed:\n\n"
+         << markdown_table({"learner", "seed", "clean landings", "mean return", "vs reference", "time per query", "training"},
+                           seed_rows)
+         << "\n";
+    }
+  }
+  return md.str();
+}
+
+}  // namespace uavbench::report

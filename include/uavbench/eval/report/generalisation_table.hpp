@@ -1,0 +1,23 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "uavbench/eval/suite/suite_results.hpp"
+
+namespace uavbench::report {
+
+// The generalisation table (docs/generalisation.md), per scene whose cells
+// answered a query file: per method, over its seeds, the clean landing rate
+// on the queries (and its worst seed), the mean return and the mean gap to
+// the best answer any cell gave to each query, the return relative to the
+// reference planner on the queries both answered, the time per answer
+// (median, p95), the tracking RMS, the time paid in total (training, or
+// planning every query) and, for a learner, the number of queries after
+// which its training is repaid against the reference planner. The reference
+// is the planner with the most clean landings (then the higher return).
+// Then the learners seed by seed. Markdown; `csv` and `seeds_csv` get the
+// same rows (left empty without query cells).
+std::string generalisation_section(const std::vector<CellResult>& results, std::string* csv, std::string* seeds_csv);
+
+}  // namespace uavbench::report
