@@ -146,29 +146,23 @@ int run_eval_queries(const EvalOptions& options) {
 
   UavEnvironment environment(scene);
   const eval::QueryScorer scorer(scene, vehicle);
-  std::vector<eval::QueryOutcome> outcomes;
-  std::vector<std::pair<int, Path>> paths;
-  for (const Query& query : queries) {
-    const auto started = std::chrono::steady_clock::now();
-    const rl::PolicyRollout flight = rl::rollout_policy(*policy.agent, policy.info.normalizer, policy.info.action_scaling,
-                                                        environment, query.start, query.goal);
-    const double answer_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    Path flown;
-    outcomes.push_back(scorer.score(query, {flight.path, answer_s, "flown"}, &flown));
-    paths.emplace_back(query.id, std::move(flown));
-    if ((query.id + 1) % 50 == 0 || query.id + 1 == static_cast<int>(queries.size())) {
-      int clean = 0;
-      for (const eval::QueryOutcome& o : outcomes) clean += o.clean ? 1 : 0;
-      std::cerr << "uavbench eval: " << query.id + 1 << "/" << queries.size() << " queries, " << clean << " clean landings\n";
-    }
-  }
-  QueriesSummary summary = eval::summarise_queries(outcomes);
+  const eval::QueryRun run = eval::answer_queries(
+      scorer, queries,
+      [&](const Query& query) {
+        const auto started = std::chrono::steady_clock::now();
+        const rl::PolicyRollout flight = rl::rollout_policy(*policy.agent, policy.info.normalizer,
+                                                            policy.info.action_scaling, environment, query.start, query.goal);
+        const double answer_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        return eval::QueryAnswer{flight.path, answer_s, "flown"};
+      },
+      "uavbench eval", 50);
+  QueriesSummary summary = eval::summarise_queries(run.outcomes);
   summary.scene = scene.name;
   summary.query_file = options.queries;
   summary.method = "policy";
   summary.source = file;
   summary.vehicle = options.vehicle.empty() ? "default" : options.vehicle;
-  eval::write_query_results(options.out, summary, outcomes, paths);
+  eval::write_query_results(options.out, summary, run.outcomes, run.paths);
   std::cout << nlohmann::json(summary).dump() << '\n';
   return 0;
 }

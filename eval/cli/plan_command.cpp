@@ -90,30 +90,24 @@ int run_plan_queries(const PlanOptions& options) {
             << " (" << options.queries << "), time limit " << options.time_limit_s << " s each, out " << options.out << '\n';
 
   const eval::QueryScorer scorer(scene, vehicle);
-  std::vector<eval::QueryOutcome> outcomes;
-  std::vector<std::pair<int, Path>> paths;
-  for (const Query& query : queries) {
-    std::unique_ptr<Planner> planner = entry.make();
-    apply_settings(*planner, options.settings);
-    const PlanResult result = planner->plan(scene_for_query(scene, query), PlanBudget{options.time_limit_s},
-                                            options.seed + static_cast<std::uint64_t>(query.id));
-    Path flown;
-    outcomes.push_back(scorer.score(query, {result.path, result.planning_time_s, to_string(result.status)}, &flown));
-    if (!flown.empty()) paths.emplace_back(query.id, std::move(flown));
-    if ((query.id + 1) % 10 == 0 || query.id + 1 == static_cast<int>(queries.size())) {
-      int clean = 0;
-      for (const eval::QueryOutcome& o : outcomes) clean += o.clean ? 1 : 0;
-      std::cerr << "uavbench plan: " << query.id + 1 << "/" << queries.size() << " queries, " << clean << " clean landings\n";
-    }
-  }
-  QueriesSummary summary = eval::summarise_queries(outcomes);
+  const eval::QueryRun run = eval::answer_queries(
+      scorer, queries,
+      [&](const Query& query) {
+        std::unique_ptr<Planner> planner = entry.make();
+        apply_settings(*planner, options.settings);
+        const PlanResult result = planner->plan(scene_for_query(scene, query), PlanBudget{options.time_limit_s},
+                                                options.seed + static_cast<std::uint64_t>(query.id));
+        return eval::QueryAnswer{result.path, result.planning_time_s, to_string(result.status)};
+      },
+      "uavbench plan", 10);
+  QueriesSummary summary = eval::summarise_queries(run.outcomes);
   summary.scene = scene.name;
   summary.query_file = options.queries;
   summary.method = "planner";
   summary.source = options.planner;
   summary.time_limit_s = options.time_limit_s;
   summary.vehicle = options.vehicle.empty() ? "default" : options.vehicle;
-  eval::write_query_results(options.out, summary, outcomes, paths);
+  eval::write_query_results(options.out, summary, run.outcomes, run.paths);
   std::cout << nlohmann::json(summary).dump() << '\n';
   return 0;
 }

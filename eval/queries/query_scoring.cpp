@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 
 #include <nlohmann/json.hpp>
 
@@ -44,6 +45,23 @@ QueryOutcome QueryScorer::score(const Query& query, const QueryAnswer& answer, P
   }
   if (flown) *flown = flight.path;
   return outcome;
+}
+
+QueryRun answer_queries(const QueryScorer& scorer, const std::vector<Query>& queries,
+                        const std::function<QueryAnswer(const Query&)>& answer, const std::string& who, int progress_every) {
+  QueryRun run;
+  int clean = 0;
+  for (const Query& query : queries) {
+    Path flown;
+    run.outcomes.push_back(scorer.score(query, answer(query), &flown));
+    clean += run.outcomes.back().clean ? 1 : 0;
+    if (!flown.empty()) run.paths.emplace_back(query.id, std::move(flown));
+    const int done = static_cast<int>(run.outcomes.size());
+    if (done % progress_every == 0 || done == static_cast<int>(queries.size())) {
+      std::cerr << who << ": " << done << "/" << queries.size() << " queries, " << clean << " clean landings\n";
+    }
+  }
+  return run;
 }
 
 double quantile(std::vector<double> values, double q) {

@@ -1,5 +1,6 @@
 #include "uavbench/eval/suite/suite_runner.hpp"
 
+#include <algorithm>
 #include <csignal>
 #include <ctime>
 #include <chrono>
@@ -283,8 +284,11 @@ SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options)
   // Announced once the output is known to be usable, so that bad input
   // stays a one-line error.
   if (!options.quiet) {
+    // Methods with seeds of their own make fewer cells than the product.
+    const bool every_seed = std::all_of(spec.methods.begin(), spec.methods.end(), [](const SuiteMethod& m) { return m.seeds.empty(); });
     std::cerr << "suite " << spec.name << ": " << cells.size() << " cells (" << spec.methods.size() << " methods x "
-              << spec.scenes.size() << " scenes x " << spec.seeds.size() << " seeds), "
+              << spec.scenes.size() << " scenes x " << spec.seeds.size() << " seeds"
+              << (every_seed ? "" : ", some methods on fewer seeds") << "), "
               << (options.backend == "slurm" ? std::string("as a Slurm job array")
                                              : std::to_string(options.jobs) + " at a time")
               << ", into " << options.out << std::endl;

@@ -6,6 +6,7 @@
 // answer took is kept beside it.
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -60,6 +61,16 @@ class QueryScorer {
   CollisionWorld world_;  // obstacles only: the same for every query
   PathTracker tracker_;
 };
+
+// Every query answered by `answer` and scored, in order: the rows of
+// queries.csv and the flown paths of the answered ones. Says on stderr,
+// as `who`, how many are done every `progress_every` queries.
+struct QueryRun {
+  std::vector<QueryOutcome> outcomes;
+  std::vector<std::pair<int, Path>> paths;
+};
+QueryRun answer_queries(const QueryScorer& scorer, const std::vector<Query>& queries,
+                        const std::function<QueryAnswer(const Query&)>& answer, const std::string& who, int progress_every);
 
 // The aggregates of the outcomes; identity fields (scene, files, method)
 // are left to the caller.
