@@ -133,14 +133,20 @@ int run_eval_queries(const EvalOptions& options) {
   const eval::VehicleConfig vehicle = vehicle_config(options);
   const std::string file = policy_file(options);
   rl::LoadedPolicy policy = rl::load_policy_file(file);
+  // A policy that never saw another start or goal still answers; how well
+  // is what the numbers say, but the user should know what was asked. Read
+  // before any output, and only for the note: a training scene given as a
+  // relative file may not load from here, and --scene does not need it.
+  std::optional<Scene> trained_on;
+  try {
+    trained_on = options.scene.empty() ? scene : load_scene(training_scene(options));
+  } catch (const InputError&) {
+  }
   create_output_directory(options.out, "--out");
   std::cerr << "uavbench eval: policy " << file << ", " << queries.size() << " queries of scene " << scene.name << " ("
             << options.queries << "), out " << options.out << '\n';
-  // A policy that never saw another start or goal still answers; how well
-  // is what the numbers say, but the user should know what was asked.
-  const Scene trained_on = load_scene(training_scene(options));
-  if (!is_randomised(trained_on)) {
-    std::cerr << "uavbench eval: note: the policy was trained on " << trained_on.name
+  if (trained_on && !is_randomised(*trained_on)) {
+    std::cerr << "uavbench eval: note: the policy was trained on " << trained_on->name
               << ", which has one start and one goal; these queries ask for others\n";
   }
 
