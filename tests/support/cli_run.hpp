@@ -52,9 +52,12 @@ inline int start_cli_in_own_group(const std::string& arguments, const std::strin
   return pid;
 }
 
-// Whether any process of group `group` is still running. Zombies do not
-// count: a process started by start_cli_in_own_group is reparented to PID 1,
-// which may reap it late, and kill(-group, 0) would still find it.
+// Whether any process of group `group`, or the group's leader itself, is
+// still running. The leader counts on its own because just after
+// start_cli_in_own_group returns it may not have called setsid() yet, and its
+// group would look empty. Zombies do not count: a process started by
+// start_cli_in_own_group is reparented to PID 1, which may reap it late, and
+// kill(-group, 0) would still find it.
 inline bool group_running(int group) {
   for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
     std::ifstream in(entry.path() / "stat");
@@ -63,10 +66,12 @@ inline bool group_running(int group) {
     // pid (comm) state ppid pgrp ...: the comm may hold spaces, so read after ')'.
     const auto close = stat.rfind(')');
     if (close == std::string::npos) continue;
+    int pid = 0;
+    std::istringstream(stat.substr(0, close)) >> pid;
     std::istringstream fields(stat.substr(close + 1));
     char state = 0;
     int ppid = 0, pgrp = 0;
-    if (fields >> state >> ppid >> pgrp && pgrp == group && state != 'Z' && state != 'X') return true;
+    if (fields >> state >> ppid >> pgrp && (pgrp == group || pid == group) && state != 'Z' && state != 'X') return true;
   }
   return false;
 }

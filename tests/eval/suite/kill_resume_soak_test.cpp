@@ -61,6 +61,12 @@ void expect_same_training(const fs::path& a, const fs::path& b) {
   EXPECT_EQ(run_a["results"], run_b["results"]) << b;
 }
 
+// Kill moments are drawn for this many attempts; the attempt after them runs
+// to its end. Bounding the windows instead (by a fraction of an uninterrupted
+// run) made the test fail on a loaded machine, where every attempt could be
+// killed before it got past the previous one's checkpoint.
+constexpr int kKilledAttempts = 15;
+
 const char* const kTraining =
     "--agent sacher --scene env1 --episodes 30 --seed 3 --set hidden_units=16 --set batch_size=32 "
     "--set warmup_steps=300 --set eval_every=5 --set checkpoint_every=1 --set progress_every=1000";
@@ -78,20 +84,21 @@ TEST(KillResumeSoakTest, ATrainingRunKilledAtRandomMomentsEndsBitForBitAsAnUnint
   const fs::path killed = dir.file("killed");
   std::mt19937 moments(15);  // the same moments every run of the test
   int kills = 0;
-  for (int attempt = 0; attempt < 100; ++attempt) {
+  for (int attempt = 0; attempt <= kKilledAttempts; ++attempt) {
     // Resume when there is a checkpoint; a run killed before its first one starts over.
     const bool resume = fs::exists(killed / "training_state.bin");
     const std::string arguments =
         resume ? "train --resume " + killed.string() : std::string("train ") + kTraining + " --out " + killed.string();
     const pid_t pid = testing::start_cli_in_own_group(arguments, dir.file("log"));
     ASSERT_GT(pid, 0);
-    // Later attempts are given longer, so that the run surely finishes.
-    usleep(std::uniform_int_distribution<int>(whole_us / 40, whole_us / 8 * (1 + attempt / 20))(moments));
-    if (!group_ends(pid, 0.0)) {
-      kill(-pid, SIGKILL);
-      ++kills;
+    if (attempt < kKilledAttempts) {
+      usleep(std::uniform_int_distribution<int>(whole_us / 40, whole_us / 4)(moments));
+      if (!group_ends(pid, 0.0)) {
+        kill(-pid, SIGKILL);
+        ++kills;
+      }
     }
-    ASSERT_TRUE(group_ends(pid, 30.0));
+    ASSERT_TRUE(group_ends(pid, attempt < kKilledAttempts ? 30.0 : 600.0)) << read_file(dir.file("log"));
     if (fs::exists(killed / "run.json") &&
         nlohmann::json::parse(read_file((killed / "run.json").string())).value("status", "") == "complete") {
       break;
@@ -120,23 +127,27 @@ TEST(KillResumeSoakTest, ATwoJobSuiteKilledAtRandomMomentsEndsAsAnUninterruptedO
   std::mt19937 moments(16);
   int kills = 0;
   bool finished = false;
-  for (int attempt = 0; attempt < 100 && !finished; ++attempt) {
+  for (int attempt = 0; attempt <= kKilledAttempts && !finished; ++attempt) {
     const std::string resume = fs::exists(out / "cells") ? " --resume" : "";
     const pid_t pid = testing::start_cli_in_own_group(
         "suite " + suite + " --out " + out.string() + " --jobs 2 --no-report --quiet" + resume, dir.file("log"));
     ASSERT_GT(pid, 0);
-    usleep(std::uniform_int_distribution<int>(whole_us / 40, whole_us / 8 * (1 + attempt / 20))(moments));
-    if (!group_ends(pid, 0.0)) {
-      kill(pid, SIGKILL);  // the suite alone, as `kill -9 PID` does: its workers must follow
-      ++kills;
+    if (attempt < kKilledAttempts) {
+      usleep(std::uniform_int_distribution<int>(whole_us / 40, whole_us / 4)(moments));
+      if (!group_ends(pid, 0.0)) {
+        kill(pid, SIGKILL);  // the suite alone, as `kill -9 PID` does: its workers must follow
+        ++kills;
+      }
+      ASSERT_TRUE(group_ends(pid, 60.0)) << "workers or trainers of the killed suite are still running";
+    } else {
+      ASSERT_TRUE(group_ends(pid, 600.0)) << read_file(dir.file("log"));
     }
-    ASSERT_TRUE(group_ends(pid, 60.0)) << "workers or trainers of the killed suite are still running";
     finished = true;
     for (const char* seed : {"seed-1", "seed-2"}) {
       finished = finished && fs::exists(out / "cells/sacher/env1" / seed / "cell.json");
     }
   }
-  ASSERT_TRUE(finished);
+  ASSERT_TRUE(finished) << read_file(dir.file("log"));
   EXPECT_GE(kills, 3);
   for (const char* seed : {"seed-1", "seed-2"}) {
     const fs::path cell = fs::path("cells/sacher/env1") / seed;
