@@ -82,8 +82,8 @@ std::string query_paths_figure(const fs::path& root, const fs::path& out, const 
   const fs::path figures = out / "figures";
   std::ostringstream plot;
   plot << "set multiplot layout 1," << drawn.size() << " title "
-       << quoted("Paths of the first " + std::to_string(kQueriesDrawn) + " queries, " + scene +
-                 " (top view; colour: clean landing, grey: the rest; squares: each query's landing square)")
+       << quoted("First " + std::to_string(kQueriesDrawn) + " queries, " + scene +
+                 ", top view: blue lands clean, grey does not; squares: landing squares")
        << "\n"
        << scene_geometry(geometry, geometry.bounds, false) << "unset key\n";
   for (std::size_t m = 0; m < drawn.size(); ++m) {
@@ -131,7 +131,8 @@ std::string query_paths_figure(const fs::path& root, const fs::path& out, const 
   }
   plot << "unset multiplot\n";
   const std::string name = "query_paths_" + scene;
-  render(figures, name, std::to_string(380 * drawn.size() + 60) + ",460", plot.str());
+  // Wide enough for the title with two panels as well.
+  render(figures, name, std::to_string(std::max<std::size_t>(380 * drawn.size() + 60, 900)) + ",460", plot.str());
   return name;
 }
 

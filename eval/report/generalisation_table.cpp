@@ -99,7 +99,8 @@ std::string generalisation_section(const std::vector<CellResult>& results, std::
         "planner's on the queries both answered. *Paid* is the training time (with its demonstrations' planning) or "
         "the planning time of all queries; *break-even* is the number of queries after which a learner's training is "
         "repaid by answering faster than the reference planner (training time / (planner's mean time per query − "
-        "policy's)).\n\n";
+        "policy's)). Break-even counts time only: it does not ask whether the learner's answers are as good, "
+        "which the columns before it say.\n\n";
   for (const std::string& scene : scenes) {
     std::vector<MethodCells> methods;
     std::size_t queries = 0;
