@@ -43,6 +43,7 @@ find_package(fcl REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(mujoco REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
 
@@ -51,10 +52,11 @@ include(cmake/UavbenchHelpers.cmake)
 enable_testing()
 
 # Dependencies point one way (docs/layout.md):
-#   core <- env <- {rl, planners, eval/tracking} <- eval/suite <- eval/report <- eval/cli
+#   core <- {env, mujoco}; env <- {rl, planners, eval/tracking}; mujoco <- rl
+#   {rl, planners, eval/tracking} <- eval/queries <- eval/suite <- eval/report <- eval/cli
 # and a target links only the rooms it may use; tests/layout checks the
 # includes against the same rule.
-foreach(part core env rl planners eval)
+foreach(part core env mujoco rl planners eval)
   add_subdirectory(${part})
 endforeach()
 # Headers and the CMake package for projects outside the tree (examples/).

@@ -183,6 +183,20 @@ void to_json(json& j, const TrainRunRecord& run) {
   if (run.results.final_collided) results["final_collided"] = *run.results.final_collided;
   if (run.divergence) j["divergence"] = *run.divergence;
   if (!run.demonstrations.empty()) j["demonstrations"] = run.demonstrations;
+  if (run.locomotion) {
+    const TrainRunRecord::Locomotion& l = *run.locomotion;
+    const auto optional = [](const std::optional<double>& value) { return value ? json(*value) : json(nullptr); };
+    j["locomotion"] = {{"target_steps", l.target_steps},
+                       {"steps_done", l.steps_done},
+                       {"eval_episodes", l.eval_episodes},
+                       {"final_eval_return", optional(l.final_eval_return)},
+                       {"final_eval_std", optional(l.final_eval_std)},
+                       {"best_eval_return", optional(l.best_eval_return)},
+                       {"best_eval_steps", l.best_eval_steps},
+                       {"final_velocity_error", optional(l.final_velocity_error)},
+                       {"env_s", l.env_s},
+                       {"her_relabels", l.her_relabels}};
+  }
 }
 
 void from_json(const json& j, TrainRunRecord& run) {
@@ -219,6 +233,21 @@ void from_json(const json& j, TrainRunRecord& run) {
   run.results.final_collided = optional_field<bool>(results, "final_collided");
   run.divergence = optional_field<std::string>(j, "divergence");
   if (j.contains("demonstrations")) run.demonstrations = j.at("demonstrations").get<std::vector<DemonstrationRecord>>();
+  if (j.contains("locomotion")) {
+    const json& l = j.at("locomotion");
+    TrainRunRecord::Locomotion locomotion;
+    locomotion.target_steps = l.at("target_steps").get<std::uint64_t>();
+    locomotion.steps_done = l.at("steps_done").get<std::uint64_t>();
+    locomotion.eval_episodes = l.value("eval_episodes", 0);
+    locomotion.final_eval_return = optional_field<double>(l, "final_eval_return");
+    locomotion.final_eval_std = optional_field<double>(l, "final_eval_std");
+    locomotion.best_eval_return = optional_field<double>(l, "best_eval_return");
+    locomotion.best_eval_steps = l.value("best_eval_steps", std::uint64_t{0});
+    locomotion.final_velocity_error = optional_field<double>(l, "final_velocity_error");
+    locomotion.env_s = l.value("env_s", 0.0);
+    locomotion.her_relabels = l.value("her_relabels", false);
+    run.locomotion = locomotion;
+  }
 }
 
 // --- plan/run.json ---------------------------------------------------------

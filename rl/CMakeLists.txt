@@ -36,9 +36,13 @@ add_library(uavbench_rl
   training_log.cpp
   training_state.cpp
   resume_check.cpp
-  trainer.cpp)
+  trainer.cpp
+  locomotion_log.cpp
+  locomotion_state.cpp
+  velocity_relabeller.cpp
+  locomotion_trainer.cpp)
 target_include_directories(uavbench_rl PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-target_link_libraries(uavbench_rl PUBLIC uavbench_env Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(uavbench_rl PUBLIC uavbench_env uavbench_mujoco Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 
 # The backend of Eigen's large products (docs/learners.md, "Math backend"); the
 # benchmark in bench/rl decides the default. Public, so that every unit that

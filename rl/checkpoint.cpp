@@ -1,6 +1,7 @@
 #include "uavbench/rl/checkpoint.hpp"
 
 #include <cstring>
+#include <fstream>
 
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
@@ -13,7 +14,12 @@ constexpr char kMagic[8] = {'U', 'A', 'V', 'B', 'C', 'K', 'P', 'T'};
 constexpr std::size_t kHeaderSize = 8 + 4 + 4 + 8;
 
 std::string kind_name(CheckpointKind kind) {
-  return kind == CheckpointKind::kPolicy ? "policy" : "training state";
+  switch (kind) {
+    case CheckpointKind::kPolicy: return "policy";
+    case CheckpointKind::kTrainingState: return "training state";
+    case CheckpointKind::kLocomotionState: return "MuJoCo training state";
+  }
+  return "checkpoint";
 }
 }  // namespace
 
@@ -28,6 +34,15 @@ std::string encode_checkpoint(CheckpointKind kind, const std::string& payload) {
   return std::move(out.bytes());
 }
 
+std::optional<CheckpointKind> peek_checkpoint_kind(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  char header[kHeaderSize];
+  if (!in.read(header, sizeof header) || std::memcmp(header, kMagic, sizeof kMagic) != 0) return std::nullopt;
+  BinaryReader fields(header + sizeof kMagic, kHeaderSize - sizeof kMagic, file);
+  if (fields.read_u32() != kCheckpointFormatVersion) return std::nullopt;
+  return static_cast<CheckpointKind>(fields.read_u32());
+}
+
 std::string decode_checkpoint(const std::string& bytes, CheckpointKind kind, const std::string& file) {
   if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) {
     throw InputError(file + ": not a uavbench checkpoint (bad magic bytes)");
@@ -40,7 +55,8 @@ std::string decode_checkpoint(const std::string& bytes, CheckpointKind kind, con
                      std::to_string(kCheckpointFormatVersion));
   }
   const auto stored_kind = static_cast<CheckpointKind>(header.read_u32());
-  if (stored_kind != CheckpointKind::kPolicy && stored_kind != CheckpointKind::kTrainingState) {
+  if (stored_kind != CheckpointKind::kPolicy && stored_kind != CheckpointKind::kTrainingState &&
+      stored_kind != CheckpointKind::kLocomotionState) {
     throw InputError(file + ": corrupt checkpoint (unknown kind)");
   }
   if (stored_kind != kind) {
@@ -96,10 +112,11 @@ LoadedPolicy read_policy(BinaryReader& in) {
   info.context.observation_size = static_cast<int>(in.read_u64());
   info.context.action_size = static_cast<int>(in.read_u64());
   info.context.seed = in.read_u64();
-  if (info.context.observation_size != static_cast<int>(kObservationSize) || info.context.action_size < 1 ||
+  // Any task's sizes (a MuJoCo task's too); flying a UAV scene checks for its own (uav_policy_check).
+  if (info.context.observation_size < 1 || info.context.observation_size > 4096 || info.context.action_size < 1 ||
       info.context.action_size > 64) {
-    in.fail("mismatched spaces: observation size " + std::to_string(info.context.observation_size) +
-            " (this build's scenes use " + std::to_string(kObservationSize) + ")");
+    in.fail("corrupt spaces: observation size " + std::to_string(info.context.observation_size) + ", action size " +
+            std::to_string(info.context.action_size));
   }
   info.normalizer.load(in);
   info.action_scaling.scale = in.read_f64();
@@ -128,6 +145,16 @@ LoadedPolicy load_policy_file(const std::string& file) {
   LoadedPolicy loaded = read_policy(in);
   if (in.remaining() != 0) in.fail("corrupt checkpoint (" + std::to_string(in.remaining()) + " unread bytes)");
   return loaded;
+}
+
+void check_uav_policy(const LoadedPolicy& policy, const std::string& file) {
+  const AgentContext& context = policy.info.context;
+  if (context.observation_size != static_cast<int>(kObservationSize) || context.action_size != static_cast<int>(kActionSize)) {
+    throw InputError(file + ": a policy with observation size " + std::to_string(context.observation_size) +
+                     " and action size " + std::to_string(context.action_size) + " cannot fly a UAV scene (" +
+                     std::to_string(kObservationSize) + " and " + std::to_string(kActionSize) +
+                     "): it was trained on another task (a MuJoCo one?)");
+  }
 }
 
 }  // namespace uavbench::rl

@@ -1,5 +1,6 @@
 #include "uavbench/rl/trainer.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -26,6 +27,7 @@
 #include "uavbench/rl/demonstration_buffer.hpp"
 #include "uavbench/rl/exploring_start.hpp"
 #include "uavbench/rl/hindsight_relabeller.hpp"
+#include "uavbench/rl/locomotion_trainer.hpp"
 #include "uavbench/rl/math_backend.hpp"
 #include "uavbench/rl/observation_normalizer.hpp"
 #include "uavbench/rl/policy_rollout.hpp"
@@ -292,14 +294,18 @@ void TrainingRun::load_demonstrations(BinaryReader& in) {
 SettingList TrainingRun::recorded_trainer_settings() const {
   SettingList recorded;
   for (const auto& [key, value] : trainer_settings_.values()) {
-    if (has_demonstrations() || !is_demonstration_setting(key)) recorded.emplace_back(key, value);
+    if (!has_demonstrations() && is_demonstration_setting(key)) continue;
+    if (key == "landing_margin" && config_.landing_margin == 0.0) continue;  // as before it existed
+    recorded.emplace_back(key, value);
   }
   return recorded;
 }
 
 void TrainingRun::build(const std::string& scene_yaml) {
   const Scene scene = parse_scene_yaml(scene_yaml, identity_.scene_source);
-  environment_ = std::make_unique<UavEnvironment>(scene);
+  // Training flies towards the (possibly smaller) square of training_scene();
+  // evaluations and the final path are scored in the scene itself.
+  environment_ = std::make_unique<UavEnvironment>(training_scene(scene, config_.landing_margin));
   eval_environment_ = std::make_unique<UavEnvironment>(scene);
   normalizer_ = ObservationNormalizer::for_scene(scene);
   scaling_ = ActionScaling::for_scene(scene);
@@ -442,13 +448,21 @@ int TrainingRun::fly_and_store_episode() {
     }
   }
   row.steps = record.transitions();
+  // With a landing margin, the episode lands by the scene's own square: the
+  // one every score uses, which it may have crossed before the smaller one.
+  const bool trained_landing = row.success;
+  if (config_.landing_margin > 0.0) {
+    const LandingSquare& square = eval_environment_->scene().landing;
+    row.success = std::any_of(record.states.begin(), record.states.end(),
+                              [&](const UavState& s) { return in_landing_square(square, s, record.goal); });
+  }
   // Store with the original goal and m hindsight goals (lines 10-18).
   relabeller_->store(record, generators_.her, buffer_.get());
   // Landings move the curriculum, clean or not: NLopt's path grazes a
   // cylinder by millimetres, and from such states a sampled policy rarely
   // passes clean; the collision penalty teaches clearance, the curriculum
   // only has to teach the way to the landing square.
-  if (demonstration_start) curriculum_->record(*demonstration_start, row.success);
+  if (demonstration_start) curriculum_->record(*demonstration_start, trained_landing);
   row.wall_s = history_.wall_before_s + seconds_since(session_start_);
   history_.curve.push_back(row);
   ++history_.episode;
@@ -642,11 +656,18 @@ void check_training_settings(const std::string& agent, const SettingList& settin
 }
 
 TrainResult train(const TrainRequest& request) {
+  // A MuJoCo task has a loop of its own; a resumed run is told by its state file.
+  const bool locomotion =
+      request.resume ? peek_checkpoint_kind(training_state_file(request.out_dir)) == CheckpointKind::kLocomotionState
+                     : is_locomotion_scene(request.scene);
+  if (locomotion) return train_locomotion(request);
+  if (request.steps != 0) throw InputError("--steps is for MuJoCo tasks (mujoco:TASK); a UAV scene trains for --episodes");
   TrainingRun run(request);
   return run.run();
 }
 
 void request_training_stop() { g_stop_requested = 1; }
 void clear_training_stop() { g_stop_requested = 0; }
+bool training_stop_requested() { return g_stop_requested != 0; }
 
 }  // namespace uavbench::rl

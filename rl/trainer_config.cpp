@@ -1,6 +1,9 @@
+#include <memory>
 #include <string>
 
 #include "uavbench/core/error.hpp"
+#include "uavbench/core/io.hpp"
+#include "uavbench/rl/agent_registry.hpp"
 #include "uavbench/rl/trainer.hpp"
 
 namespace uavbench::rl {
@@ -29,9 +32,37 @@ void TrainerConfig::declare(Settings& s) {
             "with --demonstrations: episodes from the current start the rate is taken over", 1, 1000000);
   s.declare("demo_start_step", &demo_start_step,
             "with --demonstrations: states the start moves back towards the scene's start each time", 1, 1000000);
+  s.declare("landing_margin", &landing_margin,
+            "ours: the landing square the learner trains towards is this much smaller on every side [m]; "
+            "every score uses the scene's own",
+            0.0, 10.0);
+}
+
+Scene training_scene(const Scene& scene, double landing_margin) {
+  if (landing_margin <= 0.0) return scene;
+  if (landing_margin >= scene.landing.lx || landing_margin >= scene.landing.ly) {
+    throw InputError("landing_margin " + format_double(landing_margin) + " leaves no landing square (scene " +
+                     scene.name + " has half-widths " + format_double(scene.landing.lx) + " and " +
+                     format_double(scene.landing.ly) + ")");
+  }
+  Scene training = scene;
+  training.landing.lx -= landing_margin;
+  training.landing.ly -= landing_margin;
+  return training;
 }
 
 bool is_demonstration_setting(const std::string& key) { return key.rfind("demo_", 0) == 0; }
+
+TrainerConfig resolve_trainer_config(const std::string& agent, const SettingList& settings) {
+  const AgentRegistry::Entry& entry = AgentRegistry::instance().find(agent);
+  TrainerConfig config;
+  Settings trainer;
+  config.declare(trainer);
+  const std::unique_ptr<Agent> made = entry.make();
+  apply_training_settings(trainer, made->settings(), entry.name, entry.defaults);
+  apply_training_settings(trainer, made->settings(), entry.name, settings);
+  return config;
+}
 
 void apply_training_settings(Settings& trainer, Settings& agent, const std::string& agent_name,
                              const SettingList& settings) {

@@ -9,16 +9,12 @@
 
 namespace uavbench::rl {
 
-namespace {
-
 std::string format_duration(double seconds) {
   const long s = std::lround(std::max(0.0, seconds));
   char text[32];
   std::snprintf(text, sizeof text, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
   return text;
 }
-
-}  // namespace
 
 int TrainingHistory::training_successes() const {
   int successes = 0;

@@ -13,6 +13,8 @@ packages=(
   libboost-program-options-dev
   libode-dev             # libompl-dev links against these but does not pull them in
   libnlopt-cxx-dev       # trajectory optimisation
+  libmujoco-dev libmujoco2.2.2  # mujoco/: the locomotion tasks' physics (our models are built in)
+  libqhull-dev           # libmujoco-dev's CMake package names its headers but does not pull them in
   libyaml-cpp-dev        # scene and suite files
   nlohmann-json3-dev     # run.json, summary.json
   libcli11-dev           # command line

@@ -69,6 +69,7 @@ std::string policy_file(const EvalOptions& options) {
 
 Source path_from_policy(const EvalOptions& options, const Scene& scene) {
   rl::LoadedPolicy policy = rl::load_policy_file(policy_file(options));
+  rl::check_uav_policy(policy, policy_file(options));
   UavEnvironment environment(scene);
   Source source;
   const bool randomised = !scene.start.is_fixed() || !scene.goal.is_fixed();
@@ -133,6 +134,7 @@ int run_eval_queries(const EvalOptions& options) {
   const eval::VehicleConfig vehicle = vehicle_config(options);
   const std::string file = policy_file(options);
   rl::LoadedPolicy policy = rl::load_policy_file(file);
+  rl::check_uav_policy(policy, file);
   // A policy that never saw another start or goal still answers; how well
   // is what the numbers say, but the user should know what was asked. Read
   // before any output, and only for the note: a training scene given as a
@@ -152,6 +154,13 @@ int run_eval_queries(const EvalOptions& options) {
 
   UavEnvironment environment(scene);
   const eval::QueryScorer scorer(scene, vehicle);
+  // One untimed flight first: the first timed answer would otherwise pay for
+  // cold caches and first-touch memory, and show up as the p95 of a few
+  // hundred sub-millisecond answers. Deterministic: it changes no answer.
+  if (!queries.empty()) {
+    rl::rollout_policy(*policy.agent, policy.info.normalizer, policy.info.action_scaling, environment,
+                       queries.front().start, queries.front().goal);
+  }
   const eval::QueryRun run = eval::answer_queries(
       scorer, queries,
       [&](const Query& query) {

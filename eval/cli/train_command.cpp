@@ -13,6 +13,7 @@
 #include "uavbench/core/settings_file.hpp"
 #include "uavbench/env/scene_file.hpp"
 #include "uavbench/eval/suite/demonstration_source.hpp"
+#include "uavbench/rl/locomotion_trainer.hpp"
 #include "uavbench/rl/trainer.hpp"
 
 namespace uavbench::cli {
@@ -23,6 +24,7 @@ struct TrainOptions {
   std::string agent;                  // registry name
   std::string scene;                  // built-in name or YAML file
   int episodes = 0;                   // training episodes (with --resume: the new total; 0 keeps the old)
+  std::uint64_t steps = 0;            // MuJoCo tasks: environment steps (with --resume: the new total)
   std::optional<std::uint64_t> seed;  // seeds everything of the run
   std::string out;                    // output directory
   std::vector<std::string> config;    // YAML files of settings, applied in order
@@ -56,13 +58,21 @@ int list_settings(const TrainOptions& options) {
   if (options.agent.empty()) throw InputError("--list-settings needs --agent");
   const rl::AgentRegistry::Entry& entry = rl::AgentRegistry::instance().find(options.agent);
   auto agent = entry.make();
+  // With --scene mujoco:TASK, the MuJoCo loop's tunables instead of the UAV loop's.
+  const bool locomotion = rl::is_locomotion_scene(options.scene);
   Settings loop;
   rl::TrainerConfig config;
-  config.declare(loop);
+  rl::LocomotionConfig locomotion_config;
+  if (locomotion) {
+    locomotion_config.declare(loop);
+  } else {
+    config.declare(loop);
+  }
   for (const auto& [key, value] : entry.defaults) {
     if (loop.has(key)) loop.set(key, value);
   }
-  std::cout << "# " << entry.name << ": " << entry.summary << "\n# training loop\n";
+  std::cout << "# " << entry.name << ": " << entry.summary << "\n# training loop"
+            << (locomotion ? " (MuJoCo tasks)" : "") << "\n";
   for (const auto& [name, e] : loop.entries()) {
     std::cout << name << ": " << e.get() << "  # " << e.range << " " << e.help << "\n";
   }
@@ -84,13 +94,21 @@ int run_train(const TrainOptions& options) {
   if (!request.resume) {
     if (options.agent.empty()) throw InputError("--agent is required (one of: sac, ddpg, sacher, ddpg-her, td3)");
     if (options.scene.empty()) throw InputError("--scene is required");
-    if (options.episodes <= 0) throw InputError("--episodes must be a positive number");
+    if (rl::is_locomotion_scene(options.scene)) {
+      if (options.episodes != 0) {
+        throw InputError("--episodes is for UAV scenes; a MuJoCo task (" + options.scene + ") trains for --steps");
+      }
+      if (options.steps == 0) throw InputError("--steps must be a positive number of environment steps");
+    } else if (options.episodes <= 0) {
+      throw InputError("--episodes must be a positive number");
+    }
     if (!options.seed) throw InputError("--seed is required (every run is reproducible from its seed)");
     if (options.out.empty()) throw InputError("--out DIR is required");
   }
   request.agent = options.agent;
   request.scene = options.scene;
   request.episodes = options.episodes;
+  request.steps = options.steps;
   request.seed = options.seed.value_or(0);
   request.seed_given = options.seed.has_value();
   for (const std::string& file : options.config) {
@@ -108,8 +126,13 @@ int run_train(const TrainOptions& options) {
   if (request.resume && !options.demonstrations.empty()) {
     throw InputError("cannot resume with --demonstrations: a resumed run keeps the demonstrations it started with");
   }
+  if (!options.demonstrations.empty() && rl::is_locomotion_scene(options.scene)) {
+    throw InputError("--demonstrations are paths of a UAV scene, not of " + options.scene);
+  }
   if (!options.demonstrations.empty()) {
-    const Scene scene = load_scene(options.scene);
+    // Planned on the scene the run trains in (its landing margin included).
+    const Scene scene = rl::training_scene(load_scene(options.scene),
+                                           rl::resolve_trainer_config(options.agent, request.settings).landing_margin);
     for (const std::string& spec : options.demonstrations) {
       rl::DemonstrationInput demonstration = make_demonstration(spec, scene, request.seed);
       if (!options.quiet && !demonstration.record.planner.empty()) {
@@ -126,6 +149,7 @@ int run_train(const TrainOptions& options) {
   if (!options.agent.empty()) line += " --agent " + options.agent;
   if (!options.scene.empty()) line += " --scene " + options.scene;
   if (options.episodes > 0) line += " --episodes " + std::to_string(options.episodes);
+  if (options.steps > 0) line += " --steps " + std::to_string(options.steps);
   if (options.seed) line += " --seed " + std::to_string(*options.seed);
   if (!options.out.empty()) line += " --out " + options.out;
   for (const auto& file : options.config) line += " --config " + file;
@@ -138,7 +162,11 @@ int run_train(const TrainOptions& options) {
   const rl::TrainResult result = rl::train(request);
   switch (result.status) {
     case rl::TrainStatus::kComplete:
-      if (!options.quiet) {
+      if (!options.quiet && result.steps_done > 0) {
+        std::cerr << "train: done, " << result.steps_done << " steps in " << result.episodes_done
+                  << " episodes; last evaluation: mean return " << result.final_return << "; outputs in "
+                  << request.out_dir << "\n";
+      } else if (!options.quiet) {
         std::cerr << "train: done, " << result.episodes_done << " episodes, " << result.training_successes
                   << " successful; final deterministic path: return " << result.final_return
                   << (result.final_success ? ", lands" : ", misses") << "; outputs in " << request.out_dir << "\n";
@@ -163,9 +191,14 @@ void add_train_command(CLI::App& app, Action& action) {
       "Train an agent (sac, ddpg, sacher, ddpg-her, td3) on a scene; writes curve.csv, evals.csv, policy.bin, "
       "best.bin, path.csv, run.json into --out");
   command->add_option("--agent", options->agent, "Agent: sac, ddpg, sacher (SAC + HER), ddpg-her or td3");
-  command->add_option("--scene", options->scene, "Built-in scene name or scene YAML file");
+  command->add_option("--scene", options->scene,
+                      "Built-in scene name, scene YAML file, or a MuJoCo task: mujoco:hopper, mujoco:walker2d, "
+                      "mujoco:halfcheetah, mujoco:ant (each also -velocity: a target velocity per episode)");
   command->add_option("--episodes", options->episodes,
-                      "Training episodes (with --resume: the new total; default keeps the run's own)");
+                      "UAV scenes: training episodes (with --resume: the new total; default keeps the run's own)");
+  command->add_option("--steps", options->steps,
+                      "MuJoCo tasks: environment steps (with --resume: the new total; default keeps the run's own)")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 40));
   command->add_option("--seed", options->seed, "Seed of everything random in the run")->check(kSeedValidator);
   command->add_option("--out", options->out, "Output directory (must not hold a run already)");
   command->add_option("--config", options->config, "YAML file of settings (key: value), see --list-settings");

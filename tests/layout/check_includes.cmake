@@ -1,6 +1,7 @@
 # Checks that every source and header includes only the rooms its own room
 # may use (docs/layout.md):
-#   core <- env <- {rl, planners, eval/tracking} <- eval/queries <- eval/suite <- eval/report <- eval/cli
+#   core <- {env, mujoco}; env <- {rl, planners, eval/tracking}; mujoco <- rl
+#   {rl, planners, eval/tracking} <- eval/queries <- eval/suite <- eval/report <- eval/cli
 # Run as: cmake -DROOT=<source tree> -P check_includes.cmake
 # Prints one line per forbidden include and fails if there is any.
 if(NOT ROOT)
@@ -11,13 +12,14 @@ endif()
 set(rules
   "core|core"
   "env|core env"
-  "rl|core env rl"
+  "mujoco|core mujoco"
+  "rl|core env mujoco rl"
   "planners|core env planners"
   "eval/tracking|core env eval/tracking"
   "eval/queries|core env eval/tracking eval/queries"
-  "eval/suite|core env rl planners eval/tracking eval/queries eval/suite"
-  "eval/report|core env rl planners eval/tracking eval/queries eval/suite eval/report"
-  "eval/cli|core env rl planners eval/tracking eval/queries eval/suite eval/report eval/cli")
+  "eval/suite|core env mujoco rl planners eval/tracking eval/queries eval/suite"
+  "eval/report|core env mujoco rl planners eval/tracking eval/queries eval/suite eval/report"
+  "eval/cli|core env mujoco rl planners eval/tracking eval/queries eval/suite eval/report eval/cli")
 
 set(violations 0)
 set(checked 0)

@@ -158,6 +158,22 @@ struct TrainRunRecord {
   std::optional<std::string> divergence;  // the losses that stopped a diverged run
   // "demonstrations": absent from the file when empty.
   std::vector<DemonstrationRecord> demonstrations;
+  // A MuJoCo run (docs/mujoco.md): counted in environment steps; "locomotion"
+  // is absent from a UAV run's file. episodes/episodes_done then count the
+  // episodes it happened to take (episodes = episodes_done).
+  struct Locomotion {
+    std::uint64_t target_steps = 0;
+    std::uint64_t steps_done = 0;
+    int eval_episodes = 0;
+    std::optional<double> final_eval_return;  // mean over the last evaluation's episodes
+    std::optional<double> final_eval_std;
+    std::optional<double> best_eval_return;
+    std::uint64_t best_eval_steps = 0;
+    std::optional<double> final_velocity_error;  // velocity goals only
+    double env_s = 0.0;                          // time in MuJoCo's steps (training)
+    bool her_relabels = false;                   // false on a task without a goal, whatever the agent
+  };
+  std::optional<Locomotion> locomotion;
 };
 // Reading needs episodes, episodes_done and timings.wall_s (what the suite's
 // progress is told from); the rest defaults.

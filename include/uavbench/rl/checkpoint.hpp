@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "uavbench/rl/agent.hpp"
@@ -31,7 +32,12 @@ inline constexpr std::uint32_t kCheckpointFormatVersion = 2;
 // (a million transitions is a few hundred MB); a policy is a few MB.
 inline constexpr std::size_t kMaxTrainingStateBytes = std::size_t{8} << 30;
 inline constexpr std::size_t kMaxPolicyBytes = std::size_t{1} << 30;
-enum class CheckpointKind : std::uint32_t { kPolicy = 1, kTrainingState = 2 };
+// kLocomotionState: the training state of a MuJoCo run (locomotion_state.hpp).
+enum class CheckpointKind : std::uint32_t { kPolicy = 1, kTrainingState = 2, kLocomotionState = 3 };
+
+// The kind of the checkpoint in `file`, read from its header only; nullopt
+// when the file is missing or is not a checkpoint (decode_checkpoint says why).
+std::optional<CheckpointKind> peek_checkpoint_kind(const std::string& file);
 
 std::string encode_checkpoint(CheckpointKind kind, const std::string& payload);
 // Returns the payload; `file` names the source in errors.
@@ -57,5 +63,9 @@ LoadedPolicy read_policy(BinaryReader& in);
 
 void save_policy_file(const std::string& file, const PolicyInfo& info, const Agent& agent);
 LoadedPolicy load_policy_file(const std::string& file);
+
+// A policy about to fly a UAV scene must have the scene's spaces; one of
+// another task (a MuJoCo one) is an InputError naming `file`.
+void check_uav_policy(const LoadedPolicy& policy, const std::string& file);
 
 }  // namespace uavbench::rl

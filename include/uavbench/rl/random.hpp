@@ -21,6 +21,8 @@ enum class RandomStream : std::uint64_t {
   kExploringStarts = 7,
   kDemonstrationStarts = 8,    // which episodes start on a demonstration (reverse curriculum)
   kDemonstrationPlanner = 9,   // the seed of a `planner:NAME` demonstration
+  kEvaluationEpisodes = 10,    // MuJoCo: the reset noise of the evaluation episodes (the same at every evaluation)
+  kVelocityGoals = 11,         // MuJoCo velocity goals: each training episode's target velocity
 };
 
 std::uint64_t derive_seed(std::uint64_t seed, RandomStream stream);

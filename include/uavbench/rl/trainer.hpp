@@ -8,6 +8,7 @@
 #include "uavbench/core/settings.hpp"
 #include "uavbench/core/settings_file.hpp"
 #include "uavbench/env/path.hpp"
+#include "uavbench/env/scene.hpp"
 
 namespace uavbench::rl {
 
@@ -33,9 +34,23 @@ struct TrainerConfig {
   double demo_start_threshold = 0.5;  // clean-landing rate that moves the start back
   int demo_start_window = 20;         // episodes the rate is taken over
   int demo_start_step = 10;           // states the start moves back each time
+  // Ours, off by default (docs/learners.md, "Landing margin"): the training
+  // environment's landing square is this much smaller on every side [m].
+  // Evaluations, the final path and every score use the scene's own square.
+  double landing_margin = 0.0;
 
   void declare(Settings& settings);
 };
+
+// The scene a run trains in: `scene` with its landing square shrunk by
+// `landing_margin` on every side (the scene itself at 0). A margin that
+// leaves no square is an InputError.
+Scene training_scene(const Scene& scene, double landing_margin);
+
+// The training loop's settings as `settings` leave them for `agent` (its
+// registry defaults first): what the CLI needs to plan a demonstration on
+// the scene the run will train in.
+TrainerConfig resolve_trainer_config(const std::string& agent, const SettingList& settings);
 
 // Whether `key` is one of the demonstration settings above, which a run
 // without demonstrations leaves out of what it records.
@@ -59,8 +74,9 @@ struct DemonstrationInput {
 // One `uavbench train` run.
 struct TrainRequest {
   std::string agent;   // registry name (agent_registry.hpp)
-  std::string scene;   // built-in name or YAML file
+  std::string scene;   // built-in name or YAML file, or mujoco:TASK (locomotion_trainer.hpp)
   int episodes = 0;
+  std::uint64_t steps = 0;  // mujoco:TASK only: environment steps (with --resume: the new total, 0 keeps)
   std::uint64_t seed = 0;
   std::string out_dir;
   // --config then --set, applied after the registry entry's defaults; each
@@ -85,6 +101,7 @@ std::string to_string(TrainStatus status);
 struct TrainResult {
   TrainStatus status = TrainStatus::kComplete;
   int episodes_done = 0;
+  std::uint64_t steps_done = 0;  // environment steps (MuJoCo runs report these)
   int training_successes = 0;
   double final_return = 0.0;  // of path.csv, the final deterministic rollout
   bool final_success = false;
@@ -115,5 +132,6 @@ void check_training_settings(const std::string& agent, const SettingList& settin
 // checkpoint first. Async-signal-safe: call it from SIGINT/SIGTERM handlers.
 void request_training_stop();
 void clear_training_stop();
+bool training_stop_requested();
 
 }  // namespace uavbench::rl

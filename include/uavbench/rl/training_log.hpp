@@ -69,4 +69,7 @@ struct ProgressLine {
 };
 void print_progress(const ProgressLine& line, const TrainingHistory& history);
 
+// H:MM:SS, for progress lines.
+std::string format_duration(double seconds);
+
 }  // namespace uavbench::rl

@@ -1,0 +1,539 @@
+#include "uavbench/rl/locomotion_trainer.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <random>
+#include <sstream>
+
+#include "uavbench/core/cell_files.hpp"
+#include "uavbench/core/directory_lock.hpp"
+#include "uavbench/core/error.hpp"
+#include "uavbench/core/file_batch.hpp"
+#include "uavbench/core/io.hpp"
+#include "uavbench/core/version.hpp"
+#include "uavbench/mujoco/mujoco_environment.hpp"
+#include "uavbench/mujoco/velocity_goal.hpp"
+#include "uavbench/rl/agent_registry.hpp"
+#include "uavbench/rl/checkpoint.hpp"
+#include "uavbench/rl/locomotion_state.hpp"
+#include "uavbench/rl/math_backend.hpp"
+#include "uavbench/rl/random.hpp"
+#include "uavbench/rl/replay_buffer.hpp"
+#include "uavbench/rl/resume_check.hpp"
+#include "uavbench/rl/velocity_relabeller.hpp"
+
+namespace uavbench::rl {
+
+void LocomotionConfig::declare(Settings& s) {
+  s.declare("warmup_steps", &warmup_steps, "uniformly random actions before the policy acts and learns (SB3 zoo: 1e4)",
+            0, 100000000);
+  s.declare("eval_every_steps", &eval_every_steps, "environment steps between deterministic evaluations", 1,
+            100000000);
+  s.declare("eval_episodes", &eval_episodes, "deterministic episodes per evaluation", 1, 1000);
+  s.declare("checkpoint_every_steps", &checkpoint_every_steps,
+            "environment steps between resumable checkpoints (taken at the next episode end)", 1, 100000000);
+  s.declare("progress_every_steps", &progress_every_steps, "environment steps between progress lines", 1, 100000000);
+  s.declare("buffer_capacity", &buffer_capacity, "replay buffer capacity (SB3: 1e6)", 1, 100000000);
+  s.declare("max_episode_steps", &max_episode_steps, "time limit of an episode, bootstrapped (Gymnasium: 1000)", 1,
+            1000000);
+  s.declare("her", &her, "velocity goals only: hindsight relabelling of the target velocity",
+            {"none", "episode", "future", "final"});
+  s.declare("her_goals", &her_goals, "m: relabelled copies per transition (Table II: 4)", 0, 64);
+}
+
+namespace {
+
+constexpr const char* kPrefix = "mujoco:";
+constexpr const char* kVelocitySuffix = "-velocity";
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+// A uniform draw in [0, 1) from the raw 64 bits: the same on every standard library.
+double unit_uniform(std::mt19937_64& generator) { return static_cast<double>(generator() >> 11) * 0x1.0p-53; }
+
+class LocomotionRun {
+ public:
+  explicit LocomotionRun(const TrainRequest& request);
+  TrainResult run();
+
+ private:
+  void start_fresh();
+  void resume_from(const std::string& file);
+  void build();
+  double training_goal(int episode) const;
+  double evaluation_goal(int k) const;
+  void fly_one_step();
+  void end_episode(bool terminated);
+  void begin_episode();
+  bool run_update();
+  void evaluate();
+  PolicyInfo policy_info() const;
+  void save_checkpoint();
+  void write_outputs(const std::string& status) const;
+  std::string run_json(const std::string& status) const;
+  void log_start() const;
+  void log_progress() const;
+  TrainResult stop_diverged();
+  TrainResult stop_interrupted();
+  TrainResult finish();
+  double wall_s() const { return history_.wall_before_s + seconds_since(session_start_); }
+  std::string file(const std::string& name) const { return (std::filesystem::path(out_dir_) / name).string(); }
+  bool has_goal() const { return scene_.velocity_goal; }
+  bool relabels() const { return has_goal() && parse_her_strategy(config_.her) != HerStrategy::kNone; }
+
+  TrainRequest request_;
+  std::string out_dir_;
+  std::string agent_name_;
+  LocomotionIdentity identity_;
+  LocomotionScene scene_;
+  Settings trainer_settings_;
+  LocomotionConfig config_;
+  std::unique_ptr<Agent> agent_;
+
+  std::unique_ptr<mujoco::MujocoEnvironment> environment_;
+  std::unique_ptr<mujoco::MujocoEnvironment> eval_environment_;
+  mujoco::VelocityGoalRange goal_range_;
+  int task_observation_size_ = 0;  // without the goal
+  int observation_size_ = 0;       // what the agent sees
+  int action_size_ = 0;
+  std::unique_ptr<ReplayBuffer> buffer_;
+  std::unique_ptr<VelocityGoalRelabeller> relabeller_;
+  Batch batch_;
+  TrainingGenerators generators_;
+  LocomotionHistory history_;
+
+  // The episode in flight (never saved: checkpoints fall between episodes).
+  std::vector<double> task_observation_, next_task_observation_, action_double_;
+  std::vector<float> observation_, next_observation_, action_;
+  double goal_ = 0.0;
+  LocomotionEpisodeRow row_;
+  double velocity_sum_ = 0.0;
+  VelocityGoalEpisode goal_episode_;
+
+  std::uint64_t last_checkpoint_steps_ = 0;
+  Clock::time_point session_start_;
+  std::uint64_t session_first_step_ = 0;
+  UpdateLosses last_losses_;
+  std::string divergence_;
+};
+
+LocomotionRun::LocomotionRun(const TrainRequest& request) : request_(request), out_dir_(request.out_dir) {
+  if (out_dir_.empty()) throw InputError("--out DIR is required");
+  config_.declare(trainer_settings_);
+  if (request.resume) {
+    check_resumable(request);
+    resume_from(training_state_file(out_dir_));
+  } else {
+    check_fresh_start(request);
+    start_fresh();
+  }
+}
+
+void LocomotionRun::start_fresh() {
+  if (request_.episodes != 0) {
+    throw InputError("--episodes is for UAV scenes; a MuJoCo task (" + request_.scene + ") trains for --steps");
+  }
+  if (request_.steps == 0) throw InputError("--steps must be a positive number of environment steps");
+  if (!request_.demonstrations.empty()) throw InputError("--demonstrations are paths of a UAV scene, not of " + request_.scene);
+  scene_ = parse_locomotion_scene(request_.scene);
+  const AgentRegistry::Entry& entry = AgentRegistry::instance().find(request_.agent);
+  agent_name_ = entry.name;
+  identity_.scene = request_.scene;
+  identity_.seed = request_.seed;
+  identity_.target_steps = request_.steps;
+  agent_ = entry.make();
+  apply_training_settings(trainer_settings_, agent_->settings(), agent_name_, entry.defaults);
+  apply_training_settings(trainer_settings_, agent_->settings(), agent_name_, request_.settings);
+  build();
+  agent_->setup({observation_size_, action_size_, identity_.seed});
+}
+
+void LocomotionRun::resume_from(const std::string& state_file) {
+  LocomotionStateReader state(state_file);
+  identity_ = state.read_identity();
+  for (const auto& [key, value] : identity_.trainer_settings) trainer_settings_.set(key, value, "train");
+  LoadedPolicy policy = state.read_policy();
+  agent_name_ = policy.info.agent_name;
+  agent_ = std::move(policy.agent);
+  check_resume_matches(request_, {agent_name_, identity_.scene, identity_.seed});
+  if (request_.episodes != 0) throw InputError("--episodes is for UAV scenes; a MuJoCo run resumes to --steps");
+  if (request_.steps > 0) identity_.target_steps = request_.steps;
+  scene_ = parse_locomotion_scene(identity_.scene);
+  build();
+  state.read_history(&history_, &generators_);
+  state.read_buffer(buffer_.get());
+  state.finish();
+  if (identity_.target_steps < history_.env_steps) {
+    throw InputError("cannot resume to " + std::to_string(identity_.target_steps) + " steps: the run already has " +
+                     std::to_string(history_.env_steps));
+  }
+  last_checkpoint_steps_ = history_.env_steps;
+}
+
+void LocomotionRun::build() {
+  const mujoco::LocomotionTask& task = mujoco::find_locomotion_task(scene_.task);
+  environment_ = std::make_unique<mujoco::MujocoEnvironment>(task, config_.max_episode_steps);
+  eval_environment_ = std::make_unique<mujoco::MujocoEnvironment>(task, config_.max_episode_steps);
+  if (has_goal()) goal_range_ = mujoco::velocity_goal_range(scene_.task);
+  task_observation_size_ = environment_->observation_size();
+  observation_size_ = task_observation_size_ + (has_goal() ? 1 : 0);
+  action_size_ = environment_->action_size();
+  buffer_ = std::make_unique<ReplayBuffer>(config_.buffer_capacity, observation_size_, action_size_);
+  if (has_goal()) {
+    relabeller_ = std::make_unique<VelocityGoalRelabeller>(parse_her_strategy(config_.her), config_.her_goals,
+                                                           action_size_);
+  }
+  batch_ = Batch(observation_size_, action_size_, agent_->batch_size());
+  generators_.replay = make_generator(identity_.seed, RandomStream::kReplaySampling);
+  generators_.her = make_generator(identity_.seed, RandomStream::kHindsightGoals);
+  generators_.warmup = make_generator(identity_.seed, RandomStream::kWarmupActions);
+  task_observation_.resize(task_observation_size_);
+  next_task_observation_.resize(task_observation_size_);
+  observation_.resize(observation_size_);
+  next_observation_.resize(observation_size_);
+  action_.resize(action_size_);
+  action_double_.resize(action_size_);
+  goal_episode_.observation_size = task_observation_size_;
+}
+
+// Each training episode's target velocity, from its own seed (like its reset noise).
+double LocomotionRun::training_goal(int episode) const {
+  std::mt19937_64 generator(derive_seed(identity_.seed, RandomStream::kVelocityGoals) + static_cast<std::uint64_t>(episode));
+  return goal_range_.low + (goal_range_.high - goal_range_.low) * unit_uniform(generator);
+}
+
+// Evaluation targets are spread evenly over the range, the same every time.
+double LocomotionRun::evaluation_goal(int k) const {
+  return goal_range_.low + (goal_range_.high - goal_range_.low) * (k + 0.5) / config_.eval_episodes;
+}
+
+// The agent's observation: the task's, with the target velocity appended.
+void to_agent_observation(const std::vector<double>& task_observation, bool goal, double target, float* out) {
+  for (std::size_t i = 0; i < task_observation.size(); ++i) out[i] = static_cast<float>(task_observation[i]);
+  if (goal) out[task_observation.size()] = static_cast<float>(target);
+}
+
+void LocomotionRun::begin_episode() {
+  environment_->reset(derive_seed(identity_.seed, RandomStream::kEpisodeStarts) + static_cast<std::uint64_t>(history_.episode),
+                      task_observation_.data());
+  goal_ = has_goal() ? training_goal(history_.episode) : 0.0;
+  to_agent_observation(task_observation_, has_goal(), goal_, observation_.data());
+  row_ = LocomotionEpisodeRow{};
+  row_.episode = history_.episode + 1;
+  if (has_goal()) row_.goal = goal_;
+  velocity_sum_ = 0.0;
+  if (relabels()) {
+    goal_episode_.goal = goal_;
+    goal_episode_.observations.assign(observation_.begin(), observation_.begin() + task_observation_size_);
+    goal_episode_.actions.clear();
+    goal_episode_.velocities.clear();
+    goal_episode_.goal_free_rewards.clear();
+    goal_episode_.terminals.clear();
+  }
+}
+
+// One control step of the episode in flight, stored; no update.
+void LocomotionRun::fly_one_step() {
+  if (history_.env_steps < static_cast<std::uint64_t>(config_.warmup_steps)) {
+    std::uniform_real_distribution<float> uniform(-1.0f, 1.0f);
+    for (float& a : action_) a = uniform(generators_.warmup);
+  } else {
+    agent_->act(observation_.data(), /*deterministic=*/false, action_.data());
+  }
+  for (int i = 0; i < action_size_; ++i) action_double_[i] = action_[i];
+  const auto start = Clock::now();
+  const mujoco::LocomotionStep step = environment_->step(action_double_.data(), next_task_observation_.data());
+  history_.env_s += seconds_since(start);
+  ++history_.env_steps;
+  const double reward = has_goal() ? mujoco::velocity_goal_reward(step.terms, step.forward_velocity, goal_) : step.reward;
+  to_agent_observation(next_task_observation_, has_goal(), goal_, next_observation_.data());
+  if (relabels()) {
+    // Stored at the episode's end, when hindsight goals can be drawn from it.
+    goal_episode_.observations.insert(goal_episode_.observations.end(), next_observation_.begin(),
+                                      next_observation_.begin() + task_observation_size_);
+    goal_episode_.actions.insert(goal_episode_.actions.end(), action_.begin(), action_.end());
+    goal_episode_.velocities.push_back(step.forward_velocity);
+    goal_episode_.goal_free_rewards.push_back(step.terms.healthy - step.terms.control_cost - step.terms.contact_cost);
+    goal_episode_.terminals.push_back(step.terminated ? 1 : 0);
+  } else {
+    // The time limit is not a terminal: the target bootstraps from s'.
+    buffer_->add(observation_.data(), action_.data(), static_cast<float>(reward), next_observation_.data(),
+                 step.terminated);
+  }
+  row_.episode_return += reward;
+  ++row_.steps;
+  velocity_sum_ += step.forward_velocity;
+  observation_.swap(next_observation_);
+  task_observation_.swap(next_task_observation_);
+  if (step.terminated || step.truncated) end_episode(step.terminated);
+}
+
+void LocomotionRun::end_episode(bool terminated) {
+  if (relabels()) relabeller_->store(goal_episode_, generators_.her, buffer_.get());
+  row_.terminated = terminated;
+  row_.env_steps = history_.env_steps;
+  row_.mean_velocity = velocity_sum_ / std::max(1, row_.steps);
+  row_.wall_s = wall_s();
+  history_.curve.push_back(row_);
+  ++history_.episode;
+}
+
+bool LocomotionRun::run_update() {
+  const auto start = Clock::now();
+  buffer_->sample(generators_.replay, &batch_);
+  last_losses_ = agent_->update(batch_);
+  ++history_.updates;
+  history_.update_s += seconds_since(start);
+  if (last_losses_.finite()) return true;
+  std::ostringstream what;
+  what << "critic loss " << last_losses_.critic << ", actor loss " << last_losses_.actor << ", temperature loss "
+       << last_losses_.temperature;
+  divergence_ = what.str();
+  return false;
+}
+
+// eval_episodes deterministic episodes on their own environment, from the
+// same reset noise every time, so that evaluations differ by the policy only.
+void LocomotionRun::evaluate() {
+  std::vector<double> task_observation(task_observation_size_), action(action_size_);
+  std::vector<float> observation(observation_size_), action_float(action_size_);
+  std::vector<double> returns;
+  double steps = 0.0, velocity_error = 0.0;
+  for (int k = 0; k < config_.eval_episodes; ++k) {
+    eval_environment_->reset(derive_seed(identity_.seed, RandomStream::kEvaluationEpisodes) + static_cast<std::uint64_t>(k),
+                             task_observation.data());
+    const double goal = has_goal() ? evaluation_goal(k) : 0.0;
+    double episode_return = 0.0;
+    for (;;) {
+      to_agent_observation(task_observation, has_goal(), goal, observation.data());
+      agent_->act(observation.data(), /*deterministic=*/true, action_float.data());
+      for (int i = 0; i < action_size_; ++i) action[i] = action_float[i];
+      const mujoco::LocomotionStep step = eval_environment_->step(action.data(), task_observation.data());
+      episode_return += has_goal() ? mujoco::velocity_goal_reward(step.terms, step.forward_velocity, goal) : step.reward;
+      velocity_error += std::abs(step.forward_velocity - goal);
+      steps += 1.0;
+      if (step.terminated || step.truncated) break;
+    }
+    returns.push_back(episode_return);
+  }
+  LocomotionEvalRow row;
+  row.env_steps = history_.env_steps;
+  row.episode = history_.episode;
+  double sum = 0.0, squares = 0.0;
+  row.min_return = returns.front();
+  row.max_return = returns.front();
+  for (double r : returns) {
+    sum += r;
+    row.min_return = std::min(row.min_return, r);
+    row.max_return = std::max(row.max_return, r);
+  }
+  row.mean_return = sum / static_cast<double>(returns.size());
+  for (double r : returns) squares += (r - row.mean_return) * (r - row.mean_return);
+  row.std_return = std::sqrt(squares / static_cast<double>(returns.size()));
+  row.mean_steps = steps / static_cast<double>(returns.size());
+  if (has_goal()) row.velocity_error = velocity_error / steps;
+  history_.evals.push_back(row);
+  if (row.mean_return > history_.best_mean_return) {
+    history_.best_mean_return = row.mean_return;
+    history_.best_env_steps = history_.env_steps;
+    save_policy_file(file("best.bin"), policy_info(), *agent_);
+  }
+}
+
+PolicyInfo LocomotionRun::policy_info() const {
+  PolicyInfo info;
+  info.agent_name = agent_name_;
+  for (const auto& [key, value] : agent_->settings().values()) {
+    if (key == "bc_weight" && value == "0") continue;  // as the UAV loop records it
+    info.agent_settings.emplace_back(key, value);
+  }
+  info.context = agent_->context();
+  // MuJoCo observations go to the agent as they are (the SB3 zoo does not
+  // normalise them for SAC/TD3 either); these two fields are the UAV scene's.
+  info.normalizer = ObservationNormalizer::identity();
+  info.episode = history_.episode;
+  return info;
+}
+
+void LocomotionRun::save_checkpoint() {
+  identity_.trainer_settings = trainer_settings_.values();
+  save_locomotion_state(file("training_state.bin"), identity_, policy_info(), *agent_, history_, wall_s(), generators_,
+                        *buffer_);
+  save_policy_file(file("policy.bin"), policy_info(), *agent_);
+  last_checkpoint_steps_ = history_.env_steps;
+}
+
+void LocomotionRun::write_outputs(const std::string& status) const {
+  FileBatch batch;
+  batch.add(file("curve.csv"), locomotion_curve_csv(history_.curve, has_goal()));
+  batch.add(file("evals.csv"), locomotion_evals_csv(history_.evals, has_goal()));
+  batch.add(file("run.json"), run_json(status));
+  batch.commit();
+}
+
+std::string LocomotionRun::run_json(const std::string& status) const {
+  TrainRunRecord run;
+  run.command_line = request_.command_line;
+  run.status = status;
+  run.agent = agent_name_;
+  run.scene = identity_.scene;
+  run.seed = identity_.seed;
+  run.episodes = history_.episode;
+  run.episodes_done = history_.episode;
+  run.threads = request_.threads;
+  for (const auto& [key, value] : trainer_settings_.values()) run.config[key] = value;
+  for (const auto& [key, value] : policy_info().agent_settings) run.config[key] = value;
+  run.versions = {kVersion, eigen_version(), math_backend(), kCompiler, kCheckpointFormatVersion};
+  const std::uint64_t updates = history_.updates;
+  run.timings = {wall_s(), history_.update_s, updates, history_.env_steps,
+                 updates ? 1e3 * history_.update_s / static_cast<double>(updates) : 0.0};
+  run.results.evaluations = history_.evals.size();
+  if (!history_.evals.empty()) {
+    run.results.best_eval_return = history_.best_mean_return;
+  }
+  TrainRunRecord::Locomotion l;
+  l.target_steps = identity_.target_steps;
+  l.steps_done = history_.env_steps;
+  l.eval_episodes = config_.eval_episodes;
+  if (!history_.evals.empty()) {
+    const LocomotionEvalRow& last = history_.evals.back();
+    l.final_eval_return = last.mean_return;
+    l.final_eval_std = last.std_return;
+    l.best_eval_return = history_.best_mean_return;
+    l.best_eval_steps = history_.best_env_steps;
+    if (has_goal()) l.final_velocity_error = last.velocity_error;
+  }
+  l.env_s = history_.env_s;
+  l.her_relabels = relabels();
+  run.locomotion = l;
+  if (!divergence_.empty()) run.divergence = divergence_;
+  return cell_file_text(run);
+}
+
+void LocomotionRun::log_start() const {
+  std::cerr << "train: agent " << agent_name_ << ", scene " << identity_.scene << ", seed " << identity_.seed
+            << ", steps " << history_.env_steps << " -> " << identity_.target_steps << ", observation "
+            << observation_size_ << ", action " << action_size_ << ", " << request_.threads << " math thread(s), out "
+            << out_dir_ << "\n  settings:";
+  for (const auto& [key, value] : trainer_settings_.values()) std::cerr << ' ' << key << '=' << value;
+  for (const auto& [key, value] : policy_info().agent_settings) std::cerr << ' ' << key << '=' << value;
+  std::cerr << std::endl;
+  if (!has_goal() && parse_her_strategy(config_.her) != HerStrategy::kNone) {
+    std::cerr << "train: note: " << identity_.scene << " has no goal, so HER has nothing to relabel: " << agent_name_
+              << " trains here exactly as its agent without HER (sacher as sac); the velocity-goal variant is "
+              << identity_.scene << kVelocitySuffix << std::endl;
+  }
+}
+
+void LocomotionRun::log_progress() const {
+  const double session_s = std::max(1e-9, seconds_since(session_start_));
+  print_locomotion_progress({agent_name_, identity_.scene, identity_.seed, identity_.target_steps, wall_s(),
+                             static_cast<double>(history_.env_steps - session_first_step_) / session_s,
+                             last_losses_.alpha},
+                            history_);
+}
+
+TrainResult LocomotionRun::stop_diverged() {
+  write_outputs(to_string(TrainStatus::kDiverged));
+  TrainResult result;
+  result.status = TrainStatus::kDiverged;
+  result.episodes_done = history_.episode;
+  result.steps_done = history_.env_steps;
+  result.message = "training diverged at step " + std::to_string(history_.env_steps) + " (" + divergence_ +
+                   "); the last good checkpoint is " + file("training_state.bin") + " (step " +
+                   std::to_string(last_checkpoint_steps_) + ")";
+  return result;
+}
+
+TrainResult LocomotionRun::stop_interrupted() {
+  write_outputs(to_string(TrainStatus::kInterrupted));
+  TrainResult result;
+  result.status = TrainStatus::kInterrupted;
+  result.episodes_done = history_.episode;
+  result.steps_done = history_.env_steps;
+  result.message = "stopped at step " + std::to_string(history_.env_steps) +
+                   " after saving a checkpoint; continue with: uavbench train --resume " + out_dir_;
+  return result;
+}
+
+// The final result is the last periodic evaluation: one more at the end
+// would fall at a step that a longer run (resumed past this one's budget)
+// never evaluates, and the two would differ.
+TrainResult LocomotionRun::finish() {
+  save_checkpoint();
+  write_outputs(to_string(TrainStatus::kComplete));
+  TrainResult result;
+  result.status = TrainStatus::kComplete;
+  result.episodes_done = history_.episode;
+  result.steps_done = history_.env_steps;
+  result.final_return =
+      history_.evals.empty() ? std::numeric_limits<double>::quiet_NaN() : history_.evals.back().mean_return;
+  return result;
+}
+
+// The loop runs whole episodes: a budget reached mid-episode finishes the
+// episode (its steps count), so that every checkpoint falls between episodes.
+TrainResult LocomotionRun::run() {
+  create_output_directory(out_dir_, "--out");
+  const DirectoryLock lock(out_dir_, ".train.lock", out_dir_, "training run");
+  set_math_threads(request_.threads);
+  session_start_ = Clock::now();
+  session_first_step_ = history_.env_steps;
+  if (!request_.quiet) log_start();
+  write_file_atomically(file("run.json"), run_json("running"));
+  const auto every = [](std::uint64_t steps, int period) { return steps % static_cast<std::uint64_t>(period) == 0; };
+  while (history_.env_steps < identity_.target_steps) {
+    begin_episode();
+    const int episode = history_.episode;
+    while (history_.episode == episode) {
+      fly_one_step();
+      if (history_.env_steps > static_cast<std::uint64_t>(config_.warmup_steps) && !run_update()) return stop_diverged();
+      if (every(history_.env_steps, config_.eval_every_steps)) {
+        evaluate();
+        write_outputs("running");
+      }
+      if (!request_.quiet && every(history_.env_steps, config_.progress_every_steps) && !history_.curve.empty()) {
+        log_progress();
+      }
+    }
+    const bool stop = training_stop_requested();
+    if (stop || history_.env_steps >= last_checkpoint_steps_ + static_cast<std::uint64_t>(config_.checkpoint_every_steps)) {
+      save_checkpoint();
+    }
+    if (stop && history_.env_steps < identity_.target_steps) return stop_interrupted();
+  }
+  return finish();
+}
+
+}  // namespace
+
+bool is_locomotion_scene(const std::string& scene) { return scene.rfind(kPrefix, 0) == 0; }
+
+LocomotionScene parse_locomotion_scene(const std::string& scene) {
+  if (!is_locomotion_scene(scene)) throw InputError("scene '" + scene + "' is not a MuJoCo task (mujoco:TASK)");
+  LocomotionScene parsed;
+  parsed.task = scene.substr(std::string(kPrefix).size());
+  const std::string suffix = kVelocitySuffix;
+  if (parsed.task.size() > suffix.size() && parsed.task.compare(parsed.task.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    parsed.velocity_goal = true;
+    parsed.task.resize(parsed.task.size() - suffix.size());
+  }
+  std::string known;
+  for (const std::string& name : mujoco::locomotion_task_names()) {
+    if (name == parsed.task) return parsed;
+    known += (known.empty() ? "" : ", ") + std::string(kPrefix) + name;
+  }
+  throw InputError("scene '" + scene + "': no such MuJoCo task (known: " + known + ", each also with " + suffix + ")");
+}
+
+TrainResult train_locomotion(const TrainRequest& request) {
+  LocomotionRun run(request);
+  return run.run();
+}
+
+}  // namespace uavbench::rl
