@@ -438,15 +438,22 @@ void LocomotionRun::log_progress() const {
                             history_);
 }
 
+// The tables end where the kept checkpoint does, as the UAV loop's do.
 TrainResult LocomotionRun::stop_diverged() {
-  write_outputs(to_string(TrainStatus::kDiverged));
   TrainResult result;
   result.status = TrainStatus::kDiverged;
+  const bool saved = std::filesystem::exists(file("training_state.bin"));
+  result.message = "training diverged at step " + std::to_string(history_.env_steps) + " (" + divergence_ + "); " +
+                   (saved ? "the last good checkpoint is " + file("training_state.bin") + " (step " +
+                                std::to_string(last_checkpoint_steps_) + ")"
+                          : std::string("no checkpoint had been saved yet"));
+  while (!history_.curve.empty() && history_.curve.back().env_steps > last_checkpoint_steps_) history_.curve.pop_back();
+  while (!history_.evals.empty() && history_.evals.back().env_steps > last_checkpoint_steps_) history_.evals.pop_back();
+  history_.episode = static_cast<int>(history_.curve.size());
+  history_.env_steps = last_checkpoint_steps_;
+  write_outputs(to_string(TrainStatus::kDiverged));
   result.episodes_done = history_.episode;
   result.steps_done = history_.env_steps;
-  result.message = "training diverged at step " + std::to_string(history_.env_steps) + " (" + divergence_ +
-                   "); the last good checkpoint is " + file("training_state.bin") + " (step " +
-                   std::to_string(last_checkpoint_steps_) + ")";
   return result;
 }
 

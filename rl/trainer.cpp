@@ -646,13 +646,7 @@ TrainResult TrainingRun::run() {
 }  // namespace
 
 void check_training_settings(const std::string& agent, const SettingList& settings) {
-  const AgentRegistry::Entry& entry = AgentRegistry::instance().find(agent);
-  TrainerConfig config;
-  Settings trainer;
-  config.declare(trainer);
-  const std::unique_ptr<Agent> made = entry.make();
-  apply_training_settings(trainer, made->settings(), entry.name, entry.defaults);
-  apply_training_settings(trainer, made->settings(), entry.name, settings);
+  resolve_trainer_config(agent, settings);
 }
 
 TrainResult train(const TrainRequest& request) {
