@@ -1,16 +1,24 @@
-// Gradient updates per second of SAC and DDPG at the paper's sizes (2 x 256
-// ReLU, batch 256; Table II), next to the bare matrix products the same
-// update performs (the roofline of this design), on 1 and 2 math threads;
-// plus environment steps per second. Run with --benchmark_repetitions=5
-// and compare medians; docs/learners.md has the figures.
+// Gradient updates per second of SAC, TD3 and DDPG (2 x 256 ReLU, batch
+// 256; Table II) at the sizes of every problem the learners train on: the
+// UAV scene's and each MuJoCo task's, with and without a velocity goal.
+// Each update is measured next to the bare matrix products it performs (the
+// roofline of this design), on 1 and 2 math threads; plus one MLP pass, a
+// 256³ product and environment steps per second. Run with
+// --benchmark_repetitions=5 and compare medians (CPU time on a shared
+// machine); docs/learners.md and docs/mujoco.md ("Speed") have the figures.
 #include <cmath>
+#include <optional>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <benchmark/benchmark.h>
 
 #include "uavbench/env/scene_file.hpp"
 #include "uavbench/env/uav_environment.hpp"
+#include "uavbench/env/uav_state.hpp"
+#include "uavbench/mujoco/locomotion_task.hpp"
+#include "uavbench/mujoco/mujoco_environment.hpp"
 #include "uavbench/rl/agent_registry.hpp"
 #include "uavbench/rl/math_backend.hpp"
 #include "uavbench/rl/mlp.hpp"
@@ -19,10 +27,58 @@
 namespace uavbench::rl {
 namespace {
 
-constexpr int kObservation = 7;
-constexpr int kAction = 1;
 constexpr int kBatch = 256;
 constexpr int kHidden = 256;
+// The UAV scene's sizes, for the benchmarks that measure only at those.
+constexpr int kUavObservation = static_cast<int>(kObservationSize);
+constexpr int kUavAction = static_cast<int>(kActionSize);
+
+// A problem the learners train on. Its (observation, action) sizes shape
+// every matrix of an update; they are read from the environments, so that
+// the benchmark follows a change of observation.
+struct Problem {
+  std::string name;
+  std::vector<std::string> tasks;  // MuJoCo tasks of these sizes; none: the UAV scene
+  bool velocity_goal = false;      // + 1 observation, the target velocity (mujoco/velocity_goal.hpp)
+};
+
+// Walker2d and HalfCheetah share their sizes, so they are measured once.
+const std::vector<Problem>& problems() {
+  static const std::vector<Problem> list = {
+      {"uav", {}, false},
+      {"hopper", {"hopper"}, false},
+      {"hopper_velocity", {"hopper"}, true},
+      {"walker2d_halfcheetah", {"walker2d", "halfcheetah"}, false},
+      {"walker2d_halfcheetah_velocity", {"walker2d", "halfcheetah"}, true},
+      {"ant", {"ant"}, false},
+      {"ant_velocity", {"ant"}, true},
+  };
+  return list;
+}
+
+struct Sizes {
+  int observation = 0;
+  int action = 0;
+};
+
+// The sizes of `problem`, shown as counters; nothing (the benchmark skipped)
+// when the tasks listed together disagree.
+std::optional<Sizes> problem_sizes(const Problem& problem, benchmark::State& state) {
+  std::optional<Sizes> sizes;
+  if (problem.tasks.empty()) sizes = Sizes{kUavObservation, kUavAction};
+  for (const std::string& task : problem.tasks) {
+    const mujoco::MujocoEnvironment environment(mujoco::find_locomotion_task(task));
+    const Sizes these{environment.observation_size() + (problem.velocity_goal ? 1 : 0), environment.action_size()};
+    if (sizes && (these.observation != sizes->observation || these.action != sizes->action)) {
+      state.SkipWithError((problem.name + ": the tasks no longer share their sizes; list them apart").c_str());
+      return std::nullopt;
+    }
+    sizes = these;
+  }
+  state.counters["observation"] = sizes->observation;
+  state.counters["action"] = sizes->action;
+  return sizes;
+}
 
 Matrix random_matrix(Eigen::Index rows, Eigen::Index cols, std::mt19937_64& rng) {
   std::normal_distribution<float> normal(0.0f, 0.5f);
@@ -31,22 +87,25 @@ Matrix random_matrix(Eigen::Index rows, Eigen::Index cols, std::mt19937_64& rng)
   return m;
 }
 
-Batch random_batch() {
+Batch random_batch(const Sizes& sizes) {
   std::mt19937_64 rng(1);
-  Batch batch(kObservation, kAction, kBatch);
-  batch.observations = random_matrix(kObservation, kBatch, rng);
-  batch.next_observations = random_matrix(kObservation, kBatch, rng);
-  batch.actions = random_matrix(kAction, kBatch, rng);
+  Batch batch(sizes.observation, sizes.action, kBatch);
+  batch.observations = random_matrix(sizes.observation, kBatch, rng);
+  batch.next_observations = random_matrix(sizes.observation, kBatch, rng);
+  batch.actions = random_matrix(sizes.action, kBatch, rng);
   for (Eigen::Index i = 0; i < batch.actions.size(); ++i) batch.actions.data()[i] = std::tanh(batch.actions.data()[i]);
   batch.rewards = random_matrix(1, kBatch, rng);
   return batch;
 }
 
-void update(benchmark::State& state, const std::string& agent_name) {
+// One registered agent's update() with its default settings.
+void update(benchmark::State& state, const std::string& agent_name, const Problem& problem) {
+  const std::optional<Sizes> sizes = problem_sizes(problem, state);
+  if (!sizes) return;
   set_math_threads(static_cast<int>(state.range(0)));
   auto agent = AgentRegistry::instance().find(agent_name).make();
-  agent->setup({kObservation, kAction, 1});
-  const Batch batch = random_batch();
+  agent->setup({sizes->observation, sizes->action, 1});
+  const Batch batch = random_batch(*sizes);
   for (int i = 0; i < 3; ++i) agent->update(batch);
   for (auto _ : state) benchmark::DoNotOptimize(agent->update(batch));
   state.counters["updates/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
@@ -94,17 +153,20 @@ class BareNetwork {
   std::vector<Matrix> weights_, weight_gradients_, outputs_, gradients_;
 };
 
-std::vector<int> sizes(int input, int output) { return {input, kHidden, kHidden, output}; }
+std::vector<int> layer_sizes(int input, int output) { return {input, kHidden, kHidden, output}; }
 
 // SAC (sac.cpp): soft target = actor + 2 target critics forward; critic loss
 // = 2 critics forward + parameter backward; actor loss = actor + 2 critics
 // forward, 2 critics input backward, actor parameter backward.
-void sac_bare_products(benchmark::State& state) {
+void sac_bare_products(benchmark::State& state, const Problem& problem) {
+  const std::optional<Sizes> sizes = problem_sizes(problem, state);
+  if (!sizes) return;
+  const int critic_input = sizes->observation + sizes->action;
   set_math_threads(static_cast<int>(state.range(0)));
   std::mt19937_64 rng(2);
-  BareNetwork actor(sizes(kObservation, 2 * kAction), rng);
-  BareNetwork q1(sizes(kObservation + kAction, 1), rng), q2(sizes(kObservation + kAction, 1), rng);
-  BareNetwork q1_target(sizes(kObservation + kAction, 1), rng), q2_target(sizes(kObservation + kAction, 1), rng);
+  BareNetwork actor(layer_sizes(sizes->observation, 2 * sizes->action), rng);
+  BareNetwork q1(layer_sizes(critic_input, 1), rng), q2(layer_sizes(critic_input, 1), rng);
+  BareNetwork q1_target(layer_sizes(critic_input, 1), rng), q2_target(layer_sizes(critic_input, 1), rng);
   for (auto _ : state) {
     actor.forward();
     q1_target.forward();
@@ -127,14 +189,55 @@ void sac_bare_products(benchmark::State& state) {
   state.counters["updates/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+// TD3 (td3.cpp): every update, target = target actor + 2 target critics
+// forward and critic loss = 2 critics forward + parameter backward; every
+// policy_delay-th update also actor loss = actor + critic 1 forward, its
+// input backward, actor parameter backward. An iteration is one update, so
+// the rate averages over the delay as training does.
+void td3_bare_products(benchmark::State& state, const Problem& problem) {
+  const std::optional<Sizes> sizes = problem_sizes(problem, state);
+  if (!sizes) return;
+  const int critic_input = sizes->observation + sizes->action;
+  const int policy_delay = std::stoi(AgentRegistry::instance().find("td3").make()->settings().get("policy_delay"));
+  set_math_threads(static_cast<int>(state.range(0)));
+  std::mt19937_64 rng(6);
+  BareNetwork actor(layer_sizes(sizes->observation, sizes->action), rng);
+  BareNetwork actor_target(layer_sizes(sizes->observation, sizes->action), rng);
+  BareNetwork q1(layer_sizes(critic_input, 1), rng), q2(layer_sizes(critic_input, 1), rng);
+  BareNetwork q1_target(layer_sizes(critic_input, 1), rng), q2_target(layer_sizes(critic_input, 1), rng);
+  long updates = 0;
+  for (auto _ : state) {
+    actor_target.forward();
+    q1_target.forward();
+    q2_target.forward();
+    q1.forward();
+    q1.backward(true, false);
+    q2.forward();
+    q2.backward(true, false);
+    if (++updates % policy_delay == 0) {
+      actor.forward();
+      q1.forward();
+      q1.backward(false, true);
+      actor.backward(true, false);
+    }
+    benchmark::ClobberMemory();
+  }
+  state.counters["policy_delay"] = policy_delay;
+  state.counters["updates/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
 // DDPG (ddpg.cpp): target = target actor + target critic forward; critic
 // loss = critic forward + parameter backward; actor loss = actor + critic
 // forward, critic input backward, actor parameter backward.
-void ddpg_bare_products(benchmark::State& state) {
+void ddpg_bare_products(benchmark::State& state, const Problem& problem) {
+  const std::optional<Sizes> sizes = problem_sizes(problem, state);
+  if (!sizes) return;
+  const int critic_input = sizes->observation + sizes->action;
   set_math_threads(static_cast<int>(state.range(0)));
   std::mt19937_64 rng(3);
-  BareNetwork actor(sizes(kObservation, kAction), rng), actor_target(sizes(kObservation, kAction), rng);
-  BareNetwork q(sizes(kObservation + kAction, 1), rng), q_target(sizes(kObservation + kAction, 1), rng);
+  BareNetwork actor(layer_sizes(sizes->observation, sizes->action), rng);
+  BareNetwork actor_target(layer_sizes(sizes->observation, sizes->action), rng);
+  BareNetwork q(layer_sizes(critic_input, 1), rng), q_target(layer_sizes(critic_input, 1), rng);
   for (auto _ : state) {
     actor_target.forward();
     q_target.forward();
@@ -149,15 +252,34 @@ void ddpg_bare_products(benchmark::State& state) {
   state.counters["updates/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+// Per problem, each agent's update right before its bare products, so that
+// the two of a ratio are measured minutes apart at most on a busy machine.
+bool register_update_benchmarks() {
+  using BareProducts = void (*)(benchmark::State&, const Problem&);
+  const std::vector<std::pair<std::string, BareProducts>> agents = {
+      {"sac", sac_bare_products}, {"td3", td3_bare_products}, {"ddpg", ddpg_bare_products}};
+  for (const Problem& problem : problems()) {
+    for (const auto& [agent, bare_products] : agents) {
+      const auto configure = [](benchmark::internal::Benchmark* b) {
+        b->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+      };
+      configure(benchmark::RegisterBenchmark((agent + "_update/" + problem.name).c_str(), update, agent, problem));
+      configure(benchmark::RegisterBenchmark((agent + "_bare_products/" + problem.name).c_str(), bare_products, problem));
+    }
+  }
+  return true;
+}
+[[maybe_unused]] const bool kUpdateBenchmarksRegistered = register_update_benchmarks();
+
 // One 2 x 256 MLP forward + parameter backward at batch 256 (the table of
 // docs/learners.md, "Math backend").
 void mlp_forward_backward(benchmark::State& state) {
   set_math_threads(static_cast<int>(state.range(0)));
   std::mt19937_64 rng(4);
-  Mlp net(MlpSpec::uniform(kObservation + kAction, 2, kHidden, 1, Activation::kRelu, Activation::kIdentity));
+  Mlp net(MlpSpec::uniform(kUavObservation + kUavAction, 2, kHidden, 1, Activation::kRelu, Activation::kIdentity));
   net.initialize(rng);
   MlpWorkspace ws(net.spec(), kBatch);
-  ws.input() = random_matrix(kObservation + kAction, kBatch, rng);
+  ws.input() = random_matrix(kUavObservation + kUavAction, kBatch, rng);
   for (auto _ : state) {
     net.forward(ws);
     ws.output_gradient().setOnes();
@@ -196,10 +318,6 @@ void environment_step(benchmark::State& state, const std::string& scene_name) {
   state.counters["steps/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-BENCHMARK_CAPTURE(update, sac, std::string("sac"))->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(sac_bare_products)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(update, ddpg, std::string("ddpg"))->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(ddpg_bare_products)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(mlp_forward_backward)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(gemm_256)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK_CAPTURE(environment_step, env1, std::string("env1"))->Unit(benchmark::kNanosecond);
