@@ -41,6 +41,7 @@ void to_json(json& j, const CellConfig& config) {
   j = {{"name", config.name}, {"settings", config.settings}};
   if (config.episodes) j["episodes"] = *config.episodes;
   if (config.time_limit_s) j["time_limit_s"] = *config.time_limit_s;
+  if (config.steps) j["steps"] = *config.steps;
   if (!config.demonstrations.empty()) j["demonstrations"] = config.demonstrations;
   if (config.inputs_digest) j["inputs_digest"] = *config.inputs_digest;
 }
@@ -50,6 +51,7 @@ void from_json(const json& j, CellConfig& config) {
   config.settings = j.at("settings").get<std::vector<std::string>>();
   config.episodes = optional_field<int>(j, "episodes");
   config.time_limit_s = optional_field<double>(j, "time_limit_s");
+  config.steps = optional_field<std::uint64_t>(j, "steps");
   if (j.contains("demonstrations")) config.demonstrations = j.at("demonstrations").get<std::vector<std::string>>();
   config.inputs_digest = optional_field<std::string>(j, "inputs_digest");
 }

@@ -519,6 +519,16 @@ TrainResult LocomotionRun::run() {
 
 }  // namespace
 
+void check_locomotion_settings(const std::string& agent, const SettingList& settings) {
+  const AgentRegistry::Entry& entry = AgentRegistry::instance().find(agent);
+  Settings loop;
+  LocomotionConfig config;
+  config.declare(loop);
+  const std::unique_ptr<Agent> made = entry.make();
+  apply_training_settings(loop, made->settings(), entry.name, entry.defaults);
+  apply_training_settings(loop, made->settings(), entry.name, settings);
+}
+
 bool is_locomotion_scene(const std::string& scene) { return scene.rfind(kPrefix, 0) == 0; }
 
 LocomotionScene parse_locomotion_scene(const std::string& scene) {

@@ -119,7 +119,8 @@ int run_report_command(const ReportOptions& options) {
 void add_suite_command(CLI::App& app, Action& action) {
   auto options = std::make_shared<SuiteOptions>();
   CLI::App* command = app.add_subcommand(
-      "suite", "Run every cell (method x scene x seed) of a suite file: train or plan, then eval; then write the report");
+      "suite", "Run every cell (method x scene x seed) of a suite file: train or plan, then eval (a MuJoCo task: train "
+               "only); then write the report");
   command->add_option("FILE", options->file, "Suite YAML (see suites/smoke.yaml)")->required();
   command->add_option("--out", options->out, "Output directory: cells/<method>/<scene>/seed-<k>/, report.md")
       ->required();

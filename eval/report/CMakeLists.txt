@@ -7,6 +7,8 @@ add_library(uavbench_report
   planner_table.cpp
   generalisation_table.cpp
   generalisation_figures.cpp
+  locomotion_table.cpp
+  locomotion_figures.cpp
   path_tracking_figure.cpp)
 target_include_directories(uavbench_report PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(uavbench_report

@@ -246,6 +246,8 @@ std::string tracking_figure(const fs::path& root, const fs::path& out, const std
 
 }  // namespace
 
+std::string method_colour(int method_index) { return colour(method_index); }
+
 // The region a top view shows: the scene's bounds, widened in 5 m steps to
 // take in paths that leave them (the paper has no walls, and a learner's
 // final path may circle outside), but by no more than a third of the bounds'

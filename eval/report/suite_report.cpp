@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <set>
@@ -17,6 +18,8 @@
 #include "uavbench/eval/report/tables.hpp"
 #include "uavbench/eval/report/generalisation_figures.hpp"
 #include "uavbench/eval/report/generalisation_table.hpp"
+#include "uavbench/eval/report/locomotion_figures.hpp"
+#include "uavbench/eval/report/locomotion_table.hpp"
 #include "uavbench/eval/report/planner_table.hpp"
 #include "uavbench/core/csv_table.hpp"
 #include "uavbench/core/error.hpp"
@@ -447,7 +450,12 @@ std::string write_suite_report(const std::string& dir) { return write_suite_repo
 std::string write_suite_report(const ReportRequest& request) {
   const fs::path root = request.dir;
   const fs::path out = request.out.empty() ? root : fs::path(request.out);
-  const std::vector<CellResult> results = select_cells(read_suite_results(request.dir), request);
+  const std::vector<CellResult> all = select_cells(read_suite_results(request.dir), request);
+  // MuJoCo cells have no path, tracking or UAV training curve: they get a
+  // section of their own, and every other section sees the UAV cells only.
+  std::vector<CellResult> results;
+  std::copy_if(all.begin(), all.end(), std::back_inserter(results), [](const CellResult& r) { return !r.locomotion; });
+  const bool mujoco_cells = results.size() != all.size();
   std::error_code ec;
   fs::create_directories(out / "tables", ec);
   fs::create_directories(out / "figures", ec);
@@ -466,7 +474,7 @@ std::string write_suite_report(const ReportRequest& request) {
   };
   if (!request.scenes.empty()) md << " --scenes " << join(request.scenes);
   if (!request.methods.empty()) md << " --methods " << join(request.methods);
-  md << "` from " << results.size() << " finished cells";
+  md << "` from " << all.size() << " finished cells";
   if (fs::exists(root / "suite.yaml")) md << " of the suite in `" << (root / "suite.yaml").string() << "`";
   md << ". Tables are also in `tables/` as CSV.\n\n";
   if (record) md << provenance_section(*record, root / "suite.json");
@@ -482,29 +490,43 @@ std::string write_suite_report(const ReportRequest& request) {
     for (const FailedCell& f : failed) rows.push_back({f.dir, f.reason});
     md << markdown_table({"cell", "why"}, rows) << "\n";
   }
-  if (results.empty()) md << "No cell has finished yet.\n\n";
+  if (all.empty()) md << "No cell has finished yet.\n\n";
 
   std::string comparison_csv, learning_csv, tracking_csv;
-  md << comparison_section(g, &comparison_csv);
-  md << learning_section(g, &learning_csv);
-  md << report::figures_section(root, out, results);
   std::string planners_csv;
-  md << report::planner_section(results, &planners_csv);
-  md << tracking_section(g, &tracking_csv);
   std::string generalisation_csv, generalisation_seeds_csv;
-  md << report::generalisation_section(results, &generalisation_csv, &generalisation_seeds_csv);
-  md << report::generalisation_figures_section(root, out, results);
+  // A suite of MuJoCo tasks only has none of the UAV sections and tables.
+  const bool uav_sections = !results.empty() || !mujoco_cells;
+  if (uav_sections) {
+    md << comparison_section(g, &comparison_csv);
+    md << learning_section(g, &learning_csv);
+    md << report::figures_section(root, out, results);
+    md << report::planner_section(results, &planners_csv);
+    md << tracking_section(g, &tracking_csv);
+    md << report::generalisation_section(results, &generalisation_csv, &generalisation_seeds_csv);
+    md << report::generalisation_figures_section(root, out, results);
+  }
+  std::string locomotion_csv, locomotion_time_csv;
+  const report::ReportMachine machine = mujoco_cells ? report::this_machine() : report::ReportMachine{};
+  md << report::locomotion_section(all, machine, &locomotion_csv, &locomotion_time_csv);
+  md << report::locomotion_figures_section(out, all);
 
   // The report and its tables, together: never a report of other tables.
   FileBatch outputs;
-  outputs.add((out / "tables" / "comparison.csv").string(), comparison_csv);
-  outputs.add((out / "tables" / "learning.csv").string(), learning_csv);
-  outputs.add((out / "tables" / "curves.csv").string(), curves_csv(root, g));
-  outputs.add((out / "tables" / "cells.csv").string(), tracking_csv);
+  if (uav_sections) {
+    outputs.add((out / "tables" / "comparison.csv").string(), comparison_csv);
+    outputs.add((out / "tables" / "learning.csv").string(), learning_csv);
+    outputs.add((out / "tables" / "curves.csv").string(), curves_csv(root, g));
+    outputs.add((out / "tables" / "cells.csv").string(), tracking_csv);
+  }
   if (!planners_csv.empty()) outputs.add((out / "tables" / "planners.csv").string(), planners_csv);
   if (!generalisation_csv.empty()) {
     outputs.add((out / "tables" / "generalisation.csv").string(), generalisation_csv);
     outputs.add((out / "tables" / "generalisation_seeds.csv").string(), generalisation_seeds_csv);
+  }
+  if (!locomotion_csv.empty()) {
+    outputs.add((out / "tables" / "locomotion.csv").string(), locomotion_csv);
+    outputs.add((out / "tables" / "locomotion_time.csv").string(), locomotion_time_csv);
   }
   const std::string report_file = (out / "report.md").string();
   outputs.add(report_file, md.str());

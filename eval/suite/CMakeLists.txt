@@ -10,7 +10,8 @@ add_library(uavbench_suite
   suite_runner.cpp
   slurm_backend.cpp
   suite_progress.cpp
-  suite_results.cpp)
+  suite_results.cpp
+  locomotion_result.cpp)
 target_include_directories(uavbench_suite PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 # Suites record the commit of this source tree in their suite.json.
 set_source_files_properties(suite_runner.cpp PROPERTIES COMPILE_DEFINITIONS UAVBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -17,8 +17,10 @@
 #include "uavbench/core/io.hpp"
 #include "uavbench/env/scene_file.hpp"
 #include "uavbench/eval/suite/cell_steps.hpp"
+#include "uavbench/mujoco/locomotion_task.hpp"
 #include "uavbench/rl/binary_io.hpp"
 #include "uavbench/rl/demonstration.hpp"
+#include "uavbench/rl/locomotion_trainer.hpp"
 
 namespace uavbench {
 
@@ -40,8 +42,15 @@ std::vector<CellStep> cell_steps(const SuiteSpec& spec, const SuiteCell& cell, b
   const std::string scene = resolve_suite_scene(spec, cell.scene);
   const bool learner = m.kind == SuiteMethod::Kind::kLearner;
   std::vector<CellStep> steps;
+  // A MuJoCo task has no path to replay or track and no queries: training
+  // is the cell. Its required output is evals.csv, what the report reads; a
+  // killed run continues from train/training_state.bin like a UAV one.
+  if (is_mujoco_cell(cell)) {
+    steps.push_back({"train", TrainStep{m.name, scene, 0, cell.seed, resume_training, m.settings, {}, m.steps}, "train/evals.csv"});
+    return steps;
+  }
   if (learner) {
-    steps.push_back({"train", TrainStep{m.name, scene, m.episodes, cell.seed, resume_training, m.settings, m.demonstrations}, "train/path.csv"});
+    steps.push_back({"train", TrainStep{m.name, scene, m.episodes, cell.seed, resume_training, m.settings, m.demonstrations, 0}, "train/path.csv"});
   } else {
     steps.push_back({"plan", PlanStep{m.name, scene, m.time_limit_s, cell.seed, m.settings}, "plan/path.csv"});
   }
@@ -101,7 +110,7 @@ std::string last_line(const fs::path& log) {
 }
 
 CellConfig cell_config(const SuiteSpec& spec, const SuiteCell& cell) {
-  CellConfig config = method_config(*cell.method);
+  CellConfig config = method_config(*cell.method, cell.scene);
   config.inputs_digest = inputs_digest(spec, cell);
   return config;
 }
@@ -113,9 +122,11 @@ std::string getenv_or(const char* name, const std::string& fallback) {
 
 }  // namespace
 
-CellConfig method_config(const SuiteMethod& m) {
-  CellConfig config{m.name, m.settings, std::nullopt, std::nullopt, m.demonstrations, std::nullopt};
-  if (m.kind == SuiteMethod::Kind::kLearner) {
+CellConfig method_config(const SuiteMethod& m, const std::string& scene) {
+  CellConfig config{m.name, m.settings, std::nullopt, std::nullopt, m.demonstrations, std::nullopt, std::nullopt};
+  if (m.kind == SuiteMethod::Kind::kLearner && is_mujoco_scene(scene)) {
+    config.steps = m.steps;
+  } else if (m.kind == SuiteMethod::Kind::kLearner) {
     config.episodes = m.episodes;
   } else {
     config.time_limit_s = m.time_limit_s;
@@ -123,7 +134,24 @@ CellConfig method_config(const SuiteMethod& m) {
   return config;
 }
 
+namespace {
+
+// FNV-1a of `contents`, as 16 hex digits.
+std::string hex_digest(const std::string& contents) {
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(rl::fnv1a64(contents.data(), contents.size())));
+  return hex;
+}
+
+}  // namespace
+
 std::string inputs_digest(const SuiteSpec& spec, const SuiteCell& cell) {
+  // A MuJoCo cell reads its task's model (built into the program, which a
+  // new build may change) and nothing else: no vehicle, queries or demonstrations.
+  if (is_mujoco_cell(cell)) {
+    const rl::LocomotionScene task = rl::parse_locomotion_scene(cell.scene);
+    return hex_digest(cell.scene + '\0' + mujoco::find_locomotion_task(task.task).model_xml());
+  }
   std::string contents = scene_to_yaml(load_scene(resolve_suite_scene(spec, cell.scene)));
   contents += '\0';
   if (!spec.vehicle_file.empty()) contents += read_file(spec.vehicle_file);
@@ -136,9 +164,7 @@ std::string inputs_digest(const SuiteSpec& spec, const SuiteCell& cell) {
     contents += '\0';
     if (!rl::parse_demonstration_source(demonstration).from_planner()) contents += read_file(demonstration);
   }
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(rl::fnv1a64(contents.data(), contents.size())));
-  return hex;
+  return hex_digest(contents);
 }
 
 std::optional<CellConfig> recorded_config(const fs::path& dir) {

@@ -12,8 +12,11 @@ struct ArgvOf {
   const std::string& program;
 
   std::vector<std::string> operator()(const TrainStep& s) const {
+    const bool steps = s.steps > 0;  // a MuJoCo task's budget
     std::vector<std::string> argv = {program,  "train", "--agent", s.agent, "--scene", s.scene,
-                                     "--episodes", std::to_string(s.episodes), "--seed", std::to_string(s.seed),
+                                     steps ? "--steps" : "--episodes",
+                                     steps ? std::to_string(s.steps) : std::to_string(s.episodes),
+                                     "--seed", std::to_string(s.seed),
                                      s.resume ? "--resume" : "--out", "train", "--quiet", "--threads", "1"};
     // A resumed training run keeps the settings it started with.
     if (!s.resume) add_settings(s.settings, &argv);
@@ -78,6 +81,7 @@ std::optional<CellConfig> config_from_recorded_steps(const CellRecord& cell) {
   for (std::size_t i = 1; i + 1 < argv.size(); ++i) {
     if (argv[i] == "--agent" || argv[i] == "--planner") config.name = argv[i + 1];
     if (argv[i] == "--episodes") config.episodes = std::stoi(argv[i + 1]);
+    if (argv[i] == "--steps") config.steps = std::stoull(argv[i + 1]);
     if (argv[i] == "--time-limit") config.time_limit_s = std::stod(argv[i + 1]);
     if (argv[i] == "--set") config.settings.push_back(argv[i + 1]);
     if (argv[i] == "--demonstrations") config.demonstrations.push_back(argv[i + 1]);

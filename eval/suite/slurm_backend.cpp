@@ -262,7 +262,7 @@ class SlurmWatch {
     SuiteWorkLeft left;
     for (std::size_t i = 0; i < cells_.size(); ++i) {
       if (accounted_.count(static_cast<int>(i))) continue;
-      left.pending.push_back({is_learner(*cells_[i]), cells_[i]->method->episodes});
+      left.pending.push_back(pending_cell(*cells_[i]));
     }
     const int done = summary_.finished + summary_.failed;
     std::cerr << "suite " << spec_.name << ": " << summary_.skipped + done << "/" << summary_.cells << " cells";
@@ -292,11 +292,17 @@ class SlurmWatch {
 }  // namespace
 
 int default_task_minutes(const SuiteSpec& spec, const std::vector<const SuiteCell*>& cells) {
+  // A MuJoCo learner at a slow 20 ms per environment step (each with one
+  // gradient step): about a third of SAC's pace with the SB3 zoo's networks
+  // on one loaded core here (docs/suites.md, "On a cluster").
+  constexpr double kMujocoSecondsPerStep = 0.020;
   double longest_s = 0.0;
   for (const SuiteCell* cell : cells) {
     const SuiteMethod& m = *cell->method;
     double budget_s = 0.0;
-    if (m.kind == SuiteMethod::Kind::kLearner) {
+    if (m.kind == SuiteMethod::Kind::kLearner && is_mujoco_cell(*cell)) {
+      budget_s = static_cast<double>(m.steps) * kMujocoSecondsPerStep;
+    } else if (m.kind == SuiteMethod::Kind::kLearner) {
       const int max_steps = load_scene(resolve_suite_scene(spec, cell->scene)).max_steps();
       budget_s = static_cast<double>(m.episodes) * max_steps / 25.0;
     } else {

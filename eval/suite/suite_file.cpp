@@ -1,6 +1,7 @@
 #include "uavbench/eval/suite/suite_file.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
 
@@ -14,6 +15,7 @@
 #include "uavbench/planners/planner_registry.hpp"
 #include "uavbench/rl/agent_registry.hpp"
 #include "uavbench/rl/demonstration.hpp"
+#include "uavbench/rl/locomotion_trainer.hpp"
 #include "uavbench/rl/trainer.hpp"
 
 namespace uavbench {
@@ -58,15 +60,19 @@ std::vector<std::string> read_settings(const YamlReader& r, const YAML::Node& no
 }
 
 // scenes: a non-empty list; each one loads (a bad scene is refused now, not
-// in every cell), and each names its own cell directory (its file's stem),
-// so two scenes that would share one are refused.
+// in every cell) or names a MuJoCo task, and each names its own cell
+// directory (its file's stem), so two scenes that would share one are refused.
 void read_scenes(const YamlReader& r, const YAML::Node& scenes, SuiteSpec* spec) {
   if (!scenes || !scenes.IsSequence() || scenes.size() == 0) r.fail("scenes", "expected a non-empty list of scenes");
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     const std::string field = "scenes[" + std::to_string(i) + "]";
     spec->scenes.push_back(r.text(scenes[i], field));
     try {
-      load_scene(resolve_suite_scene(*spec, spec->scenes.back()));
+      if (is_mujoco_scene(spec->scenes.back())) {
+        rl::parse_locomotion_scene(spec->scenes.back());
+      } else {
+        load_scene(resolve_suite_scene(*spec, spec->scenes.back()));
+      }
     } catch (const InputError& e) {
       r.fail(field, e.what());
     }
@@ -111,6 +117,61 @@ std::string read_vehicle_file(const YamlReader& r, const YAML::Node& eval, const
   return vehicle.is_absolute() ? vehicle.string() : (std::filesystem::absolute(origin).parent_path() / vehicle).string();
 }
 
+// A method's own scenes: some of the suite's, each once.
+std::vector<std::string> read_method_scenes(const YamlReader& r, const YAML::Node& node, const std::string& field,
+                                            const SuiteSpec& spec) {
+  if (!node.IsSequence() || node.size() == 0) r.fail(field, "expected a non-empty list of the suite's scenes");
+  std::vector<std::string> scenes;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const std::string at = field + "[" + std::to_string(i) + "]";
+    const std::string scene = r.text(node[i], at);
+    if (std::find(spec.scenes.begin(), spec.scenes.end(), scene) == spec.scenes.end()) {
+      r.fail(at, "'" + scene + "' is not one of the suite's scenes");
+    }
+    if (std::find(scenes.begin(), scenes.end(), scene) != scenes.end()) r.fail(at, "'" + scene + "' is listed twice");
+    scenes.push_back(scene);
+  }
+  return scenes;
+}
+
+// steps: a whole number of environment steps, within what `train --steps` takes.
+std::uint64_t read_steps(const YamlReader& r, const YAML::Node& node, const std::string& field) {
+  constexpr double kMaxSteps = 1099511627776.0;  // 2^40, train's --steps limit
+  const double value = r.positive(node, field);
+  if (value != std::floor(value)) r.fail(field, "expected a whole number of environment steps");
+  if (value > kMaxSteps) r.fail(field, "at most 2^40 environment steps");
+  return static_cast<std::uint64_t>(value);
+}
+
+// The first of `scenes` that is (`mujoco`) or is not a MuJoCo task; "" if none.
+std::string first_scene_of_kind(const std::vector<std::string>& scenes, bool mujoco) {
+  const auto it = std::find_if(scenes.begin(), scenes.end(), [&](const std::string& s) { return is_mujoco_scene(s) == mujoco; });
+  return it == scenes.end() ? "" : *it;
+}
+
+// A learner's budget: `episodes` for the UAV scenes it meets and `steps` for
+// the MuJoCo ones, each required where it applies and refused where not, so
+// that a budget that would be silently unused is a mistake found now.
+void read_learner_budget(const YamlReader& r, const YAML::Node& entry, const std::string& field,
+                         const std::vector<std::string>& scenes, SuiteMethod* m) {
+  const std::string uav = first_scene_of_kind(scenes, false);
+  const std::string mujoco = first_scene_of_kind(scenes, true);
+  if (!uav.empty()) {
+    if (!entry["episodes"]) r.fail(field + ".episodes", "missing: the learner runs on the UAV scene " + uav + ", which trains for episodes");
+    m->episodes = r.positive_integer(entry["episodes"], field + ".episodes");
+  } else if (entry["episodes"]) {
+    r.fail(field + ".episodes", "the learner runs on MuJoCo scenes only, which train for 'steps' (environment steps), not episodes");
+  }
+  if (!mujoco.empty()) {
+    if (!entry["steps"]) {
+      r.fail(field + ".steps", "missing: the learner runs on the MuJoCo scene " + mujoco + ", which trains for environment steps");
+    }
+    m->steps = read_steps(r, entry["steps"], field + ".steps");
+  } else if (entry["steps"]) {
+    r.fail(field + ".steps", "the learner runs on UAV scenes only, which train for 'episodes'; steps are for MuJoCo scenes");
+  }
+}
+
 // learners and planners, each checked against its registry and settings;
 // labels are unique and safe as directory names.
 void read_methods(const YamlReader& r, const YAML::Node& root, SuiteSpec* out) {
@@ -140,7 +201,7 @@ void read_methods(const YamlReader& r, const YAML::Node& root, SuiteSpec* out) {
     if (!learners.IsSequence()) r.fail("learners", "expected a list");
     for (std::size_t i = 0; i < learners.size(); ++i) {
       const std::string field = "learners[" + std::to_string(i) + "]";
-      r.expect_map(learners[i], field, {"agent", "label", "episodes", "set", "demonstrations", "seeds"});
+      r.expect_map(learners[i], field, {"agent", "label", "episodes", "steps", "set", "demonstrations", "seeds", "scenes"});
       SuiteMethod m;
       m.kind = SuiteMethod::Kind::kLearner;
       m.name = r.text(learners[i]["agent"], field + ".agent");
@@ -150,11 +211,17 @@ void read_methods(const YamlReader& r, const YAML::Node& root, SuiteSpec* out) {
         r.fail(field + ".agent", e.what());
       }
       if (learners[i]["label"]) m.label = r.text(learners[i]["label"], field + ".label");
-      m.episodes = r.positive_integer(learners[i]["episodes"], field + ".episodes");
+      if (learners[i]["scenes"]) m.scenes = read_method_scenes(r, learners[i]["scenes"], field + ".scenes", spec);
+      const std::vector<std::string>& scenes = m.scenes.empty() ? spec.scenes : m.scenes;
+      read_learner_budget(r, learners[i], field, scenes, &m);
       if (learners[i]["seeds"]) m.seeds = read_seeds(r, learners[i]["seeds"], field + ".seeds");
       m.settings = read_settings(r, learners[i]["set"], field + ".set");
       if (const YAML::Node demos = learners[i]["demonstrations"]) {
         if (!demos.IsSequence()) r.fail(field + ".demonstrations", "expected a list of planner:NAME[:SECONDS] or path files");
+        if (const std::string mujoco = first_scene_of_kind(scenes, true); !mujoco.empty()) {
+          r.fail(field + ".demonstrations", "demonstrations are paths of a UAV scene, and the learner also runs on " +
+                                                mujoco + " (give it 'scenes:' without the MuJoCo tasks)");
+        }
         for (std::size_t k = 0; k < demos.size(); ++k) {
           const std::string at = field + ".demonstrations[" + std::to_string(k) + "]";
           std::string spec = r.text(demos[k], at);
@@ -171,13 +238,20 @@ void read_methods(const YamlReader& r, const YAML::Node& root, SuiteSpec* out) {
           m.demonstrations.push_back(spec);
         }
       }
-      // An unknown or out-of-range setting fails here, not in every cell.
+      // An unknown or out-of-range setting fails here, not in every cell:
+      // checked against each training loop the learner meets.
+      SettingList list;
+      for (const std::string& s : m.settings) list.push_back(*split_setting(s));  // "key=value" by read_settings
+      const bool both = m.episodes > 0 && m.steps > 0;
       try {
-        SettingList list;
-        for (const std::string& s : m.settings) list.push_back(*split_setting(s));  // "key=value" by read_settings
-        rl::check_training_settings(m.name, list);
+        if (m.episodes > 0) rl::check_training_settings(m.name, list);
       } catch (const InputError& e) {
-        r.fail(field + ".set", e.what());
+        r.fail(field + ".set", (both ? "on the UAV scenes: " : "") + std::string(e.what()));
+      }
+      try {
+        if (m.steps > 0) rl::check_locomotion_settings(m.name, list);
+      } catch (const InputError& e) {
+        r.fail(field + ".set", (both ? "on the MuJoCo scenes: " : "") + std::string(e.what()));
       }
       add_method(std::move(m), field);
     }
@@ -186,7 +260,7 @@ void read_methods(const YamlReader& r, const YAML::Node& root, SuiteSpec* out) {
     if (!planners.IsSequence()) r.fail("planners", "expected a list");
     for (std::size_t i = 0; i < planners.size(); ++i) {
       const std::string field = "planners[" + std::to_string(i) + "]";
-      r.expect_map(planners[i], field, {"planner", "label", "time_limit", "set", "seeds"});
+      r.expect_map(planners[i], field, {"planner", "label", "time_limit", "set", "seeds", "scenes"});
       SuiteMethod m;
       m.kind = SuiteMethod::Kind::kPlanner;
       m.name = r.text(planners[i]["planner"], field + ".planner");
@@ -198,6 +272,14 @@ void read_methods(const YamlReader& r, const YAML::Node& root, SuiteSpec* out) {
       if (planners[i]["label"]) m.label = r.text(planners[i]["label"], field + ".label");
       m.time_limit_s = r.positive(planners[i]["time_limit"], field + ".time_limit");
       if (planners[i]["seeds"]) m.seeds = read_seeds(r, planners[i]["seeds"], field + ".seeds");
+      if (planners[i]["scenes"]) {
+        m.scenes = read_method_scenes(r, planners[i]["scenes"], field + ".scenes", spec);
+        if (const std::string mujoco = first_scene_of_kind(m.scenes, true); !mujoco.empty()) {
+          r.fail(field + ".scenes", "a planner cannot run the MuJoCo task " + mujoco);
+        }
+      } else if (first_scene_of_kind(spec.scenes, false).empty()) {
+        r.fail(field, "the suite's scenes are all MuJoCo tasks, which planners cannot run");
+      }
       if (m.time_limit_s > kMaxTimeLimitS) {
         r.fail(field + ".time_limit", "at most " + format_double(kMaxTimeLimitS) + " s (a planner's deadline must be a clock time)");
       }
@@ -225,6 +307,7 @@ std::map<std::string, std::string> read_query_files(const YamlReader& r, const Y
     if (std::find(spec.scenes.begin(), spec.scenes.end(), scene) == spec.scenes.end()) {
       r.fail(field, "not one of the suite's scenes");
     }
+    if (is_mujoco_scene(scene)) r.fail(field, "a MuJoCo task has no start and goal to query; queries are for randomised UAV scenes");
     const std::string absolute = absolute_to(r, r.text(entry.second, field));
     try {
       check_queries_for_scene(read_queries_csv(absolute), load_scene(resolve_suite_scene(spec, scene)), absolute);
@@ -263,9 +346,21 @@ SuiteSpec load_suite(const std::string& file) {
   }
 }
 
-std::string suite_scene_key(const std::string& scene) { return std::filesystem::path(scene).stem().string(); }
+// A MuJoCo task's name holds a ':', which a directory name may not.
+std::string suite_scene_key(const std::string& scene) {
+  if (is_mujoco_scene(scene)) {
+    std::string key = scene;
+    std::replace(key.begin(), key.end(), ':', '-');
+    return key;
+  }
+  return std::filesystem::path(scene).stem().string();
+}
+
+bool is_mujoco_scene(const std::string& scene) { return rl::is_locomotion_scene(scene); }
+bool is_mujoco_cell(const SuiteCell& cell) { return is_mujoco_scene(cell.scene); }
 
 std::string resolve_suite_scene(const SuiteSpec& spec, const std::string& scene) {
+  if (is_mujoco_scene(scene)) return scene;  // the trainer's own name, not a file
   for (const std::string& builtin : builtin_scene_names()) {
     if (builtin == scene) return scene;
   }
@@ -286,6 +381,9 @@ std::vector<SuiteCell> suite_cells(const SuiteSpec& spec) {
       for (std::size_t m = 0; m < spec.methods.size(); ++m) {
         const SuiteMethod& method = spec.methods[m];
         if (!method.seeds.empty() && std::find(method.seeds.begin(), method.seeds.end(), seed) == method.seeds.end()) continue;
+        if (!method.scenes.empty() && std::find(method.scenes.begin(), method.scenes.end(), scene) == method.scenes.end()) continue;
+        // Planners cannot run MuJoCo tasks (docs/suites.md, "MuJoCo tasks").
+        if (method.kind == SuiteMethod::Kind::kPlanner && is_mujoco_scene(scene)) continue;
         cells.push_back({&method, static_cast<int>(m), static_cast<int>(s), scene, seed,
                          "cells/" + method.label + "/" + scene_key + "/seed-" + std::to_string(seed)});
       }

@@ -11,6 +11,7 @@
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
 #include "uavbench/eval/queries/query_scoring.hpp"
+#include "uavbench/eval/suite/suite_file.hpp"
 #include "uavbench/eval/suite/suite_results.hpp"
 
 namespace uavbench {
@@ -120,6 +121,12 @@ CellResult read_cell(const fs::path& root, const fs::path& file, fs::path* readi
   r.method_index = cell.method_index;
   r.scene_index = cell.scene_index;
   r.status = cell.status;
+  if (cell.ran_on) r.host = cell.ran_on->host;
+  if (is_mujoco_scene(r.scene)) {
+    *reading = cell_dir / "train";
+    r.locomotion = read_locomotion_result(cell_dir / "train", r.scene);
+    return r;
+  }
   if (fs::exists(cell_dir / "eval" / "summary.json")) {
     *reading = cell_dir / "eval" / "summary.json";
     const EvalSummary s = read_json(*reading).get<EvalSummary>();

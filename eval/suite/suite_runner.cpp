@@ -95,7 +95,7 @@ void check_kept_cells(const SuiteSpec& spec, const std::vector<SuiteCell>& cells
     // Settings first, then (where the cell recorded one: older cells did
     // not) the digest of what it read.
     const std::optional<std::string> recorded_digest = std::exchange(recorded->inputs_digest, std::nullopt);
-    const CellConfig wanted = method_config(*cell.method);
+    const CellConfig wanted = method_config(*cell.method, cell.scene);
     const std::string where = (fs::path(options.out) / cell.dir).string();
     if (*recorded != wanted) {
       throw InputError(where + ": made with " + nlohmann::json(*recorded).dump() + ", but the suite now asks for " +
@@ -214,14 +214,13 @@ class CellScheduler {
 
   SuiteWorkLeft work_left() const {
     SuiteWorkLeft left;
-    for (std::size_t i = next_; i < pending_.size(); ++i) {
-      left.pending.push_back({is_learner(*pending_[i]), pending_[i]->method->episodes});
-    }
+    for (std::size_t i = next_; i < pending_.size(); ++i) left.pending.push_back(pending_cell(*pending_[i]));
     for (const auto& [pid, run] : running_) {
       RunningCellProgress cell;
       cell.dir = run.cell->dir;
       cell.learner = is_learner(*run.cell);
-      cell.episodes = run.cell->method->episodes;
+      cell.episodes = is_mujoco_cell(*run.cell) ? 0 : run.cell->method->episodes;
+      cell.steps = is_mujoco_cell(*run.cell) ? run.cell->method->steps : 0;
       cell.elapsed_s = seconds_since(run.started);
       if (cell.learner) read_training_progress(out_ / run.cell->dir, cell);
       left.running.push_back(cell);
@@ -284,11 +283,19 @@ SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options)
   // Announced once the output is known to be usable, so that bad input
   // stays a one-line error.
   if (!options.quiet) {
-    // Methods with seeds of their own make fewer cells than the product.
+    // Methods with seeds or scenes of their own make fewer cells than the
+    // product, and so do planners beside MuJoCo tasks.
     const bool every_seed = std::all_of(spec.methods.begin(), spec.methods.end(), [](const SuiteMethod& m) { return m.seeds.empty(); });
+    const bool every_scene = std::all_of(spec.methods.begin(), spec.methods.end(), [](const SuiteMethod& m) { return m.scenes.empty(); });
+    const bool planners_skip = std::any_of(spec.scenes.begin(), spec.scenes.end(), is_mujoco_scene) &&
+                               std::any_of(spec.methods.begin(), spec.methods.end(), [](const SuiteMethod& m) {
+                                 return m.kind == SuiteMethod::Kind::kPlanner && m.scenes.empty();
+                               });
     std::cerr << "suite " << spec.name << ": " << cells.size() << " cells (" << spec.methods.size() << " methods x "
               << spec.scenes.size() << " scenes x " << spec.seeds.size() << " seeds"
-              << (every_seed ? "" : ", some methods on fewer seeds") << "), "
+              << (every_seed ? "" : ", some methods on fewer seeds")
+              << (every_scene ? "" : ", some methods on fewer scenes")
+              << (planners_skip ? ", planners skip the MuJoCo scenes" : "") << "), "
               << (options.backend == "slurm" ? std::string("as a Slurm job array")
                                              : std::to_string(options.jobs) + " at a time")
               << ", into " << options.out << std::endl;

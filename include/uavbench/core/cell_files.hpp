@@ -42,12 +42,15 @@ inline constexpr double kNotMeasured = std::numeric_limits<double>::quiet_NaN();
 struct CellConfig {
   std::string name;                   // agent or planner
   std::vector<std::string> settings;  // "key=value", as the suite file gives them
-  std::optional<int> episodes;        // learners
+  std::optional<int> episodes;        // learners on UAV scenes
   std::optional<double> time_limit_s; // planners
   std::vector<std::string> demonstrations;  // learners' --demonstrations; absent from the file when none
   // Digest of the contents the cell read (scene, vehicle and demonstration
   // files), so that a resume notices an edited file; absent in older cells.
   std::optional<std::string> inputs_digest;
+  // Learners on MuJoCo tasks (docs/mujoco.md): environment steps, in place
+  // of episodes; absent from the file of every other cell.
+  std::optional<std::uint64_t> steps;
 
   friend bool operator==(const CellConfig&, const CellConfig&) = default;
 };

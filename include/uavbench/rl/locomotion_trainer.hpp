@@ -37,6 +37,10 @@ struct LocomotionConfig {
   void declare(Settings& settings);
 };
 
+// What check_training_settings() (trainer.hpp) is for the UAV loop: the
+// InputError train_locomotion() would throw for `settings` with `agent`.
+void check_locomotion_settings(const std::string& agent, const SettingList& settings);
+
 // A MuJoCo scene name: "mujoco:TASK" or "mujoco:TASK-velocity".
 struct LocomotionScene {
   std::string task;

@@ -201,6 +201,35 @@ TEST_F(LocalSlurm, BadSlurmOptionsAreOneLineErrorsBeforeAnythingIsSubmitted) {
   EXPECT_EQ(std::count(no_partition.err.begin(), no_partition.err.end(), '\n'), 2) << no_partition.err;  // announce + error
 }
 
+// A MuJoCo learner's cell (docs/suites.md, "MuJoCo tasks") is an array
+// task like any other, beside a planner's on a UAV scene, with a time limit
+// from its steps.
+TEST_F(LocalSlurm, AMujocoCellRunsAsAnArrayTaskBesideAUavCell) {
+  const std::string suite = dir_->write("mixed.yaml", R"(name: mixed
+scenes: [env1, mujoco:hopper]
+seeds: [1]
+learners:
+  - {agent: sac, steps: 600, scenes: [mujoco:hopper],
+     set: {hidden_units: 16, batch_size: 16, warmup_steps: 100, eval_every_steps: 200, eval_episodes: 2}}
+planners:
+  - {planner: nlopt-slsqp, time_limit: 1}
+)");
+  const std::string out = dir_->file("out");
+  const CliRun r = run_cli("suite " + suite + " --out " + out + " --backend slurm --poll-every 0.5");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json jobs = json::parse(read_file(out + "/slurm/jobs.json"));
+  ASSERT_EQ(jobs["submissions"].size(), 1u);
+  EXPECT_EQ(jobs["submissions"][0]["cells"].size(), 2u);  // no planner cell on the task
+  const std::vector<std::string> sbatch = jobs["submissions"][0]["sbatch"];
+  // Either cell within a minute (600 steps at 20 ms, the planner at 3 x 1 s), plus ten minutes.
+  EXPECT_NE(std::find(sbatch.begin(), sbatch.end(), "--time=11"), sbatch.end());
+  const json record = json::parse(read_file(out + "/cells/sac/mujoco-hopper/seed-1/cell.json"));
+  EXPECT_EQ(record["ran_on"]["backend"], "slurm");
+  EXPECT_EQ(record["steps"].size(), 1u);
+  EXPECT_NE(read_file(out + "/report.md").find("## MuJoCo locomotion"), std::string::npos);
+  EXPECT_EQ(CsvTable::read(out + "/tables/locomotion.csv").rows(), 1u);
+}
+
 TEST(SlurmBatchScriptTest, TaskIRunsCellIThroughSuiteCellWithQuotedPaths) {
   const SuiteSpec spec = load_suite(kSmokeSuite);
   const std::vector<SuiteCell> cells = suite_cells(spec);
@@ -223,6 +252,26 @@ TEST(SlurmBatchScriptTest, TheDefaultTimeLimitCoversTheLongestCellWithHeadroom) 
   const int minutes = default_task_minutes(spec, all);
   EXPECT_GE(minutes, 11);
   EXPECT_LE(minutes, 12);
+}
+
+// A MuJoCo learner's budget is its steps at 20 ms each (docs/suites.md, "On
+// a cluster"): 600,000 steps are 200 minutes, plus ten.
+TEST(SlurmBatchScriptTest, AMujocoCellIsGivenTimeForItsSteps) {
+  TempDir dir;
+  const SuiteSpec spec = load_suite(dir.write("suite.yaml", R"(name: m
+scenes: [env1, mujoco:walker2d]
+seeds: [1]
+learners:
+  - {agent: td3, steps: 600000, scenes: [mujoco:walker2d]}
+planners:
+  - {planner: nlopt-slsqp, time_limit: 10}
+)"));
+  const std::vector<SuiteCell> cells = suite_cells(spec);
+  ASSERT_EQ(cells.size(), 2u);
+  std::vector<const SuiteCell*> all;
+  for (const SuiteCell& cell : cells) all.push_back(&cell);
+  EXPECT_EQ(default_task_minutes(spec, all), 200 + 10);
+  EXPECT_EQ(default_task_minutes(spec, {&cells[0]}), 1 + 10);  // the planner alone: 3 x 10 s
 }
 
 }  // namespace

@@ -119,6 +119,112 @@ TEST(SuiteFileTest, BadSuitesAreRefusedWithFieldAndReason) {
             std::string::npos);
 }
 
+// A suite beside the UAV scenes may list MuJoCo tasks (docs/suites.md,
+// "MuJoCo tasks"): learners train there for steps, planners have no cells.
+const std::string kMixedSuite = R"(name: m
+scenes: [env1, mujoco:hopper, mujoco:ant-velocity]
+seeds: [1, 2]
+learners:
+  - {agent: sac, episodes: 10, steps: 600}
+  - {agent: td3, steps: 1e6, scenes: [mujoco:hopper], set: {eval_every_steps: 200}}
+planners:
+  - {planner: nlopt-slsqp, time_limit: 1}
+)";
+
+TEST(SuiteFileTest, PlannersHaveNoCellsOnMujocoTasksAndLearnersTrainThereForSteps) {
+  TempDir dir;
+  const SuiteSpec spec = load_suite(dir.write("suite.yaml", kMixedSuite));
+  EXPECT_EQ(spec.methods[0].episodes, 10);
+  EXPECT_EQ(spec.methods[0].steps, 600u);
+  EXPECT_EQ(spec.methods[1].steps, 1000000u);
+  EXPECT_EQ(spec.methods[1].episodes, 0);
+  EXPECT_EQ(spec.methods[1].scenes, std::vector<std::string>{"mujoco:hopper"});
+  const std::vector<SuiteCell> cells = suite_cells(spec);
+  // sac on 3 scenes, td3 on one, the planner on env1 only; 2 seeds each.
+  ASSERT_EQ(cells.size(), (3u + 1u + 1u) * 2u);
+  std::vector<std::string> dirs;
+  for (const SuiteCell& cell : cells) dirs.push_back(cell.dir);
+  EXPECT_EQ(dirs[0], "cells/sac/env1/seed-1");
+  EXPECT_EQ(dirs[1], "cells/nlopt-slsqp/env1/seed-1");
+  EXPECT_EQ(dirs[4], "cells/sac/mujoco-hopper/seed-1");
+  EXPECT_EQ(dirs[5], "cells/td3/mujoco-hopper/seed-1");
+  EXPECT_EQ(dirs.back(), "cells/sac/mujoco-ant-velocity/seed-2");
+  for (const SuiteCell& cell : cells) {
+    EXPECT_EQ(is_mujoco_cell(cell), cell.scene.rfind("mujoco:", 0) == 0) << cell.dir;
+    if (is_mujoco_cell(cell)) {
+      EXPECT_EQ(cell.method->kind, SuiteMethod::Kind::kLearner) << cell.dir;
+    }
+  }
+  // A MuJoCo task is the trainer's name, not a file beside the suite.
+  EXPECT_EQ(resolve_suite_scene(spec, "mujoco:hopper"), "mujoco:hopper");
+  EXPECT_EQ(suite_scene_key("mujoco:ant-velocity"), "mujoco-ant-velocity");
+}
+
+TEST(SuiteFileTest, BadMujocoEntriesAreRefusedWithTheirField) {
+  // A learner's budget is required on the kind of scene it meets, and refused on the other.
+  EXPECT_NE(load_error(replace(kMixedSuite, "episodes: 10, steps: 600", "episodes: 10"))
+                .find("'learners[0].steps': missing: the learner runs on the MuJoCo scene mujoco:hopper"),
+            std::string::npos);
+  EXPECT_NE(load_error(replace(kMixedSuite, "episodes: 10, steps: 600", "steps: 600"))
+                .find("'learners[0].episodes': missing: the learner runs on the UAV scene env1"),
+            std::string::npos);
+  EXPECT_NE(load_error(replace(kMixedSuite, "steps: 1e6,", "episodes: 5, steps: 1e6,")).find("'learners[1].episodes': the learner runs on MuJoCo scenes only"),
+            std::string::npos);
+  EXPECT_NE(load_error(replace(kSuite, "episodes: 10,", "episodes: 10, steps: 600,")).find("'learners[0].steps': the learner runs on UAV scenes only"),
+            std::string::npos);
+  EXPECT_NE(load_error(replace(kMixedSuite, "steps: 600", "steps: 2.5")).find("'learners[0].steps': expected a whole number"),
+            std::string::npos);
+  EXPECT_NE(load_error(replace(kMixedSuite, "steps: 600", "steps: 0")).find("'learners[0].steps': must be > 0"),
+            std::string::npos);
+  // Demonstrations and queries are UAV things.
+  EXPECT_NE(load_error(replace(kMixedSuite, "steps: 600}", "steps: 600, demonstrations: [planner:nlopt-slsqp]}"))
+                .find("'learners[0].demonstrations': demonstrations are paths of a UAV scene, and the learner also runs on mujoco:hopper"),
+            std::string::npos);
+  EXPECT_NE(load_error(kMixedSuite + "queries:\n  mujoco:hopper: q.csv\n").find("'queries.mujoco:hopper': a MuJoCo task has no start and goal"),
+            std::string::npos);
+  // Planners cannot run MuJoCo tasks.
+  EXPECT_NE(load_error(replace(kMixedSuite, "time_limit: 1}", "time_limit: 1, scenes: [mujoco:hopper]}"))
+                .find("'planners[0].scenes': a planner cannot run the MuJoCo task mujoco:hopper"),
+            std::string::npos);
+  EXPECT_NE(load_error(replace(replace(kMixedSuite, "env1, ", ""), "episodes: 10, ", "")).find("'planners[0]': the suite's scenes are all MuJoCo tasks"),
+            std::string::npos);
+  // Tasks, and the scenes a method names, are checked.
+  EXPECT_NE(load_error(replace(kMixedSuite, "mujoco:ant-velocity", "mujoco:humanoid")).find("'scenes[2]': scene 'mujoco:humanoid': no such MuJoCo task"),
+            std::string::npos);
+  EXPECT_NE(load_error(replace(kMixedSuite, "scenes: [mujoco:hopper]", "scenes: [mujoco:walker2d]"))
+                .find("'learners[1].scenes[0]': 'mujoco:walker2d' is not one of the suite's scenes"),
+            std::string::npos);
+  // Settings are checked against the loop of each kind of scene the learner meets.
+  EXPECT_NE(load_error(replace(kMixedSuite, "eval_every_steps: 200", "eval_every: 20")).find("'learners[1].set': unknown setting 'eval_every'"),
+            std::string::npos);
+  EXPECT_NE(load_error(replace(kMixedSuite, "steps: 600}", "steps: 600, set: {eval_every_steps: 200}}"))
+                .find("'learners[0].set': on the UAV scenes: unknown setting 'eval_every_steps'"),
+            std::string::npos);
+  EXPECT_NE(load_error(replace(kMixedSuite, "steps: 600}", "steps: 600, set: {checkpoint_every: 5}}"))
+                .find("'learners[0].set': on the MuJoCo scenes: unknown setting 'checkpoint_every'"),
+            std::string::npos);
+}
+
+// suites/mujoco.yaml (not run by the tests: 20 cells of 1.5-2 h each).
+TEST(SuiteFileTest, TheMujocoSuiteIsTwentyLearnerCellsOfAMillionSteps) {
+  const SuiteSpec spec = load_suite(UAVBENCH_SOURCE_DIR "/suites/mujoco.yaml");
+  const std::vector<SuiteCell> cells = suite_cells(spec);
+  EXPECT_EQ(cells.size(), 3u * 4u + 2u * 4u);
+  for (const SuiteCell& cell : cells) {
+    EXPECT_TRUE(is_mujoco_cell(cell)) << cell.dir;
+    EXPECT_EQ(cell.method->steps, 1000000u) << cell.dir;
+    // SAC on all eight, TD3 and DDPG on the standard tasks, SACHER on the velocity goals.
+    const bool velocity = cell.scene.ends_with("-velocity");
+    if (cell.method->name == "sacher") {
+      EXPECT_TRUE(velocity) << cell.dir;
+    }
+    if (cell.method->name == "td3" || cell.method->name == "ddpg") {
+      EXPECT_FALSE(velocity) << cell.dir;
+    }
+    EXPECT_TRUE(cell.method->settings.empty()) << cell.dir;  // the loop's evaluation defaults
+  }
+}
+
 // Cell directories are named from labels, scene files and seeds: none of
 // them may lead out of cells/ or put two cells in one directory.
 TEST(SuiteFileTest, CellDirectoriesCannotEscapeOrCollide) {

@@ -148,6 +148,66 @@ TEST_F(SuiteProgressFilesTest, UnreadableFilesGiveNoTime) {
   EXPECT_DOUBLE_EQ(cell.train_wall_s, 7.5);
 }
 
+// A MuJoCo learner is counted in environment steps (docs/suites.md,
+// "MuJoCo tasks"): its pace per step says nothing of a UAV learner's per
+// episode, and the other way round.
+TEST(SuiteProgressTest, MujocoLearnersAreTimedByTheirStepsApartFromUavLearners) {
+  FinishedCellTime mujoco;
+  mujoco.learner = true;
+  mujoco.steps = 100000;
+  mujoco.train_s = 500.0;  // 5 ms a step
+  SuiteWorkLeft left;
+  PendingCell pending;
+  pending.learner = true;
+  pending.steps = 1000000;
+  left.pending = {pending};
+  EXPECT_NEAR(eta({mujoco, learner(100, 1000, 30)}, left, 1), 5000.0, kSecondsTolerance);
+  // The UAV learner to come is timed by the UAV learners: 10 s an episode plus its 30 s of eval.
+  left.pending = learners(1, 10);
+  EXPECT_NEAR(eta({mujoco, learner(100, 1000, 30)}, left, 1), 130.0, kSecondsTolerance);
+  // Only a MuJoCo learner has finished: no pace for a UAV learner yet.
+  EXPECT_FALSE(estimate_remaining_s({mujoco}, left, 1).has_value());
+}
+
+TEST(SuiteProgressTest, ARunningMujocoTrainerIsTimedByItsOwnSteps) {
+  // 200,000 of 1,000,000 steps in 1000 s: 4000 s to go; with nothing
+  // finished its pace sizes the MuJoCo learner to come, 5000 s.
+  RunningCellProgress running = trainer(40, 40, 1000.0);
+  running.dir = "cells/sac/mujoco-hopper/seed-1";
+  running.steps_done = 200000;
+  running.steps = 1000000;
+  SuiteWorkLeft left;
+  left.running = {running};
+  EXPECT_NEAR(eta({}, left, 1), 4000.0, kSecondsTolerance);
+  PendingCell pending;
+  pending.learner = true;
+  pending.steps = 1000000;
+  left.pending = {pending};
+  EXPECT_NEAR(eta({}, left, 2), 5000.0, kSecondsTolerance);
+  EXPECT_EQ(describe_running_cell(running), "sac/mujoco-hopper/seed-1 step 200000/1000000");
+}
+
+TEST_F(SuiteProgressFilesTest, AMujocoRunReportsItsStepsAndIsTimedByThem) {
+  write("train/run.json", R"({"episodes": 31, "episodes_done": 31, "timings": {"wall_s": 12.5},
+                              "locomotion": {"target_steps": 600, "steps_done": 400}})");
+  RunningCellProgress cell;
+  cell.learner = true;
+  read_training_progress(dir_, cell);
+  EXPECT_EQ(cell.steps_done, 400u);
+  EXPECT_EQ(cell.steps, 600u);
+  cell.dir = "cells/td3/mujoco-ant/seed-2";
+  EXPECT_EQ(describe_running_cell(cell), "td3/mujoco-ant/seed-2 step 400/600");
+  // Finished: timed per step, its episodes (whatever the task made them) not counted.
+  write("cell.json", R"({"kind": "learner", "steps": [{"step": "train", "wall_s": 3}]})");
+  write("train/run.json", R"({"episodes": 31, "episodes_done": 31, "timings": {"wall_s": 12.5},
+                              "locomotion": {"target_steps": 600, "steps_done": 600}})");
+  const std::optional<FinishedCellTime> time = read_finished_cell_time(dir_);
+  ASSERT_TRUE(time.has_value());
+  EXPECT_EQ(time->steps, 600u);
+  EXPECT_EQ(time->episodes, 0);
+  EXPECT_DOUBLE_EQ(time->train_s, 12.5);
+}
+
 TEST(SuiteProgressTest, DescribesARunningCell) {
   EXPECT_EQ(describe_running_cell(trainer(1125, 2000, 1.0)), "sac/env1/seed-1 episode 1125/2000");
   RunningCellProgress planner;

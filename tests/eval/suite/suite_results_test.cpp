@@ -134,5 +134,59 @@ TEST_F(SuiteResultsFilesTest, ATiltLimitedVerdictSaysHowHardThePathTurnsAndWhatT
       << report;
 }
 
+// A MuJoCo cell only trains: its result is run.json's locomotion block and
+// timings and evals.csv, none of the UAV fields.
+TEST(SuiteResultsTest, AMujocoCellIsReadFromItsRunRecordAndEvaluations) {
+  testing::TempDir dir;
+  const std::filesystem::path cell = dir.path() / "cells" / "sacher" / "mujoco-ant-velocity" / "seed-2";
+  std::filesystem::create_directories(cell / "train");
+  write_file_atomically((cell / "cell.json").string(),
+                        R"({"method": "sacher", "kind": "learner", "name": "sacher", "scene": "mujoco:ant-velocity",
+                            "seed": 2, "status": "finished", "ran_on": {"backend": "local", "host": "node3"}})");
+  write_file_atomically((cell / "train" / "run.json").string(),
+                        R"({"status": "complete", "episodes": 12, "episodes_done": 12,
+                            "timings": {"wall_s": 90.5, "update_s": 60.0, "updates": 9000, "env_steps": 10000,
+                                        "update_ms_mean": 6.67},
+                            "locomotion": {"target_steps": 10000, "steps_done": 10000, "eval_episodes": 5,
+                                           "final_eval_return": -210.5, "final_eval_std": 12.25,
+                                           "best_eval_return": -190.0, "best_eval_steps": 5000,
+                                           "final_velocity_error": 0.75, "env_s": 20.0}})");
+  write_file_atomically((cell / "train" / "evals.csv").string(),
+                        "env_steps,episode,mean_return,std_return,min_return,max_return,mean_steps,velocity_error\n"
+                        "5000,6,-190,1,-191,-189,900,0.8\n10000,12,-210.5,12.25,-220,-200,1000,0.75\n");
+  const std::vector<CellResult> results = read_suite_results(dir.path().string());
+  ASSERT_EQ(results.size(), 1u);
+  const CellResult& r = results[0];
+  ASSERT_TRUE(r.locomotion.has_value());
+  EXPECT_EQ(r.host, "node3");
+  EXPECT_FALSE(r.evaluated);
+  const LocomotionCellResult& l = *r.locomotion;
+  EXPECT_EQ(l.task, "ant");
+  EXPECT_TRUE(l.velocity_goal);
+  EXPECT_EQ(l.steps_done, 10000u);
+  EXPECT_EQ(l.eval_episodes, 5);
+  EXPECT_EQ(l.final_return, -210.5);
+  EXPECT_EQ(l.final_return_std, 12.25);
+  EXPECT_EQ(l.best_return, -190.0);
+  EXPECT_EQ(l.best_steps, 5000u);
+  EXPECT_EQ(l.final_velocity_error, 0.75);
+  EXPECT_EQ(l.wall_s, 90.5);
+  EXPECT_EQ(l.env_s, 20.0);
+  EXPECT_EQ(l.updates, 9000u);
+  EXPECT_EQ(l.update_ms, 6.67);
+  ASSERT_EQ(l.evaluations.size(), 2u);
+  EXPECT_EQ(l.evaluations[0].env_steps, 5000u);
+  EXPECT_EQ(l.evaluations[0].mean_return, -190.0);
+  EXPECT_EQ(l.evaluations[1].velocity_error, 0.75);
+  // A UAV training record where a MuJoCo one belongs names its file.
+  write_file_atomically((cell / "train" / "run.json").string(), R"({"episodes": 12, "episodes_done": 12, "timings": {"wall_s": 1}})");
+  try {
+    read_suite_results(dir.path().string());
+    FAIL() << "a run.json without its locomotion block was taken for a MuJoCo run";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("run.json: no 'locomotion' block"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace uavbench

@@ -22,6 +22,10 @@ namespace uavbench::report {
 std::string figures_section(const std::filesystem::path& root, const std::filesystem::path& out,
                             const std::vector<CellResult>& cells);
 
+// The colour of the method at `method_index` in the suite file: a method
+// has the same colour in every figure of a report.
+std::string method_colour(int method_index);
+
 // The scene in gnuplot: axes over `view`, each obstacle with its reward
 // margin and, with `nominal_start_and_goal`, the landing square and the
 // start and goal labels (a randomised scene's figures draw each query's).

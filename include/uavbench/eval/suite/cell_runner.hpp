@@ -16,12 +16,13 @@
 namespace uavbench {
 
 // What a cell's result depends on besides scene and seed: a cell made with
-// other settings is not this suite's cell.
-CellConfig method_config(const SuiteMethod& method);
+// other settings is not this suite's cell. A learner's budget is the one of
+// `scene`'s kind: episodes on a UAV scene, steps on a MuJoCo task.
+CellConfig method_config(const SuiteMethod& method, const std::string& scene);
 
 // A digest of every file a cell reads besides the program: the scene as
 // loaded (a built-in one too: a new build may change it), the vehicle file
-// and demonstration files.
+// and demonstration files; for a MuJoCo task, its name and model.
 std::string inputs_digest(const SuiteSpec& spec, const SuiteCell& cell);
 
 // The configuration an existing cell directory was made with: config.json
@@ -46,7 +47,7 @@ bool prepare_cell_directory(const SuiteCell& cell, const std::filesystem::path& 
 // array job and task ids from Slurm's environment.
 CellPlace this_place(const std::string& backend);
 
-// Runs the cell's steps (train or plan, then eval) in `dir` with `program`,
+// Runs the cell's steps (train or plan, then eval; a MuJoCo task's only train) in `dir` with `program`,
 // each a subprocess, and writes cell.json last (failed.json when a step
 // failed). Returns 0 finished, 1 failed, 2 interrupted by SIGINT or SIGTERM
 // (the step got the signal too, so that a trainer checkpointed).

@@ -15,15 +15,17 @@
 
 namespace uavbench {
 
-// `uavbench train`, into the cell's train/.
+// `uavbench train`, into the cell's train/: `--episodes` on a UAV scene,
+// `--steps` on a MuJoCo task (docs/mujoco.md).
 struct TrainStep {
   std::string agent;
-  std::string scene;  // as load_scene() takes it
-  int episodes = 0;
+  std::string scene;  // as load_scene() takes it, or mujoco:TASK[-velocity]
+  int episodes = 0;   // UAV scenes
   std::uint64_t seed = 0;
   bool resume = false;  // continue the checkpoint a stopped suite left (keeps its settings)
   std::vector<std::string> settings;  // "key=value"
   std::vector<std::string> demonstrations;  // --demonstrations specs (kept by a resumed run)
+  std::uint64_t steps = 0;  // MuJoCo tasks: environment steps, given in place of episodes when > 0
 };
 
 // `uavbench plan`, into the cell's plan/.

@@ -7,14 +7,16 @@
 
 namespace uavbench {
 
-// One method of a suite: a learner (trained for `episodes`) or a planner
-// (given `time_limit_s`), with settings passed on as `--set key=value`.
+// One method of a suite: a learner (trained for `episodes` on UAV scenes
+// and for `steps` on MuJoCo tasks) or a planner (given `time_limit_s`), with
+// settings passed on as `--set key=value`.
 struct SuiteMethod {
   enum class Kind { kLearner, kPlanner };
   Kind kind = Kind::kLearner;
   std::string label;     // unique within the suite; default: the agent or planner name
   std::string name;      // registered agent or planner name
-  int episodes = 0;      // learners
+  int episodes = 0;      // learners on UAV scenes; 0 when it meets none
+  std::uint64_t steps = 0;  // learners on MuJoCo scenes: environment steps; 0 when it meets none
   double time_limit_s = 0.0;  // planners
   std::vector<std::string> settings;  // "key=value"
   // Learners: --demonstrations specs (planner:NAME[:SECONDS] or a path CSV,
@@ -23,6 +25,10 @@ struct SuiteMethod {
   // The suite's seeds this method runs on; empty: all of them. A planner
   // that barely depends on its seed need not repeat a costly run.
   std::vector<std::uint64_t> seeds;
+  // The suite's scenes this method runs on; empty: all of them (planners
+  // leave out the MuJoCo tasks, which they cannot run). Lets a learner with
+  // settings of one training loop stay off the scenes of the other.
+  std::vector<std::string> scenes;
 };
 
 // Methods x scenes x seeds, read from a suite YAML file:
@@ -43,6 +49,16 @@ struct SuiteMethod {
 // A scene with a query file gets one more step per cell: every method
 // answers each query (`eval --policy --queries`, `plan --queries`), and the
 // report adds its generalisation table (docs/generalisation.md).
+//
+// Scenes may also be MuJoCo locomotion tasks, `mujoco:TASK[-velocity]`
+// (docs/mujoco.md): learners train there for `steps` (environment steps),
+// with no eval step; planners have no cells there; queries and
+// demonstrations are refused on them (docs/suites.md).
+//
+//   scenes: [env1, mujoco:hopper]
+//   learners:
+//     - {agent: sac, episodes: 20, steps: 100000}     # both kinds of scene
+//     - {agent: td3, steps: 100000, scenes: [mujoco:hopper]}
 struct SuiteSpec {
   std::string name;
   std::string origin;  // the file it came from
@@ -74,7 +90,13 @@ std::vector<SuiteCell> suite_cells(const SuiteSpec& spec);
 // paths are made absolute relative to the suite file.
 std::string resolve_suite_scene(const SuiteSpec& spec, const std::string& scene);
 
-// The directory name of a scene's cells: the built-in name, or the file's stem.
+// The directory name of a scene's cells: the built-in name, the file's
+// stem, or for a MuJoCo task its name with '-' for ':' (mujoco-hopper).
 std::string suite_scene_key(const std::string& scene);
+
+// Whether `scene` is a MuJoCo locomotion task (mujoco:TASK[-velocity]) rather
+// than a UAV scene.
+bool is_mujoco_scene(const std::string& scene);
+bool is_mujoco_cell(const SuiteCell& cell);
 
 }  // namespace uavbench

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "uavbench/core/range.hpp"
+#include "uavbench/eval/suite/locomotion_result.hpp"
 
 namespace uavbench {
 
@@ -27,6 +28,7 @@ struct CellResult {
   int method_index = 0;  // order of the suite file
   int scene_index = 0;
   std::string status;  // "finished" or "no_path"
+  std::string host;    // where it ran (cell.json's ran_on); "" in older cells
 
   // Replay and tracking of the final path (eval/summary.json).
   bool evaluated = false;
@@ -82,6 +84,11 @@ struct CellResult {
   std::vector<double> query_answer_s;  // the answer's time: flight or planning
   std::vector<double> query_track_rms; // NaN: not tracked
   double queries_answer_s_total = kMissing;
+
+  // A learner on a MuJoCo task (docs/mujoco.md): no path, no eval step, no
+  // curve.csv of the UAV loop's columns; none of the fields above but who
+  // and where it is applies.
+  std::optional<LocomotionCellResult> locomotion;
 
   double compute_time_s() const {
     return kind == "learner" ? training_wall_s + demonstration_planning_s : planning_time_s;

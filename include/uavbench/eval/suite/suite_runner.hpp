@@ -30,8 +30,8 @@ struct SuiteRunSummary {
   bool detached = false;     // the array runs on without this process (--detach, or it stopped waiting)
 };
 
-// Runs every unfinished cell: train (or plan), then eval, each step a
-// `uavbench` subprocess writing into the cell's directory, up to `jobs`
+// Runs every unfinished cell: train (or plan), then eval (a learner on a
+// MuJoCo task only trains), each step a `uavbench` subprocess writing into the cell's directory, up to `jobs`
 // cells at a time (or as one Slurm job array: slurm_backend.hpp). A cell is finished when its `cell.json` exists (written
 // atomically last), so an interrupted suite loses no finished cell and a
 // failed cell is reported without stopping the others.

@@ -1,0 +1,111 @@
+#include "uavbench/eval/report/locomotion_figures.hpp"
+
+#include <algorithm>
+#include <map>
+#include <sstream>
+
+#include "uavbench/core/error.hpp"
+#include "uavbench/core/io.hpp"
+#include "uavbench/eval/report/gnuplot.hpp"
+#include "uavbench/eval/report/locomotion_reference.hpp"
+#include "uavbench/eval/report/report_figures.hpp"
+#include "uavbench/eval/report/report_statistics.hpp"
+#include "uavbench/eval/suite/suite_file.hpp"
+
+namespace uavbench::report {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// One method on one task: its cells, in seed order.
+struct MethodCurves {
+  std::string method;
+  int method_index = 0;
+  std::vector<const CellResult*> cells;
+};
+
+// Every evaluation step any seed reached, with the mean, least and greatest
+// mean return of the seeds evaluated there (the seeds of a method share
+// their evaluation period, so they meet at every step but the last of a
+// shorter run). Columns: env_steps mean min max seeds.
+std::string curve_data(const MethodCurves& m) {
+  std::map<std::uint64_t, std::vector<double>> at;
+  for (const CellResult* c : m.cells) {
+    for (const LocomotionCellResult::Evaluation& e : c->locomotion->evaluations) at[e.env_steps].push_back(e.mean_return);
+  }
+  std::ostringstream data;
+  data << "# env_steps mean_return min max seeds\n";
+  for (const auto& [steps, returns] : at) {
+    const Summary s = summarise(returns);
+    const auto [low, high] = std::minmax_element(returns.begin(), returns.end());
+    data << steps << " " << format_double(s.mean) << " " << format_double(*low) << " " << format_double(*high) << " "
+         << returns.size() << "\n";
+  }
+  return data.str();
+}
+
+std::string task_figure(const fs::path& out, const std::string& scene, const std::vector<MethodCurves>& methods) {
+  const LocomotionCellResult& task = *methods.front().cells.front()->locomotion;
+  const fs::path figures = out / "figures";
+  const std::string name = "locomotion_" + suite_scene_key(scene);
+  std::vector<std::string> series;
+  for (const MethodCurves& m : methods) {
+    const fs::path file = figures / "data" / (name + "_" + m.method + ".dat");
+    const std::string data = curve_data(m);
+    write_file_atomically(file.string(), data);
+    if (data.find('\n') + 1 == data.size()) continue;  // no evaluation yet
+    const std::string colour = quoted(method_colour(m.method_index));
+    series.push_back(quoted(file.string()) + " using 1:3:4 with filledcurves lc rgb " + colour + " notitle");
+    series.push_back(quoted(file.string()) + " using 1:2 with linespoints pt 7 ps 0.4 lw 2 lc rgb " + colour + " title " +
+                     quoted(m.method + " (" + count_of(m.cells.size(), "seed") + ")"));
+  }
+  if (series.empty()) return "";
+  if (const std::optional<ZooAnchor> zoo = task.velocity_goal ? std::nullopt : zoo_anchor(task.task)) {
+    series.push_back(format_double(zoo->sac) + " with lines dt 2 lw 1.5 lc rgb '#404040' title 'SB3 zoo SAC at 1 M steps (-v3)'");
+    series.push_back(format_double(zoo->td3) + " with lines dt 4 lw 1.5 lc rgb '#404040' title 'SB3 zoo TD3 at 1 M steps (-v3)'");
+  }
+  std::ostringstream plot;
+  plot << "set title " << quoted("Evaluations, " + scene + ": mean return over seeds (line) and their min–max (band)")
+       << "\nset grid\nset xlabel 'environment steps'\nset ylabel 'evaluation return'\nset format x '%.0s%c'\n"
+       << "set xrange [0:*]\nset key below font ',9'\nset style fill transparent solid 0.2 noborder\nplot ";
+  for (std::size_t i = 0; i < series.size(); ++i) plot << (i ? ", " : "") << series[i];
+  plot << "\n";
+  render(figures, name, "860,520", plot.str());
+  return name;
+}
+
+}  // namespace
+
+std::string locomotion_figures_section(const fs::path& out, const std::vector<CellResult>& cells) {
+  std::vector<std::string> scenes;
+  std::map<std::string, std::vector<MethodCurves>> by_scene;
+  for (const CellResult& c : cells) {
+    if (!c.locomotion) continue;
+    if (!by_scene.count(c.scene)) scenes.push_back(c.scene);
+    std::vector<MethodCurves>& methods = by_scene[c.scene];
+    auto it = std::find_if(methods.begin(), methods.end(), [&](const MethodCurves& m) { return m.method == c.method; });
+    if (it == methods.end()) {
+      methods.push_back({c.method, c.method_index, {}});
+      it = methods.end() - 1;
+    }
+    it->cells.push_back(&c);
+  }
+  if (scenes.empty()) return "";
+  std::error_code ec;
+  fs::create_directories(out / "figures" / "data", ec);
+  if (ec) throw InputError((out / "figures").string() + ": cannot create: " + ec.message());
+  std::ostringstream md;
+  md << "### Learning curves\n\n"
+        "Per task, each method's evaluations against environment steps: the mean over seeds, their min–max as a "
+        "band, and on the standard tasks the SB3 zoo's SAC and TD3 at 1 M steps. The paper's Fig. 3 (its MuJoCo "
+        "learning curves) cannot be read, since its image files are not in the paper's source, so it is not drawn "
+        "beside ours.\n\n";
+  for (const std::string& scene : scenes) {
+    const std::string name = task_figure(out, scene, by_scene[scene]);
+    if (!name.empty()) md << "![" << name << "](figures/" << name << ".png) ([SVG](figures/" << name << ".svg))\n\n";
+  }
+  return md.str();
+}
+
+}  // namespace uavbench::report
