@@ -16,6 +16,7 @@
 #include "uavbench/core/io.hpp"
 #include "uavbench/core/version.hpp"
 #include "uavbench/mujoco/mujoco_environment.hpp"
+#include "uavbench/mujoco/portable_random.hpp"
 #include "uavbench/mujoco/velocity_goal.hpp"
 #include "uavbench/rl/agent_registry.hpp"
 #include "uavbench/rl/checkpoint.hpp"
@@ -53,8 +54,6 @@ constexpr const char* kVelocitySuffix = "-velocity";
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-// A uniform draw in [0, 1) from the raw 64 bits: the same on every standard library.
-double unit_uniform(std::mt19937_64& generator) { return static_cast<double>(generator() >> 11) * 0x1.0p-53; }
 
 class LocomotionRun {
  public:
@@ -204,7 +203,7 @@ void LocomotionRun::build() {
 // Each training episode's target velocity, from its own seed (like its reset noise).
 double LocomotionRun::training_goal(int episode) const {
   std::mt19937_64 generator(derive_seed(identity_.seed, RandomStream::kVelocityGoals) + static_cast<std::uint64_t>(episode));
-  return goal_range_.low + (goal_range_.high - goal_range_.low) * unit_uniform(generator);
+  return mujoco::uniform_draw(generator, goal_range_.low, goal_range_.high);  // the same on every standard library
 }
 
 // Evaluation targets are spread evenly over the range, the same every time.
@@ -348,10 +347,7 @@ void LocomotionRun::evaluate() {
 PolicyInfo LocomotionRun::policy_info() const {
   PolicyInfo info;
   info.agent_name = agent_name_;
-  for (const auto& [key, value] : agent_->settings().values()) {
-    if (key == "bc_weight" && value == "0") continue;  // as the UAV loop records it
-    info.agent_settings.emplace_back(key, value);
-  }
+  info.agent_settings = recorded_agent_settings(agent_->settings());
   info.context = agent_->context();
   // MuJoCo observations go to the agent as they are (the SB3 zoo does not
   // normalise them for SAC/TD3 either); these two fields are the UAV scene's.
@@ -520,13 +516,10 @@ TrainResult LocomotionRun::run() {
 }  // namespace
 
 void check_locomotion_settings(const std::string& agent, const SettingList& settings) {
-  const AgentRegistry::Entry& entry = AgentRegistry::instance().find(agent);
   Settings loop;
   LocomotionConfig config;
   config.declare(loop);
-  const std::unique_ptr<Agent> made = entry.make();
-  apply_training_settings(loop, made->settings(), entry.name, entry.defaults);
-  apply_training_settings(loop, made->settings(), entry.name, settings);
+  apply_settings_to_fresh_agent(loop, agent, settings);
 }
 
 bool is_locomotion_scene(const std::string& scene) { return scene.rfind(kPrefix, 0) == 0; }

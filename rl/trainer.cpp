@@ -330,18 +330,7 @@ PolicyInfo TrainingRun::policy_info() const {
   return info;
 }
 
-// The agent's settings as the run records them (policy files, run.json):
-// bc_weight only when behaviour cloning is on, so that a run without it
-// writes the policy files it wrote before the setting existed (a missing
-// setting loads as its default, 0).
-SettingList TrainingRun::recorded_agent_settings() const {
-  SettingList recorded;
-  for (const auto& [key, value] : agent_->settings().values()) {
-    if (key == "bc_weight" && value == "0") continue;
-    recorded.emplace_back(key, value);
-  }
-  return recorded;
-}
+SettingList TrainingRun::recorded_agent_settings() const { return rl::recorded_agent_settings(agent_->settings()); }
 
 // --- Checkpoints (training_state.hpp) -------------------------------------
 

@@ -53,15 +53,28 @@ Scene training_scene(const Scene& scene, double landing_margin) {
 
 bool is_demonstration_setting(const std::string& key) { return key.rfind("demo_", 0) == 0; }
 
-TrainerConfig resolve_trainer_config(const std::string& agent, const SettingList& settings) {
+void apply_settings_to_fresh_agent(Settings& loop, const std::string& agent, const SettingList& settings) {
   const AgentRegistry::Entry& entry = AgentRegistry::instance().find(agent);
+  const std::unique_ptr<Agent> made = entry.make();
+  apply_training_settings(loop, made->settings(), entry.name, entry.defaults);
+  apply_training_settings(loop, made->settings(), entry.name, settings);
+}
+
+TrainerConfig resolve_trainer_config(const std::string& agent, const SettingList& settings) {
   TrainerConfig config;
   Settings trainer;
   config.declare(trainer);
-  const std::unique_ptr<Agent> made = entry.make();
-  apply_training_settings(trainer, made->settings(), entry.name, entry.defaults);
-  apply_training_settings(trainer, made->settings(), entry.name, settings);
+  apply_settings_to_fresh_agent(trainer, agent, settings);
   return config;
+}
+
+SettingList recorded_agent_settings(const Settings& agent) {
+  SettingList recorded;
+  for (const auto& [key, value] : agent.values()) {
+    if (key == "bc_weight" && value == "0") continue;
+    recorded.emplace_back(key, value);
+  }
+  return recorded;
 }
 
 void apply_training_settings(Settings& trainer, Settings& agent, const std::string& agent_name,

@@ -61,6 +61,18 @@ bool is_demonstration_setting(const std::string& key);
 void apply_training_settings(Settings& trainer, Settings& agent, const std::string& agent_name,
                              const SettingList& settings);
 
+// What every loop (UAV scenes, MuJoCo tasks) does to check a run's settings
+// before it trains: a fresh `agent` from the registry takes its registry
+// defaults, then `settings`, through `loop` (a loop's declared tunables).
+// Throws the InputError train() would.
+void apply_settings_to_fresh_agent(Settings& loop, const std::string& agent, const SettingList& settings);
+
+// The agent's settings as a run records them (policy files, run.json):
+// bc_weight only when behaviour cloning is on, so that a run without it
+// writes the policy files it wrote before the setting existed (a missing
+// setting loads as its default, 0).
+SettingList recorded_agent_settings(const Settings& agent);
+
 // A demonstration handed to the trainer: the caller (CLI or suite) loaded
 // the path or ran the planner, since rl never sees a planner
 // (docs/layout.md). `record` carries the source and, for a planner, its
