@@ -7,33 +7,60 @@
 
 namespace uavbench::rl {
 
+namespace {
+
+double parse_seconds(const std::string& spec, const std::string& seconds) {
+  std::size_t used = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(seconds, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != seconds.size() || !std::isfinite(value) || value <= 0.0 || value > 1e6) {
+    throw InputError("--demonstrations " + spec + ": SECONDS must be a number in (0, 1e6], got '" + seconds + "'");
+  }
+  return value;
+}
+
+}  // namespace
+
 DemonstrationSource parse_demonstration_source(const std::string& spec) {
   DemonstrationSource source;
   source.spec = spec;
   const std::string prefix = "planner:";
-  if (spec.empty()) throw InputError("--demonstrations: empty (give planner:NAME[:SECONDS] or a path CSV)");
+  if (spec.empty()) {
+    throw InputError("--demonstrations: empty (give planner:NAME[:SECONDS][:KEY=VALUE]... or a path CSV)");
+  }
   if (spec.rfind(prefix, 0) != 0) {
     source.file = spec;
     return source;
   }
+  // NAME, then fields separated by ':': SECONDS first if at all, then settings.
+  std::vector<std::string> fields;
   const std::string rest = spec.substr(prefix.size());
-  const std::size_t colon = rest.find(':');
-  source.planner = rest.substr(0, colon);
+  for (std::size_t begin = 0;;) {
+    const std::size_t colon = rest.find(':', begin);
+    fields.push_back(rest.substr(begin, colon == std::string::npos ? std::string::npos : colon - begin));
+    if (colon == std::string::npos) break;
+    begin = colon + 1;
+  }
+  source.planner = fields.front();
   if (source.planner.empty()) throw InputError("--demonstrations " + spec + ": no planner name after 'planner:'");
   source.seconds = kDefaultDemonstrationSeconds;
-  if (colon != std::string::npos) {
-    const std::string seconds = rest.substr(colon + 1);
-    std::size_t used = 0;
-    double value = 0.0;
-    try {
-      value = std::stod(seconds, &used);
-    } catch (const std::exception&) {
-      used = 0;
+  for (std::size_t i = 1; i < fields.size(); ++i) {
+    const std::string& field = fields[i];
+    const std::size_t equals = field.find('=');
+    if (equals == std::string::npos) {
+      if (i != 1) {
+        throw InputError("--demonstrations " + spec + ": '" + field +
+                         "' is not KEY=VALUE (SECONDS may come only right after the planner's name)");
+      }
+      source.seconds = parse_seconds(spec, field);
+      continue;
     }
-    if (used == 0 || used != seconds.size() || !std::isfinite(value) || value <= 0.0 || value > 1e6) {
-      throw InputError("--demonstrations " + spec + ": SECONDS must be a number in (0, 1e6], got '" + seconds + "'");
-    }
-    source.seconds = value;
+    if (equals == 0) throw InputError("--demonstrations " + spec + ": '" + field + "' has no setting name before '='");
+    source.planner_settings.emplace_back(field.substr(0, equals), field.substr(equals + 1));
   }
   return source;
 }

@@ -33,7 +33,7 @@ struct TrainOptions {
   bool quiet = false;                 // no progress lines
   std::string resume;                 // directory of a run to continue
   bool list_settings = false;         // print the agent's and the loop's tunables and exit
-  std::vector<std::string> demonstrations;  // planner:NAME[:SECONDS] or path CSVs, learned from
+  std::vector<std::string> demonstrations;  // planner:NAME[:SECONDS][:KEY=VALUE]... or path CSVs, learned from
 };
 
 extern "C" void on_stop_signal(int) {
@@ -209,7 +209,7 @@ void add_train_command(CLI::App& app, Action& action) {
   command->add_option("--resume", options->resume,
                       "Continue the run in this directory from its last checkpoint (Ctrl-C saves one)");
   command->add_option("--demonstrations", options->demonstrations,
-                      "Learn also from this demonstration: planner:NAME[:SECONDS] (run on the scene first) or a "
+                      "Learn also from this demonstration: planner:NAME[:SECONDS][:KEY=VALUE]... (run on the scene first, with those planner settings) or a "
                       "path CSV; repeatable (docs/learners.md, \"Demonstrations\")");
   command->add_flag("--list-settings", options->list_settings,
                     "Print the tunables of --agent and of the training loop, with defaults, and exit");

@@ -15,6 +15,18 @@ std::uint64_t demonstration_planner_seed(std::uint64_t run_seed) {
   return rl::derive_seed(run_seed, rl::RandomStream::kDemonstrationPlanner);
 }
 
+std::unique_ptr<Planner> make_demonstration_planner(const rl::DemonstrationSource& source) {
+  std::unique_ptr<Planner> planner = PlannerRegistry::instance().find(source.planner).make();
+  for (const auto& [key, value] : source.planner_settings) {
+    try {
+      planner->settings().set(key, value, source.planner);
+    } catch (const InputError& error) {
+      throw InputError("--demonstrations " + source.spec + ": " + error.what());
+    }
+  }
+  return planner;
+}
+
 rl::DemonstrationInput make_demonstration(const std::string& spec, const Scene& scene, std::uint64_t run_seed) {
   const rl::DemonstrationSource source = rl::parse_demonstration_source(spec);
   rl::DemonstrationInput input;
@@ -30,7 +42,7 @@ rl::DemonstrationInput make_demonstration(const std::string& spec, const Scene& 
     if (input.path.empty()) throw InputError("--demonstrations " + spec + ": the path file has no states");
     return input;
   }
-  std::unique_ptr<Planner> planner = PlannerRegistry::instance().find(source.planner).make();
+  std::unique_ptr<Planner> planner = make_demonstration_planner(source);
   const double seconds = source.seconds > 0.0 ? source.seconds : rl::kDefaultDemonstrationSeconds;
   const std::uint64_t seed = demonstration_planner_seed(run_seed);
   const PlanResult result = planner->plan(scene, PlanBudget{seconds}, seed);

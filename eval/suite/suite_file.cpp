@@ -11,6 +11,7 @@
 #include "uavbench/core/io.hpp"
 #include "uavbench/env/query.hpp"
 #include "uavbench/env/scene_file.hpp"
+#include "uavbench/eval/suite/demonstration_source.hpp"
 #include "uavbench/core/yaml_reader.hpp"
 #include "uavbench/planners/planner_registry.hpp"
 #include "uavbench/rl/agent_registry.hpp"
@@ -217,7 +218,7 @@ void read_methods(const YamlReader& r, const YAML::Node& root, SuiteSpec* out) {
       if (learners[i]["seeds"]) m.seeds = read_seeds(r, learners[i]["seeds"], field + ".seeds");
       m.settings = read_settings(r, learners[i]["set"], field + ".set");
       if (const YAML::Node demos = learners[i]["demonstrations"]) {
-        if (!demos.IsSequence()) r.fail(field + ".demonstrations", "expected a list of planner:NAME[:SECONDS] or path files");
+        if (!demos.IsSequence()) r.fail(field + ".demonstrations", "expected a list of planner:NAME[:SECONDS][:KEY=VALUE]... or path files");
         if (const std::string mujoco = first_scene_of_kind(scenes, true); !mujoco.empty()) {
           r.fail(field + ".demonstrations", "demonstrations are paths of a UAV scene, and the learner also runs on " +
                                                 mujoco + " (give it 'scenes:' without the MuJoCo tasks)");
@@ -228,7 +229,7 @@ void read_methods(const YamlReader& r, const YAML::Node& root, SuiteSpec* out) {
           try {
             const rl::DemonstrationSource source = rl::parse_demonstration_source(spec);
             if (source.from_planner()) {
-              PlannerRegistry::instance().find(source.planner);
+              make_demonstration_planner(source);  // an unknown planner or setting fails here
             } else {
               spec = absolute_to(r, source.file);
             }

@@ -24,9 +24,25 @@ TEST(DemonstrationSourceTest, PlannerSpecsNameThePlannerAndItsTime) {
   EXPECT_EQ(c.file, "runs/plan/path.csv");
 }
 
+TEST(DemonstrationSourceTest, PlannerSettingsFollowTheNameOrTheSeconds) {
+  const DemonstrationSource a = parse_demonstration_source("planner:nlopt-slsqp:clearance_margin=0.2");
+  EXPECT_EQ(a.planner, "nlopt-slsqp");
+  EXPECT_EQ(a.seconds, kDefaultDemonstrationSeconds);
+  ASSERT_EQ(a.planner_settings.size(), 1u);
+  EXPECT_EQ(a.planner_settings[0].first, "clearance_margin");
+  EXPECT_EQ(a.planner_settings[0].second, "0.2");
+  const DemonstrationSource b = parse_demonstration_source("planner:nlopt-slsqp:4:clearance_margin=0.1:knots=30");
+  EXPECT_EQ(b.seconds, 4.0);
+  ASSERT_EQ(b.planner_settings.size(), 2u);
+  EXPECT_EQ(b.planner_settings[1].first, "knots");
+  EXPECT_EQ(b.planner_settings[1].second, "30");
+  EXPECT_TRUE(parse_demonstration_source("planner:sst").planner_settings.empty());
+}
+
 TEST(DemonstrationSourceTest, BadSpecsAreRefusedWithTheReason) {
   for (const char* spec : {"", "planner:", "planner::3", "planner:sst:", "planner:sst:abc", "planner:sst:-1",
-                           "planner:sst:inf", "planner:sst:2s"}) {
+                           "planner:sst:inf", "planner:sst:2s", "planner:sst:=1", "planner:sst:a=1:2",
+                           "planner:sst:2:3", "planner:sst:2:"}) {
     EXPECT_THROW(parse_demonstration_source(spec), InputError) << spec;
   }
 }

@@ -11,19 +11,24 @@
 namespace uavbench::rl {
 
 // Where a demonstration comes from, as `--demonstrations SPEC` names it:
-//   planner:NAME[:SECONDS]   a planner run on the training scene before the
-//                            first episode (the CLI or the suite runs it:
-//                            rl never sees a planner, only its Path)
+//   planner:NAME[:SECONDS][:KEY=VALUE]...
+//                            a planner run on the training scene before the
+//                            first episode, with its settings changed by
+//                            each KEY=VALUE (e.g. clearance_margin=0.2); the
+//                            CLI or the suite runs it: rl never sees a
+//                            planner, only its Path
 //   FILE                     a path CSV in the Path format
 struct DemonstrationSource {
   std::string spec;     // as given
   std::string planner;  // empty for a file
   double seconds = 0;   // planner time limit; 0 = the default
+  std::vector<std::pair<std::string, std::string>> planner_settings;  // KEY=VALUE in the order given
   std::string file;     // empty for a planner
   bool from_planner() const { return !planner.empty(); }
 };
 
-// Parses SPEC; InputError naming the flag and the reason.
+// Parses SPEC; InputError naming the flag and the reason. Setting names are
+// checked by whoever makes the planner (make_demonstration, the suite file).
 DemonstrationSource parse_demonstration_source(const std::string& spec);
 
 // Default planning time of `planner:NAME` without SECONDS.

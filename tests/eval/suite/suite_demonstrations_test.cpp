@@ -10,7 +10,10 @@
 #include "uavbench/core/cell_files.hpp"
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
+#include "uavbench/env/collision_world.hpp"
+#include "uavbench/env/scene_file.hpp"
 #include "uavbench/eval/suite/cell_steps.hpp"
+#include "uavbench/eval/suite/demonstration_source.hpp"
 #include "uavbench/eval/suite/suite_file.hpp"
 #include "uavbench/eval/suite/suite_results.hpp"
 
@@ -41,7 +44,8 @@ learners:
 
 TEST(SuiteDemonstrationsTest, BadDemonstrationsAreRefusedWithTheField) {
   TempDir dir;
-  for (const char* demos : {"[planner:nope]", "[planner:]", "planner:nlopt-slsqp"}) {
+  for (const char* demos : {"[planner:nope]", "[planner:]", "planner:nlopt-slsqp", "[planner:nlopt-slsqp:no_such=1]",
+                            "[planner:nlopt-slsqp:clearance_margin=-1]"}) {
     const std::string file = dir.write("suite.yaml", std::string("name: t\nscenes: [env2]\nseeds: [1]\nlearners:\n"
                                                                  "  - {agent: sacher, episodes: 1, demonstrations: ") +
                                                          demos + "}\n");
@@ -51,6 +55,29 @@ TEST(SuiteDemonstrationsTest, BadDemonstrationsAreRefusedWithTheField) {
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find("learners[0].demonstrations"), std::string::npos) << e.what();
     }
+  }
+}
+
+TEST(SuiteDemonstrationsTest, APlannersSettingsShapeItsDemonstrationAndAreRecorded) {
+  const Scene scene = load_scene("env2");
+  const rl::DemonstrationInput grazing = make_demonstration("planner:nlopt-slsqp:4", scene, 1);
+  const rl::DemonstrationInput wide = make_demonstration("planner:nlopt-slsqp:4:clearance_margin=0.2", scene, 1);
+  EXPECT_EQ(wide.record.planner_settings.at("clearance_margin"), "0.2");
+  EXPECT_NE(grazing.record.planner_settings.at("clearance_margin"), "0.2");
+  // NLopt's default keeps 2 mm from the cylinders; asked for 20 cm, it keeps them.
+  const CollisionWorld world(scene);
+  const auto min_clearance = [&](const Path& path) {
+    double least = 1e9;
+    for (const PathSample& sample : path.samples) least = std::min(least, world.clearance(sample.state));
+    return least;
+  };
+  EXPECT_LT(min_clearance(grazing.path), 0.05);
+  EXPECT_GE(min_clearance(wide.path), 0.2 - 1e-3);
+  try {
+    make_demonstration("planner:nlopt-slsqp:4:no_such=1", scene, 1);
+    ADD_FAILURE() << "an unknown planner setting was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such"), std::string::npos) << e.what();
   }
 }
 

@@ -1,9 +1,12 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "uavbench/env/scene.hpp"
+#include "uavbench/planners/planner.hpp"
+#include "uavbench/rl/demonstration.hpp"
 #include "uavbench/rl/trainer.hpp"
 
 namespace uavbench {
@@ -13,13 +16,19 @@ namespace uavbench {
 // run on `scene` with seed `run_seed`:
 //   FILE                    read_path_csv(FILE); InputError with one line
 //                           when the file is not a path
-//   planner:NAME[:SECONDS]  the registry's planner NAME with its default
-//                           settings, run on `scene` for SECONDS (default
+//   planner:NAME[:SECONDS][:KEY=VALUE]...
+//                           the registry's planner NAME with its default
+//                           settings changed by each KEY=VALUE, run on
+//                           `scene` for SECONDS (default
 //                           kDefaultDemonstrationSeconds) with seed
 //                           demonstration_planner_seed(run_seed); InputError
 //                           when it finds no path
 // This room sees both sides, so the learner gets only the Path and a record
 // of where it came from (docs/layout.md).
+// The planner `source` names, with its KEY=VALUE settings applied;
+// InputError for an unknown planner, setting or value.
+std::unique_ptr<Planner> make_demonstration_planner(const rl::DemonstrationSource& source);
+
 rl::DemonstrationInput make_demonstration(const std::string& spec, const Scene& scene, std::uint64_t run_seed);
 
 // The planner's seed: derive_seed(run_seed, RandomStream::kDemonstrationPlanner).

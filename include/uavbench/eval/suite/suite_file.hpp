@@ -19,7 +19,7 @@ struct SuiteMethod {
   std::uint64_t steps = 0;  // learners on MuJoCo scenes: environment steps; 0 when it meets none
   double time_limit_s = 0.0;  // planners
   std::vector<std::string> settings;  // "key=value"
-  // Learners: --demonstrations specs (planner:NAME[:SECONDS] or a path CSV,
+  // Learners: --demonstrations specs (planner:NAME[:SECONDS][:KEY=VALUE]... or a path CSV,
   // made absolute relative to the suite file).
   std::vector<std::string> demonstrations;
   // The suite's seeds this method runs on; empty: all of them. A planner
