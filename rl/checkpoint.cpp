@@ -39,21 +39,25 @@ std::optional<CheckpointKind> peek_checkpoint_kind(const std::string& file) {
   char header[kHeaderSize];
   if (!in.read(header, sizeof header) || std::memcmp(header, kMagic, sizeof kMagic) != 0) return std::nullopt;
   BinaryReader fields(header + sizeof kMagic, kHeaderSize - sizeof kMagic, file);
-  if (fields.read_u32() != kCheckpointFormatVersion) return std::nullopt;
+  const std::uint32_t version = fields.read_u32();
+  if (version < kOldestReadableCheckpointVersion || version > kCheckpointFormatVersion) return std::nullopt;
   return static_cast<CheckpointKind>(fields.read_u32());
 }
 
-std::string decode_checkpoint(const std::string& bytes, CheckpointKind kind, const std::string& file) {
+std::string decode_checkpoint(const std::string& bytes, CheckpointKind kind, const std::string& file,
+                              std::uint32_t* version_out) {
   if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) {
     throw InputError(file + ": not a uavbench checkpoint (bad magic bytes)");
   }
   if (bytes.size() < kHeaderSize) throw InputError(file + ": truncated checkpoint header");
   BinaryReader header(bytes.data() + sizeof kMagic, kHeaderSize - sizeof kMagic, file);
   const std::uint32_t version = header.read_u32();
-  if (version != kCheckpointFormatVersion) {
-    throw InputError(file + ": checkpoint format version " + std::to_string(version) + ", this build reads version " +
+  if (version < kOldestReadableCheckpointVersion || version > kCheckpointFormatVersion) {
+    throw InputError(file + ": checkpoint format version " + std::to_string(version) + ", this build reads versions " +
+                     std::to_string(kOldestReadableCheckpointVersion) + " to " +
                      std::to_string(kCheckpointFormatVersion));
   }
+  if (version_out) *version_out = version;
   const auto stored_kind = static_cast<CheckpointKind>(header.read_u32());
   if (stored_kind != CheckpointKind::kPolicy && stored_kind != CheckpointKind::kTrainingState &&
       stored_kind != CheckpointKind::kLocomotionState) {
@@ -140,8 +144,11 @@ void save_policy_file(const std::string& file, const PolicyInfo& info, const Age
 }
 
 LoadedPolicy load_policy_file(const std::string& file) {
-  const std::string payload = decode_checkpoint(read_file(file, kMaxPolicyBytes), CheckpointKind::kPolicy, file);
+  std::uint32_t version = 0;
+  const std::string payload =
+      decode_checkpoint(read_file(file, kMaxPolicyBytes), CheckpointKind::kPolicy, file, &version);
   BinaryReader in(payload, file);
+  in.set_format_version(version);
   LoadedPolicy loaded = read_policy(in);
   if (in.remaining() != 0) in.fail("corrupt checkpoint (" + std::to_string(in.remaining()) + " unread bytes)");
   return loaded;
@@ -149,10 +156,11 @@ LoadedPolicy load_policy_file(const std::string& file) {
 
 void check_uav_policy(const LoadedPolicy& policy, const std::string& file) {
   const AgentContext& context = policy.info.context;
-  if (context.observation_size != static_cast<int>(kObservationSize) || context.action_size != static_cast<int>(kActionSize)) {
+  const int expected = policy.info.normalizer.size();
+  if (context.observation_size != expected || context.action_size != static_cast<int>(kActionSize)) {
     throw InputError(file + ": a policy with observation size " + std::to_string(context.observation_size) +
                      " and action size " + std::to_string(context.action_size) + " cannot fly a UAV scene (" +
-                     std::to_string(kObservationSize) + " and " + std::to_string(kActionSize) +
+                     std::to_string(expected) + " and " + std::to_string(kActionSize) +
                      "): it was trained on another task (a MuJoCo one?)");
   }
 }

@@ -33,8 +33,8 @@ void HindsightRelabeller::store_transition(const EpisodeRecord& episode, int t, 
                                            ReplayBuffer* buffer) const {
   const UavState& state = episode.states[t];
   const UavState& next_state = episode.states[t + 1];
-  float observation[kObservationSize];
-  float next_observation[kObservationSize];
+  float observation[ObservationNormalizer::kMaxSize];
+  float next_observation[ObservationNormalizer::kMaxSize];
   normalizer_.apply(make_observation(state, goal), observation);
   normalizer_.apply(make_observation(next_state, goal), next_observation);
   // The transition carries r(s_{t+1}, g) and done(s_{t+1}, g) (docs/scene.md,

@@ -10,7 +10,7 @@ PolicyRollout rollout_policy(Agent& agent, const ObservationNormalizer& normaliz
   rollout.total_return = environment.start_reward();
   rollout.collided = environment.collision_world().collides(start);
   UavState state = start;
-  float observation[kObservationSize];
+  float observation[ObservationNormalizer::kMaxSize];
   float action = 0.0f;
   for (;;) {
     normalizer.apply(make_observation(state, goal), observation);

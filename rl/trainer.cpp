@@ -65,6 +65,8 @@ class TrainingRun {
   void save_demonstrations(BinaryWriter& out) const;
   void load_demonstrations(BinaryReader& in);
   bool has_demonstrations() const { return !demonstration_inputs_.empty(); }
+  // The agent's inputs: the paper's seven, or nine with goal features.
+  int observation_size() const { return ObservationNormalizer::size_for(config_.goal_features); }
   bool has_random_starts() const { return config_.exploring_starts > 0.0 || curriculum_ != nullptr; }
   std::optional<int> curriculum_start(int episode) const;
   SettingList recorded_trainer_settings() const;
@@ -157,7 +159,7 @@ void TrainingRun::start_fresh() {
   agent_ = entry.make();
   apply_settings(entry.defaults);
   apply_settings(request_.settings);
-  agent_->setup({static_cast<int>(kObservationSize), static_cast<int>(kActionSize), identity_.seed});
+  agent_->setup({observation_size(), static_cast<int>(kActionSize), identity_.seed});
   build(identity_.scene_yaml);
   demonstration_inputs_ = request_.demonstrations;
   replay_demonstrations(/*fresh=*/true);
@@ -189,7 +191,7 @@ void TrainingRun::replay_demonstrations(bool fresh) {
     demonstrations_.push_back(std::move(demo));
   }
   demonstration_buffer_ = std::make_unique<DemonstrationBuffer>(
-      capacity, static_cast<int>(kObservationSize), static_cast<int>(kActionSize), config_.demo_fraction);
+      capacity, observation_size(), static_cast<int>(kActionSize), config_.demo_fraction);
   if (fresh) {
     for (const Demonstration& demo : demonstrations_) {
       relabeller_->store(demo.episode, generators_.her, &demonstration_buffer_->transitions());
@@ -296,6 +298,7 @@ SettingList TrainingRun::recorded_trainer_settings() const {
   for (const auto& [key, value] : trainer_settings_.values()) {
     if (!has_demonstrations() && is_demonstration_setting(key)) continue;
     if (key == "landing_margin" && config_.landing_margin == 0.0) continue;  // as before it existed
+    if (key == "goal_features" && config_.goal_features == 0.0) continue;    // the same
     recorded.emplace_back(key, value);
   }
   return recorded;
@@ -307,13 +310,13 @@ void TrainingRun::build(const std::string& scene_yaml) {
   // evaluations and the final path are scored in the scene itself.
   environment_ = std::make_unique<UavEnvironment>(training_scene(scene, config_.landing_margin));
   eval_environment_ = std::make_unique<UavEnvironment>(scene);
-  normalizer_ = ObservationNormalizer::for_scene(scene);
+  normalizer_ = ObservationNormalizer::for_scene(scene, config_.goal_features);
   scaling_ = ActionScaling::for_scene(scene);
-  buffer_ = std::make_unique<ReplayBuffer>(config_.buffer_capacity, static_cast<int>(kObservationSize),
+  buffer_ = std::make_unique<ReplayBuffer>(config_.buffer_capacity, observation_size(),
                                            static_cast<int>(kActionSize));
   relabeller_ = std::make_unique<HindsightRelabeller>(parse_her_strategy(config_.her), config_.her_goals,
                                                       *environment_, normalizer_);
-  batch_ = Batch(static_cast<int>(kObservationSize), static_cast<int>(kActionSize), agent_->batch_size());
+  batch_ = Batch(observation_size(), static_cast<int>(kActionSize), agent_->batch_size());
   generators_.replay = make_generator(identity_.seed, RandomStream::kReplaySampling);
   generators_.her = make_generator(identity_.seed, RandomStream::kHindsightGoals);
   generators_.warmup = make_generator(identity_.seed, RandomStream::kWarmupActions);
@@ -413,7 +416,7 @@ int TrainingRun::fly_and_store_episode() {
   row.random_start = explore.has_value() || demonstration_start.has_value();
   row.episode_return = env.start_reward();  // R counts r(s_0, g) too
   row.collided = env.collision_world().collides(start);
-  float observation[kObservationSize];
+  float observation[ObservationNormalizer::kMaxSize];
   std::uniform_real_distribution<float> uniform(-1.0f, 1.0f);
   int warmup_steps_in_episode = 0;
   for (;;) {

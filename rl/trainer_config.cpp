@@ -32,6 +32,10 @@ void TrainerConfig::declare(Settings& s) {
             "with --demonstrations: episodes from the current start the rate is taken over", 1, 1000000);
   s.declare("demo_start_step", &demo_start_step,
             "with --demonstrations: states the start moves back towards the scene's start each time", 1, 1000000);
+  s.declare("goal_features", &goal_features,
+            "ours: s > 0 adds the inputs tanh((x - gx) / s), tanh((y - gy) / s) [m], the position relative to "
+            "the goal at the resolution of the landing square's edge; 0: the paper's seven inputs",
+            0.0, 100.0);
   s.declare("landing_margin", &landing_margin,
             "ours: the landing square the learner trains towards is this much smaller on every side [m]; "
             "every score uses the scene's own",

@@ -47,6 +47,10 @@ class BinaryReader {
 
   std::size_t remaining() const { return size_ - position_; }
   const std::string& what() const { return what_; }
+  // The format version of the file the bytes came from, for readers of
+  // fields that older versions lack; unset: the newest.
+  std::uint32_t format_version() const { return format_version_; }
+  void set_format_version(std::uint32_t version) { format_version_ = version; }
   [[noreturn]] void fail(const std::string& reason) const;
 
  private:
@@ -55,6 +59,7 @@ class BinaryReader {
   std::size_t size_;
   std::size_t position_ = 0;
   std::string what_;
+  std::uint32_t format_version_ = UINT32_MAX;
 };
 
 // FNV-1a 64-bit: detects corruption of a checkpoint (not tampering).

@@ -27,7 +27,10 @@ namespace uavbench::rl {
 // weights. Files are written atomically (temporary file, then rename), so a
 // crash leaves the previous checkpoint intact.
 // Version 2: agents also store their normal distributions' cached draw.
-inline constexpr std::uint32_t kCheckpointFormatVersion = 2;
+// Version 3: the observation normalisation also stores its goal features'
+// scale (observation_normalizer.hpp); version 2 files are read as without.
+inline constexpr std::uint32_t kCheckpointFormatVersion = 3;
+inline constexpr std::uint32_t kOldestReadableCheckpointVersion = 2;
 // Largest checkpoint read: a training state holds the whole replay buffer
 // (a million transitions is a few hundred MB); a policy is a few MB.
 inline constexpr std::size_t kMaxTrainingStateBytes = std::size_t{8} << 30;
@@ -40,8 +43,10 @@ enum class CheckpointKind : std::uint32_t { kPolicy = 1, kTrainingState = 2, kLo
 std::optional<CheckpointKind> peek_checkpoint_kind(const std::string& file);
 
 std::string encode_checkpoint(CheckpointKind kind, const std::string& payload);
-// Returns the payload; `file` names the source in errors.
-std::string decode_checkpoint(const std::string& bytes, CheckpointKind kind, const std::string& file);
+// Returns the payload; `file` names the source in errors. `version`, when
+// given, receives the file's format version (for BinaryReader::set_format_version).
+std::string decode_checkpoint(const std::string& bytes, CheckpointKind kind, const std::string& file,
+                              std::uint32_t* version = nullptr);
 
 // A policy: which agent with which settings, the spaces, the observation
 // normalisation and action scaling it was trained with, and its state.

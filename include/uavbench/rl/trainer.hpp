@@ -38,6 +38,7 @@ struct TrainerConfig {
   // environment's landing square is this much smaller on every side [m].
   // Evaluations, the final path and every score use the scene's own square.
   double landing_margin = 0.0;
+  double goal_features = 0.0;  // ObservationNormalizer::goal_feature_scale; 0: the paper's observation
 
   void declare(Settings& settings);
 };
