@@ -1,32 +1,36 @@
 # Learners that fly among obstacles (issue 14): SACHER and SAC taught by a
 # demonstration from NLopt SLSQP, and SACHER by one from OMPL RRT (a poor
 # teacher: its paths are far from optimal), on env2 and env2b, three seeds,
-# 2000 episodes, the paper's settings otherwise. The paper-settings rows
-# beside them come from results/paper (not rerun). Ours, not the paper's
-# method: the paper's SACHER learns without demonstrations.
+# 2000 episodes; env2a once, to show that its collision cannot be learned
+# away. The paper-settings rows beside them come from results/paper (not
+# rerun). Ours, not the paper's method: the paper's SACHER learns without
+# demonstrations and with the settings below at their defaults.
 #
-# Besides the demonstration buffer and the reverse curriculum (defaults),
-# the actor clones the demonstration where the critic prefers it
-# (bc_weight 10, the Q-filter), and SAC's entropy target is -3 instead of
-# -1 (-|A|). Chosen on pilots of sacher + nlopt-slsqp, env2, seed 1
-# (docs/learners.md, "Demonstrations"): without cloning the curriculum had
-# reached only state 61 of 142 by episode 850 and 81 runs had landed from
-# the scene's start; with bc_weight 10 it ended, and the final path landed
-# clean (-29.24), but the sampled policy, too wide for the 0.4 m landing
-# square, landed only 797 of its episodes from the start. With
-# target_entropy -3 as well: 1269 landings, final -29.43, the last 10
-# evaluations clean (-6: 71% of the late episodes landed). Taught by RRT,
-# the default entropy never landed (final -42.24, the curriculum stuck);
-# with -3 the evaluations landed at -31.6 by episode 1200, better than RRT's
-# own -32.53.
+# Besides the demonstration buffer and the reverse curriculum (defaults):
+#   bc_weight 10           the actor clones the demonstration where the critic prefers it (Q-filter)
+#   target_entropy -3      instead of -|A| = -1: a sampled policy narrow enough for the 0.4 m square
+#   policy_average_tau 1e-4  evaluations fly the Polyak-averaged actor
+#   her future             relabelled goals from the states after a transition, not the paper's
+#                          "episode" (any state, half of them behind the vehicle)
+#   goal_features 0.5      two inputs tanh((x - gx) / 0.5), tanh((y - gy) / 0.5)
+#   clearance_margin 0.2   NLopt's demonstration keeps 20 cm from every cylinder (its default, 2 mm,
+#                          is copied to within a few centimetres: a collision)
+# Chosen on pilots of sacher + nlopt-slsqp, env2, seed 2, the seed the first
+# recipe failed on (docs/learners.md, "Demonstrations"; results/obstacles/README.md).
 #
 #   uavbench suite suites/obstacles.yaml --out results/obstacles --jobs 2 [--resume]
 #
-# About 50 minutes per cell with two at a time on two cores: resumable.
+# About 35 minutes per cell with two at a time on two cores: resumable.
 name: obstacles
-scenes: [env2, env2b]
+scenes: [env2, env2b, env2a]
 seeds: [1, 2, 3]
 learners:
-  - {agent: sacher, episodes: 2000, demonstrations: [planner:nlopt-slsqp], set: {policy_average_tau: 1e-4, bc_weight: 10, target_entropy: -3}}
-  - {agent: sacher, episodes: 2000, demonstrations: [planner:ompl-rrt], set: {policy_average_tau: 1e-4, bc_weight: 10, target_entropy: -3}}
-  - {agent: sac, episodes: 2000, demonstrations: [planner:nlopt-slsqp], set: {policy_average_tau: 1e-4, bc_weight: 10, target_entropy: -3}}
+  - {agent: sacher, episodes: 2000, scenes: [env2, env2b], demonstrations: ["planner:nlopt-slsqp:10:clearance_margin=0.2"],
+     set: {policy_average_tau: 1e-4, bc_weight: 10, target_entropy: -3, her: future, goal_features: 0.5}}
+  - {agent: sac, episodes: 2000, scenes: [env2, env2b], demonstrations: ["planner:nlopt-slsqp:10:clearance_margin=0.2"],
+     set: {policy_average_tau: 1e-4, bc_weight: 10, target_entropy: -3, goal_features: 0.5}}
+  - {agent: sacher, episodes: 2000, scenes: [env2, env2b], demonstrations: [planner:ompl-rrt],
+     set: {policy_average_tau: 1e-4, bc_weight: 10, target_entropy: -3, her: future, goal_features: 0.5}}
+  - {agent: sacher, episodes: 2000, label: sacher+nlopt-slsqp-env2a, scenes: [env2a], seeds: [1],
+     demonstrations: ["planner:nlopt-slsqp:10:clearance_margin=0.2"],
+     set: {policy_average_tau: 1e-4, bc_weight: 10, target_entropy: -3, her: future, goal_features: 0.5}}
