@@ -13,10 +13,10 @@
 #   her future             relabelled goals from the states after a transition, not the paper's
 #                          "episode" (any state, half of them behind the vehicle)
 #   goal_features 0.5      two inputs tanh((x - gx) / 0.5), tanh((y - gy) / 0.5)
-#   clearance_margin 0.2   NLopt's demonstration keeps 20 cm from every cylinder (its default, 2 mm,
-#                          is copied to within a few centimetres: a collision)
 # Chosen on pilots of sacher + nlopt-slsqp, env2, seed 2, the seed the first
-# recipe failed on (docs/learners.md, "Demonstrations"; results/obstacles/README.md).
+# recipe failed on (docs/learners.md, "Demonstrations"). A demonstration
+# keeping 20 cm from the cylinders (planner:nlopt-slsqp:10:clearance_margin=0.2)
+# was tried in the suite's first cell and dropped (same place).
 #
 #   uavbench suite suites/obstacles.yaml --out results/obstacles --jobs 2 [--resume]
 #
@@ -25,12 +25,12 @@ name: obstacles
 scenes: [env2, env2b, env2a]
 seeds: [1, 2, 3]
 learners:
-  - {agent: sacher, episodes: 2000, scenes: [env2, env2b], demonstrations: ["planner:nlopt-slsqp:10:clearance_margin=0.2"],
+  - {agent: sacher, episodes: 2000, scenes: [env2, env2b], demonstrations: [planner:nlopt-slsqp],
      set: {policy_average_tau: 1e-4, bc_weight: 10, target_entropy: -3, her: future, goal_features: 0.5}}
-  - {agent: sac, episodes: 2000, scenes: [env2, env2b], demonstrations: ["planner:nlopt-slsqp:10:clearance_margin=0.2"],
+  - {agent: sac, episodes: 2000, scenes: [env2, env2b], demonstrations: [planner:nlopt-slsqp],
      set: {policy_average_tau: 1e-4, bc_weight: 10, target_entropy: -3, goal_features: 0.5}}
   - {agent: sacher, episodes: 2000, scenes: [env2, env2b], demonstrations: [planner:ompl-rrt],
      set: {policy_average_tau: 1e-4, bc_weight: 10, target_entropy: -3, her: future, goal_features: 0.5}}
   - {agent: sacher, episodes: 2000, label: sacher+nlopt-slsqp-env2a, scenes: [env2a], seeds: [1],
-     demonstrations: ["planner:nlopt-slsqp:10:clearance_margin=0.2"],
+     demonstrations: [planner:nlopt-slsqp],
      set: {policy_average_tau: 1e-4, bc_weight: 10, target_entropy: -3, her: future, goal_features: 0.5}}
