@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# Re-runs one committed learner cell of results/paper with this build and
+# says whether it came out the same: curve.csv (every column but wall_s),
+# evals.csv (the columns both files have), path.csv and run.json's results.
+# Shows that a change left runs with the paper's settings as they were
+# (issue 14, "Runs without --demonstrations are unchanged").
+#
+#   scripts/rerun-paper-cell.sh ddpg/env1/seed-1 [BUILD_DIR]
+#   scripts/rerun-paper-cell.sh ddpg/env1/seed-1 --compare DIR   # a re-run made before, by hand
+#
+# Exit 0 when every file agrees, 1 when one differs (it says which), 2 for
+# bad arguments. The run takes as long as the cell did (about 25 minutes
+# for ddpg on env1).
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+cell="${1:-}"
+build="${2:-$root/build}"
+rerun=""
+if [[ "${2:-}" == "--compare" ]]; then
+  rerun="${3:?--compare needs the directory of a re-run}"
+  build="$root/build"
+fi
+if [[ -z "$cell" ]]; then
+  echo "usage: scripts/rerun-paper-cell.sh AGENT/SCENE/seed-K [BUILD_DIR]" >&2
+  exit 2
+fi
+committed="$root/results/paper/cells/$cell/train"
+if [[ ! -f "$committed/run.json" ]]; then
+  echo "rerun-paper-cell: $committed/run.json: no such learner cell" >&2
+  exit 2
+fi
+if [[ -z "$rerun" && ! -x "$build/uavbench" ]]; then
+  echo "rerun-paper-cell: $build/uavbench: not built (cmake --build $build)" >&2
+  exit 2
+fi
+if [[ -z "$rerun" ]]; then
+  work="$(mktemp -d)"
+  trap 'rm -rf "$work"' EXIT
+  # The cell's own command line, minus the program name and its --out.
+  mapfile -t args < <(python3 -c '
+import json, shlex, sys
+words = shlex.split(json.load(open(sys.argv[1]))["command_line"])[1:]
+out = words.index("--out")
+del words[out:out + 2]
+print("\n".join(words))' "$committed/run.json")
+  echo "rerun-paper-cell: uavbench ${args[*]} --out <temporary>" >&2
+  "$build/uavbench" "${args[@]}" --out "$work/train" --quiet
+  rerun="$work/train"
+fi
+if [[ ! -f "$rerun/run.json" ]]; then
+  echo "rerun-paper-cell: $rerun/run.json: no run there" >&2
+  exit 2
+fi
+python3 - "$committed" "$rerun" <<'EOF'
+import csv, json, sys
+committed, rerun = sys.argv[1], sys.argv[2]
+def rows(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+def compare(name, keep):
+    a, b = rows(f"{committed}/{name}"), rows(f"{rerun}/{name}")
+    columns = [c for c in a[0] if c in b[0] and keep(c)]
+    same = len(a) == len(b) and all(x[c] == y[c] for x, y in zip(a, b) for c in columns)
+    print(f"{name}: {len(a)} rows, columns {', '.join(columns)}: {'same' if same else 'DIFFERENT'}")
+    return same
+ok = compare("curve.csv", lambda c: c != "wall_s")
+ok &= compare("evals.csv", lambda c: True)
+path_same = open(f"{committed}/path.csv").read() == open(f"{rerun}/path.csv").read()
+print(f"path.csv: {'same' if path_same else 'DIFFERENT'}")
+results = [json.load(open(f"{d}/run.json"))["results"] for d in (committed, rerun)]
+results_same = results[0] == results[1]
+print(f"run.json results: {'same' if results_same else 'DIFFERENT'}")
+sys.exit(0 if ok and path_same and results_same else 1)
+EOF
