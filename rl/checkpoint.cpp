@@ -44,8 +44,13 @@ std::optional<CheckpointKind> peek_checkpoint_kind(const std::string& file) {
   return static_cast<CheckpointKind>(fields.read_u32());
 }
 
-std::string decode_checkpoint(const std::string& bytes, CheckpointKind kind, const std::string& file,
-                              std::uint32_t* version_out) {
+BinaryReader CheckpointPayload::reader(const std::string& file) const {
+  BinaryReader in(bytes, file);
+  in.set_format_version(version);
+  return in;
+}
+
+CheckpointPayload decode_checkpoint(const std::string& bytes, CheckpointKind kind, const std::string& file) {
   if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) {
     throw InputError(file + ": not a uavbench checkpoint (bad magic bytes)");
   }
@@ -57,7 +62,6 @@ std::string decode_checkpoint(const std::string& bytes, CheckpointKind kind, con
                      std::to_string(kOldestReadableCheckpointVersion) + " to " +
                      std::to_string(kCheckpointFormatVersion));
   }
-  if (version_out) *version_out = version;
   const auto stored_kind = static_cast<CheckpointKind>(header.read_u32());
   if (stored_kind != CheckpointKind::kPolicy && stored_kind != CheckpointKind::kTrainingState &&
       stored_kind != CheckpointKind::kLocomotionState) {
@@ -72,9 +76,9 @@ std::string decode_checkpoint(const std::string& bytes, CheckpointKind kind, con
                      " payload bytes, the file has " +
                      std::to_string(bytes.size() >= kHeaderSize + 8 ? bytes.size() - kHeaderSize - 8 : 0) + ")");
   }
-  std::string payload = bytes.substr(kHeaderSize, length);
+  CheckpointPayload payload{bytes.substr(kHeaderSize, length), version};
   BinaryReader trailer(bytes.data() + kHeaderSize + length, 8, file);
-  if (trailer.read_u64() != fnv1a64(payload.data(), payload.size())) {
+  if (trailer.read_u64() != fnv1a64(payload.bytes.data(), payload.bytes.size())) {
     throw InputError(file + ": corrupt checkpoint (checksum mismatch)");
   }
   return payload;
@@ -144,11 +148,8 @@ void save_policy_file(const std::string& file, const PolicyInfo& info, const Age
 }
 
 LoadedPolicy load_policy_file(const std::string& file) {
-  std::uint32_t version = 0;
-  const std::string payload =
-      decode_checkpoint(read_file(file, kMaxPolicyBytes), CheckpointKind::kPolicy, file, &version);
-  BinaryReader in(payload, file);
-  in.set_format_version(version);
+  const CheckpointPayload payload = decode_checkpoint(read_file(file, kMaxPolicyBytes), CheckpointKind::kPolicy, file);
+  BinaryReader in = payload.reader(file);
   LoadedPolicy loaded = read_policy(in);
   if (in.remaining() != 0) in.fail("corrupt checkpoint (" + std::to_string(in.remaining()) + " unread bytes)");
   return loaded;

@@ -54,11 +54,8 @@ void save_locomotion_state(const std::string& file, const LocomotionIdentity& id
 }
 
 LocomotionStateReader::LocomotionStateReader(const std::string& file)
-    : payload_(decode_checkpoint(read_file(file, kMaxTrainingStateBytes), CheckpointKind::kLocomotionState, file,
-                                 &format_version_)),
-      in_(payload_, file) {
-  in_.set_format_version(format_version_);
-}
+    : payload_(decode_checkpoint(read_file(file, kMaxTrainingStateBytes), CheckpointKind::kLocomotionState, file)),
+      in_(payload_.reader(file)) {}
 
 LocomotionIdentity LocomotionStateReader::read_identity() {
   LocomotionIdentity identity;

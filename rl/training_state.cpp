@@ -62,11 +62,8 @@ void save_training_state(const std::string& file, const TrainingIdentity& identi
 }
 
 TrainingStateReader::TrainingStateReader(const std::string& file)
-    : payload_(decode_checkpoint(read_file(file, kMaxTrainingStateBytes), CheckpointKind::kTrainingState, file,
-                                 &format_version_)),
-      in_(payload_, file) {
-  in_.set_format_version(format_version_);
-}
+    : payload_(decode_checkpoint(read_file(file, kMaxTrainingStateBytes), CheckpointKind::kTrainingState, file)),
+      in_(payload_.reader(file)) {}
 
 TrainingIdentity TrainingStateReader::read_identity() {
   TrainingIdentity identity;

@@ -94,7 +94,7 @@ TEST_F(CheckpointTest, TrainingStateIsNotAPolicy) {
 
 TEST_F(CheckpointTest, MismatchedNetworkShapeIsRefused) {
   // A payload whose settings claim 32 units but whose weights are for 16.
-  const std::string payload = decode_checkpoint(read_file(file), CheckpointKind::kPolicy, file);
+  const std::string payload = decode_checkpoint(read_file(file), CheckpointKind::kPolicy, file).bytes;
   PolicyInfo lying = info;
   for (auto& [key, value] : lying.agent_settings) {
     if (key == "hidden_units") value = "32";

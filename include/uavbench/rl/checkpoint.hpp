@@ -43,10 +43,16 @@ enum class CheckpointKind : std::uint32_t { kPolicy = 1, kTrainingState = 2, kLo
 std::optional<CheckpointKind> peek_checkpoint_kind(const std::string& file);
 
 std::string encode_checkpoint(CheckpointKind kind, const std::string& payload);
-// Returns the payload; `file` names the source in errors. `version`, when
-// given, receives the file's format version (for BinaryReader::set_format_version).
-std::string decode_checkpoint(const std::string& bytes, CheckpointKind kind, const std::string& file,
-                              std::uint32_t* version = nullptr);
+// A checkpoint's payload with the format version it was written in.
+struct CheckpointPayload {
+  std::string bytes;
+  std::uint32_t version = kCheckpointFormatVersion;
+  // A reader of `bytes` that knows `version` (BinaryReader::format_version),
+  // valid while this payload lives; `file` names the source in errors.
+  BinaryReader reader(const std::string& file) const;
+};
+// `file` names the source in errors.
+CheckpointPayload decode_checkpoint(const std::string& bytes, CheckpointKind kind, const std::string& file);
 
 // A policy: which agent with which settings, the spaces, the observation
 // normalisation and action scaling it was trained with, and its state.

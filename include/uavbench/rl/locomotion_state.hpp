@@ -47,8 +47,7 @@ class LocomotionStateReader {
   void finish();  // refuses bytes left over
 
  private:
-  std::uint32_t format_version_ = 0;  // before payload_: decoding it sets this
-  std::string payload_;
+  CheckpointPayload payload_;
   BinaryReader in_;
 };
 

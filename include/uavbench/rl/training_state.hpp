@@ -74,8 +74,7 @@ class TrainingStateReader {
   void finish();
 
  private:
-  std::uint32_t format_version_ = 0;  // before payload_: decoding it sets this
-  std::string payload_;
+  CheckpointPayload payload_;
   BinaryReader in_;
 };
 
