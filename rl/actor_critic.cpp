@@ -13,6 +13,10 @@ void declare_network_settings(Settings& s, NetworkConfig* config, const std::str
   s.declare("activation", &config->activation, "hidden activation (Table II: ReLU)", {"relu", "tanh"});
   s.declare("learning_rate", &config->learning_rate, "Adam step size of " + optimised + " (Table II: 3e-4)", 1e-7,
             1.0);
+  s.declare("learning_rate_half_life", &config->learning_rate_half_life,
+            "ours: > 0 halves every Adam step size each this many of its steps (steadier late training); "
+            "0: constant, the paper's",
+            0.0, 1e12);
   s.declare("gamma", &config->gamma, "discount factor (Table II: 0.99)", 0.0, 1.0);
   s.declare("tau", &config->tau, "target smoothing coefficient (Table II: 0.005)", 0.0, 1.0);
   s.declare("batch_size", &config->batch_size, "minibatch size (Table II: 256)", 1, 65536);
@@ -29,10 +33,15 @@ NetworkSpecs network_specs(const NetworkConfig& config, const AgentContext& cont
                            Activation::kIdentity)};
 }
 
-Adam make_optimizer(const NetworkConfig& config, const Mlp& network) {
+AdamConfig adam_config(const NetworkConfig& config) {
   AdamConfig adam;
   adam.learning_rate = config.learning_rate;
-  return Adam(network.parameter_count(), adam);
+  adam.half_life = config.learning_rate_half_life;
+  return adam;
+}
+
+Adam make_optimizer(const NetworkConfig& config, const Mlp& network) {
+  return Adam(network.parameter_count(), adam_config(config));
 }
 
 void forward_critic(const Mlp& q, MlpWorkspace& workspace, const Matrix& observations, const Matrix& actions) {

@@ -17,8 +17,7 @@ Ddpg::Ddpg() {
 void Ddpg::DoSetup(const AgentContext& context) {
   const int batch = config_.batch_size;
   std::mt19937_64 init_rng = make_generator(context.seed, RandomStream::kNetworkInit);
-  AdamConfig adam;  // one step size for actor and critic (Table II)
-  adam.learning_rate = config_.learning_rate;
+  const AdamConfig adam = adam_config(config_);  // one step size for actor and critic (Table II)
   DeterministicActorCritic::build(network_specs(config_, context, context.action_size, Activation::kTanh), adam, adam,
                                   batch, init_rng, &nets_, &scratch_);
   noise_.generator = make_generator(context.seed, RandomStream::kAgentNoise);

@@ -35,9 +35,7 @@ void Sac::DoSetup(const AgentContext& context) {
   nets_.log_alpha = Vector::Constant(1, static_cast<float>(std::log(config_.initial_alpha)));
   nets_.actor_optimizer = make_optimizer(config_, nets_.actor);
   for (int i = 0; i < 2; ++i) nets_.q_optimizer[i] = make_optimizer(config_, nets_.q[i]);
-  AdamConfig adam;
-  adam.learning_rate = config_.learning_rate;
-  nets_.alpha_optimizer = Adam(1, adam);
+  nets_.alpha_optimizer = Adam(1, adam_config(config_));
 
   scratch_.actor = MlpWorkspace(actor, batch);
   for (int i = 0; i < 2; ++i) {

@@ -75,7 +75,8 @@ TrainerConfig resolve_trainer_config(const std::string& agent, const SettingList
 SettingList recorded_agent_settings(const Settings& agent) {
   SettingList recorded;
   for (const auto& [key, value] : agent.values()) {
-    if (key == "bc_weight" && value == "0") continue;
+    if (key == "bc_weight" && value == "0") continue;                // as before it existed
+    if (key == "learning_rate_half_life" && value == "0") continue;  // the same
     recorded.emplace_back(key, value);
   }
   return recorded;

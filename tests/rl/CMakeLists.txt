@@ -1,5 +1,6 @@
 uavbench_add_test(rl_nn_test
   SOURCES mlp_test.cpp adam_test.cpp squashed_gaussian_test.cpp agent_gradient_test.cpp policy_average_test.cpp
+          learning_rate_decay_test.cpp
   LIBS uavbench_rl)
 
 # The update path compiled again with Eigen's allocation check on and its

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <vector>
+
 namespace uavbench::rl {
 namespace {
 
@@ -47,6 +50,54 @@ TEST(AdamTest, SaveLoadContinuesIdentically) {
   Adam b(2, AdamConfig{});
   BinaryReader in(out.bytes(), "test");
   b.load(in, "x");
+  Vector xa = x, xb = x;
+  a.step(xa, g);
+  b.step(xb, g);
+  EXPECT_EQ(xa, xb);
+}
+
+TEST(AdamTest, HalfLifeHalvesTheStepSizeEachHalfLife) {
+  // The first step moves by lr sign(g) (above); with a constant gradient the
+  // moments stay g and g², so step t moves by lr_t = lr 2^(-(t-1)/H) exactly.
+  AdamConfig config;
+  config.learning_rate = 0.01;
+  config.half_life = 4.0;
+  Adam adam(1, config);
+  Vector x = Vector::Zero(1);
+  const Vector g = Vector::Constant(1, 2.0f);
+  std::vector<float> moves;
+  for (int t = 0; t < 9; ++t) {
+    const float before = x[0];
+    adam.step(x, g);
+    moves.push_back(before - x[0]);
+  }
+  EXPECT_NEAR(moves[0], 0.01f, 1e-7f);
+  EXPECT_NEAR(moves[4], 0.005f, 1e-7f);
+  EXPECT_NEAR(moves[8], 0.0025f, 1e-7f);
+  EXPECT_NEAR(adam.next_learning_rate(), 0.01 * std::pow(2.0, -9.0 / 4.0), 1e-12);
+}
+
+TEST(AdamTest, WithoutHalfLifeTheStepSizeStaysConstant) {
+  Adam adam(1, AdamConfig{});
+  Vector x = Vector::Zero(1);
+  for (int t = 0; t < 1000; ++t) adam.step(x, Vector::Constant(1, 1.0f));
+  EXPECT_EQ(adam.next_learning_rate(), AdamConfig{}.learning_rate);
+}
+
+TEST(AdamTest, ResumedDecayContinuesWhereItStopped) {
+  AdamConfig config;
+  config.half_life = 10.0;
+  Adam a(2, config);
+  Vector x = Vector::Ones(2);
+  Vector g(2);
+  g << 0.3f, -0.7f;
+  for (int t = 0; t < 15; ++t) a.step(x, g);
+  BinaryWriter out;
+  a.save(out);
+  Adam b(2, config);
+  BinaryReader in(out.bytes(), "test");
+  b.load(in, "x");
+  EXPECT_EQ(a.next_learning_rate(), b.next_learning_rate());
   Vector xa = x, xb = x;
   a.step(xa, g);
   b.step(xb, g);

@@ -24,6 +24,7 @@ struct NetworkConfig {
   int hidden_units = 256;
   std::string activation = "relu";
   double learning_rate = 3e-4;  // lambda_Q = lambda_pi = lambda
+  double learning_rate_half_life = 0.0;  // ours: updates per halving of every step size; 0: constant
   double gamma = 0.99;          // discount
   double tau = 0.005;           // target smoothing
   int batch_size = 256;
@@ -42,7 +43,9 @@ struct NetworkSpecs {
 };
 NetworkSpecs network_specs(const NetworkConfig& config, const AgentContext& context, int actor_outputs,
                            Activation actor_output);
-// Adam over a network's parameters at the configured learning rate.
+// Adam at the configured learning rate and its decay, and Adam over a
+// network's parameters with it.
+AdamConfig adam_config(const NetworkConfig& config);
 Adam make_optimizer(const NetworkConfig& config, const Mlp& network);
 
 // Twin critics (SAC, TD3): Q_1 and Q_2, the minimum of the two against
