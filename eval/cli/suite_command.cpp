@@ -1,7 +1,7 @@
 // `uavbench suite FILE.yaml --out DIR [--jobs N] [--resume] [--backend slurm ...]`,
 // the hidden `uavbench suite-cell FILE.yaml --out DIR --cell CELL` that a
 // Slurm array task runs, and
-// `uavbench report DIR [--out OUT] [--scenes a,b] [--methods a,b]`.
+// `uavbench report DIR [--out OUT] [--scenes a,b] [--methods a,b] [--with OTHER_DIR:x,y]...`.
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
@@ -38,6 +38,7 @@ struct SuiteCellOptions {
 
 struct ReportOptions {
   ReportRequest request;
+  std::vector<std::string> with;  // OTHER_DIR:METHOD[,METHOD...], rows of other suites
 };
 
 int run_suite_command(const SuiteOptions& options) {
@@ -109,8 +110,32 @@ int run_suite_cell_command(const SuiteCellOptions& options) {
   return code;
 }
 
+// A --with spec, OTHER_DIR:METHOD[,METHOD...], split at its last ':': suite
+// labels have none (docs/suites.md), so a directory may.
+ReusedCells parse_reused_cells(const std::string& spec) {
+  const std::size_t colon = spec.rfind(':');
+  auto malformed = [&] {
+    return InputError("--with '" + spec + "': expected OTHER_DIR:METHOD[,METHOD...] (suite labels of that directory)");
+  };
+  if (colon == std::string::npos || colon == 0 || colon + 1 == spec.size()) throw malformed();
+  // A suite directory whose name holds a ':', given without its methods.
+  if (std::filesystem::is_directory(std::filesystem::path(spec) / "cells")) throw malformed();
+  ReusedCells reused{spec.substr(0, colon), {}};
+  std::size_t from = colon + 1;
+  while (true) {
+    const std::size_t comma = std::min(spec.find(',', from), spec.size());
+    if (comma == from) throw malformed();  // an empty label: "a,,b" or "a,"
+    reused.methods.push_back(spec.substr(from, comma - from));
+    if (comma == spec.size()) break;
+    from = comma + 1;
+  }
+  return reused;
+}
+
 int run_report_command(const ReportOptions& options) {
-  std::cout << write_suite_report(options.request) << "\n";
+  ReportRequest request = options.request;
+  for (const std::string& spec : options.with) request.with.push_back(parse_reused_cells(spec));
+  std::cout << write_suite_report(request) << "\n";
   return 0;
 }
 
@@ -199,6 +224,11 @@ void add_report_command(CLI::App& app, Action& action) {
   command->add_option("--scenes", options->request.scenes, "Only these scenes (comma-separated)")->delimiter(',');
   command->add_option("--methods", options->request.methods, "Only these methods, by suite label (comma-separated)")
       ->delimiter(',');
+  command->add_option("--with", options->with,
+                      "OTHER_DIR:METHOD[,METHOD...]: rows of these methods of another suite output directory beside "
+                      "this suite's, on its scenes, read where they are and not rerun (e.g. a paper baseline; "
+                      "repeatable)")
+      ->allow_extra_args(false);
   command->callback([&action, options] { action = [options] { return run_report_command(*options); }; });
 }
 
