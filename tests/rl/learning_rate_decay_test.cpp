@@ -4,11 +4,11 @@
 // without it, the same updates keep moving it. And a run records the
 // setting only when it is on, so runs without it are what they were.
 #include <memory>
-#include <random>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "random_batch.hpp"
 #include "registry_param.hpp"
 #include "uavbench/rl/agent_registry.hpp"
 #include "uavbench/rl/replay_buffer.hpp"
@@ -20,17 +20,6 @@ namespace {
 constexpr int kObservation = 7;
 constexpr int kAction = 1;
 
-Batch random_batch(int size) {
-  std::mt19937_64 rng(3);
-  std::normal_distribution<float> normal;
-  Batch batch(kObservation, kAction, size);
-  for (Matrix* m : {&batch.observations, &batch.next_observations, &batch.actions}) {
-    for (Eigen::Index i = 0; i < m->size(); ++i) m->data()[i] = 0.5f * normal(rng);
-  }
-  for (int b = 0; b < size; ++b) batch.rewards[b] = normal(rng);
-  return batch;
-}
-
 // The deterministic action at a fixed observation after two updates (TD3's
 // delayed actor takes its first step in the second) and after five more,
 // with `half_life` as the agent's setting.
@@ -40,7 +29,7 @@ std::pair<float, float> actions_after_updates(const std::string& agent_name, con
   agent->settings().set("batch_size", "32");
   agent->settings().set("learning_rate_half_life", half_life);
   agent->setup({kObservation, kAction, 5});
-  const Batch batch = random_batch(agent->batch_size());
+  const Batch batch = testing::random_batch(kObservation, kAction, agent->batch_size(), 3);
   const float observation[kObservation] = {0.1f, -0.2f, 0.3f, 0.0f, 0.2f, -0.4f, 0.5f};
   agent->update(batch);
   agent->update(batch);

@@ -18,6 +18,7 @@
 
 #include <gtest/gtest.h>
 
+#include "random_batch.hpp"
 #include "registry_param.hpp"
 #include "uavbench/rl/agent_registry.hpp"
 #include "uavbench/rl/replay_buffer.hpp"
@@ -29,17 +30,6 @@ namespace {
 constexpr int kObservation = 7;
 constexpr int kAction = 1;
 
-Batch filled_batch(int size) {
-  std::mt19937_64 rng(1);
-  std::normal_distribution<float> normal;
-  Batch batch(kObservation, kAction, size);
-  for (Matrix* m : {&batch.observations, &batch.next_observations, &batch.actions}) {
-    for (Eigen::Index i = 0; i < m->size(); ++i) m->data()[i] = 0.5f * normal(rng);
-  }
-  for (int b = 0; b < size; ++b) batch.rewards[b] = normal(rng);
-  return batch;
-}
-
 // Runs `update` twice with allocation forbidden; an Eigen allocation would
 // fail an eigen_assert and abort the test.
 void expect_update_without_allocation(const std::string& name, const SettingList& settings = {},
@@ -49,7 +39,7 @@ void expect_update_without_allocation(const std::string& name, const SettingList
   Agent& agent = *made;  // Table II sizes: 2 x 256, batch 256
   for (const auto& [key, value] : settings) agent.settings().set(key, value);
   agent.setup({kObservation, kAction, 3});
-  Batch batch = filled_batch(agent.batch_size());
+  Batch batch = testing::random_batch(kObservation, kAction, agent.batch_size(), 1);
   batch.demonstrations = demonstrations;
   agent.update(batch);  // warm: nothing is lazily sized on a first call either
   Eigen::internal::set_is_malloc_allowed(false);
