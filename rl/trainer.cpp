@@ -299,6 +299,7 @@ SettingList TrainingRun::recorded_trainer_settings() const {
     if (!has_demonstrations() && is_demonstration_setting(key)) continue;
     if (key == "landing_margin" && config_.landing_margin == 0.0) continue;  // as before it existed
     if (key == "goal_features" && config_.goal_features == 0.0) continue;    // the same
+    if (key == "obstacle_margin" && config_.obstacle_margin == 0.0) continue;  // the same
     recorded.emplace_back(key, value);
   }
   return recorded;
@@ -306,9 +307,10 @@ SettingList TrainingRun::recorded_trainer_settings() const {
 
 void TrainingRun::build(const std::string& scene_yaml) {
   const Scene scene = parse_scene_yaml(scene_yaml, identity_.scene_source);
-  // Training flies towards the (possibly smaller) square of training_scene();
-  // evaluations and the final path are scored in the scene itself.
-  environment_ = std::make_unique<UavEnvironment>(training_scene(scene, config_.landing_margin));
+  // Training flies towards the (possibly smaller) square, among the
+  // (possibly wider) cylinders of training_scene(); evaluations and the
+  // final path are scored in the scene itself.
+  environment_ = std::make_unique<UavEnvironment>(training_scene(scene, config_));
   eval_environment_ = std::make_unique<UavEnvironment>(scene);
   normalizer_ = ObservationNormalizer::for_scene(scene, config_.goal_features);
   scaling_ = ActionScaling::for_scene(scene);
@@ -447,6 +449,12 @@ int TrainingRun::fly_and_store_episode() {
     const LandingSquare& square = eval_environment_->scene().landing;
     row.success = std::any_of(record.states.begin(), record.states.end(),
                               [&](const UavState& s) { return in_landing_square(square, s, record.goal); });
+  }
+  // With an obstacle margin, a collision is one with the scene's own cylinders.
+  if (config_.obstacle_margin > 0.0) {
+    auto& world = eval_environment_->collision_world();
+    row.collided = std::any_of(record.states.begin(), record.states.end(),
+                               [&](const UavState& s) { return world.collides(s); });
   }
   // Store with the original goal and m hindsight goals (lines 10-18).
   relabeller_->store(record, generators_.her, buffer_.get());

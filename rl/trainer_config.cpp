@@ -3,6 +3,7 @@
 
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
+#include "uavbench/env/scene_file.hpp"
 #include "uavbench/rl/agent_registry.hpp"
 #include "uavbench/rl/trainer.hpp"
 
@@ -40,18 +41,28 @@ void TrainerConfig::declare(Settings& s) {
             "ours: the landing square the learner trains towards is this much smaller on every side [m]; "
             "every score uses the scene's own",
             0.0, 10.0);
+  s.declare("obstacle_margin", &obstacle_margin,
+            "ours: the cylinders the learner trains among are this much wider in radius [m], so that the reward's "
+            "penalty band covers the vehicle's body; every score uses the scene's own",
+            0.0, 10.0);
 }
 
-Scene training_scene(const Scene& scene, double landing_margin) {
-  if (landing_margin <= 0.0) return scene;
+Scene training_scene(const Scene& scene, double landing_margin, double obstacle_margin) {
+  if (landing_margin <= 0.0 && obstacle_margin <= 0.0) return scene;
   if (landing_margin >= scene.landing.lx || landing_margin >= scene.landing.ly) {
     throw InputError("landing_margin " + format_double(landing_margin) + " leaves no landing square (scene " +
                      scene.name + " has half-widths " + format_double(scene.landing.lx) + " and " +
                      format_double(scene.landing.ly) + ")");
   }
   Scene training = scene;
-  training.landing.lx -= landing_margin;
-  training.landing.ly -= landing_margin;
+  if (landing_margin > 0.0) {
+    training.landing.lx -= landing_margin;
+    training.landing.ly -= landing_margin;
+  }
+  if (obstacle_margin > 0.0) {
+    for (Cylinder& cylinder : training.obstacles) cylinder.radius += obstacle_margin;
+    validate_scene(training, "obstacle_margin " + format_double(obstacle_margin) + " on scene " + scene.name);
+  }
   return training;
 }
 

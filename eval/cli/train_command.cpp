@@ -130,9 +130,9 @@ int run_train(const TrainOptions& options) {
     throw InputError("--demonstrations are paths of a UAV scene, not of " + options.scene);
   }
   if (!options.demonstrations.empty()) {
-    // Planned on the scene the run trains in (its landing margin included).
-    const Scene scene = rl::training_scene(load_scene(options.scene),
-                                           rl::resolve_trainer_config(options.agent, request.settings).landing_margin);
+    // Planned on the scene the run trains in (its margins included).
+    const Scene scene =
+        rl::training_scene(load_scene(options.scene), rl::resolve_trainer_config(options.agent, request.settings));
     for (const std::string& spec : options.demonstrations) {
       rl::DemonstrationInput demonstration = make_demonstration(spec, scene, request.seed);
       if (!options.quiet && !demonstration.record.planner.empty()) {

@@ -1,9 +1,11 @@
-// The landing margin (docs/learners.md, "Landing margin"): training towards
-// a smaller square, scoring in the scene's own.
+// The training scene's margins (docs/learners.md, "Landing margin" and
+// "Obstacle margin"): training towards a smaller square among wider
+// cylinders, scoring in the scene's own.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "support/temp_dir.hpp"
+#include "uavbench/core/csv_table.hpp"
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
 #include "uavbench/env/path.hpp"
@@ -24,6 +26,19 @@ TEST(LandingMarginTest, TheTrainingSceneDiffersOnlyInItsLandingSquare) {
   expected.landing.ly = scene.landing.ly - 0.05;
   EXPECT_EQ(training_scene(scene, 0.05), expected);
   EXPECT_THROW(training_scene(scene, scene.landing.lx), InputError);
+}
+
+TEST(ObstacleMarginTest, TheTrainingSceneWidensOnlyItsCylinders) {
+  const Scene scene = load_scene("env2");
+  EXPECT_EQ(training_scene(scene, 0.0, 0.0), scene);
+  Scene expected = scene;
+  for (Cylinder& c : expected.obstacles) c.radius += 0.05;
+  EXPECT_EQ(training_scene(scene, 0.0, 0.05), expected);
+  expected.landing.lx -= 0.1;
+  expected.landing.ly -= 0.1;
+  EXPECT_EQ(training_scene(scene, 0.1, 0.05), expected);
+  // env2's start is 7.07 m from the nearest centre: cylinders 7 m wider cover it.
+  EXPECT_THROW(training_scene(scene, 0.0, 7.0), InputError);
 }
 
 TrainRequest tiny_run(const std::string& out, const SettingList& extra) {
@@ -52,6 +67,49 @@ TEST(LandingMarginTest, ARunRecordsItsMarginAndScoresItsFinalPathInTheScene) {
   const Flight flight = replay(load_scene("env1"), read_path_csv(dir.file("margin/path.csv")));
   EXPECT_NEAR(flight.total_return, margin["results"]["final_return"].get<double>(), 1e-9);
   EXPECT_EQ(flight.success, margin["results"]["final_success"].get<bool>());
+}
+
+TEST(ObstacleMarginTest, CollisionsAreTheScenesOwnAndRewardsTheWiderCylinders) {
+  // Every episode flies warm-up torques from the same generator, so the
+  // runs with and without the margin fly the same states: they must record
+  // the same collisions. The start heads down the diagonal, which passes
+  // the cylinder 1.41 m from its centre: clear of it (1 m + the body's
+  // 0.1 m), inside it 1.5 m wider, where its penalty band is.
+  TempDir dir;
+  const std::string scene = dir.write("offset.yaml", R"(name: offset
+bounds: {x: [-5, 25], y: [-5, 25], z: [0, 10]}
+start: {x: 20, y: 20, z: 10, psi: 3.9269908169872414, psi_dot: 0}
+goal: {x: 0, y: 0}
+landing: {lx: 0.2, ly: 0.2}
+kinematics: {v1: 2, v2: 0.5, dt: 0.1, tau: [-0.5, 0.5]}
+reward: {k1: 0.001, k2: 1e-04, c1: 10, c2: 10, c3: 0.2}
+obstacles:
+  - {x: 15, y: 13, radius: 1}
+body_radius: 0.1
+)");
+  auto run = [&](const std::string& name, const SettingList& extra) {
+    TrainRequest r = tiny_run(dir.file(name), extra);
+    r.scene = scene;
+    r.episodes = 6;
+    r.settings.push_back({"warmup_steps", "2000"});
+    EXPECT_EQ(train(r).status, TrainStatus::kComplete);
+    return CsvTable::read(dir.file(name + "/curve.csv"));
+  };
+  const CsvTable plain = run("plain", {});
+  const CsvTable margin = run("margin", {{"obstacle_margin", "1.5"}});
+  ASSERT_EQ(plain.rows(), 6u);
+  ASSERT_EQ(margin.rows(), 6u);
+  bool band_only = false;  // penalised among the wider cylinders, clear of the real ones
+  for (std::size_t row = 0; row < plain.rows(); ++row) {
+    EXPECT_EQ(margin.number(row, "steps"), plain.number(row, "steps"));
+    EXPECT_EQ(margin.number(row, "collided"), plain.number(row, "collided")) << "episode " << row + 1;
+    band_only = band_only ||
+                (plain.number(row, "collided") == 0.0 && margin.number(row, "return") < plain.number(row, "return") - 1.0);
+  }
+  EXPECT_TRUE(band_only) << "no flight passed the wider cylinder without touching the real one: nothing is checked";
+  const auto recorded = nlohmann::json::parse(read_file(dir.file("margin/run.json")));
+  EXPECT_EQ(recorded["config"]["obstacle_margin"], "1.5");
+  EXPECT_FALSE(nlohmann::json::parse(read_file(dir.file("plain/run.json")))["config"].contains("obstacle_margin"));
 }
 
 TEST(LandingMarginTest, AMarginThatLeavesNoSquareIsRefusedBeforeAnyWork) {

@@ -38,15 +38,24 @@ struct TrainerConfig {
   // environment's landing square is this much smaller on every side [m].
   // Evaluations, the final path and every score use the scene's own square.
   double landing_margin = 0.0;
+  // Ours, off by default (docs/learners.md, "Obstacle margin"): the
+  // training environment's cylinders are this much wider [m]; every score
+  // uses the scene's own.
+  double obstacle_margin = 0.0;
   double goal_features = 0.0;  // ObservationNormalizer::goal_feature_scale; 0: the paper's observation
 
   void declare(Settings& settings);
 };
 
 // The scene a run trains in: `scene` with its landing square shrunk by
-// `landing_margin` on every side (the scene itself at 0). A margin that
-// leaves no square is an InputError.
-Scene training_scene(const Scene& scene, double landing_margin);
+// `landing_margin` on every side and its cylinders widened by
+// `obstacle_margin` (the scene itself at 0, 0). A margin that leaves no
+// square, or cylinders that then cover the start or the landing square, is
+// an InputError.
+Scene training_scene(const Scene& scene, double landing_margin, double obstacle_margin = 0.0);
+inline Scene training_scene(const Scene& scene, const TrainerConfig& config) {
+  return training_scene(scene, config.landing_margin, config.obstacle_margin);
+}
 
 // The training loop's settings as `settings` leave them for `agent` (its
 // registry defaults first): what the CLI needs to plan a demonstration on
