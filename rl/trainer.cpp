@@ -297,9 +297,7 @@ SettingList TrainingRun::recorded_trainer_settings() const {
   SettingList recorded;
   for (const auto& [key, value] : trainer_settings_.values()) {
     if (!has_demonstrations() && is_demonstration_setting(key)) continue;
-    if (key == "landing_margin" && config_.landing_margin == 0.0) continue;  // as before it existed
-    if (key == "goal_features" && config_.goal_features == 0.0) continue;    // the same
-    if (key == "obstacle_margin" && config_.obstacle_margin == 0.0) continue;  // the same
+    if (is_unrecorded_default(key, value)) continue;  // as before it existed
     recorded.emplace_back(key, value);
   }
   return recorded;

@@ -1,4 +1,6 @@
+#include <cstdlib>
 #include <memory>
+#include <set>
 #include <string>
 
 #include "uavbench/core/error.hpp"
@@ -68,6 +70,13 @@ Scene training_scene(const Scene& scene, double landing_margin, double obstacle_
 
 bool is_demonstration_setting(const std::string& key) { return key.rfind("demo_", 0) == 0; }
 
+bool is_unrecorded_default(const std::string& key, const std::string& value) {
+  static const std::set<std::string> kOursOffByDefault = {
+      "bc_weight", "learning_rate_half_life",                  // agents'
+      "landing_margin", "obstacle_margin", "goal_features"};  // the trainer's
+  return kOursOffByDefault.count(key) != 0 && std::strtod(value.c_str(), nullptr) == 0.0;
+}
+
 void apply_settings_to_fresh_agent(Settings& loop, const std::string& agent, const SettingList& settings) {
   const AgentRegistry::Entry& entry = AgentRegistry::instance().find(agent);
   const std::unique_ptr<Agent> made = entry.make();
@@ -86,8 +95,7 @@ TrainerConfig resolve_trainer_config(const std::string& agent, const SettingList
 SettingList recorded_agent_settings(const Settings& agent) {
   SettingList recorded;
   for (const auto& [key, value] : agent.values()) {
-    if (key == "bc_weight" && value == "0") continue;                // as before it existed
-    if (key == "learning_rate_half_life" && value == "0") continue;  // the same
+    if (is_unrecorded_default(key, value)) continue;
     recorded.emplace_back(key, value);
   }
   return recorded;

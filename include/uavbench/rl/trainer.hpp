@@ -66,6 +66,13 @@ TrainerConfig resolve_trainer_config(const std::string& agent, const SettingList
 // without demonstrations leaves out of what it records.
 bool is_demonstration_setting(const std::string& key);
 
+// Whether `key` = `value` is one of our additions to the paper at its
+// default, off (0), which a run leaves out of what it records, so that a
+// run without it writes the files it wrote before the setting existed (a
+// missing setting loads as its default). One list for the trainer's
+// settings and the agents'.
+bool is_unrecorded_default(const std::string& key, const std::string& value);
+
 // A setting goes to the training loop when `trainer` declares the key, else
 // to the agent; an unknown key is an InputError listing every known one.
 void apply_training_settings(Settings& trainer, Settings& agent, const std::string& agent_name,
@@ -78,9 +85,7 @@ void apply_training_settings(Settings& trainer, Settings& agent, const std::stri
 void apply_settings_to_fresh_agent(Settings& loop, const std::string& agent, const SettingList& settings);
 
 // The agent's settings as a run records them (policy files, run.json):
-// bc_weight only when behaviour cloning is on, so that a run without it
-// writes the policy files it wrote before the setting existed (a missing
-// setting loads as its default, 0).
+// all but is_unrecorded_default() ones.
 SettingList recorded_agent_settings(const Settings& agent);
 
 // A demonstration handed to the trainer: the caller (CLI or suite) loaded
