@@ -1,6 +1,7 @@
 # Reports: tables, statistics and gnuplot figures made from a suite's cells.
 add_library(uavbench_report
   suite_report.cpp
+  report_cells.cpp
   report_figures.cpp
   gnuplot.cpp
   tables.cpp
