@@ -12,6 +12,32 @@ ReverseCurriculum::ReverseCurriculum(const Settings& settings, int states)
   if (settings.window < 1 || settings.step < 1) throw InputError("reverse curriculum: window and step must be >= 1");
 }
 
+namespace {
+
+// Appends `landed` to a window of at most `size` outcomes; whether the full
+// window has landed at least `rate` of the time.
+bool push_and_reached(std::deque<bool>& window, bool landed, int size, double rate) {
+  window.push_back(landed);
+  if (static_cast<int>(window.size()) > size) window.pop_front();
+  if (static_cast<int>(window.size()) < size) return false;
+  const auto landings = std::count(window.begin(), window.end(), true);
+  return static_cast<double>(landings) >= rate * static_cast<double>(size);
+}
+
+void save_window(BinaryWriter& out, const std::deque<bool>& window) {
+  out.write_u64(window.size());
+  for (bool outcome : window) out.write_u32(outcome ? 1u : 0u);
+}
+
+void load_window(BinaryReader& in, int size, std::deque<bool>* window) {
+  const std::uint64_t count = in.read_u64();
+  if (count > static_cast<std::uint64_t>(size)) in.fail("corrupt training state (curriculum window)");
+  window->clear();
+  for (std::uint64_t i = 0; i < count; ++i) window->push_back(in.read_u32() != 0);
+}
+
+}  // namespace
+
 std::optional<int> ReverseCurriculum::start_for_episode(std::uint64_t seed, int episode) const {
   if (settings_.fraction <= 0.0 || finished()) return std::nullopt;
   std::mt19937_64 rng(seed + static_cast<std::uint64_t>(episode));
@@ -21,29 +47,32 @@ std::optional<int> ReverseCurriculum::start_for_episode(std::uint64_t seed, int 
 
 void ReverseCurriculum::record(int index, bool landed) {
   if (index != current_ || current_ == 0) return;
-  recent_.push_back(landed);
-  if (static_cast<int>(recent_.size()) > settings_.window) recent_.pop_front();
-  if (static_cast<int>(recent_.size()) < settings_.window) return;
-  const auto clean = std::count(recent_.begin(), recent_.end(), true);
-  if (static_cast<double>(clean) < settings_.threshold * static_cast<double>(settings_.window)) return;
+  if (!push_and_reached(recent_, landed, settings_.window, settings_.threshold)) return;
   current_ = std::max(0, current_ - settings_.step);
+  recent_.clear();
+}
+
+void ReverseCurriculum::record_from_scene_start(bool landed) {
+  if (settings_.exit_rate <= 0.0 || finished()) return;
+  if (!push_and_reached(from_scene_start_, landed, settings_.window, settings_.exit_rate)) return;
+  current_ = 0;
   recent_.clear();
 }
 
 void ReverseCurriculum::save(BinaryWriter& out) const {
   out.write_u64(static_cast<std::uint64_t>(current_));
-  out.write_u64(recent_.size());
-  for (bool outcome : recent_) out.write_u32(outcome ? 1u : 0u);
+  save_window(out, recent_);
+  // Only with an exit rate, so that the files of runs without one are unchanged.
+  if (settings_.exit_rate > 0.0) save_window(out, from_scene_start_);
 }
 
 void ReverseCurriculum::load(BinaryReader& in) {
   const std::uint64_t current = in.read_u64();
   if (current >= static_cast<std::uint64_t>(states_)) in.fail("corrupt training state (curriculum start)");
   current_ = static_cast<int>(current);
-  const std::uint64_t count = in.read_u64();
-  if (count > static_cast<std::uint64_t>(settings_.window)) in.fail("corrupt training state (curriculum window)");
-  recent_.clear();
-  for (std::uint64_t i = 0; i < count; ++i) recent_.push_back(in.read_u32() != 0);
+  load_window(in, settings_.window, &recent_);
+  from_scene_start_.clear();
+  if (settings_.exit_rate > 0.0) load_window(in, settings_.window, &from_scene_start_);
 }
 
 }  // namespace uavbench::rl

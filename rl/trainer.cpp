@@ -208,7 +208,8 @@ void TrainingRun::replay_demonstrations(bool fresh) {
   curriculum_.reset();
   if (curriculum_demonstration_ >= 0 && config_.demo_starts > 0.0) {
     const ReverseCurriculum::Settings settings{config_.demo_starts, config_.demo_start_threshold,
-                                               config_.demo_start_window, config_.demo_start_step};
+                                               config_.demo_start_window, config_.demo_start_step,
+                                               config_.demo_start_exit_rate};
     curriculum_ = std::make_unique<ReverseCurriculum>(
         settings, static_cast<int>(demonstrations_[curriculum_demonstration_].episode.states.size()));
   }
@@ -461,6 +462,7 @@ int TrainingRun::fly_and_store_episode() {
   // passes clean; the collision penalty teaches clearance, the curriculum
   // only has to teach the way to the landing square.
   if (demonstration_start) curriculum_->record(*demonstration_start, trained_landing);
+  if (curriculum_ && !row.random_start) curriculum_->record_from_scene_start(trained_landing);
   row.wall_s = history_.wall_before_s + seconds_since(session_start_);
   history_.curve.push_back(row);
   ++history_.episode;
@@ -558,9 +560,13 @@ void TrainingRun::log_start() const {
 
 void TrainingRun::log_progress() const {
   const double session_s = std::max(1e-9, seconds_since(session_start_));
-  print_progress({agent_name_, identity_.scene_source, identity_.seed, identity_.target_episodes, wall_s(),
-                  (history_.episode - session_first_episode_) / session_s, last_losses_.alpha},
-                 history_);
+  ProgressLine line{agent_name_, identity_.scene_source, identity_.seed, identity_.target_episodes, wall_s(),
+                    (history_.episode - session_first_episode_) / session_s, last_losses_.alpha};
+  if (curriculum_) {
+    line.curriculum_start = curriculum_->current_start();
+    line.curriculum_states = static_cast<int>(demonstrations_[static_cast<std::size_t>(curriculum_demonstration_)].episode.states.size());
+  }
+  print_progress(line, history_);
 }
 
 // --- How a run ends ---------------------------------------------------------

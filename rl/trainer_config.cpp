@@ -35,6 +35,10 @@ void TrainerConfig::declare(Settings& s) {
             "with --demonstrations: episodes from the current start the rate is taken over", 1, 1000000);
   s.declare("demo_start_step", &demo_start_step,
             "with --demonstrations: states the start moves back towards the scene's start each time", 1, 1000000);
+  s.declare("demo_start_exit_rate", &demo_start_exit_rate,
+            "ours, with --demonstrations: the curriculum ends once the episodes from the scene's start land at this "
+            "rate over the last demo_start_window of them; 0: only when its start reaches the scene's",
+            0.0, 1.0);
   s.declare("goal_features", &goal_features,
             "ours: s > 0 adds the inputs tanh((x - gx) / s), tanh((y - gy) / s) [m], the position relative to "
             "the goal at the resolution of the landing square's edge; 0: the paper's seven inputs",
@@ -73,7 +77,7 @@ bool is_demonstration_setting(const std::string& key) { return key.rfind("demo_"
 bool is_unrecorded_default(const std::string& key, const std::string& value) {
   static const std::set<std::string> kOursOffByDefault = {
       "bc_weight", "learning_rate_half_life",                  // agents'
-      "landing_margin", "obstacle_margin", "goal_features"};  // the trainer's
+      "landing_margin", "obstacle_margin", "goal_features", "demo_start_exit_rate"};  // the trainer's
   return kOursOffByDefault.count(key) != 0 && std::strtod(value.c_str(), nullptr) == 0.0;
 }
 

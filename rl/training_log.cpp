@@ -58,15 +58,22 @@ void print_progress(const ProgressLine& line, const TrainingHistory& history) {
   const std::size_t window = std::min<std::size_t>(100, curve.size());
   for (std::size_t i = curve.size() - window; i < curve.size(); ++i) recent_successes += curve[i].success;
   const double eta = line.episodes_per_s > 0 ? (line.target_episodes - history.episode) / line.episodes_per_s : 0.0;
-  char text[320];
+  std::string curriculum;
+  if (line.curriculum_states > 0) {
+    curriculum = line.curriculum_start > 0 ? "curriculum at state " + std::to_string(line.curriculum_start) + " of " +
+                                                 std::to_string(line.curriculum_states) + " | "
+                                           : "curriculum over | ";
+  }
+  char text[400];
   std::snprintf(text, sizeof text,
-                "train %s %s seed %llu | episode %d/%d | return %.2f | success %.0f%% (last %zu) | %s | "
+                "train %s %s seed %llu | episode %d/%d | return %.2f | success %.0f%% (last %zu) | %s | %s"
                 "%.0f steps/s | alpha %.3g | %s elapsed, ETA %s",
                 line.agent.c_str(), line.scene.c_str(), static_cast<unsigned long long>(line.seed), history.episode,
                 line.target_episodes, curve.back().episode_return,
                 100.0 * recent_successes / std::max<std::size_t>(window, 1), window,
                 history.evals.empty() ? "no eval yet"
                                       : (std::string("eval ") + (history.evals.back().success ? "lands" : "misses")).c_str(),
+                curriculum.c_str(),
                 static_cast<double>(history.total_steps) / std::max(1e-9, line.wall_s), line.alpha,
                 format_duration(line.wall_s).c_str(), format_duration(eta).c_str());
   std::cerr << text << std::endl;

@@ -92,6 +92,58 @@ TEST(ReverseCurriculumTest, SaveAndLoadKeepTheStartAndTheWindow) {
   EXPECT_EQ(b.current_start(), 70);
 }
 
+ReverseCurriculum::Settings with_exit_rate(double exit_rate) {
+  ReverseCurriculum::Settings s = settings(1, 0.75, 4, 10);
+  s.exit_rate = exit_rate;
+  return s;
+}
+
+TEST(ReverseCurriculumTest, TheExitRateEndsItOnceTheScenesStartLandsThatOften) {
+  ReverseCurriculum c(with_exit_rate(0.75), 101);
+  // 2 of the last 4 from the scene's start: below 0.75, the start stays.
+  for (bool landed : {true, false, true, false, true, false}) c.record_from_scene_start(landed);
+  EXPECT_EQ(c.current_start(), 90);
+  // The last four are now false, true, true, true: 3 of 4 = 0.75.
+  c.record_from_scene_start(true);
+  c.record_from_scene_start(true);
+  EXPECT_TRUE(c.finished());
+  EXPECT_FALSE(c.start_for_episode(7, 0).has_value());
+}
+
+TEST(ReverseCurriculumTest, WithoutAnExitRateTheScenesStartNeverEndsIt) {
+  ReverseCurriculum c(with_exit_rate(0), 101);
+  for (int i = 0; i < 100; ++i) c.record_from_scene_start(true);
+  EXPECT_EQ(c.current_start(), 90);
+}
+
+TEST(ReverseCurriculumTest, SaveAndLoadKeepTheWindowFromTheScenesStart) {
+  ReverseCurriculum a(with_exit_rate(0.75), 101);
+  for (bool landed : {true, true, false}) a.record_from_scene_start(landed);
+  BinaryWriter out;
+  a.save(out);
+  ReverseCurriculum b(with_exit_rate(0.75), 101);
+  BinaryReader in(out.bytes(), "state");
+  b.load(in);
+  // [true, true, false] + true = 3 of 4 in both; without the saved window, b would need four.
+  a.record_from_scene_start(true);
+  b.record_from_scene_start(true);
+  EXPECT_TRUE(a.finished());
+  EXPECT_TRUE(b.finished());
+}
+
+TEST(ReverseCurriculumTest, WithoutAnExitRateTheSavedStateIsAsBefore) {
+  ReverseCurriculum a(settings(1, 0.75, 4, 10), 101);
+  ReverseCurriculum b(with_exit_rate(0.5), 101);
+  a.record(90, true);
+  b.record(90, true);
+  BinaryWriter without, with;
+  a.save(without);
+  b.save(with);
+  // current (8 bytes), the window's size (8) and one outcome (4); the exit rate adds an empty window (8).
+  EXPECT_EQ(without.bytes().size(), 20u);
+  EXPECT_EQ(with.bytes().size(), 28u);
+}
+
 TEST(ReverseCurriculumTest, ADemonstrationWithoutStatesIsRefused) {
   EXPECT_THROW(ReverseCurriculum(settings(1, 0.5, 4, 10), 0), InputError);
 }

@@ -18,7 +18,11 @@ namespace uavbench::rl {
 // of the time over the last `window` of them. Once k reaches 0 the
 // curriculum is over: the start of the demonstration is the scene's start,
 // so the learner has the whole task, and every later episode starts from
-// the scene's start (and counts as one).
+// the scene's start (and counts as one). With an exit rate, the curriculum
+// also ends once the episodes flown from the scene's start land at that
+// rate over the last `window` of them: the learner has the whole task
+// already, and every episode kept on the demonstration is one less from the
+// scene's start.
 class ReverseCurriculum {
  public:
   struct Settings {
@@ -26,6 +30,7 @@ class ReverseCurriculum {
     double threshold = 0.5;  // landing rate from the current start that moves it back
     int window = 20;         // episodes from the current start that the rate is taken over
     int step = 10;           // states moved back each time
+    double exit_rate = 0.0;  // landing rate from the scene's start that ends it early; 0: only k = 0 does
   };
 
   // `states`: states in the demonstration (T + 1).
@@ -39,6 +44,8 @@ class ReverseCurriculum {
   // An episode flown from start `index` ended (landed or not).
   // Episodes from a start the curriculum has since left are not counted.
   void record(int index, bool landed);
+  // An episode flown from the scene's start ended (landed or not).
+  void record_from_scene_start(bool landed);
 
   int current_start() const { return current_; }
   bool finished() const { return current_ == 0; }
@@ -52,6 +59,7 @@ class ReverseCurriculum {
   int states_;
   int current_;
   std::deque<bool> recent_;  // outcomes from the current start, newest last
+  std::deque<bool> from_scene_start_;  // with an exit rate: outcomes from the scene's start, newest last
 };
 
 }  // namespace uavbench::rl

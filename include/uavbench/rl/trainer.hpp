@@ -34,6 +34,9 @@ struct TrainerConfig {
   double demo_start_threshold = 0.5;  // clean-landing rate that moves the start back
   int demo_start_window = 20;         // episodes the rate is taken over
   int demo_start_step = 10;           // states the start moves back each time
+  // Ours, off by default: landing rate of the episodes from the scene's
+  // start that ends the curriculum before its start has got there.
+  double demo_start_exit_rate = 0.0;
   // Ours, off by default (docs/learners.md, "Landing margin"): the training
   // environment's landing square is this much smaller on every side [m].
   // Evaluations, the final path and every score use the scene's own square.

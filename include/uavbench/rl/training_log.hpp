@@ -66,6 +66,9 @@ struct ProgressLine {
   double wall_s = 0.0;           // of the whole run
   double episodes_per_s = 0.0;   // of this session, for the ETA
   double alpha = 0.0;            // the agent's last temperature
+  // With a reverse curriculum: its start's index in a demonstration of
+  // `curriculum_states` states (0 once it is over); none: curriculum_states 0.
+  int curriculum_start = 0, curriculum_states = 0;
 };
 void print_progress(const ProgressLine& line, const TrainingHistory& history);
 
