@@ -16,12 +16,21 @@
 # 5000 episodes: a pilot of sacher on env1-random, seed 1, landed 94% of the
 # queries clean after 3000 episodes and 98% after 5000. Long (about 85
 # minutes per learning cell on one core): resumable.
+#
+# sacher-future-gf (ours, not the paper's method): SACHER with the settings
+# that made the obstacles learner land (docs/learners.md, "Goal features"),
+# chosen on a validation file, not the held-out one (docs/generalisation.md,
+# "Pilots on a validation file"): 198 of 200 clean there after 3000
+# episodes, mean return -19.96 against NLopt's -19.97. About 45 minutes per
+# cell.
 name: generalisation
 scenes: [env1-random, env2-random]
 seeds: [1, 2, 3]
 learners:
   - {agent: sacher, episodes: 5000}
   - {agent: sac, episodes: 5000}
+  - {agent: sacher, episodes: 3000, label: sacher-future-gf,
+     set: {target_entropy: -3, policy_average_tau: 1e-4, her: future, goal_features: 0.5}}
 planners:
   - {planner: nlopt-slsqp, time_limit: 10, seeds: [1]}
   - {planner: ompl-sst, time_limit: 5, seeds: [1]}

@@ -225,6 +225,21 @@ TEST(SuiteFileTest, TheMujocoSuiteIsTwentyLearnerCellsOfAMillionSteps) {
   }
 }
 
+// Every suite the project ships loads: a typo in one would only show when
+// someone starts a run of hours.
+TEST(SuiteFileTest, EveryShippedSuiteLoads) {
+  int suites = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(UAVBENCH_SOURCE_DIR "/suites")) {
+    if (entry.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW({
+      const SuiteSpec spec = load_suite(entry.path().string());
+      EXPECT_FALSE(suite_cells(spec).empty()) << entry.path();
+    }) << entry.path();
+    ++suites;
+  }
+  EXPECT_GE(suites, 5);
+}
+
 // Cell directories are named from labels, scene files and seeds: none of
 // them may lead out of cells/ or put two cells in one directory.
 TEST(SuiteFileTest, CellDirectoriesCannotEscapeOrCollide) {
