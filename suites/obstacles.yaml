@@ -13,10 +13,16 @@
 #   her future             relabelled goals from the states after a transition, not the paper's
 #                          "episode" (any state, half of them behind the vehicle)
 #   goal_features 0.5      two inputs tanh((x - gx) / 0.5), tanh((y - gy) / 0.5)
-# Chosen on pilots of sacher + nlopt-slsqp, env2, seed 2, the seed the first
-# recipe failed on (docs/learners.md, "Demonstrations"). A demonstration
-# keeping 20 cm from the cylinders (planner:nlopt-slsqp:10:clearance_margin=0.2)
-# was tried in the suite's first cell and dropped (same place).
+#   obstacle_margin 0.05   train among cylinders 5 cm wider, so that the penalty band
+#                          covers the vehicle's body (on env2 it ends 5 mm inside contact)
+#   demo_start_exit_rate 0.5  the curriculum ends once the episodes from the scene's
+#                          start land half the time
+# The first five chosen on pilots of sacher + nlopt-slsqp, env2, seed 2, the
+# seed the first recipe failed on (docs/learners.md, "Demonstrations"); the
+# last two on seeds 1-3 (same place, "Session 13 pilots" and "Session 14
+# pilots"). A demonstration keeping 20 cm from the cylinders
+# (planner:nlopt-slsqp:10:clearance_margin=0.2) was tried in the suite's
+# first cell and dropped (same place).
 #
 #   uavbench suite suites/obstacles.yaml --out results/obstacles --jobs 2 [--resume]
 #
@@ -26,11 +32,15 @@ scenes: [env2, env2b, env2a]
 seeds: [1, 2, 3]
 learners:
   - {agent: sacher, episodes: 2000, scenes: [env2, env2b], demonstrations: [planner:nlopt-slsqp],
-     set: {policy_average_tau: 1e-4, bc_weight: 10, target_entropy: -3, her: future, goal_features: 0.5}}
+     set: {policy_average_tau: 1e-4, bc_weight: 10, target_entropy: -3, her: future, goal_features: 0.5,
+          obstacle_margin: 0.05, demo_start_exit_rate: 0.5}}
   - {agent: sac, episodes: 2000, scenes: [env2, env2b], demonstrations: [planner:nlopt-slsqp],
-     set: {policy_average_tau: 1e-4, bc_weight: 10, target_entropy: -3, goal_features: 0.5}}
+     set: {policy_average_tau: 1e-4, bc_weight: 10, target_entropy: -3, goal_features: 0.5,
+          obstacle_margin: 0.05, demo_start_exit_rate: 0.5}}
   - {agent: sacher, episodes: 2000, scenes: [env2, env2b], demonstrations: [planner:ompl-rrt],
-     set: {policy_average_tau: 1e-4, bc_weight: 10, target_entropy: -3, her: future, goal_features: 0.5}}
+     set: {policy_average_tau: 1e-4, bc_weight: 10, target_entropy: -3, her: future, goal_features: 0.5,
+          obstacle_margin: 0.05, demo_start_exit_rate: 0.5}}
   - {agent: sacher, episodes: 2000, label: sacher+nlopt-slsqp-env2a, scenes: [env2a], seeds: [1],
      demonstrations: [planner:nlopt-slsqp],
-     set: {policy_average_tau: 1e-4, bc_weight: 10, target_entropy: -3, her: future, goal_features: 0.5}}
+     set: {policy_average_tau: 1e-4, bc_weight: 10, target_entropy: -3, her: future, goal_features: 0.5,
+          obstacle_margin: 0.05, demo_start_exit_rate: 0.5}}
