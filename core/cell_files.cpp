@@ -124,6 +124,11 @@ void to_json(json& j, const DemonstrationRecord& d) {
        {"landed", d.landed},
        {"collided", d.collided},
        {"steps", d.steps}};
+  if (d.on_scene) {
+    j["on_scene"] = {{"episode_return", d.on_scene->episode_return},
+                     {"landed", d.on_scene->landed},
+                     {"collided", d.on_scene->collided}};
+  }
   if (d.planner.empty()) return;
   j["planner"] = d.planner;
   j["planner_settings"] = d.planner_settings.empty() ? json::object() : json(d.planner_settings);
@@ -139,6 +144,11 @@ void from_json(const json& j, DemonstrationRecord& d) {
   d.landed = j.value("landed", false);
   d.collided = j.value("collided", false);
   d.steps = j.value("steps", 0);
+  if (j.contains("on_scene")) {
+    const json& s = j.at("on_scene");
+    d.on_scene = DemonstrationRecord::SceneReplay{number(s, "episode_return"), s.value("landed", false),
+                                                  s.value("collided", false)};
+  }
   d.planner = j.value("planner", "");
   d.planner_settings = text_map(j, "planner_settings");
   d.planner_status = j.value("planner_status", "");

@@ -182,6 +182,11 @@ void TrainingRun::replay_demonstrations(bool fresh) {
     input.record.landed = demo.landed;
     input.record.collided = demo.collided;
     input.record.steps = demo.steps;
+    // Scored on the scene's own too, as the learner's paths are.
+    if (config_.landing_margin > 0.0 || config_.obstacle_margin > 0.0) {
+      const Demonstration on_scene = replay_demonstration(source, input.path, *eval_environment_, scaling_);
+      input.record.on_scene = DemonstrationRecord::SceneReplay{on_scene.episode_return, on_scene.landed, on_scene.collided};
+    }
     if (fresh && (!demo.landed || demo.collided)) {
       std::cerr << "train: warning: demonstration " << input.spec
                 << (demo.landed ? " lands but collides" : demo.collided ? " collides and does not land" : " does not land")

@@ -6,6 +6,7 @@ add_library(uavbench_report
   gnuplot.cpp
   tables.cpp
   planner_table.cpp
+  teacher_table.cpp
   generalisation_table.cpp
   generalisation_figures.cpp
   locomotion_table.cpp

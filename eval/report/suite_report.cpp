@@ -22,6 +22,7 @@
 #include "uavbench/eval/report/locomotion_figures.hpp"
 #include "uavbench/eval/report/locomotion_table.hpp"
 #include "uavbench/eval/report/planner_table.hpp"
+#include "uavbench/eval/report/teacher_table.hpp"
 #include "uavbench/core/csv_table.hpp"
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/file_batch.hpp"
@@ -454,7 +455,7 @@ std::string write_suite_report(const ReportRequest& request) {
   if (own.empty()) md << "No cell has finished yet.\n\n";
 
   std::string comparison_csv, learning_csv, tracking_csv;
-  std::string planners_csv;
+  std::string planners_csv, teachers_csv;
   std::string generalisation_csv, generalisation_seeds_csv;
   // A suite of MuJoCo tasks only has none of the UAV sections and tables.
   const bool uav_sections = !results.empty() || !mujoco_cells;
@@ -463,6 +464,7 @@ std::string write_suite_report(const ReportRequest& request) {
     md << learning_section(g, &learning_csv);
     md << report::figures_section(root, out, results);
     md << report::planner_section(results, &planners_csv);
+    md << report::teacher_section(results, &teachers_csv);
     md << tracking_section(g, &tracking_csv);
     md << report::generalisation_section(results, &generalisation_csv, &generalisation_seeds_csv);
     md << report::generalisation_figures_section(root, out, results);
@@ -481,6 +483,7 @@ std::string write_suite_report(const ReportRequest& request) {
     outputs.add((out / "tables" / "cells.csv").string(), tracking_csv);
   }
   if (!planners_csv.empty()) outputs.add((out / "tables" / "planners.csv").string(), planners_csv);
+  if (!teachers_csv.empty()) outputs.add((out / "tables" / "teachers.csv").string(), teachers_csv);
   if (!generalisation_csv.empty()) {
     outputs.add((out / "tables" / "generalisation.csv").string(), generalisation_csv);
     outputs.add((out / "tables" / "generalisation_seeds.csv").string(), generalisation_seeds_csv);

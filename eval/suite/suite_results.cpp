@@ -53,7 +53,8 @@ void read_training(const fs::path& train, CellResult* r) {
   if (fs::exists(train / "run.json")) {
     const nlohmann::json run = read_json(train / "run.json");
     if (run.contains("demonstrations")) {
-      for (const DemonstrationRecord& d : run.at("demonstrations").get<std::vector<DemonstrationRecord>>()) {
+      r->demonstrations = run.at("demonstrations").get<std::vector<DemonstrationRecord>>();
+      for (const DemonstrationRecord& d : r->demonstrations) {
         if (std::isfinite(d.planning_time_s)) r->demonstration_planning_s += d.planning_time_s;
       }
     }

@@ -73,9 +73,26 @@ TEST_F(DemonstrationTrainingTest, RunJsonRecordsEveryDemonstrationWithItsReplay)
   EXPECT_EQ(demo.steps, 141);
   EXPECT_NEAR(demo.episode_return, -28.768, 1e-3);  // the straight ideal path of Fig. 2
   EXPECT_TRUE(demo.planner.empty());
+  EXPECT_FALSE(demo.on_scene.has_value());  // trained in the scene's own: one replay says it all
   // The demonstration settings are recorded, as the run used them.
   EXPECT_EQ(run.config.at("demo_fraction"), "0.25");
   EXPECT_EQ(run.config.at("demo_starts"), "0.5");
+}
+
+TEST_F(DemonstrationTrainingTest, WithAMarginTheDemonstrationIsScoredOnTheScenesOwnToo) {
+  TrainRequest r = request("margin", 2);
+  r.settings.push_back({"landing_margin", "0.19"});  // a 1 cm half-width square: later, if at all
+  ASSERT_EQ(train(r).status, TrainStatus::kComplete);
+  const TrainRunRecord run = nlohmann::json::parse(read_file(dir.file("margin") + "/run.json")).get<TrainRunRecord>();
+  ASSERT_EQ(run.demonstrations.size(), 1u);
+  const DemonstrationRecord& demo = run.demonstrations.front();
+  ASSERT_TRUE(demo.on_scene.has_value());
+  // On the scene's own it is the plain replay; in the training scene it flew on to the smaller square.
+  EXPECT_NEAR(demo.on_scene->episode_return, -28.768, 1e-3);
+  EXPECT_TRUE(demo.on_scene->landed);
+  EXPECT_FALSE(demo.on_scene->collided);
+  EXPECT_NE(demo.steps, 141);
+  EXPECT_NEAR(demo.scene_return(), -28.768, 1e-3);
 }
 
 TEST_F(DemonstrationTrainingTest, ADemonstrationThatMissesIsKeptWithOneWarningLine) {

@@ -117,6 +117,17 @@ struct DemonstrationRecord {
   bool landed = false;
   bool collided = false;
   int steps = 0;
+  // The replay in the scene's own environment, where every score is taken;
+  // only when the training scene is not it (landing_margin, obstacle_margin).
+  struct SceneReplay {
+    double episode_return = kNotMeasured;
+    bool landed = false;
+    bool collided = false;
+  };
+  std::optional<SceneReplay> on_scene;
+  // The replay every score compares with: on the scene's own when there is one.
+  double scene_return() const { return on_scene ? on_scene->episode_return : episode_return; }
+  bool scene_landed_clean() const { return on_scene ? on_scene->landed && !on_scene->collided : landed && !collided; }
 };
 void to_json(nlohmann::json& j, const DemonstrationRecord& demonstration);
 void from_json(const nlohmann::json& j, DemonstrationRecord& demonstration);

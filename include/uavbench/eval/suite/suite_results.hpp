@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "uavbench/core/cell_files.hpp"
 #include "uavbench/core/range.hpp"
 #include "uavbench/eval/suite/locomotion_result.hpp"
 
@@ -62,6 +63,7 @@ struct CellResult {
   // The planning time of its planner demonstrations (train/run.json), part
   // of its compute time; 0 without.
   double demonstration_planning_s = 0.0;
+  std::vector<DemonstrationRecord> demonstrations;  // what it learned from (train/run.json); none: empty
   int evaluations = 0;
   int last10_evaluations_landed = 0;
   // Of them, those without a collision; NaN when evals.csv does not record
