@@ -40,9 +40,16 @@ if [[ -z "$rerun" ]]; then
   mapfile -t args < <(python3 -c '
 import json, shlex, sys
 words = shlex.split(json.load(open(sys.argv[1]))["command_line"])[1:]
-out = words.index("--out")
-del words[out:out + 2]
+# A resumed run records its --resume DIR in place of --out DIR, and its first arguments after it.
+for flag in ("--out", "--resume"):
+    if flag in words:
+        at = words.index(flag)
+        del words[at:at + 2]
 print("\n".join(words))' "$committed/run.json")
+  if [[ "${#args[@]}" -lt 2 || "${args[0]}" != "train" ]]; then
+    echo "rerun-paper-cell: $committed/run.json: no train command line to re-run" >&2
+    exit 2
+  fi
   echo "rerun-paper-cell: uavbench ${args[*]} --out <temporary>" >&2
   "$build/uavbench" "${args[@]}" --out "$work/train" --quiet
   rerun="$work/train"
