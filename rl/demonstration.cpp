@@ -71,10 +71,9 @@ Demonstration replay_demonstration(const DemonstrationSource& source, const Path
   Demonstration demo;
   demo.source = source;
   const std::vector<double> torques = path.torques();
-  // The nominal goal: reset with any seed gives it on a fixed scene; the
-  // path's own first state replaces the drawn start.
-  environment.reset(0);
-  const Goal goal = environment.goal();
+  // The nominal goal, the one a planner plans to (on a randomised scene a
+  // reset would draw another); the path's own first state is the start.
+  const Goal goal = environment.scene().goal.nominal();
   UavState state = environment.reset_to(path.samples.front().state, goal);
   demo.episode.goal = goal;
   demo.episode.states.push_back(state);

@@ -96,5 +96,24 @@ TEST(DemonstrationTest, TheZeroTorqueFlightOfEnv1LandsWithThePapersReturn) {
   EXPECT_NEAR(demo.episode_return, -28.768, 1e-3);  // the straight ideal path of Fig. 2
 }
 
+// A planner plans a randomised scene's nominal query; the replay must fly to
+// that goal, not to one a reset would draw (it then "missed" a path that lands).
+TEST(DemonstrationTest, OnARandomisedSceneTheReplayFliesToTheNominalGoal) {
+  const Scene scene = load_scene("env1-random");
+  ASSERT_FALSE(scene.goal.is_fixed());
+  // Straight at the nominal goal from a start 10 m east of it, heading west.
+  const Goal goal = scene.goal.nominal();
+  const UavState start{goal.x + 10.0, goal.y, scene.start.nominal().z, 3.141592653589793, 0.0};
+  const Flight flight = fly(scene, start, goal, std::vector<double>{});
+  ASSERT_TRUE(flight.success);
+  UavEnvironment environment(scene);
+  const Demonstration demo =
+      replay_demonstration(parse_demonstration_source("p.csv"), flight.path, environment, ActionScaling::for_scene(scene));
+  EXPECT_EQ(demo.episode.goal.x, goal.x);
+  EXPECT_EQ(demo.episode.goal.y, goal.y);
+  EXPECT_TRUE(demo.landed);
+  EXPECT_EQ(demo.episode_return, flight.total_return);
+}
+
 }  // namespace
 }  // namespace uavbench::rl
