@@ -23,6 +23,12 @@
 # "Pilots on a validation file"): 198 of 200 clean there after 3000
 # episodes, mean return -19.96 against NLopt's -19.97. About 45 minutes per
 # cell.
+#
+# sacher+nlopt-slsqp (ours), on env2-random only: the obstacles suite's
+# learner, taught by NLopt's path for the scene's nominal query (the middle
+# of its start box and goal region), without its obstacle margin: widened 5 cm
+# the cylinders' penalty bands would reach into the goal region, which the
+# scene's validation refuses. Not piloted on this scene.
 name: generalisation
 scenes: [env1-random, env2-random]
 seeds: [1, 2, 3]
@@ -31,6 +37,9 @@ learners:
   - {agent: sac, episodes: 5000}
   - {agent: sacher, episodes: 3000, label: sacher-future-gf,
      set: {target_entropy: -3, policy_average_tau: 1e-4, her: future, goal_features: 0.5}}
+  - {agent: sacher, episodes: 3000, scenes: [env2-random], demonstrations: [planner:nlopt-slsqp],
+     set: {policy_average_tau: 1e-4, bc_weight: 10, target_entropy: -3, her: future, goal_features: 0.5,
+           demo_start_exit_rate: 0.5}}
 planners:
   - {planner: nlopt-slsqp, time_limit: 10, seeds: [1]}
   - {planner: ompl-sst, time_limit: 5, seeds: [1]}
