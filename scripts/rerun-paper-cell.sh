@@ -35,16 +35,25 @@ if [[ -z "$rerun" && ! -x "$build/uavbench" ]]; then
 fi
 if [[ -z "$rerun" ]]; then
   work="$(mktemp -d)"
-  trap 'rm -rf "$work"' EXIT
+  trap 'status=$?; if [[ $status -eq 0 ]]; then rm -rf "$work"; else echo "rerun-paper-cell: the re-run is kept in $work" >&2; fi' EXIT
   # The cell's own command line, minus the program name and its --out.
   mapfile -t args < <(python3 -c '
 import json, shlex, sys
-words = shlex.split(json.load(open(sys.argv[1]))["command_line"])[1:]
+run = json.load(open(sys.argv[1]))
+words = shlex.split(run["command_line"])[1:]
 # A resumed run records its --resume DIR in place of --out DIR, and its first arguments after it.
 for flag in ("--out", "--resume"):
     if flag in words:
         at = words.index(flag)
         del words[at:at + 2]
+# A suite passes its settings in a file the command line only names: the
+# recorded config is every setting the run used, so it is what is passed.
+for flag in ("--config",):
+    if flag in words:
+        at = words.index(flag)
+        del words[at:at + 2]
+for key, value in sorted(run.get("config", {}).items()):
+    words += ["--set", f"{key}={value}"]
 print("\n".join(words))' "$committed/run.json")
   if [[ "${#args[@]}" -lt 2 || "${args[0]}" != "train" ]]; then
     echo "rerun-paper-cell: $committed/run.json: no train command line to re-run" >&2
