@@ -569,7 +569,7 @@ void TrainingRun::log_progress() const {
                     (history_.episode - session_first_episode_) / session_s, last_losses_.alpha};
   if (curriculum_) {
     line.curriculum_start = curriculum_->current_start();
-    line.curriculum_states = static_cast<int>(demonstrations_[static_cast<std::size_t>(curriculum_demonstration_)].episode.states.size());
+    line.curriculum_states = curriculum_->states();
   }
   print_progress(line, history_);
 }

@@ -36,22 +36,24 @@ fi
 if [[ -z "$rerun" ]]; then
   work="$(mktemp -d)"
   trap 'status=$?; if [[ $status -eq 0 ]]; then rm -rf "$work"; else echo "rerun-paper-cell: the re-run is kept in $work" >&2; fi' EXIT
-  # The cell's own command line, minus the program name and its --out.
+  # The cell's own command line, minus the program name, its --out and its settings (passed from the recorded config).
   mapfile -t args < <(python3 -c '
 import json, shlex, sys
 run = json.load(open(sys.argv[1]))
 words = shlex.split(run["command_line"])[1:]
-# A resumed run records its --resume DIR in place of --out DIR, and its first arguments after it.
-for flag in ("--out", "--resume"):
-    if flag in words:
-        at = words.index(flag)
-        del words[at:at + 2]
-# A suite passes its settings in a file the command line only names: the
-# recorded config is every setting the run used, so it is what is passed.
-for flag in ("--config",):
-    if flag in words:
-        at = words.index(flag)
-        del words[at:at + 2]
+# A resumed run records its --resume DIR in place of --out DIR, and its
+# first arguments after it. The command line of a suite cell does not carry
+# the settings of the suite, while the recorded config is every setting used:
+# that is what is passed, in place of any --set or --config of the line.
+kept = []
+i = 0
+while i < len(words):
+    if words[i] in ("--out", "--resume", "--set", "--config"):
+        i += 2
+        continue
+    kept.append(words[i])
+    i += 1
+words = kept
 for key, value in sorted(run.get("config", {}).items()):
     words += ["--set", f"{key}={value}"]
 print("\n".join(words))' "$committed/run.json")

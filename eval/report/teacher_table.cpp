@@ -11,14 +11,16 @@ namespace uavbench::report {
 
 namespace {
 
-// The demonstration a learner is measured against: the clean landing with
-// the highest return on the scene's own, else the highest return.
-const DemonstrationRecord& best_teacher(const std::vector<DemonstrationRecord>& demonstrations) {
-  return *std::max_element(demonstrations.begin(), demonstrations.end(),
-                           [](const DemonstrationRecord& a, const DemonstrationRecord& b) {
-                             if (a.scene_landed_clean() != b.scene_landed_clean()) return b.scene_landed_clean();
-                             return a.scene_return() < b.scene_return();
-                           });
+// The replay on the scene's own of the demonstration a learner is measured
+// against: the clean landing with the highest return, else the highest return.
+DemonstrationRecord::SceneReplay best_teacher(const std::vector<DemonstrationRecord>& demonstrations) {
+  const auto best = std::max_element(demonstrations.begin(), demonstrations.end(),
+                                     [](const DemonstrationRecord& a, const DemonstrationRecord& b) {
+                                       const auto x = a.scene_replay(), y = b.scene_replay();
+                                       if (x.landed_clean() != y.landed_clean()) return y.landed_clean();
+                                       return x.episode_return < y.episode_return;
+                                     });
+  return best->scene_replay();
 }
 
 std::string sources(const std::vector<DemonstrationRecord>& demonstrations) {
@@ -59,21 +61,19 @@ std::string teacher_section(const std::vector<CellResult>& results, std::string*
   for (const CellResult* r : taught) {
     if (r->scene != scene) flush();
     scene = r->scene;
-    const DemonstrationRecord& teacher = best_teacher(r->demonstrations);
+    const DemonstrationRecord::SceneReplay teacher = best_teacher(r->demonstrations);
     const bool learner_clean = r->success && !r->collided;
-    const bool beats = learner_clean && (!teacher.scene_landed_clean() || r->total_return > teacher.scene_return());
-    const bool teacher_landed = teacher.on_scene ? teacher.on_scene->landed : teacher.landed;
-    const bool teacher_collided = teacher.on_scene ? teacher.on_scene->collided : teacher.collided;
+    const bool beats = learner_clean && (!teacher.landed_clean() || r->total_return > teacher.episode_return);
     const auto key = std::make_pair(r->scene, r->method);
     if (!better.count(key)) groups.push_back(key);
     better[key].first += beats;
     ++better[key].second;
-    rows.push_back({r->method, std::to_string(r->seed), sources(r->demonstrations), fixed(teacher.scene_return(), 3),
-                    outcome(teacher_landed, teacher_collided), fixed(r->total_return, 3),
-                    outcome(r->success, r->collided), fixed(r->total_return - teacher.scene_return(), 3),
+    rows.push_back({r->method, std::to_string(r->seed), sources(r->demonstrations), fixed(teacher.episode_return, 3),
+                    outcome(teacher.landed, teacher.collided), fixed(r->total_return, 3),
+                    outcome(r->success, r->collided), fixed(r->total_return - teacher.episode_return, 3),
                     beats ? "yes" : "no"});
     *csv += r->scene + "," + r->method + "," + std::to_string(r->seed) + ",\"" + sources(r->demonstrations) + "\"," +
-            csv_number(teacher.scene_return()) + "," + (teacher.scene_landed_clean() ? "1" : "0") + "," +
+            csv_number(teacher.episode_return) + "," + (teacher.landed_clean() ? "1" : "0") + "," +
             csv_number(r->total_return) + "," + (learner_clean ? "1" : "0") + "," + (beats ? "1" : "0") + "\n";
   }
   flush();

@@ -92,7 +92,7 @@ TEST_F(DemonstrationTrainingTest, WithAMarginTheDemonstrationIsScoredOnTheScenes
   EXPECT_TRUE(demo.on_scene->landed);
   EXPECT_FALSE(demo.on_scene->collided);
   EXPECT_NE(demo.steps, 141);
-  EXPECT_NEAR(demo.scene_return(), -28.768, 1e-3);
+  EXPECT_NEAR(demo.scene_replay().episode_return, -28.768, 1e-3);
 }
 
 TEST_F(DemonstrationTrainingTest, ADemonstrationThatMissesIsKeptWithOneWarningLine) {

@@ -123,11 +123,12 @@ struct DemonstrationRecord {
     double episode_return = kNotMeasured;
     bool landed = false;
     bool collided = false;
+    bool landed_clean() const { return landed && !collided; }
   };
   std::optional<SceneReplay> on_scene;
-  // The replay every score compares with: on the scene's own when there is one.
-  double scene_return() const { return on_scene ? on_scene->episode_return : episode_return; }
-  bool scene_landed_clean() const { return on_scene ? on_scene->landed && !on_scene->collided : landed && !collided; }
+  // The replay every score compares with: on the scene's own, which is the
+  // training scene's when there is no second one.
+  SceneReplay scene_replay() const { return on_scene ? *on_scene : SceneReplay{episode_return, landed, collided}; }
 };
 void to_json(nlohmann::json& j, const DemonstrationRecord& demonstration);
 void from_json(const nlohmann::json& j, DemonstrationRecord& demonstration);

@@ -48,6 +48,7 @@ class ReverseCurriculum {
   void record_from_scene_start(bool landed);
 
   int current_start() const { return current_; }
+  int states() const { return states_; }
   bool finished() const { return current_ == 0; }
   const Settings& settings() const { return settings_; }
 
