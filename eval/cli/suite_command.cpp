@@ -28,6 +28,7 @@ struct SuiteOptions {
   double progress_every_s = 60.0;
   std::string backend = "local";
   SlurmOptions slurm;
+  std::vector<std::string> only;  // METHOD/SCENE/seed-K patterns
 };
 
 struct SuiteCellOptions {
@@ -51,6 +52,7 @@ int run_suite_command(const SuiteOptions& options) {
   run.progress_every_s = options.progress_every_s;
   run.backend = options.backend;
   run.slurm = options.slurm;
+  run.only = options.only;
   // Each cell's steps run this very program, so a suite never mixes builds.
   run.program = std::filesystem::read_symlink("/proc/self/exe").string();
   const SuiteRunSummary summary = run_suite(spec, run);
@@ -69,7 +71,9 @@ int run_suite_command(const SuiteOptions& options) {
   }
   if (!options.no_report) std::cout << "report: " << write_suite_report(options.out) << "\n";
   std::cout << "cells: " << summary.cells << " (" << summary.finished << " run now, " << summary.skipped
-            << " kept from before, " << summary.failed << " failed)\n";
+            << " kept from before, " << summary.failed << " failed";
+  if (summary.not_selected > 0) std::cout << ", " << summary.not_selected << " left for later by --only";
+  std::cout << ")\n";
   return summary.failed > 0 ? 1 : 0;
 }
 
@@ -152,6 +156,11 @@ void add_suite_command(CLI::App& app, Action& action) {
   command->add_option("--jobs", options->jobs, "Cells run at once, each pinned to one math thread")
       ->check(CLI::Range(1, 64));
   command->add_flag("--resume", options->resume, "Continue an earlier run in --out; finished cells are not recomputed");
+  command->add_option("--only", options->only,
+                      "Run only the cells named by these patterns, METHOD/SCENE/seed-K with shell wildcards "
+                      "(e.g. 'sacher*/env2b/*'; comma-separated or repeated); the others wait for a later --resume")
+      ->delimiter(',')
+      ->allow_extra_args(false);
   command->add_flag("--no-report", options->no_report, "Do not write the report at the end");
   command->add_flag("--quiet", options->quiet, "No progress lines");
   command->add_option("--progress-every", options->progress_every_s,

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <utility>
 
+#include <fnmatch.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -104,6 +105,24 @@ void check_kept_cells(const SuiteSpec& spec, const std::vector<SuiteCell>& cells
     if (recorded_digest && *recorded_digest != inputs_digest(spec, cell)) {
       throw InputError(where + ": its scene, vehicle or demonstration file changed since the cell was made " +
                        "(content digest differs); delete that cell directory to recompute it, or choose another --out");
+    }
+  }
+}
+
+bool matches_any(const std::vector<std::string>& patterns, const SuiteCell& cell) {
+  const std::string name = cell_name(cell);
+  return std::any_of(patterns.begin(), patterns.end(), [&](const std::string& pattern) {
+    return fnmatch(pattern.c_str(), name.c_str(), FNM_PATHNAME) == 0;
+  });
+}
+
+// Before anything is written: a pattern that selects nothing is a typo, not
+// an empty run.
+void check_selection(const std::vector<SuiteCell>& cells, const SuiteSpec& spec, const std::vector<std::string>& only) {
+  for (const std::string& pattern : only) {
+    if (std::none_of(cells.begin(), cells.end(), [&](const SuiteCell& cell) { return matches_any({pattern}, cell); })) {
+      throw InputError("--only '" + pattern + "': matches no cell of " + spec.origin + " (cells are named METHOD/SCENE/seed-K, e.g. " +
+                       (cells.empty() ? std::string("sac/env1/seed-1") : cell_name(cells.front())) + ")");
     }
   }
 }
@@ -271,6 +290,11 @@ class CellScheduler {
 
 }  // namespace
 
+std::string cell_name(const SuiteCell& cell) {
+  const std::string prefix = "cells/";
+  return cell.dir.rfind(prefix, 0) == 0 ? cell.dir.substr(prefix.size()) : cell.dir;
+}
+
 SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options) {
   if (options.out.empty()) throw InputError("--out: empty; give a directory");
   const fs::path out = fs::absolute(options.out);
@@ -279,6 +303,7 @@ SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options)
   const DirectoryLock lock(out.string(), ".suite.lock", options.out, "suite");
   check_no_live_slurm_jobs(out, options.out);
   check_kept_cells(spec, cells, out, options);
+  check_selection(cells, spec, options.only);
 
   // Announced once the output is known to be usable, so that bad input
   // stays a one-line error.
@@ -298,7 +323,12 @@ SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options)
               << (planners_skip ? ", planners skip the MuJoCo scenes" : "") << "), "
               << (options.backend == "slurm" ? std::string("as a Slurm job array")
                                              : std::to_string(options.jobs) + " at a time")
-              << ", into " << options.out << std::endl;
+              << ", into " << options.out;
+    if (!options.only.empty()) {
+      const auto selected = std::count_if(cells.begin(), cells.end(), [&](const SuiteCell& c) { return matches_any(options.only, c); });
+      std::cerr << "; --only selects " << selected << " of them";
+    }
+    std::cerr << std::endl;
   }
   write_file_atomically((out / "suite.yaml").string(), read_file(spec.origin));
   record_session(out, spec, options);
@@ -309,7 +339,11 @@ SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options)
   std::vector<FinishedCellTime> finished_times;
   for (const SuiteCell& cell : cells) {
     if (!is_finished(out, cell)) {
-      pending.push_back(&cell);
+      if (options.only.empty() || matches_any(options.only, cell)) {
+        pending.push_back(&cell);
+      } else {
+        ++summary.not_selected;
+      }
       continue;
     }
     ++summary.skipped;

@@ -184,6 +184,40 @@ planners:
   EXPECT_NE(broken.err.find("seed-1/cell.json: not valid JSON"), std::string::npos) << broken.err;
 }
 
+TEST(SuiteRunTest, OnlyRunsTheCellsItNamesAndResumeRunsTheRest) {
+  TempDir dir;
+  const std::string suite = dir.write("suite.yaml", R"(name: part
+scenes: [env1, env2]
+seeds: [1, 2]
+planners:
+  - {planner: nlopt-slsqp, time_limit: 1}
+)");
+  const std::string out = dir.file("out");
+  auto finished = [&](const std::string& cell) { return fs::exists(out + "/cells/" + cell + "/cell.json"); };
+
+  const CliRun typo = run_cli("suite " + suite + " --out " + out + " --only 'nlopt-slsqp/env3/*'");
+  EXPECT_EQ(typo.exit_code, 2);
+  EXPECT_NE(typo.err.find("--only 'nlopt-slsqp/env3/*': matches no cell of"), std::string::npos) << typo.err;
+  EXPECT_FALSE(fs::exists(out + "/cells")) << "nothing written before the check";
+
+  const CliRun part = run_cli("suite " + suite + " --out " + out + " --only '*/env2/*,*/env1/seed-2'");
+  ASSERT_EQ(part.exit_code, 0) << part.err;
+  EXPECT_NE(part.err.find("--only selects 3 of them"), std::string::npos) << part.err;
+  EXPECT_NE(part.out.find("cells: 4 (3 run now, 0 kept from before, 0 failed, 1 left for later by --only)"),
+            std::string::npos) << part.out;
+  EXPECT_FALSE(finished("nlopt-slsqp/env1/seed-1"));
+  EXPECT_TRUE(finished("nlopt-slsqp/env1/seed-2"));
+  EXPECT_TRUE(finished("nlopt-slsqp/env2/seed-1"));
+  EXPECT_TRUE(finished("nlopt-slsqp/env2/seed-2"));
+  // '*' stays within one part of the name.
+  EXPECT_EQ(run_cli("suite " + suite + " --out " + out + " --resume --only 'nlopt-slsqp*'").exit_code, 2);
+
+  const CliRun rest = run_cli("suite " + suite + " --out " + out + " --resume --no-report");
+  ASSERT_EQ(rest.exit_code, 0) << rest.err;
+  EXPECT_NE(rest.out.find("cells: 4 (1 run now, 3 kept from before, 0 failed)"), std::string::npos) << rest.out;
+  EXPECT_TRUE(finished("nlopt-slsqp/env1/seed-1"));
+}
+
 TEST(SuiteRunTest, ReportOfANonSuiteDirectoryIsAClearError) {
   TempDir dir;
   const CliRun r = run_cli("report " + dir.path().string());

@@ -17,6 +17,9 @@ struct SuiteRunOptions {
   double progress_every_s = 60.0;  // between "running ..." lines; 0 = only when a cell starts or ends
   std::string backend = "local";   // "local" (a process pool) or "slurm" (a job array)
   SlurmOptions slurm;              // the "slurm" backend's
+  // Only the cells whose METHOD/SCENE/seed-K matches one of these shell
+  // patterns (fnmatch, '*' within one part); empty: every cell.
+  std::vector<std::string> only;
 };
 
 struct SuiteRunSummary {
@@ -24,6 +27,7 @@ struct SuiteRunSummary {
   int skipped = 0;    // finished in an earlier run (--resume)
   int finished = 0;   // finished now
   int failed = 0;
+  int not_selected = 0;  // unfinished, left out by `only`
   bool interrupted = false;
   std::vector<std::string> failed_cells;  // "dir: reason"
   std::string slurm_job_id;  // the array submitted now, if any
@@ -35,6 +39,11 @@ struct SuiteRunSummary {
 // cells at a time (or as one Slurm job array: slurm_backend.hpp). A cell is finished when its `cell.json` exists (written
 // atomically last), so an interrupted suite loses no finished cell and a
 // failed cell is reported without stopping the others.
+// A pattern of `only` that matches no cell of the suite is an InputError.
 SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options);
+
+// The name `only` matches a cell by: its directory without "cells/",
+// METHOD/SCENE/seed-K.
+std::string cell_name(const SuiteCell& cell);
 
 }  // namespace uavbench
