@@ -1,6 +1,7 @@
 #include "uavbench/rl/reverse_curriculum.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "uavbench/core/error.hpp"
 
@@ -21,7 +22,9 @@ bool push_and_reached(std::deque<bool>& window, bool landed, int size, double ra
   if (static_cast<int>(window.size()) > size) window.pop_front();
   if (static_cast<int>(window.size()) < size) return false;
   const auto landings = std::count(window.begin(), window.end(), true);
-  return static_cast<double>(landings) >= rate * static_cast<double>(size);
+  // The landings needed, rounded up; the tolerance keeps a product such as
+  // 0.07 * 100 = 7.000000000000001 from asking for 8.
+  return static_cast<double>(landings) >= std::ceil(rate * static_cast<double>(size) - 1e-9);
 }
 
 void save_window(BinaryWriter& out, const std::deque<bool>& window) {

@@ -60,8 +60,10 @@ void print_progress(const ProgressLine& line, const TrainingHistory& history) {
   const double eta = line.episodes_per_s > 0 ? (line.target_episodes - history.episode) / line.episodes_per_s : 0.0;
   std::string curriculum;
   if (line.curriculum_states > 0) {
-    curriculum = line.curriculum_start > 0 ? "curriculum at state " + std::to_string(line.curriculum_start) + " of " +
-                                                 std::to_string(line.curriculum_states) + " | "
+    // The start moves back towards the scene's (state 0) as the curriculum goes on.
+    curriculum = line.curriculum_start > 0 ? "curriculum starts " + std::to_string(line.curriculum_start) +
+                                                 " states into the demonstration (of " +
+                                                 std::to_string(line.curriculum_states) + ") | "
                                            : "curriculum over | ";
   }
   char text[400];

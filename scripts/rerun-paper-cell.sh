@@ -9,7 +9,7 @@
 #   scripts/rerun-paper-cell.sh ddpg/env1/seed-1 --compare DIR   # a re-run made before, by hand
 #
 # Exit 0 when every file agrees, 1 when one differs (it says which), 2 for
-# bad arguments. The run takes as long as the cell did (about 25 minutes
+# bad arguments or a re-run that failed. The run takes as long as the cell did (about 25 minutes
 # for ddpg on env1).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -17,7 +17,11 @@ cell="${1:-}"
 build="${2:-$root/build}"
 rerun=""
 if [[ "${2:-}" == "--compare" ]]; then
-  rerun="${3:?--compare needs the directory of a re-run}"
+  rerun="${3:-}"
+  if [[ -z "$rerun" ]]; then
+    echo "rerun-paper-cell: --compare needs the directory of a re-run" >&2
+    exit 2
+  fi
   build="$root/build"
 fi
 if [[ -z "$cell" ]]; then
@@ -34,35 +38,30 @@ if [[ -z "$rerun" && ! -x "$build/uavbench" ]]; then
   exit 2
 fi
 if [[ -z "$rerun" ]]; then
-  work="$(mktemp -d)"
-  trap 'status=$?; if [[ $status -eq 0 ]]; then rm -rf "$work"; else echo "rerun-paper-cell: the re-run is kept in $work" >&2; fi' EXIT
-  # The cell's own command line, minus the program name, its --out and its settings (passed from the recorded config).
+  # The run as its run.json records it: agent, scene, seed, episodes and
+  # every setting of its config (a suite's --set never reaches the recorded
+  # command line, and a run resumed by hand records only --resume DIR).
   mapfile -t args < <(python3 -c '
-import json, shlex, sys
+import json, sys
 run = json.load(open(sys.argv[1]))
-words = shlex.split(run["command_line"])[1:]
-# A resumed run records its --resume DIR in place of --out DIR, and its
-# first arguments after it. The command line of a suite cell does not carry
-# the settings of the suite, while the recorded config is every setting used:
-# that is what is passed, in place of any --set or --config of the line.
-kept = []
-i = 0
-while i < len(words):
-    if words[i] in ("--out", "--resume", "--set", "--config"):
-        i += 2
-        continue
-    kept.append(words[i])
-    i += 1
-words = kept
+if run.get("demonstrations"):
+    sys.exit("it learned from demonstrations; this script re-runs cells without them")
+words = ["train", "--agent", run["agent"], "--scene", str(run["scene"]), "--seed", str(run["seed"]),
+         "--episodes", str(run["episodes"]), "--threads", str(run.get("threads", 1))]
 for key, value in sorted(run.get("config", {}).items()):
     words += ["--set", f"{key}={value}"]
-print("\n".join(words))' "$committed/run.json")
+print("\n".join(words))' "$committed/run.json" || echo "error")
   if [[ "${#args[@]}" -lt 2 || "${args[0]}" != "train" ]]; then
-    echo "rerun-paper-cell: $committed/run.json: no train command line to re-run" >&2
+    echo "rerun-paper-cell: $committed/run.json: cannot re-run it (above)" >&2
     exit 2
   fi
+  work="$(mktemp -d)"
+  trap 'status=$?; if [[ $status -eq 0 ]]; then rm -rf "$work"; else echo "rerun-paper-cell: the re-run is kept in $work" >&2; fi' EXIT
   echo "rerun-paper-cell: uavbench ${args[*]} --out <temporary>" >&2
-  "$build/uavbench" "${args[@]}" --out "$work/train" --quiet
+  if ! "$build/uavbench" "${args[@]}" --out "$work/train" --quiet; then
+    echo "rerun-paper-cell: the re-run failed (its log is above)" >&2
+    exit 2
+  fi
   rerun="$work/train"
 fi
 if [[ ! -f "$rerun/run.json" ]]; then

@@ -158,7 +158,8 @@ void add_suite_command(CLI::App& app, Action& action) {
   command->add_flag("--resume", options->resume, "Continue an earlier run in --out; finished cells are not recomputed");
   command->add_option("--only", options->only,
                       "Run only the cells named by these patterns, METHOD/SCENE/seed-K with shell wildcards "
-                      "(e.g. 'sacher*/env2b/*'; comma-separated or repeated); the others wait for a later --resume")
+                      "(e.g. 'sacher*/env2b/*', 'sac/*/seed-[12]'; comma-separated or repeated, so a bracket set has "
+                      "no commas); the others wait for a later --resume")
       ->delimiter(',')
       ->allow_extra_args(false);
   command->add_flag("--no-report", options->no_report, "Do not write the report at the end");

@@ -370,6 +370,11 @@ std::string resolve_suite_scene(const SuiteSpec& spec, const std::string& scene)
   return (std::filesystem::absolute(spec.origin).parent_path() / path).lexically_normal().string();
 }
 
+std::string cell_name(const std::string& cell_dir) {
+  const std::string prefix = "cells/";
+  return cell_dir.rfind(prefix, 0) == 0 ? cell_dir.substr(prefix.size()) : cell_dir;
+}
+
 // Scene-major, then seed, then method: a suite stopped part-way has every
 // method on its first scenes and seeds, a complete comparison so far, rather
 // than one method on every scene and nothing to compare it with.

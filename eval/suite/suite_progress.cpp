@@ -162,8 +162,7 @@ void read_training_progress(const fs::path& cell_dir, RunningCellProgress& cell)
 }
 
 std::string describe_running_cell(const RunningCellProgress& cell) {
-  constexpr std::string_view kCells = "cells/";
-  const std::string name = cell.dir.rfind(kCells, 0) == 0 ? cell.dir.substr(kCells.size()) : cell.dir;
+  const std::string name = cell_name(cell.dir);
   if (!cell.learner || cell.episodes_done < 0) return name;
   if (cell.steps > 0) return name + " step " + std::to_string(cell.steps_done) + "/" + std::to_string(cell.steps);
   return name + " episode " + std::to_string(cell.episodes_done) + "/" + std::to_string(cell.episodes);

@@ -73,7 +73,8 @@ void record_session(const fs::path& out, const SuiteSpec& spec, const SuiteRunOp
                                     {"source", source_revision()},
                                     {"backend", options.backend},
                                     {"jobs", options.jobs},
-                                    {"resume", options.resume}});
+                                    {"resume", options.resume},
+                                    {"only", options.only}});
   write_file_atomically((out / "suite.json").string(), provenance.dump(2) + "\n");
 }
 
@@ -110,19 +111,18 @@ void check_kept_cells(const SuiteSpec& spec, const std::vector<SuiteCell>& cells
 }
 
 bool matches_any(const std::vector<std::string>& patterns, const SuiteCell& cell) {
-  const std::string name = cell_name(cell);
+  const std::string name = cell_name(cell.dir);
   return std::any_of(patterns.begin(), patterns.end(), [&](const std::string& pattern) {
     return fnmatch(pattern.c_str(), name.c_str(), FNM_PATHNAME) == 0;
   });
 }
 
-// Before anything is written: a pattern that selects nothing is a typo, not
-// an empty run.
+// A pattern that selects nothing is a typo, not an empty run.
 void check_selection(const std::vector<SuiteCell>& cells, const SuiteSpec& spec, const std::vector<std::string>& only) {
   for (const std::string& pattern : only) {
     if (std::none_of(cells.begin(), cells.end(), [&](const SuiteCell& cell) { return matches_any({pattern}, cell); })) {
       throw InputError("--only '" + pattern + "': matches no cell of " + spec.origin + " (cells are named METHOD/SCENE/seed-K, e.g. " +
-                       (cells.empty() ? std::string("sac/env1/seed-1") : cell_name(cells.front())) + ")");
+                       (cells.empty() ? std::string("sac/env1/seed-1") : cell_name(cells.front().dir)) + ")");
     }
   }
 }
@@ -290,20 +290,15 @@ class CellScheduler {
 
 }  // namespace
 
-std::string cell_name(const SuiteCell& cell) {
-  const std::string prefix = "cells/";
-  return cell.dir.rfind(prefix, 0) == 0 ? cell.dir.substr(prefix.size()) : cell.dir;
-}
-
 SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options) {
   if (options.out.empty()) throw InputError("--out: empty; give a directory");
   const fs::path out = fs::absolute(options.out);
   const std::vector<SuiteCell> cells = suite_cells(spec);
+  check_selection(cells, spec, options.only);  // before anything is written, --out itself included
   create_output_directory(out.string(), "--out");
   const DirectoryLock lock(out.string(), ".suite.lock", options.out, "suite");
   check_no_live_slurm_jobs(out, options.out);
   check_kept_cells(spec, cells, out, options);
-  check_selection(cells, spec, options.only);
 
   // Announced once the output is known to be usable, so that bad input
   // stays a one-line error.
@@ -326,7 +321,10 @@ SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options)
               << ", into " << options.out;
     if (!options.only.empty()) {
       const auto selected = std::count_if(cells.begin(), cells.end(), [&](const SuiteCell& c) { return matches_any(options.only, c); });
-      std::cerr << "; --only selects " << selected << " of them";
+      const auto to_run = std::count_if(cells.begin(), cells.end(), [&](const SuiteCell& c) {
+        return matches_any(options.only, c) && !is_finished(out, c);
+      });
+      std::cerr << "; --only selects " << selected << " of them (" << to_run << " still to run)";
     }
     std::cerr << std::endl;
   }

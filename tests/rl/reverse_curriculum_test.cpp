@@ -26,7 +26,7 @@ TEST(ReverseCurriculumTest, MovesBackOnlyOnceTheWindowReachesTheThreshold) {
   // 2 of 4 clean: below 0.75, and a full window that stays below never moves.
   for (bool clean : {true, false, true, false, true, false}) c.record(90, clean);
   EXPECT_EQ(c.current_start(), 90);
-  // The last four are now false, true, true, true: 3 of 4 = 0.75.
+  // The last four are now true, false, true, true: 3 of 4 = 0.75.
   c.record(90, true);
   c.record(90, true);
   EXPECT_EQ(c.current_start(), 80);
@@ -103,11 +103,20 @@ TEST(ReverseCurriculumTest, TheExitRateEndsItOnceTheScenesStartLandsThatOften) {
   // 2 of the last 4 from the scene's start: below 0.75, the start stays.
   for (bool landed : {true, false, true, false, true, false}) c.record_from_scene_start(landed);
   EXPECT_EQ(c.current_start(), 90);
-  // The last four are now false, true, true, true: 3 of 4 = 0.75.
+  // The last four are now true, false, true, true: 3 of 4 = 0.75.
   c.record_from_scene_start(true);
   c.record_from_scene_start(true);
   EXPECT_TRUE(c.finished());
   EXPECT_FALSE(c.start_for_episode(7, 0).has_value());
+}
+
+TEST(ReverseCurriculumTest, ARateThatIsAWholeNumberOfLandingsAsksForThatNumber) {
+  // 0.07 * 100 is 7.000000000000001 in doubles: 7 landings of 100 are 0.07.
+  ReverseCurriculum c(settings(1, 0.07, 100, 10), 101);
+  for (int i = 0; i < 100; ++i) c.record(90, i < 6);
+  EXPECT_EQ(c.current_start(), 90) << "6 of 100";
+  for (int i = 0; i < 100; ++i) c.record(90, i < 7);
+  EXPECT_EQ(c.current_start(), 80) << "7 of 100";
 }
 
 TEST(ReverseCurriculumTest, WithoutAnExitRateTheScenesStartNeverEndsIt) {

@@ -44,7 +44,25 @@ TEST(TeacherTableTest, ALearnerBeatsItsTeacherOnlyByLandingCleanAboveIt) {
       << md;
   EXPECT_NE(md.find("| 2 | planner:ompl-rrt | -60.000 | lands clean | -25.000 | lands, collides | 35.000 | no |"), std::string::npos)
       << md;
-  EXPECT_NE(csv.find("env2,sacher+ompl-rrt,3,\"planner:ompl-rrt\",-60,1,-61,1,0\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("env2,sacher+ompl-rrt,3,\"planner:ompl-rrt\",-60,1,-61,1,0,\"planner:ompl-rrt\"\n"), std::string::npos)
+      << csv;
+}
+
+TEST(TeacherTableTest, LandingCleanWhereTheTeacherDoesNotIsBetterAndMissingNeverIs) {
+  const DemonstrationRecord scraping = demonstration("planner:ompl-rrt", -20.0, true, true);
+  const std::vector<CellResult> cells = {
+      taught_cell(1, -45.0, true, false, {scraping}),  // clean, far below it: better, the teacher collides
+      taught_cell(2, -10.0, false, false, {scraping}),  // above it, but misses the square: not
+  };
+  std::string csv;
+  const std::string md = teacher_section(cells, &csv);
+  EXPECT_NE(md.find("better than its teacher on 1 of 2 seeds"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 1 | planner:ompl-rrt | -20.000 | lands, collides | -45.000 | lands clean | -25.000 | yes |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| 2 | planner:ompl-rrt | -20.000 | lands, collides | -10.000 | misses | 10.000 | no |"),
+            std::string::npos)
+      << md;
 }
 
 TEST(TeacherTableTest, TheTeachersReturnIsTheOneOnTheScenesOwnAndTheBestCleanOne) {
@@ -53,12 +71,16 @@ TEST(TeacherTableTest, TheTeachersReturnIsTheOneOnTheScenesOwnAndTheBestCleanOne
   DemonstrationRecord widened = demonstration("planner:nlopt-slsqp", -31.0, true, false);
   widened.on_scene = DemonstrationRecord::SceneReplay{-29.2, true, false};
   // A higher return that collides is not the teacher.
-  const DemonstrationRecord colliding = demonstration("path.csv", -20.0, true, true);
+  const DemonstrationRecord colliding = demonstration("my \"best\".csv", -20.0, true, true);
   std::string csv;
   const std::string md = teacher_section({taught_cell(1, -29.3, true, false, {colliding, widened})}, &csv);
-  EXPECT_NE(md.find("| path.csv, planner:nlopt-slsqp | -29.200 | lands clean | -29.300 | lands clean | -0.100 | no |"),
+  EXPECT_NE(md.find("| 1 | planner:nlopt-slsqp | -29.200 | lands clean | -29.300 | lands clean | -0.100 | no |"),
             std::string::npos)
       << md;
+  // The CSV names the teacher and, after it, every demonstration, quotes doubled.
+  EXPECT_NE(csv.find(",\"planner:nlopt-slsqp\",-29.2,1,-29.3,1,0,\"my \"\"best\"\".csv, planner:nlopt-slsqp\"\n"),
+            std::string::npos)
+      << csv;
 }
 
 TEST(TeacherTableTest, ALearnerWithoutDemonstrationsHasNoSection) {

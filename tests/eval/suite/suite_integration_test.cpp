@@ -198,11 +198,11 @@ planners:
   const CliRun typo = run_cli("suite " + suite + " --out " + out + " --only 'nlopt-slsqp/env3/*'");
   EXPECT_EQ(typo.exit_code, 2);
   EXPECT_NE(typo.err.find("--only 'nlopt-slsqp/env3/*': matches no cell of"), std::string::npos) << typo.err;
-  EXPECT_FALSE(fs::exists(out + "/cells")) << "nothing written before the check";
+  EXPECT_FALSE(fs::exists(out)) << "nothing written before the check, not even --out";
 
   const CliRun part = run_cli("suite " + suite + " --out " + out + " --only '*/env2/*,*/env1/seed-2'");
   ASSERT_EQ(part.exit_code, 0) << part.err;
-  EXPECT_NE(part.err.find("--only selects 3 of them"), std::string::npos) << part.err;
+  EXPECT_NE(part.err.find("--only selects 3 of them (3 still to run)"), std::string::npos) << part.err;
   EXPECT_NE(part.out.find("cells: 4 (3 run now, 0 kept from before, 0 failed, 1 left for later by --only)"),
             std::string::npos) << part.out;
   EXPECT_FALSE(finished("nlopt-slsqp/env1/seed-1"));
@@ -210,7 +210,13 @@ planners:
   EXPECT_TRUE(finished("nlopt-slsqp/env2/seed-1"));
   EXPECT_TRUE(finished("nlopt-slsqp/env2/seed-2"));
   // '*' stays within one part of the name.
-  EXPECT_EQ(run_cli("suite " + suite + " --out " + out + " --resume --only 'nlopt-slsqp*'").exit_code, 2);
+  const CliRun across = run_cli("suite " + suite + " --out " + out + " --resume --only 'nlopt-slsqp*'");
+  EXPECT_EQ(across.exit_code, 2);
+  EXPECT_NE(across.err.find("matches no cell"), std::string::npos) << across.err;
+  // suite.json says which cells a session was asked to run.
+  const auto sessions = nlohmann::json::parse(read_file(out + "/suite.json"))["sessions"];
+  ASSERT_EQ(sessions.size(), 1u);
+  EXPECT_EQ(sessions[0]["only"], nlohmann::json({"*/env2/*", "*/env1/seed-2"}));
 
   const CliRun rest = run_cli("suite " + suite + " --out " + out + " --resume --no-report");
   ASSERT_EQ(rest.exit_code, 0) << rest.err;

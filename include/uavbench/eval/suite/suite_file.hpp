@@ -85,6 +85,9 @@ struct SuiteCell {
 // Strict reading, like scene files: InputError with file, field, reason.
 SuiteSpec load_suite(const std::string& file);
 std::vector<SuiteCell> suite_cells(const SuiteSpec& spec);
+// A cell's name, METHOD/SCENE/seed-K: its directory without "cells/". The
+// progress lines and `suite --only` call cells by it.
+std::string cell_name(const std::string& cell_dir);
 
 // A scene argument as the cells see it: built-in names stay names, file
 // paths are made absolute relative to the suite file.

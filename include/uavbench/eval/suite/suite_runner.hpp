@@ -17,8 +17,8 @@ struct SuiteRunOptions {
   double progress_every_s = 60.0;  // between "running ..." lines; 0 = only when a cell starts or ends
   std::string backend = "local";   // "local" (a process pool) or "slurm" (a job array)
   SlurmOptions slurm;              // the "slurm" backend's
-  // Only the cells whose METHOD/SCENE/seed-K matches one of these shell
-  // patterns (fnmatch, '*' within one part); empty: every cell.
+  // Only the cells whose name (cell_name: METHOD/SCENE/seed-K) matches one
+  // of these shell patterns (fnmatch, '*' within one part); empty: every cell.
   std::vector<std::string> only;
 };
 
@@ -41,9 +41,5 @@ struct SuiteRunSummary {
 // failed cell is reported without stopping the others.
 // A pattern of `only` that matches no cell of the suite is an InputError.
 SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options);
-
-// The name `only` matches a cell by: its directory without "cells/",
-// METHOD/SCENE/seed-K.
-std::string cell_name(const SuiteCell& cell);
 
 }  // namespace uavbench
