@@ -159,7 +159,7 @@ void add_suite_command(CLI::App& app, Action& action) {
   command->add_option("--only", options->only,
                       "Run only the cells named by these patterns, METHOD/SCENE/seed-K with shell wildcards "
                       "(e.g. 'sacher*/env2b/*', 'sac/*/seed-[12]'; comma-separated or repeated, so a bracket set has "
-                      "no commas); the others wait for a later --resume")
+                      "no commas); they run in the patterns' order, the others wait for a later --resume")
       ->delimiter(',')
       ->allow_extra_args(false);
   command->add_flag("--no-report", options->no_report, "Do not write the report at the end");

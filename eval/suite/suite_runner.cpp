@@ -110,11 +110,17 @@ void check_kept_cells(const SuiteSpec& spec, const std::vector<SuiteCell>& cells
   }
 }
 
-bool matches_any(const std::vector<std::string>& patterns, const SuiteCell& cell) {
+// The first of `patterns` that matches the cell, or patterns.size().
+std::size_t first_match(const std::vector<std::string>& patterns, const SuiteCell& cell) {
   const std::string name = cell_name(cell.dir);
-  return std::any_of(patterns.begin(), patterns.end(), [&](const std::string& pattern) {
+  const auto it = std::find_if(patterns.begin(), patterns.end(), [&](const std::string& pattern) {
     return fnmatch(pattern.c_str(), name.c_str(), FNM_PATHNAME) == 0;
   });
+  return static_cast<std::size_t>(it - patterns.begin());
+}
+
+bool matches_any(const std::vector<std::string>& patterns, const SuiteCell& cell) {
+  return first_match(patterns, cell) < patterns.size();
 }
 
 // A pattern that selects nothing is a typo, not an empty run.
@@ -347,6 +353,12 @@ SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options)
     ++summary.skipped;
     if (auto time = read_finished_cell_time(out / cell.dir)) finished_times.push_back(*time);
   }
+
+  // The patterns' order is the order the cells are wanted in; within one
+  // pattern, the suite's.
+  std::stable_sort(pending.begin(), pending.end(), [&](const SuiteCell* a, const SuiteCell* b) {
+    return first_match(options.only, *a) < first_match(options.only, *b);
+  });
 
   const StopSignals stop_signals;
   if (options.backend == "slurm") {

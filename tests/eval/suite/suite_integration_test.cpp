@@ -209,6 +209,13 @@ planners:
   EXPECT_TRUE(finished("nlopt-slsqp/env1/seed-2"));
   EXPECT_TRUE(finished("nlopt-slsqp/env2/seed-1"));
   EXPECT_TRUE(finished("nlopt-slsqp/env2/seed-2"));
+  // In the patterns' order, then the suite's (which has env1 first).
+  const std::size_t first = part.err.find("started cells/nlopt-slsqp/env2/seed-1");
+  const std::size_t second = part.err.find("started cells/nlopt-slsqp/env2/seed-2");
+  const std::size_t third = part.err.find("started cells/nlopt-slsqp/env1/seed-2");
+  ASSERT_NE(third, std::string::npos) << part.err;
+  EXPECT_LT(first, second) << part.err;
+  EXPECT_LT(second, third) << part.err;
   // '*' stays within one part of the name.
   const CliRun across = run_cli("suite " + suite + " --out " + out + " --resume --only 'nlopt-slsqp*'");
   EXPECT_EQ(across.exit_code, 2);
