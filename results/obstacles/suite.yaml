@@ -1,0 +1,46 @@
+# Learners that fly among obstacles (issue 14): SACHER and SAC taught by a
+# demonstration from NLopt SLSQP, and SACHER by one from OMPL RRT (a poor
+# teacher: its paths are far from optimal), on env2 and env2b, three seeds,
+# 2000 episodes; env2a once, to show that its collision cannot be learned
+# away. The paper-settings rows beside them come from results/paper (not
+# rerun). Ours, not the paper's method: the paper's SACHER learns without
+# demonstrations and with the settings below at their defaults.
+#
+# Besides the demonstration buffer and the reverse curriculum (defaults):
+#   bc_weight 10           the actor clones the demonstration where the critic prefers it (Q-filter)
+#   target_entropy -3      instead of -|A| = -1: a sampled policy narrow enough for the 0.4 m square
+#   policy_average_tau 1e-4  evaluations fly the Polyak-averaged actor
+#   her future             relabelled goals from the states after a transition, not the paper's
+#                          "episode" (any state, half of them behind the vehicle)
+#   goal_features 0.5      two inputs tanh((x - gx) / 0.5), tanh((y - gy) / 0.5)
+#   obstacle_margin 0.05   train among cylinders 5 cm wider, so that the penalty band
+#                          covers the vehicle's body (on env2 it ends 5 mm inside contact)
+#   demo_start_exit_rate 0.5  the curriculum ends once the episodes from the scene's
+#                          start land half the time
+# The first five chosen on pilots of sacher + nlopt-slsqp, env2, seed 2, the
+# seed the first recipe failed on (docs/learners.md, "Demonstrations"); the
+# last two on seeds 1-3 (same place, "Session 13 pilots" and "Session 14
+# pilots"). A demonstration keeping 20 cm from the cylinders
+# (planner:nlopt-slsqp:10:clearance_margin=0.2) was tried in the suite's
+# first cell and dropped (same place).
+#
+#   uavbench suite suites/obstacles.yaml --out results/obstacles --jobs 2 [--resume]
+#
+# About 35 minutes per cell with two at a time on two cores: resumable.
+name: obstacles
+scenes: [env2, env2b, env2a]
+seeds: [1, 2, 3]
+learners:
+  - {agent: sacher, episodes: 2000, scenes: [env2, env2b], demonstrations: [planner:nlopt-slsqp],
+     set: {policy_average_tau: 1e-4, bc_weight: 10, target_entropy: -3, her: future, goal_features: 0.5,
+          obstacle_margin: 0.05, demo_start_exit_rate: 0.5}}
+  - {agent: sac, episodes: 2000, scenes: [env2, env2b], demonstrations: [planner:nlopt-slsqp],
+     set: {policy_average_tau: 1e-4, bc_weight: 10, target_entropy: -3, goal_features: 0.5,
+          obstacle_margin: 0.05, demo_start_exit_rate: 0.5}}
+  - {agent: sacher, episodes: 2000, scenes: [env2, env2b], demonstrations: [planner:ompl-rrt],
+     set: {policy_average_tau: 1e-4, bc_weight: 10, target_entropy: -3, her: future, goal_features: 0.5,
+          obstacle_margin: 0.05, demo_start_exit_rate: 0.5}}
+  - {agent: sacher, episodes: 2000, label: sacher+nlopt-slsqp-env2a, scenes: [env2a], seeds: [1],
+     demonstrations: [planner:nlopt-slsqp],
+     set: {policy_average_tau: 1e-4, bc_weight: 10, target_entropy: -3, her: future, goal_features: 0.5,
+          obstacle_margin: 0.05, demo_start_exit_rate: 0.5}}
