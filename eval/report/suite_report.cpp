@@ -435,7 +435,7 @@ std::string write_suite_report(const ReportRequest& request) {
   if (!request.scenes.empty()) md << " --scenes " << joined(request.scenes, ",");
   if (!request.methods.empty()) md << " --methods " << joined(request.methods, ",");
   for (const ReusedCells& source : request.with) md << " --with " << source.dir << ":" << joined(source.methods, ",");
-  md << "` from " << own.size() << " finished cells";
+  md << "` from " << report::count_of(own.size(), "finished cell");
   if (fs::exists(root / "suite.yaml")) md << " of the suite in `" << (root / "suite.yaml").string() << "`";
   md << ". Tables are also in `tables/` as CSV.\n\n";
   md << report::reused_section(request, reused);

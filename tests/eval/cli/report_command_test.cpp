@@ -41,9 +41,10 @@ TEST_F(ReportCommandTest, WithTakesRowsOfAnotherSuiteWhoseDirectoryMayHoldAColon
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, (out_ / "report.md").string() + "\n");
   const std::string md = read_file((out_ / "report.md").string());
-  EXPECT_NE(md.find(" --with " + paper_.string() + ":sacher --with " + paper_.string() + ":sac` from 1 finished cells"),
+  EXPECT_NE(md.find(" --with " + paper_.string() + ":sacher --with " + paper_.string() + ":sac` from 1 finished cell"),
             std::string::npos)
       << md;
+  EXPECT_EQ(md.find("1 finished cells"), std::string::npos) << md;
   EXPECT_NE(md.find("Rows of `sacher` are cells of `" + paper_.string() + "` (1 cell), read as they are, not rerun."),
             std::string::npos)
       << md;
