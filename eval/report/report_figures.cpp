@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -48,18 +49,32 @@ std::string learning_figure(const fs::path& root, const fs::path& out, const std
   std::vector<std::string> learners;
   std::map<std::string, std::vector<std::vector<double>>> returns;  // method -> seed -> episode
   std::map<std::string, int> method_index;  // the method's colour, the same in every figure
+  bool left_out_starts = false;
   for (const CellResult* c : cells) {
     if (c->kind != "learner") continue;
     const fs::path curve = root / c->dir / "train" / "curve.csv";
     if (!fs::exists(curve)) continue;
     if (!returns.count(c->method)) learners.push_back(c->method);
     method_index[c->method] = c->method_index;
-    returns[c->method].push_back(CsvTable::read(curve.string()).numbers("return"));
+    // An episode started on a demonstration or at an exploring start is not
+    // the scene's task (nor counted by the learning table): it is a gap, NaN.
+    const CsvTable table = CsvTable::read(curve.string());
+    std::vector<double> episode_returns = table.numbers("return");
+    if (table.has_column("random_start")) {
+      const std::vector<double> random_start = table.numbers("random_start");
+      for (std::size_t e = 0; e < episode_returns.size(); ++e) {
+        if (random_start[e] == 0.0) continue;
+        episode_returns[e] = std::numeric_limits<double>::quiet_NaN();
+        left_out_starts = true;
+      }
+    }
+    returns[c->method].push_back(std::move(episode_returns));
   }
   if (learners.empty()) return "";
-  // Mean return over seeds per episode, per learner: what is drawn.
+  // Mean return over the seeds that flew each episode from the scene's
+  // start, per learner: what is drawn (NaN where none did).
   std::vector<std::vector<double>> means(learners.size());
-  std::vector<std::vector<int>> seeds_at(learners.size());  // seeds that reached each episode
+  std::vector<std::vector<int>> seeds_at(learners.size());  // seeds counted at each episode
   std::vector<double> drawn;
   for (std::size_t m = 0; m < learners.size(); ++m) {
     const auto& seeds = returns[learners[m]];
@@ -69,12 +84,12 @@ std::string learning_figure(const fs::path& root, const fs::path& out, const std
       double sum = 0.0;
       int n = 0;
       for (const auto& s : seeds) {
-        if (e < s.size()) sum += s[e], ++n;
+        if (e < s.size() && !std::isnan(s[e])) sum += s[e], ++n;
       }
-      means[m].push_back(sum / n);
+      means[m].push_back(n > 0 ? sum / n : std::numeric_limits<double>::quiet_NaN());
       seeds_at[m].push_back(n);
+      if (n > 0) drawn.push_back(means[m].back());
     }
-    drawn.insert(drawn.end(), means[m].begin(), means[m].end());
   }
   const fs::path figures = out / "figures";
   std::string title = "Learning curves, " + scene;
@@ -93,19 +108,24 @@ std::string learning_figure(const fs::path& root, const fs::path& out, const std
   std::ostringstream plot;
   // The key is the same in every panel and has no free corner to sit in
   // (curves fill them all on some scene), so it is the title's second line.
-  const std::string key = "grey: the mean return over seeds; colour: its " + std::to_string(kMovingAverageWindow) + "-episode average";
+  const std::string key = "grey: the mean return over seeds; colour: its " + std::to_string(kMovingAverageWindow) +
+                          "-episode average" +
+                          (left_out_starts ? "; only episodes flown from the scene's start (not from a demonstration's state)" : "");
   plot << "set multiplot layout 1," << learners.size() << " title " << quoted(title) << ".\"\\n\"." << quoted(key) << "\n"
        << "set grid\nset xlabel 'episode'\nunset key\n" << range.str();
   for (std::size_t m = 0; m < learners.size(); ++m) {
     const std::size_t seeds = returns[learners[m]].size();
     std::ostringstream data;
     data << "# episode mean_return moving_average_" << kMovingAverageWindow << " seeds\n";
+    std::vector<double> recent;  // the last kMovingAverageWindow drawn means
     for (std::size_t e = 0; e < means[m].size(); ++e) {
-      const std::size_t from = e + 1 >= kMovingAverageWindow ? e + 1 - kMovingAverageWindow : 0;
+      if (std::isnan(means[m][e])) continue;  // a gap: gnuplot joins the drawn episodes around it
+      recent.push_back(means[m][e]);
+      if (recent.size() > static_cast<std::size_t>(kMovingAverageWindow)) recent.erase(recent.begin());
       double window = 0.0;
-      for (std::size_t k = from; k <= e; ++k) window += means[m][k];
-      data << e + 1 << " " << format_double(means[m][e]) << " " << format_double(window / (e + 1 - from)) << " "
-           << seeds_at[m][e] << "\n";
+      for (double r : recent) window += r;
+      data << e + 1 << " " << format_double(means[m][e]) << " " << format_double(window / static_cast<double>(recent.size()))
+           << " " << seeds_at[m][e] << "\n";
     }
     const fs::path file = figures / "data" / ("learning_" + scene + "_" + learners[m] + ".dat");
     write_file_atomically(file.string(), data.str());

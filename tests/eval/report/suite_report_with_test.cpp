@@ -222,5 +222,27 @@ TEST_F(SuiteReportWithTest, ASourceWithoutMethodsIsRefused) {
   EXPECT_EQ(refusal({{paper_.string(), {}}}), "--with " + paper_.string() + ": no method named (DIR:METHOD[,METHOD...])");
 }
 
+// Episodes started on a demonstration's state are not the scene's task:
+// the learning curve leaves them out, as the learning table does.
+TEST(LearningFigureTest, EpisodesNotFlownFromTheScenesStartAreLeftOutOfTheCurve) {
+  testing::TempDir dir;
+  const fs::path root = dir.path();
+  write_finished_cell(root, {"sacher+nlopt-slsqp", "learner", "env2", 1, 0, 0, -29.5});
+  write_finished_cell(root, {"sacher+nlopt-slsqp", "learner", "env2", 2, 0, 0, -29.5});
+  // Seed 1 starts episode 2 on the demonstration, seed 2 episodes 2 and 3.
+  write_file_atomically((root / "cells/sacher+nlopt-slsqp/env2/seed-1/train/curve.csv").string(),
+                        "episode,steps,return,success,collided,random_start,wall_s\n"
+                        "1,200,-130,0,0,0,1\n2,10,9.5,1,0,1,2\n3,140,-30,1,0,0,3\n");
+  write_file_atomically((root / "cells/sacher+nlopt-slsqp/env2/seed-2/train/curve.csv").string(),
+                        "episode,steps,return,success,collided,random_start,wall_s\n"
+                        "1,200,-110,0,0,0,1\n2,10,9.5,1,0,1,2\n3,20,8,1,0,1,3\n");
+  write_suite_report(root.string());
+  // episode, mean over the seeds that flew it from the start, moving average, seeds.
+  EXPECT_EQ(read_file((root / "figures/data/learning_env2_sacher+nlopt-slsqp.dat").string()),
+            "# episode mean_return moving_average_20 seeds\n"
+            "1 -120 -120 2\n"
+            "3 -30 -75 1\n");
+}
+
 }  // namespace
 }  // namespace uavbench
