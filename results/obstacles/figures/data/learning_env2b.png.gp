@@ -1,0 +1,19 @@
+set terminal pngcairo size 1320,400 font 'Sans,10'
+set output 'results/obstacles/figures/.learning_env2b.tmp.png'
+set multiplot layout 1,3 title "Learning curves, env2b (the lowest 2% of the mean returns lie below the axis)"."\n".'grey: the mean return over seeds; colour: its 20-episode average; only episodes flown from the scene''s start (not from a demonstration''s state)'
+set grid
+set xlabel 'episode'
+unset key
+set yrange [-270.672:-17.9132]
+set title 'sacher+nlopt-slsqp (1 seed)'
+set ylabel 'return'
+plot 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4'
+set title 'sac (3 seeds)'
+unset ylabel
+plot 'results/obstacles/figures/data/learning_env2b_sac.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sac.dat' using 1:3 with lines lw 2 lc rgb '#ff7f0e'
+set title 'sacher (3 seeds)'
+unset ylabel
+plot 'results/obstacles/figures/data/learning_env2b_sacher.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sacher.dat' using 1:3 with lines lw 2 lc rgb '#17becf'
+unset multiplot
+
+unset output

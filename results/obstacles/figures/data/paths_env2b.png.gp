@@ -1,0 +1,49 @@
+set terminal pngcairo size 900,600 font 'Sans,10'
+set output 'results/obstacles/figures/.paths_env2b.tmp.png'
+set title 'Paths, env2b (top view; lowest seed of each method)'
+set size ratio -1
+set grid
+set xlabel 'x [m]'
+set ylabel 'y [m]'
+set xrange [-5:25]
+set yrange [-5:25]
+set object 1 circle at 4,4 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 2 circle at 4,4 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 3 circle at 4,8 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 4 circle at 4,8 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 5 circle at 4,12 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 6 circle at 4,12 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 7 circle at 4,16 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 8 circle at 4,16 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 9 circle at 8,4 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 10 circle at 8,4 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 11 circle at 8,8 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 12 circle at 8,8 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 13 circle at 8,12 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 14 circle at 8,12 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 15 circle at 8,16 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 16 circle at 8,16 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 17 circle at 12,4 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 18 circle at 12,4 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 19 circle at 12,8 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 20 circle at 12,8 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 21 circle at 12,12 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 22 circle at 12,12 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 23 circle at 12,16 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 24 circle at 12,16 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 25 circle at 16,4 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 26 circle at 16,4 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 27 circle at 16,8 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 28 circle at 16,8 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 29 circle at 16,12 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 30 circle at 16,12 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 31 circle at 16,16 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 32 circle at 16,16 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 33 rectangle from -0.2,-0.2 to 0.2,0.2 fc rgb '#40a040' fs solid 0.8 noborder
+set label 1 'start' at 20,20 offset 1,0.5
+set label 2 'landing' at 0,0 offset 1,-0.8
+set key outside right top font ',9'
+set datafile separator ','
+plot 'results/obstacles/cells/sacher+nlopt-slsqp/env2b/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'sacher+nlopt-slsqp', 'results/obstacles/../paper/cells/sac/env2b/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#ff7f0e' title 'sac, no landing', 'results/obstacles/../paper/cells/sacher/env2b/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#17becf' title 'sacher, no landing'
+
+unset output
