@@ -44,9 +44,9 @@ set label 1 'start' at 20,20 offset 1,0.5
 set label 2 'landing' at 0,0 offset 1,-0.8
 set key outside below font ',9'
 set datafile separator ','
-set title 'sacher+nlopt-slsqp (landed: 1 of 1 seed)'
+set title 'sacher+nlopt-slsqp (landed: 2 of 2 seeds)'
 set ylabel 'y [m]'
-plot 'results/obstacles/cells/sacher+nlopt-slsqp/env2b/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1'
+plot 'results/obstacles/cells/sacher+nlopt-slsqp/env2b/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1', 'results/obstacles/cells/sacher+nlopt-slsqp/env2b/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2'
 set title 'sac (landed: 0 of 3 seeds)'
 unset ylabel
 plot 'results/obstacles/../paper/cells/sac/env2b/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing', 'results/obstacles/../paper/cells/sac/env2b/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing', 'results/obstacles/../paper/cells/sac/env2b/seed-3/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'seed 3, no landing'

@@ -4,8 +4,8 @@ set multiplot layout 1,3 title "Learning curves, env2b (the lowest 2% of the mea
 set grid
 set xlabel 'episode'
 unset key
-set yrange [-270.672:-17.9132]
-set title 'sacher+nlopt-slsqp (1 seed)'
+set yrange [-277.314:-17.6197]
+set title 'sacher+nlopt-slsqp (2 seeds)'
 set ylabel 'return'
 plot 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4'
 set title 'sac (3 seeds)'
