@@ -96,7 +96,7 @@ std::string planner_section(const std::vector<CellResult>& results, std::string*
     *csv += g.scene + "," + g.method + "," + std::to_string(g.cells.size()) + "," + std::to_string(clean) + "," +
             csv_number(median(returns)) + "," + csv_number(best) + "," + csv_number(median(clearances)) + "," +
             csv_number(median(planning)) + "," + csv_number(median(first)) + "," + csv_number(median(deviation)) +
-            ",\"" + said + "\"\n";
+            "," + csv_text(said) + "\n";
   }
   flush();
   return md.str();

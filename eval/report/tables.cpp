@@ -15,6 +15,12 @@ std::string csv_number(double v) {
   return format_double(v);
 }
 
+std::string csv_text(const std::string& text) {
+  std::string field = "\"";
+  for (char c : text) field += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return field + "\"";
+}
+
 // One Markdown table; `rows` are already formatted cells.
 std::string markdown_table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows) {
   std::ostringstream out;

@@ -28,13 +28,6 @@ std::string sources(const std::vector<DemonstrationRecord>& demonstrations) {
   return text;
 }
 
-// A CSV field: quoted, its quotes doubled (a path may hold either).
-std::string quoted(const std::string& text) {
-  std::string field = "\"";
-  for (char c : text) field += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return field + "\"";
-}
-
 std::string outcome(bool landed, bool collided) {
   return landed ? (collided ? "lands, collides" : "lands clean") : (collided ? "misses, collides" : "misses");
 }
@@ -79,10 +72,10 @@ std::string teacher_section(const std::vector<CellResult>& results, std::string*
                     outcome(teacher.landed, teacher.collided), fixed(r->total_return, 3),
                     outcome(r->success, r->collided), fixed(r->total_return - teacher.episode_return, 3),
                     beats ? "yes" : "no"});
-    *csv += r->scene + "," + r->method + "," + std::to_string(r->seed) + "," + quoted(best.source) + "," +
+    *csv += r->scene + "," + r->method + "," + std::to_string(r->seed) + "," + csv_text(best.source) + "," +
             csv_number(teacher.episode_return) + "," + (teacher.landed_clean() ? "1" : "0") + "," +
             csv_number(r->total_return) + "," + (learner_clean ? "1" : "0") + "," + (beats ? "1" : "0") + "," +
-            quoted(sources(r->demonstrations)) + "\n";
+            csv_text(sources(r->demonstrations)) + "\n";
   }
   flush();
   std::ostringstream md;

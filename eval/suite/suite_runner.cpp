@@ -110,12 +110,13 @@ void check_kept_cells(const SuiteSpec& spec, const std::vector<SuiteCell>& cells
   }
 }
 
+bool matches(const std::string& pattern, const SuiteCell& cell) {
+  return fnmatch(pattern.c_str(), cell_name(cell.dir).c_str(), FNM_PATHNAME) == 0;
+}
+
 // The first of `patterns` that matches the cell, or patterns.size().
 std::size_t first_match(const std::vector<std::string>& patterns, const SuiteCell& cell) {
-  const std::string name = cell_name(cell.dir);
-  const auto it = std::find_if(patterns.begin(), patterns.end(), [&](const std::string& pattern) {
-    return fnmatch(pattern.c_str(), name.c_str(), FNM_PATHNAME) == 0;
-  });
+  const auto it = std::find_if(patterns.begin(), patterns.end(), [&](const std::string& p) { return matches(p, cell); });
   return static_cast<std::size_t>(it - patterns.begin());
 }
 
@@ -126,7 +127,7 @@ bool matches_any(const std::vector<std::string>& patterns, const SuiteCell& cell
 // A pattern that selects nothing is a typo, not an empty run.
 void check_selection(const std::vector<SuiteCell>& cells, const SuiteSpec& spec, const std::vector<std::string>& only) {
   for (const std::string& pattern : only) {
-    if (std::none_of(cells.begin(), cells.end(), [&](const SuiteCell& cell) { return matches_any({pattern}, cell); })) {
+    if (std::none_of(cells.begin(), cells.end(), [&](const SuiteCell& cell) { return matches(pattern, cell); })) {
       throw InputError("--only '" + pattern + "': matches no cell of " + spec.origin + " (cells are named METHOD/SCENE/seed-K, e.g. " +
                        (cells.empty() ? std::string("sac/env1/seed-1") : cell_name(cells.front().dir)) + ")");
     }
@@ -306,37 +307,6 @@ SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options)
   check_no_live_slurm_jobs(out, options.out);
   check_kept_cells(spec, cells, out, options);
 
-  // Announced once the output is known to be usable, so that bad input
-  // stays a one-line error.
-  if (!options.quiet) {
-    // Methods with seeds or scenes of their own make fewer cells than the
-    // product, and so do planners beside MuJoCo tasks.
-    const bool every_seed = std::all_of(spec.methods.begin(), spec.methods.end(), [](const SuiteMethod& m) { return m.seeds.empty(); });
-    const bool every_scene = std::all_of(spec.methods.begin(), spec.methods.end(), [](const SuiteMethod& m) { return m.scenes.empty(); });
-    const bool planners_skip = std::any_of(spec.scenes.begin(), spec.scenes.end(), is_mujoco_scene) &&
-                               std::any_of(spec.methods.begin(), spec.methods.end(), [](const SuiteMethod& m) {
-                                 return m.kind == SuiteMethod::Kind::kPlanner && m.scenes.empty();
-                               });
-    std::cerr << "suite " << spec.name << ": " << cells.size() << " cells (" << spec.methods.size() << " methods x "
-              << spec.scenes.size() << " scenes x " << spec.seeds.size() << " seeds"
-              << (every_seed ? "" : ", some methods on fewer seeds")
-              << (every_scene ? "" : ", some methods on fewer scenes")
-              << (planners_skip ? ", planners skip the MuJoCo scenes" : "") << "), "
-              << (options.backend == "slurm" ? std::string("as a Slurm job array")
-                                             : std::to_string(options.jobs) + " at a time")
-              << ", into " << options.out;
-    if (!options.only.empty()) {
-      const auto selected = std::count_if(cells.begin(), cells.end(), [&](const SuiteCell& c) { return matches_any(options.only, c); });
-      const auto to_run = std::count_if(cells.begin(), cells.end(), [&](const SuiteCell& c) {
-        return matches_any(options.only, c) && !is_finished(out, c);
-      });
-      std::cerr << "; --only selects " << selected << " of them (" << to_run << " still to run)";
-    }
-    std::cerr << std::endl;
-  }
-  write_file_atomically((out / "suite.yaml").string(), read_file(spec.origin));
-  record_session(out, spec, options);
-
   SuiteRunSummary summary;
   summary.cells = static_cast<int>(cells.size());
   std::vector<const SuiteCell*> pending;
@@ -359,6 +329,34 @@ SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options)
   std::stable_sort(pending.begin(), pending.end(), [&](const SuiteCell* a, const SuiteCell* b) {
     return first_match(options.only, *a) < first_match(options.only, *b);
   });
+
+  // Announced once the output is known to be usable, so that bad input
+  // stays a one-line error.
+  if (!options.quiet) {
+    // Methods with seeds or scenes of their own make fewer cells than the
+    // product, and so do planners beside MuJoCo tasks.
+    const bool every_seed = std::all_of(spec.methods.begin(), spec.methods.end(), [](const SuiteMethod& m) { return m.seeds.empty(); });
+    const bool every_scene = std::all_of(spec.methods.begin(), spec.methods.end(), [](const SuiteMethod& m) { return m.scenes.empty(); });
+    const bool planners_skip = std::any_of(spec.scenes.begin(), spec.scenes.end(), is_mujoco_scene) &&
+                               std::any_of(spec.methods.begin(), spec.methods.end(), [](const SuiteMethod& m) {
+                                 return m.kind == SuiteMethod::Kind::kPlanner && m.scenes.empty();
+                               });
+    std::cerr << "suite " << spec.name << ": " << cells.size() << " cells (" << spec.methods.size() << " methods x "
+              << spec.scenes.size() << " scenes x " << spec.seeds.size() << " seeds"
+              << (every_seed ? "" : ", some methods on fewer seeds")
+              << (every_scene ? "" : ", some methods on fewer scenes")
+              << (planners_skip ? ", planners skip the MuJoCo scenes" : "") << "), "
+              << (options.backend == "slurm" ? std::string("as a Slurm job array")
+                                             : std::to_string(options.jobs) + " at a time")
+              << ", into " << options.out;
+    if (!options.only.empty()) {
+      const auto selected = std::count_if(cells.begin(), cells.end(), [&](const SuiteCell& c) { return matches_any(options.only, c); });
+      std::cerr << "; --only selects " << selected << " of them (" << pending.size() << " still to run)";
+    }
+    std::cerr << std::endl;
+  }
+  write_file_atomically((out / "suite.yaml").string(), read_file(spec.origin));
+  record_session(out, spec, options);
 
   const StopSignals stop_signals;
   if (options.backend == "slurm") {
