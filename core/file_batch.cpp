@@ -37,7 +37,13 @@ void FileBatch::commit() {
       fail(files_[i].first, "cannot replace");
     }
   }
+  for (const std::string& file : stale_) {
+    if (std::remove(file.c_str()) != 0 && errno != ENOENT) {
+      throw InputError(file + ": cannot remove: " + std::strerror(errno) + " (the files written with it are in place)");
+    }
+  }
   files_.clear();
+  stale_.clear();
 }
 
 }  // namespace uavbench

@@ -474,24 +474,27 @@ std::string write_suite_report(const ReportRequest& request) {
   md << report::locomotion_section(all, machine, &locomotion_csv, &locomotion_time_csv);
   md << report::locomotion_figures_section(out, all);
 
-  // The report and its tables, together: never a report of other tables.
+  // The report and its tables, together: never a report of other tables,
+  // nor one beside a table left from a report that had rows this one lacks.
   FileBatch outputs;
-  if (uav_sections) {
-    outputs.add((out / "tables" / "comparison.csv").string(), comparison_csv);
-    outputs.add((out / "tables" / "learning.csv").string(), learning_csv);
-    outputs.add((out / "tables" / "curves.csv").string(), curves_csv(root, g));
-    outputs.add((out / "tables" / "cells.csv").string(), tracking_csv);
-  }
-  if (!planners_csv.empty()) outputs.add((out / "tables" / "planners.csv").string(), planners_csv);
-  if (!teachers_csv.empty()) outputs.add((out / "tables" / "teachers.csv").string(), teachers_csv);
-  if (!generalisation_csv.empty()) {
-    outputs.add((out / "tables" / "generalisation.csv").string(), generalisation_csv);
-    outputs.add((out / "tables" / "generalisation_seeds.csv").string(), generalisation_seeds_csv);
-  }
-  if (!locomotion_csv.empty()) {
-    outputs.add((out / "tables" / "locomotion.csv").string(), locomotion_csv);
-    outputs.add((out / "tables" / "locomotion_time.csv").string(), locomotion_time_csv);
-  }
+  auto table = [&](const std::string& name, const std::string& csv) {
+    const std::string file = (out / "tables" / name).string();
+    if (csv.empty()) {
+      outputs.remove(file);
+    } else {
+      outputs.add(file, csv);
+    }
+  };
+  table("comparison.csv", comparison_csv);
+  table("learning.csv", learning_csv);
+  table("curves.csv", uav_sections ? curves_csv(root, g) : std::string());
+  table("cells.csv", tracking_csv);
+  table("planners.csv", planners_csv);
+  table("teachers.csv", teachers_csv);
+  table("generalisation.csv", generalisation_csv);
+  table("generalisation_seeds.csv", generalisation_seeds_csv);
+  table("locomotion.csv", locomotion_csv);
+  table("locomotion_time.csv", locomotion_time_csv);
   const std::string report_file = (out / "report.md").string();
   outputs.add(report_file, md.str());
   outputs.commit();

@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "uavbench/core/cell_files.hpp"
+#include "uavbench/core/count_of.hpp"
 #include "uavbench/core/directory_lock.hpp"
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
@@ -341,8 +342,8 @@ SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options)
                                std::any_of(spec.methods.begin(), spec.methods.end(), [](const SuiteMethod& m) {
                                  return m.kind == SuiteMethod::Kind::kPlanner && m.scenes.empty();
                                });
-    std::cerr << "suite " << spec.name << ": " << cells.size() << " cells (" << spec.methods.size() << " methods x "
-              << spec.scenes.size() << " scenes x " << spec.seeds.size() << " seeds"
+    std::cerr << "suite " << spec.name << ": " << count_of(cells.size(), "cell") << " (" << count_of(spec.methods.size(), "method")
+              << " x " << count_of(spec.scenes.size(), "scene") << " x " << count_of(spec.seeds.size(), "seed")
               << (every_seed ? "" : ", some methods on fewer seeds")
               << (every_scene ? "" : ", some methods on fewer scenes")
               << (planners_skip ? ", planners skip the MuJoCo scenes" : "") << "), "

@@ -43,5 +43,32 @@ TEST(FileBatchTest, AFailureOfOneFileChangesNone) {
   EXPECT_EQ(files, 3);
 }
 
+// A removed file goes once the others are written; one that is not there is
+// no error (the earlier set may not have had it either).
+TEST(FileBatchTest, RemovesWhatTheSetNoLongerHas) {
+  TempDir dir;
+  dir.write("report.md", "old report");
+  dir.write("teachers.csv", "old table");
+  FileBatch batch;
+  batch.add(dir.file("report.md"), "new report");
+  batch.remove(dir.file("teachers.csv"));
+  batch.remove(dir.file("planners.csv"));
+  batch.commit();
+  EXPECT_EQ(read_file(dir.file("report.md")), "new report");
+  EXPECT_FALSE(fs::exists(dir.file("teachers.csv")));
+}
+
+// A failed write removes nothing either.
+TEST(FileBatchTest, AFailedWriteRemovesNothing) {
+  TempDir dir;
+  dir.write("teachers.csv", "old table");
+  dir.write("not-a-directory", "");
+  FileBatch batch;
+  batch.add(dir.file("not-a-directory/report.md"), "new report");
+  batch.remove(dir.file("teachers.csv"));
+  EXPECT_THROW(batch.commit(), InputError);
+  EXPECT_EQ(read_file(dir.file("teachers.csv")), "old table");
+}
+
 }  // namespace
 }  // namespace uavbench

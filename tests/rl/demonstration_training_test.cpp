@@ -140,6 +140,24 @@ TEST_F(DemonstrationTrainingTest, EpisodesStartedOnTheDemonstrationAreMarked) {
   EXPECT_EQ(path.samples.front().state, demo.samples.front().state);
 }
 
+// The exit rate counts only episodes flown from the scene's start. Here
+// every episode starts on the demonstration, so none counts and the
+// curriculum never ends early: were the landings from the demonstration
+// counted, two of them would end it (window 2, exit rate 0.5) and the
+// episodes after would fly from the scene's start.
+TEST_F(DemonstrationTrainingTest, LandingsFromTheDemonstrationDoNotEndTheCurriculum) {
+  TrainRequest r = request("exit", 8);
+  r.settings.push_back({"demo_starts", "1"});
+  r.settings.push_back({"demo_start_window", "2"});
+  r.settings.push_back({"demo_start_step", "1"});
+  r.settings.push_back({"demo_start_exit_rate", "0.5"});
+  ASSERT_EQ(train(r).status, TrainStatus::kComplete);
+  const CsvTable curve = CsvTable::read(dir.file("exit") + "/curve.csv");
+  ASSERT_EQ(curve.rows(), 8u);
+  ASSERT_EQ(curve.number(0, "success") + curve.number(1, "success"), 2.0) << "the test needs the first two to land";
+  for (double marked : curve.numbers("random_start")) EXPECT_EQ(marked, 1.0);
+}
+
 TEST_F(DemonstrationTrainingTest, TheDemonstrationsOutliveAFullRingOfTheMainBuffer) {
   // A main buffer of 100 transitions wraps in the first episode; the
   // demonstrations' buffer keeps its 141 (1 + m) transitions: resumed from

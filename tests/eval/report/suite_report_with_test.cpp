@@ -92,6 +92,16 @@ std::string lines_without(const std::string& csv, const std::set<std::string>& l
   return kept;
 }
 
+// A report into the same directory with the planner left out has no
+// planners table: the earlier report's would describe rows it no longer has.
+TEST_F(SuiteReportWithTest, ATableWithNoRowsThisTimeIsRemovedNotLeftFromTheLastReport) {
+  report("again", {});
+  ASSERT_TRUE(fs::exists(dir_.path() / "again" / "tables" / "planners.csv"));
+  report("again", {}, {}, {"sacher+nlopt-slsqp"});
+  EXPECT_FALSE(fs::exists(dir_.path() / "again" / "tables" / "planners.csv"));
+  EXPECT_EQ(rows_of(table("again", "learning.csv")), (std::vector<std::string>{"env2 sacher+nlopt-slsqp", "env2b sacher+nlopt-slsqp"}));
+}
+
 TEST_F(SuiteReportWithTest, ReusedMethodsHaveRowsWithTheOtherSuitesNumbersOnOurScenesOnly) {
   report("with", {{paper_.string(), {"sacher", "sac"}}});
   const CsvTable comparison = table("with", "comparison.csv");

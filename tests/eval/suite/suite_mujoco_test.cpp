@@ -56,7 +56,7 @@ TEST(SuiteMujocoTest, ALearnerCellOnAMujocoTaskRunsBesideAUavCellAndIsReported) 
   const std::string out = dir.file("out");
   const CliRun r = run_cli("suite " + suite + " --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.find("2 cells (2 methods x 2 scenes x 1 seeds, some methods on fewer scenes, planners skip the MuJoCo scenes)"),
+  EXPECT_NE(r.err.find("2 cells (2 methods x 2 scenes x 1 seed, some methods on fewer scenes, planners skip the MuJoCo scenes)"),
             std::string::npos)
       << r.err;
 

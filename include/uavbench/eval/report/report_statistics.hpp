@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "uavbench/core/count_of.hpp"
+
 namespace uavbench::report {
 
 // Mean and sample standard deviation over seeds; NaN entries (not measured)
@@ -60,10 +62,7 @@ inline std::string fixed(double value, int decimals) {
   return buffer;
 }
 
-// "1 seed", "3 seeds".
-inline std::string count_of(std::size_t n, const std::string& noun) {
-  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
-}
+using uavbench::count_of;
 
 // "mean ± std" (just "mean" for a single seed), "–" when nothing was measured.
 inline std::string plus_minus(const Summary& s, int decimals) {
