@@ -24,6 +24,14 @@
 # (planner:nlopt-slsqp:10:clearance_margin=0.2) was tried in the suite's
 # first cell and dropped (same place).
 #
+# That is recipe 1. Recipe 2 adds learning_rate_half_life 2e5 (every step
+# size halves every 200 000 updates): recipe 1's seed 2 on env2 landed clean
+# at the end but missed the square in 5 of its last 10 evaluations, while
+# its landings from the start fell to 56 in the hundred episodes 1800-1900.
+# Piloted on that seed (suites/obstacles-pilots.yaml, docs/learners.md,
+# "Session 16 pilots"); that pilot's cell is this suite's
+# sacher+nlopt-slsqp-lr-decay/env2/seed-2, copied from results/obstacles-pilots.
+#
 #   uavbench suite suites/obstacles.yaml --out results/obstacles --jobs 2 [--resume]
 #
 # About 35 minutes per cell with two at a time on two cores: resumable.
@@ -31,16 +39,27 @@ name: obstacles
 scenes: [env2, env2b, env2a]
 seeds: [1, 2, 3]
 learners:
-  - {agent: sacher, episodes: 2000, scenes: [env2, env2b], demonstrations: [planner:nlopt-slsqp],
+  # Recipe 1, superseded: seed 2 on env2 missed the square in 5 of its last 10
+  # evaluations. Its cells stay as they were measured; seed 3 was not run.
+  - {agent: sacher, episodes: 2000, scenes: [env2, env2b], seeds: [1, 2], demonstrations: [planner:nlopt-slsqp],
      set: {policy_average_tau: 1e-4, bc_weight: 10, target_entropy: -3, her: future, goal_features: 0.5,
           obstacle_margin: 0.05, demo_start_exit_rate: 0.5}}
-  - {agent: sac, episodes: 2000, scenes: [env2, env2b], demonstrations: [planner:nlopt-slsqp],
-     set: {policy_average_tau: 1e-4, bc_weight: 10, target_entropy: -3, goal_features: 0.5,
-          obstacle_margin: 0.05, demo_start_exit_rate: 0.5}}
+  # Recipe 2: recipe 1 and learning_rate_half_life 2e5 (suites/obstacles-pilots.yaml).
+  - {agent: sacher, episodes: 2000, label: sacher+nlopt-slsqp-lr-decay, scenes: [env2, env2b],
+     demonstrations: [planner:nlopt-slsqp],
+     set: {policy_average_tau: 1e-4, learning_rate_half_life: 2e5, bc_weight: 10, target_entropy: -3, her: future,
+          goal_features: 0.5, obstacle_margin: 0.05, demo_start_exit_rate: 0.5}}
+  # The poor teacher, with recipe 1.
   - {agent: sacher, episodes: 2000, scenes: [env2, env2b], demonstrations: [planner:ompl-rrt],
      set: {policy_average_tau: 1e-4, bc_weight: 10, target_entropy: -3, her: future, goal_features: 0.5,
           obstacle_margin: 0.05, demo_start_exit_rate: 0.5}}
+  # env2a once, with recipe 2.
   - {agent: sacher, episodes: 2000, label: sacher+nlopt-slsqp-env2a, scenes: [env2a], seeds: [1],
      demonstrations: [planner:nlopt-slsqp],
-     set: {policy_average_tau: 1e-4, bc_weight: 10, target_entropy: -3, her: future, goal_features: 0.5,
-          obstacle_margin: 0.05, demo_start_exit_rate: 0.5}}
+     set: {policy_average_tau: 1e-4, learning_rate_half_life: 2e5, bc_weight: 10, target_entropy: -3, her: future,
+          goal_features: 0.5, obstacle_margin: 0.05, demo_start_exit_rate: 0.5}}
+  # SAC with recipe 2 but the paper's HER-less replay (no her, so no her: future).
+  - {agent: sac, episodes: 2000, label: sac+nlopt-slsqp-lr-decay, scenes: [env2, env2b],
+     demonstrations: [planner:nlopt-slsqp],
+     set: {policy_average_tau: 1e-4, learning_rate_half_life: 2e5, bc_weight: 10, target_entropy: -3,
+          goal_features: 0.5, obstacle_margin: 0.05, demo_start_exit_rate: 0.5}}

@@ -11,13 +11,13 @@ unset xlabel
 set logscale y
 set format y '10^{%L}'
 set yrange [1e-7:0.1]
-plot 'results/obstacles/cells/sacher+nlopt-slsqp/env2b/seed-1/eval/tracking.csv' using (column('t')):((abs(column('pos_error'))) > 1e-7 ? (abs(column('pos_error'))) : 1e-7) with lines lw 1.5 lc rgb '#1f77b4' title 'sacher+nlopt-slsqp', 'results/obstacles/../paper/cells/sac/env2b/seed-1/eval/tracking.csv' using (column('t')):((abs(column('pos_error'))) > 1e-7 ? (abs(column('pos_error'))) : 1e-7) with lines lw 1.5 lc rgb '#ff7f0e' title 'sac', 'results/obstacles/../paper/cells/sacher/env2b/seed-1/eval/tracking.csv' using (column('t')):((abs(column('pos_error'))) > 1e-7 ? (abs(column('pos_error'))) : 1e-7) with lines lw 1.5 lc rgb '#17becf' title 'sacher'
+plot 'results/obstacles/cells/sacher+nlopt-slsqp/env2b/seed-1/eval/tracking.csv' using (column('t')):((abs(column('pos_error'))) > 1e-7 ? (abs(column('pos_error'))) : 1e-7) with lines lw 1.5 lc rgb '#1f77b4' title 'sacher+nlopt-slsqp', 'results/obstacles/../paper/cells/sac/env2b/seed-1/eval/tracking.csv' using (column('t')):((abs(column('pos_error'))) > 1e-7 ? (abs(column('pos_error'))) : 1e-7) with lines lw 1.5 lc rgb '#17becf' title 'sac', 'results/obstacles/../paper/cells/sacher/env2b/seed-1/eval/tracking.csv' using (column('t')):((abs(column('pos_error'))) > 1e-7 ? (abs(column('pos_error'))) : 1e-7) with lines lw 1.5 lc rgb '#8c564b' title 'sacher'
 unset logscale y
 set yrange [0:*]
 set format y '%g'
 set ylabel '|yaw error| [rad]'
 set xlabel 'time [s]'
-plot 'results/obstacles/cells/sacher+nlopt-slsqp/env2b/seed-1/eval/tracking.csv' using (column('t')):(abs(column('yaw_error'))) with lines lw 1.5 lc rgb '#1f77b4' notitle, 'results/obstacles/../paper/cells/sac/env2b/seed-1/eval/tracking.csv' using (column('t')):(abs(column('yaw_error'))) with lines lw 1.5 lc rgb '#ff7f0e' notitle, 'results/obstacles/../paper/cells/sacher/env2b/seed-1/eval/tracking.csv' using (column('t')):(abs(column('yaw_error'))) with lines lw 1.5 lc rgb '#17becf' notitle
+plot 'results/obstacles/cells/sacher+nlopt-slsqp/env2b/seed-1/eval/tracking.csv' using (column('t')):(abs(column('yaw_error'))) with lines lw 1.5 lc rgb '#1f77b4' notitle, 'results/obstacles/../paper/cells/sac/env2b/seed-1/eval/tracking.csv' using (column('t')):(abs(column('yaw_error'))) with lines lw 1.5 lc rgb '#17becf' notitle, 'results/obstacles/../paper/cells/sacher/env2b/seed-1/eval/tracking.csv' using (column('t')):(abs(column('yaw_error'))) with lines lw 1.5 lc rgb '#8c564b' notitle
 unset multiplot
 
 unset output
