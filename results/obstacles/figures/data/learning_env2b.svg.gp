@@ -1,13 +1,19 @@
-set terminal svg size 1320,400 dynamic font 'Sans,10'
+set terminal svg size 2160,400 dynamic font 'Sans,10'
 set output 'results/obstacles/figures/.learning_env2b.tmp.svg'
-set multiplot layout 1,3 title "Learning curves, env2b (the lowest 2% of the mean returns lie below the axis)"."\n".'grey: the mean return over seeds; colour: its 20-episode average; only episodes flown from the scene''s start (not from a demonstration''s state)'
+set multiplot layout 1,5 title "Learning curves, env2b (the lowest 2% of the mean returns lie below the axis)"."\n".'grey: the mean return over seeds; colour: its 20-episode average; only episodes flown from the scene''s start (not from a demonstration''s state)'
 set grid
 set xlabel 'episode'
 unset key
-set yrange [-277.314:-17.6197]
+set yrange [-297.805:-16.6439]
 set title 'sacher+nlopt-slsqp (2 seeds)'
 set ylabel 'return'
 plot 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4'
+set title 'sacher+nlopt-slsqp-lr-decay (3 seeds)'
+unset ylabel
+plot 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp-lr-decay.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp-lr-decay.dat' using 1:3 with lines lw 2 lc rgb '#d62728'
+set title 'sacher+ompl-rrt (1 seed)'
+unset ylabel
+plot 'results/obstacles/figures/data/learning_env2b_sacher+ompl-rrt.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sacher+ompl-rrt.dat' using 1:3 with lines lw 2 lc rgb '#2ca02c'
 set title 'sac (3 seeds)'
 unset ylabel
 plot 'results/obstacles/figures/data/learning_env2b_sac.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sac.dat' using 1:3 with lines lw 2 lc rgb '#17becf'

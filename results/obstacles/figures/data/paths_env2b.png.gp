@@ -44,6 +44,6 @@ set label 1 'start' at 20,20 offset 1,0.5
 set label 2 'landing' at 0,0 offset 1,-0.8
 set key outside right top font ',9'
 set datafile separator ','
-plot 'results/obstacles/cells/sacher+nlopt-slsqp/env2b/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'sacher+nlopt-slsqp', 'results/obstacles/../paper/cells/sac/env2b/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#17becf' title 'sac, no landing', 'results/obstacles/../paper/cells/sacher/env2b/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#8c564b' title 'sacher, no landing'
+plot 'results/obstacles/cells/sacher+nlopt-slsqp/env2b/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'sacher+nlopt-slsqp', 'results/obstacles/cells/sacher+nlopt-slsqp-lr-decay/env2b/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'sacher+nlopt-slsqp-lr-decay', 'results/obstacles/cells/sacher+ompl-rrt/env2b/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'sacher+ompl-rrt', 'results/obstacles/../paper/cells/sac/env2b/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#17becf' title 'sac, no landing', 'results/obstacles/../paper/cells/sacher/env2b/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#8c564b' title 'sacher, no landing'
 
 unset output
