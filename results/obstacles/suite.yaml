@@ -32,6 +32,13 @@
 # "Session 16 pilots"); that pilot's cell is this suite's
 # sacher+nlopt-slsqp-lr-decay/env2/seed-2, copied from results/obstacles-pilots.
 #
+# Recipe 2 missed bars on seed 1 of both scenes (results/obstacles/README.md).
+# Recipe 3 is recipe 1 with policy_average_tau 3e-5: its training is recipe
+# 1's bit for bit (only the evaluated average differs), and on recipe 1's
+# missed cell it landed clean in all of the last 10 evaluations (the other
+# pilot). Not run yet; run it with --only 'sacher+nlopt-slsqp-slow-average/env2/seed-3'
+# first, the seed recipe 1 has not flown in this suite.
+#
 #   uavbench suite suites/obstacles.yaml --out results/obstacles --jobs 2 [--resume]
 #
 # About 35 minutes per cell with two at a time on two cores: resumable.
@@ -63,3 +70,8 @@ learners:
      demonstrations: [planner:nlopt-slsqp],
      set: {policy_average_tau: 1e-4, learning_rate_half_life: 2e5, bc_weight: 10, target_entropy: -3,
           goal_features: 0.5, obstacle_margin: 0.05, demo_start_exit_rate: 0.5}}
+  # Recipe 3: recipe 1 with slower policy averaging (not run yet).
+  - {agent: sacher, episodes: 2000, label: sacher+nlopt-slsqp-slow-average, scenes: [env2, env2b],
+     demonstrations: [planner:nlopt-slsqp],
+     set: {policy_average_tau: 3e-5, bc_weight: 10, target_entropy: -3, her: future, goal_features: 0.5,
+          obstacle_margin: 0.05, demo_start_exit_rate: 0.5}}
