@@ -183,7 +183,7 @@ void TrainingRun::replay_demonstrations(bool fresh) {
     input.record.collided = demo.collided;
     input.record.steps = demo.steps;
     // Scored on the scene's own too, as the learner's paths are.
-    if (config_.landing_margin > 0.0 || config_.obstacle_margin > 0.0) {
+    if (trains_on_another_scene(config_)) {
       const Demonstration on_scene = replay_demonstration(source, input.path, *eval_environment_, scaling_);
       input.record.on_scene = DemonstrationRecord::SceneReplay{on_scene.episode_return, on_scene.landed, on_scene.collided};
     }
@@ -312,9 +312,9 @@ SettingList TrainingRun::recorded_trainer_settings() const {
 void TrainingRun::build(const std::string& scene_yaml) {
   const Scene scene = parse_scene_yaml(scene_yaml, identity_.scene_source);
   // Training flies towards the (possibly smaller) square, among the
-  // (possibly wider) cylinders of training_scene(); evaluations and the
-  // final path are scored in the scene itself.
-  environment_ = std::make_unique<UavEnvironment>(training_scene(scene, config_));
+  // (possibly wider) cylinders of training_scene(), paid learner_scene()'s
+  // reward; evaluations and the final path are scored in the scene itself.
+  environment_ = std::make_unique<UavEnvironment>(learner_scene(scene, config_));
   eval_environment_ = std::make_unique<UavEnvironment>(scene);
   normalizer_ = ObservationNormalizer::for_scene(scene, config_.goal_features);
   scaling_ = ActionScaling::for_scene(scene);

@@ -51,6 +51,10 @@ void TrainerConfig::declare(Settings& s) {
             "ours: the cylinders the learner trains among are this much wider in radius [m], so that the reward's "
             "penalty band covers the vehicle's body; every score uses the scene's own",
             0.0, 10.0);
+  s.declare("landing_bonus", &landing_bonus,
+            "ours: the reward c1 the learner is paid inside the landing square, in place of the scene's; "
+            "0: the scene's own; demonstrations are planned and every score is taken with the scene's own",
+            0.0, 1e6);
 }
 
 Scene training_scene(const Scene& scene, double landing_margin, double obstacle_margin) {
@@ -72,12 +76,22 @@ Scene training_scene(const Scene& scene, double landing_margin, double obstacle_
   return training;
 }
 
+Scene learner_scene(const Scene& scene, const TrainerConfig& config) {
+  Scene learner = training_scene(scene, config);
+  if (config.landing_bonus > 0.0) learner.reward.c1 = config.landing_bonus;
+  return learner;
+}
+
+bool trains_on_another_scene(const TrainerConfig& config) {
+  return config.landing_margin > 0.0 || config.obstacle_margin > 0.0 || config.landing_bonus > 0.0;
+}
+
 bool is_demonstration_setting(const std::string& key) { return key.rfind("demo_", 0) == 0; }
 
 bool is_unrecorded_default(const std::string& key, const std::string& value) {
   static const std::set<std::string> kOursOffByDefault = {
       "bc_weight", "learning_rate_half_life",                  // agents'
-      "landing_margin", "obstacle_margin", "goal_features", "demo_start_exit_rate"};  // the trainer's
+      "landing_margin", "obstacle_margin", "landing_bonus", "goal_features", "demo_start_exit_rate"};  // the trainer's
   return kOursOffByDefault.count(key) != 0 && std::strtod(value.c_str(), nullptr) == 0.0;
 }
 

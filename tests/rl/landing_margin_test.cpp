@@ -1,6 +1,7 @@
-// The training scene's margins (docs/learners.md, "Landing margin" and
-// "Obstacle margin"): training towards a smaller square among wider
-// cylinders, scoring in the scene's own.
+// The training scene's margins and bonus (docs/learners.md, "Landing
+// margin", "Obstacle margin", "Landing bonus"): training towards a smaller
+// square among wider cylinders, paid another landing reward, scoring in the
+// scene's own.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -110,6 +111,52 @@ body_radius: 0.1
   const auto recorded = nlohmann::json::parse(read_file(dir.file("margin/run.json")));
   EXPECT_EQ(recorded["config"]["obstacle_margin"], "1.5");
   EXPECT_FALSE(nlohmann::json::parse(read_file(dir.file("plain/run.json")))["config"].contains("obstacle_margin"));
+}
+
+TEST(LandingBonusTest, OnlyTheLearnersRewardChangesNotTheGeometryThePlannersSee) {
+  const Scene scene = load_scene("env2");
+  TrainerConfig config;
+  config.obstacle_margin = 0.05;
+  config.landing_bonus = 30.0;
+  Scene expected = training_scene(scene, config);
+  EXPECT_EQ(expected.reward.c1, scene.reward.c1);  // demonstrations are planned on this one
+  expected.reward.c1 = 30.0;
+  EXPECT_EQ(learner_scene(scene, config), expected);
+  EXPECT_TRUE(trains_on_another_scene(config));
+  EXPECT_EQ(learner_scene(scene, TrainerConfig{}), scene);
+  EXPECT_FALSE(trains_on_another_scene(TrainerConfig{}));
+}
+
+TEST(LandingBonusTest, TheCurvePaysTheBonusAndTheFinalPathIsScoredInTheScene) {
+  // Warm-up torques come from the same generator with and without the
+  // bonus, so both runs fly the same episodes: a landing's return differs
+  // by exactly the bonus's difference, any other episode's not at all.
+  TempDir dir;
+  auto run = [&](const std::string& name, const SettingList& extra) {
+    TrainRequest r = tiny_run(dir.file(name), extra);
+    r.episodes = 40;
+    r.settings.push_back({"warmup_steps", "100000"});
+    r.settings.push_back({"exploring_starts", "1"});  // starts near the square, so that some episodes land
+    EXPECT_EQ(train(r).status, TrainStatus::kComplete);
+    return CsvTable::read(dir.file(name + "/curve.csv"));
+  };
+  const CsvTable plain = run("plain", {});
+  const CsvTable bonus = run("bonus", {{"landing_bonus", "25"}});
+  ASSERT_EQ(plain.rows(), bonus.rows());
+  int landings = 0;
+  for (std::size_t row = 0; row < plain.rows(); ++row) {
+    ASSERT_EQ(bonus.number(row, "steps"), plain.number(row, "steps"));
+    ASSERT_EQ(bonus.number(row, "success"), plain.number(row, "success"));
+    const double paid = plain.number(row, "success") == 1.0 ? 15.0 : 0.0;
+    EXPECT_NEAR(bonus.number(row, "return") - plain.number(row, "return"), paid, 1e-9) << "episode " << row + 1;
+    landings += static_cast<int>(plain.number(row, "success"));
+  }
+  EXPECT_GT(landings, 0) << "no episode landed: the bonus is not checked";
+  const auto recorded = nlohmann::json::parse(read_file(dir.file("bonus/run.json")));
+  EXPECT_EQ(recorded["config"]["landing_bonus"], "25");
+  EXPECT_FALSE(nlohmann::json::parse(read_file(dir.file("plain/run.json")))["config"].contains("landing_bonus"));
+  const Flight flight = replay(load_scene("env1"), read_path_csv(dir.file("bonus/path.csv")));
+  EXPECT_NEAR(flight.total_return, recorded["results"]["final_return"].get<double>(), 1e-9);
 }
 
 TEST(LandingMarginTest, AMarginThatLeavesNoSquareIsRefusedBeforeAnyWork) {

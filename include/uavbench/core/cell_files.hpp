@@ -118,7 +118,8 @@ struct DemonstrationRecord {
   bool collided = false;
   int steps = 0;
   // The replay in the scene's own environment, where every score is taken;
-  // only when the training scene is not it (landing_margin, obstacle_margin).
+  // only when the training scene is not it (landing_margin, obstacle_margin,
+  // landing_bonus).
   struct SceneReplay {
     double episode_return = kNotMeasured;
     bool landed = false;

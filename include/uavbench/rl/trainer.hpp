@@ -45,6 +45,12 @@ struct TrainerConfig {
   // training environment's cylinders are this much wider [m]; every score
   // uses the scene's own.
   double obstacle_margin = 0.0;
+  // Ours, off by default (docs/learners.md, "Landing bonus"): the reward c1
+  // the learner is paid in the landing square, in place of the scene's.
+  // A miss beside the square costs the scene's return only about 11 (c1 is
+  // 10), too small a gap for the critic to resolve early in training.
+  // Planners, evaluations and every score keep the scene's own reward.
+  double landing_bonus = 0.0;
   double goal_features = 0.0;  // ObservationNormalizer::goal_feature_scale; 0: the paper's observation
 
   void declare(Settings& settings);
@@ -59,6 +65,12 @@ Scene training_scene(const Scene& scene, double landing_margin, double obstacle_
 inline Scene training_scene(const Scene& scene, const TrainerConfig& config) {
   return training_scene(scene, config.landing_margin, config.obstacle_margin);
 }
+// The scene the learner's environment rewards: training_scene() with
+// `landing_bonus` as its c1 when it is set. Demonstrations are planned on
+// training_scene() (its geometry, the scene's reward) and replayed here.
+Scene learner_scene(const Scene& scene, const TrainerConfig& config);
+// Whether the learner trains in another scene than the one it is scored in.
+bool trains_on_another_scene(const TrainerConfig& config);
 
 // The training loop's settings as `settings` leave them for `agent` (its
 // registry defaults first): what the CLI needs to plan a demonstration on
