@@ -36,8 +36,16 @@
 # Recipe 3 is recipe 1 with policy_average_tau 3e-5: its training is recipe
 # 1's bit for bit (only the evaluated average differs), and on recipe 1's
 # missed cell it landed clean in all of the last 10 evaluations (the other
-# pilot). Not run yet; run it with --only 'sacher+nlopt-slsqp-slow-average/env2/seed-3'
-# first, the seed recipe 1 has not flown in this suite.
+# pilot). Its training being recipe 1's, it landed too late on seed 3 of env2
+# for the 1200 landings from the start (results/obstacles/README.md).
+#
+# Recipe 4 is recipe 2 with landing_bonus 30: the learner is paid 30 instead
+# of the scene's 10 for entering the landing square (every score keeps 10).
+# In every cell that missed a bar, the episodes from the start that did not
+# land were clean misses beside the square, worth only about 11 less than a
+# landing (docs/learners.md, "Landing bonus"). Chosen from that reading of
+# the finished cells, not tuned on a seed; run first on the two seeds recipe
+# 2 missed on: --only 'sacher+nlopt-slsqp-landing-bonus/*/seed-1'.
 #
 #   uavbench suite suites/obstacles.yaml --out results/obstacles --jobs 2 [--resume]
 #
@@ -70,8 +78,13 @@ learners:
      demonstrations: [planner:nlopt-slsqp],
      set: {policy_average_tau: 1e-4, learning_rate_half_life: 2e5, bc_weight: 10, target_entropy: -3,
           goal_features: 0.5, obstacle_margin: 0.05, demo_start_exit_rate: 0.5}}
-  # Recipe 3: recipe 1 with slower policy averaging (not run yet).
+  # Recipe 3: recipe 1 with slower policy averaging.
   - {agent: sacher, episodes: 2000, label: sacher+nlopt-slsqp-slow-average, scenes: [env2, env2b],
      demonstrations: [planner:nlopt-slsqp],
      set: {policy_average_tau: 3e-5, bc_weight: 10, target_entropy: -3, her: future, goal_features: 0.5,
           obstacle_margin: 0.05, demo_start_exit_rate: 0.5}}
+  # Recipe 4: recipe 2 and landing_bonus 30.
+  - {agent: sacher, episodes: 2000, label: sacher+nlopt-slsqp-landing-bonus, scenes: [env2, env2b],
+     demonstrations: [planner:nlopt-slsqp],
+     set: {policy_average_tau: 1e-4, learning_rate_half_life: 2e5, landing_bonus: 30, bc_weight: 10,
+          target_entropy: -3, her: future, goal_features: 0.5, obstacle_margin: 0.05, demo_start_exit_rate: 0.5}}

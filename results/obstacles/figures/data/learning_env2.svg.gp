@@ -1,10 +1,10 @@
-set terminal svg size 2160,400 dynamic font 'Sans,10'
+set terminal svg size 2580,400 dynamic font 'Sans,10'
 set output 'results/obstacles/figures/.learning_env2.tmp.svg'
-set multiplot layout 1,5 title "Learning curves, env2 (the lowest 2% of the mean returns lie below the axis)"."\n".'grey: the mean return over seeds; colour: its 20-episode average; only episodes flown from the scene''s start (not from a demonstration''s state)'
+set multiplot layout 1,6 title "Learning curves, env2 (the lowest 2% of the mean returns lie below the axis)"."\n".'grey: the mean return over seeds; colour: its 20-episode average; only episodes flown from the scene''s start (not from a demonstration''s state)'
 set grid
 set xlabel 'episode'
 unset key
-set yrange [-208.061:-20.7423]
+set yrange [-213.218:-20.4968]
 set title 'sacher+nlopt-slsqp (2 seeds)'
 set ylabel 'return'
 plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4'
@@ -14,12 +14,15 @@ plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-lr-decay.d
 set title 'sacher+ompl-rrt (1 seed)'
 unset ylabel
 plot 'results/obstacles/figures/data/learning_env2_sacher+ompl-rrt.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher+ompl-rrt.dat' using 1:3 with lines lw 2 lc rgb '#2ca02c'
+set title 'sacher+nlopt-slsqp-slow-average (2 seeds)'
+unset ylabel
+plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-slow-average.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-slow-average.dat' using 1:3 with lines lw 2 lc rgb '#17becf'
 set title 'sac (3 seeds)'
 unset ylabel
-plot 'results/obstacles/figures/data/learning_env2_sac.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sac.dat' using 1:3 with lines lw 2 lc rgb '#17becf'
+plot 'results/obstacles/figures/data/learning_env2_sac.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sac.dat' using 1:3 with lines lw 2 lc rgb '#e377c2'
 set title 'sacher (3 seeds)'
 unset ylabel
-plot 'results/obstacles/figures/data/learning_env2_sacher.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher.dat' using 1:3 with lines lw 2 lc rgb '#8c564b'
+plot 'results/obstacles/figures/data/learning_env2_sacher.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher.dat' using 1:3 with lines lw 2 lc rgb '#7f7f7f'
 unset multiplot
 
 unset output
