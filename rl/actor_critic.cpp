@@ -85,8 +85,10 @@ double BehaviourCloning::loss(const Mlp& q1, const Batch& batch, const Matrix& p
   forward_critic(q1, q, batch.observations, pi);
   if (gradients) action_gradient.setZero();
   double squared = 0.0;
+  cloned = 0;
   for (int j = 0; j < k; ++j) {
     if (!(q_demonstrated(j) > q.output()(0, j))) continue;  // the critic prefers pi(s): no cloning
+    ++cloned;
     squared += (pi.col(j) - batch.actions.col(j)).squaredNorm();
     if (gradients) action_gradient.col(j) = 2.0f * weight_per_column * (pi.col(j) - batch.actions.col(j));
   }

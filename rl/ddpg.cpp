@@ -40,6 +40,9 @@ UpdateLosses Ddpg::update(const Batch& batch) {
   // 3. Actor loss J_mu through the freshly updated critic.
   losses.actor = actor_loss(batch, true);
   nets_.actor_optimizer.step(nets_.actor.parameters(), nets_.actor.gradients());
+  losses.actor_step = true;
+  losses.q = scratch_.q.output().row(0).mean();  // Q(s, mu(s)), kept by the backward pass
+  losses.cloned = scratch_.cloning.cloned_share(static_cast<float>(config_.bc_weight), batch);
 
   // 4. Polyak averaging of both targets.
   const float tau = static_cast<float>(config_.tau);

@@ -102,6 +102,9 @@ UpdateLosses Sac::update_with_noise(const Batch& batch, const Matrix& next_noise
   // 3. Actor loss J_pi through the freshly updated critics (line 21).
   losses.actor = actor_loss(batch, noise, true);
   nets_.actor_optimizer.step(nets_.actor.parameters(), nets_.actor.gradients());
+  losses.actor_step = true;
+  losses.q = scratch_.min_q.mean();
+  losses.cloned = scratch_.cloning.cloned_share(static_cast<float>(config_.bc_weight), batch);
 
   // 4. Temperature loss J(alpha) (line 22).
   losses.temperature = temperature_loss(true);

@@ -66,6 +66,9 @@ class Td3 : public ActorCriticAgent<Td3> {
     losses.actor = deterministic_actor_loss(nets_.actor, scratch_.actor, nets_.q[0], scratch_.q[0], batch, true,
                                             &scratch_.cloning, static_cast<float>(config_.bc_weight));
     nets_.actor_optimizer.step(nets_.actor.parameters(), nets_.actor.gradients());
+    losses.actor_step = true;
+    losses.q = scratch_.q[0].output().row(0).mean();  // Q_1(s, mu(s)), kept by the backward pass
+    losses.cloned = scratch_.cloning.cloned_share(static_cast<float>(config_.bc_weight), batch);
 
     // 4. Polyak averaging of the three targets.
     const float tau = static_cast<float>(config_.tau);

@@ -478,6 +478,7 @@ int TrainingRun::fly_and_store_episode() {
 // Lines 19-24: the gradient steps. False when a loss stopped being finite.
 bool TrainingRun::run_updates(int count) {
   const auto start = Clock::now();
+  LossAverager episode_losses;
   for (int i = 0; i < count; ++i) {
     if (demonstration_buffer_) {
       demonstration_buffer_->sample(*buffer_, generators_.replay, &batch_);
@@ -486,7 +487,9 @@ bool TrainingRun::run_updates(int count) {
     }
     last_losses_ = agent_->update(batch_);
     ++history_.updates;
+    episode_losses.add(last_losses_);
     if (!last_losses_.finite()) {
+      history_.losses.push_back(episode_losses.row(history_.episode));
       std::ostringstream what;
       what << "critic loss " << last_losses_.critic << ", actor loss " << last_losses_.actor << ", temperature loss "
            << last_losses_.temperature;
@@ -496,6 +499,7 @@ bool TrainingRun::run_updates(int count) {
     }
   }
   history_.update_s += seconds_since(start);
+  history_.losses.push_back(episode_losses.row(history_.episode));
   return true;
 }
 
@@ -518,6 +522,7 @@ void TrainingRun::write_outputs(const std::string& status, const std::optional<P
   if (final_rollout) batch.add(file("path.csv"), path_csv(final_rollout->path));
   batch.add(file("curve.csv"), curve_csv(history_.curve, has_random_starts()));
   batch.add(file("evals.csv"), evals_csv(history_.evals));
+  batch.add(file("losses.csv"), losses_csv(history_.losses));
   batch.add(file("run.json"), run_json(status, final_rollout));
   batch.commit();
 }

@@ -52,6 +52,34 @@ std::string evals_csv(const std::vector<EvalRow>& rows) {
   return evals;
 }
 
+void LossAverager::add(const UpdateLosses& losses) {
+  ++updates_;
+  critic_ += losses.critic;
+  alpha_ = losses.alpha;
+  if (!losses.actor_step) return;
+  ++actor_steps_;
+  actor_ += losses.actor;
+  q_ += losses.q;
+  cloned_ += losses.cloned;
+}
+
+LossRow LossAverager::row(int episode) const {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto mean = [nan](double sum, int count) { return count > 0 ? sum / count : nan; };
+  return {episode,          updates_, mean(critic_, updates_), mean(actor_, actor_steps_), updates_ > 0 ? alpha_ : nan,
+          mean(q_, actor_steps_), mean(cloned_, actor_steps_)};
+}
+
+std::string losses_csv(const std::vector<LossRow>& rows) {
+  const auto field = [](double value) { return std::isnan(value) ? std::string() : format_double(value); };
+  std::string losses = "episode,updates,critic_loss,actor_loss,alpha,q,cloned\n";
+  for (const LossRow& row : rows) {
+    losses += std::to_string(row.episode) + "," + std::to_string(row.updates) + "," + field(row.critic) + "," +
+              field(row.actor) + "," + field(row.alpha) + "," + field(row.q) + "," + field(row.cloned) + "\n";
+  }
+  return losses;
+}
+
 void print_progress(const ProgressLine& line, const TrainingHistory& history) {
   const std::vector<CurveRow>& curve = history.curve;
   int recent_successes = 0;

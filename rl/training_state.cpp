@@ -56,6 +56,12 @@ void save_training_state(const std::string& file, const TrainingIdentity& identi
                   (row.collided ? kEvalCollisionKnown | (*row.collided ? kEvalCollided : 0u) : 0u));
     out.write_u64(static_cast<std::uint64_t>(row.steps));
   }
+  out.write_u64(history.losses.size());
+  for (const LossRow& row : history.losses) {
+    out.write_u64(static_cast<std::uint64_t>(row.episode));
+    out.write_u64(static_cast<std::uint64_t>(row.updates));
+    for (double value : {row.critic, row.actor, row.alpha, row.q, row.cloned}) out.write_f64(value);
+  }
   buffer.save(out);
   if (demonstration_section) demonstration_section(out);
   write_file_atomically(file, encode_checkpoint(CheckpointKind::kTrainingState, out.bytes()));
@@ -120,6 +126,17 @@ void TrainingStateReader::read_history(TrainingHistory* history, TrainingGenerat
     if (flags & kEvalCollisionKnown) row.collided = (flags & kEvalCollided) != 0;
     row.steps = static_cast<int>(in_.read_u64());
     history->evals.push_back(row);
+  }
+  history->losses.clear();
+  if (in_.format_version() < 4) return;  // kept none
+  const std::uint64_t loss_rows = in_.read_u64();
+  if (loss_rows > rows) in_.fail("corrupt training state (losses)");
+  for (std::uint64_t i = 0; i < loss_rows; ++i) {
+    LossRow row;
+    row.episode = static_cast<int>(in_.read_u64());
+    row.updates = static_cast<int>(in_.read_u64());
+    for (double* value : {&row.critic, &row.actor, &row.alpha, &row.q, &row.cloned}) *value = in_.read_f64();
+    history->losses.push_back(row);
   }
 }
 

@@ -147,6 +147,9 @@ TEST(BehaviourCloningTest, TheQFilterKeepsTheGradientOffWhereTheCriticPrefersThe
   EXPECT_NEAR(cloning.action_gradient(0, 0), 2 * kWeight / 2 * 0.5, kTolerance);
   EXPECT_EQ(cloning.action_gradient(0, 1), 0.0f);  // Q(s, pi) >= Q(s, a_demo): filtered off
   EXPECT_EQ(cloning.action_gradient(0, 2), 0.0f);  // not a demonstration column
+  EXPECT_EQ(cloning.cloned, 1);                     // losses.csv's share: 1 of the 2 demonstration columns
+  EXPECT_DOUBLE_EQ(cloning.cloned_share(kWeight, batch), 0.5);
+  EXPECT_DOUBLE_EQ(cloning.cloned_share(0.0f, batch), 0.0);  // not cloning at all
 }
 
 TEST(SacTest, SoftTargetOfATerminalTransitionIsItsReward) {

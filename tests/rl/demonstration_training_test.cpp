@@ -183,6 +183,27 @@ TEST_F(DemonstrationTrainingTest, TheDemonstrationsOutliveAFullRingOfTheMainBuff
   EXPECT_GE(with_demo, without + 141u * 5u * transition_bytes);
 }
 
+TEST_F(DemonstrationTrainingTest, LossesSayHowMuchOfTheDemonstrationsTheQFilterCloned) {
+  TrainRequest cloning = request("cloning", 4);
+  cloning.settings.push_back({"bc_weight", "10"});
+  ASSERT_EQ(train(cloning).status, TrainStatus::kComplete);
+  ASSERT_EQ(train(request("plain", 4)).status, TrainStatus::kComplete);
+  const CsvTable with = CsvTable::read(dir.file("cloning") + "/losses.csv");
+  const CsvTable without = CsvTable::read(dir.file("plain") + "/losses.csv");
+  ASSERT_EQ(with.rows(), 4u);
+  bool some = false;
+  for (std::size_t row = 0; row < with.rows(); ++row) {
+    if (without.number(row, "updates") > 0.0) {
+      EXPECT_EQ(without.number(row, "cloned"), 0.0);  // bc_weight 0
+    }
+    if (with.number(row, "updates") == 0.0) continue;
+    EXPECT_GE(with.number(row, "cloned"), 0.0);
+    EXPECT_LE(with.number(row, "cloned"), 1.0);
+    some = some || with.number(row, "cloned") > 0.0;
+  }
+  EXPECT_TRUE(some) << "the Q-filter cloned nothing in any episode";
+}
+
 TEST_F(DemonstrationTrainingTest, ResumeWithDemonstrationsContinuesExactly) {
   TrainRequest full = request("full", 6);
   full.settings.push_back({"her", "episode"});
@@ -202,6 +223,7 @@ TEST_F(DemonstrationTrainingTest, ResumeWithDemonstrationsContinuesExactly) {
   EXPECT_EQ(read_file(dir.file("part") + "/evals.csv"), read_file(dir.file("full") + "/evals.csv"));
   EXPECT_EQ(read_file(dir.file("part") + "/path.csv"), read_file(dir.file("full") + "/path.csv"));
   EXPECT_EQ(read_file(dir.file("part") + "/policy.bin"), read_file(dir.file("full") + "/policy.bin"));
+  EXPECT_EQ(read_file(dir.file("part") + "/losses.csv"), read_file(dir.file("full") + "/losses.csv"));
   // The resumed run still records its demonstration.
   const TrainRunRecord run = nlohmann::json::parse(read_file(dir.file("part") + "/run.json")).get<TrainRunRecord>();
   EXPECT_EQ(run.demonstrations.size(), 1u);

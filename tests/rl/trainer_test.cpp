@@ -1,6 +1,7 @@
 #include "uavbench/rl/trainer.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +19,7 @@
 #include "support/cli_run.hpp"
 #include "support/temp_dir.hpp"
 #include "uavbench/rl/checkpoint.hpp"
+#include "uavbench/rl/training_log.hpp"
 
 namespace uavbench::rl {
 namespace {
@@ -70,7 +72,7 @@ class TrainerTest : public ::testing::Test {
 TEST_F(TrainerTest, WritesEveryOutputOfTheContract) {
   EXPECT_EQ(straight.status, TrainStatus::kComplete);
   EXPECT_EQ(straight.episodes_done, kEpisodes);
-  for (const char* name : {"curve.csv", "evals.csv", "policy.bin", "best.bin", "path.csv", "run.json"}) {
+  for (const char* name : {"curve.csv", "evals.csv", "losses.csv", "policy.bin", "best.bin", "path.csv", "run.json"}) {
     EXPECT_TRUE(std::filesystem::exists(dir("straight") + "/" + name)) << name;
   }
   const std::string curve = read_file(dir("straight") + "/curve.csv");
@@ -83,6 +85,52 @@ TEST_F(TrainerTest, WritesEveryOutputOfTheContract) {
   EXPECT_EQ(run["seed"], 3);
   EXPECT_EQ(run["config"]["her"], "episode");  // sacher = SAC + HER
   EXPECT_EQ(run["config"]["hidden_units"], "16");
+}
+
+TEST(LossAveragerTest, TheActorsNumbersAreAveragedOverItsStepsOnly) {
+  // As TD3 with a policy delay of 2: the first update takes no actor step.
+  LossAverager average;
+  UpdateLosses critic_only;
+  critic_only.critic = 1.0;
+  critic_only.alpha = 0.5;
+  UpdateLosses both;
+  both.critic = 3.0;
+  both.alpha = 0.25;
+  both.actor_step = true;
+  both.actor = -2.0;
+  both.q = 7.0;
+  both.cloned = 0.75;
+  average.add(critic_only);
+  average.add(both);
+  const LossRow row = average.row(9);
+  EXPECT_EQ(row.episode, 9);
+  EXPECT_EQ(row.updates, 2);
+  EXPECT_DOUBLE_EQ(row.critic, 2.0);
+  EXPECT_DOUBLE_EQ(row.actor, -2.0);
+  EXPECT_DOUBLE_EQ(row.alpha, 0.25);  // the last one
+  EXPECT_DOUBLE_EQ(row.q, 7.0);
+  EXPECT_DOUBLE_EQ(row.cloned, 0.75);
+  // No update (warm-up): the numbers are unmeasured, blank in the file.
+  const LossRow none = LossAverager().row(1);
+  EXPECT_TRUE(std::isnan(none.critic) && std::isnan(none.actor) && std::isnan(none.alpha));
+  EXPECT_EQ(losses_csv({none}), "episode,updates,critic_loss,actor_loss,alpha,q,cloned\n1,0,,,,,\n");
+}
+
+TEST_F(TrainerTest, LossesHaveARowPerEpisodeAndCountEveryUpdate) {
+  const CsvTable losses = CsvTable::read(dir("straight") + "/losses.csv");
+  ASSERT_EQ(losses.rows(), static_cast<std::size_t>(kEpisodes));
+  const auto run = nlohmann::json::parse(read_file(dir("straight") + "/run.json"));
+  double updates = 0.0;
+  for (std::size_t row = 0; row < losses.rows(); ++row) {
+    EXPECT_EQ(losses.number(row, "episode"), static_cast<double>(row + 1));
+    updates += losses.number(row, "updates");
+    if (losses.number(row, "updates") == 0.0) continue;
+    EXPECT_GE(losses.number(row, "critic_loss"), 0.0);  // a mean of squares
+    EXPECT_GT(losses.number(row, "alpha"), 0.0);
+    EXPECT_EQ(losses.number(row, "cloned"), 0.0);  // no demonstrations
+  }
+  EXPECT_EQ(updates, run["timings"]["updates"].get<double>());
+  EXPECT_GT(updates, 0.0) << "no update ran: nothing is checked";
 }
 
 TEST_F(TrainerTest, PathReplaysToTheReportedReturn) {
@@ -120,6 +168,7 @@ TEST_F(TrainerTest, StopSavesACheckpointAndResumeContinuesExactly) {
   EXPECT_EQ(resumed.status, TrainStatus::kComplete);
   EXPECT_EQ(curve_without_wall_time(dir("stopped")), curve_without_wall_time(dir("straight")));
   EXPECT_EQ(read_file(dir("stopped") + "/path.csv"), read_file(dir("straight") + "/path.csv"));
+  EXPECT_EQ(read_file(dir("stopped") + "/losses.csv"), read_file(dir("straight") + "/losses.csv"));
 }
 
 TEST_F(TrainerTest, ExploringStartsMarkTheirEpisodesAndResumeExactly) {

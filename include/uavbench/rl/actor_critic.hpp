@@ -84,6 +84,13 @@ struct BehaviourCloning {
   // L_BC for `pi` (action_size x B); with `gradients`, dL_BC/dpi in
   // action_gradient (zero outside the filtered demonstration columns).
   double loss(const Mlp& q1, const Batch& batch, const Matrix& pi, float weight, bool gradients);
+  // The share of `batch`'s demonstration columns the last loss() cloned
+  // (UpdateLosses::cloned); 0 when it is not active.
+  double cloned_share(float weight, const Batch& batch) const {
+    return active(weight, batch) ? static_cast<double>(cloned) / batch.demonstrations : 0.0;
+  }
+
+  int cloned = 0;            // demonstration columns the last loss() cloned
 
   MlpWorkspace q;            // Q_1 of the batch, for a_demo then pi(s)
   RowVector q_demonstrated;  // Q_1(s, a_demo)

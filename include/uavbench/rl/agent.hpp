@@ -21,13 +21,17 @@ struct AgentContext {
   std::uint64_t seed = 0;  // network initialisation and the agent's own noise
 };
 
-// Losses of one update, for progress lines and divergence checks. An agent
-// leaves the ones it has not got at 0.
+// Losses of one update, for progress lines, divergence checks and
+// losses.csv. An agent leaves the ones it has not got at 0.
 struct UpdateLosses {
   double critic = 0.0;
   double actor = 0.0;
   double temperature = 0.0;
   double alpha = 0.0;  // SAC's entropy temperature after the update
+  // Of the actor's step, when the update took one (TD3 delays it):
+  bool actor_step = false;
+  double q = 0.0;       // mean over the batch of the critic's value of the actor's action
+  double cloned = 0.0;  // share of the batch's demonstration columns the Q-filter cloned; 0 without
   bool finite() const;
 };
 

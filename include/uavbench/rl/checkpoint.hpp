@@ -29,7 +29,9 @@ namespace uavbench::rl {
 // Version 2: agents also store their normal distributions' cached draw.
 // Version 3: the observation normalisation also stores its goal features'
 // scale (observation_normalizer.hpp); version 2 files are read as without.
-inline constexpr std::uint32_t kCheckpointFormatVersion = 3;
+// Version 4: a training state also stores the rows of losses.csv
+// (training_state.hpp); older ones are read as having none.
+inline constexpr std::uint32_t kCheckpointFormatVersion = 4;
 inline constexpr std::uint32_t kOldestReadableCheckpointVersion = 2;
 // Largest checkpoint read: a training state holds the whole replay buffer
 // (a million transitions is a few hundred MB); a policy is a few MB.

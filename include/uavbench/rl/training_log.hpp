@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "uavbench/rl/agent.hpp"
+
 namespace uavbench::rl {
 
 // One training episode: a row of curve.csv.
@@ -34,6 +36,30 @@ struct EvalRow {
   std::optional<bool> collided;
 };
 
+// The updates after one training episode, averaged: a row of losses.csv.
+// Unmeasured numbers are NaN (blank in the file): all of them before the
+// first update, the actor's where no update took an actor step.
+struct LossRow {
+  int episode = 0;
+  int updates = 0;
+  double critic = 0.0;
+  double actor = 0.0;
+  double alpha = 0.0;   // after the episode's last update
+  double q = 0.0;       // UpdateLosses::q
+  double cloned = 0.0;  // UpdateLosses::cloned
+};
+
+// Averages the updates after one episode into its LossRow.
+class LossAverager {
+ public:
+  void add(const UpdateLosses& losses);
+  LossRow row(int episode) const;
+
+ private:
+  int updates_ = 0, actor_steps_ = 0;
+  double critic_ = 0.0, actor_ = 0.0, q_ = 0.0, cloned_ = 0.0, alpha_ = 0.0;
+};
+
 // Progress of a run across its sessions (what --resume continues from).
 struct TrainingHistory {
   int episode = 0;  // episodes done
@@ -45,6 +71,9 @@ struct TrainingHistory {
   int best_episode = -1;            // -1: no evaluation yet
   std::vector<CurveRow> curve;
   std::vector<EvalRow> evals;
+  // From the first episode, or from the episode a run resumed from a
+  // training state older than checkpoint format 4 (which kept none).
+  std::vector<LossRow> losses;
 
   int training_successes() const;
   // Of the last `count` evaluations, those that landed.
@@ -57,6 +86,8 @@ struct TrainingHistory {
 std::string curve_csv(const std::vector<CurveRow>& rows, bool explores);
 // evals.csv; `collided` is blank for rows that do not know it.
 std::string evals_csv(const std::vector<EvalRow>& rows);
+// losses.csv; NaN is blank.
+std::string losses_csv(const std::vector<LossRow>& rows);
 
 // One progress line on stderr.
 struct ProgressLine {

@@ -12,13 +12,15 @@
 //   best episode + 1, replay / HER / warm-up generators
 //   curve rows (episode, steps, return, flags, wall_s)
 //   evaluation rows (episode, return, flags, steps)
+//   since format 4: loss rows (episode, updates, critic, actor, alpha, q, cloned)
 //   the replay buffer
 //   only in a run with demonstrations: the demonstration section
 //   (rl/trainer.cpp writes and reads it: the demonstrations' records and
 //   paths, their buffer, the reverse curriculum)
 //
-// The format is frozen: files of earlier sessions must keep loading, and a
-// run without demonstrations writes exactly what it always did.
+// Files of earlier sessions must keep loading, and a run without
+// demonstrations writes what it always did but for what a format version
+// adds (checkpoint.hpp).
 
 #include <cstdint>
 #include <functional>
