@@ -78,8 +78,10 @@ learners:
      demonstrations: [planner:nlopt-slsqp],
      set: {policy_average_tau: 1e-4, learning_rate_half_life: 2e5, bc_weight: 10, target_entropy: -3,
           goal_features: 0.5, obstacle_margin: 0.05, demo_start_exit_rate: 0.5}}
-  # Recipe 3: recipe 1 with slower policy averaging.
-  - {agent: sacher, episodes: 2000, label: sacher+nlopt-slsqp-slow-average, scenes: [env2, env2b],
+  # Recipe 3: recipe 1 with slower policy averaging. Stopped after seeds 1 and 3
+  # of env2: training is recipe 1's, and seed 3 had 1074 landings from the start.
+  # Seed 2 flew it as a pilot (results/obstacles-pilots).
+  - {agent: sacher, episodes: 2000, label: sacher+nlopt-slsqp-slow-average, scenes: [env2], seeds: [1, 3],
      demonstrations: [planner:nlopt-slsqp],
      set: {policy_average_tau: 3e-5, bc_weight: 10, target_entropy: -3, her: future, goal_features: 0.5,
           obstacle_margin: 0.05, demo_start_exit_rate: 0.5}}
