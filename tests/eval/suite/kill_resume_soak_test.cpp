@@ -51,7 +51,7 @@ std::string without_wall_clock(const fs::path& file) {
 // Every output of a training directory that must not depend on kills.
 void expect_same_training(const fs::path& a, const fs::path& b) {
   EXPECT_EQ(without_wall_clock(a / "curve.csv"), without_wall_clock(b / "curve.csv")) << b;
-  for (const char* file : {"evals.csv", "path.csv", "policy.bin", "best.bin"}) {
+  for (const char* file : {"evals.csv", "losses.csv", "path.csv", "policy.bin", "best.bin"}) {
     EXPECT_EQ(read_file((a / file).string(), std::size_t{1} << 30), read_file((b / file).string(), std::size_t{1} << 30))
         << b / file;
   }
@@ -67,6 +67,27 @@ void expect_same_training(const fs::path& a, const fs::path& b) {
 // killed before it got past the previous one's checkpoint.
 constexpr int kKilledAttempts = 15;
 
+// Waits until `state` has been written `count` more times (the run below
+// checkpoints every episode), or the process group `pid` has ended: false
+// then. Kills timed by the run's own progress, not by the clock, so that
+// every attempt gets past a checkpoint and none finishes the run early,
+// however loaded the machine is while the reference or an attempt runs.
+bool wait_for_checkpoints(const fs::path& state, int count, pid_t pid) {
+  std::error_code error;
+  fs::file_time_type last = fs::last_write_time(state, error);
+  bool exists = !error;
+  for (int seen = 0; seen < count;) {
+    if (group_ends(pid, 0.0)) return false;
+    usleep(1000);
+    const fs::file_time_type now = fs::last_write_time(state, error);
+    if (error || (exists && now == last)) continue;  // absent, being renamed, or not rewritten yet
+    last = now;
+    exists = true;
+    ++seen;
+  }
+  return true;
+}
+
 const char* const kTraining =
     "--agent sacher --scene env1 --episodes 30 --seed 3 --set hidden_units=16 --set batch_size=32 "
     "--set warmup_steps=300 --set eval_every=5 --set checkpoint_every=1 --set progress_every=1000";
@@ -76,10 +97,11 @@ TEST(KillResumeSoakTest, ATrainingRunKilledAtRandomMomentsEndsBitForBitAsAnUnint
   const fs::path reference = dir.file("reference");
   const auto began = std::chrono::steady_clock::now();
   ASSERT_EQ(run_cli(std::string("train ") + kTraining + " --out " + reference.string()).exit_code, 0);
-  // Kill moments are fractions of an uninterrupted run, so that a fast and a
-  // slow (sanitized, loaded) machine both see many kills.
-  const int whole_us = static_cast<int>(
-      std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - began).count());
+  // An episode's time, roughly: the kill lands anywhere within one after
+  // the attempt's last counted checkpoint.
+  const int episode_us = static_cast<int>(
+      std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - began).count() /
+      30);  // kTraining's episodes
 
   const fs::path killed = dir.file("killed");
   std::mt19937 moments(15);  // the same moments every run of the test
@@ -92,10 +114,14 @@ TEST(KillResumeSoakTest, ATrainingRunKilledAtRandomMomentsEndsBitForBitAsAnUnint
     const pid_t pid = testing::start_cli_in_own_group(arguments, dir.file("log"));
     ASSERT_GT(pid, 0);
     if (attempt < kKilledAttempts) {
-      usleep(std::uniform_int_distribution<int>(whole_us / 40, whole_us / 4)(moments));
-      if (!group_ends(pid, 0.0)) {
-        kill(-pid, SIGKILL);
-        ++kills;
+      const int checkpoints = std::uniform_int_distribution<int>(1, 3)(moments);
+      const int within_us = std::uniform_int_distribution<int>(0, episode_us)(moments);
+      if (wait_for_checkpoints(killed / "training_state.bin", checkpoints, pid)) {
+        usleep(within_us);
+        if (!group_ends(pid, 0.0)) {
+          kill(-pid, SIGKILL);
+          ++kills;
+        }
       }
     }
     ASSERT_TRUE(group_ends(pid, attempt < kKilledAttempts ? 30.0 : 600.0)) << read_file(dir.file("log"));
