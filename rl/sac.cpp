@@ -17,6 +17,9 @@ Sac::Sac() {
             "not in the paper: > 0 makes the deterministic policy a Polyak average of the actor at this rate "
             "(1e-4 averages over ~10^4 updates); 0 = the paper's SAC",
             0.0, 1.0);
+  s.declare("explore_with_average", &config_.explore_with_average,
+            "not in the paper: with policy_average_tau > 0, exploration samples around the averaged actor "
+            "instead of the current one");
 }
 
 bool Sac::averages_policy() const { return config_.policy_average_tau > 0.0; }
@@ -72,9 +75,11 @@ void Sac::act(const float* observation, bool deterministic, float* action) {
     for (int j = 0; j < act; ++j) action[j] = std::tanh(out(j, 0));  // a = tanh(mu_avg)
     return;
   }
-  scratch_.actor_single.input() = Eigen::Map<const Matrix>(observation, obs, 1);
-  nets_.actor.forward(scratch_.actor_single);
-  const Matrix& out = scratch_.actor_single.output();
+  const bool from_average = averages_policy() && config_.explore_with_average;
+  MlpWorkspace& single = from_average ? scratch_.actor_average_single : scratch_.actor_single;
+  single.input() = Eigen::Map<const Matrix>(observation, obs, 1);
+  (from_average ? nets_.actor_average : nets_.actor).forward(single);
+  const Matrix& out = single.output();
   if (deterministic) {
     for (int j = 0; j < act; ++j) action[j] = std::tanh(out(j, 0));  // a = tanh(mu)
     return;

@@ -90,9 +90,10 @@ bool is_demonstration_setting(const std::string& key) { return key.rfind("demo_"
 
 bool is_unrecorded_default(const std::string& key, const std::string& value) {
   static const std::set<std::string> kOursOffByDefault = {
-      "bc_weight", "learning_rate_half_life",                  // agents'
+      "bc_weight", "learning_rate_half_life", "explore_with_average",  // agents'
       "landing_margin", "obstacle_margin", "landing_bonus", "goal_features", "demo_start_exit_rate"};  // the trainer's
-  return kOursOffByDefault.count(key) != 0 && std::strtod(value.c_str(), nullptr) == 0.0;
+  if (kOursOffByDefault.count(key) == 0) return false;
+  return value == "false" || (value != "true" && std::strtod(value.c_str(), nullptr) == 0.0);
 }
 
 void apply_settings_to_fresh_agent(Settings& loop, const std::string& agent, const SettingList& settings) {

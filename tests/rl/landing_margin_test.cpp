@@ -159,6 +159,14 @@ TEST(LandingBonusTest, TheCurvePaysTheBonusAndTheFinalPathIsScoredInTheScene) {
   EXPECT_NEAR(flight.total_return, recorded["results"]["final_return"].get<double>(), 1e-9);
 }
 
+TEST(UnrecordedDefaultTest, OursOffIsLeftOutOfTheRecordAndOnIsKept) {
+  EXPECT_TRUE(is_unrecorded_default("landing_bonus", "0"));
+  EXPECT_FALSE(is_unrecorded_default("landing_bonus", "30"));
+  EXPECT_TRUE(is_unrecorded_default("explore_with_average", "false"));
+  EXPECT_FALSE(is_unrecorded_default("explore_with_average", "true"));  // strtod reads "true" as 0
+  EXPECT_FALSE(is_unrecorded_default("tau", "0"));  // the paper's settings are always recorded
+}
+
 TEST(LandingMarginTest, AMarginThatLeavesNoSquareIsRefusedBeforeAnyWork) {
   TempDir dir;
   EXPECT_THROW(train(tiny_run(dir.file("run"), {{"landing_margin", "0.2"}})), InputError);

@@ -84,6 +84,36 @@ TEST(PolicyAverageTest, ASmallRateLagsBehindTheActorAndExplorationUsesTheActor) 
   EXPECT_EQ(a, b);
 }
 
+TEST(PolicyAverageTest, ExploringWithTheAverageSamplesAroundItAndChangesNoUpdate) {
+  const auto make = [](Sac& sac, const std::string& tau, bool explore_with_average) {
+    sac.settings().set("explore_with_average", explore_with_average ? "true" : "false");
+    configure(sac, tau);
+  };
+  const auto sampled = [](Sac& sac) {
+    float action = 0.0f;
+    sac.act(kObservationA, false, &action);
+    return action;
+  };
+  // At rate 1 the average is the actor: the same samples from the same noise.
+  Sac same_a, same_b;
+  make(same_a, "1", true);
+  make(same_b, "1", false);
+  train(same_a, 20);
+  train(same_b, 20);
+  EXPECT_EQ(sampled(same_a), sampled(same_b));
+  // At 1% the average lags: other samples, but the same updates (the flag
+  // only chooses which actor flies), so the trained policies stay equal.
+  Sac average, current;
+  make(average, "0.01", true);
+  make(current, "0.01", false);
+  train(average, 50);
+  train(current, 50);
+  EXPECT_NE(sampled(average), sampled(current));
+  train(average, 10);
+  train(current, 10);
+  EXPECT_EQ(deterministic_action(average, kObservationA), deterministic_action(current, kObservationA));
+}
+
 TEST(PolicyAverageTest, TheAverageSurvivesSaveAndLoad) {
   Sac trained;
   configure(trained, "0.05");

@@ -16,6 +16,11 @@ struct SacConfig : NetworkConfig {
   // the saved policy) is a Polyak average of the actor's weights with this
   // rate, while exploration keeps the current actor. 0 = the paper's SAC.
   double policy_average_tau = 0.0;
+  // Not in the paper: with the average on, exploration samples around the
+  // averaged actor too (its mean and spread), so that a dip of the current
+  // actor does not fly; the updates still train the current actor. SAC is
+  // off-policy, so its losses are unchanged.
+  bool explore_with_average = false;
 };
 
 // Soft actor-critic (Haarnoja et al. 2018; paper, Section II-A) with twin

@@ -82,7 +82,7 @@ TrainerConfig resolve_trainer_config(const std::string& agent, const SettingList
 bool is_demonstration_setting(const std::string& key);
 
 // Whether `key` = `value` is one of our additions to the paper at its
-// default, off (0), which a run leaves out of what it records, so that a
+// default, off (0 or false), which a run leaves out of what it records, so that a
 // run without it writes the files it wrote before the setting existed (a
 // missing setting loads as its default). One list for the trainer's
 // settings and the agents'.
