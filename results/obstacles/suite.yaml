@@ -45,7 +45,14 @@
 # land were clean misses beside the square, worth only about 11 less than a
 # landing (docs/learners.md, "Landing bonus"). Chosen from that reading of
 # the finished cells, not tuned on a seed; run first on the two seeds recipe
-# 2 missed on: --only 'sacher+nlopt-slsqp-landing-bonus/*/seed-1'.
+# 2 missed on: --only 'sacher+nlopt-slsqp-landing-bonus/*/seed-1'. It met every
+# bar there on env2 and forgot for 600 episodes on env2b, then missed the 1200
+# landings on env2 seed 2 (results/obstacles/README.md).
+#
+# Recipe 5 is recipe 2 with explore_with_average: exploration flies the
+# averaged actor (policy_average_tau 1e-4), which the evaluations fly, instead
+# of the current one, whose dips are what every failing cell shows. Chosen
+# from that reading, without a pilot.
 #
 #   uavbench suite suites/obstacles.yaml --out results/obstacles --jobs 2 [--resume]
 #
@@ -89,4 +96,10 @@ learners:
   - {agent: sacher, episodes: 2000, label: sacher+nlopt-slsqp-landing-bonus, scenes: [env2, env2b],
      demonstrations: [planner:nlopt-slsqp],
      set: {policy_average_tau: 1e-4, learning_rate_half_life: 2e5, landing_bonus: 30, bc_weight: 10,
+          target_entropy: -3, her: future, goal_features: 0.5, obstacle_margin: 0.05, demo_start_exit_rate: 0.5}}
+  # Recipe 5: recipe 2 and explore_with_average (exploration flies the averaged
+  # actor, which the evaluations fly; docs/learners.md, "Exploring with the average").
+  - {agent: sacher, episodes: 2000, label: sacher+nlopt-slsqp-average-explores, scenes: [env2, env2b],
+     demonstrations: [planner:nlopt-slsqp],
+     set: {policy_average_tau: 1e-4, explore_with_average: true, learning_rate_half_life: 2e5, bc_weight: 10,
           target_entropy: -3, her: future, goal_features: 0.5, obstacle_margin: 0.05, demo_start_exit_rate: 0.5}}

@@ -42,9 +42,9 @@ plot 'results/obstacles/cells/sacher+ompl-rrt/env2/seed-1/train/path.csv' using 
 set title 'sacher+nlopt-slsqp-slow-average (landed: 2 of 2 seeds)'
 unset ylabel
 plot 'results/obstacles/cells/sacher+nlopt-slsqp-slow-average/env2/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1', 'results/obstacles/cells/sacher+nlopt-slsqp-slow-average/env2/seed-3/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 3'
-set title 'sacher+nlopt-slsqp-landing-bonus (landed: 1 of 1 seed)'
+set title 'sacher+nlopt-slsqp-landing-bonus (landed: 3 of 3 seeds)'
 unset ylabel
-plot 'results/obstacles/cells/sacher+nlopt-slsqp-landing-bonus/env2/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1'
+plot 'results/obstacles/cells/sacher+nlopt-slsqp-landing-bonus/env2/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1', 'results/obstacles/cells/sacher+nlopt-slsqp-landing-bonus/env2/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2', 'results/obstacles/cells/sacher+nlopt-slsqp-landing-bonus/env2/seed-3/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'seed 3'
 set title 'sac (landed: 0 of 3 seeds)'
 unset ylabel
 plot 'results/obstacles/../paper/cells/sac/env2/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing', 'results/obstacles/../paper/cells/sac/env2/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing', 'results/obstacles/../paper/cells/sac/env2/seed-3/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'seed 3, no landing'

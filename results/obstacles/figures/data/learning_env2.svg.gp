@@ -4,7 +4,7 @@ set multiplot layout 1,7 title "Learning curves, env2 (the lowest 2% of the mean
 set grid
 set xlabel 'episode'
 unset key
-set yrange [-214.219:0.527767]
+set yrange [-214.807:0.539462]
 set title 'sacher+nlopt-slsqp (2 seeds)'
 set ylabel 'return'
 plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4'
@@ -17,15 +17,15 @@ plot 'results/obstacles/figures/data/learning_env2_sacher+ompl-rrt.dat' using 1:
 set title 'sacher+nlopt-slsqp-slow-average (2 seeds)'
 unset ylabel
 plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-slow-average.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-slow-average.dat' using 1:3 with lines lw 2 lc rgb '#17becf'
-set title 'sacher+nlopt-slsqp-landing-bonus (1 seed)'
+set title 'sacher+nlopt-slsqp-landing-bonus (3 seeds)'
 unset ylabel
 plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-landing-bonus.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-landing-bonus.dat' using 1:3 with lines lw 2 lc rgb '#8c564b'
 set title 'sac (3 seeds)'
 unset ylabel
-plot 'results/obstacles/figures/data/learning_env2_sac.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sac.dat' using 1:3 with lines lw 2 lc rgb '#e377c2'
+plot 'results/obstacles/figures/data/learning_env2_sac.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sac.dat' using 1:3 with lines lw 2 lc rgb '#7f7f7f'
 set title 'sacher (3 seeds)'
 unset ylabel
-plot 'results/obstacles/figures/data/learning_env2_sacher.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher.dat' using 1:3 with lines lw 2 lc rgb '#7f7f7f'
+plot 'results/obstacles/figures/data/learning_env2_sacher.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher.dat' using 1:3 with lines lw 2 lc rgb '#bcbd22'
 unset multiplot
 
 unset output

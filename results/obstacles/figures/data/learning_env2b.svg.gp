@@ -19,10 +19,10 @@ unset ylabel
 plot 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp-landing-bonus.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp-landing-bonus.dat' using 1:3 with lines lw 2 lc rgb '#8c564b'
 set title 'sac (3 seeds)'
 unset ylabel
-plot 'results/obstacles/figures/data/learning_env2b_sac.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sac.dat' using 1:3 with lines lw 2 lc rgb '#e377c2'
+plot 'results/obstacles/figures/data/learning_env2b_sac.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sac.dat' using 1:3 with lines lw 2 lc rgb '#7f7f7f'
 set title 'sacher (3 seeds)'
 unset ylabel
-plot 'results/obstacles/figures/data/learning_env2b_sacher.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sacher.dat' using 1:3 with lines lw 2 lc rgb '#7f7f7f'
+plot 'results/obstacles/figures/data/learning_env2b_sacher.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sacher.dat' using 1:3 with lines lw 2 lc rgb '#bcbd22'
 unset multiplot
 
 unset output
