@@ -84,31 +84,32 @@ TEST(PolicyAverageTest, ASmallRateLagsBehindTheActorAndExplorationUsesTheActor) 
   EXPECT_EQ(a, b);
 }
 
+// Two agents alike but for explore_with_average (on in the first), both
+// averaging at `tau` and trained `updates` steps on the same batches.
+void train_pair(Sac& average, Sac& current, const std::string& tau, int updates) {
+  average.settings().set("explore_with_average", "true");
+  configure(average, tau);
+  configure(current, tau);
+  train(average, updates);
+  train(current, updates);
+}
+
+float sampled_action(Sac& sac) {
+  float action = 0.0f;
+  sac.act(kObservationA, false, &action);
+  return action;
+}
+
 TEST(PolicyAverageTest, ExploringWithTheAverageSamplesAroundItAndChangesNoUpdate) {
-  const auto make = [](Sac& sac, const std::string& tau, bool explore_with_average) {
-    sac.settings().set("explore_with_average", explore_with_average ? "true" : "false");
-    configure(sac, tau);
-  };
-  const auto sampled = [](Sac& sac) {
-    float action = 0.0f;
-    sac.act(kObservationA, false, &action);
-    return action;
-  };
   // At rate 1 the average is the actor: the same samples from the same noise.
   Sac same_a, same_b;
-  make(same_a, "1", true);
-  make(same_b, "1", false);
-  train(same_a, 20);
-  train(same_b, 20);
-  EXPECT_EQ(sampled(same_a), sampled(same_b));
+  train_pair(same_a, same_b, "1", 20);
+  EXPECT_EQ(sampled_action(same_a), sampled_action(same_b));
   // At 1% the average lags: other samples, but the same updates (the flag
   // only chooses which actor flies), so the trained policies stay equal.
   Sac average, current;
-  make(average, "0.01", true);
-  make(current, "0.01", false);
-  train(average, 50);
-  train(current, 50);
-  EXPECT_NE(sampled(average), sampled(current));
+  train_pair(average, current, "0.01", 50);
+  EXPECT_NE(sampled_action(average), sampled_action(current));
   train(average, 10);
   train(current, 10);
   EXPECT_EQ(deterministic_action(average, kObservationA), deterministic_action(current, kObservationA));
