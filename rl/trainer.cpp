@@ -479,7 +479,8 @@ int TrainingRun::fly_and_store_episode() {
 bool TrainingRun::run_updates(int count) {
   const auto start = Clock::now();
   LossAverager episode_losses;
-  for (int i = 0; i < count; ++i) {
+  bool finite = true;
+  for (int i = 0; i < count && finite; ++i) {
     if (demonstration_buffer_) {
       demonstration_buffer_->sample(*buffer_, generators_.replay, &batch_);
     } else {
@@ -488,19 +489,17 @@ bool TrainingRun::run_updates(int count) {
     last_losses_ = agent_->update(batch_);
     ++history_.updates;
     episode_losses.add(last_losses_);
-    if (!last_losses_.finite()) {
-      history_.losses.push_back(episode_losses.row(history_.episode));
-      std::ostringstream what;
-      what << "critic loss " << last_losses_.critic << ", actor loss " << last_losses_.actor << ", temperature loss "
-           << last_losses_.temperature;
-      divergence_ = what.str();
-      history_.update_s += seconds_since(start);
-      return false;
-    }
+    finite = last_losses_.finite();
   }
   history_.update_s += seconds_since(start);
   history_.losses.push_back(episode_losses.row(history_.episode));
-  return true;
+  if (!finite) {
+    std::ostringstream what;
+    what << "critic loss " << last_losses_.critic << ", actor loss " << last_losses_.actor << ", temperature loss "
+         << last_losses_.temperature;
+    divergence_ = what.str();
+  }
+  return finite;
 }
 
 void TrainingRun::evaluate() {

@@ -136,7 +136,7 @@ TEST(LandingBonusTest, TheCurvePaysTheBonusAndTheFinalPathIsScoredInTheScene) {
     TrainRequest r = tiny_run(dir.file(name), extra);
     r.episodes = 40;
     r.settings.push_back({"warmup_steps", "100000"});
-    r.settings.push_back({"exploring_starts", "1"});  // starts near the square, so that some episodes land
+    r.settings.push_back({"exploring_starts", "1"});  // random starts all over the scene, so that some flights cross the square
     EXPECT_EQ(train(r).status, TrainStatus::kComplete);
     return CsvTable::read(dir.file(name + "/curve.csv"));
   };
@@ -147,7 +147,7 @@ TEST(LandingBonusTest, TheCurvePaysTheBonusAndTheFinalPathIsScoredInTheScene) {
   for (std::size_t row = 0; row < plain.rows(); ++row) {
     ASSERT_EQ(bonus.number(row, "steps"), plain.number(row, "steps"));
     ASSERT_EQ(bonus.number(row, "success"), plain.number(row, "success"));
-    const double paid = plain.number(row, "success") == 1.0 ? 15.0 : 0.0;
+    const double paid = plain.number(row, "success") == 1.0 ? 25.0 - load_scene("env1").reward.c1 : 0.0;
     EXPECT_NEAR(bonus.number(row, "return") - plain.number(row, "return"), paid, 1e-9) << "episode " << row + 1;
     landings += static_cast<int>(plain.number(row, "success"));
   }
