@@ -1,5 +1,6 @@
 #include "uavbench/env/reward.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace uavbench {
@@ -13,7 +14,14 @@ double shaping(const RewardParams& p, const UavState& s, const Goal& g) {
 }
 
 double landing_bonus(const RewardParams& p, const LandingSquare& l, const UavState& s, const Goal& g) {
-  return in_landing_square(l, s, g) ? p.c1 : 0.0;
+  if (!in_landing_square(l, s, g)) return 0.0;
+  return p.centring > 0.0 ? p.c1 + p.centring * landing_centring(l, s, g) : p.c1;
+}
+
+double landing_centring(const LandingSquare& l, const UavState& s, const Goal& g) {
+  const double across = std::abs(-std::sin(s.psi) * (s.x - g.x) + std::cos(s.psi) * (s.y - g.y));
+  const double half_width = l.lx * std::abs(std::sin(s.psi)) + l.ly * std::abs(std::cos(s.psi));
+  return std::max(0.0, 1.0 - across / half_width);
 }
 
 double obstacle_penalty(const RewardParams& p, const std::vector<Cylinder>& obstacles, const UavState& s) {

@@ -55,6 +55,11 @@ void TrainerConfig::declare(Settings& s) {
             "ours: the reward c1 the learner is paid inside the landing square, in place of the scene's; "
             "0: the scene's own; demonstrations are planned and every score is taken with the scene's own",
             0.0, 1e6);
+  s.declare("landing_centring", &landing_centring,
+            "ours: paid to the learner on landing in addition to c1, times 1 - e / w (e: the goal's distance from "
+            "the line of flight, w: the square's half-width across it), so that it lands on the centre line "
+            "rather than on the edge; 0: the scene's reward; every score is taken with the scene's own",
+            0.0, 1e6);
 }
 
 Scene training_scene(const Scene& scene, double landing_margin, double obstacle_margin) {
@@ -79,11 +84,13 @@ Scene training_scene(const Scene& scene, double landing_margin, double obstacle_
 Scene learner_scene(const Scene& scene, const TrainerConfig& config) {
   Scene learner = training_scene(scene, config);
   if (config.landing_bonus > 0.0) learner.reward.c1 = config.landing_bonus;
+  learner.reward.centring = config.landing_centring;
   return learner;
 }
 
 bool trains_on_another_scene(const TrainerConfig& config) {
-  return config.landing_margin > 0.0 || config.obstacle_margin > 0.0 || config.landing_bonus > 0.0;
+  return config.landing_margin > 0.0 || config.obstacle_margin > 0.0 || config.landing_bonus > 0.0 ||
+         config.landing_centring > 0.0;
 }
 
 bool is_demonstration_setting(const std::string& key) { return key.rfind("demo_", 0) == 0; }
@@ -91,7 +98,8 @@ bool is_demonstration_setting(const std::string& key) { return key.rfind("demo_"
 bool is_unrecorded_default(const std::string& key, const std::string& value) {
   static const std::set<std::string> kOursOffByDefault = {
       "bc_weight", "learning_rate_half_life", "explore_with_average",  // agents'
-      "landing_margin", "obstacle_margin", "landing_bonus", "goal_features", "demo_start_exit_rate"};  // the trainer's
+      "landing_margin", "obstacle_margin", "landing_bonus", "landing_centring", "goal_features",
+      "demo_start_exit_rate"};  // the trainer's
   if (kOursOffByDefault.count(key) == 0) return false;
   return value == "false" || (value != "true" && std::strtod(value.c_str(), nullptr) == 0.0);
 }

@@ -1,5 +1,7 @@
 #include "uavbench/env/reward.hpp"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 namespace uavbench {
@@ -20,6 +22,33 @@ TEST(RewardTest, LandingBonusHoldsOnTheSquareEdgeAndNotBeyond) {
   EXPECT_EQ(reward_terms::landing_bonus(p, l, {1.25, 2.5, 1.0, 0.0, 0.0}, g), 10.0);  // corner: |dx| = lx, |dy| = ly
   EXPECT_EQ(reward_terms::landing_bonus(p, l, {1.2500001, 2.0, 1.0, 0.0, 0.0}, g), 0.0);
   EXPECT_EQ(reward_terms::landing_bonus(p, l, {1.0, 1.4999, 1.0, 0.0, 0.0}, g), 0.0);
+}
+
+TEST(RewardTest, LandingCentringIsOneOnTheCentreLineAndFallsToZeroWhereTheLineGrazesTheSquare) {
+  const LandingSquare l{0.25, 0.5};
+  const Goal g{1.0, 2.0};
+  // Flying along +x the square is 2 ly = 1 m wide across the line; where
+  // along the line the state is does not matter.
+  EXPECT_NEAR(reward_terms::landing_centring(l, {0.9, 2.0, 1.0, 0.0, 0.0}, g), 1.0, kTolerance);
+  EXPECT_NEAR(reward_terms::landing_centring(l, {1.2, 2.0, 1.0, 0.0, 0.0}, g), 1.0, kTolerance);
+  EXPECT_NEAR(reward_terms::landing_centring(l, {0.9, 2.25, 1.0, 0.0, 0.0}, g), 0.5, kTolerance);
+  EXPECT_NEAR(reward_terms::landing_centring(l, {0.9, 1.5, 1.0, 0.0, 0.0}, g), 0.0, kTolerance);
+  EXPECT_NEAR(reward_terms::landing_centring(l, {0.9, 3.0, 1.0, 0.0, 0.0}, g), 0.0, kTolerance);  // floored, not negative
+  // Along +y it is 2 lx = 0.5 m wide.
+  EXPECT_NEAR(reward_terms::landing_centring(l, {1.125, 1.8, 1.0, M_PI / 2, 0.0}, g), 0.5, 1e-12);
+  // Along the diagonal the line (0.1, -0.1) off the goal is 0.1 sqrt 2 from
+  // it, and the square is (lx + ly) / sqrt 2 wide on either side.
+  EXPECT_NEAR(reward_terms::landing_centring(l, {1.1, 1.9, 1.0, M_PI / 4, 0.0}, g), 1.0 - 0.2 / 0.75, 1e-12);
+}
+
+TEST(RewardTest, LandingBonusPaysTheCentringShareOnTopOfC1OnlyInsideTheSquare) {
+  RewardParams p;
+  p.centring = 4.0;
+  const LandingSquare l{0.25, 0.5};
+  const Goal g{1.0, 2.0};
+  EXPECT_NEAR(reward_terms::landing_bonus(p, l, {1.0, 2.0, 1.0, 0.0, 0.0}, g), 14.0, kTolerance);
+  EXPECT_NEAR(reward_terms::landing_bonus(p, l, {1.0, 2.25, 1.0, 0.0, 0.0}, g), 12.0, kTolerance);
+  EXPECT_EQ(reward_terms::landing_bonus(p, l, {0.7, 2.0, 1.0, 0.0, 0.0}, g), 0.0);  // on the line, not yet inside
 }
 
 TEST(RewardTest, ObstaclePenaltyStartsExactlyAtTheMargin) {

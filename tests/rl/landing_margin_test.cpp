@@ -127,21 +127,33 @@ TEST(LandingBonusTest, OnlyTheLearnersRewardChangesNotTheGeometryThePlannersSee)
   EXPECT_FALSE(trains_on_another_scene(TrainerConfig{}));
 }
 
+// Warm-up torques come from the same generator whatever the learner is paid,
+// so runs that differ only in the learner's reward fly the same episodes.
+CsvTable fly_warmup_episodes(const TempDir& dir, const std::string& name, const SettingList& extra) {
+  TrainRequest r = tiny_run(dir.file(name), extra);
+  r.episodes = 40;
+  r.settings.push_back({"warmup_steps", "100000"});
+  r.settings.push_back({"exploring_starts", "1"});  // random starts all over the scene, so that some flights cross the square
+  EXPECT_EQ(train(r).status, TrainStatus::kComplete);
+  return CsvTable::read(dir.file(name + "/curve.csv"));
+}
+
+// The setting is recorded, and the final path is scored in the scene itself.
+void expect_recorded_and_scored_in_the_scene(const TempDir& dir, const std::string& name, const std::string& key,
+                                             const std::string& value) {
+  const auto recorded = nlohmann::json::parse(read_file(dir.file(name + "/run.json")));
+  EXPECT_EQ(recorded["config"][key], value);
+  EXPECT_FALSE(nlohmann::json::parse(read_file(dir.file("plain/run.json")))["config"].contains(key));
+  const Flight flight = replay(load_scene("env1"), read_path_csv(dir.file(name + "/path.csv")));
+  EXPECT_NEAR(flight.total_return, recorded["results"]["final_return"].get<double>(), 1e-9);
+}
+
 TEST(LandingBonusTest, TheCurvePaysTheBonusAndTheFinalPathIsScoredInTheScene) {
-  // Warm-up torques come from the same generator with and without the
-  // bonus, so both runs fly the same episodes: a landing's return differs
-  // by exactly the bonus's difference, any other episode's not at all.
+  // A landing's return differs by exactly the bonus's difference, any other
+  // episode's not at all.
   TempDir dir;
-  auto run = [&](const std::string& name, const SettingList& extra) {
-    TrainRequest r = tiny_run(dir.file(name), extra);
-    r.episodes = 40;
-    r.settings.push_back({"warmup_steps", "100000"});
-    r.settings.push_back({"exploring_starts", "1"});  // random starts all over the scene, so that some flights cross the square
-    EXPECT_EQ(train(r).status, TrainStatus::kComplete);
-    return CsvTable::read(dir.file(name + "/curve.csv"));
-  };
-  const CsvTable plain = run("plain", {});
-  const CsvTable bonus = run("bonus", {{"landing_bonus", "25"}});
+  const CsvTable plain = fly_warmup_episodes(dir, "plain", {});
+  const CsvTable bonus = fly_warmup_episodes(dir, "bonus", {{"landing_bonus", "25"}});
   ASSERT_EQ(plain.rows(), bonus.rows());
   int landings = 0;
   for (std::size_t row = 0; row < plain.rows(); ++row) {
@@ -152,11 +164,43 @@ TEST(LandingBonusTest, TheCurvePaysTheBonusAndTheFinalPathIsScoredInTheScene) {
     landings += static_cast<int>(plain.number(row, "success"));
   }
   EXPECT_GT(landings, 0) << "no episode landed: the bonus is not checked";
-  const auto recorded = nlohmann::json::parse(read_file(dir.file("bonus/run.json")));
-  EXPECT_EQ(recorded["config"]["landing_bonus"], "25");
-  EXPECT_FALSE(nlohmann::json::parse(read_file(dir.file("plain/run.json")))["config"].contains("landing_bonus"));
-  const Flight flight = replay(load_scene("env1"), read_path_csv(dir.file("bonus/path.csv")));
-  EXPECT_NEAR(flight.total_return, recorded["results"]["final_return"].get<double>(), 1e-9);
+  expect_recorded_and_scored_in_the_scene(dir, "bonus", "landing_bonus", "25");
+}
+
+TEST(LandingCentringTest, OnlyTheLearnersRewardChanges) {
+  const Scene scene = load_scene("env2");
+  TrainerConfig config;
+  config.landing_centring = 10.0;
+  EXPECT_EQ(training_scene(scene, config), scene);  // demonstrations are planned on this one
+  Scene expected = scene;
+  expected.reward.centring = 10.0;
+  EXPECT_EQ(learner_scene(scene, config), expected);
+  EXPECT_TRUE(trains_on_another_scene(config));
+}
+
+TEST(LandingCentringTest, TheCurvePaysAShareOfItOnLandingsAndTheFinalPathIsScoredInTheScene) {
+  // Each landing is paid between 0 and the whole centring pay more, by how
+  // near its line of flight passes the goal; any other episode nothing.
+  TempDir dir;
+  const CsvTable plain = fly_warmup_episodes(dir, "plain", {});
+  const CsvTable centred = fly_warmup_episodes(dir, "centred", {{"landing_centring", "25"}});
+  ASSERT_EQ(plain.rows(), centred.rows());
+  int landings = 0;
+  int paid_between = 0;  // landings paid strictly more than nothing and less than all of it
+  for (std::size_t row = 0; row < plain.rows(); ++row) {
+    ASSERT_EQ(centred.number(row, "steps"), plain.number(row, "steps"));
+    const double paid = centred.number(row, "return") - plain.number(row, "return");
+    if (plain.number(row, "success") == 1.0) {
+      ++landings;
+      EXPECT_GE(paid, 0.0) << "episode " << row + 1;
+      EXPECT_LE(paid, 25.0) << "episode " << row + 1;
+      paid_between += paid > 1e-6 && paid < 25.0 - 1e-6;
+    } else {
+      EXPECT_EQ(paid, 0.0) << "episode " << row + 1;
+    }
+  }
+  EXPECT_GT(paid_between, 0) << landings << " landings, none paid part of the centring: the share is not checked";
+  expect_recorded_and_scored_in_the_scene(dir, "centred", "landing_centring", "25");
 }
 
 TEST(UnrecordedDefaultTest, OursOffIsLeftOutOfTheRecordAndOnIsKept) {
@@ -164,6 +208,7 @@ TEST(UnrecordedDefaultTest, OursOffIsLeftOutOfTheRecordAndOnIsKept) {
   EXPECT_FALSE(is_unrecorded_default("landing_bonus", "30"));
   EXPECT_TRUE(is_unrecorded_default("explore_with_average", "false"));
   EXPECT_FALSE(is_unrecorded_default("explore_with_average", "true"));  // strtod reads "true" as 0
+  EXPECT_TRUE(is_unrecorded_default("landing_centring", "0"));
   EXPECT_FALSE(is_unrecorded_default("tau", "0"));  // the paper's settings are always recorded
 }
 

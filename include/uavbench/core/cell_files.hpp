@@ -119,7 +119,7 @@ struct DemonstrationRecord {
   int steps = 0;
   // The replay in the scene's own environment, where every score is taken;
   // only when the training scene is not it (landing_margin, obstacle_margin,
-  // landing_bonus).
+  // landing_bonus, landing_centring).
   struct SceneReplay {
     double episode_return = kNotMeasured;
     bool landed = false;

@@ -25,6 +25,10 @@ struct RewardParams {
   double c1 = 10.0;  // bonus inside the landing square
   double c2 = 10.0;  // penalty per obstacle whose margin is entered
   double c3 = 0.2;   // margin: penalised when d² - r² <= c3
+  // Ours, 0 in every scene file and for everything scored: the learner's
+  // extra pay for landing on the square's centre line (rl::TrainerConfig's
+  // landing_centring, docs/learners.md, "Landing centring").
+  double centring = 0.0;
   bool operator==(const RewardParams&) const = default;
 };
 

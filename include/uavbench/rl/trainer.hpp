@@ -51,6 +51,12 @@ struct TrainerConfig {
   // 10), too small a gap for the critic to resolve early in training.
   // Planners, evaluations and every score keep the scene's own reward.
   double landing_bonus = 0.0;
+  // Ours, off by default (docs/learners.md, "Landing centring"): paid to the
+  // learner on landing in addition to c1, times reward_terms'
+  // landing_centring(). A path ends where it enters the square, so without
+  // it the best return grazes the edge, and the policy sits on a knife edge
+  // between a landing and a miss 5 cm beside the square.
+  double landing_centring = 0.0;
   double goal_features = 0.0;  // ObservationNormalizer::goal_feature_scale; 0: the paper's observation
 
   void declare(Settings& settings);
@@ -66,8 +72,9 @@ inline Scene training_scene(const Scene& scene, const TrainerConfig& config) {
   return training_scene(scene, config.landing_margin, config.obstacle_margin);
 }
 // The scene the learner's environment rewards: training_scene() with
-// `landing_bonus` as its c1 when it is set. Demonstrations are planned on
-// training_scene() (its geometry, the scene's reward) and replayed here.
+// `landing_bonus` as its c1 when it is set and `landing_centring` as its
+// centring pay. Demonstrations are planned on training_scene() (its
+// geometry, the scene's reward) and replayed here.
 Scene learner_scene(const Scene& scene, const TrainerConfig& config);
 // Whether the learner trains in another scene than the one it is scored in.
 bool trains_on_another_scene(const TrainerConfig& config);
