@@ -23,9 +23,11 @@ HerStrategy parse_her_strategy(const std::string& name) {
 }
 
 HindsightRelabeller::HindsightRelabeller(HerStrategy strategy, int goals_per_transition,
-                                         const UavEnvironment& environment, const ObservationNormalizer& normalizer)
+                                         const UavEnvironment& environment, const ObservationNormalizer& normalizer,
+                                         double goal_jitter)
     : strategy_(strategy),
       goals_per_transition_(strategy == HerStrategy::kNone ? 0 : goals_per_transition),
+      goal_jitter_(goal_jitter),
       environment_(environment),
       normalizer_(normalizer) {}
 
@@ -63,7 +65,13 @@ int HindsightRelabeller::store(const EpisodeRecord& episode, std::mt19937_64& rn
         index = std::uniform_int_distribution<int>(t + 1, T)(rng);
       }
       const UavState& achieved = episode.states[index];
-      store_transition(episode, t, Goal{achieved.x, achieved.y}, buffer);
+      Goal goal{achieved.x, achieved.y};
+      if (goal_jitter_ > 0.0) {  // no draw at 0: runs without it stay bit for bit what they were
+        std::uniform_real_distribution<double> offset(-goal_jitter_, goal_jitter_);
+        goal.x += offset(rng);
+        goal.y += offset(rng);
+      }
+      store_transition(episode, t, goal, buffer);
       ++stored;
     }
   }

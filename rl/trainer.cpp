@@ -321,7 +321,7 @@ void TrainingRun::build(const std::string& scene_yaml) {
   buffer_ = std::make_unique<ReplayBuffer>(config_.buffer_capacity, observation_size(),
                                            static_cast<int>(kActionSize));
   relabeller_ = std::make_unique<HindsightRelabeller>(parse_her_strategy(config_.her), config_.her_goals,
-                                                      *environment_, normalizer_);
+                                                      *environment_, normalizer_, config_.her_goal_jitter);
   batch_ = Batch(observation_size(), static_cast<int>(kActionSize), agent_->batch_size());
   generators_.replay = make_generator(identity_.seed, RandomStream::kReplaySampling);
   generators_.her = make_generator(identity_.seed, RandomStream::kHindsightGoals);

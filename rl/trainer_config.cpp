@@ -20,6 +20,11 @@ void TrainerConfig::declare(Settings& s) {
   s.declare("her", &her, "hindsight relabelling strategy (none: plain replay; episode: the paper's)",
             {"none", "episode", "future", "final"});
   s.declare("her_goals", &her_goals, "m: relabelled copies per transition (Table II: 4)", 0, 64);
+  s.declare("her_goal_jitter", &her_goal_jitter,
+            "ours: each relabelled goal moves by a uniform offset of up to this much in x and y [m] from the "
+            "visited state it was drawn from, so that the critic sees flights passing beside a square; 0: the "
+            "visited state itself",
+            0.0, 100.0);
   s.declare("buffer_capacity", &buffer_capacity, "replay buffer capacity (Table II: 1e6)", 1, 100000000);
   s.declare("progress_every", &progress_every, "episodes between progress lines", 1, 1000000);
   s.declare("exploring_starts", &exploring_starts,
@@ -98,7 +103,7 @@ bool is_demonstration_setting(const std::string& key) { return key.rfind("demo_"
 bool is_unrecorded_default(const std::string& key, const std::string& value) {
   static const std::set<std::string> kOursOffByDefault = {
       "bc_weight", "learning_rate_half_life", "explore_with_average",  // agents'
-      "landing_margin", "obstacle_margin", "landing_bonus", "landing_centring", "goal_features",
+      "her_goal_jitter", "landing_margin", "obstacle_margin", "landing_bonus", "landing_centring", "goal_features",
       "demo_start_exit_rate"};  // the trainer's
   if (kOursOffByDefault.count(key) == 0) return false;
   return value == "false" || (value != "true" && std::strtod(value.c_str(), nullptr) == 0.0);

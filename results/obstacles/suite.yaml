@@ -52,7 +52,19 @@
 # Recipe 5 is recipe 2 with explore_with_average: exploration flies the
 # averaged actor (policy_average_tau 1e-4), which the evaluations fly, instead
 # of the current one, whose dips are what every failing cell shows. Chosen
-# from that reading, without a pilot.
+# from that reading, without a pilot. Its seed 1 on env2 could no longer reach
+# the 1200 landings from the start, and seed 2 had not landed for 300 episodes
+# (results/obstacles/README.md).
+#
+# Recipe 6 is recipe 2 with landing_centring 10: the learner is paid up to 10
+# more for a landing whose line of flight passes through the square's centre,
+# in proportion to how near (docs/learners.md, "Landing centring"). A path
+# ends where it enters the square, so the best return under the scene's reward
+# grazes the edge, as NLopt's demonstration does: the policy then sits on a
+# knife edge between a landing and a clean miss a few centimetres beside the
+# square, which is what the failing cells of recipes 1-5 show. Run first on the
+# cells recipes 4 and 5 failed worst: --only
+# 'sacher+nlopt-slsqp-landing-centring/env2/seed-2,sacher+nlopt-slsqp-landing-centring/env2b/seed-1'.
 #
 #   uavbench suite suites/obstacles.yaml --out results/obstacles --jobs 2 [--resume]
 #
@@ -102,4 +114,9 @@ learners:
   - {agent: sacher, episodes: 2000, label: sacher+nlopt-slsqp-average-explores, scenes: [env2, env2b],
      demonstrations: [planner:nlopt-slsqp],
      set: {policy_average_tau: 1e-4, explore_with_average: true, learning_rate_half_life: 2e5, bc_weight: 10,
+          target_entropy: -3, her: future, goal_features: 0.5, obstacle_margin: 0.05, demo_start_exit_rate: 0.5}}
+  # Recipe 6: recipe 2 and landing_centring 10 (docs/learners.md, "Landing centring").
+  - {agent: sacher, episodes: 2000, label: sacher+nlopt-slsqp-landing-centring, scenes: [env2, env2b],
+     demonstrations: [planner:nlopt-slsqp],
+     set: {policy_average_tau: 1e-4, learning_rate_half_life: 2e5, landing_centring: 10, bc_weight: 10,
           target_entropy: -3, her: future, goal_features: 0.5, obstacle_margin: 0.05, demo_start_exit_rate: 0.5}}

@@ -98,6 +98,60 @@ TEST_F(HindsightRelabellerTest, FutureStrategyDrawsGoalsAfterTheTransition) {
   }
 }
 
+TEST_F(HindsightRelabellerTest, GoalJitterMovesEachRelabelledGoalWithinItsBoxAndScoresItThere) {
+  const EpisodeRecord episode = straight_episode(env, 30);
+  ReplayBuffer buffer(1000, 7, 1);
+  const double jitter = 0.5;
+  HindsightRelabeller her(HerStrategy::kFuture, 3, env, normalizer, jitter);
+  std::mt19937_64 rng(3);
+  her.store(episode, rng, &buffer);
+  int off_path = 0, relabelled = 0, landed = 0;
+  for (int i = 0; i < buffer.size(); ++i) {
+    const int t = i / 4;
+    const Goal g = stored_goal(normalizer, buffer.observation(i));
+    if (i % 4 == 0) {  // the episode's own goal is never moved
+      EXPECT_NEAR(g.x, episode.goal.x, kObservationTolerance);
+      EXPECT_NEAR(g.y, episode.goal.y, kObservationTolerance);
+      continue;
+    }
+    ++relabelled;
+    // Within the box around some state after the transition.
+    bool in_a_box = false;
+    for (int k = t + 1; k <= episode.transitions(); ++k) {
+      const UavState& s = episode.states[k];
+      in_a_box = in_a_box || (std::abs(s.x - g.x) <= jitter + 1e-4 && std::abs(s.y - g.y) <= jitter + 1e-4);
+    }
+    EXPECT_TRUE(in_a_box) << "transition " << i;
+    // The straight flight keeps y at the start's: any y offset is the jitter's.
+    off_path += std::abs(g.y - episode.states[0].y) > 1e-3;
+    const UavState& next = episode.states[t + 1];
+    EXPECT_NEAR(buffer.reward(i), env.reward(next, g), 1e-4) << "transition " << i;
+    EXPECT_EQ(buffer.done(i), env.done(next, g)) << "transition " << i;
+    landed += buffer.done(i);
+  }
+  EXPECT_GT(off_path, relabelled * 9 / 10);
+  EXPECT_GT(landed, 0) << "no moved goal was landed on: the scoring is not checked where it matters";
+}
+
+TEST_F(HindsightRelabellerTest, WithoutJitterTheGoalsAreTheVisitedStatesOfTheSameDraws) {
+  // A run without the setting stays bit for bit what it was: each goal is
+  // the state of the future strategy's one draw, and nothing else is drawn.
+  const EpisodeRecord episode = straight_episode(env, 30);
+  ReplayBuffer buffer(1000, 7, 1);
+  std::mt19937_64 rng(5), expected_rng(5);
+  HindsightRelabeller(HerStrategy::kFuture, 3, env, normalizer, 0.0).store(episode, rng, &buffer);
+  const int T = episode.transitions();
+  for (int t = 0; t < T; ++t) {
+    for (int k = 1; k <= 3; ++k) {
+      const UavState& drawn = episode.states[std::uniform_int_distribution<int>(t + 1, T)(expected_rng)];
+      const Goal g = stored_goal(normalizer, buffer.observation(4 * t + k));
+      EXPECT_NEAR(g.x, drawn.x, kObservationTolerance) << "transition " << t << ", goal " << k;
+      EXPECT_NEAR(g.y, drawn.y, kObservationTolerance) << "transition " << t << ", goal " << k;
+    }
+  }
+  EXPECT_EQ(rng(), expected_rng());
+}
+
 TEST_F(HindsightRelabellerTest, NoneStoresTheEpisodeOnly) {
   const EpisodeRecord episode = straight_episode(env, 12);
   ReplayBuffer buffer(100, 7, 1);

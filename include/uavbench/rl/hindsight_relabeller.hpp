@@ -36,22 +36,30 @@ struct EpisodeRecord {
 // r(s_{t+1}, g') and done(s_{t+1}, g'), so a relabelled transition is scored
 // exactly as the environment would have scored it. The agent never sees
 // this: HER is a replay-side concern, usable by any off-policy agent.
+//
+// Ours, off at 0: `goal_jitter` J moves each relabelled goal by a uniform
+// offset in [-J, J]² from the visited state it was drawn from. Goals on the
+// flown path only ever teach "land where you are going"; a goal beside it
+// shows the critic flights that pass a square by centimetres, and which
+// turn would have landed (docs/learners.md, "Goal jitter").
 class HindsightRelabeller {
  public:
   HindsightRelabeller(HerStrategy strategy, int goals_per_transition, const UavEnvironment& environment,
-                      const ObservationNormalizer& normalizer);
+                      const ObservationNormalizer& normalizer, double goal_jitter = 0.0);
 
   // Returns how many transitions were stored: T (1 + m), or T without HER.
   int store(const EpisodeRecord& episode, std::mt19937_64& rng, ReplayBuffer* buffer) const;
 
   HerStrategy strategy() const { return strategy_; }
   int goals_per_transition() const { return goals_per_transition_; }
+  double goal_jitter() const { return goal_jitter_; }
 
  private:
   void store_transition(const EpisodeRecord& episode, int t, const Goal& goal, ReplayBuffer* buffer) const;
 
   HerStrategy strategy_;
   int goals_per_transition_;
+  double goal_jitter_;
   const UavEnvironment& environment_;
   ObservationNormalizer normalizer_;
 };

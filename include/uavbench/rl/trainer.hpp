@@ -20,6 +20,10 @@ struct TrainerConfig {
   int checkpoint_every = 100;  // episodes between resumable checkpoints (training_state.bin, policy.bin)
   std::string her = "none";    // HER strategy: none, episode (the paper's), future, final
   int her_goals = 4;           // m: relabelled copies per transition (Table II: 4)
+  // Ours, off by default: relabelled goals moved by up to this much [m] in x
+  // and y from the visited state (HindsightRelabeller, docs/learners.md,
+  // "Goal jitter").
+  double her_goal_jitter = 0.0;
   int buffer_capacity = 1000000;  // Table II: 1e6
   int progress_every = 10;     // episodes between progress lines on stderr
   // Fraction of episodes started from a uniformly drawn obstacle-free (x, y)
