@@ -65,6 +65,18 @@
 # square, which is what the failing cells of recipes 1-5 show. Run first on the
 # cells recipes 4 and 5 failed worst: --only
 # 'sacher+nlopt-slsqp-landing-centring/env2/seed-2,sacher+nlopt-slsqp-landing-centring/env2b/seed-1'.
+# On env2 seed 2 it landed 315 times from the start in 1325 episodes, and its
+# evaluations collapsed after 98 landings in the hundred 1100-1200: stopped there.
+#
+# Recipe 7 is recipe 2 with her_goal_jitter 0.3: each relabelled goal moves by
+# up to 0.3 m in x and y from the visited state it was drawn from (docs/learners.md,
+# "Goal jitter"). Recipe 6's collapse on env2 seed 2 was not a drift across the
+# square: its policy of episode 1300 passed the goal 0.38 m away after flying
+# round the cylinders on another line than its best policy's (0.39 m from the
+# (15, 15) cylinder instead of 0.10 m). The final approach is learnt on one thin
+# line of states, a near-deterministic policy's, and does not steer to the square
+# from the states beside it. HER's goals are all on the flown line; moved, they
+# show the critic flights that pass a square by up to 0.3 m, and which turns land.
 #
 #   uavbench suite suites/obstacles.yaml --out results/obstacles --jobs 2 [--resume]
 #
@@ -119,4 +131,9 @@ learners:
   - {agent: sacher, episodes: 2000, label: sacher+nlopt-slsqp-landing-centring, scenes: [env2, env2b],
      demonstrations: [planner:nlopt-slsqp],
      set: {policy_average_tau: 1e-4, learning_rate_half_life: 2e5, landing_centring: 10, bc_weight: 10,
+          target_entropy: -3, her: future, goal_features: 0.5, obstacle_margin: 0.05, demo_start_exit_rate: 0.5}}
+  # Recipe 7: recipe 2 and her_goal_jitter 0.3 (docs/learners.md, "Goal jitter").
+  - {agent: sacher, episodes: 2000, label: sacher+nlopt-slsqp-goal-jitter, scenes: [env2, env2b],
+     demonstrations: [planner:nlopt-slsqp],
+     set: {policy_average_tau: 1e-4, learning_rate_half_life: 2e5, her_goal_jitter: 0.3, bc_weight: 10,
           target_entropy: -3, her: future, goal_features: 0.5, obstacle_margin: 0.05, demo_start_exit_rate: 0.5}}

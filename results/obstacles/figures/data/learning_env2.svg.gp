@@ -22,10 +22,10 @@ unset ylabel
 plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-landing-bonus.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-landing-bonus.dat' using 1:3 with lines lw 2 lc rgb '#8c564b'
 set title 'sac (3 seeds)'
 unset ylabel
-plot 'results/obstacles/figures/data/learning_env2_sac.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sac.dat' using 1:3 with lines lw 2 lc rgb '#7f7f7f'
+plot 'results/obstacles/figures/data/learning_env2_sac.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sac.dat' using 1:3 with lines lw 2 lc rgb '#000000'
 set title 'sacher (3 seeds)'
 unset ylabel
-plot 'results/obstacles/figures/data/learning_env2_sacher.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher.dat' using 1:3 with lines lw 2 lc rgb '#bcbd22'
+plot 'results/obstacles/figures/data/learning_env2_sacher.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher.dat' using 1:3 with lines lw 2 lc rgb '#aec7e8'
 unset multiplot
 
 unset output

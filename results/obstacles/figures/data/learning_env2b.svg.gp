@@ -4,14 +4,14 @@ set multiplot layout 1,7 title "Learning curves, env2b (the lowest 2% of the mea
 set grid
 set xlabel 'episode'
 unset key
-set yrange [-298.026:4.34459]
+set yrange [-295.095:4.20506]
 set title 'sacher+nlopt-slsqp (2 seeds)'
 set ylabel 'return'
 plot 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4'
 set title 'sacher+nlopt-slsqp-lr-decay (3 seeds)'
 unset ylabel
 plot 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp-lr-decay.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp-lr-decay.dat' using 1:3 with lines lw 2 lc rgb '#d62728'
-set title 'sacher+ompl-rrt (1 seed)'
+set title 'sacher+ompl-rrt (2 seeds)'
 unset ylabel
 plot 'results/obstacles/figures/data/learning_env2b_sacher+ompl-rrt.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sacher+ompl-rrt.dat' using 1:3 with lines lw 2 lc rgb '#2ca02c'
 set title 'sacher+nlopt-slsqp-landing-bonus (1 seed)'
@@ -22,10 +22,10 @@ unset ylabel
 plot 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp-average-explores.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp-average-explores.dat' using 1:3 with lines lw 2 lc rgb '#e377c2'
 set title 'sac (3 seeds)'
 unset ylabel
-plot 'results/obstacles/figures/data/learning_env2b_sac.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sac.dat' using 1:3 with lines lw 2 lc rgb '#7f7f7f'
+plot 'results/obstacles/figures/data/learning_env2b_sac.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sac.dat' using 1:3 with lines lw 2 lc rgb '#000000'
 set title 'sacher (3 seeds)'
 unset ylabel
-plot 'results/obstacles/figures/data/learning_env2b_sacher.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sacher.dat' using 1:3 with lines lw 2 lc rgb '#bcbd22'
+plot 'results/obstacles/figures/data/learning_env2b_sacher.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sacher.dat' using 1:3 with lines lw 2 lc rgb '#aec7e8'
 unset multiplot
 
 unset output
