@@ -1,10 +1,10 @@
-set terminal svg size 3000,400 dynamic font 'Sans,10'
+set terminal svg size 3420,400 dynamic font 'Sans,10'
 set output 'results/obstacles/figures/.learning_env2b.tmp.svg'
-set multiplot layout 1,7 title "Learning curves, env2b (the lowest 2% of the mean returns lie below the axis)"."\n".'grey: the mean return over seeds; colour: its 20-episode average; only episodes flown from the scene''s start (not from a demonstration''s state)'
+set multiplot layout 1,8 title "Learning curves, env2b (the lowest 2% of the mean returns lie below the axis)"."\n".'grey: the mean return over seeds; colour: its 20-episode average; only episodes flown from the scene''s start (not from a demonstration''s state)'
 set grid
 set xlabel 'episode'
 unset key
-set yrange [-295.095:4.20506]
+set yrange [-296.158:4.25568]
 set title 'sacher+nlopt-slsqp (2 seeds)'
 set ylabel 'return'
 plot 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4'
@@ -20,6 +20,9 @@ plot 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp-landing-b
 set title 'sacher+nlopt-slsqp-average-explores (1 seed)'
 unset ylabel
 plot 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp-average-explores.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp-average-explores.dat' using 1:3 with lines lw 2 lc rgb '#e377c2'
+set title 'sacher+nlopt-slsqp-landing-centring (1 seed)'
+unset ylabel
+plot 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp-landing-centring.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp-landing-centring.dat' using 1:3 with lines lw 2 lc rgb '#7f7f7f'
 set title 'sac (3 seeds)'
 unset ylabel
 plot 'results/obstacles/figures/data/learning_env2b_sac.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sac.dat' using 1:3 with lines lw 2 lc rgb '#000000'
