@@ -57,9 +57,9 @@ struct TrainerConfig {
   double landing_bonus = 0.0;
   // Ours, off by default (docs/learners.md, "Landing centring"): paid to the
   // learner on landing in addition to c1, times reward_terms'
-  // landing_centring(). A path ends where it enters the square, so without
-  // it the best return grazes the edge, and the policy sits on a knife edge
-  // between a landing and a miss 5 cm beside the square.
+  // landing_centring(). Inside the square the scene's reward is flat (its
+  // shaping differs by less than 1e-4 across it), so nothing tells the
+  // critic which side the edge is on.
   double landing_centring = 0.0;
   double goal_features = 0.0;  // ObservationNormalizer::goal_feature_scale; 0: the paper's observation
 
