@@ -58,11 +58,9 @@
 #
 # Recipe 6 is recipe 2 with landing_centring 10: the learner is paid up to 10
 # more for a landing whose line of flight passes through the square's centre,
-# in proportion to how near (docs/learners.md, "Landing centring"). A path
-# ends where it enters the square, so the best return under the scene's reward
-# grazes the edge, as NLopt's demonstration does: the policy then sits on a
-# knife edge between a landing and a clean miss a few centimetres beside the
-# square, which is what the failing cells of recipes 1-5 show. Run first on the
+# in proportion to how near (docs/learners.md, "Landing centring"). Inside the
+# square the scene's reward is flat, so nothing tells the critic which side the
+# edge is on, and the failing cells of recipes 1-5 miss beside the square. Run first on the
 # cells recipes 4 and 5 failed worst: --only
 # 'sacher+nlopt-slsqp-landing-centring/env2/seed-2,sacher+nlopt-slsqp-landing-centring/env2b/seed-1'.
 # On env2 seed 2 it landed 315 times from the start in 1325 episodes, and its
