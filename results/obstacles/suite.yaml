@@ -75,6 +75,9 @@
 # line of states, a near-deterministic policy's, and does not steer to the square
 # from the states beside it. HER's goals are all on the flown line; moved, they
 # show the critic flights that pass a square by up to 0.3 m, and which turns land.
+# On env2 seed 2 its critic diverged (mean loss per hundred episodes 2-5, then up to 11992) and its final path
+# collides; on env2b seed 1 its loss rose the same way and it was stopped at
+# episode 1000. Dropped (docs/learners.md, "Goal jitter").
 #
 #   uavbench suite suites/obstacles.yaml --out results/obstacles --jobs 2 [--resume]
 #
