@@ -79,6 +79,14 @@
 # collides; on env2b seed 1 its loss rose the same way and it was stopped at
 # episode 1000. Dropped (docs/learners.md, "Goal jitter").
 #
+# Recipe 8 is recipe 6 with demo_start_step 20: the curriculum's start moves
+# back 20 states at a time instead of 10. On env2 the 1200 landings follow from
+# when the curriculum ends (results/obstacles/README.md): by episode 484, 1286 or
+# more; at 543 or later, 1136 or fewer. While it runs the episodes from the
+# scene's start land 0-16 times per hundred. With steps of 10 the curriculum
+# needs 14 moves of at least 20 episodes from its start each, about 560
+# episodes at demo_starts 0.5, unless the exit rate ends it; with 20, half.
+#
 #   uavbench suite suites/obstacles.yaml --out results/obstacles --jobs 2 [--resume]
 #
 # About 35 minutes per cell with two at a time on two cores: resumable.
@@ -138,3 +146,9 @@ learners:
      demonstrations: [planner:nlopt-slsqp],
      set: {policy_average_tau: 1e-4, learning_rate_half_life: 2e5, her_goal_jitter: 0.3, bc_weight: 10,
           target_entropy: -3, her: future, goal_features: 0.5, obstacle_margin: 0.05, demo_start_exit_rate: 0.5}}
+  # Recipe 8: recipe 6 and demo_start_step 20 (a curriculum half as long).
+  - {agent: sacher, episodes: 2000, label: sacher+nlopt-slsqp-short-curriculum, scenes: [env2, env2b],
+     demonstrations: [planner:nlopt-slsqp],
+     set: {policy_average_tau: 1e-4, learning_rate_half_life: 2e5, landing_centring: 10, demo_start_step: 20,
+          bc_weight: 10, target_entropy: -3, her: future, goal_features: 0.5, obstacle_margin: 0.05,
+          demo_start_exit_rate: 0.5}}
