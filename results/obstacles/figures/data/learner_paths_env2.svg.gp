@@ -1,6 +1,6 @@
-set terminal svg size 3240,500 dynamic font 'Sans,10'
+set terminal svg size 3640,500 dynamic font 'Sans,10'
 set output 'results/obstacles/figures/.learner_paths_env2.tmp.svg'
-set multiplot layout 1,8 title 'Final paths of the learners, env2 (top view; every seed)'
+set multiplot layout 1,9 title 'Final paths of the learners, env2 (top view; every seed)'
 set size ratio -1
 set grid
 set xlabel 'x [m]'
@@ -48,6 +48,9 @@ plot 'results/obstacles/cells/sacher+nlopt-slsqp-landing-bonus/env2/seed-1/train
 set title 'sacher+nlopt-slsqp-goal-jitter (landed: 0 of 1 seed)'
 unset ylabel
 plot 'results/obstacles/cells/sacher+nlopt-slsqp-goal-jitter/env2/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 2, no landing, collided'
+set title 'sacher+nlopt-slsqp-short-curriculum (landed: 1 of 1 seed)'
+unset ylabel
+plot 'results/obstacles/cells/sacher+nlopt-slsqp-short-curriculum/env2/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 2'
 set title 'sac (landed: 0 of 3 seeds)'
 unset ylabel
 plot 'results/obstacles/../paper/cells/sac/env2/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing', 'results/obstacles/../paper/cells/sac/env2/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing', 'results/obstacles/../paper/cells/sac/env2/seed-3/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'seed 3, no landing'

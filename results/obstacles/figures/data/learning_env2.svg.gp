@@ -1,10 +1,10 @@
-set terminal svg size 3420,400 dynamic font 'Sans,10'
+set terminal svg size 3840,400 dynamic font 'Sans,10'
 set output 'results/obstacles/figures/.learning_env2.tmp.svg'
-set multiplot layout 1,8 title "Learning curves, env2 (the lowest 2% of the mean returns lie below the axis)"."\n".'grey: the mean return over seeds; colour: its 20-episode average; only episodes flown from the scene''s start (not from a demonstration''s state)'
+set multiplot layout 1,9 title "Learning curves, env2 (the lowest 2% of the mean returns lie below the axis)"."\n".'grey: the mean return over seeds; colour: its 20-episode average; only episodes flown from the scene''s start (not from a demonstration''s state)'
 set grid
 set xlabel 'episode'
 unset key
-set yrange [-236.912:1.59212]
+set yrange [-246.812:2.06352]
 set title 'sacher+nlopt-slsqp (2 seeds)'
 set ylabel 'return'
 plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4'
@@ -23,6 +23,9 @@ plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-landing-bo
 set title 'sacher+nlopt-slsqp-goal-jitter (1 seed)'
 unset ylabel
 plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-goal-jitter.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-goal-jitter.dat' using 1:3 with lines lw 2 lc rgb '#bcbd22'
+set title 'sacher+nlopt-slsqp-short-curriculum (1 seed)'
+unset ylabel
+plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-short-curriculum.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-short-curriculum.dat' using 1:3 with lines lw 2 lc rgb '#000000'
 set title 'sac (3 seeds)'
 unset ylabel
 plot 'results/obstacles/figures/data/learning_env2_sac.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sac.dat' using 1:3 with lines lw 2 lc rgb '#aec7e8'
