@@ -1,6 +1,6 @@
-set terminal svg size 3640,500 dynamic font 'Sans,10'
+set terminal svg size 4040,500 dynamic font 'Sans,10'
 set output 'results/obstacles/figures/.learner_paths_env2.tmp.svg'
-set multiplot layout 1,9 title 'Final paths of the learners, env2 (top view; every seed)'
+set multiplot layout 1,10 title 'Final paths of the learners, env2 (top view; every seed)'
 set size ratio -1
 set grid
 set xlabel 'x [m]'
@@ -45,6 +45,9 @@ plot 'results/obstacles/cells/sacher+nlopt-slsqp-slow-average/env2/seed-1/train/
 set title 'sacher+nlopt-slsqp-landing-bonus (landed: 3 of 3 seeds)'
 unset ylabel
 plot 'results/obstacles/cells/sacher+nlopt-slsqp-landing-bonus/env2/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1', 'results/obstacles/cells/sacher+nlopt-slsqp-landing-bonus/env2/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2', 'results/obstacles/cells/sacher+nlopt-slsqp-landing-bonus/env2/seed-3/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'seed 3'
+set title 'sacher+nlopt-slsqp-landing-centring (landed: 1 of 1 seed)'
+unset ylabel
+plot 'results/obstacles/cells/sacher+nlopt-slsqp-landing-centring/env2/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1'
 set title 'sacher+nlopt-slsqp-goal-jitter (landed: 0 of 1 seed)'
 unset ylabel
 plot 'results/obstacles/cells/sacher+nlopt-slsqp-goal-jitter/env2/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 2, no landing, collided'

@@ -1,10 +1,10 @@
-set terminal pngcairo size 3840,400 font 'Sans,10'
+set terminal pngcairo size 4260,400 font 'Sans,10'
 set output 'results/obstacles/figures/.learning_env2.tmp.png'
-set multiplot layout 1,9 title "Learning curves, env2 (the lowest 2% of the mean returns lie below the axis)"."\n".'grey: the mean return over seeds; colour: its 20-episode average; only episodes flown from the scene''s start (not from a demonstration''s state)'
+set multiplot layout 1,10 title "Learning curves, env2 (the lowest 2% of the mean returns lie below the axis)"."\n".'grey: the mean return over seeds; colour: its 20-episode average; only episodes flown from the scene''s start (not from a demonstration''s state)'
 set grid
 set xlabel 'episode'
 unset key
-set yrange [-246.812:2.06352]
+set yrange [-241.338:1.80286]
 set title 'sacher+nlopt-slsqp (2 seeds)'
 set ylabel 'return'
 plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4'
@@ -20,6 +20,9 @@ plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-slow-avera
 set title 'sacher+nlopt-slsqp-landing-bonus (3 seeds)'
 unset ylabel
 plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-landing-bonus.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-landing-bonus.dat' using 1:3 with lines lw 2 lc rgb '#8c564b'
+set title 'sacher+nlopt-slsqp-landing-centring (1 seed)'
+unset ylabel
+plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-landing-centring.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-landing-centring.dat' using 1:3 with lines lw 2 lc rgb '#7f7f7f'
 set title 'sacher+nlopt-slsqp-goal-jitter (1 seed)'
 unset ylabel
 plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-goal-jitter.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-goal-jitter.dat' using 1:3 with lines lw 2 lc rgb '#bcbd22'
