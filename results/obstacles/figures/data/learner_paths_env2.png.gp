@@ -36,9 +36,9 @@ plot 'results/obstacles/cells/sacher+nlopt-slsqp/env2/seed-1/train/path.csv' usi
 set title 'sacher+nlopt-slsqp-lr-decay (landed: 3 of 3 seeds)'
 unset ylabel
 plot 'results/obstacles/cells/sacher+nlopt-slsqp-lr-decay/env2/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1', 'results/obstacles/cells/sacher+nlopt-slsqp-lr-decay/env2/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2', 'results/obstacles/cells/sacher+nlopt-slsqp-lr-decay/env2/seed-3/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'seed 3'
-set title 'sacher+ompl-rrt (landed: 2 of 2 seeds)'
+set title 'sacher+ompl-rrt (landed: 3 of 3 seeds)'
 unset ylabel
-plot 'results/obstacles/cells/sacher+ompl-rrt/env2/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1', 'results/obstacles/cells/sacher+ompl-rrt/env2/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2'
+plot 'results/obstacles/cells/sacher+ompl-rrt/env2/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1', 'results/obstacles/cells/sacher+ompl-rrt/env2/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2', 'results/obstacles/cells/sacher+ompl-rrt/env2/seed-3/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'seed 3'
 set title 'sacher+nlopt-slsqp-slow-average (landed: 2 of 2 seeds)'
 unset ylabel
 plot 'results/obstacles/cells/sacher+nlopt-slsqp-slow-average/env2/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1', 'results/obstacles/cells/sacher+nlopt-slsqp-slow-average/env2/seed-3/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 3'

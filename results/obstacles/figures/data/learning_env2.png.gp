@@ -4,14 +4,14 @@ set multiplot layout 1,10 title "Learning curves, env2 (the lowest 2% of the mea
 set grid
 set xlabel 'episode'
 unset key
-set yrange [-241.338:1.80286]
+set yrange [-240.647:1.76995]
 set title 'sacher+nlopt-slsqp (2 seeds)'
 set ylabel 'return'
 plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4'
 set title 'sacher+nlopt-slsqp-lr-decay (3 seeds)'
 unset ylabel
 plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-lr-decay.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-lr-decay.dat' using 1:3 with lines lw 2 lc rgb '#d62728'
-set title 'sacher+ompl-rrt (2 seeds)'
+set title 'sacher+ompl-rrt (3 seeds)'
 unset ylabel
 plot 'results/obstacles/figures/data/learning_env2_sacher+ompl-rrt.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher+ompl-rrt.dat' using 1:3 with lines lw 2 lc rgb '#2ca02c'
 set title 'sacher+nlopt-slsqp-slow-average (2 seeds)'
