@@ -52,7 +52,6 @@ class HindsightRelabeller {
 
   HerStrategy strategy() const { return strategy_; }
   int goals_per_transition() const { return goals_per_transition_; }
-  double goal_jitter() const { return goal_jitter_; }
 
  private:
   void store_transition(const EpisodeRecord& episode, int t, const Goal& goal, ReplayBuffer* buffer) const;
