@@ -30,4 +30,23 @@ std::optional<UavState> draw_exploring_start(const Scene& scene, const Collision
   return std::nullopt;
 }
 
+UavState jitter_start(const Scene& scene, const CollisionWorld& world, const Goal& goal, const UavState& start,
+                      double position, double heading, std::uint64_t stream_seed, int episode) {
+  if (position <= 0.0 && heading <= 0.0) return start;
+  std::mt19937_64 rng(stream_seed + static_cast<std::uint64_t>(episode));
+  std::uniform_real_distribution<double> symmetric(-1.0, 1.0);
+  constexpr int kTries = 100;
+  for (int attempt = 0; attempt < kTries; ++attempt) {
+    UavState moved = start;
+    moved.x += position * symmetric(rng);
+    moved.y += position * symmetric(rng);
+    moved.psi = std::remainder(start.psi + heading * symmetric(rng), 2.0 * M_PI);
+    if (moved.x >= scene.bounds.x.lo && moved.x <= scene.bounds.x.hi && moved.y >= scene.bounds.y.lo &&
+        moved.y <= scene.bounds.y.hi && !world.collides(moved) && !in_landing_square(scene.landing, moved, goal)) {
+      return moved;
+    }
+  }
+  return start;
+}
+
 }  // namespace uavbench::rl

@@ -42,10 +42,16 @@ void load_window(BinaryReader& in, int size, std::deque<bool>* window) {
 }  // namespace
 
 std::optional<int> ReverseCurriculum::start_for_episode(std::uint64_t seed, int episode) const {
-  if (settings_.fraction <= 0.0 || finished()) return std::nullopt;
+  const double fraction = finished() ? settings_.after_fraction : settings_.fraction;
+  if (fraction <= 0.0) return std::nullopt;
   std::mt19937_64 rng(seed + static_cast<std::uint64_t>(episode));
-  if (std::uniform_real_distribution<double>(0.0, 1.0)(rng) >= settings_.fraction) return std::nullopt;
-  return current_;
+  if (std::uniform_real_distribution<double>(0.0, 1.0)(rng) >= fraction) return std::nullopt;
+  if (!finished()) return current_;
+  // After the curriculum: anywhere from just past the scene's start to where
+  // the curriculum began (the states after it land within one step).
+  const int first_start = std::max(1, states_ - 1 - settings_.step);
+  if (states_ < 2) return std::nullopt;
+  return std::uniform_int_distribution<int>(1, first_start)(rng);
 }
 
 void ReverseCurriculum::record(int index, bool landed) {

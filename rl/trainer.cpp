@@ -214,7 +214,7 @@ void TrainingRun::replay_demonstrations(bool fresh) {
   if (curriculum_demonstration_ >= 0 && config_.demo_starts > 0.0) {
     const ReverseCurriculum::Settings settings{config_.demo_starts, config_.demo_start_threshold,
                                                config_.demo_start_window, config_.demo_start_step,
-                                               config_.demo_start_exit_rate};
+                                               config_.demo_start_exit_rate, config_.demo_starts_after};
     curriculum_ = std::make_unique<ReverseCurriculum>(
         settings, static_cast<int>(demonstrations_[curriculum_demonstration_].episode.states.size()));
   }
@@ -412,7 +412,12 @@ int TrainingRun::fly_and_store_episode() {
   UavState start = explore ? env.reset_to(*explore, env.goal()) : env.state();
   if (demonstration_start) {
     const EpisodeRecord& demo = demonstrations_[static_cast<std::size_t>(curriculum_demonstration_)].episode;
-    start = env.reset_to(demo.states[static_cast<std::size_t>(*demonstration_start)], demo.goal);
+    const UavState on_line = demo.states[static_cast<std::size_t>(*demonstration_start)];
+    start = env.reset_to(jitter_start(env.scene(), env.collision_world(), demo.goal, on_line,
+                                      config_.demo_start_jitter, config_.demo_start_heading_jitter,
+                                      derive_seed(identity_.seed, RandomStream::kDemonstrationStartJitter),
+                                      history_.episode),
+                         demo.goal);
   }
   EpisodeRecord record;
   record.goal = env.goal();

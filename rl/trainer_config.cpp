@@ -44,6 +44,17 @@ void TrainerConfig::declare(Settings& s) {
             "ours, with --demonstrations: the curriculum ends once the episodes from the scene's start land at this "
             "rate over the last demo_start_window of them; 0: only when its start reaches the scene's",
             0.0, 1.0);
+  s.declare("demo_start_jitter", &demo_start_jitter,
+            "ours, with --demonstrations: a start on the demonstration moves by a uniform offset of up to this much "
+            "in x and y [m], so that the final approach is learned from beside the line too; 0: on the line",
+            0.0, 100.0);
+  s.declare("demo_start_heading_jitter", &demo_start_heading_jitter,
+            "ours, with --demonstrations: a start on the demonstration turns by up to this much [rad]; 0: its heading",
+            0.0, 3.2);
+  s.declare("demo_starts_after", &demo_starts_after,
+            "ours, with --demonstrations: share of the episodes still started on the demonstration, at a uniformly "
+            "drawn state, once the curriculum is over; 0: every later episode flies from the scene's start",
+            0.0, 1.0);
   s.declare("goal_features", &goal_features,
             "ours: s > 0 adds the inputs tanh((x - gx) / s), tanh((y - gy) / s) [m], the position relative to "
             "the goal at the resolution of the landing square's edge; 0: the paper's seven inputs",
@@ -104,7 +115,7 @@ bool is_unrecorded_default(const std::string& key, const std::string& value) {
   static const std::set<std::string> kOursOffByDefault = {
       "bc_weight", "learning_rate_half_life", "explore_with_average",  // agents'
       "her_goal_jitter", "landing_margin", "obstacle_margin", "landing_bonus", "landing_centring", "goal_features",
-      "demo_start_exit_rate"};  // the trainer's
+      "demo_start_exit_rate", "demo_start_jitter", "demo_start_heading_jitter", "demo_starts_after"};  // the trainer's
   if (kOursOffByDefault.count(key) == 0) return false;
   return value == "false" || (value != "true" && std::strtod(value.c_str(), nullptr) == 0.0);
 }

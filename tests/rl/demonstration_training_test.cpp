@@ -77,6 +77,9 @@ TEST_F(DemonstrationTrainingTest, RunJsonRecordsEveryDemonstrationWithItsReplay)
   // The demonstration settings are recorded, as the run used them.
   EXPECT_EQ(run.config.at("demo_fraction"), "0.25");
   EXPECT_EQ(run.config.at("demo_starts"), "0.5");
+  // Ours, off: not recorded, so that the config of a run from before they existed reads the same.
+  EXPECT_EQ(run.config.count("demo_start_jitter"), 0u);
+  EXPECT_EQ(run.config.count("demo_starts_after"), 0u);
 }
 
 TEST_F(DemonstrationTrainingTest, WithAMarginTheDemonstrationIsScoredOnTheScenesOwnToo) {
@@ -255,6 +258,43 @@ TEST_F(DemonstrationTrainingTest, ResumeKeepsWhichEpisodesStartedOnTheDemonstrat
   EXPECT_EQ(curve.number(0, "random_start"), 1.0);
   EXPECT_EQ(curve.number(7, "random_start"), 0.0);
   EXPECT_EQ(CsvTable::read(dir.file("part") + "/curve.csv").numbers("random_start"), curve.numbers("random_start"));
+}
+
+// Jittered starts, and starts on the demonstration after its curriculum is
+// over. A step longer than the demonstration leaves no curriculum at all;
+// with demo_starts_after 1 every episode still starts on the demonstration,
+// and with jitter from beside it.
+TEST_F(DemonstrationTrainingTest, AfterTheCurriculumJitteredStartsStayOnTheDemonstration) {
+  const std::vector<std::pair<std::string, std::string>> fast_curriculum = {
+      {"demo_starts", "1"}, {"demo_start_step", "200"}, {"demo_starts_after", "1"},
+      {"warmup_steps", "100000"}};  // the same random torques in both runs
+  TrainRequest on_line = request("on-line", 8);
+  TrainRequest beside = request("beside", 8);
+  for (const auto& setting : fast_curriculum) {
+    on_line.settings.push_back(setting);
+    beside.settings.push_back(setting);
+  }
+  beside.settings.push_back({"demo_start_jitter", "0.5"});
+  beside.settings.push_back({"demo_start_heading_jitter", "0.3"});
+  ASSERT_EQ(train(on_line).status, TrainStatus::kComplete);
+  ASSERT_EQ(train(beside).status, TrainStatus::kComplete);
+  const CsvTable a = CsvTable::read(dir.file("on-line") + "/curve.csv");
+  const CsvTable b = CsvTable::read(dir.file("beside") + "/curve.csv");
+  ASSERT_EQ(a.rows(), 8u);
+  for (double marked : a.numbers("random_start")) EXPECT_EQ(marked, 1.0);
+  // The same states of the demonstration (the draws do not depend on the
+  // jitter), so the same lengths left to fly; the returns differ.
+  EXPECT_EQ(a.numbers("random_start"), b.numbers("random_start"));
+  int differ = 0;
+  for (std::size_t row = 0; row < a.rows(); ++row) {
+    differ += a.number(row, "return") != b.number(row, "return") ? 1 : 0;
+  }
+  EXPECT_GE(differ, 7);
+  const TrainRunRecord run =
+      nlohmann::json::parse(read_file(dir.file("beside") + "/run.json")).get<TrainRunRecord>();
+  EXPECT_EQ(run.config.at("demo_start_jitter"), "0.5");
+  EXPECT_EQ(run.config.at("demo_start_heading_jitter"), "0.3");
+  EXPECT_EQ(run.config.at("demo_starts_after"), "1");
 }
 
 TEST_F(DemonstrationTrainingTest, ResumeRefusesNewDemonstrations) {

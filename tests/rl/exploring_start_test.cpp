@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -76,6 +77,70 @@ TEST(ExploringStartTest, NoFreeRoomKeepsTheScenesStart) {
   scene.obstacles = {{10.0, 10.0, 30.0}};  // covers the whole bounds
   const CollisionWorld world(scene);
   EXPECT_FALSE(draw_exploring_start(scene, world, scene.goal.nominal(), 1.0, kStream, 0).has_value());
+}
+
+TEST(JitterStartTest, MovesTheStartByAtMostTheJitterAndKeepsItFree) {
+  const Scene scene = load_scene("env2");
+  const CollisionWorld world(scene);
+  const Goal goal = scene.goal.nominal();
+  // Beside the cylinder at (5, 5) of radius 1: some of the offsets up to
+  // 0.5 m would reach it (with the body's 0.1 m).
+  UavState start = scene.start.nominal();
+  start.x = 5.0 + scene.obstacles.front().radius + 0.3;
+  start.y = 5.0;
+  start.psi = 3.0;
+  ASSERT_EQ(scene.obstacles.front().x, 5.0);
+  ASSERT_EQ(scene.obstacles.front().y, 5.0);
+  ASSERT_FALSE(world.collides(start));
+  std::set<double> xs;
+  double widest = 0.0, turned = 0.0;
+  for (int episode = 0; episode < kEpisodes; ++episode) {
+    const UavState moved = jitter_start(scene, world, goal, start, 0.5, 0.2, kStream, episode);
+    xs.insert(moved.x);
+    EXPECT_LE(std::abs(moved.x - start.x), 0.5);
+    EXPECT_LE(std::abs(moved.y - start.y), 0.5);
+    // The heading wraps: 3.0 + 0.2 is -3.083.
+    const double turn = std::remainder(moved.psi - start.psi, 2.0 * M_PI);
+    EXPECT_LE(std::abs(turn), 0.2 + 1e-12);
+    EXPECT_LE(std::abs(moved.psi), M_PI);
+    EXPECT_FALSE(world.collides(moved)) << "episode " << episode;
+    EXPECT_EQ(moved.z, start.z);
+    widest = std::max(widest, std::abs(moved.y - start.y));
+    turned = std::max(turned, std::abs(turn));
+    const UavState again = jitter_start(scene, world, goal, start, 0.5, 0.2, kStream, episode);
+    EXPECT_EQ(again.x, moved.x);
+    EXPECT_EQ(again.psi, moved.psi);
+  }
+  EXPECT_GT(xs.size(), static_cast<std::size_t>(kEpisodes) - 5);  // nearly every one moved, each its own way
+  EXPECT_GT(widest, 0.45);
+  EXPECT_GT(turned, 0.18);
+}
+
+TEST(JitterStartTest, NoJitterIsTheStartItselfAndNoRoomKeepsIt) {
+  Scene scene = load_scene("env2");
+  const UavState start = scene.start.nominal();
+  {
+    const CollisionWorld world(scene);
+    const UavState same = jitter_start(scene, world, scene.goal.nominal(), start, 0.0, 0.0, kStream, 3);
+    EXPECT_EQ(same.x, start.x);
+    EXPECT_EQ(same.y, start.y);
+    EXPECT_EQ(same.psi, start.psi);
+  }
+  // A goal under the start: every offset of up to 0.1 m lies in its landing
+  // square (half-width 0.2 m), where an episode would begin landed.
+  const CollisionWorld world(scene);
+  Goal goal = scene.goal.nominal();
+  goal.x = start.x;
+  goal.y = start.y;
+  ASSERT_EQ(scene.landing.lx, 0.2);
+  for (int episode = 0; episode < 20; ++episode) {
+    const UavState kept = jitter_start(scene, world, goal, start, 0.1, 0.0, kStream, episode);
+    EXPECT_EQ(kept.x, start.x);
+    EXPECT_EQ(kept.y, start.y);
+  }
+  // With room beyond the square the same draws find a point outside it.
+  const UavState moved = jitter_start(scene, world, goal, start, 1.0, 0.0, kStream, 0);
+  EXPECT_FALSE(in_landing_square(scene.landing, moved, goal));
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "uavbench/core/error.hpp"
 
 namespace uavbench::rl {
@@ -151,6 +153,32 @@ TEST(ReverseCurriculumTest, WithoutAnExitRateTheSavedStateIsAsBefore) {
   // current (8 bytes), the window's size (8) and one outcome (4); the exit rate adds an empty window (8).
   EXPECT_EQ(without.bytes().size(), 20u);
   EXPECT_EQ(with.bytes().size(), 28u);
+}
+
+TEST(ReverseCurriculumTest, AnAfterFractionKeepsThatShareOnTheDemonstrationOnceItIsOver) {
+  ReverseCurriculum::Settings s = settings(1, 0.5, 1, 40);
+  s.after_fraction = 0.25;
+  ReverseCurriculum c(s, 101);
+  // Before the end the after-fraction changes nothing: every episode starts at k.
+  for (int episode = 0; episode < 50; ++episode) EXPECT_EQ(c.start_for_episode(7, episode), 60);
+  c.record(60, true);
+  c.record(20, true);
+  ASSERT_TRUE(c.finished());
+  int on_demo = 0;
+  std::set<int> drawn;
+  for (int episode = 0; episode < 1000; ++episode) {
+    const std::optional<int> start = c.start_for_episode(7, episode);
+    EXPECT_EQ(start, c.start_for_episode(7, episode));  // reproducible
+    if (!start) continue;
+    ++on_demo;
+    drawn.insert(*start);
+    EXPECT_GE(*start, 1);   // not the scene's start: that episode would count as one from it
+    EXPECT_LE(*start, 60);  // not past where the curriculum began
+  }
+  EXPECT_NEAR(on_demo, 250, 55);  // binomial(1000, 0.25): 4 standard deviations
+  EXPECT_EQ(*drawn.begin(), 1);
+  EXPECT_EQ(*drawn.rbegin(), 60);
+  EXPECT_GT(drawn.size(), 50u);
 }
 
 TEST(ReverseCurriculumTest, ADemonstrationWithoutStatesIsRefused) {

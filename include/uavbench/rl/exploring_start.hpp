@@ -22,4 +22,18 @@ namespace uavbench::rl {
 std::optional<UavState> draw_exploring_start(const Scene& scene, const CollisionWorld& world, const Goal& goal,
                                              double fraction, std::uint64_t stream_seed, int episode);
 
+// A start on a demonstration moved off its line (the trainer settings
+// `demo_start_jitter` and `demo_start_heading_jitter`, ours, off by
+// default): (x, y) by a uniform offset of up to `position` [m] on each axis
+// and the heading by up to `heading` [rad]. The learner's final approach
+// otherwise only ever starts from the one line it flies, and fails from a
+// line a few decimetres beside it (docs/learners.md, "Jittered starts").
+// Drawn from (stream_seed, episode) alone, as above. A moved start stays in
+// the scene's bounds, clear of every obstacle and outside the landing
+// square; it may lie in an obstacle's reward margin, as the demonstration
+// itself does. `start` itself at 0, 0 (nothing drawn), and when 100 tries
+// found no such point.
+UavState jitter_start(const Scene& scene, const CollisionWorld& world, const Goal& goal, const UavState& start,
+                      double position, double heading, std::uint64_t stream_seed, int episode);
+
 }  // namespace uavbench::rl

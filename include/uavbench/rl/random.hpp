@@ -23,6 +23,7 @@ enum class RandomStream : std::uint64_t {
   kDemonstrationPlanner = 9,   // the seed of a `planner:NAME` demonstration
   kEvaluationEpisodes = 10,    // MuJoCo: the reset noise of the evaluation episodes (the same at every evaluation)
   kVelocityGoals = 11,         // MuJoCo velocity goals: each training episode's target velocity
+  kDemonstrationStartJitter = 12,  // the offsets of a start on a demonstration (demo_start_jitter)
 };
 
 std::uint64_t derive_seed(std::uint64_t seed, RandomStream stream);

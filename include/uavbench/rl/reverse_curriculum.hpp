@@ -22,7 +22,10 @@ namespace uavbench::rl {
 // also ends once the episodes flown from the scene's start land at that
 // rate over the last `window` of them: the learner has the whole task
 // already, and every episode kept on the demonstration is one less from the
-// scene's start.
+// scene's start. With an after-fraction (ours), the curriculum keeps that
+// share of the episodes on the demonstration once it is over, each from a
+// uniformly drawn state of it, so that the learner keeps seeing the way
+// from states beside its own line after it has the whole task.
 class ReverseCurriculum {
  public:
   struct Settings {
@@ -31,6 +34,7 @@ class ReverseCurriculum {
     int window = 20;         // episodes from the current start that the rate is taken over
     int step = 10;           // states moved back each time
     double exit_rate = 0.0;  // landing rate from the scene's start that ends it early; 0: only k = 0 does
+    double after_fraction = 0.0;  // once finished: share of the episodes started on a uniformly drawn state
   };
 
   // `states`: states in the demonstration (T + 1).
@@ -38,7 +42,8 @@ class ReverseCurriculum {
 
   // Whether episode `episode` starts on the demonstration, and from which
   // state; drawn from a generator seeded by (seed, episode), so a resumed run
-  // draws the same as an uninterrupted one. Never once finished().
+  // draws the same as an uninterrupted one. Once finished(), only with an
+  // after-fraction: then a state in [1, the first start] of the curriculum.
   std::optional<int> start_for_episode(std::uint64_t seed, int episode) const;
 
   // An episode flown from start `index` ended (landed or not).

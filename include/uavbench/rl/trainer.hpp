@@ -41,6 +41,13 @@ struct TrainerConfig {
   // Ours, off by default: landing rate of the episodes from the scene's
   // start that ends the curriculum before its start has got there.
   double demo_start_exit_rate = 0.0;
+  // Ours, off by default (docs/learners.md, "Jittered starts"): a start on
+  // the demonstration moved by up to this much [m] in x and y and [rad] in
+  // heading, and the share of the episodes still started on it (from a
+  // uniformly drawn state) once the curriculum is over.
+  double demo_start_jitter = 0.0;
+  double demo_start_heading_jitter = 0.0;
+  double demo_starts_after = 0.0;
   // Ours, off by default (docs/learners.md, "Landing margin"): the training
   // environment's landing square is this much smaller on every side [m].
   // Evaluations, the final path and every score use the scene's own square.
