@@ -7,6 +7,7 @@
 set(UAVBENCH_RL_UPDATE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/activation.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dense_layer.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/layer_norm.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/mlp.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/adam.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/squashed_gaussian.cpp

@@ -22,15 +22,20 @@ void declare_network_settings(Settings& s, NetworkConfig* config, const std::str
   s.declare("batch_size", &config->batch_size, "minibatch size (Table II: 256)", 1, 65536);
   s.declare("bc_weight", &config->bc_weight,
             "weight of behaviour cloning on demonstrations, Q-filtered (Nair et al. 2018); 0: off", 0.0, 1e6);
+  s.declare("critic_layer_norm", &config->critic_layer_norm,
+            "ours: layer normalisation (no gain or bias) in the critics' hidden layers, before the activation, "
+            "which keeps their values bounded where the data is thin (Ball et al. 2023); false: Table II's critics");
 }
 
 NetworkSpecs network_specs(const NetworkConfig& config, const AgentContext& context, int actor_outputs,
                            Activation actor_output) {
   const Activation hidden = parse_activation(config.activation);
   const int obs = context.observation_size;
+  MlpSpec critic = MlpSpec::uniform(obs + context.action_size, config.hidden_layers, config.hidden_units, 1, hidden,
+                                    Activation::kIdentity);
+  critic.layer_norm = config.critic_layer_norm;
   return {MlpSpec::uniform(obs, config.hidden_layers, config.hidden_units, actor_outputs, hidden, actor_output),
-          MlpSpec::uniform(obs + context.action_size, config.hidden_layers, config.hidden_units, 1, hidden,
-                           Activation::kIdentity)};
+          critic};
 }
 
 AdamConfig adam_config(const NetworkConfig& config) {

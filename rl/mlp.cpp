@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "uavbench/core/error.hpp"
+#include "uavbench/rl/layer_norm.hpp"
 
 namespace uavbench::rl {
 
@@ -19,9 +20,13 @@ MlpSpec MlpSpec::uniform(int input, int hidden_layers, int hidden_units, int out
 }
 
 MlpWorkspace::MlpWorkspace(const MlpSpec& spec, int batch_size) : batch_size_(batch_size) {
-  for (int size : spec.sizes) {
+  for (std::size_t l = 0; l < spec.sizes.size(); ++l) {
+    const int size = spec.sizes[l];
     outputs_.emplace_back(Matrix::Zero(size, batch_size));
     gradients_.emplace_back(Matrix::Zero(size, batch_size));
+    const bool normalized = l > 0 && spec.normalizes(static_cast<int>(l) - 1);
+    normalized_.emplace_back(normalized ? Matrix::Zero(size, batch_size) : Matrix());
+    inverse_std_.emplace_back(normalized ? RowVector::Zero(batch_size) : RowVector());
   }
 }
 
@@ -69,7 +74,15 @@ BiasMap Mlp::bias_gradient(int l) { return BiasMap(gradients_.data() + bias_offs
 
 void Mlp::forward(MlpWorkspace& ws) const {
   for (int l = 0; l < layer_count(); ++l) {
-    dense_forward(weight(l), bias(l), spec_.activation(l), ws.outputs_[l], &ws.outputs_[l + 1]);
+    if (!spec_.normalizes(l)) {
+      dense_forward(weight(l), bias(l), spec_.activation(l), ws.outputs_[l], &ws.outputs_[l + 1]);
+      continue;
+    }
+    Matrix& y = ws.outputs_[l + 1];
+    dense_forward(weight(l), bias(l), Activation::kIdentity, ws.outputs_[l], &y);  // Z
+    layer_norm_forward(&y, &ws.inverse_std_[l + 1]);                              // N
+    ws.normalized_[l + 1] = y;
+    apply_activation(spec_.activation(l), y);  // Y = f(N)
   }
 }
 
@@ -82,7 +95,15 @@ void Mlp::backward(MlpWorkspace& ws, BackwardMode mode) {
     // The first layer's input gradient is only needed when asked for: it is
     // the (in x B) product that training the actor through the critic uses.
     Matrix* dx = (l > 0 || input) ? &ws.gradients_[l] : nullptr;
-    dense_backward(std::as_const(*this).weight(l), spec_.activation(l), ws.outputs_[l], ws.outputs_[l + 1], &ws.gradients_[l + 1],
+    Activation activation = spec_.activation(l);
+    if (spec_.normalizes(l)) {
+      // dL/dY -> dL/dN through f, then -> dL/dZ through the normalisation;
+      // the affine map below then sees an identity activation.
+      activation_backward(activation, ws.outputs_[l + 1], ws.gradients_[l + 1]);
+      layer_norm_backward(ws.normalized_[l + 1], ws.inverse_std_[l + 1], &ws.gradients_[l + 1]);
+      activation = Activation::kIdentity;
+    }
+    dense_backward(std::as_const(*this).weight(l), activation, ws.outputs_[l], ws.outputs_[l + 1], &ws.gradients_[l + 1],
                    parameters ? &dw : nullptr, parameters ? &db : nullptr, dx);
   }
 }
@@ -91,10 +112,20 @@ void Mlp::polyak_update(const Mlp& source, float tau) {
   parameters_ = tau * source.parameters_ + (1.0f - tau) * parameters_;
 }
 
+namespace {
+
+// The hidden layers' name in a saved network: the activation, and
+// "+layer_norm" with the normalisation, so that files without it are as before.
+std::string hidden_name(const MlpSpec& spec) {
+  return to_string(spec.hidden) + (spec.layer_norm ? "+layer_norm" : "");
+}
+
+}  // namespace
+
 void Mlp::save(BinaryWriter& out) const {
   out.write_u64(spec_.sizes.size());
   for (int size : spec_.sizes) out.write_u64(static_cast<std::uint64_t>(size));
-  out.write_string(to_string(spec_.hidden));
+  out.write_string(hidden_name(spec_));
   out.write_string(to_string(spec_.output));
   out.write_vector(parameters_);
 }
@@ -113,9 +144,9 @@ void Mlp::load(BinaryReader& in, const std::string& name) {
     }
     return text;
   };
-  if (sizes != spec_.sizes || hidden != to_string(spec_.hidden) || output != to_string(spec_.output)) {
+  if (sizes != spec_.sizes || hidden != hidden_name(spec_) || output != to_string(spec_.output)) {
     in.fail("mismatched network '" + name + "': the file holds " + shape(sizes) + " (" + hidden + "/" + output +
-            "), this agent is configured as " + shape(spec_.sizes) + " (" + to_string(spec_.hidden) + "/" +
+            "), this agent is configured as " + shape(spec_.sizes) + " (" + hidden_name(spec_) + "/" +
             to_string(spec_.output) + ")");
   }
   in.read_vector(&parameters_, name + " parameters");

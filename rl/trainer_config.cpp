@@ -113,7 +113,7 @@ bool is_demonstration_setting(const std::string& key) { return key.rfind("demo_"
 
 bool is_unrecorded_default(const std::string& key, const std::string& value) {
   static const std::set<std::string> kOursOffByDefault = {
-      "bc_weight", "learning_rate_half_life", "explore_with_average",  // agents'
+      "bc_weight", "learning_rate_half_life", "explore_with_average", "critic_layer_norm",  // agents'
       "her_goal_jitter", "landing_margin", "obstacle_margin", "landing_bonus", "landing_centring", "goal_features",
       "demo_start_exit_rate", "demo_start_jitter", "demo_start_heading_jitter", "demo_starts_after"};  // the trainer's
   if (kOursOffByDefault.count(key) == 0) return false;

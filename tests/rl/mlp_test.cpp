@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -50,12 +51,13 @@ TEST(MlpTest, LayerIsAffineThenActivation) {
   EXPECT_FLOAT_EQ(ws.output()(1, 0), 0.0f);  // -3 + 1 - 1 < 0, clipped by ReLU
 }
 
-class MlpGradientTest : public ::testing::TestWithParam<Activation> {};
+class MlpGradientTest : public ::testing::TestWithParam<std::tuple<Activation, bool>> {};
 
 TEST_P(MlpGradientTest, BackwardMatchesFiniteDifferences) {
-  // A 3-layer network of odd widths, batch 5, tanh or ReLU hidden layers.
+  // A 3-layer network of odd widths, batch 5, tanh or ReLU hidden layers,
+  // with and without layer normalisation.
   std::mt19937_64 rng(7);
-  Mlp net(MlpSpec{{4, 7, 6, 3}, GetParam(), Activation::kTanh});
+  Mlp net(MlpSpec{{4, 7, 6, 3}, std::get<0>(GetParam()), Activation::kTanh, std::get<1>(GetParam())});
   net.initialize(rng);
   MlpWorkspace ws(net.spec(), 5);
   ws.input() = random_matrix(4, 5, rng);
@@ -98,7 +100,36 @@ TEST_P(MlpGradientTest, BackwardMatchesFiniteDifferences) {
   expect_gradient_matches("input", input_flat, analytic_input_flat, input_loss, same_masks);
 }
 
-INSTANTIATE_TEST_SUITE_P(Activations, MlpGradientTest, ::testing::Values(Activation::kTanh, Activation::kRelu));
+INSTANTIATE_TEST_SUITE_P(Activations, MlpGradientTest,
+                         ::testing::Combine(::testing::Values(Activation::kTanh, Activation::kRelu),
+                                            ::testing::Bool()));
+
+TEST(MlpTest, LayerNormGivesEachSampleZeroMeanAndUnitVarianceBeforeTheActivation) {
+  // Identity hidden activation: the hidden outputs are the normalised units.
+  std::mt19937_64 rng(17);
+  Mlp net(MlpSpec{{3, 8, 8, 1}, Activation::kIdentity, Activation::kIdentity, true});
+  net.initialize(rng);
+  MlpWorkspace ws(net.spec(), 6);
+  ws.input() = 5.0f * random_matrix(3, 6, rng);
+  net.forward(ws);
+  for (int layer = 1; layer <= 2; ++layer) {
+    const Matrix& n = ws.layer_output(layer);
+    for (Eigen::Index j = 0; j < n.cols(); ++j) {
+      const double mean = n.col(j).cast<double>().mean();
+      const double variance = (n.col(j).cast<double>().array() - mean).square().mean();
+      EXPECT_NEAR(mean, 0.0, 1e-5) << "layer " << layer << " sample " << j;
+      EXPECT_NEAR(variance, 1.0, 1e-3) << "layer " << layer << " sample " << j;
+    }
+  }
+  // The output layer is not normalised: one unit would always be 0.
+  EXPECT_GT(max_abs(ws.output()), 1e-3f);
+  // Scaling a hidden layer's weights and biases changes nothing after it.
+  const Matrix before = ws.output();
+  net.weight(0) *= 3.0f;
+  net.bias(0) *= 3.0f;
+  net.forward(ws);
+  EXPECT_LT(max_abs(ws.output() - before), 1e-4f);
+}
 
 TEST(MlpTest, InputOnlyBackwardLeavesParameterGradientsAlone) {
   std::mt19937_64 rng(3);
@@ -151,6 +182,15 @@ TEST(MlpTest, SaveLoadRoundTripsAndRefusesAnotherShape) {
   Mlp other(MlpSpec{{3, 6, 2}});
   BinaryReader again(out.bytes(), "test");
   EXPECT_THROW(other.load(again, "net"), InputError);
+
+  // The same shape with layer normalisation is another network.
+  Mlp normalized(MlpSpec{{3, 5, 2}, Activation::kRelu, Activation::kIdentity, true});
+  BinaryReader third(out.bytes(), "test");
+  EXPECT_THROW(normalized.load(third, "net"), InputError);
+  BinaryWriter with;
+  normalized.save(with);
+  BinaryReader fourth(with.bytes(), "test");
+  EXPECT_THROW(copy.load(fourth, "net"), InputError);
 }
 
 }  // namespace

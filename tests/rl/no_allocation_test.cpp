@@ -71,6 +71,12 @@ TEST(NoAllocationTest, SacWithAnAveragedPolicyAllocatesNothing) {
   expect_update_without_allocation("sac", {{"policy_average_tau", "0.001"}});
 }
 
+TEST_P(AgentNoAllocationTest, UpdateWithNormalizedCriticsAllocatesNothing) {
+  const std::unique_ptr<Agent> probe = AgentRegistry::instance().find(GetParam()).make();
+  if (!probe->settings().has("critic_layer_norm")) GTEST_SKIP() << GetParam() << " has no critic";
+  expect_update_without_allocation(GetParam(), {{"critic_layer_norm", "true"}});
+}
+
 TEST(NoAllocationTest, ReplaySamplingAllocatesNothing) {
   ReplayBuffer buffer(1000, kObservation, kAction);
   const float obs[kObservation] = {};

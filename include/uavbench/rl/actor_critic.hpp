@@ -29,6 +29,7 @@ struct NetworkConfig {
   double tau = 0.005;           // target smoothing
   int batch_size = 256;
   double bc_weight = 0.0;       // behaviour cloning on demonstrations (BehaviourCloning); 0: off
+  bool critic_layer_norm = false;  // ours: the critics' hidden layers normalised (layer_norm.hpp); off: Table II
 };
 
 // Declares NetworkConfig's fields on `settings`. The help names the

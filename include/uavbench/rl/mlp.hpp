@@ -12,16 +12,20 @@
 namespace uavbench::rl {
 
 // Layer widths from input to output, e.g. {8, 256, 256, 1}: any depth, any
-// width. Hidden layers use `hidden`, the last one `output`.
+// width. Hidden layers use `hidden`, the last one `output`. With
+// `layer_norm`, each hidden layer normalises its units per sample before
+// its activation (layer_norm.hpp); the output layer never does.
 struct MlpSpec {
   std::vector<int> sizes;
   Activation hidden = Activation::kRelu;
   Activation output = Activation::kIdentity;
+  bool layer_norm = false;
 
   int input_size() const { return sizes.front(); }
   int output_size() const { return sizes.back(); }
   int layer_count() const { return static_cast<int>(sizes.size()) - 1; }
   Activation activation(int layer) const { return layer + 1 == layer_count() ? output : hidden; }
+  bool normalizes(int layer) const { return layer_norm && layer + 1 < layer_count(); }
 
   // input -> hidden_layers x hidden_units -> output.
   static MlpSpec uniform(int input, int hidden_layers, int hidden_units, int output, Activation hidden,
@@ -59,6 +63,10 @@ class MlpWorkspace {
   int batch_size_ = 0;
   std::vector<Matrix> outputs_;    // [0] is the input, [l] the output of layer l
   std::vector<Matrix> gradients_;  // dL/d outputs_[l]
+  // With layer_norm: layer l's normalised units and their 1 / std per
+  // sample (empty for layers that do not normalise).
+  std::vector<Matrix> normalized_;
+  std::vector<RowVector> inverse_std_;
 };
 
 // A multilayer perceptron whose parameters live in one flat vector, so Adam,
