@@ -152,3 +152,20 @@ learners:
      set: {policy_average_tau: 1e-4, learning_rate_half_life: 2e5, landing_centring: 10, demo_start_step: 20,
           bc_weight: 10, target_entropy: -3, her: future, goal_features: 0.5, obstacle_margin: 0.05,
           demo_start_exit_rate: 0.5}}
+  # Recipe 9: recipe 8 with jittered starts (docs/learners.md, "Jittered starts"):
+  # starts on the demonstration moved by up to 0.15 m and 0.1 rad, and a tenth
+  # of the episodes still started on it once the curriculum is over.
+  - {agent: sacher, episodes: 2000, label: sacher+nlopt-slsqp-jittered-starts, scenes: [env2, env2b],
+     demonstrations: [planner:nlopt-slsqp],
+     set: {policy_average_tau: 1e-4, learning_rate_half_life: 2e5, landing_centring: 10, demo_start_step: 20,
+          demo_start_jitter: 0.15, demo_start_heading_jitter: 0.1, demo_starts_after: 0.1,
+          bc_weight: 10, target_entropy: -3, her: future, goal_features: 0.5, obstacle_margin: 0.05,
+          demo_start_exit_rate: 0.5}}
+  # Recipe 10: recipe 9 with layer-normalised critics (docs/learners.md,
+  # "Layer-normalised critics").
+  - {agent: sacher, episodes: 2000, label: sacher+nlopt-slsqp-normalized-critics, scenes: [env2, env2b],
+     demonstrations: [planner:nlopt-slsqp],
+     set: {policy_average_tau: 1e-4, learning_rate_half_life: 2e5, landing_centring: 10, demo_start_step: 20,
+          demo_start_jitter: 0.15, demo_start_heading_jitter: 0.1, demo_starts_after: 0.1, critic_layer_norm: true,
+          bc_weight: 10, target_entropy: -3, her: future, goal_features: 0.5, obstacle_margin: 0.05,
+          demo_start_exit_rate: 0.5}}
