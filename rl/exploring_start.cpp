@@ -1,5 +1,6 @@
 #include "uavbench/rl/exploring_start.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -47,6 +48,11 @@ UavState jitter_start(const Scene& scene, const CollisionWorld& world, const Goa
     }
   }
   return start;
+}
+
+double jitter_share(const UavState& start, const Goal& goal, double ramp) {
+  if (ramp <= 0.0) return 1.0;
+  return std::min(1.0, std::hypot(start.x - goal.x, start.y - goal.y) / ramp);
 }
 
 }  // namespace uavbench::rl

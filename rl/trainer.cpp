@@ -413,8 +413,9 @@ int TrainingRun::fly_and_store_episode() {
   if (demonstration_start) {
     const EpisodeRecord& demo = demonstrations_[static_cast<std::size_t>(curriculum_demonstration_)].episode;
     const UavState on_line = demo.states[static_cast<std::size_t>(*demonstration_start)];
+    const double share = jitter_share(on_line, demo.goal, config_.demo_start_jitter_ramp);
     start = env.reset_to(jitter_start(env.scene(), env.collision_world(), demo.goal, on_line,
-                                      config_.demo_start_jitter, config_.demo_start_heading_jitter,
+                                      share * config_.demo_start_jitter, share * config_.demo_start_heading_jitter,
                                       derive_seed(identity_.seed, RandomStream::kDemonstrationStartJitter),
                                       history_.episode),
                          demo.goal);

@@ -51,6 +51,10 @@ void TrainerConfig::declare(Settings& s) {
   s.declare("demo_start_heading_jitter", &demo_start_heading_jitter,
             "ours, with --demonstrations: a start on the demonstration turns by up to this much [rad]; 0: its heading",
             0.0, 3.2);
+  s.declare("demo_start_jitter_ramp", &demo_start_jitter_ramp,
+            "ours, with --demonstrations: the jitter of a start grows linearly with its distance from the goal, "
+            "from none at the goal to the full jitter at this distance [m]; 0: the full jitter everywhere",
+            0.0, 1e4);
   s.declare("demo_starts_after", &demo_starts_after,
             "ours, with --demonstrations: share of the episodes still started on the demonstration, at a uniformly "
             "drawn state, once the curriculum is over; 0: every later episode flies from the scene's start",
@@ -115,7 +119,8 @@ bool is_unrecorded_default(const std::string& key, const std::string& value) {
   static const std::set<std::string> kOursOffByDefault = {
       "bc_weight", "learning_rate_half_life", "explore_with_average", "critic_layer_norm",  // agents'
       "her_goal_jitter", "landing_margin", "obstacle_margin", "landing_bonus", "landing_centring", "goal_features",
-      "demo_start_exit_rate", "demo_start_jitter", "demo_start_heading_jitter", "demo_starts_after"};  // the trainer's
+      "demo_start_exit_rate", "demo_start_jitter", "demo_start_heading_jitter", "demo_starts_after",
+      "demo_start_jitter_ramp"};  // the trainer's
   if (kOursOffByDefault.count(key) == 0) return false;
   return value == "false" || (value != "true" && std::strtod(value.c_str(), nullptr) == 0.0);
 }

@@ -276,8 +276,13 @@ TEST_F(DemonstrationTrainingTest, AfterTheCurriculumJitteredStartsStayOnTheDemon
   }
   beside.settings.push_back({"demo_start_jitter", "0.5"});
   beside.settings.push_back({"demo_start_heading_jitter", "0.3"});
+  // With a ramp far longer than the scene the offsets shrink to nothing.
+  TrainRequest ramped = beside;
+  ramped.out_dir = dir.file("ramped");
+  ramped.settings.push_back({"demo_start_jitter_ramp", "1e4"});
   ASSERT_EQ(train(on_line).status, TrainStatus::kComplete);
   ASSERT_EQ(train(beside).status, TrainStatus::kComplete);
+  ASSERT_EQ(train(ramped).status, TrainStatus::kComplete);
   const CsvTable a = CsvTable::read(dir.file("on-line") + "/curve.csv");
   const CsvTable b = CsvTable::read(dir.file("beside") + "/curve.csv");
   ASSERT_EQ(a.rows(), 8u);
@@ -290,6 +295,15 @@ TEST_F(DemonstrationTrainingTest, AfterTheCurriculumJitteredStartsStayOnTheDemon
     differ += a.number(row, "return") != b.number(row, "return") ? 1 : 0;
   }
   EXPECT_GE(differ, 7);
+  // Offsets of at most 0.3% of the jitter (28 m / 1e4) move the returns by
+  // a small part of what the full jitter moves them.
+  const CsvTable c = CsvTable::read(dir.file("ramped") + "/curve.csv");
+  double full = 0.0, ramp = 0.0;
+  for (std::size_t row = 0; row < a.rows(); ++row) {
+    full = std::max(full, std::abs(b.number(row, "return") - a.number(row, "return")));
+    ramp = std::max(ramp, std::abs(c.number(row, "return") - a.number(row, "return")));
+  }
+  EXPECT_LT(ramp, 0.05 * full) << "full jitter moved a return by " << full << ", the ramped one by " << ramp;
   const TrainRunRecord run =
       nlohmann::json::parse(read_file(dir.file("beside") + "/run.json")).get<TrainRunRecord>();
   EXPECT_EQ(run.config.at("demo_start_jitter"), "0.5");

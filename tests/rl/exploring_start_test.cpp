@@ -143,5 +143,19 @@ TEST(JitterStartTest, NoJitterIsTheStartItselfAndNoRoomKeepsIt) {
   EXPECT_FALSE(in_landing_square(scene.landing, moved, goal));
 }
 
+TEST(JitterStartTest, WithARampTheShareGrowsWithTheDistanceFromTheGoal) {
+  UavState start;
+  const Goal goal{1.0, 2.0};
+  start.x = 1.0 + 3.0;  // 5 m from the goal
+  start.y = 2.0 + 4.0;
+  EXPECT_DOUBLE_EQ(jitter_share(start, goal, 0.0), 1.0);
+  EXPECT_DOUBLE_EQ(jitter_share(start, goal, 20.0), 0.25);
+  EXPECT_DOUBLE_EQ(jitter_share(start, goal, 5.0), 1.0);
+  EXPECT_DOUBLE_EQ(jitter_share(start, goal, 4.0), 1.0);  // beyond the ramp: full
+  start.x = goal.x;
+  start.y = goal.y;
+  EXPECT_DOUBLE_EQ(jitter_share(start, goal, 20.0), 0.0);
+}
+
 }  // namespace
 }  // namespace uavbench::rl

@@ -36,4 +36,13 @@ std::optional<UavState> draw_exploring_start(const Scene& scene, const Collision
 UavState jitter_start(const Scene& scene, const CollisionWorld& world, const Goal& goal, const UavState& start,
                       double position, double heading, std::uint64_t stream_seed, int episode);
 
+// The share of the jitter a start gets with a ramp (the trainer setting
+// `demo_start_jitter_ramp`, ours): growing linearly with the start's
+// horizontal distance from the goal, from 0 at the goal to 1 at `ramp`
+// metres and beyond; 1 everywhere at ramp 0. Near the goal an offset leaves
+// too little of the flight to correct it: at the reverse curriculum's first
+// starts, four metres out, jittered starts landed half as often as on-line
+// ones or less (docs/learners.md, "Jittered starts").
+double jitter_share(const UavState& start, const Goal& goal, double ramp);
+
 }  // namespace uavbench::rl

@@ -48,6 +48,7 @@ struct TrainerConfig {
   double demo_start_jitter = 0.0;
   double demo_start_heading_jitter = 0.0;
   double demo_starts_after = 0.0;
+  double demo_start_jitter_ramp = 0.0;  // [m]: the jitter grows from 0 at the goal to full here; 0: full everywhere
   // Ours, off by default (docs/learners.md, "Landing margin"): the training
   // environment's landing square is this much smaller on every side [m].
   // Evaluations, the final path and every score use the scene's own square.
