@@ -169,3 +169,12 @@ learners:
           demo_start_jitter: 0.15, demo_start_heading_jitter: 0.1, demo_starts_after: 0.1, critic_layer_norm: true,
           bc_weight: 10, target_entropy: -3, her: future, goal_features: 0.5, obstacle_margin: 0.05,
           demo_start_exit_rate: 0.5}}
+  # Recipe 11: recipe 9 with the jitter ramped up from the goal over 20 m
+  # (docs/learners.md, "Jittered starts"), so that the curriculum's first
+  # starts, near the goal, are nearly on the line.
+  - {agent: sacher, episodes: 2000, label: sacher+nlopt-slsqp-ramped-jitter, scenes: [env2, env2b],
+     demonstrations: [planner:nlopt-slsqp],
+     set: {policy_average_tau: 1e-4, learning_rate_half_life: 2e5, landing_centring: 10, demo_start_step: 20,
+          demo_start_jitter: 0.15, demo_start_heading_jitter: 0.1, demo_starts_after: 0.1, demo_start_jitter_ramp: 20,
+          bc_weight: 10, target_entropy: -3, her: future, goal_features: 0.5, obstacle_margin: 0.05,
+          demo_start_exit_rate: 0.5}}

@@ -4,7 +4,7 @@ set multiplot layout 1,11 title "Learning curves, env2 (the lowest 2% of the mea
 set grid
 set xlabel 'episode'
 unset key
-set yrange [-240.541:1.76489]
+set yrange [-243.007:1.88233]
 set title 'sacher+nlopt-slsqp (2 seeds)'
 set ylabel 'return'
 plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4'
@@ -29,15 +29,15 @@ plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-goal-jitte
 set title 'sacher+nlopt-slsqp-short-curriculum (1 seed)'
 unset ylabel
 plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-short-curriculum.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-short-curriculum.dat' using 1:3 with lines lw 2 lc rgb '#000000'
-set title 'sacher+nlopt-slsqp-jittered-starts (1 seed)'
+set title 'sacher+nlopt-slsqp-jittered-starts (2 seeds)'
 unset ylabel
 plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-jittered-starts.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-jittered-starts.dat' using 1:3 with lines lw 2 lc rgb '#aec7e8'
 set title 'sac (3 seeds)'
 unset ylabel
-plot 'results/obstacles/figures/data/learning_env2_sac.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sac.dat' using 1:3 with lines lw 2 lc rgb '#ff9896'
+plot 'results/obstacles/figures/data/learning_env2_sac.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sac.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4'
 set title 'sacher (3 seeds)'
 unset ylabel
-plot 'results/obstacles/figures/data/learning_env2_sacher.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4'
+plot 'results/obstacles/figures/data/learning_env2_sacher.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher.dat' using 1:3 with lines lw 2 lc rgb '#d62728'
 unset multiplot
 
 unset output

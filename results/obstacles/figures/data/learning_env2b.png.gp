@@ -28,10 +28,10 @@ unset ylabel
 plot 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp-jittered-starts.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp-jittered-starts.dat' using 1:3 with lines lw 2 lc rgb '#aec7e8'
 set title 'sac (3 seeds)'
 unset ylabel
-plot 'results/obstacles/figures/data/learning_env2b_sac.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sac.dat' using 1:3 with lines lw 2 lc rgb '#ff9896'
+plot 'results/obstacles/figures/data/learning_env2b_sac.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sac.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4'
 set title 'sacher (3 seeds)'
 unset ylabel
-plot 'results/obstacles/figures/data/learning_env2b_sacher.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sacher.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4'
+plot 'results/obstacles/figures/data/learning_env2b_sacher.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sacher.dat' using 1:3 with lines lw 2 lc rgb '#d62728'
 unset multiplot
 
 unset output
