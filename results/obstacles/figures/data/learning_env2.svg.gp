@@ -1,10 +1,10 @@
-set terminal svg size 4680,400 dynamic font 'Sans,10'
+set terminal svg size 5100,400 dynamic font 'Sans,10'
 set output 'results/obstacles/figures/.learning_env2.tmp.svg'
-set multiplot layout 1,11 title "Learning curves, env2 (the lowest 2% of the mean returns lie below the axis)"."\n".'grey: the mean return over seeds; colour: its 20-episode average; only episodes flown from the scene''s start (not from a demonstration''s state)'
+set multiplot layout 1,12 title "Learning curves, env2 (the lowest 2% of the mean returns lie below the axis)"."\n".'grey: the mean return over seeds; colour: its 20-episode average; only episodes flown from the scene''s start (not from a demonstration''s state)'
 set grid
 set xlabel 'episode'
 unset key
-set yrange [-243.007:1.88233]
+set yrange [-242.921:1.87826]
 set title 'sacher+nlopt-slsqp (2 seeds)'
 set ylabel 'return'
 plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4'
@@ -32,6 +32,9 @@ plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-short-curr
 set title 'sacher+nlopt-slsqp-jittered-starts (2 seeds)'
 unset ylabel
 plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-jittered-starts.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-jittered-starts.dat' using 1:3 with lines lw 2 lc rgb '#aec7e8'
+set title 'sacher+nlopt-slsqp-normalized-critics (1 seed)'
+unset ylabel
+plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-normalized-critics.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-normalized-critics.dat' using 1:3 with lines lw 2 lc rgb '#98df8a'
 set title 'sac (3 seeds)'
 unset ylabel
 plot 'results/obstacles/figures/data/learning_env2_sac.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sac.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4'
