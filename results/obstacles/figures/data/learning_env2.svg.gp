@@ -4,7 +4,7 @@ set multiplot layout 1,12 title "Learning curves, env2 (the lowest 2% of the mea
 set grid
 set xlabel 'episode'
 unset key
-set yrange [-242.963:1.88021]
+set yrange [-242.878:1.87618]
 set title 'sacher+nlopt-slsqp (2 seeds)'
 set ylabel 'return'
 plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4'
@@ -32,7 +32,7 @@ plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-short-curr
 set title 'sacher+nlopt-slsqp-jittered-starts (2 seeds)'
 unset ylabel
 plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-jittered-starts.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-jittered-starts.dat' using 1:3 with lines lw 2 lc rgb '#aec7e8'
-set title 'sacher+nlopt-slsqp-normalized-critics (2 seeds)'
+set title 'sacher+nlopt-slsqp-normalized-critics (3 seeds)'
 unset ylabel
 plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-normalized-critics.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-normalized-critics.dat' using 1:3 with lines lw 2 lc rgb '#98df8a'
 set title 'sac (3 seeds)'
