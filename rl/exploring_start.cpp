@@ -42,8 +42,8 @@ UavState jitter_start(const Scene& scene, const CollisionWorld& world, const Goa
     moved.x += position * symmetric(rng);
     moved.y += position * symmetric(rng);
     moved.psi = std::remainder(start.psi + heading * symmetric(rng), 2.0 * M_PI);
-    if (moved.x >= scene.bounds.x.lo && moved.x <= scene.bounds.x.hi && moved.y >= scene.bounds.y.lo &&
-        moved.y <= scene.bounds.y.hi && !world.collides(moved) && !in_landing_square(scene.landing, moved, goal)) {
+    if (scene.bounds.x.contains(moved.x) && scene.bounds.y.contains(moved.y) && !world.collides(moved) &&
+        !in_landing_square(scene.landing, moved, goal)) {
       return moved;
     }
   }

@@ -8,7 +8,7 @@
 namespace uavbench::rl {
 
 ReverseCurriculum::ReverseCurriculum(const Settings& settings, int states)
-    : settings_(settings), states_(states), current_(std::max(0, states - 1 - settings.step)) {
+    : settings_(settings), states_(states), current_(first_start()) {
   if (states < 1) throw InputError("reverse curriculum: the demonstration has no states");
   if (settings.window < 1 || settings.step < 1) throw InputError("reverse curriculum: window and step must be >= 1");
 }
@@ -49,9 +49,8 @@ std::optional<int> ReverseCurriculum::start_for_episode(std::uint64_t seed, int 
   if (!finished()) return current_;
   // After the curriculum: anywhere from just past the scene's start to where
   // the curriculum began (the states after it land within one step).
-  const int first_start = std::max(1, states_ - 1 - settings_.step);
   if (states_ < 2) return std::nullopt;
-  return std::uniform_int_distribution<int>(1, first_start)(rng);
+  return std::uniform_int_distribution<int>(1, std::max(1, first_start()))(rng);
 }
 
 void ReverseCurriculum::record(int index, bool landed) {

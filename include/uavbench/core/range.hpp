@@ -13,6 +13,7 @@ struct Range {
   static Range fixed(double v) { return {v, v}; }
   bool is_fixed() const { return lo == hi; }
   double mid() const { return 0.5 * (lo + hi); }
+  bool contains(double v) const { return v >= lo && v <= hi; }
   // Inside, give or take the rounding of a value written to a file and
   // read back: a fixed range accepts its value printed to 17 digits.
   bool contains_to_rounding(double v) const {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <deque>
 #include <optional>
@@ -61,6 +62,9 @@ class ReverseCurriculum {
   void load(BinaryReader& in);
 
  private:
+  // Where the curriculum begins: `step` states before the demonstration's last.
+  int first_start() const { return std::max(0, states_ - 1 - settings_.step); }
+
   Settings settings_;
   int states_;
   int current_;
