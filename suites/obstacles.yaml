@@ -178,3 +178,12 @@ learners:
           demo_start_jitter: 0.15, demo_start_heading_jitter: 0.1, demo_starts_after: 0.1, demo_start_jitter_ramp: 20,
           bc_weight: 10, target_entropy: -3, her: future, goal_features: 0.5, obstacle_margin: 0.05,
           demo_start_exit_rate: 0.5}}
+  # SAC with recipe 10, without HER (SAC's replay is the paper's): the same
+  # teacher, starts and critics as SACHER's best recipe, so that the two
+  # learners differ in HER alone.
+  - {agent: sac, episodes: 2000, label: sac+nlopt-slsqp-normalized-critics, scenes: [env2, env2b],
+     demonstrations: [planner:nlopt-slsqp],
+     set: {policy_average_tau: 1e-4, learning_rate_half_life: 2e5, landing_centring: 10, demo_start_step: 20,
+          demo_start_jitter: 0.15, demo_start_heading_jitter: 0.1, demo_starts_after: 0.1, critic_layer_norm: true,
+          bc_weight: 10, target_entropy: -3, goal_features: 0.5, obstacle_margin: 0.05,
+          demo_start_exit_rate: 0.5}}
