@@ -24,11 +24,13 @@
 # episodes, mean return -19.96 against NLopt's -19.97. About 45 minutes per
 # cell.
 #
-# sacher+nlopt-slsqp (ours), on env2-random only: the obstacles suite's
-# learner, taught by NLopt's path for the scene's nominal query (the middle
-# of its start box and goal region), without its obstacle margin: widened 5 cm
-# the cylinders' penalty bands would reach into the goal region, which the
-# scene's validation refuses. Not piloted on this scene.
+# sacher+nlopt-slsqp-normalized-critics (ours), on env2-random only: the
+# obstacles suite's recipe 10, the one that met every bar there on every seed
+# (results/obstacles/README.md), taught by NLopt's path for the scene's
+# nominal query (the middle of its start box and goal region), without its
+# obstacle margin: widened 5 cm the cylinders' penalty bands would reach into
+# the goal region, which the scene's validation refuses. Not piloted on this
+# scene.
 name: generalisation
 scenes: [env1-random, env2-random]
 seeds: [1, 2, 3]
@@ -37,9 +39,11 @@ learners:
   - {agent: sac, episodes: 5000}
   - {agent: sacher, episodes: 3000, label: sacher-future-gf,
      set: {target_entropy: -3, policy_average_tau: 1e-4, her: future, goal_features: 0.5}}
-  - {agent: sacher, episodes: 3000, scenes: [env2-random], demonstrations: [planner:nlopt-slsqp],
-     set: {policy_average_tau: 1e-4, bc_weight: 10, target_entropy: -3, her: future, goal_features: 0.5,
-           demo_start_exit_rate: 0.5}}
+  - {agent: sacher, episodes: 3000, label: sacher+nlopt-slsqp-normalized-critics, scenes: [env2-random],
+     demonstrations: [planner:nlopt-slsqp],
+     set: {policy_average_tau: 1e-4, learning_rate_half_life: 2e5, landing_centring: 10, demo_start_step: 20,
+           demo_start_jitter: 0.15, demo_start_heading_jitter: 0.1, demo_starts_after: 0.1, critic_layer_norm: true,
+           bc_weight: 10, target_entropy: -3, her: future, goal_features: 0.5, demo_start_exit_rate: 0.5}}
 planners:
   - {planner: nlopt-slsqp, time_limit: 10, seeds: [1]}
   - {planner: ompl-sst, time_limit: 5, seeds: [1]}
