@@ -1,0 +1,35 @@
+set terminal pngcairo size 900,600 font 'Sans,10'
+set output 'results/obstacles/figures/.paths_env2a.tmp.png'
+set title 'Paths, env2a (top view; lowest seed of each method)'
+set size ratio -1
+set grid
+set xlabel 'x [m]'
+set ylabel 'y [m]'
+set xrange [-15:25]
+set yrange [-15:25]
+set object 1 circle at 5,5 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 2 circle at 5,5 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 3 circle at 5,10 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 4 circle at 5,10 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 5 circle at 5,15 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 6 circle at 5,15 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 7 circle at 10,5 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 8 circle at 10,5 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 9 circle at 10,10 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 10 circle at 10,10 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 11 circle at 10,15 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 12 circle at 10,15 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 13 circle at 15,5 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 14 circle at 15,5 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 15 circle at 15,10 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 16 circle at 15,10 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 17 circle at 15,15 size 1 fc rgb '#e06060' fs solid 0.6 noborder
+set object 18 circle at 15,15 size 1.09545 fs empty border lc rgb '#e06060' dt 2
+set object 19 rectangle from -0.2,-0.2 to 0.2,0.2 fc rgb '#40a040' fs solid 0.8 noborder
+set label 1 'start' at 20,20 offset 1,0.5
+set label 2 'landing' at 0,0 offset 1,-0.8
+set key outside right top font ',9'
+set datafile separator ','
+plot 'results/obstacles/cells/sacher+nlopt-slsqp-env2a/env2a/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#9467bd' title 'sacher+nlopt-slsqp-env2a, no landing, collided', 'results/obstacles/../paper/cells/sac/env2a/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'sac, no landing, collided', 'results/obstacles/../paper/cells/sacher/env2a/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'sacher, no landing, collided'
+
+unset output
