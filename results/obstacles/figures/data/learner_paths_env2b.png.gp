@@ -1,6 +1,6 @@
-set terminal pngcairo size 4040,500 font 'Sans,10'
+set terminal pngcairo size 4440,500 font 'Sans,10'
 set output 'results/obstacles/figures/.learner_paths_env2b.tmp.png'
-set multiplot layout 1,10 title 'Final paths of the learners, env2b (top view; every seed)'
+set multiplot layout 1,11 title 'Final paths of the learners, env2b (top view; every seed)'
 set size ratio -1
 set grid
 set xlabel 'x [m]'
@@ -68,6 +68,9 @@ plot 'results/obstacles/cells/sacher+nlopt-slsqp-jittered-starts/env2b/seed-1/tr
 set title 'sacher+nlopt-slsqp-normalized-critics (landed: 3 of 3 seeds)'
 unset ylabel
 plot 'results/obstacles/cells/sacher+nlopt-slsqp-normalized-critics/env2b/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1', 'results/obstacles/cells/sacher+nlopt-slsqp-normalized-critics/env2b/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2', 'results/obstacles/cells/sacher+nlopt-slsqp-normalized-critics/env2b/seed-3/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'seed 3'
+set title 'sac+nlopt-slsqp-normalized-critics (landed: 1 of 1 seed)'
+unset ylabel
+plot 'results/obstacles/cells/sac+nlopt-slsqp-normalized-critics/env2b/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1'
 set title 'sac (landed: 0 of 3 seeds)'
 unset ylabel
 plot 'results/obstacles/../paper/cells/sac/env2b/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing', 'results/obstacles/../paper/cells/sac/env2b/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing', 'results/obstacles/../paper/cells/sac/env2b/seed-3/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'seed 3, no landing'

@@ -1,10 +1,10 @@
-set terminal pngcairo size 5100,400 font 'Sans,10'
+set terminal pngcairo size 5520,400 font 'Sans,10'
 set output 'results/obstacles/figures/.learning_env2.tmp.png'
-set multiplot layout 1,12 title "Learning curves, env2 (the lowest 2% of the mean returns lie below the axis)"."\n".'grey: the mean return over seeds; colour: its 20-episode average; only episodes flown from the scene''s start (not from a demonstration''s state)'
+set multiplot layout 1,13 title "Learning curves, env2 (the lowest 2% of the mean returns lie below the axis)"."\n".'grey: the mean return over seeds; colour: its 20-episode average; only episodes flown from the scene''s start (not from a demonstration''s state)'
 set grid
 set xlabel 'episode'
 unset key
-set yrange [-242.878:1.87618]
+set yrange [-240.541:1.76489]
 set title 'sacher+nlopt-slsqp (2 seeds)'
 set ylabel 'return'
 plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4'
@@ -35,6 +35,9 @@ plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-jittered-s
 set title 'sacher+nlopt-slsqp-normalized-critics (3 seeds)'
 unset ylabel
 plot 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-normalized-critics.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sacher+nlopt-slsqp-normalized-critics.dat' using 1:3 with lines lw 2 lc rgb '#98df8a'
+set title 'sac+nlopt-slsqp-normalized-critics (1 seed)'
+unset ylabel
+plot 'results/obstacles/figures/data/learning_env2_sac+nlopt-slsqp-normalized-critics.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sac+nlopt-slsqp-normalized-critics.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4'
 set title 'sac (3 seeds)'
 unset ylabel
 plot 'results/obstacles/figures/data/learning_env2_sac.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2_sac.dat' using 1:3 with lines lw 2 lc rgb '#d62728'

@@ -1,10 +1,10 @@
-set terminal pngcairo size 4260,400 font 'Sans,10'
+set terminal pngcairo size 4680,400 font 'Sans,10'
 set output 'results/obstacles/figures/.learning_env2b.tmp.png'
-set multiplot layout 1,10 title "Learning curves, env2b (the lowest 2% of the mean returns lie below the axis)"."\n".'grey: the mean return over seeds; colour: its 20-episode average; only episodes flown from the scene''s start (not from a demonstration''s state)'
+set multiplot layout 1,11 title "Learning curves, env2b (the lowest 2% of the mean returns lie below the axis)"."\n".'grey: the mean return over seeds; colour: its 20-episode average; only episodes flown from the scene''s start (not from a demonstration''s state)'
 set grid
 set xlabel 'episode'
 unset key
-set yrange [-298.026:4.34459]
+set yrange [-295.107:4.20563]
 set title 'sacher+nlopt-slsqp (2 seeds)'
 set ylabel 'return'
 plot 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4'
@@ -29,6 +29,9 @@ plot 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp-jittered-
 set title 'sacher+nlopt-slsqp-normalized-critics (3 seeds)'
 unset ylabel
 plot 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp-normalized-critics.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp-normalized-critics.dat' using 1:3 with lines lw 2 lc rgb '#98df8a'
+set title 'sac+nlopt-slsqp-normalized-critics (1 seed)'
+unset ylabel
+plot 'results/obstacles/figures/data/learning_env2b_sac+nlopt-slsqp-normalized-critics.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sac+nlopt-slsqp-normalized-critics.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4'
 set title 'sac (3 seeds)'
 unset ylabel
 plot 'results/obstacles/figures/data/learning_env2b_sac.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sac.dat' using 1:3 with lines lw 2 lc rgb '#d62728'
