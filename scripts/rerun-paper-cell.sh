@@ -8,6 +8,14 @@
 #   scripts/rerun-paper-cell.sh ddpg/env1/seed-1 [BUILD_DIR]
 #   scripts/rerun-paper-cell.sh ddpg/env1/seed-1 --compare DIR   # a re-run made before, by hand
 #
+#   EPISODES=12 scripts/rerun-paper-cell.sh sacher/env2/seed-1 [BUILD_DIR]
+#
+# With EPISODES=N it trains only the first N episodes and compares only the
+# first N rows of curve.csv (seconds instead of the cell's half hour;
+# training does not depend on the episode budget, and with N below eval_every
+# no evaluation runs). Cells reproduce with the build configuration and CPU
+# that made them: -march=native picks the host's vector instructions.
+#
 # Exit 0 when every file agrees, 1 when one differs (it says which), 2 for
 # bad arguments or a re-run that failed. The run takes as long as the cell did (about 25 minutes
 # for ddpg on env1).
@@ -23,6 +31,15 @@ if [[ "${2:-}" == "--compare" ]]; then
     exit 2
   fi
   build="$root/build"
+fi
+episodes="${EPISODES:-}"
+if [[ -n "$episodes" && ! "$episodes" =~ ^[1-9][0-9]*$ ]]; then
+  echo "rerun-paper-cell: EPISODES=$episodes: not a whole number of episodes above 0" >&2
+  exit 2
+fi
+if [[ -n "$episodes" && -n "$rerun" ]]; then
+  echo "rerun-paper-cell: EPISODES and --compare do not go together" >&2
+  exit 2
 fi
 if [[ -z "$cell" ]]; then
   echo "usage: scripts/rerun-paper-cell.sh AGENT/SCENE/seed-K [BUILD_DIR]" >&2
@@ -47,10 +64,10 @@ run = json.load(open(sys.argv[1]))
 if run.get("demonstrations"):
     sys.exit("it learned from demonstrations; this script re-runs cells without them")
 words = ["train", "--agent", run["agent"], "--scene", str(run["scene"]), "--seed", str(run["seed"]),
-         "--episodes", str(run["episodes"]), "--threads", str(run.get("threads", 1))]
+         "--episodes", sys.argv[2] or str(run["episodes"]), "--threads", str(run.get("threads", 1))]
 for key, value in sorted(run.get("config", {}).items()):
     words += ["--set", f"{key}={value}"]
-print("\n".join(words))' "$committed/run.json" || echo "error")
+print("\n".join(words))' "$committed/run.json" "$episodes" || echo "error")
   if [[ "${#args[@]}" -lt 2 || "${args[0]}" != "train" ]]; then
     echo "rerun-paper-cell: $committed/run.json: cannot re-run it (above)" >&2
     exit 2
@@ -68,9 +85,9 @@ if [[ ! -f "$rerun/run.json" ]]; then
   echo "rerun-paper-cell: $rerun/run.json: no run there" >&2
   exit 2
 fi
-python3 - "$committed" "$rerun" <<'EOF'
+python3 - "$committed" "$rerun" "$episodes" <<'EOF'
 import csv, json, sys
-committed, rerun = sys.argv[1], sys.argv[2]
+committed, rerun, prefix = sys.argv[1], sys.argv[2], sys.argv[3]
 def rows(path):
     with open(path) as f:
         return list(csv.DictReader(f))
@@ -80,6 +97,16 @@ def compare(name, keep):
     same = len(a) == len(b) and all(x[c] == y[c] for x, y in zip(a, b) for c in columns)
     print(f"{name}: {len(a)} rows, columns {', '.join(columns)}: {'same' if same else 'DIFFERENT'}")
     return same
+if prefix:
+    a, b = rows(f"{committed}/curve.csv")[:int(prefix)], rows(f"{rerun}/curve.csv")
+    columns = [c for c in a[0] if c != "wall_s"]
+    first = next((i for i, (x, y) in enumerate(zip(a, b)) if any(x[c] != y[c] for c in columns)), None)
+    if len(a) != len(b):
+        print(f"curve.csv: the re-run has {len(b)} rows, the cell's first {prefix} are {len(a)}: DIFFERENT")
+        sys.exit(1)
+    print(f"curve.csv, first {len(a)} rows, columns {', '.join(columns)}: "
+          + ("same" if first is None else f"DIFFERENT from episode {a[first]['episode']} on"))
+    sys.exit(0 if first is None else 1)
 ok = compare("curve.csv", lambda c: c != "wall_s")
 ok &= compare("evals.csv", lambda c: True)
 path_same = open(f"{committed}/path.csv").read() == open(f"{rerun}/path.csv").read()
