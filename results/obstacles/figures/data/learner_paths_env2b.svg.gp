@@ -68,9 +68,9 @@ plot 'results/obstacles/cells/sacher+nlopt-slsqp-jittered-starts/env2b/seed-1/tr
 set title 'sacher+nlopt-slsqp-normalized-critics (landed: 3 of 3 seeds)'
 unset ylabel
 plot 'results/obstacles/cells/sacher+nlopt-slsqp-normalized-critics/env2b/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1', 'results/obstacles/cells/sacher+nlopt-slsqp-normalized-critics/env2b/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2', 'results/obstacles/cells/sacher+nlopt-slsqp-normalized-critics/env2b/seed-3/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'seed 3'
-set title 'sac+nlopt-slsqp-normalized-critics (landed: 2 of 2 seeds)'
+set title 'sac+nlopt-slsqp-normalized-critics (landed: 3 of 3 seeds)'
 unset ylabel
-plot 'results/obstacles/cells/sac+nlopt-slsqp-normalized-critics/env2b/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1', 'results/obstacles/cells/sac+nlopt-slsqp-normalized-critics/env2b/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2'
+plot 'results/obstacles/cells/sac+nlopt-slsqp-normalized-critics/env2b/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1', 'results/obstacles/cells/sac+nlopt-slsqp-normalized-critics/env2b/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2', 'results/obstacles/cells/sac+nlopt-slsqp-normalized-critics/env2b/seed-3/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'seed 3'
 set title 'sac (landed: 0 of 3 seeds)'
 unset ylabel
 plot 'results/obstacles/../paper/cells/sac/env2b/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing', 'results/obstacles/../paper/cells/sac/env2b/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing', 'results/obstacles/../paper/cells/sac/env2b/seed-3/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'seed 3, no landing'

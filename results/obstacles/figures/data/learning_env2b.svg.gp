@@ -4,7 +4,7 @@ set multiplot layout 1,11 title "Learning curves, env2b (the lowest 2% of the me
 set grid
 set xlabel 'episode'
 unset key
-set yrange [-296.618:4.27757]
+set yrange [-298.046:4.34557]
 set title 'sacher+nlopt-slsqp (2 seeds)'
 set ylabel 'return'
 plot 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4'
@@ -29,7 +29,7 @@ plot 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp-jittered-
 set title 'sacher+nlopt-slsqp-normalized-critics (3 seeds)'
 unset ylabel
 plot 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp-normalized-critics.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sacher+nlopt-slsqp-normalized-critics.dat' using 1:3 with lines lw 2 lc rgb '#98df8a'
-set title 'sac+nlopt-slsqp-normalized-critics (2 seeds)'
+set title 'sac+nlopt-slsqp-normalized-critics (3 seeds)'
 unset ylabel
 plot 'results/obstacles/figures/data/learning_env2b_sac+nlopt-slsqp-normalized-critics.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/obstacles/figures/data/learning_env2b_sac+nlopt-slsqp-normalized-critics.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4'
 set title 'sac (3 seeds)'
