@@ -91,22 +91,20 @@ committed, rerun, prefix = sys.argv[1], sys.argv[2], sys.argv[3]
 def rows(path):
     with open(path) as f:
         return list(csv.DictReader(f))
-def compare(name, keep):
-    a, b = rows(f"{committed}/{name}"), rows(f"{rerun}/{name}")
+def compare(name, keep, limit=None):
+    # With a limit, only the committed file's first `limit` rows are the reference.
+    a, b = rows(f"{committed}/{name}")[:limit], rows(f"{rerun}/{name}")
     columns = [c for c in a[0] if c in b[0] and keep(c)]
-    same = len(a) == len(b) and all(x[c] == y[c] for x, y in zip(a, b) for c in columns)
-    print(f"{name}: {len(a)} rows, columns {', '.join(columns)}: {'same' if same else 'DIFFERENT'}")
+    first = next((i for i, (x, y) in enumerate(zip(a, b)) if any(x[c] != y[c] for c in columns)), None)
+    same = len(a) == len(b) and first is None
+    scope = f"{len(a)} rows" if limit is None else f"first {len(a)} rows"
+    verdict = ("same" if same else
+               f"DIFFERENT from episode {a[first]['episode']} on" if first is not None and "episode" in a[first] else
+               f"DIFFERENT (the re-run has {len(b)} rows)" if len(a) != len(b) else "DIFFERENT")
+    print(f"{name}: {scope}, columns {', '.join(columns)}: {verdict}")
     return same
 if prefix:
-    a, b = rows(f"{committed}/curve.csv")[:int(prefix)], rows(f"{rerun}/curve.csv")
-    columns = [c for c in a[0] if c != "wall_s"]
-    first = next((i for i, (x, y) in enumerate(zip(a, b)) if any(x[c] != y[c] for c in columns)), None)
-    if len(a) != len(b):
-        print(f"curve.csv: the re-run has {len(b)} rows, the cell's first {prefix} are {len(a)}: DIFFERENT")
-        sys.exit(1)
-    print(f"curve.csv, first {len(a)} rows, columns {', '.join(columns)}: "
-          + ("same" if first is None else f"DIFFERENT from episode {a[first]['episode']} on"))
-    sys.exit(0 if first is None else 1)
+    sys.exit(0 if compare("curve.csv", lambda c: c != "wall_s", int(prefix)) else 1)
 ok = compare("curve.csv", lambda c: c != "wall_s")
 ok &= compare("evals.csv", lambda c: True)
 path_same = open(f"{committed}/path.csv").read() == open(f"{rerun}/path.csv").read()
