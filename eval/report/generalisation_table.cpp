@@ -181,7 +181,7 @@ std::string generalisation_section(const std::vector<CellResult>& results, std::
                       percent(rate, 1) + " (" + std::to_string(clean) + "/" + std::to_string(asked) + ")",
                       percent(worst, 1), fixed(mean_of(returns), 3), fixed(mean_of(gaps), 3),
                       is_reference ? "0" : signed_percent(mean_of(relative)), duration(eval::quantile(times, 0.5)),
-                      duration(eval::quantile(times, 0.95)), fixed(mean_of(tracking), 3), duration(paid_s),
+                      duration(eval::quantile(times, 0.95)), fixed(mean_of(tracking) * 100, 3), duration(paid_s),
                       break_even_text});
       *csv += scene + "," + m.method + "," + m.kind + "," + std::to_string(m.cells.size()) + "," + std::to_string(asked) +
               "," + csv_number(rate) + "," + csv_number(worst) + "," + csv_number(mean_of(returns)) + "," +
@@ -208,7 +208,7 @@ std::string generalisation_section(const std::vector<CellResult>& results, std::
        << queries << " queries" << (reference ? "; reference planner: " + reference->method : "; no planner answered them")
        << ".\n\n"
        << markdown_table({"method", "seeds", "clean landings", "worst seed", "mean return", "gap to best", "vs reference",
-                          "time per query (median)", "p95", "tracking RMS [m]", "paid", "break-even [queries]"},
+                          "time per query (median)", "p95", "tracking RMS [cm]", "paid", "break-even [queries]"},
                          rows)
        << "\n";
     if (!seed_rows.empty()) {
