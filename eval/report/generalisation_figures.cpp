@@ -61,7 +61,7 @@ std::string success_and_time_figure(const fs::path& out, const std::string& scen
        << "set xtics rotate by -30 font ',9'\nset xrange [-0.6:" << static_cast<double>(methods.size()) - 0.4 << "]\n"
        << "set title 'clean landings (every seed)'\nset ylabel 'queries [%]'\nset yrange [0:105]\n"
        << "plot " << quoted(file.string()) << " using 1:3:xtic(2) with boxes lc rgb '#2ca02c', '' using 1:3:(sprintf('%.0f', $3)) with labels offset 0,0.7 font ',9'\n"
-       << "set title 'time per answer: median (bar), p95 (dash)'\nset ylabel 'seconds'\nset logscale y\nset format y '10^{%L}'\nset yrange [*:*]\n"
+       << "set title 'time per answer: median (bar), p95 (black square)'\nset ylabel 'seconds'\nset logscale y\nset format y '10^{%L}'\nset yrange [*:*]\n"
        << "plot " << quoted(file.string()) << " using 1:4:xtic(2) with boxes lc rgb '#1f77b4', '' using 1:5 with points pt 5 ps 1.2 lc rgb '#000000'\n"
        << "unset multiplot\n";
   const std::string name = "generalisation_" + scene;
@@ -83,7 +83,7 @@ std::string query_paths_figure(const fs::path& root, const fs::path& out, const 
   std::ostringstream plot;
   plot << "set multiplot layout 1," << drawn.size() << " title "
        << quoted("First " + std::to_string(kQueriesDrawn) + " queries, " + scene +
-                 ", top view: blue lands clean, grey does not; squares: landing squares")
+                 ", top view: blue lands clean, grey does not; green squares: landing squares, black dots: starts")
        << "\n"
        << scene_geometry(geometry, geometry.bounds, false) << "unset key\n";
   for (std::size_t m = 0; m < drawn.size(); ++m) {

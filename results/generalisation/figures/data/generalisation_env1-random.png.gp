@@ -11,7 +11,7 @@ set title 'clean landings (every seed)'
 set ylabel 'queries [%]'
 set yrange [0:105]
 plot 'results/generalisation/figures/data/generalisation_env1-random.dat' using 1:3:xtic(2) with boxes lc rgb '#2ca02c', '' using 1:3:(sprintf('%.0f', $3)) with labels offset 0,0.7 font ',9'
-set title 'time per answer: median (bar), p95 (dash)'
+set title 'time per answer: median (bar), p95 (black square)'
 set ylabel 'seconds'
 set logscale y
 set format y '10^{%L}'

@@ -1,6 +1,6 @@
 set terminal pngcairo size 900,460 font 'Sans,10'
 set output 'results/generalisation/figures/.query_paths_env1-random.tmp.png'
-set multiplot layout 1,2 title 'First 20 queries, env1-random, top view: blue lands clean, grey does not; squares: landing squares'
+set multiplot layout 1,2 title 'First 20 queries, env1-random, top view: blue lands clean, grey does not; green squares: landing squares, black dots: starts'
 set size ratio -1
 set grid
 set xlabel 'x [m]'
