@@ -373,7 +373,6 @@ void to_json(json& j, const EvalSummary& s) {
     j["episodes"] = s.episodes;
     j["success_rate"] = s.success_rate;
     j["mean_return"] = s.mean_return;
-    j["tracked_episode_seed"] = s.tracked_episode_seed;
   }
 }
 
@@ -407,7 +406,6 @@ void from_json(const json& j, EvalSummary& s) {
   s.episodes = j.value("episodes", std::vector<EvalEpisode>{});
   s.success_rate = number(j, "success_rate");
   s.mean_return = number(j, "mean_return");
-  s.tracked_episode_seed = j.value("tracked_episode_seed", std::uint64_t{0});
 }
 
 void to_json(json& j, const QueriesSummary& s) {

@@ -261,7 +261,10 @@ ob::ProblemDefinitionPtr DubinsPlanner::make_problem(const SpaceInformationPtr& 
   const UavState start = scene.start.nominal();
   ob::ScopedState<ob::SE2StateSpace> start_state(si->getStateSpace());
   start_state->setXY(start.x, start.y);
-  start_state->setYaw(wrap_angle(start.psi));
+  start_state->setYaw(start.psi);
+  // Into OMPL's own [-pi, pi): its bounds check refuses a yaw of exactly pi,
+  // the nominal heading of a scene whose start heading spans [0, 2 pi).
+  si->enforceBounds(start_state.get());
   if (!si->isValid(start_state.get())) {
     result->status = PlanStatus::kInvalidProblem;
     result->message = "the start is within clearance_margin of an obstacle or outside the bounds";
@@ -298,6 +301,7 @@ std::shared_ptr<ob::Planner> DubinsPlanner::make_geometric_planner(const SpaceIn
     case Algorithm::kBitStar: {
       auto p = std::make_shared<og::BITstar>(si);
       p->setSamplesPerBatch(static_cast<unsigned>(samples_per_batch_));
+      p->setPruning(false);  // see kAbitStar
       return p;
     }
     case Algorithm::kAbitStar: {
@@ -305,6 +309,12 @@ std::shared_ptr<ob::Planner> DubinsPlanner::make_geometric_planner(const SpaceIn
       // warning on every construction unless it has the k-nearest name.
       auto p = std::make_shared<og::ABITstar>(si, "kABITstar");
       p->setSamplesPerBatch(static_cast<unsigned>(samples_per_batch_));
+      // When the direct Dubins curve from the start into the goal disc is
+      // free, its cost equals the heuristic, and OMPL 1.5.2's pruning removes
+      // the start and goal of that solution: publishing it then dereferences
+      // a freed vertex (a segfault on 6 of the 200 env1-random queries).
+      // OMPL issue #949, fixed by PR #1070 in 1.7; Debian 12 has 1.5.2.
+      p->setPruning(false);
       return p;
     }
     case Algorithm::kSst: break;

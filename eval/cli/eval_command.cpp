@@ -67,30 +67,33 @@ std::string policy_file(const EvalOptions& options) {
   return file;
 }
 
+// The tracked path is the flight from the scene's nominal start to its
+// nominal goal, on a randomised scene too: that is the query the training
+// evaluations fly and a planner's cell plans, so a suite's side-by-side
+// table compares the same query. A randomised scene's sampled starts and
+// goals are scored beside it (`episodes`).
 Source path_from_policy(const EvalOptions& options, const Scene& scene) {
   rl::LoadedPolicy policy = rl::load_policy_file(policy_file(options));
   rl::check_uav_policy(policy, policy_file(options));
   UavEnvironment environment(scene);
   Source source;
-  const bool randomised = !scene.start.is_fixed() || !scene.goal.is_fixed();
-  const int episodes = randomised ? options.episodes : 1;
-  for (int i = 0; i < episodes; ++i) {
-    if (randomised) environment.reset(options.seed + static_cast<std::uint64_t>(i));
-    const UavState start = randomised ? environment.state() : scene.start.nominal();
-    const Goal goal = randomised ? environment.goal() : scene.goal.nominal();
-    const rl::PolicyRollout r = rl::rollout_policy(*policy.agent, policy.info.normalizer, policy.info.action_scaling,
-                                                   environment, start, goal);
+  const auto fly = [&](const UavState& start, const Goal& goal) {
+    return rl::rollout_policy(*policy.agent, policy.info.normalizer, policy.info.action_scaling, environment, start, goal);
+  };
+  source.goal = scene.goal.nominal();
+  source.path = fly(scene.start.nominal(), source.goal).path;
+  if (!is_randomised(scene)) return source;
+  for (int i = 0; i < options.episodes; ++i) {
+    const std::uint64_t seed = options.seed + static_cast<std::uint64_t>(i);
+    environment.reset(seed);
+    const rl::PolicyRollout r = fly(environment.state(), environment.goal());
     EvalEpisode episode;
-    if (randomised) episode.seed = options.seed + static_cast<std::uint64_t>(i);
+    episode.seed = seed;
     episode.total_return = r.total_return;
     episode.success = r.success;
     episode.collided = r.collided;
     episode.steps = r.steps;
     source.episodes.push_back(episode);
-    if (i == 0) {
-      source.path = r.path;
-      source.goal = goal;
-    }
   }
   return source;
 }
@@ -245,7 +248,7 @@ int run_eval(const EvalOptions& options) {
   summary.track_mode = eval::to_string(vehicle.tracker.mode);
   summary.track_wall_s = track_wall_s;
   summary.vehicle = options.vehicle.empty() ? "default" : options.vehicle;
-  if (source.episodes.size() > 1) {
+  if (!source.episodes.empty()) {
     int successes = 0;
     double returns = 0.0;
     for (const EvalEpisode& e : source.episodes) {
@@ -255,7 +258,6 @@ int run_eval(const EvalOptions& options) {
     summary.episodes = source.episodes;
     summary.success_rate = static_cast<double>(successes) / static_cast<double>(source.episodes.size());
     summary.mean_return = returns / static_cast<double>(source.episodes.size());
-    summary.tracked_episode_seed = options.seed;
   }
 
   const std::filesystem::path out(options.out);
@@ -296,7 +298,8 @@ void add_eval_command(CLI::App& app, Action& action) {
   command->add_flag("--figure", options->figure,
                     "Also draw the paper's Fig. 7 for this path: OUT/tracking_fig7.png and .svg (gnuplot; scripts in OUT/data/)");
   command->add_option("--episodes", options->episodes,
-                      "With --policy on a randomised scene: sampled starts/goals to score (the first is tracked)")
+                      "With --policy on a randomised scene: sampled starts/goals to score beside the tracked nominal one")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   command->add_option("--queries", options->queries,
                       "With --policy: a query file (`uavbench queries`); fly and score each query, write "

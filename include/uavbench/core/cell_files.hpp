@@ -273,11 +273,11 @@ struct EvalSummary {
   std::string track_mode;
   double track_wall_s = kNotMeasured;
   std::string vehicle;  // "default" or the vehicle file
-  // A randomised scene scored over several episodes (written only then).
+  // A randomised scene's sampled starts and goals, scored beside the
+  // tracked nominal flight (written only then).
   std::vector<EvalEpisode> episodes;
   double success_rate = kNotMeasured;
   double mean_return = kNotMeasured;
-  std::uint64_t tracked_episode_seed = 0;
 };
 void to_json(nlohmann::json& j, const EvalSummary& summary);
 void from_json(const nlohmann::json& j, EvalSummary& summary);

@@ -79,6 +79,33 @@ TEST(EvalCommandTest, PolicyIsFlownLikeItsTrainingRunsFinalPath) {
   EXPECT_EQ(a["source"], dir.file("run") + "/policy.bin");
 }
 
+TEST(EvalCommandTest, OnARandomisedSceneTheNominalQueryIsTrackedAndSampledOnesAreScoredBeside) {
+  // A planner's cell plans the nominal query and the training run's final
+  // path flies it: the tracked path must be that flight, not a sampled one.
+  TempDir dir;
+  const CliRun train =
+      run_cli("train --agent sacher --scene env1-random --episodes 2 --seed 3 --quiet --out " + dir.file("run"));
+  ASSERT_EQ(train.exit_code, 0) << train.err;
+  const CliRun by_policy =
+      run_cli("eval --policy " + dir.file("run") + " --episodes 3 --seed 5 --out " + dir.file("a"));
+  ASSERT_EQ(by_policy.exit_code, 0) << by_policy.err;
+  const CliRun by_path = run_cli("eval --path " + dir.file("run/path.csv") + " --scene env1-random --out " + dir.file("b"));
+  ASSERT_EQ(by_path.exit_code, 0) << by_path.err;
+  const auto a = nlohmann::json::parse(read_file(dir.file("a/summary.json")));
+  const auto b = nlohmann::json::parse(read_file(dir.file("b/summary.json")));
+  EXPECT_EQ(a["return"], b["return"]);
+  EXPECT_EQ(a["steps"], b["steps"]);
+  EXPECT_EQ(a["track_rms_pos"], b["track_rms_pos"]);
+  ASSERT_EQ(a["episodes"].size(), 3u);
+  EXPECT_EQ(a["episodes"][0]["seed"], 5);
+  EXPECT_EQ(a["episodes"][2]["seed"], 7);
+  EXPECT_FALSE(b.contains("episodes"));
+  // The sampled starts differ from the nominal one, so some sampled return does too.
+  bool any_differs = false;
+  for (const auto& e : a["episodes"]) any_differs = any_differs || e["return"] != a["return"];
+  EXPECT_TRUE(any_differs);
+}
+
 TEST(EvalCommandTest, FigureFlagDrawsFig7AsPngAndSvg) {
   if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
   TempDir dir;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "uavbench/env/query.hpp"
 #include "uavbench/env/scene_file.hpp"
 
 namespace uavbench {
@@ -53,6 +54,34 @@ TEST(DubinsPlannerTest, TurningRadiusFollowsSpeedAndYawRateBound) {
   planner.settings().set("stop_at_first_solution", "true");
   const PlanResult result = planner.plan(scene, PlanBudget{20.0}, 0);
   EXPECT_DOUBLE_EQ(result.statistics.at("turning_radius_m"), scene.kinematics.v1 / 0.25);
+}
+
+TEST(DubinsPlannerTest, AStartHeadingOfExactlyPiIsAValidStart) {
+  // env1-random's start heading spans [0, 2 pi): its nominal heading is pi,
+  // which OMPL's SE(2) refuses unless it is brought into [-pi, pi) first.
+  const Scene scene = load_scene("env1-random");
+  ASSERT_EQ(scene.start.nominal().psi, 3.14159265358979323846);
+  DubinsPlanner planner(DubinsPlanner::Algorithm::kBitStar);
+  const PlanResult result = planner.plan(scene, PlanBudget{1.0}, 1);
+  EXPECT_EQ(result.status, PlanStatus::kExactSolution) << result.message;
+}
+
+TEST(DubinsPlannerTest, BitStarSurvivesAFreeDirectCurveIntoTheGoal) {
+  // Query 7 of suites/queries/env1-random-200.csv with its suite seed: the
+  // direct Dubins curve into the goal disc is free, and with OMPL 1.5.2's
+  // graph pruning BIT* crashed publishing that solution.
+  const Query query{0, UavState{15.292806290578032, 19.163795536488905, 10, 1.1236317401772118, 0},
+                    Goal{3.5836108042515447, -1.1904216089210897}};
+  const Scene scene = scene_for_query(load_scene("env1-random"), query);
+  for (const auto algorithm : {DubinsPlanner::Algorithm::kBitStar, DubinsPlanner::Algorithm::kAbitStar}) {
+    DubinsPlanner planner(algorithm);
+    const PlanResult result = planner.plan(scene, PlanBudget{5.0}, 8);
+    // It answers with a path (whether its tracked flight lands is the
+    // planner's quality, not this test's concern).
+    EXPECT_TRUE(result.status == PlanStatus::kExactSolution || result.status == PlanStatus::kApproximateSolution)
+        << planner.name() << ": " << result.message;
+    EXPECT_FALSE(result.path.samples.empty()) << planner.name();
+  }
 }
 
 }  // namespace
