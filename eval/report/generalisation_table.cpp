@@ -76,11 +76,75 @@ std::string duration(double s) {
   return fixed(s / 3600.0, 2) + " h";
 }
 
+// Queries after which training time `paid_s` is repaid by answering in
+// `policy_s` instead of `planner_s` per query; infinite when the planner
+// answers as fast or faster.
+double break_even_queries(double paid_s, double planner_s, double policy_s) {
+  const double saving = planner_s - policy_s;
+  return saving > 0 ? std::ceil(paid_s / saving) : std::numeric_limits<double>::infinity();
+}
+
+std::string break_even_text(double queries) {
+  if (std::isnan(queries)) return "–";
+  return std::isinf(queries) ? "never" : fixed(queries, 0);
+}
+
+std::string break_even_csv(double queries) { return std::isinf(queries) ? "never" : csv_number(queries); }
+
+double mean_answer_s(const MethodCells& m) {
+  std::vector<double> times;
+  for (const CellResult* c : m.cells) times.insert(times.end(), c->query_answer_s.begin(), c->query_answer_s.end());
+  return mean_of(times);
+}
+
+// Every learner against every planner, not only the reference: the issue's
+// bars name a planner (NLopt), and which planner is the reference depends
+// on which cells have finished.
+std::string versus_planners_table(const std::string& scene, const std::vector<MethodCells>& methods,
+                                  std::size_t queries, std::string* csv) {
+  std::vector<std::vector<std::string>> rows;
+  for (const MethodCells& learner : methods) {
+    if (learner.kind != "learner") continue;
+    for (const MethodCells& planner : methods) {
+      if (planner.kind != "planner") continue;
+      const std::vector<double> planner_returns = per_query_mean(planner, queries);
+      const double planner_s = mean_answer_s(planner);
+      std::string by_seed;
+      std::vector<double> relative, paid;
+      for (const CellResult* c : learner.cells) {
+        const double vs = relative_to(*c, planner_returns);
+        const double policy_s = mean_of(c->query_answer_s);
+        const double even = break_even_queries(c->compute_time_s(), planner_s, policy_s);
+        relative.push_back(vs);
+        paid.push_back(c->compute_time_s());
+        by_seed += (by_seed.empty() ? "" : ", ") + signed_percent(vs);
+        *csv += scene + "," + learner.method + "," + std::to_string(c->seed) + "," + planner.method + "," +
+                csv_number(vs) + "," + csv_number(planner_s) + "," + csv_number(policy_s) + "," +
+                csv_number(c->compute_time_s()) + "," + break_even_csv(even) + "\n";
+      }
+      const double worst = relative.empty() ? kNaN : *std::min_element(relative.begin(), relative.end());
+      rows.push_back({learner.method, planner.method, by_seed, signed_percent(worst), duration(planner_s),
+                      break_even_text(break_even_queries(mean_of(paid), planner_s, mean_answer_s(learner)))});
+    }
+  }
+  if (rows.empty()) return "";
+  return "Learners against each planner (mean return on the queries both answered, relative to the planner's; "
+         "break-even from the mean training time and the mean times per query):\n\n" +
+         markdown_table({"learner", "planner", "vs planner, seed by seed", "worst seed", "planner's mean time per query",
+                         "break-even [queries]"},
+                        rows) +
+         "\n";
+}
+
 }  // namespace
 
-std::string generalisation_section(const std::vector<CellResult>& results, std::string* csv, std::string* seeds_csv) {
+std::string generalisation_section(const std::vector<CellResult>& results, GeneralisationCsv* tables) {
+  std::string* csv = &tables->methods;
+  std::string* seeds_csv = &tables->seeds;
+  std::string* versus_csv = &tables->versus_planners;
   csv->clear();
   seeds_csv->clear();
+  versus_csv->clear();
   std::vector<std::string> scenes;
   for (const CellResult& r : results) {
     if (r.has_queries && std::find(scenes.begin(), scenes.end(), r.scene) == scenes.end()) scenes.push_back(r.scene);
@@ -89,6 +153,8 @@ std::string generalisation_section(const std::vector<CellResult>& results, std::
   *csv = "scene,method,kind,cells,queries,clean_rate,clean_rate_worst_seed,mean_return,mean_gap_to_best,"
          "return_vs_reference,reference,answer_s_median,answer_s_p95,track_rms_pos_mean,paid_s,break_even_queries\n";
   *seeds_csv = "scene,method,seed,queries,clean,clean_rate,mean_return,return_vs_reference,answer_s_median,training_s\n";
+  *versus_csv = "scene,learner,seed,planner,return_vs_planner,planner_answer_s_mean,policy_answer_s_mean,training_s,"
+                "break_even_queries\n";
   std::ostringstream md;
   md << "## Generalisation: one policy for every query, against a planner per query\n\n"
         "Every method answered the same held-out queries (start, goal) of the scene. A policy answers with one flight "
@@ -138,12 +204,7 @@ std::string generalisation_section(const std::vector<CellResult>& results, std::
       if (m.kind == "planner" && (!reference || score(m) > score(*reference))) reference = &m;
     }
     const std::vector<double> reference_returns = reference ? per_query_mean(*reference, queries) : std::vector<double>{};
-    double reference_time = kNaN;
-    if (reference) {
-      std::vector<double> times;
-      for (const CellResult* c : reference->cells) times.insert(times.end(), c->query_answer_s.begin(), c->query_answer_s.end());
-      reference_time = mean_of(times);
-    }
+    const double reference_time = reference ? mean_answer_s(*reference) : kNaN;
 
     std::vector<std::vector<std::string>> rows, seed_rows;
     for (const MethodCells& m : methods) {
@@ -165,30 +226,21 @@ std::string generalisation_section(const std::vector<CellResult>& results, std::
       const double rate = asked ? static_cast<double>(clean) / asked : kNaN;
       const double worst = rates.empty() ? kNaN : *std::min_element(rates.begin(), rates.end());
       const double paid_s = mean_of(paid);
-      double break_even = kNaN;
-      std::string break_even_text = "–";
-      if (m.kind == "learner" && reference) {
-        const double saving = reference_time - mean_of(times);
-        if (saving > 0) {
-          break_even = std::ceil(paid_s / saving);
-          break_even_text = fixed(break_even, 0);
-        } else {
-          break_even_text = "never";
-        }
-      }
+      const double break_even =
+          m.kind == "learner" && reference ? break_even_queries(paid_s, reference_time, mean_of(times)) : kNaN;
       const bool is_reference = reference && &m == reference;
       rows.push_back({m.method + (is_reference ? " (reference)" : ""), count_of(m.cells.size(), "seed"),
                       percent(rate, 1) + " (" + std::to_string(clean) + "/" + std::to_string(asked) + ")",
                       percent(worst, 1), fixed(mean_of(returns), 3), fixed(mean_of(gaps), 3),
                       is_reference ? "0" : signed_percent(mean_of(relative)), duration(eval::quantile(times, 0.5)),
                       duration(eval::quantile(times, 0.95)), fixed(mean_of(tracking) * 100, 3), duration(paid_s),
-                      break_even_text});
+                      break_even_text(break_even)});
       *csv += scene + "," + m.method + "," + m.kind + "," + std::to_string(m.cells.size()) + "," + std::to_string(asked) +
               "," + csv_number(rate) + "," + csv_number(worst) + "," + csv_number(mean_of(returns)) + "," +
               csv_number(mean_of(gaps)) + "," + csv_number(mean_of(relative)) + "," + (reference ? reference->method : "") +
               "," + csv_number(eval::quantile(times, 0.5)) + "," + csv_number(eval::quantile(times, 0.95)) + "," +
               csv_number(mean_of(tracking)) + "," + csv_number(paid_s) + "," +
-              (break_even_text == "never" ? "never" : csv_number(break_even)) + "\n";
+              break_even_csv(break_even) + "\n";
       if (m.kind != "learner") continue;
       for (const CellResult* c : m.cells) {
         std::vector<double> cell_returns(c->query_returns.begin(), c->query_returns.end());
@@ -217,6 +269,7 @@ std::string generalisation_section(const std::vector<CellResult>& results, std::
                            seed_rows)
          << "\n";
     }
+    md << versus_planners_table(scene, methods, queries, versus_csv);
   }
   return md.str();
 }

@@ -456,7 +456,7 @@ std::string write_suite_report(const ReportRequest& request) {
 
   std::string comparison_csv, learning_csv, tracking_csv;
   std::string planners_csv, teachers_csv;
-  std::string generalisation_csv, generalisation_seeds_csv;
+  report::GeneralisationCsv generalisation_csv;
   // A suite of MuJoCo tasks only has none of the UAV sections and tables.
   const bool uav_sections = !results.empty() || !mujoco_cells;
   if (uav_sections) {
@@ -466,7 +466,7 @@ std::string write_suite_report(const ReportRequest& request) {
     md << report::planner_section(results, &planners_csv);
     md << report::teacher_section(results, &teachers_csv);
     md << tracking_section(g, &tracking_csv);
-    md << report::generalisation_section(results, &generalisation_csv, &generalisation_seeds_csv);
+    md << report::generalisation_section(results, &generalisation_csv);
     md << report::generalisation_figures_section(root, out, results);
   }
   std::string locomotion_csv, locomotion_time_csv;
@@ -491,8 +491,9 @@ std::string write_suite_report(const ReportRequest& request) {
   table("cells.csv", tracking_csv);
   table("planners.csv", planners_csv);
   table("teachers.csv", teachers_csv);
-  table("generalisation.csv", generalisation_csv);
-  table("generalisation_seeds.csv", generalisation_seeds_csv);
+  table("generalisation.csv", generalisation_csv.methods);
+  table("generalisation_seeds.csv", generalisation_csv.seeds);
+  table("generalisation_vs_planners.csv", generalisation_csv.versus_planners);
   table("locomotion.csv", locomotion_csv);
   table("locomotion_time.csv", locomotion_time_csv);
   const std::string report_file = (out / "report.md").string();

@@ -42,8 +42,10 @@ TEST(GeneralisationTableTest, GapsComparisonWithTheReferenceAndBreakEvenComeFrom
       query_cell("sacher", "learner", 1, {-30.3, -21.0, -40.4}, {true, true, true}, 0.002, 98.0),
       query_cell("sacher", "learner", 2, {-31.5, -20.0, -60.0}, {true, true, false}, 0.002, 102.0),
   };
-  std::string csv, seeds_csv;
-  const std::string md = generalisation_section(cells, &csv, &seeds_csv);
+  GeneralisationCsv tables;
+  const std::string md = generalisation_section(cells, &tables);
+  const std::string& csv = tables.methods;
+  const std::string& seeds_csv = tables.seeds;
   EXPECT_NE(md.find("reference planner: nlopt"), std::string::npos) << md;
   const CsvTable table = CsvTable::parse(csv, "generalisation.csv");
   ASSERT_EQ(table.rows(), 3u);
@@ -74,6 +76,18 @@ TEST(GeneralisationTableTest, GapsComparisonWithTheReferenceAndBreakEvenComeFrom
   ASSERT_EQ(seeds.rows(), 2u);
   EXPECT_DOUBLE_EQ(seeds.number(1, "clean"), 2.0);
   EXPECT_NEAR(seeds.number(0, "return_vs_reference"), seed1, 1e-12);
+  // Against each planner: nlopt as the reference above; rrt on the queries
+  // both answered (0 and 2), its mean answer time 2 s.
+  const CsvTable versus = CsvTable::parse(tables.versus_planners, "generalisation_vs_planners.csv");
+  ASSERT_EQ(versus.rows(), 4u);
+  EXPECT_EQ(versus.text(0, "planner"), "nlopt");
+  EXPECT_NEAR(versus.number(0, "return_vs_planner"), seed1, 1e-12);
+  EXPECT_EQ(versus.text(2, "planner"), "rrt");
+  EXPECT_EQ(versus.text(2, "seed"), "1");
+  EXPECT_NEAR(versus.number(2, "return_vs_planner"), ((-30.3 - 40.4) / 2.0 + 39.5) / 39.5, 1e-12);
+  EXPECT_DOUBLE_EQ(versus.number(2, "break_even_queries"), std::ceil(98.0 / (2.0 - 0.002)));
+  EXPECT_DOUBLE_EQ(versus.number(3, "break_even_queries"), std::ceil(102.0 / (2.0 - 0.002)));
+  EXPECT_NE(md.find("| sacher | rrt |"), std::string::npos) << md;
 }
 
 TEST(GeneralisationTableTest, APolicySlowerThanThePlannerNeverBreaksEven) {
@@ -81,19 +95,21 @@ TEST(GeneralisationTableTest, APolicySlowerThanThePlannerNeverBreaksEven) {
       query_cell("nlopt", "planner", 1, {-30.0}, {true}, 0.001, 0.001),
       query_cell("sac", "learner", 1, {-30.0}, {true}, 0.002, 50.0),
   };
-  std::string csv, seeds_csv;
-  generalisation_section(cells, &csv, &seeds_csv);
-  EXPECT_EQ(CsvTable::parse(csv, "g.csv").text(1, "break_even_queries"), "never");
+  GeneralisationCsv tables;
+  generalisation_section(cells, &tables);
+  EXPECT_EQ(CsvTable::parse(tables.methods, "g.csv").text(1, "break_even_queries"), "never");
+  EXPECT_EQ(CsvTable::parse(tables.versus_planners, "v.csv").text(0, "break_even_queries"), "never");
 }
 
 TEST(GeneralisationTableTest, CellsWithoutQueriesGiveNoSection) {
   CellResult plain;
   plain.method = "sacher";
   plain.kind = "learner";
-  std::string csv = "x", seeds_csv = "y";
-  EXPECT_EQ(generalisation_section({plain}, &csv, &seeds_csv), "");
-  EXPECT_TRUE(csv.empty());
-  EXPECT_TRUE(seeds_csv.empty());
+  GeneralisationCsv tables{"x", "y", "z"};
+  EXPECT_EQ(generalisation_section({plain}, &tables), "");
+  EXPECT_TRUE(tables.methods.empty());
+  EXPECT_TRUE(tables.seeds.empty());
+  EXPECT_TRUE(tables.versus_planners.empty());
 }
 
 }  // namespace

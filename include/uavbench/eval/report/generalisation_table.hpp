@@ -16,8 +16,14 @@ namespace uavbench::report {
 // planning every query) and, for a learner, the number of queries after
 // which its training is repaid against the reference planner. The reference
 // is the planner with the most clean landings (then the higher return).
-// Then the learners seed by seed. Markdown; `csv` and `seeds_csv` get the
-// same rows (left empty without query cells).
-std::string generalisation_section(const std::vector<CellResult>& results, std::string* csv, std::string* seeds_csv);
+// Then the learners seed by seed, and every learner against every planner
+// (return relative to it, break-even against it). Markdown; `tables` gets
+// the same rows as CSV (left empty without query cells).
+struct GeneralisationCsv {
+  std::string methods;          // generalisation.csv
+  std::string seeds;            // generalisation_seeds.csv
+  std::string versus_planners;  // generalisation_vs_planners.csv
+};
+std::string generalisation_section(const std::vector<CellResult>& results, GeneralisationCsv* tables);
 
 }  // namespace uavbench::report
