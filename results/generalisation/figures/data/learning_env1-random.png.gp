@@ -4,8 +4,8 @@ set multiplot layout 1,1 title "Learning curves, env1-random (the lowest 2% of t
 set grid
 set xlabel 'episode'
 unset key
-set yrange [-72.2381:4.90084]
-set title 'sacher-future-gf (2 seeds)'
+set yrange [-85.1463:3.53074]
+set title 'sacher-future-gf (3 seeds)'
 set ylabel 'return'
 plot 'results/generalisation/figures/data/learning_env1-random_sacher-future-gf.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/generalisation/figures/data/learning_env1-random_sacher-future-gf.dat' using 1:3 with lines lw 2 lc rgb '#2ca02c'
 unset multiplot

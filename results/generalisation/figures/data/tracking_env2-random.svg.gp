@@ -1,0 +1,23 @@
+set terminal svg size 860,560 dynamic font 'Sans,10'
+set output 'results/generalisation/figures/.tracking_env2-random.tmp.svg'
+set datafile separator ','
+set grid
+set key outside right top
+set lmargin at screen 0.1
+set rmargin at screen 0.78
+set multiplot layout 2,1 title 'Tracking errors of the hexarotor, env2-random (lowest seed of each method; position errors under 1e-7 m drawn at 1e-7)'
+set ylabel 'position error [m]'
+unset xlabel
+set logscale y
+set format y '10^{%L}'
+set yrange [1e-7:0.01]
+plot 'results/generalisation/cells/nlopt-slsqp/env2-random/seed-1/eval/tracking.csv' using (column('t')):((abs(column('pos_error'))) > 1e-7 ? (abs(column('pos_error'))) : 1e-7) with lines lw 1.5 lc rgb '#ff7f0e' title 'nlopt-slsqp', 'results/generalisation/cells/ompl-sst/env2-random/seed-1/eval/tracking.csv' using (column('t')):((abs(column('pos_error'))) > 1e-7 ? (abs(column('pos_error'))) : 1e-7) with lines lw 1.5 lc rgb '#17becf' title 'ompl-sst'
+unset logscale y
+set yrange [0:*]
+set format y '%g'
+set ylabel '|yaw error| [rad]'
+set xlabel 'time [s]'
+plot 'results/generalisation/cells/nlopt-slsqp/env2-random/seed-1/eval/tracking.csv' using (column('t')):(abs(column('yaw_error'))) with lines lw 1.5 lc rgb '#ff7f0e' notitle, 'results/generalisation/cells/ompl-sst/env2-random/seed-1/eval/tracking.csv' using (column('t')):(abs(column('yaw_error'))) with lines lw 1.5 lc rgb '#17becf' notitle
+unset multiplot
+
+unset output
