@@ -43,12 +43,22 @@ std::vector<double> per_query_mean(const MethodCells& m, std::size_t queries) {
   return means;
 }
 
+// Per query, whether every cell of the method landed it clean.
+std::vector<bool> clean_in_every_cell(const MethodCells& m, std::size_t queries) {
+  std::vector<bool> clean(queries, true);
+  for (std::size_t q = 0; q < queries; ++q) {
+    for (const CellResult* c : m.cells) clean[q] = clean[q] && q < c->query_clean.size() && c->query_clean[q];
+  }
+  return clean;
+}
+
 // The cell's mean return relative to the reference's, over the queries
-// both answered: (R - R_ref) / |R_ref|.
-double relative_to(const CellResult& c, const std::vector<double>& reference) {
+// both answered (and, given `only`, only those it marks): (R - R_ref) / |R_ref|.
+double relative_to(const CellResult& c, const std::vector<double>& reference, const std::vector<bool>* only = nullptr) {
   std::vector<double> ours, theirs;
   for (std::size_t q = 0; q < c.query_returns.size() && q < reference.size(); ++q) {
     if (std::isnan(c.query_returns[q]) || std::isnan(reference[q])) continue;
+    if (only && !(q < only->size() && (*only)[q])) continue;
     ours.push_back(c.query_returns[q]);
     theirs.push_back(reference[q]);
   }
@@ -108,30 +118,41 @@ std::string versus_planners_table(const std::string& scene, const std::vector<Me
     for (const MethodCells& planner : methods) {
       if (planner.kind != "planner") continue;
       const std::vector<double> planner_returns = per_query_mean(planner, queries);
+      const std::vector<bool> planner_clean = clean_in_every_cell(planner, queries);
       const double planner_s = mean_answer_s(planner);
-      std::string by_seed;
+      std::string by_seed, clean_by_seed;
       std::vector<double> relative, paid;
       for (const CellResult* c : learner.cells) {
         const double vs = relative_to(*c, planner_returns);
+        // Both clean: how the answers compare where both are answers at all.
+        std::vector<bool> both_clean = planner_clean;
+        for (std::size_t q = 0; q < both_clean.size(); ++q) {
+          both_clean[q] = both_clean[q] && q < c->query_clean.size() && c->query_clean[q];
+        }
+        const double vs_clean = relative_to(*c, planner_returns, &both_clean);
+        const long both = std::count(both_clean.begin(), both_clean.end(), true);
         const double policy_s = mean_of(c->query_answer_s);
         const double even = break_even_queries(c->compute_time_s(), planner_s, policy_s);
         relative.push_back(vs);
         paid.push_back(c->compute_time_s());
         by_seed += (by_seed.empty() ? "" : ", ") + signed_percent(vs);
+        clean_by_seed += (clean_by_seed.empty() ? "" : ", ") + signed_percent(vs_clean) + " (" + std::to_string(both) + ")";
         *csv += scene + "," + learner.method + "," + std::to_string(c->seed) + "," + planner.method + "," +
-                csv_number(vs) + "," + csv_number(planner_s) + "," + csv_number(policy_s) + "," +
+                csv_number(vs) + "," + std::to_string(both) + "," + csv_number(vs_clean) + "," + csv_number(planner_s) +
+                "," + csv_number(policy_s) + "," +
                 csv_number(c->compute_time_s()) + "," + break_even_csv(even) + "\n";
       }
       const double worst = relative.empty() ? kNaN : *std::min_element(relative.begin(), relative.end());
-      rows.push_back({learner.method, planner.method, by_seed, signed_percent(worst), duration(planner_s),
+      rows.push_back({learner.method, planner.method, by_seed, signed_percent(worst), clean_by_seed, duration(planner_s),
                       break_even_text(break_even_queries(mean_of(paid), planner_s, mean_answer_s(learner)))});
     }
   }
   if (rows.empty()) return "";
-  return "Learners against each planner (mean return on the queries both answered, relative to the planner's; "
-         "break-even from the mean training time and the mean times per query):\n\n" +
-         markdown_table({"learner", "planner", "vs planner, seed by seed", "worst seed", "planner's mean time per query",
-                         "break-even [queries]"},
+  return "Learners against each planner: the mean return on the queries both answered, relative to the planner's, "
+         "then the same on the queries both landed clean (how many, in brackets: there a failure of either side "
+         "pulls no mean down); break-even from the mean training time and the mean times per query.\n\n" +
+         markdown_table({"learner", "planner", "vs planner, seed by seed", "worst seed", "where both land clean",
+                         "planner's mean time per query", "break-even [queries]"},
                         rows) +
          "\n";
 }
@@ -153,8 +174,8 @@ std::string generalisation_section(const std::vector<CellResult>& results, Gener
   *csv = "scene,method,kind,cells,queries,clean_rate,clean_rate_worst_seed,mean_return,mean_gap_to_best,"
          "return_vs_reference,reference,answer_s_median,answer_s_p95,track_rms_pos_mean,paid_s,break_even_queries\n";
   *seeds_csv = "scene,method,seed,queries,clean,clean_rate,mean_return,return_vs_reference,answer_s_median,training_s\n";
-  *versus_csv = "scene,learner,seed,planner,return_vs_planner,planner_answer_s_mean,policy_answer_s_mean,training_s,"
-                "break_even_queries\n";
+  *versus_csv = "scene,learner,seed,planner,return_vs_planner,both_clean,return_vs_planner_both_clean,"
+                "planner_answer_s_mean,policy_answer_s_mean,training_s,break_even_queries\n";
   std::ostringstream md;
   md << "## Generalisation: one policy for every query, against a planner per query\n\n"
         "Every method answered the same held-out queries (start, goal) of the scene. A policy answers with one flight "

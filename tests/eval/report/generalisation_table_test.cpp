@@ -86,6 +86,12 @@ TEST(GeneralisationTableTest, GapsComparisonWithTheReferenceAndBreakEvenComeFrom
   EXPECT_EQ(versus.text(2, "seed"), "1");
   EXPECT_NEAR(versus.number(2, "return_vs_planner"), ((-30.3 - 40.4) / 2.0 + 39.5) / 39.5, 1e-12);
   EXPECT_DOUBLE_EQ(versus.number(2, "break_even_queries"), std::ceil(98.0 / (2.0 - 0.002)));
+  // Where both land clean: seed 2 against nlopt leaves out query 2, its
+  // collision (-60 against -40), so only queries 0 and 1 count.
+  EXPECT_EQ(versus.number(1, "both_clean"), 2.0);
+  EXPECT_NEAR(versus.number(1, "return_vs_planner_both_clean"), ((-31.5 - 20.0) / 2.0 + 25.0) / 25.0, 1e-12);
+  EXPECT_EQ(versus.number(0, "both_clean"), 3.0);
+  EXPECT_NEAR(versus.number(0, "return_vs_planner_both_clean"), seed1, 1e-12);
   EXPECT_DOUBLE_EQ(versus.number(3, "break_even_queries"), std::ceil(102.0 / (2.0 - 0.002)));
   EXPECT_NE(md.find("| sacher | rrt |"), std::string::npos) << md;
 }
