@@ -61,21 +61,37 @@ TEST(EvalCommandTest, CollidingEnv2PathIsReportedForPathAndVehicle) {
   EXPECT_EQ(summary["min_clearance"], 0.0);
 }
 
-TEST(EvalCommandTest, PolicyIsFlownLikeItsTrainingRunsFinalPath) {
-  // A two-episode training run: `eval --policy DIR` flies policy.bin from
-  // the scene's start, which is the run's own final path.csv.
-  TempDir dir;
-  const CliRun train = run_cli("train --agent sacher --scene env1 --episodes 2 --seed 3 --quiet --out " + dir.file("run"));
-  ASSERT_EQ(train.exit_code, 0) << train.err;
-  const CliRun by_policy = run_cli("eval --policy " + dir.file("run") + " --scene env1 --out " + dir.file("a"));
-  ASSERT_EQ(by_policy.exit_code, 0) << by_policy.err;
-  const CliRun by_path = run_cli("eval --path " + dir.file("run/path.csv") + " --scene env1 --out " + dir.file("b"));
-  ASSERT_EQ(by_path.exit_code, 0) << by_path.err;
-  const auto a = nlohmann::json::parse(read_file(dir.file("a/summary.json")));
-  const auto b = nlohmann::json::parse(read_file(dir.file("b/summary.json")));
+// A two-episode training run on SCENE, then its policy flown by `eval
+// --policy DIR EVAL_OPTIONS` and its final path.csv by `eval --path`: the
+// two summaries.
+struct PolicyAndItsPath {
+  nlohmann::json by_policy, by_path;
+};
+PolicyAndItsPath eval_policy_and_its_final_path(const TempDir& dir, const std::string& scene,
+                                                const std::string& eval_options) {
+  const CliRun train =
+      run_cli("train --agent sacher --scene " + scene + " --episodes 2 --seed 3 --quiet --out " + dir.file("run"));
+  EXPECT_EQ(train.exit_code, 0) << train.err;
+  const CliRun by_policy = run_cli("eval --policy " + dir.file("run") + " " + eval_options + " --out " + dir.file("a"));
+  EXPECT_EQ(by_policy.exit_code, 0) << by_policy.err;
+  const CliRun by_path = run_cli("eval --path " + dir.file("run/path.csv") + " --scene " + scene + " --out " + dir.file("b"));
+  EXPECT_EQ(by_path.exit_code, 0) << by_path.err;
+  return {nlohmann::json::parse(read_file(dir.file("a/summary.json"))),
+          nlohmann::json::parse(read_file(dir.file("b/summary.json")))};
+}
+
+void expect_same_flight(const nlohmann::json& a, const nlohmann::json& b) {
   EXPECT_EQ(a["return"], b["return"]);
   EXPECT_EQ(a["steps"], b["steps"]);
   EXPECT_EQ(a["track_rms_pos"], b["track_rms_pos"]);
+}
+
+TEST(EvalCommandTest, PolicyIsFlownLikeItsTrainingRunsFinalPath) {
+  // `eval --policy DIR` flies policy.bin from the scene's start, which is
+  // the run's own final path.csv.
+  TempDir dir;
+  const auto [a, b] = eval_policy_and_its_final_path(dir, "env1", "--scene env1");
+  expect_same_flight(a, b);
   EXPECT_EQ(a["source"], dir.file("run") + "/policy.bin");
 }
 
@@ -83,19 +99,8 @@ TEST(EvalCommandTest, OnARandomisedSceneTheNominalQueryIsTrackedAndSampledOnesAr
   // A planner's cell plans the nominal query and the training run's final
   // path flies it: the tracked path must be that flight, not a sampled one.
   TempDir dir;
-  const CliRun train =
-      run_cli("train --agent sacher --scene env1-random --episodes 2 --seed 3 --quiet --out " + dir.file("run"));
-  ASSERT_EQ(train.exit_code, 0) << train.err;
-  const CliRun by_policy =
-      run_cli("eval --policy " + dir.file("run") + " --episodes 3 --seed 5 --out " + dir.file("a"));
-  ASSERT_EQ(by_policy.exit_code, 0) << by_policy.err;
-  const CliRun by_path = run_cli("eval --path " + dir.file("run/path.csv") + " --scene env1-random --out " + dir.file("b"));
-  ASSERT_EQ(by_path.exit_code, 0) << by_path.err;
-  const auto a = nlohmann::json::parse(read_file(dir.file("a/summary.json")));
-  const auto b = nlohmann::json::parse(read_file(dir.file("b/summary.json")));
-  EXPECT_EQ(a["return"], b["return"]);
-  EXPECT_EQ(a["steps"], b["steps"]);
-  EXPECT_EQ(a["track_rms_pos"], b["track_rms_pos"]);
+  const auto [a, b] = eval_policy_and_its_final_path(dir, "env1-random", "--episodes 3 --seed 5");
+  expect_same_flight(a, b);
   ASSERT_EQ(a["episodes"].size(), 3u);
   EXPECT_EQ(a["episodes"][0]["seed"], 5);
   EXPECT_EQ(a["episodes"][2]["seed"], 7);
