@@ -309,11 +309,11 @@ std::shared_ptr<ob::Planner> DubinsPlanner::make_geometric_planner(const SpaceIn
       // warning on every construction unless it has the k-nearest name.
       auto p = std::make_shared<og::ABITstar>(si, "kABITstar");
       p->setSamplesPerBatch(static_cast<unsigned>(samples_per_batch_));
-      // When the direct Dubins curve from the start into the goal disc is
-      // free, its cost equals the heuristic, and OMPL 1.5.2's pruning removes
-      // the start and goal of that solution: publishing it then dereferences
-      // a freed vertex (a segfault on 6 of the 200 env1-random queries).
-      // OMPL issue #949, fixed by PR #1070 in 1.7; Debian 12 has 1.5.2.
+      // OMPL 1.5.2's pruning can remove the start and goal of a solution
+      // whose cost equals the heuristic (a free direct Dubins curve into the
+      // goal disc), and publishing it then dereferences a freed vertex: a
+      // segfault on 6 of the 200 env1-random queries. OMPL issue #949, fixed
+      // by PR #1070 in 1.7; Debian 12 has 1.5.2.
       p->setPruning(false);
       return p;
     }
