@@ -1,6 +1,6 @@
-set terminal pngcairo size 900,460 font 'Sans,10'
+set terminal pngcairo size 1200,460 font 'Sans,10'
 set output 'results/generalisation/figures/.query_paths_env2-random.tmp.png'
-set multiplot layout 1,2 title 'First 20 queries, env2-random, top view: blue lands clean, grey does not; green squares: landing squares, black dots: starts'
+set multiplot layout 1,3 title 'First 20 queries, env2-random, top view: blue lands clean, grey does not; green squares: landing squares, black dots: starts'
 set size ratio -1
 set grid
 set xlabel 'x [m]'
@@ -32,6 +32,9 @@ plot 'results/generalisation/figures/data/query_paths_env2-random_nlopt-slsqp_ot
 set title 'ompl-sst (seed 1): 20 of 20 clean'
 unset ylabel
 plot 'results/generalisation/figures/data/query_paths_env2-random_ompl-sst_other.dat' using 1:2 with lines lw 1 lc rgb '#a0a0a0', 'results/generalisation/figures/data/query_paths_env2-random_ompl-sst_clean.dat' using 1:2 with lines lw 1.2 lc rgb '#1f77b4', 'results/generalisation/figures/data/query_paths_env2-random_ompl-sst_goals.dat' using 1:2:(0.2):(0.2) with boxxyerror fs solid 0.8 noborder lc rgb '#40a040', 'results/generalisation/figures/data/query_paths_env2-random_ompl-sst_goals.dat' using 3:4 with points pt 7 ps 0.5 lc rgb '#000000'
+set title 'dubins-bitstar (seed 1): 16 of 20 clean'
+unset ylabel
+plot 'results/generalisation/figures/data/query_paths_env2-random_dubins-bitstar_other.dat' using 1:2 with lines lw 1 lc rgb '#a0a0a0', 'results/generalisation/figures/data/query_paths_env2-random_dubins-bitstar_clean.dat' using 1:2 with lines lw 1.2 lc rgb '#1f77b4', 'results/generalisation/figures/data/query_paths_env2-random_dubins-bitstar_goals.dat' using 1:2:(0.2):(0.2) with boxxyerror fs solid 0.8 noborder lc rgb '#40a040', 'results/generalisation/figures/data/query_paths_env2-random_dubins-bitstar_goals.dat' using 3:4 with points pt 7 ps 0.5 lc rgb '#000000'
 unset multiplot
 
 unset output
