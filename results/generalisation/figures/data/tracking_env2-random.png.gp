@@ -11,13 +11,13 @@ unset xlabel
 set logscale y
 set format y '10^{%L}'
 set yrange [1e-7:0.01]
-plot 'results/generalisation/cells/nlopt-slsqp/env2-random/seed-1/eval/tracking.csv' using (column('t')):((abs(column('pos_error'))) > 1e-7 ? (abs(column('pos_error'))) : 1e-7) with lines lw 1.5 lc rgb '#ff7f0e' title 'nlopt-slsqp', 'results/generalisation/cells/ompl-sst/env2-random/seed-1/eval/tracking.csv' using (column('t')):((abs(column('pos_error'))) > 1e-7 ? (abs(column('pos_error'))) : 1e-7) with lines lw 1.5 lc rgb '#17becf' title 'ompl-sst', 'results/generalisation/cells/dubins-bitstar/env2-random/seed-1/eval/tracking.csv' using (column('t')):((abs(column('pos_error'))) > 1e-7 ? (abs(column('pos_error'))) : 1e-7) with lines lw 1.5 lc rgb '#8c564b' title 'dubins-bitstar'
+plot 'results/generalisation/cells/sacher+nlopt-slsqp-normalized-critics/env2-random/seed-1/eval/tracking.csv' using (column('t')):((abs(column('pos_error'))) > 1e-7 ? (abs(column('pos_error'))) : 1e-7) with lines lw 1.5 lc rgb '#9467bd' title 'sacher+nlopt-slsqp-normalized-critics', 'results/generalisation/cells/nlopt-slsqp/env2-random/seed-1/eval/tracking.csv' using (column('t')):((abs(column('pos_error'))) > 1e-7 ? (abs(column('pos_error'))) : 1e-7) with lines lw 1.5 lc rgb '#ff7f0e' title 'nlopt-slsqp', 'results/generalisation/cells/ompl-sst/env2-random/seed-1/eval/tracking.csv' using (column('t')):((abs(column('pos_error'))) > 1e-7 ? (abs(column('pos_error'))) : 1e-7) with lines lw 1.5 lc rgb '#17becf' title 'ompl-sst', 'results/generalisation/cells/dubins-bitstar/env2-random/seed-1/eval/tracking.csv' using (column('t')):((abs(column('pos_error'))) > 1e-7 ? (abs(column('pos_error'))) : 1e-7) with lines lw 1.5 lc rgb '#8c564b' title 'dubins-bitstar'
 unset logscale y
 set yrange [0:*]
 set format y '%g'
 set ylabel '|yaw error| [rad]'
 set xlabel 'time [s]'
-plot 'results/generalisation/cells/nlopt-slsqp/env2-random/seed-1/eval/tracking.csv' using (column('t')):(abs(column('yaw_error'))) with lines lw 1.5 lc rgb '#ff7f0e' notitle, 'results/generalisation/cells/ompl-sst/env2-random/seed-1/eval/tracking.csv' using (column('t')):(abs(column('yaw_error'))) with lines lw 1.5 lc rgb '#17becf' notitle, 'results/generalisation/cells/dubins-bitstar/env2-random/seed-1/eval/tracking.csv' using (column('t')):(abs(column('yaw_error'))) with lines lw 1.5 lc rgb '#8c564b' notitle
+plot 'results/generalisation/cells/sacher+nlopt-slsqp-normalized-critics/env2-random/seed-1/eval/tracking.csv' using (column('t')):(abs(column('yaw_error'))) with lines lw 1.5 lc rgb '#9467bd' notitle, 'results/generalisation/cells/nlopt-slsqp/env2-random/seed-1/eval/tracking.csv' using (column('t')):(abs(column('yaw_error'))) with lines lw 1.5 lc rgb '#ff7f0e' notitle, 'results/generalisation/cells/ompl-sst/env2-random/seed-1/eval/tracking.csv' using (column('t')):(abs(column('yaw_error'))) with lines lw 1.5 lc rgb '#17becf' notitle, 'results/generalisation/cells/dubins-bitstar/env2-random/seed-1/eval/tracking.csv' using (column('t')):(abs(column('yaw_error'))) with lines lw 1.5 lc rgb '#8c564b' notitle
 unset multiplot
 
 unset output
