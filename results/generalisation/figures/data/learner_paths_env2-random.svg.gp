@@ -30,9 +30,9 @@ set label 1 'start' at 18.25,18.25 offset 1,0.5
 set label 2 'landing' at 1,1 offset 1,-0.8
 set key outside below font ',9'
 set datafile separator ','
-set title 'sacher+nlopt-slsqp-normalized-critics (landed: 0 of 1 seed)'
+set title 'sacher+nlopt-slsqp-normalized-critics (landed: 0 of 2 seeds)'
 set ylabel 'y [m]'
-plot 'results/generalisation/cells/sacher+nlopt-slsqp-normalized-critics/env2-random/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing, collided'
+plot 'results/generalisation/cells/sacher+nlopt-slsqp-normalized-critics/env2-random/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing, collided', 'results/generalisation/cells/sacher+nlopt-slsqp-normalized-critics/env2-random/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing, collided'
 unset multiplot
 
 unset output

@@ -4,8 +4,8 @@ set multiplot layout 1,1 title "Learning curves, env2-random (the lowest 2% of t
 set grid
 set xlabel 'episode'
 unset key
-set yrange [-269.958:9.4946]
-set title 'sacher+nlopt-slsqp-normalized-critics (1 seed)'
+set yrange [-257.209:9.8696]
+set title 'sacher+nlopt-slsqp-normalized-critics (2 seeds)'
 set ylabel 'return'
 plot 'results/generalisation/figures/data/learning_env2-random_sacher+nlopt-slsqp-normalized-critics.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/generalisation/figures/data/learning_env2-random_sacher+nlopt-slsqp-normalized-critics.dat' using 1:3 with lines lw 2 lc rgb '#9467bd'
 unset multiplot
