@@ -301,7 +301,12 @@ std::shared_ptr<ob::Planner> DubinsPlanner::make_geometric_planner(const SpaceIn
     case Algorithm::kBitStar: {
       auto p = std::make_shared<og::BITstar>(si);
       p->setSamplesPerBatch(static_cast<unsigned>(samples_per_batch_));
-      p->setPruning(false);  // see kAbitStar
+      // OMPL 1.5.2's pruning can remove the start and goal of a solution
+      // whose cost equals the heuristic (a free direct Dubins curve into the
+      // goal disc), and publishing it then dereferences a freed vertex: a
+      // segfault on 6 of the 200 env1-random queries. OMPL issue #949, fixed
+      // by PR #1070 in 1.7; Debian 12 has 1.5.2.
+      p->setPruning(false);
       return p;
     }
     case Algorithm::kAbitStar: {
@@ -309,12 +314,7 @@ std::shared_ptr<ob::Planner> DubinsPlanner::make_geometric_planner(const SpaceIn
       // warning on every construction unless it has the k-nearest name.
       auto p = std::make_shared<og::ABITstar>(si, "kABITstar");
       p->setSamplesPerBatch(static_cast<unsigned>(samples_per_batch_));
-      // OMPL 1.5.2's pruning can remove the start and goal of a solution
-      // whose cost equals the heuristic (a free direct Dubins curve into the
-      // goal disc), and publishing it then dereferences a freed vertex: a
-      // segfault on 6 of the 200 env1-random queries. OMPL issue #949, fixed
-      // by PR #1070 in 1.7; Debian 12 has 1.5.2.
-      p->setPruning(false);
+      p->setPruning(false);  // the same pruning as BIT*'s, above
       return p;
     }
     case Algorithm::kSst: break;

@@ -43,11 +43,11 @@ std::vector<double> per_query_mean(const MethodCells& m, std::size_t queries) {
   return means;
 }
 
-// Per query, whether every cell of the method landed it clean.
-std::vector<bool> clean_in_every_cell(const MethodCells& m, std::size_t queries) {
+// Per query, whether every one of `cells` landed it clean.
+std::vector<bool> clean_in_every_cell(const std::vector<const CellResult*>& cells, std::size_t queries) {
   std::vector<bool> clean(queries, true);
   for (std::size_t q = 0; q < queries; ++q) {
-    for (const CellResult* c : m.cells) clean[q] = clean[q] && q < c->query_clean.size() && c->query_clean[q];
+    for (const CellResult* c : cells) clean[q] = clean[q] && q < c->query_clean.size() && c->query_clean[q];
   }
   return clean;
 }
@@ -118,29 +118,27 @@ std::string versus_planners_table(const std::string& scene, const std::vector<Me
     for (const MethodCells& planner : methods) {
       if (planner.kind != "planner") continue;
       const std::vector<double> planner_returns = per_query_mean(planner, queries);
-      const std::vector<bool> planner_clean = clean_in_every_cell(planner, queries);
       const double planner_s = mean_answer_s(planner);
       std::string by_seed, clean_by_seed;
       std::vector<double> relative, paid;
       for (const CellResult* c : learner.cells) {
         const double vs = relative_to(*c, planner_returns);
-        // Both clean: how the answers compare where both are answers at all.
-        std::vector<bool> both_clean = planner_clean;
-        for (std::size_t q = 0; q < both_clean.size(); ++q) {
-          both_clean[q] = both_clean[q] && q < c->query_clean.size() && c->query_clean[q];
-        }
+        // Where both land clean, neither side's failures weigh on its mean.
+        std::vector<const CellResult*> both_sides = planner.cells;
+        both_sides.push_back(c);
+        const std::vector<bool> both_clean = clean_in_every_cell(both_sides, queries);
         const double vs_clean = relative_to(*c, planner_returns, &both_clean);
         const long both = std::count(both_clean.begin(), both_clean.end(), true);
         const double policy_s = mean_of(c->query_answer_s);
-        const double even = break_even_queries(c->compute_time_s(), planner_s, policy_s);
+        const double training_s = c->compute_time_s();
         relative.push_back(vs);
-        paid.push_back(c->compute_time_s());
+        paid.push_back(training_s);
         by_seed += (by_seed.empty() ? "" : ", ") + signed_percent(vs);
         clean_by_seed += (clean_by_seed.empty() ? "" : ", ") + signed_percent(vs_clean) + " (" + std::to_string(both) + ")";
         *csv += scene + "," + learner.method + "," + std::to_string(c->seed) + "," + planner.method + "," +
-                csv_number(vs) + "," + std::to_string(both) + "," + csv_number(vs_clean) + "," + csv_number(planner_s) +
-                "," + csv_number(policy_s) + "," +
-                csv_number(c->compute_time_s()) + "," + break_even_csv(even) + "\n";
+                csv_number(vs) + "," + std::to_string(both) + "," + csv_number(vs_clean) + "," +
+                csv_number(planner_s) + "," + csv_number(policy_s) + "," + csv_number(training_s) + "," +
+                break_even_csv(break_even_queries(training_s, planner_s, policy_s)) + "\n";
       }
       const double worst = relative.empty() ? kNaN : *std::min_element(relative.begin(), relative.end());
       rows.push_back({learner.method, planner.method, by_seed, signed_percent(worst), clean_by_seed, duration(planner_s),
