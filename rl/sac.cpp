@@ -11,7 +11,8 @@ Sac::Sac() {
   declare_network_settings(s, &config_, "actor and critics", "critics, actor and temperature");
   s.declare("initial_alpha", &config_.initial_alpha, "entropy temperature at the start (SB3, CleanRL: 1)", 1e-6, 1e3);
   s.declare("target_entropy", &config_.target_entropy,
-            "target entropy of the temperature loss (Table II: -dim(A) = -1); higher keeps exploring longer",
+            "target entropy of the temperature loss (Table II: -dim(A) = -1; a MuJoCo run defaults to its task's "
+            "-dim(A)); higher keeps exploring longer",
             -100.0, 100.0);
   s.declare("policy_average_tau", &config_.policy_average_tau,
             "not in the paper: > 0 makes the deterministic policy a Polyak average of the actor at this rate "

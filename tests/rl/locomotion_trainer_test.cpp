@@ -163,6 +163,24 @@ TEST(LocomotionTrainerTest, SacherOnATaskWithoutAGoalIsSac) {
   EXPECT_EQ(run["locomotion"]["her_relabels"], false);
 }
 
+// SB3's "auto" target entropy, -dim(A): -3 for Hopper's three actuators and
+// -6 for HalfCheetah's six, not the UAV's -1; a value given is kept.
+TEST(LocomotionTrainerTest, SacAimsAtMinusTheTasksActionDimensionUnlessTold) {
+  TempDir dir;
+  const auto target_entropy = [&](const TrainRequest& request) {
+    EXPECT_EQ(train(request).status, TrainStatus::kComplete);
+    return nlohmann::json::parse(read_file(request.out_dir + "/run.json"))["config"]["target_entropy"];
+  };
+  EXPECT_EQ(target_entropy(small_request("sac", "mujoco:hopper", 200, dir.file("hopper"))), "-3");
+  EXPECT_EQ(target_entropy(small_request("sacher", "mujoco:halfcheetah-velocity", 200, dir.file("cheetah"))), "-6");
+  TrainRequest told = small_request("sac", "mujoco:hopper", 200, dir.file("told"));
+  told.settings.emplace_back("target_entropy", "-1.5");
+  EXPECT_EQ(target_entropy(told), "-1.5");
+  // An agent without a temperature has nothing to set.
+  ASSERT_EQ(train(small_request("ddpg", "mujoco:hopper", 200, dir.file("ddpg"))).status, TrainStatus::kComplete);
+  EXPECT_FALSE(nlohmann::json::parse(read_file(dir.file("ddpg/run.json")))["config"].contains("target_entropy"));
+}
+
 TEST(LocomotionTrainerTest, VelocityGoalsAreDrawnPerEpisodeSeenByThePolicyAndRelabelled) {
   TempDir dir;
   ASSERT_EQ(train(small_request("sacher", "mujoco:hopper-velocity", 800, dir.file("run"))).status,
