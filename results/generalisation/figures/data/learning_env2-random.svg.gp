@@ -1,12 +1,15 @@
-set terminal svg size 480,400 dynamic font 'Sans,10'
+set terminal svg size 900,400 dynamic font 'Sans,10'
 set output 'results/generalisation/figures/.learning_env2-random.tmp.svg'
-set multiplot layout 1,1 title "Learning curves, env2-random (the lowest 2% of the mean returns lie below the axis)"."\n".'grey: the mean return over seeds; colour: its 20-episode average; only episodes flown from the scene''s start (not from a demonstration''s state)'
+set multiplot layout 1,2 title "Learning curves, env2-random (the lowest 2% of the mean returns lie below the axis)"."\n".'grey: the mean return over seeds; colour: its 20-episode average; only episodes flown from the scene''s start (not from a demonstration''s state)'
 set grid
 set xlabel 'episode'
 unset key
-set yrange [-257.209:9.8696]
-set title 'sacher+nlopt-slsqp-normalized-critics (2 seeds)'
+set yrange [-251.226:9.58471]
+set title 'sacher-future-gf (2 seeds)'
 set ylabel 'return'
+plot 'results/generalisation/figures/data/learning_env2-random_sacher-future-gf.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/generalisation/figures/data/learning_env2-random_sacher-future-gf.dat' using 1:3 with lines lw 2 lc rgb '#2ca02c'
+set title 'sacher+nlopt-slsqp-normalized-critics (2 seeds)'
+unset ylabel
 plot 'results/generalisation/figures/data/learning_env2-random_sacher+nlopt-slsqp-normalized-critics.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/generalisation/figures/data/learning_env2-random_sacher+nlopt-slsqp-normalized-critics.dat' using 1:3 with lines lw 2 lc rgb '#9467bd'
 unset multiplot
 
