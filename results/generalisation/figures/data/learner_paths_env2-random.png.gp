@@ -6,7 +6,7 @@ set grid
 set xlabel 'x [m]'
 set ylabel 'y [m]'
 set xrange [-5:25]
-set yrange [-5:25]
+set yrange [-10:25]
 set object 1 circle at 5,5 size 1 fc rgb '#e06060' fs solid 0.6 noborder
 set object 2 circle at 5,5 size 1.09545 fs empty border lc rgb '#e06060' dt 2
 set object 3 circle at 5,10 size 1 fc rgb '#e06060' fs solid 0.6 noborder
@@ -30,9 +30,9 @@ set label 1 'start' at 18.25,18.25 offset 1,0.5
 set label 2 'landing' at 1,1 offset 1,-0.8
 set key outside below font ',9'
 set datafile separator ','
-set title 'sacher-future-gf (landed: 1 of 2 seeds)'
+set title 'sacher-future-gf (landed: 1 of 3 seeds)'
 set ylabel 'y [m]'
-plot 'results/generalisation/cells/sacher-future-gf/env2-random/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1', 'results/generalisation/cells/sacher-future-gf/env2-random/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing'
+plot 'results/generalisation/cells/sacher-future-gf/env2-random/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1', 'results/generalisation/cells/sacher-future-gf/env2-random/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing', 'results/generalisation/cells/sacher-future-gf/env2-random/seed-3/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'seed 3, no landing'
 set title 'sacher+nlopt-slsqp-normalized-critics (landed: 0 of 2 seeds)'
 unset ylabel
 plot 'results/generalisation/cells/sacher+nlopt-slsqp-normalized-critics/env2-random/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing, collided', 'results/generalisation/cells/sacher+nlopt-slsqp-normalized-critics/env2-random/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing, collided'

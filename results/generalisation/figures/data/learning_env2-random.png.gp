@@ -4,8 +4,8 @@ set multiplot layout 1,2 title "Learning curves, env2-random (the lowest 2% of t
 set grid
 set xlabel 'episode'
 unset key
-set yrange [-251.226:9.58471]
-set title 'sacher-future-gf (2 seeds)'
+set yrange [-243.74:9.22823]
+set title 'sacher-future-gf (3 seeds)'
 set ylabel 'return'
 plot 'results/generalisation/figures/data/learning_env2-random_sacher-future-gf.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/generalisation/figures/data/learning_env2-random_sacher-future-gf.dat' using 1:3 with lines lw 2 lc rgb '#2ca02c'
 set title 'sacher+nlopt-slsqp-normalized-critics (2 seeds)'

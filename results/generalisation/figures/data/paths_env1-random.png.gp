@@ -12,6 +12,6 @@ set label 1 'start' at 16,16 offset 1,0.5
 set label 2 'landing' at 1,1 offset 1,-0.8
 set key outside right top font ',9'
 set datafile separator ','
-plot 'results/generalisation/cells/sacher-future-gf/env1-random/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'sacher-future-gf', 'results/generalisation/cells/nlopt-slsqp/env1-random/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#ff7f0e' title 'nlopt-slsqp', 'results/generalisation/cells/ompl-sst/env1-random/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#17becf' title 'ompl-sst', 'results/generalisation/cells/dubins-bitstar/env1-random/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#8c564b' title 'dubins-bitstar'
+plot 'results/generalisation/cells/sacher/env1-random/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'sacher', 'results/generalisation/cells/sacher-future-gf/env1-random/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'sacher-future-gf', 'results/generalisation/cells/nlopt-slsqp/env1-random/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#ff7f0e' title 'nlopt-slsqp', 'results/generalisation/cells/ompl-sst/env1-random/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#17becf' title 'ompl-sst', 'results/generalisation/cells/dubins-bitstar/env1-random/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#8c564b' title 'dubins-bitstar'
 
 unset output
