@@ -78,7 +78,7 @@ void Settings::declare_text(const std::string& name, std::string* target, const 
   add({name, help, "text", [target] { return *target; }, [target](const std::string& text) { *target = text; }});
 }
 
-void Settings::set(const std::string& name, const std::string& value, const std::string& owner) const {
+void Settings::set(const std::string& name, const std::string& value, const std::string& owner) {
   const std::string who = owner.empty() ? "" : owner + ": ";
   auto it = entries_.find(name);
   if (it == entries_.end()) {
@@ -88,12 +88,13 @@ void Settings::set(const std::string& name, const std::string& value, const std:
   }
   try {
     it->second.set(value);
+    set_names_.insert(name);
   } catch (const InputError& e) {
     throw InputError(who + "setting '" + name + "': " + e.what());
   }
 }
 
-void Settings::assign(const std::string& assignment, const std::string& owner) const {
+void Settings::assign(const std::string& assignment, const std::string& owner) {
   const std::optional<Setting> setting = split_setting(assignment);
   if (!setting || setting->first.empty()) {
     throw InputError((owner.empty() ? "" : owner + ": ") + "expected key=value, got '" + assignment + "'");

@@ -65,7 +65,6 @@ class LocomotionRun {
   void start_fresh();
   void resume_from(const std::string& file);
   void build();
-  void apply_task_target_entropy(const SettingList& registry_defaults);
   double training_goal(int episode) const;
   double evaluation_goal(int k) const;
   void fly_one_step();
@@ -151,23 +150,7 @@ void LocomotionRun::start_fresh() {
   apply_training_settings(trainer_settings_, agent_->settings(), agent_name_, entry.defaults);
   apply_training_settings(trainer_settings_, agent_->settings(), agent_name_, request_.settings);
   build();
-  apply_task_target_entropy(entry.defaults);
   agent_->setup({observation_size_, action_size_, identity_.seed});
-}
-
-// SAC's temperature aims at an entropy of -dim(A) (SB3's "auto"). The
-// agent's default, -1, is that of the UAV's one torque; a task with more
-// actuators needs its own, or the temperature settles too high and the
-// policy explores each actuator more widely than SB3's. A value the user
-// or the agent's registry entry gives is kept.
-void LocomotionRun::apply_task_target_entropy(const SettingList& registry_defaults) {
-  const std::string key = "target_entropy";
-  if (!agent_->settings().has(key)) return;
-  const auto names_key = [&](const SettingList& settings) {
-    return std::any_of(settings.begin(), settings.end(), [&](const Setting& s) { return s.first == key; });
-  };
-  if (names_key(registry_defaults) || names_key(request_.settings)) return;
-  agent_->settings().set(key, format_double(-static_cast<double>(action_size_)), agent_name_);
 }
 
 void LocomotionRun::resume_from(const std::string& state_file) {

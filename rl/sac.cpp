@@ -11,8 +11,8 @@ Sac::Sac() {
   declare_network_settings(s, &config_, "actor and critics", "critics, actor and temperature");
   s.declare("initial_alpha", &config_.initial_alpha, "entropy temperature at the start (SB3, CleanRL: 1)", 1e-6, 1e3);
   s.declare("target_entropy", &config_.target_entropy,
-            "target entropy of the temperature loss (Table II: -dim(A) = -1; a MuJoCo run defaults to its task's "
-            "-dim(A)); higher keeps exploring longer",
+            "target entropy of the temperature loss; unset, -dim(A) of the environment (Table II: -1 for the "
+            "UAV's one torque; -3 on Hopper); higher keeps exploring longer",
             -100.0, 100.0);
   s.declare("policy_average_tau", &config_.policy_average_tau,
             "not in the paper: > 0 makes the deterministic policy a Polyak average of the actor at this rate "
@@ -27,6 +27,10 @@ bool Sac::averages_policy() const { return config_.policy_average_tau > 0.0; }
 
 void Sac::DoSetup(const AgentContext& context) {
   const int act = context.action_size;
+  // SB3's "auto": the temperature aims at -dim(A). A fixed default would fit
+  // one environment only: on a task with more actuators than the UAV's one,
+  // -1 keeps alpha too high and each actuator explores too widely.
+  if (!settings_.was_set("target_entropy")) config_.target_entropy = -static_cast<double>(act);
   const int batch = config_.batch_size;
   // Actor: s -> [mu; l] (2A outputs, squashed_gaussian.hpp). Critics: [s; a] -> Q.
   const auto [actor, critic] = network_specs(config_, context, 2 * act, Activation::kIdentity);

@@ -51,6 +51,19 @@ TEST(SettingsTest, RefusesUnknownMalformedAndOutOfRangeValuesWithoutChangingThem
   EXPECT_EQ(t.count, 3);
 }
 
+TEST(SettingsTest, RemembersWhichEntriesWereSetEvenToTheirDefault) {
+  Tunables t;
+  EXPECT_FALSE(t.settings.was_set("rate"));
+  EXPECT_THROW(t.settings.set("rate", "1.5"), InputError);
+  EXPECT_FALSE(t.settings.was_set("rate"));  // a refused value sets nothing
+  t.settings.set("rate", "0.5");             // the default, but given
+  t.settings.assign("count=3");
+  EXPECT_TRUE(t.settings.was_set("rate"));
+  EXPECT_TRUE(t.settings.was_set("count"));
+  EXPECT_FALSE(t.settings.was_set("flag"));
+  EXPECT_FALSE(t.settings.was_set("speed"));
+}
+
 TEST(SettingsTest, ErrorNamesTheOwnerTheSettingAndTheRange) {
   Tunables t;
   try {

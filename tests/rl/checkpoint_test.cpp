@@ -104,6 +104,31 @@ TEST_F(CheckpointTest, MismatchedNetworkShapeIsRefused) {
   expect_refused(encode_checkpoint(CheckpointKind::kPolicy, out.bytes()), "mismatched network");
 }
 
+// SAC's target entropy defaults to -dim(A) at setup; a saved policy's value
+// is given, so it survives loading whatever the action size says.
+TEST_F(CheckpointTest, SacTargetEntropyIsMinusTheActionSizeUnlessGivenAndSurvivesLoading) {
+  std::unique_ptr<Agent> uav = AgentRegistry::instance().find("sac").make();
+  uav->setup({7, 1, 5});
+  EXPECT_EQ(uav->settings().get("target_entropy"), "-1");
+  std::unique_ptr<Agent> three = AgentRegistry::instance().find("sac").make();
+  three->settings().set("hidden_units", "16");
+  three->setup({7, 3, 5});
+  EXPECT_EQ(three->settings().get("target_entropy"), "-3");
+
+  std::unique_ptr<Agent> told = AgentRegistry::instance().find("sac").make();
+  told->settings().set("hidden_units", "16");
+  told->settings().set("target_entropy", "-1");
+  told->setup({7, 3, 5});
+  EXPECT_EQ(told->settings().get("target_entropy"), "-1");
+  PolicyInfo told_info = info;
+  told_info.agent_name = "sac";
+  told_info.agent_settings = told->settings().values();
+  told_info.context = told->context();
+  const std::string told_file = (dir / "told.bin").string();
+  save_policy_file(told_file, told_info, *told);
+  EXPECT_EQ(load_policy_file(told_file).agent->settings().get("target_entropy"), "-1");
+}
+
 // Every registered agent's policy file loads back into an agent that acts
 // as the saved one did, deterministic and exploring.
 class AgentCheckpointTest : public ::testing::TestWithParam<std::string> {};

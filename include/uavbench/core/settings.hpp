@@ -2,6 +2,7 @@
 
 #include <functional>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -34,11 +35,16 @@ class Settings {
 
   // Sets one value; InputError for an unknown name, a malformed value or one
   // out of its range. `owner` names the component in the message.
-  void set(const std::string& name, const std::string& value, const std::string& owner = "") const;
+  void set(const std::string& name, const std::string& value, const std::string& owner = "");
   // "key=value"; InputError when there is no '='.
-  void assign(const std::string& assignment, const std::string& owner = "") const;
+  void assign(const std::string& assignment, const std::string& owner = "");
 
   bool has(const std::string& name) const { return entries_.count(name) > 0; }
+  // Whether someone set this entry through set() (a registry default, the
+  // user's --set, a saved policy's value), so that a component can derive a
+  // default it only knows at setup, e.g. from the action size, and still
+  // keep a value it was given.
+  bool was_set(const std::string& name) const { return set_names_.count(name) > 0; }
   std::string get(const std::string& name) const;
   // All settings in name order, with their current values.
   std::vector<std::pair<std::string, std::string>> values() const;
@@ -47,6 +53,7 @@ class Settings {
  private:
   void add(Entry entry);
   std::map<std::string, Entry> entries_;
+  std::set<std::string> set_names_;
 };
 
 }  // namespace uavbench

@@ -11,7 +11,7 @@ namespace uavbench::rl {
 // Tunables of SAC; defaults are the paper's Table II.
 struct SacConfig : NetworkConfig {
   double initial_alpha = 1.0;   // SB3's and CleanRL's start (log alpha = 0)
-  double target_entropy = -1.0; // -dim(A) for the one yaw torque; a MuJoCo run sets its task's -dim(A)
+  double target_entropy = -1.0; // unless set, setup() makes it -dim(A): -1 for the UAV's one torque
   // Not in the paper: when > 0, the deterministic policy (evaluations and
   // the saved policy) is a Polyak average of the actor's weights with this
   // rate, while exploration keeps the current actor. 0 = the paper's SAC.
