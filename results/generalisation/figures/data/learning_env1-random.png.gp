@@ -4,8 +4,8 @@ set multiplot layout 1,2 title "Learning curves, env1-random (the lowest 2% of t
 set grid
 set xlabel 'episode'
 unset key
-set yrange [-83.5635:10.2708]
-set title 'sacher (1 seed)'
+set yrange [-73.273:3.83861]
+set title 'sacher (3 seeds)'
 set ylabel 'return'
 plot 'results/generalisation/figures/data/learning_env1-random_sacher.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/generalisation/figures/data/learning_env1-random_sacher.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4'
 set title 'sacher-future-gf (3 seeds)'
