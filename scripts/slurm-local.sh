@@ -34,7 +34,35 @@ stop_pidfile() {
   rm -f "$pidfile"
 }
 
+# A job outlives slurmd: its slurmstepd is a daemon of its own. Cancel the
+# jobs while the controller still answers, then kill the session of any step
+# of this DIR that is left (slurmd starts each step in DIR/log).
+stop_jobs() {
+  if [ -f "$dir/slurm.conf" ] && [ -f "$dir/slurmctld.pid" ] && kill -0 "$(cat "$dir/slurmctld.pid" 2>/dev/null)" 2>/dev/null; then
+    local jobs
+    jobs="$(SLURM_CONF="$dir/slurm.conf" squeue -h -o %A 2>/dev/null || true)"
+    if [ -n "$jobs" ]; then
+      # shellcheck disable=SC2086  # one argument per job id
+      SLURM_CONF="$dir/slurm.conf" scancel --quiet $jobs 2>/dev/null || true
+      for _ in $(seq 50); do
+        [ -z "$(SLURM_CONF="$dir/slurm.conf" squeue -h -t RUNNING,COMPLETING -o %A 2>/dev/null || true)" ] && break
+        sleep 0.2
+      done
+    fi
+  fi
+  [ -d "$dir/log" ] || return 0
+  local log proc sid
+  log="$(cd "$dir/log" && pwd -P)"
+  for proc in /proc/[0-9]*; do
+    [ "$(cat "$proc/comm" 2>/dev/null)" = slurmstepd ] || continue
+    [ "$(readlink "$proc/cwd" 2>/dev/null)" = "$log" ] || continue
+    sid="$(ps -o sid= -p "${proc#/proc/}" 2>/dev/null | tr -d ' ')"
+    [ -n "$sid" ] && pkill -KILL -s "$sid" 2>/dev/null || true
+  done
+}
+
 stop() {
+  stop_jobs
   stop_pidfile "$dir/slurmd.pid"
   stop_pidfile "$dir/slurmctld.pid"
   stop_pidfile "$dir/munged.pid"

@@ -29,6 +29,8 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using testing::CliRun;
+using testing::group_ends;
+using testing::group_running;
 using testing::run_cli;
 using testing::TempDir;
 
@@ -228,6 +230,23 @@ planners:
   EXPECT_EQ(record["steps"].size(), 1u);
   EXPECT_NE(read_file(out + "/report.md").find("## MuJoCo locomotion"), std::string::npos);
   EXPECT_EQ(CsvTable::read(out + "/tables/locomotion.csv").rows(), 1u);
+}
+
+// A job still running when this Slurm stops ends with it: its slurmstepd is
+// a daemon of its own, which slurmd's end would leave running, and with it a
+// suite cell taking a core after its test has gone.
+TEST_F(LocalSlurm, StoppingItEndsTheJobsStillRunning) {
+  const std::string pid_file = dir_->file("job.pid");
+  const CommandOutput submitted = run_command(
+      {"sbatch", "--parsable", "-o", dir_->file("job.out"), "--wrap", "echo $$ > " + shell_quoted(pid_file) + "; sleep 600"});
+  ASSERT_EQ(submitted.exit_code, 0) << submitted.err;
+  ASSERT_TRUE(wait_for([&] { return fs::exists(pid_file) && read_file(pid_file).find('\n') != std::string::npos; }, 60.0))
+      << "the job did not start";
+  const int job_group = std::stoi(read_file(pid_file));  // the job's shell leads its process group
+  ASSERT_TRUE(group_running(job_group));
+  const CommandOutput stopped = run_command({"bash", kSlurmLocal, "stop", slurm_dir_});
+  EXPECT_EQ(stopped.exit_code, 0) << stopped.err;
+  EXPECT_TRUE(group_ends(job_group, 5.0)) << "the job's processes outlived the Slurm that ran them";
 }
 
 TEST(SlurmBatchScriptTest, TaskIRunsCellIThroughSuiteCellWithQuotedPaths) {
