@@ -1,6 +1,6 @@
-set terminal svg size 840,500 dynamic font 'Sans,10'
+set terminal svg size 1240,500 dynamic font 'Sans,10'
 set output 'results/generalisation/figures/.learner_paths_env2-random.tmp.svg'
-set multiplot layout 1,2 title 'Final paths of the learners, env2-random (top view; every seed)'
+set multiplot layout 1,3 title 'Final paths of the learners, env2-random (top view; every seed)'
 set size ratio -1
 set grid
 set xlabel 'x [m]'
@@ -30,8 +30,11 @@ set label 1 'start' at 18.25,18.25 offset 1,0.5
 set label 2 'landing' at 1,1 offset 1,-0.8
 set key outside below font ',9'
 set datafile separator ','
-set title 'sacher-future-gf (landed: 1 of 3 seeds)'
+set title 'sacher (landed: 0 of 2 seeds)'
 set ylabel 'y [m]'
+plot 'results/generalisation/cells/sacher/env2-random/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing', 'results/generalisation/cells/sacher/env2-random/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing'
+set title 'sacher-future-gf (landed: 1 of 3 seeds)'
+unset ylabel
 plot 'results/generalisation/cells/sacher-future-gf/env2-random/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1', 'results/generalisation/cells/sacher-future-gf/env2-random/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing', 'results/generalisation/cells/sacher-future-gf/env2-random/seed-3/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'seed 3, no landing'
 set title 'sacher+nlopt-slsqp-normalized-critics (landed: 0 of 2 seeds)'
 unset ylabel
