@@ -36,9 +36,9 @@ plot 'results/generalisation/cells/sacher/env2-random/seed-1/train/path.csv' usi
 set title 'sacher-future-gf (landed: 1 of 3 seeds)'
 unset ylabel
 plot 'results/generalisation/cells/sacher-future-gf/env2-random/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1', 'results/generalisation/cells/sacher-future-gf/env2-random/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing', 'results/generalisation/cells/sacher-future-gf/env2-random/seed-3/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'seed 3, no landing'
-set title 'sacher+nlopt-slsqp-normalized-critics (landed: 0 of 2 seeds)'
+set title 'sacher+nlopt-slsqp-normalized-critics (landed: 1 of 3 seeds)'
 unset ylabel
-plot 'results/generalisation/cells/sacher+nlopt-slsqp-normalized-critics/env2-random/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing, collided', 'results/generalisation/cells/sacher+nlopt-slsqp-normalized-critics/env2-random/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing, collided'
+plot 'results/generalisation/cells/sacher+nlopt-slsqp-normalized-critics/env2-random/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing, collided', 'results/generalisation/cells/sacher+nlopt-slsqp-normalized-critics/env2-random/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing, collided', 'results/generalisation/cells/sacher+nlopt-slsqp-normalized-critics/env2-random/seed-3/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'seed 3, collided'
 unset multiplot
 
 unset output
