@@ -30,9 +30,9 @@ set label 1 'start' at 18.25,18.25 offset 1,0.5
 set label 2 'landing' at 1,1 offset 1,-0.8
 set key outside below font ',9'
 set datafile separator ','
-set title 'sacher (landed: 0 of 2 seeds)'
+set title 'sacher (landed: 1 of 3 seeds)'
 set ylabel 'y [m]'
-plot 'results/generalisation/cells/sacher/env2-random/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing', 'results/generalisation/cells/sacher/env2-random/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing'
+plot 'results/generalisation/cells/sacher/env2-random/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing', 'results/generalisation/cells/sacher/env2-random/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing', 'results/generalisation/cells/sacher/env2-random/seed-3/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'seed 3'
 set title 'sacher-future-gf (landed: 1 of 3 seeds)'
 unset ylabel
 plot 'results/generalisation/cells/sacher-future-gf/env2-random/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1', 'results/generalisation/cells/sacher-future-gf/env2-random/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing', 'results/generalisation/cells/sacher-future-gf/env2-random/seed-3/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'seed 3, no landing'

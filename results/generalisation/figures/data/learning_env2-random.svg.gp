@@ -4,8 +4,8 @@ set multiplot layout 1,3 title "Learning curves, env2-random (the lowest 2% of t
 set grid
 set xlabel 'episode'
 unset key
-set yrange [-225.778:8.37286]
-set title 'sacher (2 seeds)'
+set yrange [-223.424:8.26077]
+set title 'sacher (3 seeds)'
 set ylabel 'return'
 plot 'results/generalisation/figures/data/learning_env2-random_sacher.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/generalisation/figures/data/learning_env2-random_sacher.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4'
 set title 'sacher-future-gf (3 seeds)'
