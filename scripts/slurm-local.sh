@@ -21,12 +21,19 @@ port="${SLURM_LOCAL_PORT:-16817}"
 
 die() { echo "slurm-local: $*" >&2; exit 1; }
 
+# Whether the daemon of pid file $1 is running.
+pidfile_alive() {
+  local pid
+  pid="$(cat "$1" 2>/dev/null || true)"
+  [ -n "$pid" ] && kill -0 "$pid" 2>/dev/null
+}
+
 stop_pidfile() {
   local pidfile="$1"
   [ -f "$pidfile" ] || return 0
   local pid
   pid="$(cat "$pidfile" 2>/dev/null || true)"
-  if [ -n "$pid" ] && kill -0 "$pid" 2>/dev/null; then
+  if pidfile_alive "$pidfile"; then
     kill "$pid" 2>/dev/null || true
     for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
     kill -9 "$pid" 2>/dev/null || true
@@ -38,14 +45,15 @@ stop_pidfile() {
 # jobs while the controller still answers, then kill the session of any step
 # of this DIR that is left (slurmd starts each step in DIR/log).
 stop_jobs() {
-  if [ -f "$dir/slurm.conf" ] && [ -f "$dir/slurmctld.pid" ] && kill -0 "$(cat "$dir/slurmctld.pid" 2>/dev/null)" 2>/dev/null; then
+  if [ -f "$dir/slurm.conf" ] && pidfile_alive "$dir/slurmctld.pid"; then
+    local -x SLURM_CONF="$dir/slurm.conf"
     local jobs
-    jobs="$(SLURM_CONF="$dir/slurm.conf" squeue -h -o %A 2>/dev/null || true)"
+    jobs="$(squeue -h -o %A 2>/dev/null || true)"
     if [ -n "$jobs" ]; then
       # shellcheck disable=SC2086  # one argument per job id
-      SLURM_CONF="$dir/slurm.conf" scancel --quiet $jobs 2>/dev/null || true
+      scancel --quiet $jobs 2>/dev/null || true
       for _ in $(seq 50); do
-        [ -z "$(SLURM_CONF="$dir/slurm.conf" squeue -h -t RUNNING,COMPLETING -o %A 2>/dev/null || true)" ] && break
+        [ -z "$(squeue -h -t RUNNING,COMPLETING -o %A 2>/dev/null || true)" ] && break
         sleep 0.2
       done
     fi
