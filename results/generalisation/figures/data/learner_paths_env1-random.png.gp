@@ -1,6 +1,6 @@
-set terminal pngcairo size 840,500 font 'Sans,10'
+set terminal pngcairo size 1240,500 font 'Sans,10'
 set output 'results/generalisation/figures/.learner_paths_env1-random.tmp.png'
-set multiplot layout 1,2 title 'Final paths of the learners, env1-random (top view; every seed)'
+set multiplot layout 1,3 title 'Final paths of the learners, env1-random (top view; every seed)'
 set size ratio -1
 set grid
 set xlabel 'x [m]'
@@ -15,6 +15,9 @@ set datafile separator ','
 set title 'sacher (landed: 3 of 3 seeds)'
 set ylabel 'y [m]'
 plot 'results/generalisation/cells/sacher/env1-random/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1', 'results/generalisation/cells/sacher/env1-random/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2', 'results/generalisation/cells/sacher/env1-random/seed-3/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'seed 3'
+set title 'sac (landed: 2 of 2 seeds)'
+unset ylabel
+plot 'results/generalisation/cells/sac/env1-random/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1', 'results/generalisation/cells/sac/env1-random/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2'
 set title 'sacher-future-gf (landed: 3 of 3 seeds)'
 unset ylabel
 plot 'results/generalisation/cells/sacher-future-gf/env1-random/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1', 'results/generalisation/cells/sacher-future-gf/env1-random/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2', 'results/generalisation/cells/sacher-future-gf/env1-random/seed-3/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'seed 3'
