@@ -1,11 +1,11 @@
-set terminal pngcairo size 1240,500 font 'Sans,10'
+set terminal pngcairo size 1640,500 font 'Sans,10'
 set output 'results/generalisation/figures/.learner_paths_env2-random.tmp.png'
-set multiplot layout 1,3 title 'Final paths of the learners, env2-random (top view; every seed)'
+set multiplot layout 1,4 title 'Final paths of the learners, env2-random (top view; every seed)'
 set size ratio -1
 set grid
 set xlabel 'x [m]'
 set ylabel 'y [m]'
-set xrange [-5:25]
+set xrange [-15:25]
 set yrange [-10:25]
 set object 1 circle at 5,5 size 1 fc rgb '#e06060' fs solid 0.6 noborder
 set object 2 circle at 5,5 size 1.09545 fs empty border lc rgb '#e06060' dt 2
@@ -33,6 +33,9 @@ set datafile separator ','
 set title 'sacher (landed: 1 of 3 seeds)'
 set ylabel 'y [m]'
 plot 'results/generalisation/cells/sacher/env2-random/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing', 'results/generalisation/cells/sacher/env2-random/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing', 'results/generalisation/cells/sacher/env2-random/seed-3/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'seed 3'
+set title 'sac (landed: 0 of 1 seed)'
+unset ylabel
+plot 'results/generalisation/cells/sac/env2-random/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1, no landing'
 set title 'sacher-future-gf (landed: 1 of 3 seeds)'
 unset ylabel
 plot 'results/generalisation/cells/sacher-future-gf/env2-random/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'seed 1', 'results/generalisation/cells/sacher-future-gf/env2-random/seed-2/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'seed 2, no landing', 'results/generalisation/cells/sacher-future-gf/env2-random/seed-3/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'seed 3, no landing'

@@ -4,11 +4,11 @@ set multiplot layout 1,3 title "Learning curves, env1-random (the lowest 2% of t
 set grid
 set xlabel 'episode'
 unset key
-set yrange [-72.5443:4.07448]
+set yrange [-70.1311:3.68899]
 set title 'sacher (3 seeds)'
 set ylabel 'return'
 plot 'results/generalisation/figures/data/learning_env1-random_sacher.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/generalisation/figures/data/learning_env1-random_sacher.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4'
-set title 'sac (2 seeds)'
+set title 'sac (3 seeds)'
 unset ylabel
 plot 'results/generalisation/figures/data/learning_env1-random_sac.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/generalisation/figures/data/learning_env1-random_sac.dat' using 1:3 with lines lw 2 lc rgb '#d62728'
 set title 'sacher-future-gf (3 seeds)'

@@ -1,13 +1,16 @@
-set terminal pngcairo size 1320,400 font 'Sans,10'
+set terminal pngcairo size 1740,400 font 'Sans,10'
 set output 'results/generalisation/figures/.learning_env2-random.tmp.png'
-set multiplot layout 1,3 title "Learning curves, env2-random (the lowest 2% of the mean returns lie below the axis)"."\n".'grey: the mean return over seeds; colour: its 20-episode average; only episodes flown from the scene''s start (not from a demonstration''s state)'
+set multiplot layout 1,4 title "Learning curves, env2-random (the lowest 2% of the mean returns lie below the axis)"."\n".'grey: the mean return over seeds; colour: its 20-episode average; only episodes flown from the scene''s start (not from a demonstration''s state)'
 set grid
 set xlabel 'episode'
 unset key
-set yrange [-223.424:8.26077]
+set yrange [-221.775:8.18224]
 set title 'sacher (3 seeds)'
 set ylabel 'return'
 plot 'results/generalisation/figures/data/learning_env2-random_sacher.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/generalisation/figures/data/learning_env2-random_sacher.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4'
+set title 'sac (1 seed)'
+unset ylabel
+plot 'results/generalisation/figures/data/learning_env2-random_sac.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/generalisation/figures/data/learning_env2-random_sac.dat' using 1:3 with lines lw 2 lc rgb '#d62728'
 set title 'sacher-future-gf (3 seeds)'
 unset ylabel
 plot 'results/generalisation/figures/data/learning_env2-random_sacher-future-gf.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/generalisation/figures/data/learning_env2-random_sacher-future-gf.dat' using 1:3 with lines lw 2 lc rgb '#2ca02c'

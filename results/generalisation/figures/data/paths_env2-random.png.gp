@@ -5,7 +5,7 @@ set size ratio -1
 set grid
 set xlabel 'x [m]'
 set ylabel 'y [m]'
-set xrange [-5:25]
+set xrange [-15:25]
 set yrange [-5:25]
 set object 1 circle at 5,5 size 1 fc rgb '#e06060' fs solid 0.6 noborder
 set object 2 circle at 5,5 size 1.09545 fs empty border lc rgb '#e06060' dt 2
@@ -30,6 +30,6 @@ set label 1 'start' at 18.25,18.25 offset 1,0.5
 set label 2 'landing' at 1,1 offset 1,-0.8
 set key outside right top font ',9'
 set datafile separator ','
-plot 'results/generalisation/cells/sacher/env2-random/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'sacher, no landing', 'results/generalisation/cells/sacher-future-gf/env2-random/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'sacher-future-gf', 'results/generalisation/cells/sacher+nlopt-slsqp-normalized-critics/env2-random/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#9467bd' title 'sacher+nlopt-slsqp-normalized-critics, no landing, collided', 'results/generalisation/cells/nlopt-slsqp/env2-random/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#ff7f0e' title 'nlopt-slsqp', 'results/generalisation/cells/ompl-sst/env2-random/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#17becf' title 'ompl-sst', 'results/generalisation/cells/dubins-bitstar/env2-random/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#8c564b' title 'dubins-bitstar'
+plot 'results/generalisation/cells/sacher/env2-random/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#1f77b4' title 'sacher, no landing', 'results/generalisation/cells/sac/env2-random/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#d62728' title 'sac, no landing', 'results/generalisation/cells/sacher-future-gf/env2-random/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#2ca02c' title 'sacher-future-gf', 'results/generalisation/cells/sacher+nlopt-slsqp-normalized-critics/env2-random/seed-1/train/path.csv' using 'x':'y' with lines lw 2 lc rgb '#9467bd' title 'sacher+nlopt-slsqp-normalized-critics, no landing, collided', 'results/generalisation/cells/nlopt-slsqp/env2-random/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#ff7f0e' title 'nlopt-slsqp', 'results/generalisation/cells/ompl-sst/env2-random/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#17becf' title 'ompl-sst', 'results/generalisation/cells/dubins-bitstar/env2-random/seed-1/plan/path.csv' using 'x':'y' with lines lw 2 lc rgb '#8c564b' title 'dubins-bitstar'
 
 unset output

@@ -1,6 +1,6 @@
-set terminal svg size 2340,460 dynamic font 'Sans,10'
+set terminal svg size 2720,460 dynamic font 'Sans,10'
 set output 'results/generalisation/figures/.query_paths_env2-random.tmp.svg'
-set multiplot layout 1,6 title 'First 20 queries, env2-random, top view: blue lands clean, grey does not; green squares: landing squares, black dots: starts'
+set multiplot layout 1,7 title 'First 20 queries, env2-random, top view: blue lands clean, grey does not; green squares: landing squares, black dots: starts'
 set size ratio -1
 set grid
 set xlabel 'x [m]'
@@ -29,6 +29,9 @@ unset key
 set title 'sacher (seed 1): 0 of 20 clean'
 set ylabel 'y [m]'
 plot 'results/generalisation/figures/data/query_paths_env2-random_sacher_other.dat' using 1:2 with lines lw 1 lc rgb '#a0a0a0', 'results/generalisation/figures/data/query_paths_env2-random_sacher_clean.dat' using 1:2 with lines lw 1.2 lc rgb '#1f77b4', 'results/generalisation/figures/data/query_paths_env2-random_sacher_goals.dat' using 1:2:(0.2):(0.2) with boxxyerror fs solid 0.8 noborder lc rgb '#40a040', 'results/generalisation/figures/data/query_paths_env2-random_sacher_goals.dat' using 3:4 with points pt 7 ps 0.5 lc rgb '#000000'
+set title 'sac (seed 1): 0 of 20 clean'
+unset ylabel
+plot 'results/generalisation/figures/data/query_paths_env2-random_sac_other.dat' using 1:2 with lines lw 1 lc rgb '#a0a0a0', 'results/generalisation/figures/data/query_paths_env2-random_sac_clean.dat' using 1:2 with lines lw 1.2 lc rgb '#1f77b4', 'results/generalisation/figures/data/query_paths_env2-random_sac_goals.dat' using 1:2:(0.2):(0.2) with boxxyerror fs solid 0.8 noborder lc rgb '#40a040', 'results/generalisation/figures/data/query_paths_env2-random_sac_goals.dat' using 3:4 with points pt 7 ps 0.5 lc rgb '#000000'
 set title 'sacher-future-gf (seed 1): 8 of 20 clean'
 unset ylabel
 plot 'results/generalisation/figures/data/query_paths_env2-random_sacher-future-gf_other.dat' using 1:2 with lines lw 1 lc rgb '#a0a0a0', 'results/generalisation/figures/data/query_paths_env2-random_sacher-future-gf_clean.dat' using 1:2 with lines lw 1.2 lc rgb '#1f77b4', 'results/generalisation/figures/data/query_paths_env2-random_sacher-future-gf_goals.dat' using 1:2:(0.2):(0.2) with boxxyerror fs solid 0.8 noborder lc rgb '#40a040', 'results/generalisation/figures/data/query_paths_env2-random_sacher-future-gf_goals.dat' using 3:4 with points pt 7 ps 0.5 lc rgb '#000000'
