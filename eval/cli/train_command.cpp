@@ -1,6 +1,7 @@
 // `uavbench train`: train an agent on a scene (rl/trainer.hpp does the work).
 #include <csignal>
 #include <cstring>
+#include <ctime>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -36,20 +37,45 @@ struct TrainOptions {
   std::vector<std::string> demonstrations;  // planner:NAME[:SECONDS][:KEY=VALUE]... or path CSVs, learned from
 };
 
-extern "C" void on_stop_signal(int) {
-  static const char message[] = "\nuavbench: stopping after this episode and saving a checkpoint "
-                                "(signal again to abort without saving)\n";
-  ssize_t ignored = write(STDERR_FILENO, message, sizeof message - 1);
-  (void)ignored;
-  rl::request_training_stop();
+// A stop often arrives twice: Ctrl-C, `timeout` and Slurm signal every
+// process of the group or step, and the suite's worker passes the same stop
+// on to its step. A repeat within kSameStopSeconds of the first is that one
+// stop; a later one is someone asking to abort without saving.
+constexpr long long kSameStopSeconds = 2;
+volatile std::sig_atomic_t g_stop_seen = 0;
+timespec g_first_stop_at{};
+
+extern "C" void on_stop_signal(int signal) {
+  timespec now{};
+  clock_gettime(CLOCK_MONOTONIC, &now);  // async-signal-safe
+  if (!g_stop_seen) {
+    g_first_stop_at = now;
+    g_stop_seen = 1;
+    static const char message[] = "\nuavbench: stopping after this episode and saving a checkpoint "
+                                  "(signal again, 2 s or more later, to abort without saving)\n";
+    ssize_t ignored = write(STDERR_FILENO, message, sizeof message - 1);
+    (void)ignored;
+    rl::request_training_stop();
+    return;
+  }
+  const long long since_first_ns =
+      (now.tv_sec - g_first_stop_at.tv_sec) * 1000000000LL + (now.tv_nsec - g_first_stop_at.tv_nsec);
+  if (since_first_ns < kSameStopSeconds * 1000000000LL) return;
+  struct sigaction abort_now;
+  std::memset(&abort_now, 0, sizeof abort_now);
+  abort_now.sa_handler = SIG_DFL;
+  sigemptyset(&abort_now.sa_mask);
+  sigaction(signal, &abort_now, nullptr);
+  raise(signal);
 }
 
 void install_stop_handlers() {
   struct sigaction action;
   std::memset(&action, 0, sizeof action);
   action.sa_handler = on_stop_signal;
-  action.sa_flags = SA_RESETHAND;  // a second signal ends the process at once
   sigemptyset(&action.sa_mask);
+  sigaddset(&action.sa_mask, SIGINT);  // one handler at a time: SIGINT and SIGTERM share its state
+  sigaddset(&action.sa_mask, SIGTERM);
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
 }

@@ -197,8 +197,9 @@ class CellScheduler {
 
   // No worker ended: pass a stop on, say now and then what runs, sleep.
   void wait_a_little() {
-    // Ctrl-C reaches the workers through the terminal; a SIGTERM sent to
-    // the suite alone is passed on so that trainers checkpoint and stop.
+    // A SIGTERM sent to the suite alone must reach the trainers so that they
+    // checkpoint and stop. A signal to the whole group (Ctrl-C) reaches them
+    // twice this way, which a trainer takes for one stop.
     if (stop_signal() && !stop_passed_on_) {
       for (const auto& [child, run] : running_) kill(child, stop_signal());
       stop_passed_on_ = true;

@@ -288,6 +288,48 @@ TEST(SuiteRunTest, SigtermToTheSuiteCheckpointsTheRunningTrainer) {
       << read_file(dir.file("log"));
 }
 
+// Ctrl-C, `timeout` and Slurm signal every process of the group, and the
+// worker passes the same stop on: the trainer gets it twice, and must still
+// take it as one stop and checkpoint.
+TEST(SuiteRunTest, SigtermToTheSuitesWholeGroupCheckpointsTheRunningTrainer) {
+  TempDir dir;
+  const std::string suite = dir.write("suite.yaml", kEndlessSuite);
+  const int pid = testing::start_cli_in_own_group(
+      "suite " + suite + " --out " + dir.file("out") + " --no-report --progress-every 0", dir.file("log"));
+  ASSERT_GT(pid, 0);
+  const fs::path train = dir.file("out/cells/sacher/env1/seed-1/train");
+  ASSERT_TRUE(appears(train / "curve.csv", 60.0));
+  ASSERT_EQ(kill(-pid, SIGTERM), 0);
+  if (!testing::group_ends(pid, 120.0)) {
+    kill(-pid, SIGKILL);
+    FAIL() << "the suite did not stop";
+  }
+  EXPECT_TRUE(fs::exists(train / "training_state.bin")) << read_file(dir.file("out/cells/sacher/env1/seed-1/train.log"));
+  EXPECT_NE(read_file(dir.file("log")).find("interrupted cells/sacher/env1/seed-1"), std::string::npos)
+      << read_file(dir.file("log"));
+}
+
+// Two stops a moment apart are one stop (the second is the first passed on);
+// only a stop 2 s or more after the first aborts without saving.
+TEST(TrainStopTest, ASecondStopSoonAfterTheFirstStillCheckpoints) {
+  TempDir dir;
+  const int pid = testing::start_cli_in_own_group(
+      "train --agent sacher --scene env1 --episodes 100000 --seed 1 --set hidden_units=16 --set checkpoint_every=100000 --out " +
+          dir.file("run"),
+      dir.file("log"));
+  ASSERT_GT(pid, 0);
+  ASSERT_TRUE(appears(dir.file("run/curve.csv"), 60.0));
+  ASSERT_EQ(kill(pid, SIGTERM), 0);
+  usleep(5000);
+  kill(pid, SIGTERM);  // may find it gone already
+  if (!testing::group_ends(pid, 120.0)) {
+    kill(-pid, SIGKILL);
+    FAIL() << "training did not stop";
+  }
+  EXPECT_TRUE(fs::exists(dir.file("run/training_state.bin"))) << read_file(dir.file("log"));
+  EXPECT_NE(read_file(dir.file("log")).find("after saving a checkpoint"), std::string::npos) << read_file(dir.file("log"));
+}
+
 TEST(SuiteRunTest, AnInterruptedTrainingCellContinuesFromItsCheckpoint) {
   TempDir dir;
   const std::string suite = dir.write("suite.yaml", R"(name: resumable
