@@ -261,27 +261,39 @@ bool appears(const fs::path& file, double seconds) {
   return fs::exists(file);
 }
 
+// Starts the endless suite into dir/out, logging to dir/log, in a process
+// group of its own (so that a suite that does not stop is killed whole), and
+// waits until its training has begun; the suite's pid, or -1.
+int start_endless_suite(TempDir& dir, const std::string& progress_every) {
+  const std::string suite = dir.write("suite.yaml", kEndlessSuite);
+  const int pid = testing::start_cli_in_own_group(
+      "suite " + suite + " --out " + dir.file("out") + " --no-report --progress-every " + progress_every, dir.file("log"));
+  if (pid <= 0 || appears(dir.file("out/cells/sacher/env1/seed-1/train/curve.csv"), 60.0)) return pid;
+  kill(-pid, SIGKILL);
+  return -1;
+}
+
+// Whether the group of `pid` ends within two minutes; if not, it is killed.
+bool stops(int pid) {
+  if (testing::group_ends(pid, 120.0)) return true;
+  kill(-pid, SIGKILL);
+  return false;
+}
+
 // SIGTERM to the suite alone (what a session's end or `kill` sends) must
 // reach the trainer through its worker, so that it checkpoints and stops.
 TEST(SuiteRunTest, SigtermToTheSuiteCheckpointsTheRunningTrainer) {
   TempDir dir;
-  const std::string suite = dir.write("suite.yaml", kEndlessSuite);
-  // Its own process group, so that a suite that does not stop is killed whole.
-  const int pid = testing::start_cli_in_own_group(
-      "suite " + suite + " --out " + dir.file("out") + " --no-report --progress-every 0.2", dir.file("log"));
-  ASSERT_GT(pid, 0);
+  const int pid = start_endless_suite(dir, "0.2");
+  ASSERT_GT(pid, 0) << read_file(dir.file("log"));
   const fs::path train = dir.file("out/cells/sacher/env1/seed-1/train");
-  ASSERT_TRUE(appears(train / "curve.csv", 60.0));  // training has begun
   EXPECT_FALSE(fs::exists(train / "training_state.bin"));
   // Between cell events the suite says how far the running trainer is.
   for (int i = 0; i < 100 && read_file(dir.file("log")).find(" episode ") == std::string::npos; ++i) usleep(100000);
   EXPECT_NE(read_file(dir.file("log")).find("running sacher/env1/seed-1 episode "), std::string::npos)
       << read_file(dir.file("log"));
   ASSERT_EQ(kill(pid, SIGTERM), 0);
-  if (!testing::group_ends(pid, 120.0)) {
-    kill(-pid, SIGKILL);
-    FAIL() << "the suite did not stop";
-  }
+  ASSERT_TRUE(stops(pid)) << "the suite did not stop";
   EXPECT_TRUE(fs::exists(train / "training_state.bin"));
   EXPECT_FALSE(fs::exists(dir.file("out/cells/sacher/env1/seed-1/cell.json")));
   EXPECT_NE(read_file(dir.file("log")).find("interrupted cells/sacher/env1/seed-1"), std::string::npos)
@@ -293,17 +305,11 @@ TEST(SuiteRunTest, SigtermToTheSuiteCheckpointsTheRunningTrainer) {
 // take it as one stop and checkpoint.
 TEST(SuiteRunTest, SigtermToTheSuitesWholeGroupCheckpointsTheRunningTrainer) {
   TempDir dir;
-  const std::string suite = dir.write("suite.yaml", kEndlessSuite);
-  const int pid = testing::start_cli_in_own_group(
-      "suite " + suite + " --out " + dir.file("out") + " --no-report --progress-every 0", dir.file("log"));
-  ASSERT_GT(pid, 0);
+  const int pid = start_endless_suite(dir, "0");
+  ASSERT_GT(pid, 0) << read_file(dir.file("log"));
   const fs::path train = dir.file("out/cells/sacher/env1/seed-1/train");
-  ASSERT_TRUE(appears(train / "curve.csv", 60.0));
   ASSERT_EQ(kill(-pid, SIGTERM), 0);
-  if (!testing::group_ends(pid, 120.0)) {
-    kill(-pid, SIGKILL);
-    FAIL() << "the suite did not stop";
-  }
+  ASSERT_TRUE(stops(pid)) << "the suite did not stop";
   EXPECT_TRUE(fs::exists(train / "training_state.bin")) << read_file(dir.file("out/cells/sacher/env1/seed-1/train.log"));
   EXPECT_NE(read_file(dir.file("log")).find("interrupted cells/sacher/env1/seed-1"), std::string::npos)
       << read_file(dir.file("log"));
@@ -322,10 +328,7 @@ TEST(TrainStopTest, ASecondStopSoonAfterTheFirstStillCheckpoints) {
   ASSERT_EQ(kill(pid, SIGTERM), 0);
   usleep(5000);
   kill(pid, SIGTERM);  // may find it gone already
-  if (!testing::group_ends(pid, 120.0)) {
-    kill(-pid, SIGKILL);
-    FAIL() << "training did not stop";
-  }
+  ASSERT_TRUE(stops(pid)) << "training did not stop";
   EXPECT_TRUE(fs::exists(dir.file("run/training_state.bin"))) << read_file(dir.file("log"));
   EXPECT_NE(read_file(dir.file("log")).find("after saving a checkpoint"), std::string::npos) << read_file(dir.file("log"));
 }
