@@ -360,14 +360,11 @@ learners:
 // suite killed with SIGKILL must not leave its workers and trainers running.
 TEST(SuiteRunTest, OneSuitePerOutputAndNoneOutlivesAKill) {
   TempDir dir;
-  const std::string suite = dir.write("suite.yaml", kEndlessSuite);
-  const int pid = testing::start_cli_in_own_group("suite " + suite + " --out " + dir.file("out") + " --no-report",
-                                                  dir.file("log"));
-  ASSERT_GT(pid, 0);
+  const int pid = start_endless_suite(dir, "60");
+  ASSERT_GT(pid, 0) << read_file(dir.file("log"));
   const fs::path train = dir.file("out/cells/sacher/env1/seed-1/train");
-  ASSERT_TRUE(appears(train / "curve.csv", 60.0));
 
-  const CliRun second = run_cli("suite " + suite + " --out " + dir.file("out") + " --resume --no-report");
+  const CliRun second = run_cli("suite " + dir.file("suite.yaml") + " --out " + dir.file("out") + " --resume --no-report");
   EXPECT_EQ(second.exit_code, 2);
   EXPECT_NE(second.err.find("another suite is running into this directory (pid " + std::to_string(pid) + ")"),
             std::string::npos) << second.err;
@@ -375,9 +372,7 @@ TEST(SuiteRunTest, OneSuitePerOutputAndNoneOutlivesAKill) {
   ASSERT_EQ(kill(pid, SIGKILL), 0);
   // Its worker and the trainer are told by the kernel (SIGTERM) and stop,
   // the trainer with a checkpoint; the whole process group is gone.
-  const bool gone = testing::group_ends(pid, 120.0);
-  if (!gone) kill(-pid, SIGKILL);
-  ASSERT_TRUE(gone) << "processes of the killed suite are still running";
+  ASSERT_TRUE(stops(pid)) << "processes of the killed suite are still running";
   EXPECT_TRUE(fs::exists(train / "training_state.bin"));
   // The lock went with them: the same output can be taken again.
   const int fd = open(dir.file("out/.suite.lock").c_str(), O_RDWR);
