@@ -4,11 +4,11 @@ set multiplot layout 1,4 title "Learning curves, env2-random (the lowest 2% of t
 set grid
 set xlabel 'episode'
 unset key
-set yrange [-221.775:8.18224]
+set yrange [-214.038:7.81384]
 set title 'sacher (3 seeds)'
 set ylabel 'return'
 plot 'results/generalisation/figures/data/learning_env2-random_sacher.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/generalisation/figures/data/learning_env2-random_sacher.dat' using 1:3 with lines lw 2 lc rgb '#1f77b4'
-set title 'sac (1 seed)'
+set title 'sac (3 seeds)'
 unset ylabel
 plot 'results/generalisation/figures/data/learning_env2-random_sac.dat' using 1:2 with lines lc rgb '#b0b0b0', 'results/generalisation/figures/data/learning_env2-random_sac.dat' using 1:3 with lines lw 2 lc rgb '#d62728'
 set title 'sacher-future-gf (3 seeds)'
