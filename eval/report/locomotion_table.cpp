@@ -107,6 +107,13 @@ std::optional<AnchorChoice> anchor_for(const std::string& agent, const std::stri
   return AnchorChoice{zoo->sac, "sac"};
 }
 
+// The step of the evaluation that gives the run's final return. A run ends
+// with the episode its last step falls in, so steps run can pass the budget
+// by part of an episode while the final evaluation stands at the budget.
+std::uint64_t final_evaluation_steps(const LocomotionCellResult& l) {
+  return l.evaluations.empty() ? l.steps_done : l.evaluations.back().env_steps;
+}
+
 double final_return(const LocomotionCellResult& l) { return l.final_return; }
 double final_return_std(const LocomotionCellResult& l) { return l.final_return_std; }
 double best_return(const LocomotionCellResult& l) { return l.best_return; }
@@ -143,8 +150,9 @@ std::string returns_table(const std::vector<Group>& groups, bool* off_budget) {
       percent = fixed(100.0 * ret.summary.mean / anchor->value, 0) + " %" +
                 (anchor->algorithm == "sac" && g.agent() != "sac" ? " of SAC" : "");
     }
-    const auto [low, high] = steps_range(g.cells);
-    *off_budget = *off_budget || low != static_cast<std::uint64_t>(kZooSteps) || high != low;
+    for (const CellResult* c : g.cells) {
+      *off_budget = *off_budget || final_evaluation_steps(*c->locomotion) != static_cast<std::uint64_t>(kZooSteps);
+    }
     rows.push_back({g.scene, g.method, std::to_string(g.cells.size()), steps_text(g.cells),
                     mean_and_range(ret, g.cells.size(), 1), mean_and_range(best, g.cells.size(), 1),
                     zoo ? fixed(zoo->sac, 0) : "–", zoo ? fixed(zoo->td3, 0) : "–", percent});
@@ -272,7 +280,12 @@ std::string locomotion_section(const std::vector<CellResult>& cells, const Repor
           "MuJoCo bindings). \"% of zoo\" is our final return as a share of the zoo's number for the same algorithm "
           "(SAC, TD3), or of the zoo's SAC for an agent the zoo does not have (DDPG, SACHER: \"of SAC\"; on a task "
           "without a goal SACHER trains as SAC).";
-    if (off_budget) md << " These runs did not all take the zoo's 1 M steps, so the share is not at equal budgets.";
+    if (off_budget) {
+      md << " Not every final evaluation is at the zoo's 1 M steps, so the share is not at equal budgets.";
+    } else {
+      md << " Every final evaluation is at the zoo's 1 M steps (a run ends with the episode its last step falls in, "
+            "so its steps run can pass 1 M by part of an episode).";
+    }
     md << "\n\n" << table << "\n";
   }
   if (const std::string table = velocity_table(groups); !table.empty()) {

@@ -109,6 +109,23 @@ TEST(LocomotionTableTest, VelocityGoalsGetTheirErrorAndNoZooAnchor) {
   EXPECT_DOUBLE_EQ(CsvTable::parse(time_csv, "t").number(0, "paper_hours"), 6.11);  // the paper's SACHER on Ant-v2
 }
 
+// A run ends with the episode its last step falls in: its final evaluation,
+// not its steps run, says whether the share of the zoo is at equal budgets.
+TEST(LocomotionTableTest, EqualBudgetsAreJudgedByTheFinalEvaluationsStep) {
+  std::vector<CellResult> cells = {mujoco_cell("sac", "mujoco:hopper", 1, 3000.0, 3000.0)};
+  cells[0].locomotion->steps_done = 1000076;  // the episode of step 1,000,000 ended 76 steps later
+  cells[0].locomotion->evaluations = {{990000, 2900.0}, {1000000, 3000.0}};
+  std::string csv, time_csv;
+  std::string md = locomotion_section(cells, kMachine, &csv, &time_csv);
+  EXPECT_NE(md.find("| mujoco:hopper | sac | 1 | 1000076 | 3000.0 |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("not at equal budgets"), std::string::npos) << md;
+  EXPECT_NE(md.find("Every final evaluation is at the zoo's 1 M steps"), std::string::npos) << md;
+
+  cells[0].locomotion->evaluations.pop_back();  // stopped before its evaluation at 1 M
+  md = locomotion_section(cells, kMachine, &csv, &time_csv);
+  EXPECT_NE(md.find("not at equal budgets"), std::string::npos) << md;
+}
+
 TEST(LocomotionTableTest, NoMujocoCellsNoSection) {
   std::vector<CellResult> cells(1);
   cells[0].scene = "env1";
