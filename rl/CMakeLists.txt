@@ -40,6 +40,7 @@ add_library(uavbench_rl
   trainer.cpp
   locomotion_log.cpp
   locomotion_state.cpp
+  locomotion_evaluation.cpp
   velocity_relabeller.cpp
   locomotion_trainer.cpp)
 target_include_directories(uavbench_rl PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)

@@ -21,6 +21,7 @@
 #include "uavbench/mujoco/velocity_goal.hpp"
 #include "uavbench/rl/agent_registry.hpp"
 #include "uavbench/rl/checkpoint.hpp"
+#include "uavbench/rl/locomotion_evaluation.hpp"
 #include "uavbench/rl/locomotion_state.hpp"
 #include "uavbench/rl/math_backend.hpp"
 #include "uavbench/rl/random.hpp"
@@ -66,7 +67,6 @@ class LocomotionRun {
   void resume_from(const std::string& file);
   void build();
   double training_goal(int episode) const;
-  double evaluation_goal(int k) const;
   void fly_one_step();
   void end_episode(bool terminated);
   void begin_episode();
@@ -207,17 +207,6 @@ double LocomotionRun::training_goal(int episode) const {
   return mujoco::uniform_draw(generator, goal_range_.low, goal_range_.high);  // the same on every standard library
 }
 
-// Evaluation targets are spread evenly over the range, the same every time.
-double LocomotionRun::evaluation_goal(int k) const {
-  return goal_range_.low + (goal_range_.high - goal_range_.low) * (k + 0.5) / config_.eval_episodes;
-}
-
-// The agent's observation: the task's, with the target velocity appended.
-void to_agent_observation(const std::vector<double>& task_observation, bool goal, double target, float* out) {
-  for (std::size_t i = 0; i < task_observation.size(); ++i) out[i] = static_cast<float>(task_observation[i]);
-  if (goal) out[task_observation.size()] = static_cast<float>(target);
-}
-
 void LocomotionRun::begin_episode() {
   environment_->reset(derive_seed(identity_.seed, RandomStream::kEpisodeStarts) + static_cast<std::uint64_t>(history_.episode),
                       task_observation_.data());
@@ -297,46 +286,15 @@ bool LocomotionRun::run_update() {
   return false;
 }
 
-// eval_episodes deterministic episodes on their own environment, from the
-// same reset noise every time, so that evaluations differ by the policy only.
 void LocomotionRun::evaluate() {
-  std::vector<double> task_observation(task_observation_size_), action(action_size_);
-  std::vector<float> observation(observation_size_), action_float(action_size_);
-  std::vector<double> returns;
-  double steps = 0.0, velocity_error = 0.0;
-  for (int k = 0; k < config_.eval_episodes; ++k) {
-    eval_environment_->reset(derive_seed(identity_.seed, RandomStream::kEvaluationEpisodes) + static_cast<std::uint64_t>(k),
-                             task_observation.data());
-    const double goal = has_goal() ? evaluation_goal(k) : 0.0;
-    double episode_return = 0.0;
-    for (;;) {
-      to_agent_observation(task_observation, has_goal(), goal, observation.data());
-      agent_->act(observation.data(), /*deterministic=*/true, action_float.data());
-      for (int i = 0; i < action_size_; ++i) action[i] = action_float[i];
-      const mujoco::LocomotionStep step = eval_environment_->step(action.data(), task_observation.data());
-      episode_return += has_goal() ? mujoco::velocity_goal_reward(step.terms, step.forward_velocity, goal) : step.reward;
-      velocity_error += std::abs(step.forward_velocity - goal);
-      steps += 1.0;
-      if (step.terminated || step.truncated) break;
-    }
-    returns.push_back(episode_return);
-  }
-  LocomotionEvalRow row;
+  LocomotionEvalPlan plan;
+  plan.run_seed = identity_.seed;
+  plan.episodes = config_.eval_episodes;
+  plan.velocity_goal = has_goal();
+  plan.goal_range = goal_range_;
+  LocomotionEvalRow row = evaluate_locomotion(*agent_, *eval_environment_, plan).row;
   row.env_steps = history_.env_steps;
   row.episode = history_.episode;
-  double sum = 0.0, squares = 0.0;
-  row.min_return = returns.front();
-  row.max_return = returns.front();
-  for (double r : returns) {
-    sum += r;
-    row.min_return = std::min(row.min_return, r);
-    row.max_return = std::max(row.max_return, r);
-  }
-  row.mean_return = sum / static_cast<double>(returns.size());
-  for (double r : returns) squares += (r - row.mean_return) * (r - row.mean_return);
-  row.std_return = std::sqrt(squares / static_cast<double>(returns.size()));
-  row.mean_steps = steps / static_cast<double>(returns.size());
-  if (has_goal()) row.velocity_error = velocity_error / steps;
   history_.evals.push_back(row);
   if (row.mean_return > history_.best_mean_return) {
     history_.best_mean_return = row.mean_return;

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "locomotion_eval.hpp"
 #include "uavbench/core/cell_files.hpp"
 #include "uavbench/env/collision_world.hpp"
 #include "uavbench/core/error.hpp"
@@ -28,6 +29,7 @@
 #include "uavbench/eval/tracking/tracking_csv.hpp"
 #include "uavbench/eval/tracking/vehicle_file.hpp"
 #include "uavbench/rl/checkpoint.hpp"
+#include "uavbench/rl/locomotion_trainer.hpp"
 #include "uavbench/rl/policy_rollout.hpp"
 
 namespace uavbench::cli {
@@ -49,6 +51,8 @@ struct EvalOptions {
   bool figure = false;     // also draw OUT/tracking_fig7.{png,svg}
   int episodes = 10;       // sampled starts/goals of a randomised scene (--policy)
   std::uint64_t seed = 0;  // first sampled episode's seed
+  bool episodes_given = false;  // a MuJoCo task's defaults are its run's (run.json)
+  bool seed_given = false;
 };
 
 // The path to track and, for a randomised scene, how the policy did over
@@ -185,7 +189,32 @@ int run_eval_queries(const EvalOptions& options) {
   return 0;
 }
 
+// A MuJoCo task has no path: what eval can do there is the training's
+// evaluation, on the saved policy (locomotion_eval.hpp).
+LocomotionEvalOptions locomotion_options(const EvalOptions& options, const std::string& scene) {
+  const auto refuse = [&](bool given, const std::string& flag) {
+    if (given) throw InputError(flag + ": for UAV scenes; " + scene + " is a MuJoCo task, which has no path to replay or track");
+  };
+  refuse(options.policy.empty(), "--path");
+  refuse(!options.queries.empty(), "--queries");
+  refuse(!options.vehicle.empty(), "--vehicle");
+  refuse(!options.mode.empty(), "--mode");
+  refuse(options.start_from_hover, "--start-from-hover");
+  refuse(options.figure, "--figure");
+  LocomotionEvalOptions l;
+  l.policy = options.policy;
+  l.checkpoint = options.checkpoint;
+  l.scene = scene;
+  l.out = options.out;
+  if (options.episodes_given) l.episodes = options.episodes;
+  if (options.seed_given) l.seed = options.seed;
+  return l;
+}
+
 int run_eval(const EvalOptions& options) {
+  if (const std::string scene = scene_to_fly(options); rl::is_locomotion_scene(scene)) {
+    return run_locomotion_eval(locomotion_options(options, scene));
+  }
   if (!options.queries.empty()) return run_eval_queries(options);
   const Scene scene = load_scene(scene_to_fly(options));
   const eval::VehicleConfig vehicle = vehicle_config(options);
@@ -279,7 +308,8 @@ int run_eval(const EvalOptions& options) {
 void add_eval_command(CLI::App& app, Action& action) {
   auto options = std::make_shared<EvalOptions>();
   CLI::App* command = app.add_subcommand(
-      "eval", "Replay a path or a trained policy in a scene, track it with the tilted hexarotor, write summary.json and tracking.csv");
+      "eval", "Replay a path or a trained policy in a scene, track it with the tilted hexarotor, write summary.json and "
+              "tracking.csv; a policy of a MuJoCo task: run its deterministic evaluation, write summary.json and episodes.csv");
   auto* policy = command->add_option("--policy", options->policy, "Train directory (uavbench train --out DIR) whose policy to fly");
   auto* path = command->add_option("--path", options->path, "Path CSV with columns t,x,y,z,psi,psi_dot,tau (a rollout trajectory works)");
   policy->excludes(path);
@@ -297,16 +327,22 @@ void add_eval_command(CLI::App& app, Action& action) {
                     "Start level and at rest at the path's first point instead of on the reference");
   command->add_flag("--figure", options->figure,
                     "Also draw the paper's Fig. 7 for this path: OUT/tracking_fig7.png and .svg (gnuplot; scripts in OUT/data/)");
-  command->add_option("--episodes", options->episodes,
-                      "With --policy on a randomised scene: sampled starts/goals to score beside the tracked nominal one")
+  auto* episodes = command->add_option("--episodes", options->episodes,
+                      "With --policy on a randomised scene: sampled starts/goals to score beside the tracked nominal one. "
+                      "On a MuJoCo task: deterministic episodes (default: the run's eval_episodes)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   command->add_option("--queries", options->queries,
                       "With --policy: a query file (`uavbench queries`); fly and score each query, write "
                       "queries.csv, paths.csv and queries.json to --out (docs/generalisation.md)")
       ->needs(policy);
-  command->add_option("--seed", options->seed, "Seed of the first sampled start/goal (randomised scenes)")->check(kSeedValidator)->capture_default_str();
-  command->callback([&action, options] {
+  auto* seed = command->add_option("--seed", options->seed,
+                      "Seed of the first sampled start/goal (randomised scenes). On a MuJoCo task: the run seed whose "
+                      "evaluation starts to fly (default: the run's, so that the result is its evals.csv row)")
+      ->check(kSeedValidator)->capture_default_str();
+  command->callback([&action, options, episodes, seed] {
+    options->episodes_given = episodes->count() > 0;
+    options->seed_given = seed->count() > 0;
     if (options->policy.empty() == options->path.empty()) throw CLI::ValidationError("eval", "give exactly one of --policy DIR or --path FILE");
     action = [options] { return run_eval(*options); };
   });

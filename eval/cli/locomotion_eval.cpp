@@ -1,0 +1,115 @@
+#include "locomotion_eval.hpp"
+
+#include <filesystem>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "uavbench/core/cell_files.hpp"
+#include "uavbench/core/error.hpp"
+#include "uavbench/core/file_batch.hpp"
+#include "uavbench/core/io.hpp"
+#include "uavbench/mujoco/locomotion_task.hpp"
+#include "uavbench/rl/checkpoint.hpp"
+#include "uavbench/rl/locomotion_evaluation.hpp"
+#include "uavbench/rl/locomotion_trainer.hpp"
+
+namespace uavbench::cli {
+
+namespace {
+
+// What run.json says of the run, where it is there to say it.
+struct RunFacts {
+  std::optional<std::uint64_t> seed;
+  std::optional<int> eval_episodes;
+  int max_episode_steps = 1000;  // Gymnasium's time limit, the loop's default
+};
+
+RunFacts read_run_facts(const std::string& policy_dir) {
+  RunFacts facts;
+  const std::string run_json = (std::filesystem::path(policy_dir) / "run.json").string();
+  if (!std::filesystem::exists(run_json)) return facts;
+  TrainRunRecord run;
+  try {
+    run = nlohmann::json::parse(read_file(run_json)).get<TrainRunRecord>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(run_json + ": not a training run's record (" + e.what() + ")");
+  }
+  facts.seed = run.seed;
+  if (run.locomotion && run.locomotion->eval_episodes > 0) facts.eval_episodes = run.locomotion->eval_episodes;
+  if (const auto it = run.config.find("max_episode_steps"); it != run.config.end()) {
+    try {
+      facts.max_episode_steps = std::stoi(it->second);
+    } catch (const std::exception&) {
+      throw InputError(run_json + ": config.max_episode_steps is not a number ('" + it->second + "')");
+    }
+    if (facts.max_episode_steps < 1) throw InputError(run_json + ": config.max_episode_steps must be >= 1");
+  }
+  return facts;
+}
+
+}  // namespace
+
+int run_locomotion_eval(const LocomotionEvalOptions& options) {
+  const rl::LocomotionScene scene = rl::parse_locomotion_scene(options.scene);
+  const std::string file = (std::filesystem::path(options.policy) / (options.checkpoint + ".bin")).string();
+  if (!std::filesystem::exists(file)) {
+    throw InputError("--policy " + options.policy + ": no " + options.checkpoint + ".bin there (train with `uavbench train --out DIR`)");
+  }
+  const RunFacts facts = read_run_facts(options.policy);
+  rl::LocomotionEvalPlan plan;
+  if (options.seed) {
+    plan.run_seed = *options.seed;
+  } else if (facts.seed) {
+    plan.run_seed = *facts.seed;
+  } else {
+    throw InputError("--policy " + options.policy + ": no run.json to take the run's seed (its evaluation starts) from; give --seed");
+  }
+  plan.episodes = options.episodes.value_or(facts.eval_episodes.value_or(10));
+  if (plan.episodes < 1) throw InputError("--episodes: must be >= 1");
+  plan.velocity_goal = scene.velocity_goal;
+  if (scene.velocity_goal) plan.goal_range = mujoco::velocity_goal_range(scene.task);
+
+  mujoco::MujocoEnvironment environment(mujoco::find_locomotion_task(scene.task), facts.max_episode_steps);
+  rl::LoadedPolicy policy = rl::load_policy_file(file);
+  const int observation_size = environment.observation_size() + (scene.velocity_goal ? 1 : 0);
+  const rl::AgentContext& context = policy.info.context;
+  if (context.observation_size != observation_size || context.action_size != environment.action_size()) {
+    throw InputError(file + ": a policy with observation size " + std::to_string(context.observation_size) +
+                     " and action size " + std::to_string(context.action_size) + " cannot run " + options.scene + " (" +
+                     std::to_string(observation_size) + " and " + std::to_string(environment.action_size()) +
+                     "): it was trained on another task");
+  }
+  create_output_directory(options.out, "--out");
+  std::cerr << "uavbench eval: scene " << options.scene << ", policy " << file << " (" << policy.info.agent_name
+            << "), " << plan.episodes << " deterministic episodes from the evaluation starts of seed " << plan.run_seed
+            << ", time limit " << facts.max_episode_steps << " steps, out " << options.out << '\n';
+
+  const rl::LocomotionEvaluation evaluation = rl::evaluate_locomotion(*policy.agent, environment, plan);
+  int terminated = 0;
+  for (const rl::LocomotionEvalEpisode& e : evaluation.episodes) terminated += e.terminated ? 1 : 0;
+  nlohmann::json summary;
+  summary["scene"] = options.scene;
+  summary["source"] = file;
+  summary["agent"] = policy.info.agent_name;
+  summary["seed"] = plan.run_seed;
+  summary["episodes"] = plan.episodes;
+  summary["max_episode_steps"] = facts.max_episode_steps;
+  summary["mean_return"] = evaluation.row.mean_return;
+  summary["std_return"] = evaluation.row.std_return;
+  summary["min_return"] = evaluation.row.min_return;
+  summary["max_return"] = evaluation.row.max_return;
+  summary["mean_steps"] = evaluation.row.mean_steps;
+  summary["terminated_episodes"] = terminated;  // ended by the task (fallen) before the time limit
+  if (scene.velocity_goal) summary["velocity_error"] = evaluation.row.velocity_error;
+
+  const std::filesystem::path out(options.out);
+  FileBatch outputs;
+  outputs.add((out / "episodes.csv").string(), rl::locomotion_eval_episodes_csv(evaluation.episodes, scene.velocity_goal));
+  outputs.add((out / "summary.json").string(), cell_file_text(summary));
+  outputs.commit();
+  std::cout << summary.dump() << '\n';
+  return 0;
+}
+
+}  // namespace uavbench::cli
