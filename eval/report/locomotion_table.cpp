@@ -117,6 +117,7 @@ std::uint64_t final_evaluation_steps(const LocomotionCellResult& l) {
 double final_return(const LocomotionCellResult& l) { return l.final_return; }
 double final_return_std(const LocomotionCellResult& l) { return l.final_return_std; }
 double best_return(const LocomotionCellResult& l) { return l.best_return; }
+double final_mean_steps(const LocomotionCellResult& l) { return l.final_mean_steps(); }
 double velocity_error(const LocomotionCellResult& l) { return l.final_velocity_error; }
 double hours(const LocomotionCellResult& l) { return l.wall_s / 3600.0; }
 double steps_per_s(const LocomotionCellResult& l) { return static_cast<double>(l.steps_done) / l.wall_s; }
@@ -154,11 +155,13 @@ std::string returns_table(const std::vector<Group>& groups, bool* off_budget) {
       *off_budget = *off_budget || final_evaluation_steps(*c->locomotion) != static_cast<std::uint64_t>(kZooSteps);
     }
     rows.push_back({g.scene, g.method, std::to_string(g.cells.size()), steps_text(g.cells),
-                    mean_and_range(ret, g.cells.size(), 1), mean_and_range(best, g.cells.size(), 1),
-                    zoo ? fixed(zoo->sac, 0) : "–", zoo ? fixed(zoo->td3, 0) : "–", percent});
+                    mean_and_range(ret, g.cells.size(), 1),
+                    mean_and_range(spread(collect(g.cells, final_mean_steps)), g.cells.size(), 0),
+                    mean_and_range(best, g.cells.size(), 1), zoo ? fixed(zoo->sac, 0) : "–", zoo ? fixed(zoo->td3, 0) : "–", percent});
   }
   if (rows.empty()) return "";
-  return markdown_table({"task", "method", "seeds", "steps run", "final return", "best evaluation", "SB3 zoo SAC (1 M)",
+  return markdown_table({"task", "method", "seeds", "steps run", "final return", "final episode length",
+                         "best evaluation", "SB3 zoo SAC (1 M)",
                          "SB3 zoo TD3 (1 M)", "% of zoo"},
                         rows);
 }
@@ -198,7 +201,7 @@ void write_csv(const std::vector<Group>& groups, std::string* csv) {
   *csv = "scene,task,velocity_goal,method,agent,seeds,steps_min,steps_max,final_return_mean,final_return_std,"
          "final_return_min,final_return_max,final_eval_std_mean,best_return_mean,best_return_min,best_return_max,"
          "velocity_error_mean,velocity_error_min,velocity_error_max,zoo_sac_1m,zoo_td3_1m,percent_of_zoo,"
-         "percent_of\n";
+         "percent_of,final_episode_steps_mean\n";
   for (const Group& g : groups) {
     const LocomotionCellResult& l = g.first();
     const Spread ret = spread(collect(g.cells, final_return));
@@ -216,7 +219,8 @@ void write_csv(const std::vector<Group>& groups, std::string* csv) {
             csv_number(best.summary.mean) + "," + csv_number(best.min) + "," + csv_number(best.max) + "," +
             csv_number(error.summary.mean) + "," + csv_number(error.min) + "," + csv_number(error.max) + "," +
             (zoo ? csv_number(zoo->sac) : "") + "," + (zoo ? csv_number(zoo->td3) : "") + "," + csv_number(percent) +
-            "," + (anchor ? anchor->algorithm : "") + "\n";
+            "," + (anchor ? anchor->algorithm : "") + "," +
+            csv_number(summarise(collect(g.cells, final_mean_steps)).mean) + "\n";
   }
 }
 
@@ -279,7 +283,9 @@ std::string locomotion_section(const std::vector<CellResult>& cells, const Repor
           "mean return of its deterministic policy; ours follow -v4, whose models and rewards are -v3's on the newer "
           "MuJoCo bindings). \"% of zoo\" is our final return as a share of the zoo's number for the same algorithm "
           "(SAC, TD3), or of the zoo's SAC for an agent the zoo does not have (DDPG, SACHER: \"of SAC\"; on a task "
-          "without a goal SACHER trains as SAC).";
+          "without a goal SACHER trains as SAC). \"Final episode length\" is the mean length of the final "
+          "evaluation's episodes: below the time limit (1000 steps unless a run sets max_episode_steps), some of "
+          "them ended by the task (a fall of Hopper, Walker2d or Ant) and lost the rest of the episode's reward.";
     if (off_budget) {
       md << " Not every final evaluation is at the zoo's 1 M steps, so the share is not at equal budgets.";
     } else {

@@ -56,6 +56,7 @@ LocomotionCellResult read_locomotion_result(const fs::path& train, const std::st
       }
       e.env_steps = static_cast<std::uint64_t>(steps);
       e.mean_return = evals.number(i, "mean_return");
+      e.mean_steps = evals.number(i, "mean_steps");
       if (goals) e.velocity_error = evals.number(i, "velocity_error");
       r.evaluations.push_back(e);
     }

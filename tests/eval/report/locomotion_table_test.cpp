@@ -64,10 +64,10 @@ TEST(LocomotionTableTest, SharesOfTheZooAreOfTheSameAlgorithmOrOfSac) {
   EXPECT_DOUBLE_EQ(table.number(2, "percent_of_zoo"), 50.0);  // DDPG against the zoo's SAC
   EXPECT_EQ(table.text(2, "percent_of"), "sac");
   // 65 % = 1500 / 2325.5; the range only where there are seeds to span.
-  EXPECT_NE(md.find("| mujoco:hopper | sac | 2 | 1000000 | 1500.0 [1000.0, 2000.0] | 1800.0 [1500.0, 2100.0] | 2326 | 3606 | 65 % |"),
+  EXPECT_NE(md.find("| mujoco:hopper | sac | 2 | 1000000 | 1500.0 [1000.0, 2000.0] | – | 1800.0 [1500.0, 2100.0] | 2326 | 3606 | 65 % |"),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("| mujoco:hopper | td3 | 1 | 1000000 | 3606.4 | 3606.4 | 2326 | 3606 | 100 % |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| mujoco:hopper | td3 | 1 | 1000000 | 3606.4 | – | 3606.4 | 2326 | 3606 | 100 % |"), std::string::npos) << md;
   EXPECT_NE(md.find("| 50 % of SAC |"), std::string::npos) << md;
   EXPECT_EQ(md.find("not at equal budgets"), std::string::npos) << "every run took the zoo's 1 M steps";
 
@@ -124,6 +124,20 @@ TEST(LocomotionTableTest, EqualBudgetsAreJudgedByTheFinalEvaluationsStep) {
   cells[0].locomotion->evaluations.pop_back();  // stopped before its evaluation at 1 M
   md = locomotion_section(cells, kMachine, &csv, &time_csv);
   EXPECT_NE(md.find("not at equal budgets"), std::string::npos) << md;
+}
+
+// A low final return of a task that terminates is often falls: the table
+// shows the final evaluation's mean episode length beside it.
+TEST(LocomotionTableTest, TheFinalEpisodeLengthIsTheLastEvaluations) {
+  std::vector<CellResult> cells = {mujoco_cell("sac", "mujoco:ant", 1, 3229.2, 3963.9),
+                                   mujoco_cell("sac", "mujoco:ant", 2, 4000.0, 4000.0)};
+  cells[0].locomotion->evaluations = {{990000, 3100.0, 1000.0}, {1000000, 3229.2, 842.8}};
+  cells[1].locomotion->evaluations = {{1000000, 4000.0, 1000.0}};
+  std::string csv, time_csv;
+  const std::string md = locomotion_section(cells, kMachine, &csv, &time_csv);
+  EXPECT_NE(md.find("| 3614.6 [3229.2, 4000.0] | 921 [843, 1000] | "), std::string::npos) << md;
+  EXPECT_NE(md.find("Final episode length"), std::string::npos) << md;
+  EXPECT_DOUBLE_EQ(CsvTable::parse(csv, "l").number(0, "final_episode_steps_mean"), (842.8 + 1000.0) / 2.0);
 }
 
 TEST(LocomotionTableTest, NoMujocoCellsNoSection) {

@@ -92,6 +92,8 @@ TEST(SuiteMujocoTest, ALearnerCellOnAMujocoTaskRunsBesideAUavCellAndIsReported) 
   EXPECT_EQ(table.number(0, "best_return_mean"), *run.locomotion->best_eval_return);
   EXPECT_EQ(table.number(0, "zoo_sac_1m"), 2325.547);
   EXPECT_NEAR(table.number(0, "percent_of_zoo"), 100.0 * *run.locomotion->final_eval_return / 2325.547, 1e-9);
+  const CsvTable evals = CsvTable::read((cell / "train" / "evals.csv").string());
+  EXPECT_EQ(table.number(0, "final_episode_steps_mean"), evals.number(evals.rows() - 1, "mean_steps"));
   const std::string row = "| mujoco:hopper | sac | 1 | " + std::to_string(run.locomotion->steps_done) + " | ";
   EXPECT_NE(report.find(row), std::string::npos) << report;
   const CsvTable time = CsvTable::read(out + "/tables/locomotion_time.csv");

@@ -19,6 +19,7 @@ struct LocomotionCellResult {
   struct Evaluation {
     std::uint64_t env_steps = 0;
     double mean_return = kMissing;
+    double mean_steps = kMissing;      // mean episode length: below the time limit, some episodes fell
     double velocity_error = kMissing;  // velocity goals only
   };
 
@@ -42,6 +43,9 @@ struct LocomotionCellResult {
   std::uint64_t updates = 0;
   double update_ms = kMissing;  // mean per gradient step
   std::vector<Evaluation> evaluations;  // in order of env_steps
+
+  // The final evaluation's mean episode length; missing without evaluations.
+  double final_mean_steps() const { return evaluations.empty() ? kMissing : evaluations.back().mean_steps; }
 };
 
 // Reads the MuJoCo cell whose training ran in `train` on `scene`
