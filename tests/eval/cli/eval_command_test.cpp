@@ -23,6 +23,7 @@ namespace uavbench::eval {
 namespace {
 
 using testing::CliRun;
+using testing::expect_one_line_error;
 using testing::run_cli;
 using testing::TempDir;
 
@@ -182,13 +183,22 @@ void train_mujoco(const TempDir& dir, const std::string& scene) {
   ASSERT_EQ(train.exit_code, 0) << train.err;
 }
 
-TEST(EvalCommandTest, OnAMujocoTaskAPolicyRunsItsTrainingsEvaluationEpisodeByEpisode) {
-  TempDir dir;
-  ASSERT_NO_FATAL_FAILURE(train_mujoco(dir, "mujoco:hopper"));
-  const CliRun r = run_cli("eval --policy " + dir.file("run") + " --checkpoint best --out " + dir.file("a"));
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+// train_mujoco, then `eval --policy DIR/run EVAL_OPTIONS --out DIR/a`: the
+// summary.json it writes, checked to be what it prints.
+nlohmann::json train_and_evaluate(const TempDir& dir, const std::string& scene, const std::string& eval_options) {
+  train_mujoco(dir, scene);
+  const CliRun r = run_cli("eval --policy " + dir.file("run") + " " + eval_options + " --out " + dir.file("a"));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  if (r.exit_code != 0) return {};
   const auto summary = nlohmann::json::parse(read_file(dir.file("a/summary.json")));
   EXPECT_EQ(nlohmann::json::parse(r.out), summary);
+  return summary;
+}
+
+TEST(EvalCommandTest, OnAMujocoTaskAPolicyRunsItsTrainingsEvaluationEpisodeByEpisode) {
+  TempDir dir;
+  const auto summary = train_and_evaluate(dir, "mujoco:hopper", "--checkpoint best");
+  ASSERT_FALSE(HasFailure());
   const auto run = nlohmann::json::parse(read_file(dir.file("run/run.json")));
   // best.bin is the policy of the best evaluation: the same starts give its numbers exactly.
   EXPECT_EQ(summary["mean_return"].get<double>(), run["locomotion"]["best_eval_return"].get<double>());
@@ -228,10 +238,8 @@ TEST(EvalCommandTest, OnAMujocoTaskAPolicyRunsItsTrainingsEvaluationEpisodeByEpi
 
 TEST(EvalCommandTest, OnAVelocityGoalTheTargetsAreSpreadOverTheRange) {
   TempDir dir;
-  ASSERT_NO_FATAL_FAILURE(train_mujoco(dir, "mujoco:halfcheetah-velocity"));
-  const CliRun r = run_cli("eval --policy " + dir.file("run") + " --episodes 4 --out " + dir.file("a"));
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto summary = nlohmann::json::parse(read_file(dir.file("a/summary.json")));
+  const auto summary = train_and_evaluate(dir, "mujoco:halfcheetah-velocity", "--episodes 4");
+  ASSERT_FALSE(HasFailure());
   EXPECT_EQ(summary["episodes"], 4);
   const CsvTable episodes = CsvTable::read(dir.file("a/episodes.csv"));
   ASSERT_EQ(episodes.rows(), 4u);
@@ -270,11 +278,8 @@ TEST(EvalCommandTest, OnAMujocoTaskWhatIsForPathsIsOneLineError) {
       {policy + " --episodes 0", "--episodes"},
   };
   for (const Case& c : cases) {
-    const CliRun r = run_cli(c.arguments);
-    EXPECT_NE(r.exit_code, 0) << c.arguments;
-    EXPECT_EQ(r.out, "") << c.arguments;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.arguments << ": " << r.err;
-    EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.arguments << ": " << r.err;
+    SCOPED_TRACE(c.arguments);
+    expect_one_line_error(run_cli(c.arguments), c.expected);
   }
   EXPECT_FALSE(std::filesystem::exists(dir.file("o/summary.json")));
 }
