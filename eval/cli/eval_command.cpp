@@ -203,7 +203,7 @@ LocomotionEvalOptions locomotion_options(const EvalOptions& options, const std::
   refuse(options.figure, "--figure");
   LocomotionEvalOptions l;
   l.policy = options.policy;
-  l.checkpoint = options.checkpoint;
+  l.policy_file = policy_file(options);
   l.scene = scene;
   l.out = options.out;
   if (options.episodes_given) l.episodes = options.episodes;

@@ -9,6 +9,7 @@
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/file_batch.hpp"
 #include "uavbench/core/io.hpp"
+#include "uavbench/core/settings.hpp"
 #include "uavbench/mujoco/locomotion_task.hpp"
 #include "uavbench/rl/checkpoint.hpp"
 #include "uavbench/rl/locomotion_evaluation.hpp"
@@ -18,11 +19,12 @@ namespace uavbench::cli {
 
 namespace {
 
-// What run.json says of the run, where it is there to say it.
+// What run.json says of the run, where it is there to say it: its seed and
+// the loop's settings (eval_episodes, max_episode_steps), read through the
+// loop's own declarations; without run.json, the loop's defaults.
 struct RunFacts {
   std::optional<std::uint64_t> seed;
-  std::optional<int> eval_episodes;
-  int max_episode_steps = 1000;  // Gymnasium's time limit, the loop's default
+  rl::LocomotionConfig loop;
 };
 
 RunFacts read_run_facts(const std::string& policy_dir) {
@@ -36,14 +38,10 @@ RunFacts read_run_facts(const std::string& policy_dir) {
     throw InputError(run_json + ": not a training run's record (" + e.what() + ")");
   }
   facts.seed = run.seed;
-  if (run.locomotion && run.locomotion->eval_episodes > 0) facts.eval_episodes = run.locomotion->eval_episodes;
-  if (const auto it = run.config.find("max_episode_steps"); it != run.config.end()) {
-    try {
-      facts.max_episode_steps = std::stoi(it->second);
-    } catch (const std::exception&) {
-      throw InputError(run_json + ": config.max_episode_steps is not a number ('" + it->second + "')");
-    }
-    if (facts.max_episode_steps < 1) throw InputError(run_json + ": config.max_episode_steps must be >= 1");
+  Settings loop_settings;
+  facts.loop.declare(loop_settings);
+  for (const auto& [key, value] : run.config) {
+    if (loop_settings.has(key)) loop_settings.set(key, value, run_json);  // the agent's settings are not the loop's
   }
   return facts;
 }
@@ -52,10 +50,7 @@ RunFacts read_run_facts(const std::string& policy_dir) {
 
 int run_locomotion_eval(const LocomotionEvalOptions& options) {
   const rl::LocomotionScene scene = rl::parse_locomotion_scene(options.scene);
-  const std::string file = (std::filesystem::path(options.policy) / (options.checkpoint + ".bin")).string();
-  if (!std::filesystem::exists(file)) {
-    throw InputError("--policy " + options.policy + ": no " + options.checkpoint + ".bin there (train with `uavbench train --out DIR`)");
-  }
+  const std::string& file = options.policy_file;
   const RunFacts facts = read_run_facts(options.policy);
   rl::LocomotionEvalPlan plan;
   if (options.seed) {
@@ -65,12 +60,12 @@ int run_locomotion_eval(const LocomotionEvalOptions& options) {
   } else {
     throw InputError("--policy " + options.policy + ": no run.json to take the run's seed (its evaluation starts) from; give --seed");
   }
-  plan.episodes = options.episodes.value_or(facts.eval_episodes.value_or(10));
+  plan.episodes = options.episodes.value_or(facts.loop.eval_episodes);
   if (plan.episodes < 1) throw InputError("--episodes: must be >= 1");
   plan.velocity_goal = scene.velocity_goal;
   if (scene.velocity_goal) plan.goal_range = mujoco::velocity_goal_range(scene.task);
 
-  mujoco::MujocoEnvironment environment(mujoco::find_locomotion_task(scene.task), facts.max_episode_steps);
+  mujoco::MujocoEnvironment environment(mujoco::find_locomotion_task(scene.task), facts.loop.max_episode_steps);
   rl::LoadedPolicy policy = rl::load_policy_file(file);
   const int observation_size = environment.observation_size() + (scene.velocity_goal ? 1 : 0);
   const rl::AgentContext& context = policy.info.context;
@@ -83,7 +78,7 @@ int run_locomotion_eval(const LocomotionEvalOptions& options) {
   create_output_directory(options.out, "--out");
   std::cerr << "uavbench eval: scene " << options.scene << ", policy " << file << " (" << policy.info.agent_name
             << "), " << plan.episodes << " deterministic episodes from the evaluation starts of seed " << plan.run_seed
-            << ", time limit " << facts.max_episode_steps << " steps, out " << options.out << '\n';
+            << ", time limit " << facts.loop.max_episode_steps << " steps, out " << options.out << '\n';
 
   const rl::LocomotionEvaluation evaluation = rl::evaluate_locomotion(*policy.agent, environment, plan);
   int terminated = 0;
@@ -94,7 +89,7 @@ int run_locomotion_eval(const LocomotionEvalOptions& options) {
   summary["agent"] = policy.info.agent_name;
   summary["seed"] = plan.run_seed;
   summary["episodes"] = plan.episodes;
-  summary["max_episode_steps"] = facts.max_episode_steps;
+  summary["max_episode_steps"] = facts.loop.max_episode_steps;
   summary["mean_return"] = evaluation.row.mean_return;
   summary["std_return"] = evaluation.row.std_return;
   summary["min_return"] = evaluation.row.min_return;

@@ -12,11 +12,11 @@
 namespace uavbench::cli {
 
 struct LocomotionEvalOptions {
-  std::string policy;              // train directory
-  std::string checkpoint = "policy";  // policy (final) or best
+  std::string policy;       // train directory (its run.json)
+  std::string policy_file;  // its policy.bin or best.bin, known to exist
   std::string scene;               // mujoco:TASK[-velocity]
   std::string out;
-  std::optional<int> episodes;          // default: the run's eval_episodes (run.json), else 10
+  std::optional<int> episodes;          // default: the run's eval_episodes (run.json), else the loop's
   std::optional<std::uint64_t> seed;    // default: the run's seed (run.json)
 };
 
