@@ -1,6 +1,7 @@
 #include "uavbench/eval/report/locomotion_figures.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <sstream>
 
@@ -25,34 +26,54 @@ struct MethodCurves {
   std::vector<const CellResult*> cells;
 };
 
+// What a figure draws of each evaluation: its mean return, or on a velocity
+// goal its |v - v*| as well, the number the goal is about (a return mixes it
+// with the healthy reward and the costs).
+struct Quantity {
+  std::string suffix;  // of the figure's name
+  std::string title;
+  std::string ylabel;
+  double LocomotionCellResult::Evaluation::* field;
+  bool zoo_lines;  // the zoo's returns, on a standard task
+  bool from_zero;  // an error: its axis starts at 0
+};
+
+const Quantity kReturn{"", "mean return", "evaluation return", &LocomotionCellResult::Evaluation::mean_return, true,
+                         false};
+const Quantity kVelocityError{"_velocity_error", "mean |v − v*|", "|v − v*| [m/s], mean over the episodes' steps",
+                              &LocomotionCellResult::Evaluation::velocity_error, false, true};
+
 // Every evaluation step any seed reached, with the mean, least and greatest
-// mean return of the seeds evaluated there (the seeds of a method share
-// their evaluation period, so they meet at every step but the last of a
-// shorter run). Columns: env_steps mean min max seeds.
-std::string curve_data(const MethodCurves& m) {
+// value of the seeds evaluated there (the seeds of a method share their
+// evaluation period, so they meet at every step but the last of a shorter
+// run). Columns: env_steps mean min max seeds.
+std::string curve_data(const MethodCurves& m, const Quantity& q) {
   std::map<std::uint64_t, std::vector<double>> at;
   for (const CellResult* c : m.cells) {
-    for (const LocomotionCellResult::Evaluation& e : c->locomotion->evaluations) at[e.env_steps].push_back(e.mean_return);
+    for (const LocomotionCellResult::Evaluation& e : c->locomotion->evaluations) {
+      if (!std::isnan(e.*q.field)) at[e.env_steps].push_back(e.*q.field);
+    }
   }
   std::ostringstream data;
-  data << "# env_steps mean_return min max seeds\n";
-  for (const auto& [steps, returns] : at) {
-    const Summary s = summarise(returns);
-    const auto [low, high] = std::minmax_element(returns.begin(), returns.end());
+  data << "# env_steps mean min max seeds (" << q.title << ")\n";
+  for (const auto& [steps, values] : at) {
+    const Summary s = summarise(values);
+    const auto [low, high] = std::minmax_element(values.begin(), values.end());
     data << steps << " " << format_double(s.mean) << " " << format_double(*low) << " " << format_double(*high) << " "
-         << returns.size() << "\n";
+         << values.size() << "\n";
   }
   return data.str();
 }
 
-std::string task_figure(const fs::path& out, const std::string& scene, const std::vector<MethodCurves>& methods) {
+std::string task_figure(const fs::path& out, const std::string& scene, const std::vector<MethodCurves>& methods,
+                        const Quantity& q) {
   const LocomotionCellResult& task = *methods.front().cells.front()->locomotion;
   const fs::path figures = out / "figures";
-  const std::string name = "locomotion_" + suite_scene_key(scene);
+  const std::string name = "locomotion_" + suite_scene_key(scene) + q.suffix;
   std::vector<std::string> series;
   for (const MethodCurves& m : methods) {
     const fs::path file = figures / "data" / (name + "_" + m.method + ".dat");
-    const std::string data = curve_data(m);
+    const std::string data = curve_data(m, q);
     write_file_atomically(file.string(), data);
     if (data.find('\n') + 1 == data.size()) continue;  // no evaluation yet
     const std::string colour = quoted(method_colour(m.method_index));
@@ -61,14 +82,16 @@ std::string task_figure(const fs::path& out, const std::string& scene, const std
                      quoted(m.method + " (" + count_of(m.cells.size(), "seed") + ")"));
   }
   if (series.empty()) return "";
-  if (const std::optional<ZooAnchor> zoo = task.velocity_goal ? std::nullopt : zoo_anchor(task.task)) {
+  const std::optional<ZooAnchor> zoo = task.velocity_goal ? std::nullopt : zoo_anchor(task.task);
+  if (zoo && q.zoo_lines) {
     series.push_back(format_double(zoo->sac) + " with lines dt 2 lw 1.5 lc rgb '#404040' title 'SB3 zoo SAC at 1 M steps (-v3)'");
     series.push_back(format_double(zoo->td3) + " with lines dt 4 lw 1.5 lc rgb '#404040' title 'SB3 zoo TD3 at 1 M steps (-v3)'");
   }
   std::ostringstream plot;
-  plot << "set title " << quoted("Evaluations, " + scene + ": mean return over seeds (line) and their min–max (band)")
-       << "\nset grid\nset xlabel 'environment steps'\nset ylabel 'evaluation return'\nset format x '%.0f'\n"
-       << "set rmargin 6\nset xrange [0:*]\nset key below font ',9'\nset style fill transparent solid 0.2 noborder\nplot ";
+  plot << "set title " << quoted("Evaluations, " + scene + ": " + q.title + " over seeds (line) and their min–max (band)")
+       << "\nset grid\nset xlabel 'environment steps'\nset ylabel " << quoted(q.ylabel) << "\nset format x '%.0f'\n"
+       << "set rmargin 6\nset xrange [0:*]\n" << (q.from_zero ? "set yrange [0:*]\n" : "")
+       << "set key below font ',9'\nset style fill transparent solid 0.2 noborder\nplot ";
   for (std::size_t i = 0; i < series.size(); ++i) plot << (i ? ", " : "") << series[i];
   plot << "\n";
   render(figures, name, "860,520", plot.str());
@@ -98,12 +121,18 @@ std::string locomotion_figures_section(const fs::path& out, const std::vector<Ce
   std::ostringstream md;
   md << "### Learning curves\n\n"
         "Per task, each method's evaluations against environment steps: the mean over seeds, their min–max as a "
-        "band, and on the standard tasks the SB3 zoo's SAC and TD3 at 1 M steps. The paper's Fig. 3 (its MuJoCo "
+        "band, and on the standard tasks the SB3 zoo's SAC and TD3 at 1 M steps; on a velocity-goal variant a second "
+        "figure, the evaluations' |v − v*|. The paper's Fig. 3 (its MuJoCo "
         "learning curves) cannot be read, since its image files are not in the paper's source, so it is not drawn "
         "beside ours.\n\n";
   for (const std::string& scene : scenes) {
-    const std::string name = task_figure(out, scene, by_scene[scene]);
-    if (!name.empty()) md << "![" << name << "](figures/" << name << ".png) ([SVG](figures/" << name << ".svg))\n\n";
+    const std::vector<MethodCurves>& methods = by_scene[scene];
+    std::vector<const Quantity*> quantities = {&kReturn};
+    if (methods.front().cells.front()->locomotion->velocity_goal) quantities.push_back(&kVelocityError);
+    for (const Quantity* q : quantities) {
+      const std::string name = task_figure(out, scene, methods, *q);
+      if (!name.empty()) md << "![" << name << "](figures/" << name << ".png) ([SVG](figures/" << name << ".svg))\n\n";
+    }
   }
   return md.str();
 }
