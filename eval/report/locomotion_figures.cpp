@@ -98,6 +98,55 @@ std::string task_figure(const fs::path& out, const std::string& scene, const std
   return name;
 }
 
+// A velocity goal's tracking: the training episodes that ended in the last
+// tenth of each run's steps (its policy near the end, acting stochastically:
+// the evaluations' per-episode velocities are not kept), target v* against
+// the velocity reached; a fall is an open marker, since falling is how a
+// policy most often misses a fast target. Columns: goal mean_velocity
+// terminated env_steps seed.
+std::string tracking_data(const MethodCurves& m) {
+  std::ostringstream data;
+  data << "# goal mean_velocity terminated env_steps seed (training episodes of the last 10 % of each run's steps)\n";
+  for (const CellResult* c : m.cells) {
+    const std::vector<LocomotionCellResult::GoalEpisode>& episodes = c->locomotion->goal_episodes;
+    if (episodes.empty()) continue;
+    const double from = 0.9 * static_cast<double>(episodes.back().env_steps);
+    for (const LocomotionCellResult::GoalEpisode& e : episodes) {
+      if (static_cast<double>(e.env_steps) <= from) continue;
+      data << format_double(e.goal) << " " << format_double(e.mean_velocity) << " " << (e.terminated ? 1 : 0) << " "
+           << e.env_steps << " " << c->seed << "\n";
+    }
+  }
+  return data.str();
+}
+
+std::string tracking_figure(const fs::path& out, const std::string& scene, const std::vector<MethodCurves>& methods) {
+  const fs::path figures = out / "figures";
+  const std::string name = "locomotion_" + suite_scene_key(scene) + "_tracking";
+  std::vector<std::string> series;
+  for (const MethodCurves& m : methods) {
+    const fs::path file = figures / "data" / (name + "_" + m.method + ".dat");
+    const std::string data = tracking_data(m);
+    write_file_atomically(file.string(), data);
+    if (data.find('\n') + 1 == data.size()) continue;  // no episode in the window
+    const std::string colour = quoted(method_colour(m.method_index));
+    series.push_back(quoted(file.string()) + " using 1:($3 == 0 ? $2 : 1/0) with points pt 7 ps 0.5 lc rgb " + colour +
+                     " title " + quoted(m.method + ", time limit reached"));
+    series.push_back(quoted(file.string()) + " using 1:($3 != 0 ? $2 : 1/0) with points pt 6 ps 0.7 lc rgb " + colour +
+                     " title " + quoted(m.method + ", fell"));
+  }
+  if (series.empty()) return "";
+  series.push_back("x with lines dt 2 lw 1.5 lc rgb '#404040' title 'v = v*'");
+  std::ostringstream plot;
+  plot << "set title " << quoted("Velocity tracking, " + scene + ": training episodes of each run's last 10 % of steps")
+       << "\nset grid\nset xlabel 'target forward velocity v* [m/s]'\nset ylabel 'mean forward velocity of the episode [m/s]'"
+       << "\nset key below font ',9'\nset size ratio -1\nplot ";
+  for (std::size_t i = 0; i < series.size(); ++i) plot << (i ? ", " : "") << series[i];
+  plot << "\n";
+  render(figures, name, "700,640", plot.str());
+  return name;
+}
+
 }  // namespace
 
 std::string locomotion_figures_section(const fs::path& out, const std::vector<CellResult>& cells) {
@@ -121,16 +170,19 @@ std::string locomotion_figures_section(const fs::path& out, const std::vector<Ce
   std::ostringstream md;
   md << "### Learning curves\n\n"
         "Per task, each method's evaluations against environment steps: the mean over seeds, their min–max as a "
-        "band, and on the standard tasks the SB3 zoo's SAC and TD3 at 1 M steps; on a velocity-goal variant a second "
-        "figure, the evaluations' |v − v*|. The paper's Fig. 3 (its MuJoCo "
+        "band, and on the standard tasks the SB3 zoo's SAC and TD3 at 1 M steps; on a velocity-goal variant also "
+        "the evaluations' |v − v*|, and the tracking of each target velocity by the training episodes of the runs' "
+        "last 10 % of steps (their policy acts stochastically; falls as open markers). The paper's Fig. 3 (its MuJoCo "
         "learning curves) cannot be read, since its image files are not in the paper's source, so it is not drawn "
         "beside ours.\n\n";
   for (const std::string& scene : scenes) {
     const std::vector<MethodCurves>& methods = by_scene[scene];
     std::vector<const Quantity*> quantities = {&kReturn};
     if (methods.front().cells.front()->locomotion->velocity_goal) quantities.push_back(&kVelocityError);
-    for (const Quantity* q : quantities) {
-      const std::string name = task_figure(out, scene, methods, *q);
+    std::vector<std::string> names;
+    for (const Quantity* q : quantities) names.push_back(task_figure(out, scene, methods, *q));
+    if (methods.front().cells.front()->locomotion->velocity_goal) names.push_back(tracking_figure(out, scene, methods));
+    for (const std::string& name : names) {
       if (!name.empty()) md << "![" << name << "](figures/" << name << ".png) ([SVG](figures/" << name << ".svg))\n\n";
     }
   }

@@ -12,6 +12,19 @@ namespace uavbench {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+std::uint64_t env_steps(const CsvTable& table, std::size_t row) {
+  const double steps = table.number(row, "env_steps");
+  if (!(steps >= 0.0 && steps <= 1e15)) {
+    throw InputError(table.origin() + ":" + std::to_string(table.line_number(row)) + ": env_steps " +
+                     format_double(steps) + " is not a step count");
+  }
+  return static_cast<std::uint64_t>(steps);
+}
+
+}  // namespace
+
 LocomotionCellResult read_locomotion_result(const fs::path& train, const std::string& scene) {
   LocomotionCellResult r;
   const rl::LocomotionScene parsed = rl::parse_locomotion_scene(scene);
@@ -49,16 +62,23 @@ LocomotionCellResult read_locomotion_result(const fs::path& train, const std::st
     const bool goals = evals.has_column("velocity_error");
     for (std::size_t i = 0; i < evals.rows(); ++i) {
       LocomotionCellResult::Evaluation e;
-      const double steps = evals.number(i, "env_steps");
-      if (!(steps >= 0.0 && steps <= 1e15)) {
-        throw InputError(evals_file.string() + ":" + std::to_string(evals.line_number(i)) + ": env_steps " +
-                         format_double(steps) + " is not a step count");
-      }
-      e.env_steps = static_cast<std::uint64_t>(steps);
+      e.env_steps = env_steps(evals, i);
       e.mean_return = evals.number(i, "mean_return");
       e.mean_steps = evals.number(i, "mean_steps");
       if (goals) e.velocity_error = evals.number(i, "velocity_error");
       r.evaluations.push_back(e);
+    }
+  }
+  const fs::path curve_file = train / "curve.csv";
+  if (r.velocity_goal && fs::exists(curve_file)) {
+    const CsvTable curve = CsvTable::read(curve_file.string());
+    for (std::size_t i = 0; i < curve.rows(); ++i) {
+      LocomotionCellResult::GoalEpisode e;
+      e.env_steps = env_steps(curve, i);
+      e.goal = curve.number(i, "goal");
+      e.mean_velocity = curve.number(i, "mean_velocity");
+      e.terminated = curve.number(i, "terminated") != 0.0;
+      r.goal_episodes.push_back(e);
     }
   }
   return r;

@@ -36,6 +36,13 @@ CellResult cell(const std::string& agent, const std::string& scene, std::uint64_
     if (l.velocity_goal) e.velocity_error = error0 / (1 << i);
     l.evaluations.push_back(e);
   }
+  // Training episodes ending at 5 k, 9.5 k, 18.5 k and 20 k steps: the last
+  // two are in the run's last tenth (after 18 k).
+  if (l.velocity_goal) {
+    for (const auto& [steps, terminated] : {std::pair{5000, false}, {9500, false}, {18500, true}, {20000, false}}) {
+      l.goal_episodes.push_back({static_cast<std::uint64_t>(steps), base / 1000.0, base / 2000.0, terminated});
+    }
+  }
   c.locomotion = l;
   return c;
 }
@@ -78,6 +85,20 @@ TEST(LocomotionFiguresTest, AVelocityGoalGetsItsErrorFigureAndAStandardTaskItsRe
             "# env_steps mean min max seeds (mean |v − v*|)\n"
             "10000 0.5 0.5 0.5 1\n"
             "20000 0.25 0.25 0.25 1\n");
+  // Tracking: each seed's episodes of its last tenth of steps (seed 1's
+  // window starts after 18 k, seed 2's too: its episodes end at 20 k).
+  EXPECT_EQ(read_file((out / "figures" / "data" / (data + "_tracking_sac.dat")).string()),
+            "# goal mean_velocity terminated env_steps seed (training episodes of the last 10 % of each run's steps)\n"
+            "0.1 0.05 1 18500 1\n"
+            "0.1 0.05 0 20000 1\n"
+            "0.3 0.15 1 18500 2\n"
+            "0.3 0.15 0 20000 2\n");
+  for (const char* extension : {".png", ".svg"}) {
+    EXPECT_TRUE(fs::exists(out / "figures" / (data + "_tracking" + extension)));
+  }
+  EXPECT_NE(md.find("figures/" + data + "_tracking.png"), std::string::npos) << md;
+  EXPECT_FALSE(fs::exists(out / "figures" / "locomotion_mujoco-hopper_tracking.png")) << "no goal, no tracking";
+
   // The zoo's lines are returns of the standard task: on neither figure of the variant.
   EXPECT_NE(read_file((out / "figures" / "data" / "locomotion_mujoco-hopper.png.gp").string()).find("SB3 zoo SAC"),
             std::string::npos);

@@ -44,6 +44,16 @@ struct LocomotionCellResult {
   double update_ms = kMissing;  // mean per gradient step
   std::vector<Evaluation> evaluations;  // in order of env_steps
 
+  // A training episode of a velocity goal (a row of curve.csv): its target
+  // and the forward velocity it reached, averaged over its steps.
+  struct GoalEpisode {
+    std::uint64_t env_steps = 0;  // at its end
+    double goal = kMissing;       // v* [m/s]
+    double mean_velocity = kMissing;
+    bool terminated = false;  // the task ended it (a fall), before the time limit
+  };
+  std::vector<GoalEpisode> goal_episodes;  // velocity goals only, in order
+
   // The final evaluation's mean episode length; missing without evaluations.
   double final_mean_steps() const { return evaluations.empty() ? kMissing : evaluations.back().mean_steps; }
 };
