@@ -15,7 +15,9 @@ namespace uavbench::report {
 // method (the mean over seeds, with their min–max as a band), and on the
 // standard tasks the SB3 zoo's SAC and TD3 at 1 M steps as horizontal
 // lines; on a velocity-goal variant also locomotion_<scene directory>
-// _velocity_error, the evaluations' mean |v - v*| the same way. Each line's
+// _velocity_error, the evaluations' mean |v - v*| the same way, and
+// ..._tracking, target against reached velocity of the training episodes
+// of each run's last tenth of steps. Each line's
 // numbers are in figures/data/<figure>_<method>.dat. "" without MuJoCo cells.
 std::string locomotion_figures_section(const std::filesystem::path& out, const std::vector<CellResult>& cells);
 
