@@ -172,12 +172,13 @@ std::string velocity_table(const std::vector<Group>& groups) {
     if (!g.first().velocity_goal) continue;
     rows.push_back({g.scene, g.method, std::to_string(g.cells.size()), steps_text(g.cells),
                     mean_and_range(spread(collect(g.cells, velocity_error)), g.cells.size(), 3),
+                    mean_and_range(spread(collect(g.cells, final_mean_steps)), g.cells.size(), 0),
                     mean_and_range(spread(collect(g.cells, final_return)), g.cells.size(), 1),
                     mean_and_range(spread(collect(g.cells, best_return)), g.cells.size(), 1)});
   }
   if (rows.empty()) return "";
-  return markdown_table({"task", "method", "seeds", "steps run", "final mean \\|v − v*\\| [m/s]", "final return",
-                         "best evaluation"},
+  return markdown_table({"task", "method", "seeds", "steps run", "final mean \\|v − v*\\| [m/s]",
+                         "final episode length", "final return", "best evaluation"},
                         rows);
 }
 
@@ -298,7 +299,9 @@ std::string locomotion_section(const std::vector<CellResult>& cells, const Repor
     md << "### Velocity goals\n\n"
           "The -velocity variants (a target forward velocity v* per episode, docs/mujoco.md, \"Velocity goals\"): "
           "|v − v*| averaged over every step of the final evaluation's episodes, whose targets are spread evenly "
-          "over the task's range. The zoo and the paper have no such tasks.\n\n"
+          "over the task's range. An episode that falls early adds few steps to that mean however far it was from "
+          "its target, so read it beside the final episode length: below the time limit, some targets ended in a "
+          "fall (`uavbench eval --policy DIR` lists them by target). The zoo and the paper have no such tasks.\n\n"
        << table << "\n";
   }
   md << "### Learning time beside the paper's Table III\n\n"

@@ -94,16 +94,23 @@ TEST(LocomotionTableTest, VelocityGoalsGetTheirErrorAndNoZooAnchor) {
   cells[0].locomotion->final_velocity_error = 0.2;
   cells[1].locomotion->final_velocity_error = 0.4;
   cells[1].locomotion->steps_done = 600000;  // one seed stopped early
+  // Final evaluations whose episodes last 800 and 600 steps on average.
+  for (const auto& [cell, steps] : {std::pair{0, 800.0}, {1, 600.0}}) {
+    cells[cell].locomotion->evaluations.push_back({100000, -1.0, 1000.0});
+    cells[cell].locomotion->evaluations.push_back({200000, -1.0, steps});
+  }
   std::string csv, time_csv;
   const std::string md = locomotion_section(cells, kMachine, &csv, &time_csv);
   const CsvTable table = CsvTable::parse(csv, "locomotion.csv");
   ASSERT_EQ(table.rows(), 1u);
   EXPECT_EQ(table.text(0, "task"), "ant");
   EXPECT_DOUBLE_EQ(table.number(0, "velocity_error_mean"), 0.3);
+  EXPECT_DOUBLE_EQ(table.number(0, "final_episode_steps_mean"), 700.0);
   EXPECT_EQ(table.text(0, "zoo_sac_1m"), "");
   EXPECT_EQ(table.text(0, "percent_of_zoo"), "");
   EXPECT_EQ(md.find("### Returns beside"), std::string::npos) << "no standard task: no zoo table";
-  EXPECT_NE(md.find("| mujoco:ant-velocity | sacher | 2 | 600000–1000000 | 0.300 [0.200, 0.400] | -400.0 [-500.0, -300.0] |"),
+  EXPECT_NE(md.find("| mujoco:ant-velocity | sacher | 2 | 600000–1000000 | 0.300 [0.200, 0.400] | 700 [600, 800] | "
+                    "-400.0 [-500.0, -300.0] |"),
             std::string::npos)
       << md;
   EXPECT_DOUBLE_EQ(CsvTable::parse(time_csv, "t").number(0, "paper_hours"), 6.11);  // the paper's SACHER on Ant-v2
