@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "uavbench/core/io.hpp"
+#include "locomotion_cell.hpp"
 #include "support/temp_dir.hpp"
 
 namespace uavbench::report {
@@ -18,16 +19,8 @@ using testing::TempDir;
 // base, base + 10 (, base + 20); velocity errors error0, error0 / 2 (, ...).
 CellResult cell(const std::string& agent, const std::string& scene, std::uint64_t seed, double base, double error0,
                 bool longer = false) {
-  CellResult c;
-  c.method = agent;
-  c.kind = "learner";
-  c.name = agent;
-  c.scene = scene;
-  c.seed = seed;
-  LocomotionCellResult l;
-  l.task = scene.substr(std::string("mujoco:").size());
-  l.velocity_goal = l.task.ends_with("-velocity");
-  if (l.velocity_goal) l.task.resize(l.task.size() - std::string("-velocity").size());
+  CellResult c = locomotion_cell(agent, scene, seed);
+  LocomotionCellResult& l = *c.locomotion;
   for (int i = 0; i < (longer ? 3 : 2); ++i) {
     LocomotionCellResult::Evaluation e;
     e.env_steps = 10000u * static_cast<std::uint64_t>(i + 1);
@@ -43,7 +36,6 @@ CellResult cell(const std::string& agent, const std::string& scene, std::uint64_
       l.goal_episodes.push_back({static_cast<std::uint64_t>(steps), base / 1000.0, base / 2000.0, terminated});
     }
   }
-  c.locomotion = l;
   return c;
 }
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "locomotion_cell.hpp"
 #include "uavbench/core/csv_table.hpp"
 
 namespace uavbench::report {
@@ -15,17 +16,9 @@ constexpr double kZooTd3Hopper = 3606.390;
 
 CellResult mujoco_cell(const std::string& agent, const std::string& scene, std::uint64_t seed, double final_return,
                        double best_return, const std::string& host = "here") {
-  CellResult c;
-  c.method = agent;
-  c.kind = "learner";
-  c.name = agent;
-  c.scene = scene;
-  c.seed = seed;
+  CellResult c = locomotion_cell(agent, scene, seed);
   c.host = host;
-  LocomotionCellResult l;
-  l.task = scene.substr(std::string("mujoco:").size());
-  l.velocity_goal = l.task.ends_with("-velocity");
-  if (l.velocity_goal) l.task.resize(l.task.size() - std::string("-velocity").size());
+  LocomotionCellResult& l = *c.locomotion;
   l.steps_done = 1000000;
   l.target_steps = 1000000;
   l.final_return = final_return;
@@ -34,7 +27,6 @@ CellResult mujoco_cell(const std::string& agent, const std::string& scene, std::
   l.env_s = 720.0;
   l.updates = 990000;
   l.update_ms = 6.5;
-  c.locomotion = l;
   return c;
 }
 
