@@ -18,6 +18,12 @@ std::string quoted(const std::string& text) {
   return out + "'";
 }
 
+std::string plot_command(const std::vector<std::string>& series) {
+  std::string plot = "plot ";
+  for (std::size_t i = 0; i < series.size(); ++i) plot += (i ? ", " : "") + series[i];
+  return plot + "\n";
+}
+
 void render(const fs::path& figures, const std::string& name, const std::string& size, const std::string& body) {
   fs::create_directories(figures / "data");
   for (const auto& [extension, terminal] :

@@ -91,9 +91,7 @@ std::string task_figure(const fs::path& out, const std::string& scene, const std
   plot << "set title " << quoted("Evaluations, " + scene + ": " + q.title + " over seeds (line) and their min–max (band)")
        << "\nset grid\nset xlabel 'environment steps'\nset ylabel " << quoted(q.ylabel) << "\nset format x '%.0f'\n"
        << "set rmargin 6\nset xrange [0:*]\n" << (q.from_zero ? "set yrange [0:*]\n" : "")
-       << "set key below font ',9'\nset style fill transparent solid 0.2 noborder\nplot ";
-  for (std::size_t i = 0; i < series.size(); ++i) plot << (i ? ", " : "") << series[i];
-  plot << "\n";
+       << "set key below font ',9'\nset style fill transparent solid 0.2 noborder\n" << plot_command(series);
   render(figures, name, "860,520", plot.str());
   return name;
 }
@@ -140,9 +138,7 @@ std::string tracking_figure(const fs::path& out, const std::string& scene, const
   std::ostringstream plot;
   plot << "set title " << quoted("Velocity tracking, " + scene + ": training episodes of each run's last 10 % of steps")
        << "\nset grid\nset xlabel 'target forward velocity v* [m/s]'\nset ylabel 'mean forward velocity of the episode [m/s]'"
-       << "\nset key below font ',9'\nset size ratio -1\nplot ";
-  for (std::size_t i = 0; i < series.size(); ++i) plot << (i ? ", " : "") << series[i];
-  plot << "\n";
+       << "\nset key below font ',9'\nset size ratio -1\n" << plot_command(series);
   render(figures, name, "700,640", plot.str());
   return name;
 }
@@ -177,11 +173,11 @@ std::string locomotion_figures_section(const fs::path& out, const std::vector<Ce
         "beside ours.\n\n";
   for (const std::string& scene : scenes) {
     const std::vector<MethodCurves>& methods = by_scene[scene];
-    std::vector<const Quantity*> quantities = {&kReturn};
-    if (methods.front().cells.front()->locomotion->velocity_goal) quantities.push_back(&kVelocityError);
-    std::vector<std::string> names;
-    for (const Quantity* q : quantities) names.push_back(task_figure(out, scene, methods, *q));
-    if (methods.front().cells.front()->locomotion->velocity_goal) names.push_back(tracking_figure(out, scene, methods));
+    std::vector<std::string> names = {task_figure(out, scene, methods, kReturn)};
+    if (methods.front().cells.front()->locomotion->velocity_goal) {
+      names.push_back(task_figure(out, scene, methods, kVelocityError));
+      names.push_back(tracking_figure(out, scene, methods));
+    }
     for (const std::string& name : names) {
       if (!name.empty()) md << "![" << name << "](figures/" << name << ".png) ([SVG](figures/" << name << ".svg))\n\n";
     }

@@ -167,9 +167,7 @@ std::string paths_figure(const fs::path& root, const fs::path& out, const std::s
   plot << "set title " << quoted("Paths, " + scene + " (top view; lowest seed of each method)") << "\n"
        << scene_geometry(geometry, top_view_extent(geometry.bounds, drawn)) << "set key outside right top font ',9'\n";
   plot << "set datafile separator ','\n";
-  plot << "plot ";
-  for (std::size_t i = 0; i < series.size(); ++i) plot << (i ? ", " : "") << series[i];
-  plot << "\n";
+  plot << plot_command(series);
   const std::string name = "paths_" + scene;
   // Wide enough that a key of long labels ("…, no landing, collided")
   // leaves the square top view its room.

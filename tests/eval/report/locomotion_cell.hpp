@@ -4,11 +4,13 @@
 #include <string>
 
 #include "uavbench/eval/suite/suite_results.hpp"
+#include "uavbench/rl/locomotion_trainer.hpp"
 
 namespace uavbench::report {
 
 // A learner's cell on a MuJoCo task (mujoco:TASK[-velocity]) as the report
-// reads it, with nothing measured yet: each test of the MuJoCo section
+// reads it (the scene parsed as read_locomotion_result parses it), with
+// nothing measured yet: each test of the MuJoCo section
 // fills in the numbers it checks.
 inline CellResult locomotion_cell(const std::string& agent, const std::string& scene, std::uint64_t seed) {
   CellResult c;
@@ -17,10 +19,10 @@ inline CellResult locomotion_cell(const std::string& agent, const std::string& s
   c.name = agent;
   c.scene = scene;
   c.seed = seed;
+  const rl::LocomotionScene parsed = rl::parse_locomotion_scene(scene);
   LocomotionCellResult l;
-  l.task = scene.substr(std::string("mujoco:").size());
-  l.velocity_goal = l.task.ends_with("-velocity");
-  if (l.velocity_goal) l.task.resize(l.task.size() - std::string("-velocity").size());
+  l.task = parsed.task;
+  l.velocity_goal = parsed.velocity_goal;
   c.locomotion = l;
   return c;
 }

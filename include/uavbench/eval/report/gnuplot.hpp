@@ -2,11 +2,15 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace uavbench::report {
 
 // `text` as a gnuplot string literal: single quotes, inner ones doubled.
 std::string quoted(const std::string& text);
+
+// "plot SERIES[0], SERIES[1], ...\n": one gnuplot plot command of them all.
+std::string plot_command(const std::vector<std::string>& series);
 
 // Runs one gnuplot script per terminal (PNG, SVG) and writes
 // FIGURES/NAME.png and FIGURES/NAME.svg, each rendered to a temporary file
