@@ -205,7 +205,7 @@ TEST(SuiteFileTest, BadMujocoEntriesAreRefusedWithTheirField) {
             std::string::npos);
 }
 
-// suites/mujoco.yaml (not run by the tests: 20 cells of 1.5-2 h each).
+// suites/mujoco.yaml (not run by the tests: 20 cells of 0.8-1.8 h each).
 TEST(SuiteFileTest, TheMujocoSuiteIsTwentyLearnerCellsOfAMillionSteps) {
   const SuiteSpec spec = load_suite(UAVBENCH_SOURCE_DIR "/suites/mujoco.yaml");
   const std::vector<SuiteCell> cells = suite_cells(spec);
