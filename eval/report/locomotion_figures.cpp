@@ -35,7 +35,9 @@ struct Quantity {
   std::string ylabel;
   double LocomotionCellResult::Evaluation::* field;
   bool zoo_lines;  // the zoo's returns, on a standard task
-  bool from_zero;  // an error: its axis starts at 0
+  // An error falls over decades (3 m/s for a standing HalfCheetah, 0.05 at
+  // the end): on a log axis the late differences between methods show.
+  bool log_axis;
 };
 
 const Quantity kReturn{"", "mean return", "evaluation return", &LocomotionCellResult::Evaluation::mean_return, true,
@@ -90,7 +92,7 @@ std::string task_figure(const fs::path& out, const std::string& scene, const std
   std::ostringstream plot;
   plot << "set title " << quoted("Evaluations, " + scene + ": " + q.title + " over seeds (line) and their min–max (band)")
        << "\nset grid\nset xlabel 'environment steps'\nset ylabel " << quoted(q.ylabel) << "\nset format x '%.0f'\n"
-       << "set rmargin 6\nset xrange [0:*]\n" << (q.from_zero ? "set yrange [0:*]\n" : "")
+       << "set rmargin 6\nset xrange [0:*]\n" << (q.log_axis ? "set logscale y\n" : "")
        << "set key below font ',9'\nset style fill transparent solid 0.2 noborder\n" << plot_command(series);
   render(figures, name, "860,520", plot.str());
   return name;

@@ -97,6 +97,11 @@ TEST(LocomotionFiguresTest, AVelocityGoalGetsItsErrorFigureAndAStandardTaskItsRe
   EXPECT_EQ(read_file((out / "figures" / "data" / (data + ".png.gp")).string()).find("SB3 zoo"), std::string::npos);
   EXPECT_EQ(read_file((out / "figures" / "data" / (data + "_velocity_error.png.gp")).string()).find("SB3 zoo"),
             std::string::npos);
+
+  // The error falls over decades, so its axis is logarithmic; a return can be negative, so its axis is not.
+  EXPECT_NE(read_file((out / "figures" / "data" / (data + "_velocity_error.png.gp")).string()).find("set logscale y"),
+            std::string::npos);
+  EXPECT_EQ(read_file((out / "figures" / "data" / (data + ".png.gp")).string()).find("logscale"), std::string::npos);
 }
 
 TEST(LocomotionFiguresTest, NoMujocoCellsNoSection) {
