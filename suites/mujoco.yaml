@@ -11,9 +11,8 @@
 #
 # Cost, measured (results/mujoco/report.md, its learning time table):
 # 0.8-1.8 h per cell on one core of this machine with the other core busy
-# (one gradient step per environment step is most of it), about 20
-# core-hours for the 16 cells run so far, so some 27 for all 20: about
-# 14 h with --jobs 2.
+# (one gradient step per environment step is most of it), some 26
+# core-hours for the 20 cells: about 13 h with --jobs 2.
 name: mujoco
 scenes: [mujoco:hopper, mujoco:walker2d, mujoco:halfcheetah, mujoco:ant,
          mujoco:hopper-velocity, mujoco:walker2d-velocity, mujoco:halfcheetah-velocity, mujoco:ant-velocity]
