@@ -111,6 +111,9 @@ def training(train_dir, start, stop, width=0.5):
 
 
 def main(argv):
+    if argv in (['-h'], ['--help']):
+        print(__doc__)
+        return
     try:
         if len(argv) in (2, 3) and argv[0] == "curve":
             return curve(*argv[1:])
