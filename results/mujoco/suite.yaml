@@ -9,9 +9,10 @@
 #
 #   build/uavbench suite suites/mujoco.yaml --out results/mujoco --jobs 2    # --resume continues it
 #
-# Cost: about 1.5-2 h per cell on one core of this machine (one gradient
-# step per environment step is most of it), so 30-40 core-hours: 15-20 h
-# with --jobs 2. Not run yet.
+# Cost, measured (results/mujoco/report.md, its learning time table):
+# 0.8-1.8 h per cell on one core of this machine with the other core busy
+# (one gradient step per environment step is most of it), some 26
+# core-hours for the 20 cells: about 13 h with --jobs 2.
 name: mujoco
 scenes: [mujoco:hopper, mujoco:walker2d, mujoco:halfcheetah, mujoco:ant,
          mujoco:hopper-velocity, mujoco:walker2d-velocity, mujoco:halfcheetah-velocity, mujoco:ant-velocity]
