@@ -11,7 +11,7 @@
 #
 # Cost, measured (results/mujoco/report.md, its learning time table):
 # 0.8-1.8 h per cell on one core of this machine with the other core busy
-# (one gradient step per environment step is most of it), some 26
+# (one gradient step per environment step is most of it), 26.0
 # core-hours for the 20 cells: about 13 h with --jobs 2.
 name: mujoco
 scenes: [mujoco:hopper, mujoco:walker2d, mujoco:halfcheetah, mujoco:ant,
