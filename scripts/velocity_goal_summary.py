@@ -27,21 +27,23 @@ FULL_EPISODE = 1000
 MARKS = [100_000, 200_000, 250_000, 300_000, 400_000, 500_000, 750_000, 1_000_000]
 
 
-def rows(path):
+def rows(path, columns):
+    """The rows of a CSV file that has every one of `columns`."""
     if not os.path.isfile(path):
         sys.exit(f"velocity_goal_summary.py: {path}: no such file")
     with open(path) as f:
         data = list(csv.DictReader(f))
     if not data:
         sys.exit(f"velocity_goal_summary.py: {path}: no rows")
+    missing = [c for c in columns if c not in data[0]]
+    if missing:
+        sys.exit(f"velocity_goal_summary.py: {path}: no {', '.join(missing)} column "
+                 "(not a velocity-goal run)")
     return data
 
 
 def evals(train_dir):
-    data = rows(os.path.join(train_dir, "evals.csv"))
-    if "velocity_error" not in data[0]:
-        sys.exit(f"velocity_goal_summary.py: {train_dir}/evals.csv: no velocity_error column "
-                 "(not a velocity-goal run)")
+    data = rows(os.path.join(train_dir, "evals.csv"), ["env_steps", "velocity_error", "mean_steps"])
     return [(int(r["env_steps"]), float(r["velocity_error"]), float(r["mean_steps"])) for r in data]
 
 
@@ -70,21 +72,24 @@ def curve(train_dir, other_dir=None):
                 print(f"  {other_dir} first reaches {at[mark]:.3f} (this one's at {mark // 1000} k): {where}")
 
 
-def band_of(goal, width):
-    low = int(goal / width) * width
-    return f"{low:.2f}-{low + width:.2f}"
+def by_band(data, width):
+    """(label, rows) per band of `width` m/s of targets, slowest first."""
+    if width <= 0:
+        sys.exit(f"velocity_goal_summary.py: band width {width}: must be above 0")
+    bands = {}
+    for r in data:
+        bands.setdefault(int(float(r["goal"]) / width), []).append(r)
+    return [(f"{k * width:.2f}-{(k + 1) * width:.2f}", bands[k]) for k in sorted(bands)]
 
 
 def targets(evaluation_dir, width=0.5):
-    data = rows(os.path.join(evaluation_dir, "episodes.csv"))
-    bands = {}
-    for r in data:
-        bands.setdefault(band_of(float(r["goal"]), width), []).append(r)
+    data = rows(os.path.join(evaluation_dir, "episodes.csv"),
+                ["goal", "steps", "terminated", "mean_velocity", "velocity_error"])
+    bands = by_band(data, width)
     print(f"{evaluation_dir}: {len(data)} episodes, "
           f"{sum(int(r['terminated']) for r in data)} end early")
     print("  v* band    n  |v-v*|/step  mean v - v*  early ends (lengths)")
-    for band in sorted(bands, key=lambda b: float(b.split("-")[0])):
-        group = bands[band]
+    for band, group in bands:
         error = sum(float(r["velocity_error"]) for r in group) / len(group)
         bias = sum(float(r["mean_velocity"]) - float(r["goal"]) for r in group) / len(group)
         early = sorted(int(r["steps"]) for r in group if int(r["terminated"]))
@@ -93,17 +98,15 @@ def targets(evaluation_dir, width=0.5):
 
 
 def training(train_dir, start, stop, width=0.5):
-    data = [r for r in rows(os.path.join(train_dir, "curve.csv"))
+    data = [r for r in rows(os.path.join(train_dir, "curve.csv"),
+                            ["env_steps", "goal", "steps", "terminated", "mean_velocity"])
             if start <= int(r["env_steps"]) < stop]
     if not data:
         sys.exit(f"velocity_goal_summary.py: {train_dir}/curve.csv: no episode ends in [{start}, {stop})")
-    bands = {}
-    for r in data:
-        bands.setdefault(band_of(float(r["goal"]), width), []).append(r)
+    bands = by_band(data, width)
     print(f"{train_dir}: {len(data)} training episodes ending in [{start}, {stop})")
     print("  v* band    n  early  mean length  mean v")
-    for band in sorted(bands, key=lambda b: float(b.split("-")[0])):
-        group = bands[band]
+    for band, group in bands:
         early = sum(int(r["terminated"]) for r in group)
         length = sum(int(r["steps"]) for r in group) / len(group)
         velocity = sum(float(r["mean_velocity"]) for r in group) / len(group)
