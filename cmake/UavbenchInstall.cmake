@@ -9,16 +9,18 @@ include(CMakePackageConfigHelpers)
 # The headers are C++20 (the tree sets CMAKE_CXX_STANDARD to it already, so
 # its own flags stay as they are).
 target_compile_features(uavbench_core INTERFACE cxx_std_20)
-# What every unit of the tree is compiled with (CMakeLists.txt) and a user of
-# the installed libraries must share: Eigen's stack limit and, with -march,
-# its SIMD width change Eigen's inline code and the alignment of fixed-size
-# types, so a unit compiled without them would disagree with ours. Only for
-# the installed targets: the tree has them from add_compile_*.
+# What a user of the installed libraries must share with every unit of the
+# tree (CMakeLists.txt): Eigen's stack limit, and the alignment that our
+# -march=native gave Eigen's fixed-size types and heap blocks, as numbers
+# (cmake/UavbenchEigenAlignment.cmake), so that its structs are laid out as
+# ours without our CPU flags. Only for the installed targets: the tree has
+# the limit from add_compile_definitions and the alignment from its flags.
+include(cmake/UavbenchEigenAlignment.cmake)
+uavbench_probe_eigen_alignment()
 target_compile_definitions(uavbench_core INTERFACE
-  $<INSTALL_INTERFACE:EIGEN_STACK_ALLOCATION_LIMIT=${UAVBENCH_EIGEN_STACK_ALLOCATION_LIMIT}>)
-if(UAVBENCH_NATIVE)
-  target_compile_options(uavbench_core INTERFACE $<INSTALL_INTERFACE:-march=native>)
-endif()
+  $<INSTALL_INTERFACE:EIGEN_STACK_ALLOCATION_LIMIT=${UAVBENCH_EIGEN_STACK_ALLOCATION_LIMIT}>
+  $<INSTALL_INTERFACE:EIGEN_MAX_ALIGN_BYTES=${UAVBENCH_EIGEN_MAX_ALIGN_BYTES}>
+  $<INSTALL_INTERFACE:EIGEN_MAX_STATIC_ALIGN_BYTES=${UAVBENCH_EIGEN_MAX_STATIC_ALIGN_BYTES}>)
 if(UAVBENCH_SANITIZE)
   target_compile_options(uavbench_core INTERFACE $<INSTALL_INTERFACE:-fsanitize=address,undefined>)
   target_link_options(uavbench_core INTERFACE $<INSTALL_INTERFACE:-fsanitize=address,undefined>)

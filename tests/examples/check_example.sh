@@ -17,6 +17,10 @@ cmake -S "$source" -B "$build/build" -DCMAKE_PREFIX_PATH="$stage" -DCMAKE_CXX_CO
   ${launcher:+-DCMAKE_CXX_COMPILER_LAUNCHER="$launcher"} > "$build/configure.log" 2>&1 \
   || { cat "$build/configure.log"; fail "configure failed"; }
 grep -q "uavbench_DIR:PATH=$stage/" "$build/build/CMakeCache.txt" || fail "found a uavbench outside $stage"
+# Our -march=native stays in our own targets: the package passes Eigen's
+# alignment on as numbers instead (cmake/UavbenchEigenAlignment.cmake).
+if grep -rq -e "-march" "$stage"/lib*/cmake/uavbench/; then fail "the installed package passes on -march flags"; fi
+grep -rq "EIGEN_MAX_STATIC_ALIGN_BYTES=" "$stage"/lib*/cmake/uavbench/ || fail "the installed package does not pass on Eigen's alignment"
 step "build"
 cmake --build "$build/build" > "$build/build.log" 2>&1 || { cat "$build/build.log"; fail "build failed"; }
 if grep -q "warning" "$build/build.log"; then cat "$build/build.log"; fail "the build has warnings"; fi
