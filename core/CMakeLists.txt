@@ -10,6 +10,8 @@ add_library(uavbench_core
   yaml_reader.cpp
   csv_table.cpp
   cell_files.cpp
+  cell_scores.cpp
+  cell_columns.cpp
   file_batch.cpp
   directory_lock.cpp
   subprocess.cpp)

@@ -2,38 +2,15 @@
 
 #include <cmath>
 
+#include "cell_json_fields.hpp"
+#include "uavbench/core/error.hpp"
+#include "uavbench/core/io.hpp"
+
 namespace uavbench {
 
 using nlohmann::json;
 
-namespace {
-
-// A measured number: missing -> NaN (not measured); null -> `if_null`
-// (writers put null where the value was not finite).
-double number(const json& j, const char* key, double if_null = kNotMeasured) {
-  if (!j.contains(key)) return kNotMeasured;
-  if (j[key].is_null()) return if_null;
-  return j[key].get<double>();
-}
-
-// Clearances and distances: null stands for +infinity.
-double distance(const json& j, const char* key) { return number(j, key, std::numeric_limits<double>::infinity()); }
-
-template <typename T>
-std::optional<T> optional_field(const json& j, const char* key) {
-  if (!j.contains(key) || j[key].is_null()) return std::nullopt;
-  return j[key].get<T>();
-}
-
-// Settings as text; a value of another type (hand-edited files) as its JSON.
-std::map<std::string, std::string> text_map(const json& j, const char* key) {
-  std::map<std::string, std::string> map;
-  if (!j.contains(key) || !j[key].is_object()) return map;
-  for (const auto& [name, value] : j[key].items()) map[name] = value.is_string() ? value.get<std::string>() : value.dump();
-  return map;
-}
-
-}  // namespace
+using namespace cell_json;
 
 // --- config.json -----------------------------------------------------------
 
@@ -262,193 +239,32 @@ void from_json(const json& j, TrainRunRecord& run) {
   }
 }
 
-// --- plan/run.json ---------------------------------------------------------
-
-void to_json(json& j, const ReplayScore& score) {
-  j = {{"return", score.total_return},
-       {"success", score.success},
-       {"collided", score.collided},
-       {"collision_steps", score.collision_steps},
-       {"steps", score.steps},
-       {"min_clearance", score.min_clearance},
-       {"max_state_difference", score.max_state_difference}};
-}
-
-void from_json(const json& j, ReplayScore& score) {
-  score.total_return = number(j, "return");
-  score.success = j.value("success", false);
-  score.collided = j.value("collided", false);
-  score.collision_steps = j.value("collision_steps", 0);
-  score.steps = j.value("steps", 0);
-  score.min_clearance = distance(j, "min_clearance");
-  score.max_state_difference = distance(j, "max_state_difference");
-}
-
-void to_json(json& j, const PlanRunRecord& run) {
-  j = {{"command", "plan"},
-       {"planner", run.planner},
-       {"scene", run.scene},
-       {"scene_source", run.scene_source},
-       {"seed", run.seed},
-       {"time_limit_s", run.time_limit_s},
-       {"settings", run.settings.empty() ? json::object() : json(run.settings)},
-       {"status", run.status},
-       {"message", run.message},
-       {"planning_time_s", run.planning_time_s},
-       {"time_to_first_solution_s", run.time_to_first_solution_s ? json(*run.time_to_first_solution_s) : json(nullptr)},
-       {"statistics", run.statistics.empty() ? json::object() : json(run.statistics)},
-       {"uavbench_version", run.uavbench_version}};
-  if (run.replay) j["replay"] = *run.replay;
-}
-
-void from_json(const json& j, PlanRunRecord& run) {
-  run.planner = j.value("planner", "");
-  run.scene = j.value("scene", "");
-  run.scene_source = j.value("scene_source", "");
-  run.seed = j.value("seed", std::uint64_t{0});
-  run.time_limit_s = number(j, "time_limit_s");
-  run.settings = text_map(j, "settings");
-  // A status of another type (older formats) reads as unknown.
-  run.status = j.contains("status") && j["status"].is_string() ? j["status"].get<std::string>() : "";
-  run.message = j.value("message", "");
-  run.planning_time_s = number(j, "planning_time_s");
-  run.time_to_first_solution_s = optional_field<double>(j, "time_to_first_solution_s");
-  run.statistics.clear();
-  if (j.contains("statistics") && j["statistics"].is_object()) {
-    for (const auto& [key, value] : j["statistics"].items()) {
-      run.statistics[key] = value.is_number() ? value.get<double>() : kNotMeasured;  // null: not finite
-    }
-  }
-  run.uavbench_version = j.value("uavbench_version", "");
-  run.replay = optional_field<ReplayScore>(j, "replay");
-}
-
-// --- eval/summary.json -----------------------------------------------------
-
-void to_json(json& j, const EvalEpisode& episode) {
-  j = {{"seed", episode.seed ? json(*episode.seed) : json(nullptr)},
-       {"return", episode.total_return},
-       {"success", episode.success},
-       {"collided", episode.collided},
-       {"steps", episode.steps}};
-}
-
-void from_json(const json& j, EvalEpisode& episode) {
-  episode.seed = optional_field<std::uint64_t>(j, "seed");
-  episode.total_return = number(j, "return");
-  episode.success = j.value("success", false);
-  episode.collided = j.value("collided", false);
-  episode.steps = j.value("steps", 0);
-}
-
-void to_json(json& j, const EvalSummary& s) {
-  j = json::object();
-  j["scene"] = s.scene;
-  j["source"] = s.source;
-  j["return"] = s.total_return;
-  j["steps"] = s.steps;
-  j["success"] = s.success;
-  j["collided"] = s.collided;
-  j["collision_steps"] = s.collision_steps;
-  j["min_clearance"] = s.min_clearance;
-  j["replay_mismatch"] = s.replay_mismatch;
-  j["track_rms_pos"] = s.track_rms_pos;
-  j["track_max_pos"] = s.track_max_pos;
-  j["track_rms_yaw"] = s.track_rms_yaw;
-  j["track_max_yaw"] = s.track_max_yaw;
-  j["track_saturated_fraction"] = s.track_saturated_fraction;
-  j["track_tilt_limited_fraction"] = s.track_tilt_limited_fraction;
-  j["track_max_tilt_deg"] = s.track_max_tilt_deg;
-  j["track_collided"] = s.track_collided;
-  j["track_collision_ticks"] = s.track_collision_ticks;
-  j["track_min_clearance"] = s.track_min_clearance;
-  j["track_reference_collided"] = s.track_reference_collided;
-  j["track_reference_min_clearance"] = s.track_reference_min_clearance;
-  j["track_lost"] = s.track_lost;
-  j["track_duration_s"] = s.track_duration_s;
-  j["track_mode"] = s.track_mode;
-  j["track_wall_s"] = s.track_wall_s;
-  j["vehicle"] = s.vehicle;
-  if (!s.episodes.empty()) {
-    j["episodes"] = s.episodes;
-    j["success_rate"] = s.success_rate;
-    j["mean_return"] = s.mean_return;
-  }
-}
-
-void from_json(const json& j, EvalSummary& s) {
-  s.scene = j.value("scene", "");
-  s.source = j.value("source", "");
-  s.total_return = number(j, "return");
-  s.steps = j.value("steps", 0);
-  s.success = j.value("success", false);
-  s.collided = j.value("collided", false);
-  s.collision_steps = j.value("collision_steps", 0);
-  s.min_clearance = distance(j, "min_clearance");
-  s.replay_mismatch = distance(j, "replay_mismatch");
-  s.track_rms_pos = number(j, "track_rms_pos");
-  s.track_max_pos = number(j, "track_max_pos");
-  s.track_rms_yaw = number(j, "track_rms_yaw");
-  s.track_max_yaw = number(j, "track_max_yaw");
-  s.track_saturated_fraction = number(j, "track_saturated_fraction");
-  s.track_tilt_limited_fraction = number(j, "track_tilt_limited_fraction");
-  s.track_max_tilt_deg = number(j, "track_max_tilt_deg");
-  s.track_collided = j.value("track_collided", false);
-  s.track_collision_ticks = j.value("track_collision_ticks", 0);
-  s.track_min_clearance = distance(j, "track_min_clearance");
-  s.track_reference_collided = j.value("track_reference_collided", false);
-  s.track_reference_min_clearance = distance(j, "track_reference_min_clearance");
-  s.track_lost = j.value("track_lost", false);
-  s.track_duration_s = number(j, "track_duration_s");
-  s.track_mode = j.value("track_mode", "");
-  s.track_wall_s = number(j, "track_wall_s");
-  s.vehicle = j.value("vehicle", "");
-  s.episodes = j.value("episodes", std::vector<EvalEpisode>{});
-  s.success_rate = number(j, "success_rate");
-  s.mean_return = number(j, "mean_return");
-}
-
-void to_json(json& j, const QueriesSummary& s) {
-  j = json::object();
-  j["scene"] = s.scene;
-  j["query_file"] = s.query_file;
-  j["method"] = s.method;
-  j["source"] = s.source;
-  if (s.method == "planner") j["time_limit_s"] = s.time_limit_s;
-  j["queries"] = s.queries;
-  j["answered"] = s.answered;
-  j["landed"] = s.landed;
-  j["clean"] = s.clean;
-  j["clean_rate"] = s.clean_rate;
-  j["mean_return"] = s.mean_return;
-  j["answer_s_median"] = s.answer_s_median;
-  j["answer_s_p95"] = s.answer_s_p95;
-  j["answer_s_total"] = s.answer_s_total;
-  j["track_rms_pos_mean"] = s.track_rms_pos_mean;
-  j["track_lost"] = s.track_lost;
-  j["vehicle"] = s.vehicle;
-}
-
-void from_json(const json& j, QueriesSummary& s) {
-  s.scene = j.value("scene", "");
-  s.query_file = j.value("query_file", "");
-  s.method = j.value("method", "");
-  s.source = j.value("source", "");
-  s.time_limit_s = number(j, "time_limit_s");
-  s.queries = j.at("queries").get<int>();
-  s.answered = j.value("answered", 0);
-  s.landed = j.value("landed", 0);
-  s.clean = j.value("clean", 0);
-  s.clean_rate = number(j, "clean_rate");
-  s.mean_return = number(j, "mean_return");
-  s.answer_s_median = number(j, "answer_s_median");
-  s.answer_s_p95 = number(j, "answer_s_p95");
-  s.answer_s_total = number(j, "answer_s_total");
-  s.track_rms_pos_mean = number(j, "track_rms_pos_mean");
-  s.track_lost = j.value("track_lost", 0);
-  s.vehicle = j.value("vehicle", "");
-}
-
 std::string cell_file_text(const json& record) { return record.dump(2) + "\n"; }
+
+json read_cell_json(const std::filesystem::path& file) {
+  try {
+    return json::parse(read_file(file.string()));
+  } catch (const json::exception& e) {
+    throw InputError(file.string() + ": not valid JSON: " + e.what());
+  }
+}
+
+template <typename Record>
+Record read_cell_record(const std::filesystem::path& file) {
+  const json j = read_cell_json(file);
+  try {
+    return j.get<Record>();
+  } catch (const json::exception& e) {
+    // A field of the wrong type: the file is as much at fault as bad JSON.
+    throw InputError(file.string() + ": a field has the wrong type: " + e.what());
+  }
+}
+
+template CellConfig read_cell_record<CellConfig>(const std::filesystem::path&);
+template CellRecord read_cell_record<CellRecord>(const std::filesystem::path&);
+template TrainRunRecord read_cell_record<TrainRunRecord>(const std::filesystem::path&);
+template PlanRunRecord read_cell_record<PlanRunRecord>(const std::filesystem::path&);
+template EvalSummary read_cell_record<EvalSummary>(const std::filesystem::path&);
+template QueriesSummary read_cell_record<QueriesSummary>(const std::filesystem::path&);
 
 }  // namespace uavbench

@@ -23,7 +23,7 @@ mv "$tmp/landing-lines.txt" "$out/landing-lines.txt"
 d=$out/recipe6-env2-seed2
 for policy in best episode-1396; do
   "$uavbench" eval --policy "$d/$policy" --out "$tmp/$policy" > /dev/null
-  python3 -c "import json,sys; s=json.load(open(sys.argv[1])); print(f\"{sys.argv[2]}: return {s['return']:.3f}, steps {s['steps']}, landed {s['success']}\")" \
+  python3 -c "import json,sys; s=json.load(open(sys.argv[1])); print(f\"{sys.argv[2]}: return {s['return']:.3f}, steps {s['steps']}, landed {s.get('landed', s.get('success'))}\")" \
     "$tmp/$policy/summary.json" "$policy"
   python3 scripts/landing_lines.py passes "$tmp/env2.yaml" "$tmp/$policy/tracking.csv" | sed "s|$tmp/||"
 done > "$tmp/passes.txt"

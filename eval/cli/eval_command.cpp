@@ -94,7 +94,7 @@ Source path_from_policy(const EvalOptions& options, const Scene& scene) {
     EvalEpisode episode;
     episode.seed = seed;
     episode.total_return = r.total_return;
-    episode.success = r.success;
+    episode.landed = r.success;
     episode.collided = r.collided;
     episode.steps = r.steps;
     source.episodes.push_back(episode);
@@ -104,9 +104,9 @@ Source path_from_policy(const EvalOptions& options, const Scene& scene) {
 
 // The scene the policy was trained on, as its run.json records it.
 std::string training_scene(const EvalOptions& options) {
-  const std::string run_json = (std::filesystem::path(options.policy) / "run.json").string();
+  const std::string run_json = kTrainRunFile.in_out(options.policy).string();
   if (!std::filesystem::exists(run_json)) {
-    throw InputError("--policy " + options.policy + ": no run.json to take the scene from; give --scene");
+    throw InputError("--policy " + options.policy + ": no " + kTrainRunFile.name + " to take the scene from; give --scene");
   }
   try {
     return nlohmann::json::parse(read_file(run_json)).get<TrainRunRecord>().scene;
@@ -253,7 +253,7 @@ int run_eval(const EvalOptions& options) {
   summary.source = options.path.empty() ? options.policy + "/" + options.checkpoint + ".bin" : options.path;
   summary.total_return = flight.total_return;
   summary.steps = flight.steps;
-  summary.success = flight.success;
+  summary.landed = flight.success;
   summary.collided = flight.collided;
   summary.collision_steps = flight.collision_steps;
   summary.min_clearance = flight.min_clearance;
@@ -278,26 +278,29 @@ int run_eval(const EvalOptions& options) {
   summary.track_wall_s = track_wall_s;
   summary.vehicle = options.vehicle.empty() ? "default" : options.vehicle;
   if (!source.episodes.empty()) {
-    int successes = 0;
+    int landed = 0, clean = 0;
     double returns = 0.0;
     for (const EvalEpisode& e : source.episodes) {
-      successes += e.success ? 1 : 0;
+      landed += e.landed ? 1 : 0;
+      clean += e.clean() ? 1 : 0;
       returns += e.total_return;
     }
     summary.episodes = source.episodes;
-    summary.success_rate = static_cast<double>(successes) / static_cast<double>(source.episodes.size());
+    summary.landed_rate = static_cast<double>(landed) / static_cast<double>(source.episodes.size());
+    summary.clean_rate = static_cast<double>(clean) / static_cast<double>(source.episodes.size());
     summary.mean_return = returns / static_cast<double>(source.episodes.size());
   }
 
   const std::filesystem::path out(options.out);
   const nlohmann::json summary_json = summary;
   FileBatch outputs;  // the tracking and the summary of it, together
-  outputs.add((out / "tracking.csv").string(), eval::tracking_csv(tracking.series));
-  outputs.add((out / "summary.json").string(), cell_file_text(summary_json));
+  outputs.add(kEvalTrackingFile.in_out(out).string(), eval::tracking_csv(tracking.series));
+  outputs.add(kEvalSummaryFile.in_out(out).string(), cell_file_text(summary_json));
   outputs.commit();
   if (options.figure) {
-    report::write_path_tracking_figure(out / "tracking.csv", out, "tracking_fig7",
-                                       "Tracking of " + std::filesystem::absolute(out).filename().string());
+    // Named by what was flown and where: the output folder's name ("e") says neither.
+    report::write_path_tracking_figure(kEvalTrackingFile.in_out(out), out, "tracking_fig7",
+                                       "Tracking of " + summary.source + " on " + scene.name);
   }
   std::cout << summary_json.dump() << '\n';
   return 0;

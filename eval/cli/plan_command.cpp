@@ -152,7 +152,7 @@ int run_plan(const PlanOptions& options) {
     const Flight flight = replay(scene, result.path);
     ReplayScore scored;
     scored.total_return = flight.total_return;
-    scored.success = flight.success;
+    scored.landed = flight.success;
     scored.collided = flight.collided;
     scored.collision_steps = flight.collision_steps;
     scored.steps = flight.steps;
@@ -170,10 +170,10 @@ int run_plan(const PlanOptions& options) {
   // The path and the run.json that scores it, written together.
   FileBatch outputs;
   const std::filesystem::path out(options.out);
-  if (!result.path.empty()) outputs.add((out / "path.csv").string(), path_csv(result.path));
-  outputs.add((out / "run.json").string(), cell_file_text(run));
+  if (!result.path.empty()) outputs.add(kPlanPathFile.in_out(out).string(), path_csv(result.path));
+  outputs.add(kPlanRunFile.in_out(out).string(), cell_file_text(run));
   outputs.commit();
-  if (result.path.empty()) std::filesystem::remove(out / "path.csv");
+  if (result.path.empty()) std::filesystem::remove(kPlanPathFile.in_out(out));
   std::cout << summary.dump() << '\n';
   return exit_code(result.status);
 }

@@ -201,9 +201,9 @@ std::string query_paths_csv(const std::vector<std::pair<int, Path>>& paths) {
 void write_query_results(const std::filesystem::path& out, const QueriesSummary& summary,
                          const std::vector<QueryOutcome>& outcomes, const std::vector<std::pair<int, Path>>& paths) {
   FileBatch batch;
-  batch.add((out / "queries.csv").string(), query_outcomes_csv(outcomes));
-  batch.add((out / "paths.csv").string(), query_paths_csv(paths));
-  batch.add((out / "queries.json").string(), cell_file_text(nlohmann::json(summary)));
+  batch.add(kQueriesOutcomesFile.in_out(out).string(), query_outcomes_csv(outcomes));
+  batch.add(kQueriesPathsFile.in_out(out).string(), query_paths_csv(paths));
+  batch.add(kQueriesSummaryFile.in_out(out).string(), cell_file_text(nlohmann::json(summary)));
   batch.commit();
 }
 

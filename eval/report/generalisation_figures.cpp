@@ -4,6 +4,7 @@
 #include <map>
 #include <sstream>
 
+#include "uavbench/core/cell_files.hpp"
 #include "uavbench/core/csv_table.hpp"
 #include "uavbench/core/io.hpp"
 #include "uavbench/env/scene_file.hpp"
@@ -75,7 +76,7 @@ std::string query_paths_figure(const fs::path& root, const fs::path& out, const 
   for (const MethodQueries& m : methods) {
     const CellResult* lowest = *std::min_element(m.cells.begin(), m.cells.end(),
                                                  [](const CellResult* a, const CellResult* b) { return a->seed < b->seed; });
-    if (fs::exists(root / lowest->dir / "queries" / "paths.csv")) drawn.push_back(lowest);
+    if (fs::exists(kQueriesPathsFile.in_cell(root / lowest->dir))) drawn.push_back(lowest);
   }
   if (drawn.empty()) return "";
   const Scene geometry = load_scene(drawn.front()->scene_ref);
@@ -88,8 +89,8 @@ std::string query_paths_figure(const fs::path& root, const fs::path& out, const 
        << scene_geometry(geometry, geometry.bounds, false) << "unset key\n";
   for (std::size_t m = 0; m < drawn.size(); ++m) {
     const CellResult& c = *drawn[m];
-    const std::vector<eval::QueryOutcome> outcomes = eval::read_query_outcomes_csv((root / c.dir / "queries" / "queries.csv").string());
-    const CsvTable paths = CsvTable::read((root / c.dir / "queries" / "paths.csv").string());
+    const std::vector<eval::QueryOutcome> outcomes = eval::read_query_outcomes_csv(kQueriesOutcomesFile.in_cell(root / c.dir).string());
+    const CsvTable paths = CsvTable::read(kQueriesPathsFile.in_cell(root / c.dir).string());
     // Blank lines between queries, so that gnuplot lifts the pen.
     std::ostringstream clean, other, goals;
     int previous = -1, clean_drawn = 0;

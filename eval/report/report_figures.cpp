@@ -10,6 +10,7 @@
 
 #include "uavbench/eval/report/gnuplot.hpp"
 #include "uavbench/eval/report/report_statistics.hpp"
+#include "uavbench/core/cell_files.hpp"
 #include "uavbench/core/csv_table.hpp"
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
@@ -52,16 +53,16 @@ std::string learning_figure(const fs::path& root, const fs::path& out, const std
   bool left_out_starts = false;
   for (const CellResult* c : cells) {
     if (c->kind != "learner") continue;
-    const fs::path curve = root / c->dir / "train" / "curve.csv";
+    const fs::path curve = kTrainCurveFile.in_cell(root / c->dir);
     if (!fs::exists(curve)) continue;
     if (!returns.count(c->method)) learners.push_back(c->method);
     method_index[c->method] = c->method_index;
     // An episode started on a demonstration or at an exploring start is not
     // the scene's task (nor counted by the learning table): it is a gap, NaN.
     const CsvTable table = CsvTable::read(curve.string());
-    std::vector<double> episode_returns = table.numbers("return");
-    if (table.has_column("random_start")) {
-      const std::vector<double> random_start = table.numbers("random_start");
+    std::vector<double> episode_returns = table.numbers(CurveColumns::kReturn);
+    if (table.has_column(CurveColumns::kRandomStart)) {
+      const std::vector<double> random_start = table.numbers(CurveColumns::kRandomStart);
       for (std::size_t e = 0; e < episode_returns.size(); ++e) {
         if (random_start[e] == 0.0) continue;
         episode_returns[e] = std::numeric_limits<double>::quiet_NaN();
@@ -141,7 +142,7 @@ std::string learning_figure(const fs::path& root, const fs::path& out, const std
 }
 
 fs::path final_path_file(const fs::path& root, const CellResult& c) {
-  return root / c.dir / (c.kind == "learner" ? "train" : "plan") / "path.csv";
+  return uavbench::final_path_file(c.kind == "learner").in_cell(root / c.dir);
 }
 
 std::string path_title(const std::string& name, const CellResult& c) {
@@ -219,22 +220,33 @@ std::string learner_paths_figure(const fs::path& root, const fs::path& out, cons
 double largest_error(const std::vector<std::pair<const CellResult*, fs::path>>& tracked) {
   double largest = 1e-3;
   for (const auto& [cell, file] : tracked) {
-    for (double e : CsvTable::read(file.string()).numbers("pos_error")) largest = std::max(largest, e);
+    for (double e : CsvTable::read(file.string()).numbers(TrackingColumns::kPosError)) largest = std::max(largest, e);
   }
   return std::pow(10.0, std::ceil(std::log10(largest)) + 0.0);
 }
 
 std::string tracking_figure(const fs::path& root, const fs::path& out, const std::string& scene, const std::vector<const CellResult*>& cells) {
   std::vector<std::pair<const CellResult*, fs::path>> tracked;
+  std::string left_out;  // methods whose lowest seed keeps no tracking series
   for (const CellResult* c : first_seed_per_method(cells)) {
-    const fs::path file = root / c->dir / "eval" / "tracking.csv";
+    if (c->seed > kLastTrackingFigureSeed) {
+      if (c->evaluated) left_out += (left_out.empty() ? "" : ", ") + c->method;
+      continue;
+    }
+    const fs::path file = kEvalTrackingFile.in_cell(root / c->dir);
     if (fs::exists(file)) tracked.emplace_back(c, file);
   }
   if (tracked.empty()) return "";
+  std::string title = quoted("Tracking errors of the hexarotor, " + scene +
+                             " (lowest seed of each method; position errors under 1e-7 m drawn at 1e-7)");
+  if (!left_out.empty()) {  // a second line
+    title += ".\"\\n\"." + quoted("not drawn (lowest seed above " + std::to_string(kLastTrackingFigureSeed) +
+                                   ", whose tracking series results/ do not keep): " + left_out);
+  }
   const fs::path figures = out / "figures";
   std::ostringstream plot;
   plot << "set datafile separator ','\nset grid\nset key outside right top\nset lmargin at screen 0.1\nset rmargin at screen 0.78\n"
-       << "set multiplot layout 2,1 title " << quoted("Tracking errors of the hexarotor, " + scene + " (lowest seed of each method; position errors under 1e-7 m drawn at 1e-7)") << "\n"
+       << "set multiplot layout 2,1 title " << title << "\n"
        << "set ylabel 'position error [m]'\nunset xlabel\n"
        // Good tracking is millimetres, a lost vehicle metres: one log scale shows both.
        << "set logscale y\nset format y '10^{%L}'\nset yrange [1e-7:" << largest_error(tracked) << "]\n";
@@ -242,11 +254,11 @@ std::string tracking_figure(const fs::path& root, const fs::path& out, const std
   // path has errors of 1e-14 m, which a log axis cannot show at all.
   // The yaw error is signed; its size is what the table's max and RMS speak of.
   auto series = [&](const std::string& column, const std::string& floor, bool titled) {
-    std::string value = "(abs(column('" + column + "')))";
+    std::string value = "(abs(column('" + column + "')))";  // column: a TrackingColumns name
     if (!floor.empty()) value = "(" + value + " > " + floor + " ? " + value + " : " + floor + ")";
     std::string s = "plot ";
     for (std::size_t i = 0; i < tracked.size(); ++i) {
-      s += (i ? ", " : "") + quoted(tracked[i].second.string()) + " using (column('t')):" + value +
+      s += (i ? ", " : "") + quoted(tracked[i].second.string()) + " using (column('" + TrackingColumns::kT + "')):" + value +
            " with lines lw 1.5 lc rgb " + quoted(colour(tracked[i].first->method_index)) +
            (titled ? " title " + quoted(tracked[i].first->method) : std::string(" notitle"));
     }
@@ -254,8 +266,8 @@ std::string tracking_figure(const fs::path& root, const fs::path& out, const std
   };
   // One key for both panels (the colours are the same), and the same right
   // margin for both, so that their time axes line up.
-  plot << series("pos_error", "1e-7", true) << "unset logscale y\nset yrange [0:*]\nset format y '%g'\nset ylabel '|yaw error| [rad]'\nset xlabel 'time [s]'\n"
-       << series("yaw_error", "", false)
+  plot << series(TrackingColumns::kPosError, "1e-7", true) << "unset logscale y\nset yrange [0:*]\nset format y '%g'\nset ylabel '|yaw error| [rad]'\nset xlabel 'time [s]'\n"
+       << series(TrackingColumns::kYawError, "", false)
        << "unset multiplot\n";
   const std::string name = "tracking_" + scene;
   render(figures, name, "860,560", plot.str());

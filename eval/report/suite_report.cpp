@@ -23,6 +23,7 @@
 #include "uavbench/eval/report/locomotion_table.hpp"
 #include "uavbench/eval/report/planner_table.hpp"
 #include "uavbench/eval/report/teacher_table.hpp"
+#include "uavbench/core/cell_files.hpp"
 #include "uavbench/core/csv_table.hpp"
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/file_batch.hpp"
@@ -235,14 +236,15 @@ std::string curves_csv(const fs::path& root, const Grouping& g) {
       auto it = g.cells.find({scene, method});
       if (it == g.cells.end() || it->second.front()->kind != "learner") continue;
       for (const CellResult* c : it->second) {
-        const fs::path file = root / c->dir / "train" / "curve.csv";
+        const fs::path file = kTrainCurveFile.in_cell(root / c->dir);
         if (!fs::exists(file)) continue;
         const CsvTable curve = CsvTable::read(file.string());
         const std::string prefix = scene + "," + method + "," + std::to_string(c->seed) + ",";
         for (std::size_t i = 0; i < curve.rows(); ++i) {
-          csv += prefix + csv_number(curve.number(i, "episode")) + "," + csv_number(curve.number(i, "steps")) + "," +
-                 csv_number(curve.number(i, "return")) + "," + csv_number(curve.number(i, "success")) + "," +
-                 csv_number(curve.number(i, "collided")) + "," + csv_number(curve.number(i, "wall_s")) + "\n";
+          using C = CurveColumns;
+          csv += prefix + csv_number(curve.number(i, C::kEpisode)) + "," + csv_number(curve.number(i, C::kSteps)) + "," +
+                 csv_number(curve.number(i, C::kReturn)) + "," + csv_number(curve.number(i, C::kSuccess)) + "," +
+                 csv_number(curve.number(i, C::kCollided)) + "," + csv_number(curve.number(i, C::kWallS)) + "\n";
         }
       }
     }

@@ -46,18 +46,18 @@ std::vector<CellStep> cell_steps(const SuiteSpec& spec, const SuiteCell& cell, b
   // is the cell. Its required output is evals.csv, what the report reads; a
   // killed run continues from train/training_state.bin like a UAV one.
   if (is_mujoco_cell(cell)) {
-    steps.push_back({"train", TrainStep{m.name, scene, 0, cell.seed, resume_training, m.settings, {}, m.steps}, "train/evals.csv"});
+    steps.push_back({kTrainStep, TrainStep{m.name, scene, 0, cell.seed, resume_training, m.settings, {}, m.steps}, kTrainEvalsFile.in_cell_text()});
     return steps;
   }
   if (learner) {
-    steps.push_back({"train", TrainStep{m.name, scene, m.episodes, cell.seed, resume_training, m.settings, m.demonstrations, 0}, "train/path.csv"});
+    steps.push_back({kTrainStep, TrainStep{m.name, scene, m.episodes, cell.seed, resume_training, m.settings, m.demonstrations, 0}, kTrainPathFile.in_cell_text()});
   } else {
-    steps.push_back({"plan", PlanStep{m.name, scene, m.time_limit_s, cell.seed, m.settings}, "plan/path.csv"});
+    steps.push_back({kPlanStep, PlanStep{m.name, scene, m.time_limit_s, cell.seed, m.settings}, kPlanPathFile.in_cell_text()});
   }
-  steps.push_back({"eval", EvalStep{learner, scene, spec.vehicle_file}, "eval/summary.json"});
+  steps.push_back({kEvalStep, EvalStep{learner, scene, spec.vehicle_file}, kEvalSummaryFile.in_cell_text()});
   if (const auto queries = spec.queries.find(cell.scene); queries != spec.queries.end()) {
     const PlanStep planner{m.name, scene, m.time_limit_s, cell.seed, m.settings};
-    steps.push_back({"queries", QueriesStep{learner, scene, queries->second, spec.vehicle_file, planner}, "queries/queries.json"});
+    steps.push_back({kQueriesStep, QueriesStep{learner, scene, queries->second, spec.vehicle_file, planner}, kQueriesSummaryFile.in_cell_text()});
   }
   return steps;
 }
@@ -169,24 +169,24 @@ std::string inputs_digest(const SuiteSpec& spec, const SuiteCell& cell) {
 
 std::optional<CellConfig> recorded_config(const fs::path& dir) {
   try {
-    if (fs::exists(dir / "config.json")) {
-      return nlohmann::json::parse(read_file((dir / "config.json").string())).get<CellConfig>();
+    if (fs::exists(kCellConfigFile.in_cell(dir))) {
+      return nlohmann::json::parse(read_file(kCellConfigFile.in_cell(dir).string())).get<CellConfig>();
     }
-    if (!fs::exists(dir / "cell.json")) return std::nullopt;
-    return config_from_recorded_steps(nlohmann::json::parse(read_file((dir / "cell.json").string())).get<CellRecord>());
+    if (!fs::exists(kCellRecordFile.in_cell(dir))) return std::nullopt;
+    return config_from_recorded_steps(nlohmann::json::parse(read_file(kCellRecordFile.in_cell(dir).string())).get<CellRecord>());
   } catch (const std::exception&) {
     return std::nullopt;  // unreadable: the cell is re-run or kept as before, not judged
   }
 }
 
 bool is_learner(const SuiteCell& cell) { return cell.method->kind == SuiteMethod::Kind::kLearner; }
-bool is_finished(const fs::path& out, const SuiteCell& cell) { return fs::exists(out / cell.dir / "cell.json"); }
+bool is_finished(const fs::path& out, const SuiteCell& cell) { return fs::exists(kCellRecordFile.in_cell(out / cell.dir)); }
 
 bool prepare_cell_directory(const SuiteCell& cell, const fs::path& dir) {
-  const bool resume_training = is_learner(cell) && fs::exists(dir / "train" / "training_state.bin");
+  const bool resume_training = is_learner(cell) && fs::exists(kTrainStateFile.in_cell(dir));
   std::error_code ec;
   if (resume_training) {
-    fs::remove(dir / "failed.json", ec);  // the failure of the attempt that left the checkpoint
+    fs::remove(kCellFailedFile.in_cell(dir), ec);  // the failure of the attempt that left the checkpoint
   } else {
     fs::remove_all(dir, ec);
   }
@@ -228,11 +228,11 @@ int run_suite_cell(const SuiteSpec& spec, const SuiteCell& cell, const fs::path&
   record.resumed_training = resume_training;
   record.config = cell_config(spec, cell);
   record.ran_on = place;
-  if (!resume_training) write_file_atomically((dir / "config.json").string(), cell_file_text(*record.config));
+  if (!resume_training) write_file_atomically(kCellConfigFile.in_cell(dir).string(), cell_file_text(*record.config));
   const std::vector<CellStep> steps = cell_steps(spec, cell, resume_training);
   bool skip_eval = false;  // the planner found no path to evaluate
   for (const CellStep& step : steps) {
-    if (skip_eval && step.name == "eval") continue;
+    if (skip_eval && step.name == kEvalStep) continue;
     const std::vector<std::string> argv = step_argv(program, step);
     const auto start = Clock::now();
     const int status = run_process(argv, dir, dir / (step.name + ".log"));
@@ -244,23 +244,23 @@ int run_suite_cell(const SuiteSpec& spec, const SuiteCell& cell, const fs::path&
     // A planner without an exact solution exits non-zero by contract yet
     // still reports: an approximate path is scored like any other, and no
     // path at all is a result (an unsuccessful cell), not a harness failure.
-    const bool planner_reported = step.name == "plan" && fs::exists(dir / "plan" / "run.json");
+    const bool planner_reported = step.name == kPlanStep && fs::exists(kPlanRunFile.in_cell(dir));
     const bool has_output = fs::exists(dir / step.required_output);
     if (planner_reported && !has_output) {
       record.status = "no_path";
       // Nothing to evaluate; the queries, if any, are planned all the same.
-      if (steps.back().name != "queries") break;
+      if (steps.back().name != kQueriesStep) break;
       skip_eval = true;
       continue;
     }
     if (!has_output || (exit_code != 0 && !planner_reported)) {
       record.status = "failed";
       record.reason = step.name + " exited " + std::to_string(exit_code) + ": " + last_line(dir / (step.name + ".log"));
-      write_file_atomically((dir / "failed.json").string(), cell_file_text(record));
+      write_file_atomically(kCellFailedFile.in_cell(dir).string(), cell_file_text(record));
       return 1;
     }
   }
-  write_file_atomically((dir / "cell.json").string(), cell_file_text(record));
+  write_file_atomically(kCellRecordFile.in_cell(dir).string(), cell_file_text(record));
   return 0;
 }
 

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "uavbench/core/cell_files.hpp"
 #include "uavbench/core/io.hpp"
 
 namespace uavbench {
@@ -17,7 +18,7 @@ struct ArgvOf {
                                      steps ? "--steps" : "--episodes",
                                      steps ? std::to_string(s.steps) : std::to_string(s.episodes),
                                      "--seed", std::to_string(s.seed),
-                                     s.resume ? "--resume" : "--out", "train", "--quiet", "--threads", "1"};
+                                     s.resume ? "--resume" : "--out", kTrainStep, "--quiet", "--threads", "1"};
     // A resumed training run keeps the settings it started with.
     if (!s.resume) add_settings(s.settings, &argv);
     if (!s.resume) {
@@ -29,7 +30,7 @@ struct ArgvOf {
   std::vector<std::string> operator()(const PlanStep& s) const {
     std::vector<std::string> argv = {program, "plan", "--planner", s.planner, "--scene", s.scene,
                                      "--time-limit", format_double(s.time_limit_s), "--seed", std::to_string(s.seed),
-                                     "--out", "plan"};
+                                     "--out", kPlanStep};
     add_settings(s.settings, &argv);
     return argv;
   }
@@ -37,11 +38,11 @@ struct ArgvOf {
   std::vector<std::string> operator()(const EvalStep& s) const {
     std::vector<std::string> argv = {program, "eval"};
     if (s.policy) {
-      argv.insert(argv.end(), {"--policy", "train"});
+      argv.insert(argv.end(), {"--policy", kTrainStep});
     } else {
-      argv.insert(argv.end(), {"--path", "plan/path.csv"});
+      argv.insert(argv.end(), {"--path", kPlanPathFile.in_cell_text()});
     }
-    argv.insert(argv.end(), {"--scene", s.scene, "--out", "eval"});
+    argv.insert(argv.end(), {"--scene", s.scene, "--out", kEvalStep});
     if (!s.vehicle_file.empty()) argv.insert(argv.end(), {"--vehicle", s.vehicle_file});
     return argv;
   }
@@ -49,13 +50,13 @@ struct ArgvOf {
   std::vector<std::string> operator()(const QueriesStep& s) const {
     std::vector<std::string> argv;
     if (s.policy) {
-      argv = {program, "eval", "--policy", "train", "--scene", s.scene};
+      argv = {program, "eval", "--policy", kTrainStep, "--scene", s.scene};
     } else {
       argv = {program, "plan", "--planner", s.planner.planner, "--scene", s.scene,
               "--time-limit", format_double(s.planner.time_limit_s), "--seed", std::to_string(s.planner.seed)};
       add_settings(s.planner.settings, &argv);
     }
-    argv.insert(argv.end(), {"--queries", s.query_file, "--out", "queries"});
+    argv.insert(argv.end(), {"--queries", s.query_file, "--out", kQueriesStep});
     if (!s.vehicle_file.empty()) argv.insert(argv.end(), {"--vehicle", s.vehicle_file});
     return argv;
   }

@@ -119,14 +119,13 @@ PendingCell pending_cell(const SuiteCell& cell) {
 
 std::optional<FinishedCellTime> read_finished_cell_time(const fs::path& cell_dir) {
   try {
-    const auto cell = nlohmann::json::parse(read_file((cell_dir / "cell.json").string())).get<CellRecord>();
+    const auto cell = read_cell_record<CellRecord>(kCellRecordFile.in_cell(cell_dir));
     FinishedCellTime time;
     time.learner = cell.kind == "learner";
     for (const CellStepRecord& step : cell.steps) {
-      if (step.step == "train") {
+      if (step.step == kTrainStep) {
         // Not the step's own wall time: a resumed run's step saw only its last session.
-        const auto run =
-            nlohmann::json::parse(read_file((cell_dir / "train" / "run.json").string())).get<TrainRunRecord>();
+        const auto run = read_cell_record<TrainRunRecord>(kTrainRunFile.in_cell(cell_dir));
         time.train_s = run.timings.wall_s;
         if (run.locomotion) {
           time.steps = run.locomotion->steps_done;  // its episodes are whatever the task made them
@@ -144,10 +143,10 @@ std::optional<FinishedCellTime> read_finished_cell_time(const fs::path& cell_dir
 }
 
 void read_training_progress(const fs::path& cell_dir, RunningCellProgress& cell) {
-  const fs::path run_file = cell_dir / "train" / "run.json";
+  const fs::path run_file = kTrainRunFile.in_cell(cell_dir);
   if (!fs::exists(run_file)) return;
   try {
-    const auto run = nlohmann::json::parse(read_file(run_file.string())).get<TrainRunRecord>();
+    const auto run = read_cell_record<TrainRunRecord>(run_file);
     cell.episodes = run.episodes;
     cell.episodes_done = run.episodes_done;
     cell.train_wall_s = run.timings.wall_s;

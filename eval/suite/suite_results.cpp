@@ -20,24 +20,18 @@ namespace fs = std::filesystem;
 
 namespace {
 
-nlohmann::json read_json(const fs::path& file) {
-  try {
-    return nlohmann::json::parse(read_file(file.string()));
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(file.string() + ": not valid JSON: " + e.what());
-  }
-}
-
-void read_training(const fs::path& train, CellResult* r) {
-  if (fs::exists(train / "curve.csv")) {
-    const CsvTable curve = CsvTable::read((train / "curve.csv").string());
+void read_training(const fs::path& cell_dir, CellResult* r) {
+  using C = CurveColumns;
+  using E = EvalsColumns;
+  if (const fs::path file = kTrainCurveFile.in_cell(cell_dir); fs::exists(file)) {
+    const CsvTable curve = CsvTable::read(file.string());
     r->training_episodes = static_cast<int>(curve.rows());
     // Episodes from a random start (exploring_starts) are not the scene's
     // task: successes count those flown from the scene's start.
-    const std::vector<double> success = curve.numbers("success");
+    const std::vector<double> success = curve.numbers(C::kSuccess);
     const std::vector<double> random_start =
-        curve.has_column("random_start") ? curve.numbers("random_start") : std::vector<double>(success.size(), 0.0);
-    const std::vector<double> collided = curve.numbers("collided");
+        curve.has_column(C::kRandomStart) ? curve.numbers(C::kRandomStart) : std::vector<double>(success.size(), 0.0);
+    const std::vector<double> collided = curve.numbers(C::kCollided);
     r->training_successes = 0;
     r->training_clean_successes = 0;
     for (std::size_t i = 0; i < success.size(); ++i) {
@@ -46,12 +40,12 @@ void read_training(const fs::path& train, CellResult* r) {
       r->training_successes += success[i] != 0.0;
       r->training_clean_successes += success[i] != 0.0 && collided[i] == 0.0;
     }
-    for (double n : curve.numbers("steps")) r->training_steps += n;
-    if (curve.rows() > 0) r->training_wall_s = curve.number(curve.rows() - 1, "wall_s");
+    for (double n : curve.numbers(C::kSteps)) r->training_steps += n;
+    if (curve.rows() > 0) r->training_wall_s = curve.number(curve.rows() - 1, C::kWallS);
   }
   // A learner taught by planners also spent their time (docs/learners.md, "Demonstrations").
-  if (fs::exists(train / "run.json")) {
-    const nlohmann::json run = read_json(train / "run.json");
+  if (const fs::path file = kTrainRunFile.in_cell(cell_dir); fs::exists(file)) {
+    const nlohmann::json run = read_cell_json(file);
     if (run.contains("demonstrations")) {
       r->demonstrations = run.at("demonstrations").get<std::vector<DemonstrationRecord>>();
       for (const DemonstrationRecord& d : r->demonstrations) {
@@ -59,19 +53,19 @@ void read_training(const fs::path& train, CellResult* r) {
       }
     }
   }
-  if (fs::exists(train / "evals.csv")) {
-    const CsvTable evals = CsvTable::read((train / "evals.csv").string());
-    const std::vector<double> success = evals.numbers("success");
-    const std::vector<double> episode = evals.numbers("episode");
+  if (const fs::path file = kTrainEvalsFile.in_cell(cell_dir); fs::exists(file)) {
+    const CsvTable evals = CsvTable::read(file.string());
+    const std::vector<double> success = evals.numbers(E::kSuccess);
+    const std::vector<double> episode = evals.numbers(E::kEpisode);
     r->evaluations = static_cast<int>(success.size());
-    bool collisions_recorded = evals.has_column("collided");
+    bool collisions_recorded = evals.has_column(E::kCollided);
     double clean = 0;
     for (std::size_t i = 0; i < success.size(); ++i) {
       if (success[i] != 0.0 && r->first_landing_episode < 0) r->first_landing_episode = static_cast<int>(episode[i]);
       if (i + 10 < success.size()) continue;
       r->last10_evaluations_landed += success[i] != 0.0;
       if (!collisions_recorded) continue;
-      const std::optional<double> collided = evals.number_or_blank(i, "collided");
+      const std::optional<double> collided = evals.number_or_blank(i, E::kCollided);
       if (!collided) collisions_recorded = false;  // a row resumed from before the column
       else clean += success[i] != 0.0 && *collided == 0.0;
     }
@@ -79,11 +73,11 @@ void read_training(const fs::path& train, CellResult* r) {
   }
 }
 
-// The file `name` (cell.json, failed.json) of each cell
+// The file `file` (cell.json, failed.json) of each cell
 // (cells/METHOD/SCENE/seed-K/), sorted. A suite running beside the report
 // removes the directories of cells it restarts, so a directory that
 // vanishes during the walk is skipped, not an error.
-std::vector<fs::path> cell_files(const fs::path& cells, const char* name = "cell.json") {
+std::vector<fs::path> cell_files(const fs::path& cells, const CellFile& file = kCellRecordFile) {
   auto subdirectories = [](const fs::path& dir) {
     std::vector<fs::path> dirs;
     std::error_code ec;
@@ -97,7 +91,7 @@ std::vector<fs::path> cell_files(const fs::path& cells, const char* name = "cell
     for (const fs::path& scene : subdirectories(method)) {
       for (const fs::path& seed : subdirectories(scene)) {
         std::error_code ec;
-        if (fs::is_regular_file(seed / name, ec)) files.push_back(seed / name);
+        if (fs::is_regular_file(file.in_cell(seed), ec)) files.push_back(file.in_cell(seed));
       }
     }
   }
@@ -109,7 +103,7 @@ std::vector<fs::path> cell_files(const fs::path& cells, const char* name = "cell
 // message when one has the wrong type.
 CellResult read_cell(const fs::path& root, const fs::path& file, fs::path* reading) {
   *reading = file;
-  const CellRecord cell = read_json(file).get<CellRecord>();
+  const CellRecord cell = read_cell_json(file).get<CellRecord>();
   const fs::path cell_dir = file.parent_path();
   CellResult r;
   r.dir = fs::relative(cell_dir, root).string();
@@ -124,15 +118,15 @@ CellResult read_cell(const fs::path& root, const fs::path& file, fs::path* readi
   r.status = cell.status;
   if (cell.ran_on) r.host = cell.ran_on->host;
   if (is_mujoco_scene(r.scene)) {
-    *reading = cell_dir / "train";
-    r.locomotion = read_locomotion_result(cell_dir / "train", r.scene);
+    *reading = cell_dir / kTrainStep;
+    r.locomotion = read_locomotion_result(cell_dir / kTrainStep, r.scene);
     return r;
   }
-  if (fs::exists(cell_dir / "eval" / "summary.json")) {
-    *reading = cell_dir / "eval" / "summary.json";
-    const EvalSummary s = read_json(*reading).get<EvalSummary>();
+  if (fs::exists(kEvalSummaryFile.in_cell(cell_dir))) {
+    *reading = kEvalSummaryFile.in_cell(cell_dir);
+    const EvalSummary s = read_cell_json(*reading).get<EvalSummary>();
     r.evaluated = true;
-    r.success = s.success;
+    r.success = s.landed;
     r.collided = s.collided;
     r.total_return = s.total_return;
     r.min_clearance = s.min_clearance;
@@ -149,12 +143,12 @@ CellResult read_cell(const fs::path& root, const fs::path& file, fs::path* readi
   }
   // How hard the path turns (what a tilt-limited verdict is explained by)
   // and where it goes (what a top view must show).
-  const fs::path path = cell_dir / (r.kind == "learner" ? "train" : "plan") / "path.csv";
+  const fs::path path = final_path_file(r.kind == "learner").in_cell(cell_dir);
   if (fs::exists(path)) {
     const CsvTable table = CsvTable::read(path.string());
-    if (table.has_column("psi_dot") && table.rows() > 0) {
+    if (table.has_column(PathColumns::kPsiDot) && table.rows() > 0) {
       r.path_max_yaw_rate = 0.0;
-      for (double rate : table.numbers("psi_dot")) {
+      for (double rate : table.numbers(PathColumns::kPsiDot)) {
         r.path_yaw_rates.push_back(std::abs(rate));
         r.path_max_yaw_rate = std::max(r.path_max_yaw_rate, std::abs(rate));
       }
@@ -165,13 +159,13 @@ CellResult read_cell(const fs::path& root, const fs::path& file, fs::path* readi
       const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
       return Range{*lo, *hi};
     };
-    r.path_x = extent("x");
-    r.path_y = extent("y");
+    r.path_x = extent(PathColumns::kX);
+    r.path_y = extent(PathColumns::kY);
   }
-  if (fs::exists(cell_dir / "queries" / "queries.json")) {
-    *reading = cell_dir / "queries" / "queries.json";
-    const QueriesSummary summary = read_json(*reading).get<QueriesSummary>();
-    *reading = cell_dir / "queries" / "queries.csv";
+  if (fs::exists(kQueriesSummaryFile.in_cell(cell_dir))) {
+    *reading = kQueriesSummaryFile.in_cell(cell_dir);
+    const QueriesSummary summary = read_cell_json(*reading).get<QueriesSummary>();
+    *reading = kQueriesOutcomesFile.in_cell(cell_dir);
     r.has_queries = true;
     r.query_file = summary.query_file;
     r.queries_answer_s_total = summary.answer_s_total;
@@ -182,10 +176,10 @@ CellResult read_cell(const fs::path& root, const fs::path& file, fs::path* readi
       r.query_track_rms.push_back(o.track_rms_pos);
     }
   }
-  if (r.kind == "learner") read_training(cell_dir / "train", &r);
-  if (r.kind == "planner" && fs::exists(cell_dir / "plan" / "run.json")) {
-    *reading = cell_dir / "plan" / "run.json";
-    const PlanRunRecord run = read_json(*reading).get<PlanRunRecord>();
+  if (r.kind == "learner") read_training(cell_dir, &r);
+  if (r.kind == "planner" && fs::exists(kPlanRunFile.in_cell(cell_dir))) {
+    *reading = kPlanRunFile.in_cell(cell_dir);
+    const PlanRunRecord run = read_cell_json(*reading).get<PlanRunRecord>();
     r.planning_time_s = run.planning_time_s;
     r.time_to_first_solution_s = run.time_to_first_solution_s.value_or(CellResult::kMissing);
     if (auto deviation = run.statistics.find("tracking_max_deviation_m"); deviation != run.statistics.end()) {
@@ -223,9 +217,9 @@ std::vector<CellResult> read_suite_results(const std::string& dir) {
 std::vector<FailedCell> read_failed_cells(const std::string& dir) {
   const fs::path root = dir;
   std::vector<FailedCell> failed;
-  for (const fs::path& file : cell_files(root / "cells", "failed.json")) {
+  for (const fs::path& file : cell_files(root / "cells", kCellFailedFile)) {
     std::error_code ec;
-    if (fs::exists(file.parent_path() / "cell.json", ec)) continue;  // finished since
+    if (fs::exists(kCellRecordFile.in_cell(file.parent_path()), ec)) continue;  // finished since
     FailedCell cell;
     cell.dir = fs::relative(file.parent_path(), root).string();
     try {

@@ -1,14 +1,23 @@
 #pragma once
 
-// The files a suite cell holds, one struct each with its JSON mapping, used
-// by every writer and every reader (docs/suites.md, "Cell files"):
+// The files a suite cell holds, declared once for every writer and every
+// reader (docs/suites.md, "Cell files"): where each lives in the cell (a
+// CellFile below), and its record (one struct each with its JSON mapping)
+// or its CSV columns (one struct of column names each):
 //
-//   config.json        CellConfig      what the cell is made with (suite runner)
-//   cell.json          CellRecord      the finished cell (suite runner); failed.json too
-//   train/run.json     TrainRunRecord  a training run (rl trainer)
-//   plan/run.json      PlanRunRecord   a planning run (`uavbench plan`)
-//   eval/summary.json  EvalSummary     replay and tracking (`uavbench eval`)
-//   queries/queries.json QueriesSummary many queries answered (`eval`/`plan --queries`)
+//   config.json            CellConfig          what the cell is made with (suite runner)
+//   cell.json              CellRecord          the finished cell (suite runner); failed.json too
+//   train/run.json         TrainRunRecord      a training run (rl trainer)
+//   train/curve.csv        CurveColumns        one row per training episode (LocomotionCurveColumns on MuJoCo)
+//   train/evals.csv        EvalsColumns        one row per evaluation (LocomotionEvalsColumns on MuJoCo)
+//   train/path.csv         PathColumns         the final deterministic rollout
+//   plan/run.json          PlanRunRecord       a planning run (`uavbench plan`)
+//   plan/path.csv          PathColumns         the planner's path
+//   eval/summary.json      EvalSummary         replay and tracking (`uavbench eval`)
+//   eval/tracking.csv      TrackingColumns     the tracked flight, kept for figure seeds only
+//   queries/queries.json   QueriesSummary      many queries answered (`eval`/`plan --queries`)
+//   queries/queries.csv    (eval/queries)      one row per query; its reader and writer are query_scoring's
+//   queries/paths.csv      (eval/queries)      the answered queries' paths
 //
 // They live in core because rl writes run.json and may use only core and env.
 //
@@ -20,9 +29,12 @@
 //
 // Reading: cells of older sessions lack fields that came later, so a missing
 // field takes its default (NaN for a measured number: "not measured"), and
-// only what a reader cannot do without throws.
+// only what a reader cannot do without throws. A key renamed to the
+// outputs' one vocabulary (`landed`, `clean`) still reads under its old name
+// (`success`), so that committed cells load and their reports stay as they are.
 
 #include <cstdint>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <optional>
@@ -31,9 +43,76 @@
 
 #include <nlohmann/json.hpp>
 
+#include "uavbench/core/cell_columns.hpp"  // the CSV files' columns
+
 namespace uavbench {
 
 inline constexpr double kNotMeasured = std::numeric_limits<double>::quiet_NaN();
+
+// --- Where each file lives -------------------------------------------------
+
+// A cell is cells/METHOD/SCENE/seed-K/ of a suite. Each step of it runs a
+// command with --out set to the step's folder, so a file is named twice:
+// by the command, inside its --out (`name`), and by the suite, inside the
+// cell (`step`/`name`). The cell's own files have no step.
+struct CellFile {
+  const char* step;  // "train", "plan", "eval", "queries"; "" for the cell's own files
+  const char* name;  // as the step's command writes it into --out
+
+  std::filesystem::path in_cell(const std::filesystem::path& cell_dir) const {
+    return *step ? cell_dir / step / name : cell_dir / name;
+  }
+  std::filesystem::path in_out(const std::filesystem::path& out_dir) const { return out_dir / name; }
+  std::string in_cell_text() const { return in_cell({}).generic_string(); }  // "train/curve.csv"
+};
+
+// The steps' folders, which are also the names of their logs (train.log).
+inline constexpr const char* kTrainStep = "train";
+inline constexpr const char* kPlanStep = "plan";
+inline constexpr const char* kEvalStep = "eval";
+inline constexpr const char* kQueriesStep = "queries";
+
+inline constexpr CellFile kCellConfigFile{"", "config.json"};
+inline constexpr CellFile kCellRecordFile{"", "cell.json"};
+inline constexpr CellFile kCellFailedFile{"", "failed.json"};
+inline constexpr CellFile kTrainRunFile{kTrainStep, "run.json"};
+inline constexpr CellFile kTrainCurveFile{kTrainStep, "curve.csv"};
+inline constexpr CellFile kTrainEvalsFile{kTrainStep, "evals.csv"};
+inline constexpr CellFile kTrainPathFile{kTrainStep, "path.csv"};
+inline constexpr CellFile kTrainLossesFile{kTrainStep, "losses.csv"};
+inline constexpr CellFile kTrainStateFile{kTrainStep, "training_state.bin"};  // --resume; not kept in results/
+inline constexpr CellFile kPlanRunFile{kPlanStep, "run.json"};
+inline constexpr CellFile kPlanPathFile{kPlanStep, "path.csv"};
+inline constexpr CellFile kEvalSummaryFile{kEvalStep, "summary.json"};
+inline constexpr CellFile kEvalTrackingFile{kEvalStep, "tracking.csv"};
+inline constexpr CellFile kEvalEpisodesFile{kEvalStep, "episodes.csv"};  // a MuJoCo policy's evaluation
+inline constexpr CellFile kQueriesSummaryFile{kQueriesStep, "queries.json"};
+inline constexpr CellFile kQueriesOutcomesFile{kQueriesStep, "queries.csv"};
+inline constexpr CellFile kQueriesPathsFile{kQueriesStep, "paths.csv"};
+
+// The final path of a learner's or a planner's cell.
+inline const CellFile& final_path_file(bool learner) { return learner ? kTrainPathFile : kPlanPathFile; }
+
+// eval/tracking.csv is ~340 kB a cell, so the suites committed in results/
+// keep it only where a report draws it: the tracking figure of a scene
+// draws each method's lowest seed, when that seed is at most
+// kLastTrackingFigureSeed, and .gitignore keeps the tracking.csv of seed-0
+// and seed-1 only (summary.json has every cell's tracking numbers). A
+// method whose lowest seed is higher is left out of the figure, which says so.
+inline constexpr std::uint64_t kLastTrackingFigureSeed = 1;
+
+// --- Reading and writing ---------------------------------------------------
+
+// The file as written: JSON indented by 2 and a final newline.
+std::string cell_file_text(const nlohmann::json& record);
+
+// A cell file's JSON; InputError naming the file when it is not JSON.
+nlohmann::json read_cell_json(const std::filesystem::path& file);
+
+// A record from its file; InputError naming the file when it is not JSON or
+// a field has the wrong type (or one it cannot do without is missing).
+template <typename Record>
+Record read_cell_record(const std::filesystem::path& file);
 
 // --- config.json -----------------------------------------------------------
 
@@ -199,9 +278,11 @@ void from_json(const nlohmann::json& j, TrainRunRecord& run);
 // --- plan/run.json ----------------------------------------------------------
 
 // A path re-scored by replaying its torques (never the producer's numbers).
+// "landed" (older files: "success") and "clean" (landed without a collision,
+// written for the reader; read from landed and collided).
 struct ReplayScore {
   double total_return = 0.0;
-  bool success = false;
+  bool landed = false;
   bool collided = false;
   int collision_steps = 0;
   int steps = 0;
@@ -235,22 +316,44 @@ void from_json(const nlohmann::json& j, PlanRunRecord& run);
 struct EvalEpisode {
   std::optional<std::uint64_t> seed;  // null on a fixed scene
   double total_return = 0.0;
-  bool success = false;
+  bool landed = false;  // older files: "success"
   bool collided = false;
   int steps = 0;
+  bool clean() const { return landed && !collided; }
 };
 void to_json(nlohmann::json& j, const EvalEpisode& episode);
 void from_json(const nlohmann::json& j, EvalEpisode& episode);
 
+// A MuJoCo policy's deterministic evaluation (docs/mujoco.md): episodes
+// from the evaluation starts of its run's seed. It has no path, so none of
+// EvalSummary's replay and tracking fields; the file holds scene, source
+// and this block ("locomotion"). Older files have these keys at the top
+// level (with "episodes" the count), and read the same.
+struct LocomotionEvalSummary {
+  std::string agent;
+  std::uint64_t seed = 0;  // the run's: its evaluation starts
+  int episodes = 0;
+  int max_episode_steps = 0;
+  double mean_return = kNotMeasured;
+  double std_return = kNotMeasured;
+  double min_return = kNotMeasured;
+  double max_return = kNotMeasured;
+  double mean_steps = kNotMeasured;
+  int terminated_episodes = 0;  // ended by the task (fallen) before the time limit
+  std::optional<double> velocity_error;  // velocity-goal tasks only
+};
+
 // Clearances are +infinity without obstacles (null in the file); a number
-// an older summary lacks reads as NaN.
+// an older summary lacks reads as NaN. "landed" reads "success" in older
+// files; "clean" (landed without a collision) is written for readers and
+// computed from the two on reading.
 struct EvalSummary {
   std::string scene;
   std::string source;  // the path file or the policy's checkpoint
   // 1. Replay.
   double total_return = kNotMeasured;
   int steps = 0;
-  bool success = false;
+  bool landed = false;
   bool collided = false;
   int collision_steps = 0;
   double min_clearance = kNotMeasured;
@@ -276,8 +379,14 @@ struct EvalSummary {
   // A randomised scene's sampled starts and goals, scored beside the
   // tracked nominal flight (written only then).
   std::vector<EvalEpisode> episodes;
-  double success_rate = kNotMeasured;
+  double landed_rate = kNotMeasured;  // older files: "success_rate"
+  double clean_rate = kNotMeasured;
   double mean_return = kNotMeasured;
+  // A MuJoCo policy's evaluation: set, and then the only thing written
+  // beside scene and source.
+  std::optional<LocomotionEvalSummary> locomotion;
+
+  bool clean() const { return landed && !collided; }
 };
 void to_json(nlohmann::json& j, const EvalSummary& summary);
 void from_json(const nlohmann::json& j, EvalSummary& summary);
@@ -309,8 +418,5 @@ struct QueriesSummary {
 };
 void to_json(nlohmann::json& j, const QueriesSummary& summary);
 void from_json(const nlohmann::json& j, QueriesSummary& summary);
-
-// The file as written: JSON indented by 2 and a final newline.
-std::string cell_file_text(const nlohmann::json& record);
 
 }  // namespace uavbench

@@ -34,12 +34,14 @@ TEST(EvalCommandTest, ZeroTorqueEnv1PathGivesSummaryAndTrackingFiles) {
   const CliRun r = run_cli("eval --path " + dir.file("traj.csv") + " --scene env1 --out " + dir.file("eval"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto summary = nlohmann::json::parse(read_file(dir.file("eval/summary.json")));
-  for (const char* key : {"return", "success", "collided", "min_clearance", "track_rms_pos", "track_max_pos",
+  for (const char* key : {"return", "landed", "clean", "collided", "min_clearance", "track_rms_pos", "track_max_pos",
                           "track_rms_yaw", "track_saturated_fraction", "track_collided"}) {
     EXPECT_TRUE(summary.contains(key)) << key;
   }
   EXPECT_EQ(summary["steps"], 141);
-  EXPECT_EQ(summary["success"], true);
+  EXPECT_EQ(summary["landed"], true);  // rollout's and plan's words
+  EXPECT_EQ(summary["clean"], true);
+  EXPECT_FALSE(summary.contains("success"));
   EXPECT_EQ(summary["collided"], false);
   EXPECT_TRUE(summary["min_clearance"].is_null());  // no obstacles: infinite clearance
   EXPECT_EQ(summary["replay_mismatch"], 0.0);
