@@ -240,8 +240,8 @@ std::string tracking_figure(const fs::path& root, const fs::path& out, const std
   std::string title = quoted("Tracking errors of the hexarotor, " + scene +
                              " (lowest seed of each method; position errors under 1e-7 m drawn at 1e-7)");
   if (!left_out.empty()) {  // a second line
-    title += ".\"\\n\"." + quoted("not drawn (lowest seed above " + std::to_string(kLastTrackingFigureSeed) +
-                                   ", whose tracking series results/ do not keep): " + left_out);
+    title += ".\"\\n\"." + quoted("not drawn (lowest seed > " + std::to_string(kLastTrackingFigureSeed) +
+                                   ", no tracking kept): " + left_out);
   }
   const fs::path figures = out / "figures";
   std::ostringstream plot;

@@ -3,7 +3,8 @@
 # (scripts/results-tables.sh; docs/suites.md, "Committed results").
 #
 # A report's figures are drawn by gnuplot scripts it commits beside them
-# (figures/data/*.svg.gp), and each names every data file it plots: the
+# (figures/data/NAME.svg.gp for the figures/NAME.png its report.md shows),
+# and each names every data file it plots: the
 # cells' path.csv, tracking.csv and the report's own .dat files. Every one
 # must be tracked. The report's tables read cell.json, summary.json,
 # run.json, curve.csv, evals.csv, path.csv and queries/*, which .gitignore
@@ -50,12 +51,31 @@ endif()
 # One string with every tracked path between newlines: a lookup is one FIND.
 string(JOIN "\n" tracked_text ${tracked})
 set(tracked_text "\n${tracked_text}\n")
+# The figures a committed report shows: report.md's figures/NAME.png, drawn
+# by figures/data/NAME.svg.gp beside it (a figure no report links any more
+# is not read by anyone).
 set(scripts "")
 foreach(file ${tracked})
-  if(file MATCHES "^results/.*/figures/data/[^/]*\\.svg\\.gp$")
-    list(APPEND scripts "${file}")
+  if(NOT file MATCHES "^results/(.*/)?report\\.md$")
+    continue()
   endif()
+  get_filename_component(dir "${file}" DIRECTORY)
+  file(STRINGS "${ROOT}/${file}" links REGEX "\\]\\(figures/[^)]*\\.png\\)")
+  foreach(line ${links})
+    string(REGEX MATCHALL "\\]\\(figures/[^)]*\\.png\\)" figures "${line}")
+    foreach(figure ${figures})
+      string(REGEX REPLACE "^\\]\\(figures/(.*)\\.png\\)$" "\\1" name "${figure}")
+      set(script "${dir}/figures/data/${name}.svg.gp")
+      string(FIND "${tracked_text}" "\n${script}\n" at)
+      if(at EQUAL -1)
+        list(APPEND failures "  ${file} shows figures/${name}.png, whose script ${script} git does not track\n")
+      else()
+        list(APPEND scripts "${script}")
+      endif()
+    endforeach()
+  endforeach()
 endforeach()
+list(REMOVE_DUPLICATES scripts)
 
 set(checked 0)
 foreach(script ${scripts})

@@ -41,7 +41,7 @@ TEST(TrackingFigureTest, AMethodWhoseLowestSeedKeepsNoTrackingIsLeftOutAndNamed)
   const std::string script = read_file((out / "figures" / "data" / "tracking_env2.svg.gp").string());
   EXPECT_NE(script.find("cells/sac/env2/seed-1/eval/tracking.csv"), std::string::npos) << script;
   EXPECT_EQ(script.find("cells/sacher/env2/seed-2/eval/tracking.csv"), std::string::npos) << script;
-  EXPECT_NE(script.find("not drawn (lowest seed above 1, whose tracking series results/ do not keep): sacher"), std::string::npos)
+  EXPECT_NE(script.find("not drawn (lowest seed > 1, no tracking kept): sacher"), std::string::npos)
       << script;
 }
 
