@@ -1,39 +1,36 @@
 #include "uavbench/core/cell_columns.hpp"
 
-#include <initializer_list>
+#include <string>
 
 namespace uavbench {
 
 namespace {
 
-std::string joined(std::initializer_list<const char*> columns) {
-  std::string header;
-  for (const char* column : columns) {
-    if (!header.empty()) header += ',';
-    header += column;
-  }
-  return header;
+// The names between commas, in the order given.
+template <typename... Names>
+std::string joined(const char* first, Names... rest) {
+  return (std::string(first) + ... + (std::string(",") + rest));
 }
 
 }  // namespace
 
 std::string CurveColumns::header(bool explores) {
-  if (!explores) return joined({kEpisode, kSteps, kReturn, kSuccess, kCollided, kWallS});
-  return joined({kEpisode, kSteps, kReturn, kSuccess, kCollided, kRandomStart, kWallS});
+  if (!explores) return joined(kEpisode, kSteps, kReturn, kSuccess, kCollided, kWallS);
+  return joined(kEpisode, kSteps, kReturn, kSuccess, kCollided, kRandomStart, kWallS);
 }
 
-std::string EvalsColumns::header() { return joined({kEpisode, kReturn, kSuccess, kSteps, kCollided}); }
+std::string EvalsColumns::header() { return joined(kEpisode, kReturn, kSuccess, kSteps, kCollided); }
 
 std::string LocomotionCurveColumns::header(bool goals) {
-  if (!goals) return joined({kEpisode, kSteps, kEnvSteps, kReturn, kTerminated, kMeanVelocity, kWallS});
-  return joined({kEpisode, kSteps, kEnvSteps, kReturn, kTerminated, kGoal, kMeanVelocity, kWallS});
+  if (!goals) return joined(kEpisode, kSteps, kEnvSteps, kReturn, kTerminated, kMeanVelocity, kWallS);
+  return joined(kEpisode, kSteps, kEnvSteps, kReturn, kTerminated, kGoal, kMeanVelocity, kWallS);
 }
 
 std::string LocomotionEvalsColumns::header(bool goals) {
-  if (!goals) return joined({kEnvSteps, kEpisode, kMeanReturn, kStdReturn, kMinReturn, kMaxReturn, kMeanSteps});
-  return joined({kEnvSteps, kEpisode, kMeanReturn, kStdReturn, kMinReturn, kMaxReturn, kMeanSteps, kVelocityError});
+  if (!goals) return joined(kEnvSteps, kEpisode, kMeanReturn, kStdReturn, kMinReturn, kMaxReturn, kMeanSteps);
+  return joined(kEnvSteps, kEpisode, kMeanReturn, kStdReturn, kMinReturn, kMaxReturn, kMeanSteps, kVelocityError);
 }
 
-std::string PathColumns::header() { return joined({kT, kX, kY, kZ, kPsi, kPsiDot, kTau}); }
+std::string PathColumns::header() { return joined(kT, kX, kY, kZ, kPsi, kPsiDot, kTau); }
 
 }  // namespace uavbench

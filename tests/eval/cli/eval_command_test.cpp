@@ -132,6 +132,8 @@ TEST(EvalCommandTest, FigureFlagDrawsFig7AsPngAndSvg) {
   std::size_t plots = 0;
   for (std::size_t at = script.find("\nplot "); at != std::string::npos; at = script.find("\nplot ", at + 1)) ++plots;
   EXPECT_EQ(plots, 8u);
+  // Titled by what was flown and where, not by the output folder ("Tracking of eval").
+  EXPECT_NE(script.find("title 'Tracking of " + dir.file("traj.csv") + " on env1'"), std::string::npos) << script;
   for (const auto& entry : std::filesystem::directory_iterator(dir.file("eval"))) {
     EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << "temporary file left: " << entry.path();
   }

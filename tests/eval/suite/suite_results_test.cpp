@@ -109,6 +109,21 @@ TEST_F(SuiteResultsFilesTest, AFieldOfTheWrongTypeNamesItsFile) {
   }
 }
 
+TEST_F(SuiteResultsFilesTest, ASummaryOfEitherVocabularyReadsAsTheSameLanding) {
+  // Committed cells say "success"; eval now writes "landed" and "clean".
+  write("old", "cell.json", R"({"method": "old", "kind": "planner", "scene": "env2", "seed": 1, "status": "finished"})");
+  write("old", "eval/summary.json", R"({"success": true, "collided": true, "return": -30.3})");
+  write("new", "cell.json",
+        R"({"method": "new", "kind": "planner", "scene": "env2", "seed": 1, "method_index": 1, "status": "finished"})");
+  write("new", "eval/summary.json", R"({"landed": true, "clean": false, "collided": true, "return": -30.3})");
+  const std::vector<CellResult> cells = results();
+  ASSERT_EQ(cells.size(), 2u);
+  for (const CellResult& c : cells) {
+    EXPECT_TRUE(c.success) << c.method;
+    EXPECT_TRUE(c.collided) << c.method;
+  }
+}
+
 // env2a flies at v1 = 8 m/s: the default 60° tilt cap holds steady turns up
 // to 9.81 tan(60°) / 8 = 2.1 rad/s, and this path turns at 3.0.
 TEST_F(SuiteResultsFilesTest, ATiltLimitedVerdictSaysHowHardThePathTurnsAndWhatTheCapHolds) {
