@@ -80,6 +80,8 @@ inline constexpr CellFile kTrainCurveFile{kTrainStep, "curve.csv"};
 inline constexpr CellFile kTrainEvalsFile{kTrainStep, "evals.csv"};
 inline constexpr CellFile kTrainPathFile{kTrainStep, "path.csv"};
 inline constexpr CellFile kTrainLossesFile{kTrainStep, "losses.csv"};
+inline constexpr CellFile kTrainPolicyFile{kTrainStep, "policy.bin"};  // the final checkpoint
+inline constexpr CellFile kTrainBestFile{kTrainStep, "best.bin"};      // the best evaluated checkpoint
 inline constexpr CellFile kTrainStateFile{kTrainStep, "training_state.bin"};  // --resume; not kept in results/
 inline constexpr CellFile kPlanRunFile{kPlanStep, "run.json"};
 inline constexpr CellFile kPlanPathFile{kPlanStep, "path.csv"};
