@@ -17,6 +17,12 @@ PlannerRegistry::Entry entry(const std::string& summary, Arguments... arguments)
   return {make()->name(), summary, make};
 }
 
+// A planner that flies without aiming at the goal.
+PlannerRegistry::Entry without_goal(PlannerRegistry::Entry entry) {
+  entry.capabilities.needs_goal_region = false;
+  return entry;
+}
+
 }  // namespace
 
 std::vector<PlannerRegistry::Entry> RegistryTraits<Planner>::builtins() {
@@ -24,7 +30,7 @@ std::vector<PlannerRegistry::Entry> RegistryTraits<Planner>::builtins() {
   using Dubins = DubinsPlanner::Algorithm;
   // To add a planner: write its file (docs/adding-a-planner.md) and add one line here.
   return {
-      entry<ZeroTorquePlanner>("constant (zero) torque from the start: the paper's straight reference flight"),
+      without_goal(entry<ZeroTorquePlanner>("constant (zero) torque from the start: the paper's straight reference flight")),
       entry<OmplControlPlanner>("OMPL control RRT on the exact kinematics, stops at the first landing path", Ompl::kRrt),
       entry<OmplControlPlanner>("OMPL control SST minimising the negative return, anytime (uses the whole time limit)",
                                 Ompl::kSst),

@@ -42,7 +42,8 @@ add_library(uavbench_rl
   locomotion_state.cpp
   locomotion_evaluation.cpp
   velocity_relabeller.cpp
-  locomotion_trainer.cpp)
+  locomotion_trainer.cpp
+  environment_kind.cpp)
 target_include_directories(uavbench_rl PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(uavbench_rl PUBLIC uavbench_env uavbench_mujoco Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 

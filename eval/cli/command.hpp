@@ -21,6 +21,7 @@ void add_scenes_command(CLI::App& app, Action& action);
 void add_scene_command(CLI::App& app, Action& action);
 void add_rollout_command(CLI::App& app, Action& action);
 void add_train_command(CLI::App& app, Action& action);
+void add_agents_command(CLI::App& app, Action& action);
 void add_plan_command(CLI::App& app, Action& action);
 void add_planners_command(CLI::App& app, Action& action);
 void add_plan_bench_command(CLI::App& app, Action& action);
@@ -41,6 +42,10 @@ inline const CLI::Validator kSeedValidator(
       return whole ? std::string() : "a seed is a whole number from 0 to 2^64 - 1, not '" + text + "'";
     },
     "SEED");
+
+// The registered agents' names, "sac, ddpg, ...": built in, then those a
+// program's registration files added before main() (agents_command.cpp).
+std::string registered_agent_names();
 
 // Prints "uavbench: error: <message>" on stderr: one line, for bad input.
 void print_error(const std::string& message);

@@ -26,6 +26,7 @@ int uavbench::run_cli(int argc, char** argv) {
   add_queries_command(app, action);
   add_rollout_command(app, action);
   add_train_command(app, action);
+  add_agents_command(app, action);
   add_plan_command(app, action);
   add_planners_command(app, action);
   add_plan_bench_command(app, action);

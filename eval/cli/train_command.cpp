@@ -118,7 +118,7 @@ int run_train(const TrainOptions& options) {
   }
   request.out_dir = request.resume ? options.resume : options.out;
   if (!request.resume) {
-    if (options.agent.empty()) throw InputError("--agent is required (one of: sac, ddpg, sacher, ddpg-her, td3)");
+    if (options.agent.empty()) throw InputError("--agent is required (one of: " + registered_agent_names() + ")");
     if (options.scene.empty()) throw InputError("--scene is required");
     if (rl::is_locomotion_scene(options.scene)) {
       if (options.episodes != 0) {
@@ -212,11 +212,13 @@ int run_train(const TrainOptions& options) {
 
 void add_train_command(CLI::App& app, Action& action) {
   auto options = std::make_shared<TrainOptions>();
+  // The agents the registry holds when the command line is built (after
+  // every registration of the program, made before main()).
+  const std::string agents = registered_agent_names();
   CLI::App* command = app.add_subcommand(
-      "train",
-      "Train an agent (sac, ddpg, sacher, ddpg-her, td3) on a scene; writes curve.csv, evals.csv, policy.bin, "
-      "best.bin, path.csv, run.json into --out");
-  command->add_option("--agent", options->agent, "Agent: sac, ddpg, sacher (SAC + HER), ddpg-her or td3");
+      "train", "Train an agent (" + agents + ") on a scene; writes curve.csv, evals.csv, policy.bin, best.bin, path.csv, "
+               "run.json into --out");
+  command->add_option("--agent", options->agent, "Agent: one of " + agents + " (`uavbench agents` says what each is)");
   command->add_option("--scene", options->scene,
                       "Built-in scene name, scene YAML file, or a MuJoCo task: mujoco:hopper, mujoco:walker2d, "
                       "mujoco:halfcheetah, mujoco:ant (each also -velocity: a target velocity per episode)");

@@ -399,6 +399,29 @@ std::string suite_title(const fs::path& root, const std::optional<nlohmann::json
   return fs::absolute(root).lexically_normal().filename().string();
 }
 
+// One section of the report: the cells it takes, and what writes it from
+// them (its tables into the report's CSV files as it goes).
+struct ReportSection {
+  enum class Takes {
+    kPathCells,        // cells with a path to replay and track: UAV scenes
+    kLocomotionCells,  // cells with a locomotion result: MuJoCo tasks
+  };
+  struct Input {
+    const std::vector<CellResult>& cells;
+    Grouping grouping;  // of those cells
+  };
+  Takes takes;
+  std::function<std::string(const Input&)> write;
+};
+
+// The cells with (or without) a locomotion result, in the report's order.
+std::vector<CellResult> cells_with(const std::vector<CellResult>& all, bool locomotion) {
+  std::vector<CellResult> cells;
+  std::copy_if(all.begin(), all.end(), std::back_inserter(cells),
+               [&](const CellResult& r) { return r.locomotion.has_value() == locomotion; });
+  return cells;
+}
+
 }  // namespace
 
 std::string write_suite_report(const std::string& dir) { return write_suite_report(ReportRequest{dir, "", {}, {}, {}}); }
@@ -416,16 +439,10 @@ std::string write_suite_report(const ReportRequest& request) {
   std::stable_sort(all.begin(), all.end(), [](const CellResult& a, const CellResult& b) {
     return std::tie(a.scene_index, a.method_index, a.seed) < std::tie(b.scene_index, b.method_index, b.seed);
   });
-  // MuJoCo cells have no path, tracking or UAV training curve: they get a
-  // section of their own, and every other section sees the UAV cells only.
-  std::vector<CellResult> results;
-  std::copy_if(all.begin(), all.end(), std::back_inserter(results), [](const CellResult& r) { return !r.locomotion; });
-  const bool mujoco_cells = results.size() != all.size();
   std::error_code ec;
   fs::create_directories(out / "tables", ec);
   fs::create_directories(out / "figures", ec);
   if (ec) throw InputError(out.string() + ": cannot create tables/ and figures/: " + ec.message());
-  const Grouping g = group(results);
 
   const std::optional<nlohmann::json> record = read_suite_record(root);
   std::ostringstream md;
@@ -454,25 +471,42 @@ std::string write_suite_report(const ReportRequest& request) {
   }
   if (own.empty()) md << "No cell has finished yet.\n\n";
 
-  std::string comparison_csv, learning_csv, tracking_csv;
+  std::string comparison_csv, learning_csv, tracking_csv, curves;
   std::string planners_csv, teachers_csv;
   report::GeneralisationCsv generalisation_csv;
-  // A suite of MuJoCo tasks only has none of the UAV sections and tables.
-  const bool uav_sections = !results.empty() || !mujoco_cells;
-  if (uav_sections) {
-    md << comparison_section(g, &comparison_csv);
-    md << learning_section(g, &learning_csv);
-    md << report::figures_section(root, out, results);
-    md << report::planner_section(results, &planners_csv);
-    md << report::teacher_section(results, &teachers_csv);
-    md << tracking_section(g, &tracking_csv);
-    md << report::generalisation_section(results, &generalisation_csv);
-    md << report::generalisation_figures_section(root, out, results);
-  }
   std::string locomotion_csv, locomotion_time_csv;
-  const report::ReportMachine machine = mujoco_cells ? report::this_machine() : report::ReportMachine{};
-  md << report::locomotion_section(all, machine, &locomotion_csv, &locomotion_time_csv);
-  md << report::locomotion_figures_section(out, all);
+  // The sections in order, each with the cells it takes: a MuJoCo cell has
+  // no path, tracking or UAV training curve, so it has sections of its own
+  // and the others see the cells with a path only. A section that takes no
+  // cell is left out, except that a report of no cells at all shows the
+  // path sections, which say so.
+  const std::map<ReportSection::Takes, std::vector<CellResult>> cells_taken = {
+      {ReportSection::Takes::kPathCells, cells_with(all, false)},
+      {ReportSection::Takes::kLocomotionCells, cells_with(all, true)}};
+  using Takes = ReportSection::Takes;
+  using In = ReportSection::Input;
+  const std::vector<ReportSection> sections = {
+      {Takes::kPathCells, [&](const In& in) { return comparison_section(in.grouping, &comparison_csv); }},
+      {Takes::kPathCells, [&](const In& in) { return learning_section(in.grouping, &learning_csv); }},
+      {Takes::kPathCells, [&](const In& in) { return report::figures_section(root, out, in.cells); }},
+      {Takes::kPathCells, [&](const In& in) { return report::planner_section(in.cells, &planners_csv); }},
+      {Takes::kPathCells, [&](const In& in) { return report::teacher_section(in.cells, &teachers_csv); }},
+      {Takes::kPathCells, [&](const In& in) { return tracking_section(in.grouping, &tracking_csv); }},
+      {Takes::kPathCells, [&](const In& in) { return report::generalisation_section(in.cells, &generalisation_csv); }},
+      {Takes::kPathCells, [&](const In& in) { return report::generalisation_figures_section(root, out, in.cells); }},
+      {Takes::kPathCells, [&](const In& in) { return (curves = curves_csv(root, in.grouping), std::string()); }},
+      {Takes::kLocomotionCells,
+       [&](const In& in) {
+         return report::locomotion_section(in.cells, report::this_machine(), &locomotion_csv, &locomotion_time_csv);
+       }},
+      {Takes::kLocomotionCells, [&](const In& in) { return report::locomotion_figures_section(out, in.cells); }},
+  };
+  for (const ReportSection& section : sections) {
+    const std::vector<CellResult>& cells = cells_taken.at(section.takes);
+    const bool shown_without_cells = all.empty() && section.takes == Takes::kPathCells;
+    if (cells.empty() && !shown_without_cells) continue;
+    md << section.write({cells, group(cells)});
+  }
 
   // The report and its tables, together: never a report of other tables,
   // nor one beside a table left from a report that had rows this one lacks.
@@ -487,7 +521,7 @@ std::string write_suite_report(const ReportRequest& request) {
   };
   table("comparison.csv", comparison_csv);
   table("learning.csv", learning_csv);
-  table("curves.csv", uav_sections ? curves_csv(root, g) : std::string());
+  table("curves.csv", curves);
   table("cells.csv", tracking_csv);
   table("planners.csv", planners_csv);
   table("teachers.csv", teachers_csv);

@@ -4,10 +4,13 @@
 # and planners (it checks their settings before any cell runs).
 add_library(uavbench_suite
   suite_file.cpp
+  method_environment.cpp
   cell_steps.cpp
   demonstration_source.cpp
   cell_runner.cpp
   suite_runner.cpp
+  suite_backend.cpp
+  cell_bookkeeping.cpp
   slurm_backend.cpp
   suite_progress.cpp
   suite_results.cpp

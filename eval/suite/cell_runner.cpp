@@ -17,9 +17,11 @@
 #include "uavbench/core/io.hpp"
 #include "uavbench/env/scene_file.hpp"
 #include "uavbench/eval/suite/cell_steps.hpp"
+#include "uavbench/eval/suite/method_environment.hpp"
 #include "uavbench/mujoco/locomotion_task.hpp"
 #include "uavbench/rl/binary_io.hpp"
 #include "uavbench/rl/demonstration.hpp"
+#include "uavbench/rl/environment_kind.hpp"
 #include "uavbench/rl/locomotion_trainer.hpp"
 
 namespace uavbench {
@@ -45,7 +47,7 @@ std::vector<CellStep> cell_steps(const SuiteSpec& spec, const SuiteCell& cell, b
   // A MuJoCo task has no path to replay or track and no queries: training
   // is the cell. Its required output is evals.csv, what the report reads; a
   // killed run continues from train/training_state.bin like a UAV one.
-  if (is_mujoco_cell(cell)) {
+  if (!rl::environment_kind_traits(cell.scene).uav_scene) {
     steps.push_back({"train", TrainStep{m.name, scene, 0, cell.seed, resume_training, m.settings, {}, m.steps}, "train/evals.csv"});
     return steps;
   }
@@ -124,10 +126,11 @@ std::string getenv_or(const char* name, const std::string& fallback) {
 
 CellConfig method_config(const SuiteMethod& m, const std::string& scene) {
   CellConfig config{m.name, m.settings, std::nullopt, std::nullopt, m.demonstrations, std::nullopt, std::nullopt};
-  if (m.kind == SuiteMethod::Kind::kLearner && is_mujoco_scene(scene)) {
-    config.steps = m.steps;
+  const LearnerBudget budget = learner_budget(m, scene);
+  if (budget.steps > 0) {
+    config.steps = budget.steps;
   } else if (m.kind == SuiteMethod::Kind::kLearner) {
-    config.episodes = m.episodes;
+    config.episodes = budget.episodes;
   } else {
     config.time_limit_s = m.time_limit_s;
   }
@@ -148,7 +151,7 @@ std::string hex_digest(const std::string& contents) {
 std::string inputs_digest(const SuiteSpec& spec, const SuiteCell& cell) {
   // A MuJoCo cell reads its task's model (built into the program, which a
   // new build may change) and nothing else: no vehicle, queries or demonstrations.
-  if (is_mujoco_cell(cell)) {
+  if (!rl::environment_kind_traits(cell.scene).uav_scene) {
     const rl::LocomotionScene task = rl::parse_locomotion_scene(cell.scene);
     return hex_digest(cell.scene + '\0' + mujoco::find_locomotion_task(task.task).model_xml());
   }

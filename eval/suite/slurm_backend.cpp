@@ -1,7 +1,6 @@
 #include "uavbench/eval/suite/slurm_backend.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <ctime>
 #include <iostream>
@@ -19,6 +18,8 @@
 #include "uavbench/core/subprocess.hpp"
 #include "uavbench/env/scene_file.hpp"
 #include "uavbench/eval/suite/cell_runner.hpp"
+#include "uavbench/eval/suite/method_environment.hpp"
+#include "uavbench/eval/suite/suite_backend.hpp"
 #include "uavbench/eval/suite/suite_runner.hpp"
 
 namespace uavbench {
@@ -28,7 +29,6 @@ using nlohmann::json;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 
 std::string first_line(const std::string& text) {
   const std::size_t start = text.find_first_not_of(" \n");
@@ -131,18 +131,19 @@ json read_jobs(const fs::path& out) {
   throw InputError(file.string() + ": not a record of Slurm submissions; delete it if no job of this suite is queued");
 }
 
-// A submitted array, watched until every task has left a result or left the queue.
+// A submitted array, watched until every task has left a result or left
+// the queue; task i is the book's cell i.
 class SlurmWatch {
  public:
   SlurmWatch(const SuiteSpec& spec, const SuiteRunOptions& options, const fs::path& out, std::string job,
-             const std::vector<const SuiteCell*>& cells, std::vector<FinishedCellTime> finished_times,
-             SuiteRunSummary& summary)
-      : spec_(spec), options_(options), out_(out), job_(std::move(job)), cells_(cells),
-        finished_times_(std::move(finished_times)), summary_(summary) {}
+             CellBookkeeping& book, SuiteRunSummary& summary)
+      : spec_(spec), options_(options), out_(out), job_(std::move(job)), book_(book), summary_(summary) {
+    say_where();
+  }
 
   void run() {
     int squeue_failures = 0;
-    while (accounted_.size() < cells_.size()) {
+    while (!book_.all_ended()) {
       if (stop_signal()) {
         stop_waiting();
         return;
@@ -159,9 +160,9 @@ class SlurmWatch {
         read_queue(queue.out);
         account_for_cells();
       }
-      if (accounted_.size() == cells_.size()) break;
-      if (options_.progress_every_s > 0 && seconds_since(last_line_at_) >= options_.progress_every_s) {
-        progress("running");
+      if (book_.all_ended()) break;
+      if (options_.progress_every_s > 0 && book_.seconds_since_last_line() >= options_.progress_every_s) {
+        book_.heartbeat();
       }
       for (double slept = 0; slept < options_.slurm.poll_every_s && !stop_signal(); slept += 0.1) usleep(100000);
     }
@@ -178,21 +179,26 @@ class SlurmWatch {
       queued_.insert(std::stoi(task));
       if (state == "RUNNING" || state == "COMPLETING") ++running_;
     }
+    say_where();
+  }
+
+  // The progress line's part: the queue as squeue last told it.
+  void say_where() {
+    book_.set_where(std::to_string(running_) + " running and " +
+                        std::to_string(queued_.size() - std::min<std::size_t>(running_, queued_.size())) +
+                        " queued in Slurm job " + job_,
+                    std::max(1, running_));
   }
 
   // Every cell that has a result, or whose task has left the queue.
   void account_for_cells() {
     std::map<int, std::string> states;
     bool states_read = false;
-    for (std::size_t i = 0; i < cells_.size(); ++i) {
+    for (std::size_t i = 0; i < book_.cells().size(); ++i) {
       const int task = static_cast<int>(i);
-      if (accounted_.count(task)) continue;
-      const fs::path dir = out_ / cells_[i]->dir;
-      if (fs::exists(dir / "cell.json")) {
-        accounted_.insert(task);
-        ++summary_.finished;
-        if (auto time = read_finished_cell_time(dir)) finished_times_.push_back(*time);
-        progress("finished " + cells_[i]->dir);
+      if (book_.ended(i)) continue;
+      if (fs::exists(out_ / book_.cells()[i]->dir / "cell.json")) {
+        book_.finished(i);
         continue;
       }
       if (queued_.count(task)) continue;
@@ -200,11 +206,7 @@ class SlurmWatch {
         states = ended_task_states(job_);
         states_read = true;
       }
-      accounted_.insert(task);
-      ++summary_.failed;
-      const std::string reason = failure_reason(*cells_[i], task, states);
-      summary_.failed_cells.push_back(cells_[i]->dir + ": " + reason);
-      progress("FAILED " + cells_[i]->dir + ": " + reason);
+      book_.failed(i, failure_reason(*book_.cells()[i], task, states));
     }
   }
 
@@ -254,39 +256,14 @@ class SlurmWatch {
     summary_.interrupted = true;
   }
 
-  double seconds_since(Clock::time_point t) const { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-  void progress(const std::string& event) {
-    last_line_at_ = Clock::now();
-    if (options_.quiet) return;
-    SuiteWorkLeft left;
-    for (std::size_t i = 0; i < cells_.size(); ++i) {
-      if (accounted_.count(static_cast<int>(i))) continue;
-      left.pending.push_back(pending_cell(*cells_[i]));
-    }
-    const int done = summary_.finished + summary_.failed;
-    std::cerr << "suite " << spec_.name << ": " << summary_.skipped + done << "/" << summary_.cells << " cells";
-    if (summary_.failed) std::cerr << " (" << summary_.failed << " failed)";
-    std::cerr << ", " << running_ << " running and " << queued_.size() - std::min<std::size_t>(running_, queued_.size())
-              << " queued in Slurm job " << job_ << ", " << format_duration(seconds_since(start_)) << " elapsed";
-    if (const auto eta = estimate_remaining_s(finished_times_, left, std::max(1, running_))) {
-      std::cerr << ", ETA " << format_duration(*eta);
-    }
-    std::cerr << " | " << event << std::endl;
-  }
-
   const SuiteSpec& spec_;
   const SuiteRunOptions& options_;
   const fs::path out_;
   const std::string job_;
-  const std::vector<const SuiteCell*>& cells_;
-  std::vector<FinishedCellTime> finished_times_;
+  CellBookkeeping& book_;
   SuiteRunSummary& summary_;
-  std::set<int> queued_;    // task ids squeue lists
+  std::set<int> queued_;  // task ids squeue lists
   int running_ = 0;
-  std::set<int> accounted_;  // task ids with a result or out of the queue
-  const Clock::time_point start_ = Clock::now();
-  Clock::time_point last_line_at_ = Clock::now();
 };
 
 }  // namespace
@@ -300,11 +277,12 @@ int default_task_minutes(const SuiteSpec& spec, const std::vector<const SuiteCel
   for (const SuiteCell* cell : cells) {
     const SuiteMethod& m = *cell->method;
     double budget_s = 0.0;
-    if (m.kind == SuiteMethod::Kind::kLearner && is_mujoco_cell(*cell)) {
-      budget_s = static_cast<double>(m.steps) * kMujocoSecondsPerStep;
+    const LearnerBudget budget = learner_budget(m, cell->scene);
+    if (budget.steps > 0) {
+      budget_s = static_cast<double>(budget.steps) * kMujocoSecondsPerStep;
     } else if (m.kind == SuiteMethod::Kind::kLearner) {
       const int max_steps = load_scene(resolve_suite_scene(spec, cell->scene)).max_steps();
-      budget_s = static_cast<double>(m.episodes) * max_steps / 25.0;
+      budget_s = static_cast<double>(budget.episodes) * max_steps / 25.0;
     } else {
       budget_s = 3.0 * m.time_limit_s;
     }
@@ -342,9 +320,20 @@ void check_no_live_slurm_jobs(const fs::path& out, const std::string& out_as_giv
   }
 }
 
-void run_cells_on_slurm(const SuiteSpec& spec, const SuiteRunOptions& options, const fs::path& out,
-                        const std::vector<const SuiteCell*>& pending, std::vector<FinishedCellTime> finished_times,
-                        SuiteRunSummary* summary) {
+namespace {
+
+// The Slurm backend: the cells as one job array, watched until each has ended.
+class SlurmBackend : public SuiteBackend {
+ public:
+  std::string how(const SuiteRunOptions&) const override { return "as a Slurm job array"; }
+  void run(const SuiteSpec& spec, const SuiteRunOptions& options, const fs::path& out, CellBookkeeping& book,
+           SuiteRunSummary& summary) override;
+};
+
+void SlurmBackend::run(const SuiteSpec& spec, const SuiteRunOptions& options, const fs::path& out, CellBookkeeping& book,
+                       SuiteRunSummary& run_summary) {
+  const std::vector<const SuiteCell*>& pending = book.cells();
+  SuiteRunSummary* summary = &run_summary;
   if (pending.empty()) return;
   const SlurmOptions& slurm_options = options.slurm;
   int minutes = default_task_minutes(spec, pending);
@@ -399,7 +388,11 @@ void run_cells_on_slurm(const SuiteSpec& spec, const SuiteRunOptions& options, c
     summary->detached = true;
     return;
   }
-  SlurmWatch(spec, options, out, job, pending, std::move(finished_times), *summary).run();
+  SlurmWatch(spec, options, out, job, book, *summary).run();
 }
+
+}  // namespace
+
+std::unique_ptr<SuiteBackend> make_slurm_backend() { return std::make_unique<SlurmBackend>(); }
 
 }  // namespace uavbench

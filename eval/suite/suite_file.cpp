@@ -12,16 +12,20 @@
 #include "uavbench/env/query.hpp"
 #include "uavbench/env/scene_file.hpp"
 #include "uavbench/eval/suite/demonstration_source.hpp"
+#include "uavbench/eval/suite/method_environment.hpp"
 #include "uavbench/core/yaml_reader.hpp"
 #include "uavbench/planners/planner_registry.hpp"
 #include "uavbench/rl/agent_registry.hpp"
 #include "uavbench/rl/demonstration.hpp"
-#include "uavbench/rl/locomotion_trainer.hpp"
+#include "uavbench/rl/environment_kind.hpp"
+#include "uavbench/rl/locomotion_trainer.hpp"  // parse_locomotion_scene, check_locomotion_settings
 #include "uavbench/rl/trainer.hpp"
 
 namespace uavbench {
 
 namespace {
+
+bool has_uav_scene(const std::string& scene) { return rl::environment_kind_traits(scene).uav_scene; }
 
 // A demonstration file as the cells see it: absolute, relative to the suite file.
 std::string absolute_to(const YamlReader& r, const std::string& file) {
@@ -69,10 +73,10 @@ void read_scenes(const YamlReader& r, const YAML::Node& scenes, SuiteSpec* spec)
     const std::string field = "scenes[" + std::to_string(i) + "]";
     spec->scenes.push_back(r.text(scenes[i], field));
     try {
-      if (is_mujoco_scene(spec->scenes.back())) {
-        rl::parse_locomotion_scene(spec->scenes.back());
-      } else {
+      if (has_uav_scene(spec->scenes.back())) {
         load_scene(resolve_suite_scene(*spec, spec->scenes.back()));
+      } else {
+        rl::parse_locomotion_scene(spec->scenes.back());
       }
     } catch (const InputError& e) {
       r.fail(field, e.what());
@@ -144,19 +148,27 @@ std::uint64_t read_steps(const YamlReader& r, const YAML::Node& node, const std:
   return static_cast<std::uint64_t>(value);
 }
 
-// The first of `scenes` that is (`mujoco`) or is not a MuJoCo task; "" if none.
-std::string first_scene_of_kind(const std::vector<std::string>& scenes, bool mujoco) {
-  const auto it = std::find_if(scenes.begin(), scenes.end(), [&](const std::string& s) { return is_mujoco_scene(s) == mujoco; });
+// The first of `scenes` whose kind trains for `budget`; "" if none.
+std::string first_scene_with_budget(const std::vector<std::string>& scenes, rl::TrainingBudget budget) {
+  const auto it = std::find_if(scenes.begin(), scenes.end(),
+                               [&](const std::string& s) { return rl::environment_kind_traits(s).budget == budget; });
   return it == scenes.end() ? "" : *it;
 }
 
-// A learner's budget: `episodes` for the UAV scenes it meets and `steps` for
-// the MuJoCo ones, each required where it applies and refused where not, so
-// that a budget that would be silently unused is a mistake found now.
+// The first of `scenes` without a UAV scene (a MuJoCo task); "" if none.
+std::string first_scene_without_uav_scene(const std::vector<std::string>& scenes) {
+  const auto it = std::find_if(scenes.begin(), scenes.end(), [](const std::string& s) { return !has_uav_scene(s); });
+  return it == scenes.end() ? "" : *it;
+}
+
+// A learner's budget: `episodes` for the scenes that count them (UAV
+// scenes) and `steps` for those that count environment steps (MuJoCo
+// tasks), each required where it applies and refused where not, so that a
+// budget that would be silently unused is a mistake found now.
 void read_learner_budget(const YamlReader& r, const YAML::Node& entry, const std::string& field,
                          const std::vector<std::string>& scenes, SuiteMethod* m) {
-  const std::string uav = first_scene_of_kind(scenes, false);
-  const std::string mujoco = first_scene_of_kind(scenes, true);
+  const std::string uav = first_scene_with_budget(scenes, rl::TrainingBudget::kEpisodes);
+  const std::string mujoco = first_scene_with_budget(scenes, rl::TrainingBudget::kEnvironmentSteps);
   if (!uav.empty()) {
     if (!entry["episodes"]) r.fail(field + ".episodes", "missing: the learner runs on the UAV scene " + uav + ", which trains for episodes");
     m->episodes = r.positive_integer(entry["episodes"], field + ".episodes");
@@ -214,12 +226,20 @@ void read_methods(const YamlReader& r, const YAML::Node& root, SuiteSpec* out) {
       if (learners[i]["label"]) m.label = r.text(learners[i]["label"], field + ".label");
       if (learners[i]["scenes"]) m.scenes = read_method_scenes(r, learners[i]["scenes"], field + ".scenes", spec);
       const std::vector<std::string>& scenes = m.scenes.empty() ? spec.scenes : m.scenes;
+      // What its entry says it can run (an agent that relabels goals needs
+      // them): refused here rather than skipped, so that no cell goes missing unsaid.
+      for (std::size_t k = 0; k < scenes.size(); ++k) {
+        if (const auto why = why_method_cannot_run(m, scenes[k])) {
+          r.fail(m.scenes.empty() ? field : field + ".scenes[" + std::to_string(k) + "]",
+                 *why + (m.scenes.empty() ? "; give it 'scenes:' without it" : ""));
+        }
+      }
       read_learner_budget(r, learners[i], field, scenes, &m);
       if (learners[i]["seeds"]) m.seeds = read_seeds(r, learners[i]["seeds"], field + ".seeds");
       m.settings = read_settings(r, learners[i]["set"], field + ".set");
       if (const YAML::Node demos = learners[i]["demonstrations"]) {
         if (!demos.IsSequence()) r.fail(field + ".demonstrations", "expected a list of planner:NAME[:SECONDS][:KEY=VALUE]... or path files");
-        if (const std::string mujoco = first_scene_of_kind(scenes, true); !mujoco.empty()) {
+        if (const std::string mujoco = first_scene_without_uav_scene(scenes); !mujoco.empty()) {
           r.fail(field + ".demonstrations", "demonstrations are paths of a UAV scene, and the learner also runs on " +
                                                 mujoco + " (give it 'scenes:' without the MuJoCo tasks)");
         }
@@ -275,10 +295,12 @@ void read_methods(const YamlReader& r, const YAML::Node& root, SuiteSpec* out) {
       if (planners[i]["seeds"]) m.seeds = read_seeds(r, planners[i]["seeds"], field + ".seeds");
       if (planners[i]["scenes"]) {
         m.scenes = read_method_scenes(r, planners[i]["scenes"], field + ".scenes", spec);
-        if (const std::string mujoco = first_scene_of_kind(m.scenes, true); !mujoco.empty()) {
-          r.fail(field + ".scenes", "a planner cannot run the MuJoCo task " + mujoco);
+        for (const std::string& scene : m.scenes) {
+          if (const auto why = why_method_cannot_run(m, scene)) r.fail(field + ".scenes", *why);
         }
-      } else if (first_scene_of_kind(spec.scenes, false).empty()) {
+      } else if (std::none_of(spec.scenes.begin(), spec.scenes.end(),
+                              [&](const std::string& scene) { return method_can_run(m, scene); })) {
+        // Without 'scenes:' a planner runs those of the suite's it can.
         r.fail(field, "the suite's scenes are all MuJoCo tasks, which planners cannot run");
       }
       if (m.time_limit_s > kMaxTimeLimitS) {
@@ -308,7 +330,10 @@ std::map<std::string, std::string> read_query_files(const YamlReader& r, const Y
     if (std::find(spec.scenes.begin(), spec.scenes.end(), scene) == spec.scenes.end()) {
       r.fail(field, "not one of the suite's scenes");
     }
-    if (is_mujoco_scene(scene)) r.fail(field, "a MuJoCo task has no start and goal to query; queries are for randomised UAV scenes");
+    if (!has_uav_scene(scene)) {
+      r.fail(field, "a " + std::string(rl::environment_kind_traits(scene).name) +
+                        " has no start and goal to query; queries are for randomised UAV scenes");
+    }
     const std::string absolute = absolute_to(r, r.text(entry.second, field));
     try {
       check_queries_for_scene(read_queries_csv(absolute), load_scene(resolve_suite_scene(spec, scene)), absolute);
@@ -349,7 +374,7 @@ SuiteSpec load_suite(const std::string& file) {
 
 // A MuJoCo task's name holds a ':', which a directory name may not.
 std::string suite_scene_key(const std::string& scene) {
-  if (is_mujoco_scene(scene)) {
+  if (!has_uav_scene(scene)) {
     std::string key = scene;
     std::replace(key.begin(), key.end(), ':', '-');
     return key;
@@ -357,11 +382,8 @@ std::string suite_scene_key(const std::string& scene) {
   return std::filesystem::path(scene).stem().string();
 }
 
-bool is_mujoco_scene(const std::string& scene) { return rl::is_locomotion_scene(scene); }
-bool is_mujoco_cell(const SuiteCell& cell) { return is_mujoco_scene(cell.scene); }
-
 std::string resolve_suite_scene(const SuiteSpec& spec, const std::string& scene) {
-  if (is_mujoco_scene(scene)) return scene;  // the trainer's own name, not a file
+  if (!has_uav_scene(scene)) return scene;  // the trainer's own name, not a file
   for (const std::string& builtin : builtin_scene_names()) {
     if (builtin == scene) return scene;
   }
@@ -388,8 +410,9 @@ std::vector<SuiteCell> suite_cells(const SuiteSpec& spec) {
         const SuiteMethod& method = spec.methods[m];
         if (!method.seeds.empty() && std::find(method.seeds.begin(), method.seeds.end(), seed) == method.seeds.end()) continue;
         if (!method.scenes.empty() && std::find(method.scenes.begin(), method.scenes.end(), scene) == method.scenes.end()) continue;
-        // Planners cannot run MuJoCo tasks (docs/suites.md, "MuJoCo tasks").
-        if (method.kind == SuiteMethod::Kind::kPlanner && is_mujoco_scene(scene)) continue;
+        // A method without scenes of its own runs those it can (docs/suites.md,
+        // "What a method can run"): planners leave out the MuJoCo tasks.
+        if (method.scenes.empty() && !method_can_run(method, scene)) continue;
         cells.push_back({&method, static_cast<int>(m), static_cast<int>(s), scene, seed,
                          "cells/" + method.label + "/" + scene_key + "/seed-" + std::to_string(seed)});
       }

@@ -10,6 +10,7 @@
 
 #include "uavbench/core/cell_files.hpp"
 #include "uavbench/core/io.hpp"
+#include "uavbench/eval/suite/method_environment.hpp"
 
 namespace uavbench {
 
@@ -109,11 +110,9 @@ std::optional<double> estimate_remaining_s(const std::vector<FinishedCellTime>& 
 PendingCell pending_cell(const SuiteCell& cell) {
   PendingCell pending;
   pending.learner = cell.method->kind == SuiteMethod::Kind::kLearner;
-  if (pending.learner && is_mujoco_cell(cell)) {
-    pending.steps = cell.method->steps;
-  } else if (pending.learner) {
-    pending.episodes = cell.method->episodes;
-  }
+  const LearnerBudget budget = learner_budget(*cell.method, cell.scene);
+  pending.episodes = budget.episodes;
+  pending.steps = budget.steps;
   return pending;
 }
 

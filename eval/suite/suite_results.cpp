@@ -13,6 +13,7 @@
 #include "uavbench/eval/queries/query_scoring.hpp"
 #include "uavbench/eval/suite/suite_file.hpp"
 #include "uavbench/eval/suite/suite_results.hpp"
+#include "uavbench/rl/environment_kind.hpp"
 
 namespace uavbench {
 
@@ -123,7 +124,7 @@ CellResult read_cell(const fs::path& root, const fs::path& file, fs::path* readi
   r.scene_index = cell.scene_index;
   r.status = cell.status;
   if (cell.ran_on) r.host = cell.ran_on->host;
-  if (is_mujoco_scene(r.scene)) {
+  if (!rl::environment_kind_traits(r.scene).uav_scene) {
     *reading = cell_dir / "train";
     r.locomotion = read_locomotion_result(cell_dir / "train", r.scene);
     return r;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <csignal>
 #include <ctime>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -24,7 +23,8 @@
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
 #include "uavbench/eval/suite/cell_runner.hpp"
-#include "uavbench/eval/suite/slurm_backend.hpp"
+#include "uavbench/eval/suite/method_environment.hpp"
+#include "uavbench/eval/suite/suite_backend.hpp"
 #include "uavbench/eval/suite/suite_progress.hpp"
 
 namespace uavbench {
@@ -32,8 +32,6 @@ namespace uavbench {
 namespace fs = std::filesystem;
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 // The commit of the source tree this program was built from, and whether
 // it had uncommitted changes: a suite's results name what made them.
@@ -135,45 +133,36 @@ void check_selection(const std::vector<SuiteCell>& cells, const SuiteSpec& spec,
   }
 }
 
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-// Runs the pending cells, up to `jobs` worker processes at a time, and
-// tells on stderr how the suite is doing.
-class CellScheduler {
+// The local backend: the pending cells, up to `jobs` worker processes at a
+// time, each a fork that runs its cell.
+class LocalPoolBackend : public SuiteBackend {
  public:
-  CellScheduler(const SuiteSpec& spec, const SuiteRunOptions& options, const fs::path& out,
-                std::vector<const SuiteCell*> pending, std::vector<FinishedCellTime> finished_times,
-                SuiteRunSummary* summary)
-      : spec_(spec), options_(options), out_(out), pending_(std::move(pending)),
-        finished_times_(std::move(finished_times)), summary_(*summary) {}
+  std::string how(const SuiteRunOptions& options) const override { return std::to_string(options.jobs) + " at a time"; }
 
-  void run() {
-    while ((next_ < pending_.size() && !stop_signal()) || !running_.empty()) {
-      start_cells();
+  void run(const SuiteSpec& spec, const SuiteRunOptions& options, const fs::path& out, CellBookkeeping& book,
+           SuiteRunSummary& summary) override {
+    while ((next_ < book.cells().size() && !stop_signal()) || !running_.empty()) {
+      start_cells(spec, options, out, book);
       int status = 0;
       const pid_t pid = waitpid(-1, &status, WNOHANG);
       if (pid < 0 && errno == EINTR) continue;
       if (pid < 0) break;
       if (pid == 0) {
-        wait_a_little();
+        wait_a_little(options, book);
       } else {
-        cell_ended(pid, status);
+        cell_ended(pid, status, out, book);
       }
     }
-    if (stop_signal()) summary_.interrupted = true;
+    if (stop_signal()) summary.interrupted = true;
   }
 
  private:
-  struct Running {
-    const SuiteCell* cell;
-    Clock::time_point started;
-  };
-
   // Fills the free workers with the next pending cells.
-  void start_cells() {
-    while (!stop_signal() && next_ < pending_.size() && static_cast<int>(running_.size()) < std::max(1, options_.jobs)) {
-      const SuiteCell& cell = *pending_[next_++];
-      const fs::path dir = out_ / cell.dir;
+  void start_cells(const SuiteSpec& spec, const SuiteRunOptions& options, const fs::path& out, CellBookkeeping& book) {
+    while (!stop_signal() && next_ < book.cells().size() && static_cast<int>(running_.size()) < std::max(1, options.jobs)) {
+      const std::size_t index = next_++;
+      const SuiteCell& cell = *book.cells()[index];
+      const fs::path dir = out / cell.dir;
       const bool resume_training = prepare_cell_directory(cell, dir);
       const pid_t parent = getpid();
       const pid_t pid = fork();
@@ -182,125 +171,66 @@ class CellScheduler {
         die_with_parent(parent);
         int code = 1;
         try {
-          code = run_suite_cell(spec_, cell, dir, options_.program, resume_training, this_place("local"));
+          code = run_suite_cell(spec, cell, dir, options.program, resume_training, this_place("local"));
         } catch (const std::exception& e) {
           std::cerr << "uavbench: error: " << cell.dir << ": " << e.what() << std::endl;
         }
         std::cout.flush();
         _exit(code);
       }
-      running_[pid] = {&cell, Clock::now()};
-      last_line_at_ = Clock::now();
-      progress((resume_training ? "resumed " : "started ") + cell.dir);
+      running_[pid] = index;
+      book.started(index, resume_training);
     }
   }
 
   // No worker ended: pass a stop on, say now and then what runs, sleep.
-  void wait_a_little() {
+  void wait_a_little(const SuiteRunOptions& options, CellBookkeeping& book) {
     // A SIGTERM sent to the suite alone must reach the trainers so that they
     // checkpoint and stop. A signal to the whole group (Ctrl-C) reaches them
     // twice this way, which a trainer takes for one stop.
     if (stop_signal() && !stop_passed_on_) {
-      for (const auto& [child, run] : running_) kill(child, stop_signal());
+      for (const auto& [child, index] : running_) kill(child, stop_signal());
       stop_passed_on_ = true;
     }
-    if (options_.progress_every_s > 0 && seconds_since(last_line_at_) >= options_.progress_every_s) {
-      heartbeat();
-      last_line_at_ = Clock::now();
-    }
+    if (options.progress_every_s > 0 && book.seconds_since_last_line() >= options.progress_every_s) book.heartbeat();
     usleep(100000);
   }
 
   // Exit code of a worker: 0 finished, 2 interrupted, else failed.
-  void cell_ended(pid_t pid, int status) {
+  void cell_ended(pid_t pid, int status, const fs::path& out, CellBookkeeping& book) {
     auto it = running_.find(pid);
     if (it == running_.end()) return;
-    const SuiteCell& cell = *it->second.cell;
+    const std::size_t index = it->second;
     running_.erase(it);
-    last_line_at_ = Clock::now();
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 2;
     if (code == 0) {
-      ++summary_.finished;
-      if (auto time = read_finished_cell_time(out_ / cell.dir)) finished_times_.push_back(*time);
-      progress("finished " + cell.dir);
+      book.finished(index);
     } else if (code == 2 || stop_signal()) {
-      summary_.interrupted = true;
-      progress("interrupted " + cell.dir);
+      book.interrupted(index);
     } else {
-      ++summary_.failed;
       std::string reason = "failed";
       try {
         const CellRecord failed =
-            nlohmann::json::parse(read_file((out_ / cell.dir / "failed.json").string())).get<CellRecord>();
+            nlohmann::json::parse(read_file((out / book.cells()[index]->dir / "failed.json").string())).get<CellRecord>();
         reason = failed.reason.value_or(reason);
       } catch (const std::exception&) {
       }
-      summary_.failed_cells.push_back(cell.dir + ": " + reason);
-      progress("FAILED " + cell.dir + ": " + reason);
+      book.failed(index, reason);
     }
   }
 
-  SuiteWorkLeft work_left() const {
-    SuiteWorkLeft left;
-    for (std::size_t i = next_; i < pending_.size(); ++i) left.pending.push_back(pending_cell(*pending_[i]));
-    for (const auto& [pid, run] : running_) {
-      RunningCellProgress cell;
-      cell.dir = run.cell->dir;
-      cell.learner = is_learner(*run.cell);
-      cell.episodes = is_mujoco_cell(*run.cell) ? 0 : run.cell->method->episodes;
-      cell.steps = is_mujoco_cell(*run.cell) ? run.cell->method->steps : 0;
-      cell.elapsed_s = seconds_since(run.started);
-      if (cell.learner) read_training_progress(out_ / run.cell->dir, cell);
-      left.running.push_back(cell);
-    }
-    return left;
-  }
-
-  // Its callers skip it when quiet, before reading the trainers' files.
-  void progress_with(const std::string& event, const SuiteWorkLeft& left) const {
-    const int done = summary_.finished + summary_.failed;
-    std::cerr << "suite " << spec_.name << ": " << summary_.skipped + done << "/" << summary_.cells << " cells";
-    if (summary_.failed) std::cerr << " (" << summary_.failed << " failed)";
-    std::cerr << ", " << running_.size() << " running, " << format_duration(seconds_since(start_)) << " elapsed";
-    if (const auto eta = estimate_remaining_s(finished_times_, left, options_.jobs)) {
-      std::cerr << ", ETA " << format_duration(*eta);
-    }
-    std::cerr << " | " << event << std::endl;
-  }
-
-  void progress(const std::string& event) const {
-    if (!options_.quiet) progress_with(event, work_left());
-  }
-
-  // Between events, a line now and then on what the running cells are at:
-  // a learning cell is silent for tens of minutes otherwise.
-  void heartbeat() const {
-    if (options_.quiet) return;
-    std::string event = "running";
-    const SuiteWorkLeft left = work_left();
-    for (std::size_t i = 0; i < left.running.size(); ++i) {
-      event += (i == 0 ? " " : ", ") + describe_running_cell(left.running[i]);
-    }
-    progress_with(event, left);  // the same look at the trainers for both
-  }
-
-  const SuiteSpec& spec_;
-  const SuiteRunOptions& options_;
-  const fs::path out_;
-  const std::vector<const SuiteCell*> pending_;
-  std::vector<FinishedCellTime> finished_times_;  // for the ETA: every finished cell, earlier runs too
-  SuiteRunSummary& summary_;
-  std::map<pid_t, Running> running_;
+  std::map<pid_t, std::size_t> running_;  // worker -> its cell's index in the book
   std::size_t next_ = 0;
-  const Clock::time_point start_ = Clock::now();
-  Clock::time_point last_line_at_ = Clock::now();
   bool stop_passed_on_ = false;
 };
 
 }  // namespace
 
+std::unique_ptr<SuiteBackend> make_local_backend() { return std::make_unique<LocalPoolBackend>(); }
+
 SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options) {
   if (options.out.empty()) throw InputError("--out: empty; give a directory");
+  const std::unique_ptr<SuiteBackend> backend = SuiteBackendRegistry::instance().find(options.backend).make();
   const fs::path out = fs::absolute(options.out);
   const std::vector<SuiteCell> cells = suite_cells(spec);
   check_selection(cells, spec, options.only);  // before anything is written, --out itself included
@@ -339,17 +269,17 @@ SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options)
     // product, and so do planners beside MuJoCo tasks.
     const bool every_seed = std::all_of(spec.methods.begin(), spec.methods.end(), [](const SuiteMethod& m) { return m.seeds.empty(); });
     const bool every_scene = std::all_of(spec.methods.begin(), spec.methods.end(), [](const SuiteMethod& m) { return m.scenes.empty(); });
-    const bool planners_skip = std::any_of(spec.scenes.begin(), spec.scenes.end(), is_mujoco_scene) &&
-                               std::any_of(spec.methods.begin(), spec.methods.end(), [](const SuiteMethod& m) {
-                                 return m.kind == SuiteMethod::Kind::kPlanner && m.scenes.empty();
-                               });
+    // Only planners skip scenes (a learner is refused one it cannot run).
+    const bool planners_skip = std::any_of(spec.methods.begin(), spec.methods.end(), [&](const SuiteMethod& m) {
+      return m.scenes.empty() && std::any_of(spec.scenes.begin(), spec.scenes.end(),
+                                             [&](const std::string& scene) { return !method_can_run(m, scene); });
+    });
     std::cerr << "suite " << spec.name << ": " << count_of(cells.size(), "cell") << " (" << count_of(spec.methods.size(), "method")
               << " x " << count_of(spec.scenes.size(), "scene") << " x " << count_of(spec.seeds.size(), "seed")
               << (every_seed ? "" : ", some methods on fewer seeds")
               << (every_scene ? "" : ", some methods on fewer scenes")
               << (planners_skip ? ", planners skip the MuJoCo scenes" : "") << "), "
-              << (options.backend == "slurm" ? std::string("as a Slurm job array")
-                                             : std::to_string(options.jobs) + " at a time")
+              << backend->how(options)
               << ", into " << options.out;
     if (!options.only.empty()) {
       const auto selected = std::count_if(cells.begin(), cells.end(), [&](const SuiteCell& c) { return matches_any(options.only, c); });
@@ -361,11 +291,8 @@ SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options)
   record_session(out, spec, options);
 
   const StopSignals stop_signals;
-  if (options.backend == "slurm") {
-    run_cells_on_slurm(spec, options, out, pending, std::move(finished_times), &summary);
-  } else {
-    CellScheduler(spec, options, out, std::move(pending), std::move(finished_times), &summary).run();
-  }
+  CellBookkeeping book(spec, options, out, std::move(pending), std::move(finished_times), summary);
+  backend->run(spec, options, out, book, summary);
   return summary;
 }
 

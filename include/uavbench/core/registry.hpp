@@ -28,6 +28,14 @@ class Registry;
 template <typename Product>
 struct RegistryTraits;
 
+// What one entry can do, as data (OMPL's PlannerSpecs, base/Planner.h, is
+// the model): a room specialises it for its products
+// (rl/agent_registry.hpp, planners/planner_registry.hpp) before its
+// RegistryTraits, and callers ask it instead of naming kinds of method or
+// environment. Empty for a product that states nothing.
+template <typename Product>
+struct Capabilities {};
+
 // The name -> factory table of one kind of component: the one place that
 // lists them, read by the CLI, the suites and the benchmarks alike
 // (docs/conventions.md, "One table per kind of method").
@@ -39,6 +47,7 @@ class Registry {
     std::string summary;                             // one line for listings
     std::function<std::unique_ptr<Product>()> make;  // tunables at their defaults
     SettingList defaults = {};                       // applied before the user's (e.g. sacher = sac + her=episode)
+    Capabilities<Product> capabilities = {};         // what it can run; the room's defaults unless the entry says
   };
 
   // Built-ins first, then additions in order.

@@ -4,8 +4,20 @@
 
 #include "uavbench/core/registry.hpp"
 #include "uavbench/rl/agent.hpp"
+#include "uavbench/rl/environment_kind.hpp"
 
 namespace uavbench {
+
+// What an agent can run, stated in its entry (core/registry.hpp): every
+// agent here acts in a continuous action space, which every kind of
+// environment has, so what tells them apart is the kinds. An agent that
+// relabels goals (HER) needs an environment with goals.
+template <>
+struct Capabilities<rl::Agent> {
+  std::vector<rl::EnvironmentKind> environment_kinds = rl::environment_kinds();
+
+  bool runs(rl::EnvironmentKind kind) const;
+};
 
 // The agents' table (rl/agent_registry.cpp); see core/registry.hpp.
 template <>
@@ -17,6 +29,7 @@ struct RegistryTraits<rl::Agent> {
 namespace rl {
 using AgentRegistry = Registry<Agent>;
 using AgentRegistration = Registration<Agent>;
+using AgentCapabilities = Capabilities<Agent>;
 }  // namespace rl
 
 }  // namespace uavbench

@@ -4,3 +4,8 @@ uavbench_add_test(uavbench_cli_tests
     report_command_test.cpp
   LIBS uavbench_report uavbench_tracking uavbench_env nlohmann_json::nlohmann_json)
 add_dependencies(uavbench_cli_tests uavbench)
+# The commands run in this process (uavbench::run_cli), so that a test can
+# register a method first, as a program outside the tree does.
+uavbench_add_test(uavbench_cli_registry_tests
+  SOURCES agents_command_test.cpp
+  LIBS uavbench_cli)

@@ -6,6 +6,7 @@
 
 #include "support/temp_dir.hpp"
 #include "uavbench/core/error.hpp"
+#include "uavbench/rl/agent_registry.hpp"
 
 namespace uavbench {
 namespace {
@@ -150,9 +151,8 @@ TEST(SuiteFileTest, PlannersHaveNoCellsOnMujocoTasksAndLearnersTrainThereForStep
   EXPECT_EQ(dirs[5], "cells/td3/mujoco-hopper/seed-1");
   EXPECT_EQ(dirs.back(), "cells/sac/mujoco-ant-velocity/seed-2");
   for (const SuiteCell& cell : cells) {
-    EXPECT_EQ(is_mujoco_cell(cell), cell.scene.rfind("mujoco:", 0) == 0) << cell.dir;
-    if (is_mujoco_cell(cell)) {
-      EXPECT_EQ(cell.method->kind, SuiteMethod::Kind::kLearner) << cell.dir;
+    if (cell.method->kind == SuiteMethod::Kind::kPlanner) {
+      EXPECT_EQ(cell.scene, "env1") << cell.dir;
     }
   }
   // A MuJoCo task is the trainer's name, not a file beside the suite.
@@ -205,13 +205,48 @@ TEST(SuiteFileTest, BadMujocoEntriesAreRefusedWithTheirField) {
             std::string::npos);
 }
 
+// What a method can run is its registry entry's to say (docs/suites.md,
+// "What a method can run"): an agent added with kinds of its own is refused
+// the others, with the field and the kinds it runs.
+const rl::AgentRegistration kUavOnlyAgent{{"uav-only-sac", "SAC, registered by this test for UAV scenes only",
+                                           [] { return rl::AgentRegistry::instance().find("sac").make(); },
+                                           {},
+                                           rl::AgentCapabilities{{rl::EnvironmentKind::kUavScene}}}};
+
+TEST(SuiteFileTest, AnAgentIsRefusedTheKindsItsEntryLeavesOut) {
+  const std::string uav_only = replace(kMixedSuite, "{agent: sac, episodes: 10, steps: 600}", "{agent: uav-only-sac, episodes: 10}");
+  EXPECT_NE(load_error(uav_only).find("'learners[0]': agent 'uav-only-sac' cannot run the MuJoCo task mujoco:hopper "
+                                      "(it runs UAV scenes); give it 'scenes:' without it"),
+            std::string::npos)
+      << load_error(uav_only);
+  EXPECT_NE(load_error(replace(uav_only, "episodes: 10}", "episodes: 10, scenes: [env1, mujoco:ant-velocity]}"))
+                .find("'learners[0].scenes[1]': agent 'uav-only-sac' cannot run the MuJoCo velocity-goal task mujoco:ant-velocity"),
+            std::string::npos);
+  // On the scenes it runs, it is a learner like any other.
+  TempDir dir;
+  const SuiteSpec spec = load_suite(dir.write("suite.yaml", replace(uav_only, "episodes: 10}", "episodes: 10, scenes: [env1]}")));
+  EXPECT_EQ(spec.methods[0].episodes, 10);
+  EXPECT_EQ(spec.methods[0].steps, 0u);
+}
+
+TEST(SuiteFileTest, AnAgentThatRelabelsGoalsIsRefusedATaskWithoutGoals) {
+  // sacher's HER needs goals: the velocity-goal task has them, the plain task not.
+  const std::string sacher = replace(kMixedSuite, "{agent: td3, steps: 1e6, scenes: [mujoco:hopper]", "{agent: sacher, steps: 1e6, scenes: [mujoco:hopper]");
+  EXPECT_NE(load_error(sacher).find("'learners[1].scenes[0]': agent 'sacher' cannot run the MuJoCo task mujoco:hopper "
+                                    "(it runs UAV scenes and MuJoCo velocity-goal tasks)"),
+            std::string::npos)
+      << load_error(sacher);
+  TempDir dir;
+  EXPECT_EQ(load_suite(dir.write("suite.yaml", replace(sacher, "[mujoco:hopper]", "[mujoco:ant-velocity]"))).methods[1].steps, 1000000u);
+}
+
 // suites/mujoco.yaml (not run by the tests: 20 cells of 0.8-1.8 h each).
 TEST(SuiteFileTest, TheMujocoSuiteIsTwentyLearnerCellsOfAMillionSteps) {
   const SuiteSpec spec = load_suite(UAVBENCH_SOURCE_DIR "/suites/mujoco.yaml");
   const std::vector<SuiteCell> cells = suite_cells(spec);
   EXPECT_EQ(cells.size(), 3u * 4u + 2u * 4u);
   for (const SuiteCell& cell : cells) {
-    EXPECT_TRUE(is_mujoco_cell(cell)) << cell.dir;
+    EXPECT_EQ(cell.scene.rfind("mujoco:", 0), 0u) << cell.dir;
     EXPECT_EQ(cell.method->steps, 1000000u) << cell.dir;
     // SAC on all eight, TD3 and DDPG on the standard tasks, SACHER on the velocity goals.
     const bool velocity = cell.scene.ends_with("-velocity");

@@ -46,15 +46,13 @@ int default_task_minutes(const SuiteSpec& spec, const std::vector<const SuiteCel
 std::string slurm_batch_script(const std::string& program, const std::string& suite_file, const std::string& out,
                                const std::vector<const SuiteCell*>& cells);
 
-// Submits `pending` as one array and, unless options.slurm.detach, waits
-// for it with a progress line, counting what each task left: cell.json
-// (finished), failed.json (a step failed), or nothing (Slurm ended the task:
-// failed.json is written with Slurm's state and reason). SIGINT while
-// waiting asks on a terminal whether to scancel (default: no); either way
-// the waiting stops and summary->detached tells that the job may run on.
-void run_cells_on_slurm(const SuiteSpec& spec, const SuiteRunOptions& options, const std::filesystem::path& out,
-                        const std::vector<const SuiteCell*>& pending, std::vector<FinishedCellTime> finished_times,
-                        SuiteRunSummary* summary);
+// The backend (suite_backend.hpp, "slurm") submits the pending cells as
+// one array and, unless options.slurm.detach, waits for it with a progress
+// line, counting what each task left: cell.json (finished), failed.json (a
+// step failed), or nothing (Slurm ended the task: failed.json is written
+// with Slurm's state and reason). SIGINT while waiting asks on a terminal
+// whether to scancel (default: no); either way the waiting stops and
+// summary.detached tells that the job may run on.
 
 // Refuses (InputError) to run anything in `out` while a job array that an
 // earlier `--backend slurm` submitted there still has tasks queued or

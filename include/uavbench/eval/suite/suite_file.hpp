@@ -53,7 +53,9 @@ struct SuiteMethod {
 // Scenes may also be MuJoCo locomotion tasks, `mujoco:TASK[-velocity]`
 // (docs/mujoco.md): learners train there for `steps` (environment steps),
 // with no eval step; planners have no cells there; queries and
-// demonstrations are refused on them (docs/suites.md).
+// demonstrations are refused on them (docs/suites.md). Which method runs
+// which kind of scene is its registry entry's to say
+// (eval/suite/method_environment.hpp).
 //
 //   scenes: [env1, mujoco:hopper]
 //   learners:
@@ -96,10 +98,5 @@ std::string resolve_suite_scene(const SuiteSpec& spec, const std::string& scene)
 // The directory name of a scene's cells: the built-in name, the file's
 // stem, or for a MuJoCo task its name with '-' for ':' (mujoco-hopper).
 std::string suite_scene_key(const std::string& scene);
-
-// Whether `scene` is a MuJoCo locomotion task (mujoco:TASK[-velocity]) rather
-// than a UAV scene.
-bool is_mujoco_scene(const std::string& scene);
-bool is_mujoco_cell(const SuiteCell& cell);
 
 }  // namespace uavbench

@@ -15,7 +15,7 @@ struct SuiteRunOptions {
   std::string program;   // the uavbench executable that runs each step
   bool quiet = false;    // no progress lines
   double progress_every_s = 60.0;  // between "running ..." lines; 0 = only when a cell starts or ends
-  std::string backend = "local";   // "local" (a process pool) or "slurm" (a job array)
+  std::string backend = "local";   // a name in SuiteBackendRegistry (suite_backend.hpp): local, slurm
   SlurmOptions slurm;              // the "slurm" backend's
   // Only the cells whose name (cell_name: METHOD/SCENE/seed-K) matches one
   // of these shell patterns (fnmatch, '*' within one part); empty: every cell.
@@ -36,7 +36,7 @@ struct SuiteRunSummary {
 
 // Runs every unfinished cell: train (or plan), then eval (a learner on a
 // MuJoCo task only trains), each step a `uavbench` subprocess writing into the cell's directory, up to `jobs`
-// cells at a time (or as one Slurm job array: slurm_backend.hpp). A cell is finished when its `cell.json` exists (written
+// cells at a time (or as one Slurm job array: the backends, suite_backend.hpp). A cell is finished when its `cell.json` exists (written
 // atomically last), so an interrupted suite loses no finished cell and a
 // failed cell is reported without stopping the others.
 // A pattern of `only` that matches no cell of the suite is an InputError.
