@@ -10,6 +10,7 @@
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
 #include "uavbench/eval/suite/cell_runner.hpp"
+#include "uavbench/eval/suite/suite_backend.hpp"
 #include "uavbench/eval/suite/suite_file.hpp"
 #include "uavbench/eval/report/suite_report.hpp"
 #include "uavbench/eval/suite/suite_runner.hpp"
@@ -167,10 +168,14 @@ void add_suite_command(CLI::App& app, Action& action) {
   command->add_option("--progress-every", options->progress_every_s,
                       "Seconds between lines on what the running cells are at (0: only when a cell starts or ends)")
       ->check(CLI::Range(0.0, 86400.0));
-  command->add_option("--backend", options->backend,
-                      "Where the cells run: local (a process pool, --jobs at a time) or slurm (one job array; "
-                      "the binary and --out must be on a filesystem the nodes share)")
-      ->check(CLI::IsMember({"local", "slurm"}));
+  // The backends' table says what there is (eval/suite/suite_backend.hpp).
+  std::string backends;
+  const std::vector<SuiteBackendRegistry::Entry>& entries = SuiteBackendRegistry::instance().entries();
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    backends += (i == 0 ? "" : i + 1 == entries.size() ? " or " : ", ") + entries[i].name + " (" + entries[i].summary + ")";
+  }
+  command->add_option("--backend", options->backend, "Where the cells run: " + backends)
+      ->check(CLI::IsMember(SuiteBackendRegistry::instance().names()));
   const std::string slurm_group = "Slurm backend (--backend slurm; docs/suites.md, \"On a cluster\")";
   command->add_option("--partition", options->slurm.partition, "Partition of the array (default: the cluster's)")
       ->group(slurm_group);

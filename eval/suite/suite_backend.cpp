@@ -8,7 +8,8 @@ std::vector<SuiteBackendRegistry::Entry> RegistryTraits<SuiteBackend>::builtins(
   using Entry = SuiteBackendRegistry::Entry;
   return {
       Entry{"local", "a process pool on this machine, --jobs cells at a time", make_local_backend},
-      Entry{"slurm", "one Slurm job array, a task per cell (docs/suites.md, \"On a cluster\")", make_slurm_backend},
+      Entry{"slurm", "one job array, a task per cell; the binary and --out must be on a filesystem the nodes share",
+            make_slurm_backend},
   };
 }
 
