@@ -7,8 +7,8 @@ namespace uavbench::rl {
 
 // The kinds of environment a method can meet, told apart in this one place
 // by the scene's name, so that the suite, the report and the commands ask
-// what a kind offers instead of testing names (docs/suites.md, "Methods and
-// the environments they run").
+// what a kind offers instead of testing names (docs/suites.md, "What a
+// method can run").
 enum class EnvironmentKind {
   kUavScene,        // a UAV scene (built-in name or YAML file): the paper's task
   kMujocoTask,      // mujoco:TASK, a locomotion task without goals (docs/mujoco.md)
