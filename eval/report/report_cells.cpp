@@ -164,6 +164,20 @@ std::vector<CellResult> reused_cells(const ReportRequest& request, const std::ve
   return cells;
 }
 
+std::string write_sections(const std::vector<ReportSection>& sections, const std::vector<CellResult>& cells) {
+  std::map<ReportSection::Takes, std::vector<CellResult>> taken;
+  for (const CellResult& r : cells) {
+    taken[r.locomotion ? ReportSection::Takes::kLocomotionCells : ReportSection::Takes::kPathCells].push_back(r);
+  }
+  std::string md;
+  for (const ReportSection& section : sections) {
+    const std::vector<CellResult>& of_section = taken[section.takes];
+    const bool shown_without_cells = cells.empty() && section.takes == ReportSection::Takes::kPathCells;
+    if (!of_section.empty() || shown_without_cells) md += section.write(of_section);
+  }
+  return md;
+}
+
 std::string reused_section(const ReportRequest& request, const std::vector<CellResult>& reused) {
   std::ostringstream md;
   for (const ReusedCells& source : request.with) {

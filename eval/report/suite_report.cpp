@@ -399,29 +399,6 @@ std::string suite_title(const fs::path& root, const std::optional<nlohmann::json
   return fs::absolute(root).lexically_normal().filename().string();
 }
 
-// One section of the report: the cells it takes, and what writes it from
-// them (its tables into the report's CSV files as it goes).
-struct ReportSection {
-  enum class Takes {
-    kPathCells,        // cells with a path to replay and track: UAV scenes
-    kLocomotionCells,  // cells with a locomotion result: MuJoCo tasks
-  };
-  struct Input {
-    const std::vector<CellResult>& cells;
-    Grouping grouping;  // of those cells
-  };
-  Takes takes;
-  std::function<std::string(const Input&)> write;
-};
-
-// The cells with (or without) a locomotion result, in the report's order.
-std::vector<CellResult> cells_with(const std::vector<CellResult>& all, bool locomotion) {
-  std::vector<CellResult> cells;
-  std::copy_if(all.begin(), all.end(), std::back_inserter(cells),
-               [&](const CellResult& r) { return r.locomotion.has_value() == locomotion; });
-  return cells;
-}
-
 }  // namespace
 
 std::string write_suite_report(const std::string& dir) { return write_suite_report(ReportRequest{dir, "", {}, {}, {}}); }
@@ -475,38 +452,28 @@ std::string write_suite_report(const ReportRequest& request) {
   std::string planners_csv, teachers_csv;
   report::GeneralisationCsv generalisation_csv;
   std::string locomotion_csv, locomotion_time_csv;
-  // The sections in order, each with the cells it takes: a MuJoCo cell has
-  // no path, tracking or UAV training curve, so it has sections of its own
-  // and the others see the cells with a path only. A section that takes no
-  // cell is left out, except that a report of no cells at all shows the
-  // path sections, which say so.
-  const std::map<ReportSection::Takes, std::vector<CellResult>> cells_taken = {
-      {ReportSection::Takes::kPathCells, cells_with(all, false)},
-      {ReportSection::Takes::kLocomotionCells, cells_with(all, true)}};
+  // The sections in order, each with the cells it takes (report_cells.hpp).
+  using report::ReportSection;
   using Takes = ReportSection::Takes;
-  using In = ReportSection::Input;
-  const std::vector<ReportSection> sections = {
-      {Takes::kPathCells, [&](const In& in) { return comparison_section(in.grouping, &comparison_csv); }},
-      {Takes::kPathCells, [&](const In& in) { return learning_section(in.grouping, &learning_csv); }},
-      {Takes::kPathCells, [&](const In& in) { return report::figures_section(root, out, in.cells); }},
-      {Takes::kPathCells, [&](const In& in) { return report::planner_section(in.cells, &planners_csv); }},
-      {Takes::kPathCells, [&](const In& in) { return report::teacher_section(in.cells, &teachers_csv); }},
-      {Takes::kPathCells, [&](const In& in) { return tracking_section(in.grouping, &tracking_csv); }},
-      {Takes::kPathCells, [&](const In& in) { return report::generalisation_section(in.cells, &generalisation_csv); }},
-      {Takes::kPathCells, [&](const In& in) { return report::generalisation_figures_section(root, out, in.cells); }},
-      {Takes::kPathCells, [&](const In& in) { return (curves = curves_csv(root, in.grouping), std::string()); }},
-      {Takes::kLocomotionCells,
-       [&](const In& in) {
-         return report::locomotion_section(in.cells, report::this_machine(), &locomotion_csv, &locomotion_time_csv);
-       }},
-      {Takes::kLocomotionCells, [&](const In& in) { return report::locomotion_figures_section(out, in.cells); }},
-  };
-  for (const ReportSection& section : sections) {
-    const std::vector<CellResult>& cells = cells_taken.at(section.takes);
-    const bool shown_without_cells = all.empty() && section.takes == Takes::kPathCells;
-    if (cells.empty() && !shown_without_cells) continue;
-    md << section.write({cells, group(cells)});
-  }
+  using In = std::vector<CellResult>;
+  md << report::write_sections(
+      {
+          {Takes::kPathCells, [&](const In& cells) { return comparison_section(group(cells), &comparison_csv); }},
+          {Takes::kPathCells, [&](const In& cells) { return learning_section(group(cells), &learning_csv); }},
+          {Takes::kPathCells, [&](const In& cells) { return report::figures_section(root, out, cells); }},
+          {Takes::kPathCells, [&](const In& cells) { return report::planner_section(cells, &planners_csv); }},
+          {Takes::kPathCells, [&](const In& cells) { return report::teacher_section(cells, &teachers_csv); }},
+          {Takes::kPathCells, [&](const In& cells) { return tracking_section(group(cells), &tracking_csv); }},
+          {Takes::kPathCells, [&](const In& cells) { return report::generalisation_section(cells, &generalisation_csv); }},
+          {Takes::kPathCells, [&](const In& cells) { return report::generalisation_figures_section(root, out, cells); }},
+          {Takes::kPathCells, [&](const In& cells) { return (curves = curves_csv(root, group(cells)), std::string()); }},
+          {Takes::kLocomotionCells,
+           [&](const In& cells) {
+             return report::locomotion_section(cells, report::this_machine(), &locomotion_csv, &locomotion_time_csv);
+           }},
+          {Takes::kLocomotionCells, [&](const In& cells) { return report::locomotion_figures_section(out, cells); }},
+      },
+      all);
 
   // The report and its tables, together: never a report of other tables,
   // nor one beside a table left from a report that had rows this one lacks.

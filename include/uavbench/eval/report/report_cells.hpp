@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,24 @@ std::vector<CellResult> reused_cells(const ReportRequest& request, const std::ve
 // Where the rows of each --with source come from, so that no reader takes
 // them for runs of this suite.
 std::string reused_section(const ReportRequest& request, const std::vector<CellResult>& reused);
+
+// One section of a report: the cells it takes, and what writes it from
+// them (its tables into the report's CSV files as it goes).
+struct ReportSection {
+  enum class Takes {
+    kPathCells,        // cells with a path to replay and track: UAV scenes
+    kLocomotionCells,  // cells with a locomotion result: MuJoCo tasks
+  };
+  Takes takes;
+  std::function<std::string(const std::vector<CellResult>&)> write;
+};
+
+// The sections in order, each given the cells of `cells` it takes. A
+// MuJoCo cell has no path, tracking or UAV training curve, so it has
+// sections of its own and the others see the cells with a path only. A
+// section that takes no cell is left out, except that a report of no cells
+// at all shows the path sections, which say so.
+std::string write_sections(const std::vector<ReportSection>& sections, const std::vector<CellResult>& cells);
 
 }  // namespace report
 }  // namespace uavbench
