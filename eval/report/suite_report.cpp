@@ -418,16 +418,10 @@ std::string write_suite_report(const ReportRequest& request) {
   std::stable_sort(all.begin(), all.end(), [](const CellResult& a, const CellResult& b) {
     return std::tie(a.scene_index, a.method_index, a.seed) < std::tie(b.scene_index, b.method_index, b.seed);
   });
-  // MuJoCo cells have no path, tracking or UAV training curve: they get a
-  // section of their own, and every other section sees the UAV cells only.
-  std::vector<CellResult> results;
-  std::copy_if(all.begin(), all.end(), std::back_inserter(results), [](const CellResult& r) { return !r.locomotion; });
-  const bool mujoco_cells = results.size() != all.size();
   std::error_code ec;
   fs::create_directories(out / "tables", ec);
   fs::create_directories(out / "figures", ec);
   if (ec) throw InputError(out.string() + ": cannot create tables/ and figures/: " + ec.message());
-  const Grouping g = group(results);
 
   const std::optional<nlohmann::json> record = read_suite_record(root);
   std::ostringstream md;
@@ -456,25 +450,32 @@ std::string write_suite_report(const ReportRequest& request) {
   }
   if (own.empty()) md << "No cell has finished yet.\n\n";
 
-  std::string comparison_csv, learning_csv, tracking_csv;
+  std::string comparison_csv, learning_csv, tracking_csv, curves;
   std::string planners_csv, teachers_csv;
   report::GeneralisationCsv generalisation_csv;
-  // A suite of MuJoCo tasks only has none of the UAV sections and tables.
-  const bool uav_sections = !results.empty() || !mujoco_cells;
-  if (uav_sections) {
-    md << comparison_section(g, &comparison_csv);
-    md << learning_section(g, &learning_csv);
-    md << report::figures_section(root, out, results);
-    md << report::planner_section(results, &planners_csv);
-    md << report::teacher_section(results, &teachers_csv);
-    md << tracking_section(g, &tracking_csv);
-    md << report::generalisation_section(results, &generalisation_csv);
-    md << report::generalisation_figures_section(root, out, results);
-  }
   std::string locomotion_csv, locomotion_time_csv;
-  const report::ReportMachine machine = mujoco_cells ? report::this_machine() : report::ReportMachine{};
-  md << report::locomotion_section(all, machine, &locomotion_csv, &locomotion_time_csv);
-  md << report::locomotion_figures_section(out, all);
+  // The sections in order, each with the cells it takes (report_cells.hpp).
+  using report::ReportSection;
+  using Takes = ReportSection::Takes;
+  using In = std::vector<CellResult>;
+  md << report::write_sections(
+      {
+          {Takes::kPathCells, [&](const In& cells) { return comparison_section(group(cells), &comparison_csv); }},
+          {Takes::kPathCells, [&](const In& cells) { return learning_section(group(cells), &learning_csv); }},
+          {Takes::kPathCells, [&](const In& cells) { return report::figures_section(root, out, cells); }},
+          {Takes::kPathCells, [&](const In& cells) { return report::planner_section(cells, &planners_csv); }},
+          {Takes::kPathCells, [&](const In& cells) { return report::teacher_section(cells, &teachers_csv); }},
+          {Takes::kPathCells, [&](const In& cells) { return tracking_section(group(cells), &tracking_csv); }},
+          {Takes::kPathCells, [&](const In& cells) { return report::generalisation_section(cells, &generalisation_csv); }},
+          {Takes::kPathCells, [&](const In& cells) { return report::generalisation_figures_section(root, out, cells); }},
+          {Takes::kPathCells, [&](const In& cells) { return (curves = curves_csv(root, group(cells)), std::string()); }},
+          {Takes::kLocomotionCells,
+           [&](const In& cells) {
+             return report::locomotion_section(cells, report::this_machine(), &locomotion_csv, &locomotion_time_csv);
+           }},
+          {Takes::kLocomotionCells, [&](const In& cells) { return report::locomotion_figures_section(out, cells); }},
+      },
+      all);
 
   // The report and its tables, together: never a report of other tables,
   // nor one beside a table left from a report that had rows this one lacks.
@@ -489,7 +490,7 @@ std::string write_suite_report(const ReportRequest& request) {
   };
   table("comparison.csv", comparison_csv);
   table("learning.csv", learning_csv);
-  table("curves.csv", uav_sections ? curves_csv(root, g) : std::string());
+  table("curves.csv", curves);
   table("cells.csv", tracking_csv);
   table("planners.csv", planners_csv);
   table("teachers.csv", teachers_csv);
