@@ -27,6 +27,9 @@ add_library(uavbench_rl
   math_backend.cpp
   observation_normalizer.cpp
   hindsight_relabeller.cpp
+  environment_registry.cpp
+  uav_task.cpp
+  mujoco_task.cpp
   checkpoint.cpp
   policy_rollout.cpp
   exploring_start.cpp
@@ -41,7 +44,6 @@ add_library(uavbench_rl
   locomotion_log.cpp
   locomotion_state.cpp
   locomotion_evaluation.cpp
-  velocity_relabeller.cpp
   locomotion_trainer.cpp)
 target_include_directories(uavbench_rl PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(uavbench_rl PUBLIC uavbench_env uavbench_mujoco Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json)

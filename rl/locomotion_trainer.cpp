@@ -27,7 +27,8 @@
 #include "uavbench/rl/random.hpp"
 #include "uavbench/rl/replay_buffer.hpp"
 #include "uavbench/rl/resume_check.hpp"
-#include "uavbench/rl/velocity_relabeller.hpp"
+#include "uavbench/rl/hindsight_relabeller.hpp"
+#include "uavbench/rl/mujoco_task.hpp"
 
 namespace uavbench::rl {
 
@@ -95,14 +96,15 @@ class LocomotionRun {
   LocomotionConfig config_;
   std::unique_ptr<Agent> agent_;
 
-  std::unique_ptr<mujoco::MujocoEnvironment> environment_;
+  std::unique_ptr<MujocoTask> task_;  // the training environment, as HER relabels it
+  mujoco::MujocoEnvironment* environment_ = nullptr;  // task_'s
   std::unique_ptr<mujoco::MujocoEnvironment> eval_environment_;
   mujoco::VelocityGoalRange goal_range_;
   int task_observation_size_ = 0;  // without the goal
   int observation_size_ = 0;       // what the agent sees
   int action_size_ = 0;
   std::unique_ptr<ReplayBuffer> buffer_;
-  std::unique_ptr<VelocityGoalRelabeller> relabeller_;
+  std::unique_ptr<HindsightRelabeller> relabeller_;
   Batch batch_;
   TrainingGenerators generators_;
   LocomotionHistory history_;
@@ -113,7 +115,7 @@ class LocomotionRun {
   double goal_ = 0.0;
   LocomotionEpisodeRow row_;
   double velocity_sum_ = 0.0;
-  VelocityGoalEpisode goal_episode_;
+  GoalEpisode goal_episode_;
 
   std::uint64_t last_checkpoint_steps_ = 0;
   Clock::time_point session_start_;
@@ -177,7 +179,8 @@ void LocomotionRun::resume_from(const std::string& state_file) {
 
 void LocomotionRun::build() {
   const mujoco::LocomotionTask& task = mujoco::find_locomotion_task(scene_.task);
-  environment_ = std::make_unique<mujoco::MujocoEnvironment>(task, config_.max_episode_steps);
+  task_ = std::make_unique<MujocoTask>(task, config_.max_episode_steps, has_goal());
+  environment_ = &task_->mujoco();
   eval_environment_ = std::make_unique<mujoco::MujocoEnvironment>(task, config_.max_episode_steps);
   if (has_goal()) goal_range_ = mujoco::velocity_goal_range(scene_.task);
   task_observation_size_ = environment_->observation_size();
@@ -185,8 +188,7 @@ void LocomotionRun::build() {
   action_size_ = environment_->action_size();
   buffer_ = std::make_unique<ReplayBuffer>(config_.buffer_capacity, observation_size_, action_size_);
   if (has_goal()) {
-    relabeller_ = std::make_unique<VelocityGoalRelabeller>(parse_her_strategy(config_.her), config_.her_goals,
-                                                           action_size_);
+    relabeller_ = std::make_unique<HindsightRelabeller>(parse_her_strategy(config_.her), config_.her_goals, *task_);
   }
   batch_ = Batch(observation_size_, action_size_, agent_->batch_size());
   generators_.replay = make_generator(identity_.seed, RandomStream::kReplaySampling);
@@ -198,7 +200,10 @@ void LocomotionRun::build() {
   next_observation_.resize(observation_size_);
   action_.resize(action_size_);
   action_double_.resize(action_size_);
-  goal_episode_.observation_size = task_observation_size_;
+  goal_episode_.state_size = task_observation_size_;
+  goal_episode_.goal_size = 1;
+  goal_episode_.action_size = action_size_;
+  goal_episode_.info_size = task_->info_size();
 }
 
 // Each training episode's target velocity, from its own seed (like its reset noise).
@@ -217,12 +222,11 @@ void LocomotionRun::begin_episode() {
   if (has_goal()) row_.goal = goal_;
   velocity_sum_ = 0.0;
   if (relabels()) {
-    goal_episode_.goal = goal_;
-    goal_episode_.observations.assign(observation_.begin(), observation_.begin() + task_observation_size_);
+    goal_episode_.desired_goal = {goal_};
+    goal_episode_.states = task_observation_;
     goal_episode_.actions.clear();
-    goal_episode_.velocities.clear();
-    goal_episode_.goal_free_rewards.clear();
-    goal_episode_.terminals.clear();
+    goal_episode_.achieved_goals.clear();
+    goal_episode_.infos.clear();
   }
 }
 
@@ -243,12 +247,13 @@ void LocomotionRun::fly_one_step() {
   to_agent_observation(next_task_observation_, has_goal(), goal_, next_observation_.data());
   if (relabels()) {
     // Stored at the episode's end, when hindsight goals can be drawn from it.
-    goal_episode_.observations.insert(goal_episode_.observations.end(), next_observation_.begin(),
-                                      next_observation_.begin() + task_observation_size_);
+    goal_episode_.states.insert(goal_episode_.states.end(), next_task_observation_.begin(),
+                                next_task_observation_.end());
     goal_episode_.actions.insert(goal_episode_.actions.end(), action_.begin(), action_.end());
-    goal_episode_.velocities.push_back(step.forward_velocity);
-    goal_episode_.goal_free_rewards.push_back(step.terms.healthy - step.terms.control_cost - step.terms.contact_cost);
-    goal_episode_.terminals.push_back(step.terminated ? 1 : 0);
+    goal_episode_.achieved_goals.push_back(step.forward_velocity);
+    goal_episode_.infos.insert(goal_episode_.infos.end(),
+                               {step.forward_velocity, step.terms.healthy - step.terms.control_cost - step.terms.contact_cost,
+                                step.terminated ? 1.0 : 0.0});
   } else {
     // The time limit is not a terminal: the target bootstraps from s'.
     buffer_->add(observation_.data(), action_.data(), static_cast<float>(reward), next_observation_.data(),

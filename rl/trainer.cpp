@@ -37,6 +37,7 @@
 #include "uavbench/rl/reverse_curriculum.hpp"
 #include "uavbench/rl/training_log.hpp"
 #include "uavbench/rl/training_state.hpp"
+#include "uavbench/rl/uav_task.hpp"
 
 namespace uavbench::rl {
 
@@ -101,7 +102,7 @@ class TrainingRun {
   std::unique_ptr<Agent> agent_;
 
   // Built from the above.
-  std::unique_ptr<UavEnvironment> environment_;
+  std::unique_ptr<UavTask> task_;  // the learner's scene (learner_scene()), as HER relabels it
   std::unique_ptr<UavEnvironment> eval_environment_;
   std::unique_ptr<ReplayBuffer> buffer_;
   std::unique_ptr<HindsightRelabeller> relabeller_;
@@ -176,7 +177,7 @@ void TrainingRun::replay_demonstrations(bool fresh) {
   int capacity = 0;
   for (DemonstrationInput& input : demonstration_inputs_) {
     const DemonstrationSource source = parse_demonstration_source(input.spec);
-    Demonstration demo = replay_demonstration(source, input.path, *environment_, scaling_);
+    Demonstration demo = replay_demonstration(source, input.path, task_->uav(), scaling_);
     input.record.source = input.spec;
     input.record.episode_return = demo.episode_return;
     input.record.landed = demo.landed;
@@ -199,7 +200,7 @@ void TrainingRun::replay_demonstrations(bool fresh) {
       capacity, observation_size(), static_cast<int>(kActionSize), config_.demo_fraction);
   if (fresh) {
     for (const Demonstration& demo : demonstrations_) {
-      relabeller_->store(demo.episode, generators_.her, &demonstration_buffer_->transitions());
+      relabeller_->store(task_->goal_episode(demo.episode), generators_.her, &demonstration_buffer_->transitions());
     }
   }
   curriculum_demonstration_ = -1;
@@ -314,14 +315,14 @@ void TrainingRun::build(const std::string& scene_yaml) {
   // Training flies towards the (possibly smaller) square, among the
   // (possibly wider) cylinders of training_scene(), paid learner_scene()'s
   // reward; evaluations and the final path are scored in the scene itself.
-  environment_ = std::make_unique<UavEnvironment>(learner_scene(scene, config_));
+  task_ = make_uav_task(scene, config_);
   eval_environment_ = std::make_unique<UavEnvironment>(scene);
   normalizer_ = ObservationNormalizer::for_scene(scene, config_.goal_features);
   scaling_ = ActionScaling::for_scene(scene);
   buffer_ = std::make_unique<ReplayBuffer>(config_.buffer_capacity, observation_size(),
                                            static_cast<int>(kActionSize));
-  relabeller_ = std::make_unique<HindsightRelabeller>(parse_her_strategy(config_.her), config_.her_goals,
-                                                      *environment_, normalizer_, config_.her_goal_jitter);
+  relabeller_ = std::make_unique<HindsightRelabeller>(parse_her_strategy(config_.her), config_.her_goals, *task_,
+                                                      config_.her_goal_jitter);
   batch_ = Batch(observation_size(), static_cast<int>(kActionSize), agent_->batch_size());
   generators_.replay = make_generator(identity_.seed, RandomStream::kReplaySampling);
   generators_.her = make_generator(identity_.seed, RandomStream::kHindsightGoals);
@@ -390,7 +391,7 @@ void TrainingRun::resume_from(const std::string& state_file) {
 // exploring starts, also draws the random start that replaces that start
 // (the goal stays the one just drawn, so that a scene's goal range is kept).
 std::optional<UavState> TrainingRun::reset_for_episode(int episode) {
-  UavEnvironment& env = *environment_;
+  UavEnvironment& env = task_->uav();
   env.reset(derive_seed(identity_.seed, RandomStream::kEpisodeStarts) + static_cast<std::uint64_t>(episode));
   return draw_exploring_start(env.scene(), env.collision_world(), env.goal(), config_.exploring_starts,
                               derive_seed(identity_.seed, RandomStream::kExploringStarts), episode);
@@ -404,7 +405,7 @@ std::optional<int> TrainingRun::curriculum_start(int episode) const {
 }
 
 int TrainingRun::fly_and_store_episode() {
-  UavEnvironment& env = *environment_;
+  UavEnvironment& env = task_->uav();
   const std::optional<UavState> explore = reset_for_episode(history_.episode);
   // A start on the demonstration replaces an exploring one: its state
   // towards the goal the demonstration flew to.
@@ -467,7 +468,7 @@ int TrainingRun::fly_and_store_episode() {
                                [&](const UavState& s) { return world.collides(s); });
   }
   // Store with the original goal and m hindsight goals (lines 10-18).
-  relabeller_->store(record, generators_.her, buffer_.get());
+  relabeller_->store(task_->goal_episode(record), generators_.her, buffer_.get());
   // Landings move the curriculum, clean or not: NLopt's path grazes a
   // cylinder by millimetres, and from such states a sampled policy rarely
   // passes clean; the collision penalty teaches clearance, the curriculum

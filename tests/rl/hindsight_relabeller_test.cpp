@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "uavbench/env/scene_file.hpp"
+#include "uavbench/rl/uav_task.hpp"
 
 namespace uavbench::rl {
 namespace {
@@ -32,16 +33,17 @@ Goal stored_goal(const ObservationNormalizer& n, const Eigen::Ref<const Vector>&
 class HindsightRelabellerTest : public ::testing::Test {
  protected:
   Scene scene = load_scene("env1");
-  UavEnvironment env{scene};
   ObservationNormalizer normalizer = ObservationNormalizer::for_scene(scene);
+  UavTask task{scene, normalizer, ActionScaling::for_scene(scene)};
+  UavEnvironment& env = task.uav();
 };
 
 TEST_F(HindsightRelabellerTest, EpisodeStrategyStoresOnePlusMCopiesWithVisitedGoals) {
   const EpisodeRecord episode = straight_episode(env, 20);
   ReplayBuffer buffer(1000, 7, 1);
-  HindsightRelabeller her(HerStrategy::kEpisode, 4, env, normalizer);
+  HindsightRelabeller her(HerStrategy::kEpisode, 4, task);
   std::mt19937_64 rng(1);
-  EXPECT_EQ(her.store(episode, rng, &buffer), 20 * 5);
+  EXPECT_EQ(her.store(task.goal_episode(episode), rng, &buffer), 20 * 5);
   ASSERT_EQ(buffer.size(), 100);
   for (int i = 0; i < buffer.size(); ++i) {
     const int t = i / 5;
@@ -71,9 +73,9 @@ TEST_F(HindsightRelabellerTest, FinalStrategyMakesTheLastTransitionASuccess) {
   // transition gets the landing bonus c1 and ends the episode.
   const EpisodeRecord episode = straight_episode(env, 10);
   ReplayBuffer buffer(100, 7, 1);
-  HindsightRelabeller her(HerStrategy::kFinal, 1, env, normalizer);
+  HindsightRelabeller her(HerStrategy::kFinal, 1, task);
   std::mt19937_64 rng(2);
-  her.store(episode, rng, &buffer);
+  her.store(task.goal_episode(episode), rng, &buffer);
   ASSERT_EQ(buffer.size(), 20);
   const int last_relabelled = 19;
   EXPECT_TRUE(buffer.done(last_relabelled));
@@ -86,9 +88,9 @@ TEST_F(HindsightRelabellerTest, FinalStrategyMakesTheLastTransitionASuccess) {
 TEST_F(HindsightRelabellerTest, FutureStrategyDrawsGoalsAfterTheTransition) {
   const EpisodeRecord episode = straight_episode(env, 30);
   ReplayBuffer buffer(1000, 7, 1);
-  HindsightRelabeller her(HerStrategy::kFuture, 3, env, normalizer);
+  HindsightRelabeller her(HerStrategy::kFuture, 3, task);
   std::mt19937_64 rng(3);
-  her.store(episode, rng, &buffer);
+  her.store(task.goal_episode(episode), rng, &buffer);
   for (int i = 0; i < buffer.size(); ++i) {
     if (i % 4 == 0) continue;
     const int t = i / 4;
@@ -102,9 +104,9 @@ TEST_F(HindsightRelabellerTest, GoalJitterMovesEachRelabelledGoalWithinItsBoxAnd
   const EpisodeRecord episode = straight_episode(env, 30);
   ReplayBuffer buffer(1000, 7, 1);
   const double jitter = 0.5;
-  HindsightRelabeller her(HerStrategy::kFuture, 3, env, normalizer, jitter);
+  HindsightRelabeller her(HerStrategy::kFuture, 3, task, jitter);
   std::mt19937_64 rng(3);
-  her.store(episode, rng, &buffer);
+  her.store(task.goal_episode(episode), rng, &buffer);
   int off_path = 0, relabelled = 0, landed = 0;
   for (int i = 0; i < buffer.size(); ++i) {
     const int t = i / 4;
@@ -139,7 +141,7 @@ TEST_F(HindsightRelabellerTest, WithoutJitterTheGoalsAreTheVisitedStatesOfTheSam
   const EpisodeRecord episode = straight_episode(env, 30);
   ReplayBuffer buffer(1000, 7, 1);
   std::mt19937_64 rng(5), expected_rng(5);
-  HindsightRelabeller(HerStrategy::kFuture, 3, env, normalizer, 0.0).store(episode, rng, &buffer);
+  HindsightRelabeller(HerStrategy::kFuture, 3, task, 0.0).store(task.goal_episode(episode), rng, &buffer);
   const int T = episode.transitions();
   for (int t = 0; t < T; ++t) {
     for (int k = 1; k <= 3; ++k) {
@@ -155,9 +157,9 @@ TEST_F(HindsightRelabellerTest, WithoutJitterTheGoalsAreTheVisitedStatesOfTheSam
 TEST_F(HindsightRelabellerTest, NoneStoresTheEpisodeOnly) {
   const EpisodeRecord episode = straight_episode(env, 12);
   ReplayBuffer buffer(100, 7, 1);
-  HindsightRelabeller her(HerStrategy::kNone, 4, env, normalizer);
+  HindsightRelabeller her(HerStrategy::kNone, 4, task);
   std::mt19937_64 rng(4);
-  EXPECT_EQ(her.store(episode, rng, &buffer), 12);
+  EXPECT_EQ(her.store(task.goal_episode(episode), rng, &buffer), 12);
 }
 
 }  // namespace
@@ -171,9 +173,10 @@ namespace {
 // of real goals, inside [-1, 1] wherever the flight stayed in the bounds.
 TEST(HindsightRelabellerRandomSceneTest, RelabelledGoalsOfARandomisedSceneStayInTheNormalisedRange) {
   const Scene scene = load_scene("env2-random");
-  UavEnvironment env(scene);
   const ObservationNormalizer normalizer = ObservationNormalizer::for_scene(scene);
-  HindsightRelabeller her(HerStrategy::kEpisode, 4, env, normalizer);
+  UavTask task(scene, normalizer, ActionScaling::for_scene(scene));
+  UavEnvironment& env = task.uav();
+  HindsightRelabeller her(HerStrategy::kEpisode, 4, task);
   std::mt19937_64 rng(3);
   int outside_goal_region = 0, stored = 0;
   for (std::uint64_t seed = 0; seed < 20; ++seed) {
@@ -190,7 +193,7 @@ TEST(HindsightRelabellerRandomSceneTest, RelabelledGoalsOfARandomisedSceneStayIn
       done = step.done;
     }
     ReplayBuffer buffer(5000, 7, 1);
-    stored += her.store(episode, rng, &buffer);
+    stored += her.store(task.goal_episode(episode), rng, &buffer);
     for (int i = 0; i < buffer.size(); ++i) {
       for (int k : {5, 6}) {
         EXPECT_LE(std::abs(buffer.observation(i)[k]), 1.0f) << "episode " << seed << ", transition " << i;

@@ -5,7 +5,7 @@
 
 #include "uavbench/env/path.hpp"
 #include "uavbench/env/uav_environment.hpp"
-#include "uavbench/rl/hindsight_relabeller.hpp"
+#include "uavbench/rl/uav_task.hpp"
 #include "uavbench/rl/observation_normalizer.hpp"
 
 namespace uavbench::rl {
