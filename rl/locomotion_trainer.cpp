@@ -21,6 +21,7 @@
 #include "uavbench/mujoco/velocity_goal.hpp"
 #include "uavbench/rl/agent_registry.hpp"
 #include "uavbench/rl/checkpoint.hpp"
+#include "uavbench/rl/environment_registry.hpp"
 #include "uavbench/rl/locomotion_evaluation.hpp"
 #include "uavbench/rl/locomotion_state.hpp"
 #include "uavbench/rl/math_backend.hpp"
@@ -486,7 +487,8 @@ void check_locomotion_settings(const std::string& agent, const SettingList& sett
   apply_settings_to_fresh_agent(loop, agent, settings);
 }
 
-bool is_locomotion_scene(const std::string& scene) { return scene.rfind(kPrefix, 0) == 0; }
+// Forwards to the environment registry, for the callers that still ask by kind.
+bool is_locomotion_scene(const std::string& scene) { return find_environment(scene).kind == "mujoco"; }
 
 LocomotionScene parse_locomotion_scene(const std::string& scene) {
   if (!is_locomotion_scene(scene)) throw InputError("scene '" + scene + "' is not a MuJoCo task (mujoco:TASK)");

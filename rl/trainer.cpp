@@ -25,6 +25,7 @@
 #include "uavbench/rl/checkpoint.hpp"
 #include "uavbench/rl/demonstration.hpp"
 #include "uavbench/rl/demonstration_buffer.hpp"
+#include "uavbench/rl/environment_registry.hpp"
 #include "uavbench/rl/exploring_start.hpp"
 #include "uavbench/rl/hindsight_relabeller.hpp"
 #include "uavbench/rl/locomotion_trainer.hpp"
@@ -670,11 +671,13 @@ void check_training_settings(const std::string& agent, const SettingList& settin
 }
 
 TrainResult train(const TrainRequest& request) {
-  // A MuJoCo task has a loop of its own; a resumed run is told by its state file.
-  const bool locomotion =
+  // The environment's loop settings choose how it trains: updates after
+  // every step (the MuJoCo tasks) or after every episode (the UAV scenes);
+  // a resumed run is told by its state file.
+  const bool every_step =
       request.resume ? peek_checkpoint_kind(training_state_file(request.out_dir)) == CheckpointKind::kLocomotionState
-                     : is_locomotion_scene(request.scene);
-  if (locomotion) return train_locomotion(request);
+                     : find_environment(request.scene).loop.train_freq == LoopDefaults::Unit::kStep;
+  if (every_step) return train_locomotion(request);
   if (request.steps != 0) throw InputError("--steps is for MuJoCo tasks (mujoco:TASK); a UAV scene trains for --episodes");
   TrainingRun run(request);
   return run.run();

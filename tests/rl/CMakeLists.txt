@@ -28,5 +28,5 @@ uavbench_add_test(rl_training_test
   LIBS uavbench_rl)
 
 uavbench_add_test(rl_locomotion_test
-  SOURCES locomotion_trainer_test.cpp velocity_goal_relabelling_test.cpp
+  SOURCES locomotion_trainer_test.cpp velocity_goal_relabelling_test.cpp environment_test.cpp
   LIBS uavbench_rl)
