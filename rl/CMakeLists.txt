@@ -41,9 +41,12 @@ add_library(uavbench_rl
   training_state.cpp
   resume_check.cpp
   trainer.cpp
+  training_run_demonstrations.cpp
+  training_run_records.cpp
   locomotion_log.cpp
   locomotion_state.cpp
   locomotion_evaluation.cpp
+  locomotion_scene.cpp
   locomotion_trainer.cpp)
 target_include_directories(uavbench_rl PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(uavbench_rl PUBLIC uavbench_env uavbench_mujoco Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json)

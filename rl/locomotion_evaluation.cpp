@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "uavbench/core/error.hpp"
@@ -14,40 +15,35 @@ double evaluation_goal(const LocomotionEvalPlan& plan, int k) {
   return plan.goal_range.low + (plan.goal_range.high - plan.goal_range.low) * (k + 0.5) / plan.episodes;
 }
 
-void to_agent_observation(const std::vector<double>& task_observation, bool velocity_goal, double target, float* out) {
-  for (std::size_t i = 0; i < task_observation.size(); ++i) out[i] = static_cast<float>(task_observation[i]);
-  if (velocity_goal) out[task_observation.size()] = static_cast<float>(target);
-}
-
-LocomotionEvaluation evaluate_locomotion(Agent& agent, mujoco::MujocoEnvironment& environment,
-                                         const LocomotionEvalPlan& plan) {
+LocomotionEvaluation evaluate_locomotion(Agent& agent, MujocoTask& task, const LocomotionEvalPlan& plan) {
   if (plan.episodes < 1) throw InputError("an evaluation needs at least one episode, got " + std::to_string(plan.episodes));
-  const int action_size = environment.action_size();
-  std::vector<double> task_observation(environment.observation_size()), action(action_size);
-  std::vector<float> observation(task_observation.size() + (plan.velocity_goal ? 1 : 0)), action_float(action_size);
+  if (plan.velocity_goal != task.has_velocity_goal()) {
+    throw std::logic_error("evaluate_locomotion: the plan and the task disagree on velocity goals");
+  }
+  std::vector<float> observation(static_cast<std::size_t>(task.observation_size()));
+  std::vector<float> action(static_cast<std::size_t>(task.action_size()));
+  std::vector<double> info(static_cast<std::size_t>(task.info_size()));
   LocomotionEvaluation evaluation;
   // The row's velocity error is over every step of every episode, summed in
   // flight order, so that evals.csv does not change with this refactoring.
   double steps = 0.0, velocity_error = 0.0;
   for (int k = 0; k < plan.episodes; ++k) {
-    environment.reset(derive_seed(plan.run_seed, RandomStream::kEvaluationEpisodes) + static_cast<std::uint64_t>(k),
-                      task_observation.data());
     LocomotionEvalEpisode episode;
     episode.index = k;
     episode.goal = plan.velocity_goal ? evaluation_goal(plan, k) : 0.0;
+    task.set_target_velocity(episode.goal);
+    task.reset(derive_seed(plan.run_seed, RandomStream::kEvaluationEpisodes) + static_cast<std::uint64_t>(k),
+               observation.data());
     double velocity_sum = 0.0, episode_velocity_error = 0.0;
     for (;;) {
-      to_agent_observation(task_observation, plan.velocity_goal, episode.goal, observation.data());
-      agent.act(observation.data(), /*deterministic=*/true, action_float.data());
-      for (int i = 0; i < action_size; ++i) action[i] = action_float[i];
-      const mujoco::LocomotionStep step = environment.step(action.data(), task_observation.data());
-      episode.episode_return += plan.velocity_goal
-                                    ? mujoco::velocity_goal_reward(step.terms, step.forward_velocity, episode.goal)
-                                    : step.reward;
-      const double error = std::abs(step.forward_velocity - episode.goal);
+      agent.act(observation.data(), /*deterministic=*/true, action.data());
+      const EnvironmentStep step = task.step(action.data(), observation.data(), info.data());
+      const double velocity = info[MujocoTask::kInfoVelocity];
+      episode.episode_return += step.reward;
+      const double error = std::abs(velocity - episode.goal);
       velocity_error += error;
       episode_velocity_error += error;
-      velocity_sum += step.forward_velocity;
+      velocity_sum += velocity;
       steps += 1.0;
       ++episode.steps;
       if (step.terminated || step.truncated) {

@@ -33,26 +33,8 @@
 
 namespace uavbench::rl {
 
-void LocomotionConfig::declare(Settings& s) {
-  s.declare("warmup_steps", &warmup_steps, "uniformly random actions before the policy acts and learns (SB3 zoo: 1e4)",
-            0, 100000000);
-  s.declare("eval_every_steps", &eval_every_steps, "environment steps between deterministic evaluations", 1,
-            100000000);
-  s.declare("eval_episodes", &eval_episodes, "deterministic episodes per evaluation", 1, 1000);
-  s.declare("checkpoint_every_steps", &checkpoint_every_steps,
-            "environment steps between resumable checkpoints (taken at the next episode end)", 1, 100000000);
-  s.declare("progress_every_steps", &progress_every_steps, "environment steps between progress lines", 1, 100000000);
-  s.declare("buffer_capacity", &buffer_capacity, "replay buffer capacity (SB3: 1e6)", 1, 100000000);
-  s.declare("max_episode_steps", &max_episode_steps, "time limit of an episode, bootstrapped (Gymnasium: 1000)", 1,
-            1000000);
-  s.declare("her", &her, "velocity goals only: hindsight relabelling of the target velocity",
-            {"none", "episode", "future", "final"});
-  s.declare("her_goals", &her_goals, "m: relabelled copies per transition (Table II: 4)", 0, 64);
-}
-
 namespace {
 
-constexpr const char* kPrefix = "mujoco:";
 constexpr const char* kVelocitySuffix = "-velocity";
 
 using Clock = std::chrono::steady_clock;
@@ -98,10 +80,8 @@ class LocomotionRun {
   std::unique_ptr<Agent> agent_;
 
   std::unique_ptr<MujocoTask> task_;  // the training environment, as HER relabels it
-  mujoco::MujocoEnvironment* environment_ = nullptr;  // task_'s
-  std::unique_ptr<mujoco::MujocoEnvironment> eval_environment_;
+  std::unique_ptr<MujocoTask> eval_task_;
   mujoco::VelocityGoalRange goal_range_;
-  int task_observation_size_ = 0;  // without the goal
   int observation_size_ = 0;       // what the agent sees
   int action_size_ = 0;
   std::unique_ptr<ReplayBuffer> buffer_;
@@ -111,8 +91,8 @@ class LocomotionRun {
   LocomotionHistory history_;
 
   // The episode in flight (never saved: checkpoints fall between episodes).
-  std::vector<double> task_observation_, next_task_observation_, action_double_;
   std::vector<float> observation_, next_observation_, action_;
+  std::vector<double> info_;
   double goal_ = 0.0;
   LocomotionEpisodeRow row_;
   double velocity_sum_ = 0.0;
@@ -181,12 +161,10 @@ void LocomotionRun::resume_from(const std::string& state_file) {
 void LocomotionRun::build() {
   const mujoco::LocomotionTask& task = mujoco::find_locomotion_task(scene_.task);
   task_ = std::make_unique<MujocoTask>(task, config_.max_episode_steps, has_goal());
-  environment_ = &task_->mujoco();
-  eval_environment_ = std::make_unique<mujoco::MujocoEnvironment>(task, config_.max_episode_steps);
-  if (has_goal()) goal_range_ = mujoco::velocity_goal_range(scene_.task);
-  task_observation_size_ = environment_->observation_size();
-  observation_size_ = task_observation_size_ + (has_goal() ? 1 : 0);
-  action_size_ = environment_->action_size();
+  eval_task_ = std::make_unique<MujocoTask>(task, config_.max_episode_steps, has_goal());
+  goal_range_ = task_->goal_range();
+  observation_size_ = task_->observation_size();
+  action_size_ = task_->action_size();
   buffer_ = std::make_unique<ReplayBuffer>(config_.buffer_capacity, observation_size_, action_size_);
   if (has_goal()) {
     relabeller_ = std::make_unique<HindsightRelabeller>(parse_her_strategy(config_.her), config_.her_goals, *task_);
@@ -195,16 +173,10 @@ void LocomotionRun::build() {
   generators_.replay = make_generator(identity_.seed, RandomStream::kReplaySampling);
   generators_.her = make_generator(identity_.seed, RandomStream::kHindsightGoals);
   generators_.warmup = make_generator(identity_.seed, RandomStream::kWarmupActions);
-  task_observation_.resize(task_observation_size_);
-  next_task_observation_.resize(task_observation_size_);
   observation_.resize(observation_size_);
   next_observation_.resize(observation_size_);
   action_.resize(action_size_);
-  action_double_.resize(action_size_);
-  goal_episode_.state_size = task_observation_size_;
-  goal_episode_.goal_size = 1;
-  goal_episode_.action_size = action_size_;
-  goal_episode_.info_size = task_->info_size();
+  info_.resize(static_cast<std::size_t>(task_->info_size()));
 }
 
 // Each training episode's target velocity, from its own seed (like its reset noise).
@@ -214,21 +186,15 @@ double LocomotionRun::training_goal(int episode) const {
 }
 
 void LocomotionRun::begin_episode() {
-  environment_->reset(derive_seed(identity_.seed, RandomStream::kEpisodeStarts) + static_cast<std::uint64_t>(history_.episode),
-                      task_observation_.data());
   goal_ = has_goal() ? training_goal(history_.episode) : 0.0;
-  to_agent_observation(task_observation_, has_goal(), goal_, observation_.data());
+  task_->set_target_velocity(goal_);
+  task_->reset(derive_seed(identity_.seed, RandomStream::kEpisodeStarts) + static_cast<std::uint64_t>(history_.episode),
+               observation_.data());
   row_ = LocomotionEpisodeRow{};
   row_.episode = history_.episode + 1;
   if (has_goal()) row_.goal = goal_;
   velocity_sum_ = 0.0;
-  if (relabels()) {
-    goal_episode_.desired_goal = {goal_};
-    goal_episode_.states = task_observation_;
-    goal_episode_.actions.clear();
-    goal_episode_.achieved_goals.clear();
-    goal_episode_.infos.clear();
-  }
+  if (relabels()) goal_episode_ = GoalEpisode::start(*task_);
 }
 
 // One control step of the episode in flight, stored; no update.
@@ -239,22 +205,14 @@ void LocomotionRun::fly_one_step() {
   } else {
     agent_->act(observation_.data(), /*deterministic=*/false, action_.data());
   }
-  for (int i = 0; i < action_size_; ++i) action_double_[i] = action_[i];
   const auto start = Clock::now();
-  const mujoco::LocomotionStep step = environment_->step(action_double_.data(), next_task_observation_.data());
+  const EnvironmentStep step = task_->step(action_.data(), next_observation_.data(), info_.data());
   history_.env_s += seconds_since(start);
   ++history_.env_steps;
-  const double reward = has_goal() ? mujoco::velocity_goal_reward(step.terms, step.forward_velocity, goal_) : step.reward;
-  to_agent_observation(next_task_observation_, has_goal(), goal_, next_observation_.data());
+  const double reward = step.reward;
   if (relabels()) {
     // Stored at the episode's end, when hindsight goals can be drawn from it.
-    goal_episode_.states.insert(goal_episode_.states.end(), next_task_observation_.begin(),
-                                next_task_observation_.end());
-    goal_episode_.actions.insert(goal_episode_.actions.end(), action_.begin(), action_.end());
-    goal_episode_.achieved_goals.push_back(step.forward_velocity);
-    goal_episode_.infos.insert(goal_episode_.infos.end(),
-                               {step.forward_velocity, step.terms.healthy - step.terms.control_cost - step.terms.contact_cost,
-                                step.terminated ? 1.0 : 0.0});
+    goal_episode_.add_step(*task_, action_.data(), info_.data());
   } else {
     // The time limit is not a terminal: the target bootstraps from s'.
     buffer_->add(observation_.data(), action_.data(), static_cast<float>(reward), next_observation_.data(),
@@ -262,9 +220,8 @@ void LocomotionRun::fly_one_step() {
   }
   row_.episode_return += reward;
   ++row_.steps;
-  velocity_sum_ += step.forward_velocity;
+  velocity_sum_ += info_[MujocoTask::kInfoVelocity];
   observation_.swap(next_observation_);
-  task_observation_.swap(next_task_observation_);
   if (step.terminated || step.truncated) end_episode(step.terminated);
 }
 
@@ -298,7 +255,7 @@ void LocomotionRun::evaluate() {
   plan.episodes = config_.eval_episodes;
   plan.velocity_goal = has_goal();
   plan.goal_range = goal_range_;
-  LocomotionEvalRow row = evaluate_locomotion(*agent_, *eval_environment_, plan).row;
+  LocomotionEvalRow row = evaluate_locomotion(*agent_, *eval_task_, plan).row;
   row.env_steps = history_.env_steps;
   row.episode = history_.episode;
   history_.evals.push_back(row);
@@ -479,33 +436,6 @@ TrainResult LocomotionRun::run() {
 }
 
 }  // namespace
-
-void check_locomotion_settings(const std::string& agent, const SettingList& settings) {
-  Settings loop;
-  LocomotionConfig config;
-  config.declare(loop);
-  apply_settings_to_fresh_agent(loop, agent, settings);
-}
-
-// Forwards to the environment registry, for the callers that still ask by kind.
-bool is_locomotion_scene(const std::string& scene) { return find_environment(scene).kind == "mujoco"; }
-
-LocomotionScene parse_locomotion_scene(const std::string& scene) {
-  if (!is_locomotion_scene(scene)) throw InputError("scene '" + scene + "' is not a MuJoCo task (mujoco:TASK)");
-  LocomotionScene parsed;
-  parsed.task = scene.substr(std::string(kPrefix).size());
-  const std::string suffix = kVelocitySuffix;
-  if (parsed.task.size() > suffix.size() && parsed.task.compare(parsed.task.size() - suffix.size(), suffix.size(), suffix) == 0) {
-    parsed.velocity_goal = true;
-    parsed.task.resize(parsed.task.size() - suffix.size());
-  }
-  std::string known;
-  for (const std::string& name : mujoco::locomotion_task_names()) {
-    if (name == parsed.task) return parsed;
-    known += (known.empty() ? "" : ", ") + std::string(kPrefix) + name;
-  }
-  throw InputError("scene '" + scene + "': no such MuJoCo task (known: " + known + ", each also with " + suffix + ")");
-}
 
 TrainResult train_locomotion(const TrainRequest& request) {
   LocomotionRun run(request);

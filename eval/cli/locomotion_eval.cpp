@@ -14,6 +14,7 @@
 #include "uavbench/rl/checkpoint.hpp"
 #include "uavbench/rl/locomotion_evaluation.hpp"
 #include "uavbench/rl/locomotion_trainer.hpp"
+#include "uavbench/rl/mujoco_task.hpp"
 
 namespace uavbench::cli {
 
@@ -65,14 +66,14 @@ int run_locomotion_eval(const LocomotionEvalOptions& options) {
   plan.velocity_goal = scene.velocity_goal;
   if (scene.velocity_goal) plan.goal_range = mujoco::velocity_goal_range(scene.task);
 
-  mujoco::MujocoEnvironment environment(mujoco::find_locomotion_task(scene.task), facts.loop.max_episode_steps);
+  rl::MujocoTask task(mujoco::find_locomotion_task(scene.task), facts.loop.max_episode_steps, scene.velocity_goal);
   rl::LoadedPolicy policy = rl::load_policy_file(file);
-  const int observation_size = environment.observation_size() + (scene.velocity_goal ? 1 : 0);
+  const int observation_size = task.observation_size();
   const rl::AgentContext& context = policy.info.context;
-  if (context.observation_size != observation_size || context.action_size != environment.action_size()) {
+  if (context.observation_size != observation_size || context.action_size != task.action_size()) {
     throw InputError(file + ": a policy with observation size " + std::to_string(context.observation_size) +
                      " and action size " + std::to_string(context.action_size) + " cannot run " + options.scene + " (" +
-                     std::to_string(observation_size) + " and " + std::to_string(environment.action_size()) +
+                     std::to_string(observation_size) + " and " + std::to_string(task.action_size()) +
                      "): it was trained on another task");
   }
   create_output_directory(options.out, "--out");
@@ -80,7 +81,7 @@ int run_locomotion_eval(const LocomotionEvalOptions& options) {
             << "), " << plan.episodes << " deterministic episodes from the evaluation starts of seed " << plan.run_seed
             << ", time limit " << facts.loop.max_episode_steps << " steps, out " << options.out << '\n';
 
-  const rl::LocomotionEvaluation evaluation = rl::evaluate_locomotion(*policy.agent, environment, plan);
+  const rl::LocomotionEvaluation evaluation = rl::evaluate_locomotion(*policy.agent, task, plan);
   int terminated = 0;
   for (const rl::LocomotionEvalEpisode& e : evaluation.episodes) terminated += e.terminated ? 1 : 0;
   nlohmann::json summary;

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "uavbench/mujoco/mujoco_environment.hpp"
 #include "uavbench/mujoco/velocity_goal.hpp"
 #include "uavbench/rl/agent.hpp"
 #include "uavbench/rl/locomotion_log.hpp"
+#include "uavbench/rl/mujoco_task.hpp"
 
 namespace uavbench::rl {
 
@@ -45,14 +45,10 @@ struct LocomotionEvaluation {
   LocomotionEvalRow row;  // the evals.csv row, but for env_steps and episode (the caller's)
 };
 
-// The agent's observation: the task's, with the target velocity appended
-// for a velocity goal.
-void to_agent_observation(const std::vector<double>& task_observation, bool velocity_goal, double target, float* out);
-
-// Flies plan.episodes deterministic episodes of `agent` on `environment`
-// (its own: every episode starts with a reset).
-LocomotionEvaluation evaluate_locomotion(Agent& agent, mujoco::MujocoEnvironment& environment,
-                                         const LocomotionEvalPlan& plan);
+// Flies plan.episodes deterministic episodes of `agent` on `task` (its
+// own: every episode starts with a reset; plan.velocity_goal must be the
+// task's).
+LocomotionEvaluation evaluate_locomotion(Agent& agent, MujocoTask& task, const LocomotionEvalPlan& plan);
 
 // episodes.csv of `uavbench eval` on a MuJoCo task: one row per episode;
 // goal and velocity_error only with velocity goals.

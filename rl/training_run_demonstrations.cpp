@@ -1,0 +1,146 @@
+#include "training_run.hpp"
+
+// TrainingRun (training_run.hpp): its demonstrations (docs/learners.md,
+// "Demonstrations") and the reverse curriculum along them.
+
+namespace uavbench::rl {
+
+// Replays every demonstration in the training environment; a fresh run
+// stores their transitions (with HER) into a buffer sized exactly for them
+// and warns once for each that does not land clean, a resumed one loads that
+// buffer from its state instead. The curriculum follows the landing
+// demonstration with the highest return.
+void TrainingRun::replay_demonstrations(bool fresh) {
+  if (!has_demonstrations()) return;
+  demonstrations_.clear();
+  int capacity = 0;
+  for (DemonstrationInput& input : demonstration_inputs_) {
+    const DemonstrationSource source = parse_demonstration_source(input.spec);
+    Demonstration demo = replay_demonstration(source, input.path, task_->uav(), scaling_);
+    input.record.source = input.spec;
+    input.record.episode_return = demo.episode_return;
+    input.record.landed = demo.landed;
+    input.record.collided = demo.collided;
+    input.record.steps = demo.steps;
+    // Scored on the scene's own too, as the learner's paths are.
+    if (trains_on_another_scene(config_)) {
+      const Demonstration on_scene = replay_demonstration(source, input.path, *eval_environment_, scaling_);
+      input.record.on_scene = DemonstrationRecord::SceneReplay{on_scene.episode_return, on_scene.landed, on_scene.collided};
+    }
+    if (fresh && (!demo.landed || demo.collided)) {
+      std::cerr << "train: warning: demonstration " << input.spec
+                << (demo.landed ? " lands but collides" : demo.collided ? " collides and does not land" : " does not land")
+                << " (return " << demo.episode_return << "); it is used all the same" << std::endl;
+    }
+    capacity += demo.episode.transitions() * (1 + relabeller_->goals_per_transition());
+    demonstrations_.push_back(std::move(demo));
+  }
+  demonstration_buffer_ = std::make_unique<DemonstrationBuffer>(
+      capacity, observation_size(), static_cast<int>(kActionSize), config_.demo_fraction);
+  if (fresh) {
+    for (const Demonstration& demo : demonstrations_) {
+      relabeller_->store(task_->goal_episode(demo.episode), generators_.her, &demonstration_buffer_->transitions());
+    }
+  }
+  curriculum_demonstration_ = -1;
+  for (std::size_t i = 0; i < demonstrations_.size(); ++i) {
+    const Demonstration& demo = demonstrations_[i];
+    if (!demo.landed || demo.collided) continue;
+    if (curriculum_demonstration_ < 0 || demo.episode_return > demonstrations_[curriculum_demonstration_].episode_return) {
+      curriculum_demonstration_ = static_cast<int>(i);
+    }
+  }
+  curriculum_.reset();
+  if (curriculum_demonstration_ >= 0 && config_.demo_starts > 0.0) {
+    const ReverseCurriculum::Settings settings{config_.demo_starts, config_.demo_start_threshold,
+                                               config_.demo_start_window, config_.demo_start_step,
+                                               config_.demo_start_exit_rate, config_.demo_starts_after};
+    curriculum_ = std::make_unique<ReverseCurriculum>(
+        settings, static_cast<int>(demonstrations_[curriculum_demonstration_].episode.states.size()));
+  }
+}
+
+// The demonstration section of training_state.bin: for each demonstration
+// its spec, planner record and path (replayed again on resume, which gives
+// the same flight to the bit), then their buffer and the curriculum.
+void TrainingRun::save_demonstrations(BinaryWriter& out) const {
+  out.write_u64(demonstration_inputs_.size());
+  for (const DemonstrationInput& input : demonstration_inputs_) {
+    out.write_string(input.spec);
+    const DemonstrationRecord& record = input.record;
+    out.write_string(record.planner);
+    out.write_u64(record.planner_settings.size());
+    for (const auto& [key, value] : record.planner_settings) {
+      out.write_string(key);
+      out.write_string(value);
+    }
+    out.write_string(record.planner_status);
+    out.write_f64(record.planning_time_s);
+    out.write_f64(record.time_limit_s);
+    out.write_u64(record.planner_seed);
+    out.write_u64(input.path.samples.size());
+    for (const PathSample& sample : input.path.samples) {
+      for (double value : {sample.t, sample.state.x, sample.state.y, sample.state.z, sample.state.psi,
+                           sample.state.psi_dot, sample.tau}) {
+        out.write_f64(value);
+      }
+    }
+  }
+  demonstration_buffer_->transitions().save(out);
+  out.write_u32(curriculum_ ? 1u : 0u);
+  if (curriculum_) curriculum_->save(out);
+  // Which episodes started on the demonstration: unlike an exploring start
+  // it cannot be drawn again, since it depends on where the curriculum was.
+  out.write_u64(history_.curve.size());
+  for (const CurveRow& row : history_.curve) out.write_u32(row.random_start ? 1u : 0u);
+}
+
+void TrainingRun::load_demonstrations(BinaryReader& in) {
+  const std::uint64_t count = in.read_u64();
+  if (count == 0 || count > 1000) in.fail("corrupt training state (demonstrations)");
+  demonstration_inputs_.clear();
+  for (std::uint64_t i = 0; i < count; ++i) {
+    DemonstrationInput input;
+    input.spec = in.read_string();
+    DemonstrationRecord& record = input.record;
+    record.planner = in.read_string();
+    const std::uint64_t settings = in.read_u64();
+    if (settings > 1000) in.fail("corrupt training state (demonstration planner settings)");
+    for (std::uint64_t k = 0; k < settings; ++k) {
+      std::string key = in.read_string();
+      record.planner_settings[key] = in.read_string();
+    }
+    record.planner_status = in.read_string();
+    record.planning_time_s = in.read_f64();
+    record.time_limit_s = in.read_f64();
+    record.planner_seed = in.read_u64();
+    const std::uint64_t samples = in.read_u64();
+    if (samples == 0 || samples > in.remaining() / (7 * sizeof(double))) {
+      in.fail("corrupt training state (demonstration path)");
+    }
+    input.path.samples.resize(samples);
+    for (PathSample& sample : input.path.samples) {
+      for (double* value : {&sample.t, &sample.state.x, &sample.state.y, &sample.state.z, &sample.state.psi,
+                            &sample.state.psi_dot, &sample.tau}) {
+        *value = in.read_f64();
+      }
+    }
+    demonstration_inputs_.push_back(std::move(input));
+  }
+  replay_demonstrations(/*fresh=*/false);
+  demonstration_buffer_->transitions().load(in);
+  const bool curriculum = in.read_u32() != 0;
+  if (curriculum != (curriculum_ != nullptr)) in.fail("corrupt training state (curriculum)");
+  if (curriculum_) curriculum_->load(in);
+  if (in.read_u64() != history_.curve.size()) in.fail("corrupt training state (curriculum starts)");
+  for (CurveRow& row : history_.curve) row.random_start = in.read_u32() != 0;
+}
+
+// Whether episode `episode` starts on the curriculum's demonstration, and
+// at which of its states.
+std::optional<int> TrainingRun::curriculum_start(int episode) const {
+  if (!curriculum_) return std::nullopt;
+  return curriculum_->start_for_episode(derive_seed(identity_.seed, RandomStream::kDemonstrationStarts), episode);
+}
+
+}  // namespace uavbench::rl
