@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <memory>
 
-#include "uavbench/core/settings.hpp"
 #include "uavbench/rl/environment_registry.hpp"
 #include "uavbench/rl/locomotion_trainer.hpp"
 
@@ -56,20 +55,6 @@ double MujocoTask::compute_reward(const double* achieved, const double* desired,
 
 namespace uavbench::rl {
 
-namespace {
-
-int max_episode_steps_from(const SettingList& settings) {
-  LocomotionConfig config;
-  Settings declared;
-  config.declare(declared);
-  for (const auto& [key, value] : settings) {
-    if (key == "max_episode_steps") declared.set(key, value, "train");
-  }
-  return config.max_episode_steps;
-}
-
-}  // namespace
-
 EnvironmentEntry mujoco_environment_entry() {
   EnvironmentEntry entry;
   entry.prefix = "mujoco:";
@@ -77,7 +62,7 @@ EnvironmentEntry mujoco_environment_entry() {
   entry.summary = "MuJoCo locomotion tasks after Gymnasium's -v4: mujoco:TASK, mujoco:TASK-velocity (docs/mujoco.md)";
   entry.make = [](const std::string& scene, const SettingList& settings) -> std::unique_ptr<Environment> {
     const LocomotionScene parsed = parse_locomotion_scene(scene);
-    return std::make_unique<MujocoTask>(mujoco::find_locomotion_task(parsed.task), max_episode_steps_from(settings),
+    return std::make_unique<MujocoTask>(mujoco::find_locomotion_task(parsed.task), known_loop_settings<LocomotionConfig>(settings).max_episode_steps,
                                         parsed.velocity_goal);
   };
   entry.capabilities = {/*goal_conditioned=*/true, /*flyable_scene=*/false};

@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "training_run.hpp"
+#include "uavbench/rl/environment_registry.hpp"
+#include "uavbench/rl/locomotion_trainer.hpp"
 
 namespace uavbench::rl {
 

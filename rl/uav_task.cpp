@@ -3,7 +3,6 @@
 #include <memory>
 #include <stdexcept>
 
-#include "uavbench/core/settings.hpp"
 #include "uavbench/env/scene_file.hpp"
 #include "uavbench/rl/environment_registry.hpp"
 #include "uavbench/rl/trainer.hpp"
@@ -98,20 +97,6 @@ bool UavTask::compute_terminated(const double*, const double* desired, const dou
 
 namespace uavbench::rl {
 
-namespace {
-
-TrainerConfig config_from(const SettingList& settings) {
-  TrainerConfig config;
-  Settings declared;
-  config.declare(declared);
-  for (const auto& [key, value] : settings) {
-    if (declared.has(key)) declared.set(key, value, "train");
-  }
-  return config;
-}
-
-}  // namespace
-
 std::unique_ptr<UavTask> make_uav_task(const Scene& scene, const TrainerConfig& config) {
   return std::make_unique<UavTask>(learner_scene(scene, config),
                                    ObservationNormalizer::for_scene(scene, config.goal_features),
@@ -124,7 +109,7 @@ EnvironmentEntry uav_environment_entry() {
   entry.kind = "uav";
   entry.summary = "the UAV scenes of the paper: a built-in name (uavbench scenes) or a YAML file";
   entry.make = [](const std::string& scene, const SettingList& settings) -> std::unique_ptr<Environment> {
-    return make_uav_task(load_scene(scene), config_from(settings));
+    return make_uav_task(load_scene(scene), known_loop_settings<TrainerConfig>(settings));
   };
   entry.capabilities = {/*goal_conditioned=*/true, /*flyable_scene=*/true};
   entry.loop = {LoopDefaults::Unit::kEpisode, LoopDefaults::Unit::kEpisode};

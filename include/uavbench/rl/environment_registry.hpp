@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "uavbench/core/settings.hpp"
 #include "uavbench/core/settings_file.hpp"
 #include "uavbench/rl/environment.hpp"
 
@@ -73,6 +74,20 @@ struct EnvironmentRegistration {
 const EnvironmentEntry& find_environment(const std::string& scene);
 bool scene_has_goals(const std::string& scene);
 std::unique_ptr<Environment> make_environment(const std::string& scene, const SettingList& settings = {});
+
+// A loop's settings struct (one with declare(Settings&)) at its defaults,
+// then those of `settings` it declares: what a factory reads of the loop's
+// settings (the rest belong to the agent or to another kind's loop).
+template <typename LoopConfig>
+LoopConfig known_loop_settings(const SettingList& settings) {
+  LoopConfig config;
+  Settings declared;
+  config.declare(declared);
+  for (const auto& [key, value] : settings) {
+    if (declared.has(key)) declared.set(key, value, "train");
+  }
+  return config;
+}
 
 // The built-in entries (rl/uav_task_entry.cpp, rl/mujoco_task_entry.cpp).
 EnvironmentEntry uav_environment_entry();
