@@ -27,6 +27,9 @@ add_library(uavbench_rl
   math_backend.cpp
   observation_normalizer.cpp
   hindsight_relabeller.cpp
+  environment_registry.cpp
+  uav_task.cpp
+  mujoco_task.cpp
   checkpoint.cpp
   policy_rollout.cpp
   exploring_start.cpp
@@ -38,10 +41,12 @@ add_library(uavbench_rl
   training_state.cpp
   resume_check.cpp
   trainer.cpp
+  training_run_demonstrations.cpp
+  training_run_records.cpp
   locomotion_log.cpp
   locomotion_state.cpp
   locomotion_evaluation.cpp
-  velocity_relabeller.cpp
+  locomotion_scene.cpp
   locomotion_trainer.cpp
   environment_kind.cpp)
 target_include_directories(uavbench_rl PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)

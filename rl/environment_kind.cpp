@@ -1,15 +1,10 @@
 #include "uavbench/rl/environment_kind.hpp"
 
+#include "uavbench/rl/environment_registry.hpp"
+
 namespace uavbench::rl {
 
 namespace {
-
-constexpr const char* kMujocoPrefix = "mujoco:";
-constexpr const char* kGoalSuffix = "-velocity";
-
-bool ends_with(const std::string& text, const std::string& suffix) {
-  return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
 
 // In the order of the enum.
 const EnvironmentKindTraits kTraits[] = {
@@ -20,9 +15,11 @@ const EnvironmentKindTraits kTraits[] = {
 
 }  // namespace
 
+// The environment registry knows the kinds; this names what a caller may
+// ask of them.
 EnvironmentKind environment_kind(const std::string& scene) {
-  if (scene.rfind(kMujocoPrefix, 0) != 0) return EnvironmentKind::kUavScene;
-  return ends_with(scene, kGoalSuffix) ? EnvironmentKind::kMujocoGoalTask : EnvironmentKind::kMujocoTask;
+  if (find_environment(scene).capabilities.flyable_scene) return EnvironmentKind::kUavScene;
+  return scene_has_goals(scene) ? EnvironmentKind::kMujocoGoalTask : EnvironmentKind::kMujocoTask;
 }
 
 const EnvironmentKindTraits& environment_kind_traits(EnvironmentKind kind) { return kTraits[static_cast<int>(kind)]; }

@@ -30,9 +30,10 @@ struct EnvironmentKindTraits {
   TrainingBudget budget;
 };
 
-// The kind of a scene as `train --scene` and suite files name it. The
-// name's form decides (mujoco:... is a MuJoCo task); whether such a task
-// or scene exists is checked where it is loaded.
+// The kind of a scene as `train --scene` and suite files name it, from the
+// environment registry's entry for it (environment_registry.hpp): a
+// flyable scene is a UAV scene, any other kind a task with or without
+// goals. A MuJoCo name with an unknown task is an InputError.
 EnvironmentKind environment_kind(const std::string& scene);
 
 const EnvironmentKindTraits& environment_kind_traits(EnvironmentKind kind);
