@@ -15,6 +15,10 @@ option(UAVBENCH_USE_OPENBLAS "Route Eigen's large products through OpenBLAS (EIG
 option(UAVBENCH_OPENMP "Let Eigen's products run on several threads (OpenMP)" ON)
 option(UAVBENCH_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
 option(UAVBENCH_FUZZ "Build fuzz/ as libFuzzer programs (clang; scripts/fuzz.sh)" OFF)
+# The MuJoCo locomotion tasks (mujoco/, docs/mujoco.md). Without them the
+# mujoco:TASK scenes are refused with one line saying how this build was
+# made, and the installed package does not need MuJoCo.
+option(UAVBENCH_MUJOCO "Build the MuJoCo locomotion tasks (Debian's libmujoco-dev)" ON)
 
 add_compile_options(-Wall -Wextra)
 # Eigen's packing buffers on the stack instead of fresh mmap memory per
@@ -43,7 +47,9 @@ find_package(fcl REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(mujoco REQUIRED)
+if(UAVBENCH_MUJOCO)
+  find_package(mujoco REQUIRED)
+endif()
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
 
@@ -57,6 +63,9 @@ enable_testing()
 # and a target links only the rooms it may use; tests/layout checks the
 # includes against the same rule.
 foreach(part core env mujoco rl planners eval)
+  if(part STREQUAL "mujoco" AND NOT UAVBENCH_MUJOCO)
+    continue()
+  endif()
   add_subdirectory(${part})
 endforeach()
 # Headers and the CMake package for projects outside the tree (examples/).

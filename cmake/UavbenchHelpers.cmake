@@ -23,11 +23,15 @@ function(uavbench_add_bench name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark benchmark::benchmark_main)
 endfunction()
 
-# Sub-folders of tests/ and bench/ each own their CMakeLists.txt.
+# Sub-folders of tests/ and bench/ each own their CMakeLists.txt; their
+# mujoco/ only in a build with MuJoCo.
 function(uavbench_add_existing_subdirectories)
   file(GLOB children LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
   list(SORT children)
   foreach(child ${children})
+    if(child STREQUAL "mujoco" AND NOT UAVBENCH_MUJOCO)
+      continue()
+    endif()
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${child}/CMakeLists.txt)
       add_subdirectory(${child})
     endif()

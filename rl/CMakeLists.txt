@@ -1,5 +1,7 @@
-# The learners: Eigen networks, Adam, replay buffer, HER, SAC, DDPG, the
-# training loop and checkpoints. Depends on uavbench_env (and so core) only.
+# The learners: Eigen networks, Adam, replay buffer, HER, SAC, DDPG, TD3, the
+# environment interface with the UAV scene and (when the build has them)
+# the MuJoCo tasks behind it, the training loops and checkpoints. Depends on
+# uavbench_env, and on uavbench_mujoco only where UAVBENCH_MUJOCO is on.
 
 # The update path: everything an agent's update() runs. Built a second time
 # with Eigen's allocation check switched on for the no-allocation test
@@ -29,7 +31,6 @@ add_library(uavbench_rl
   hindsight_relabeller.cpp
   environment_registry.cpp
   uav_task.cpp
-  mujoco_task.cpp
   checkpoint.cpp
   policy_rollout.cpp
   exploring_start.cpp
@@ -45,12 +46,20 @@ add_library(uavbench_rl
   training_run_records.cpp
   locomotion_log.cpp
   locomotion_state.cpp
-  locomotion_evaluation.cpp
-  locomotion_scene.cpp
-  locomotion_trainer.cpp
   environment_kind.cpp)
+# What needs MuJoCo, or in a build without it what refuses its scenes.
+if(UAVBENCH_MUJOCO)
+  target_sources(uavbench_rl PRIVATE
+    mujoco_task.cpp
+    locomotion_evaluation.cpp
+    locomotion_scene.cpp
+    locomotion_trainer.cpp)
+  target_link_libraries(uavbench_rl PUBLIC uavbench_mujoco)
+else()
+  target_sources(uavbench_rl PRIVATE without_mujoco.cpp)
+endif()
 target_include_directories(uavbench_rl PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-target_link_libraries(uavbench_rl PUBLIC uavbench_env uavbench_mujoco Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(uavbench_rl PUBLIC uavbench_env Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 
 # The backend of Eigen's large products (docs/learners.md, "Math backend"); the
 # benchmark in bench/rl decides the default. Public, so that every unit that

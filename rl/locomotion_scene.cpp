@@ -61,4 +61,10 @@ LocomotionScene parse_locomotion_scene(const std::string& scene) {
   throw InputError("scene '" + scene + "': no such MuJoCo task (known: " + known + ", each also with " + suffix + ")");
 }
 
+bool have_mujoco() { return true; }
+
+std::string locomotion_model_xml(const std::string& scene) {
+  return mujoco::find_locomotion_task(parse_locomotion_scene(scene).task).model_xml();
+}
+
 }  // namespace uavbench::rl

@@ -8,12 +8,16 @@ add_library(uavbench_cli
   scene_commands.cpp
   rollout_command.cpp
   eval_command.cpp
-  locomotion_eval.cpp
   queries_command.cpp
   suite_command.cpp
   train_command.cpp
   agents_command.cpp
   plan_command.cpp)
+if(UAVBENCH_MUJOCO)
+  target_sources(uavbench_cli PRIVATE locomotion_eval.cpp)
+else()
+  target_sources(uavbench_cli PRIVATE without_mujoco.cpp)
+endif()
 target_include_directories(uavbench_cli PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 # Public: a program's registration file includes the rooms' headers.
 target_link_libraries(uavbench_cli

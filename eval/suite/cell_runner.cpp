@@ -18,7 +18,6 @@
 #include "uavbench/env/scene_file.hpp"
 #include "uavbench/eval/suite/cell_steps.hpp"
 #include "uavbench/eval/suite/method_environment.hpp"
-#include "uavbench/mujoco/locomotion_task.hpp"
 #include "uavbench/rl/binary_io.hpp"
 #include "uavbench/rl/demonstration.hpp"
 #include "uavbench/rl/environment_kind.hpp"
@@ -152,8 +151,7 @@ std::string inputs_digest(const SuiteSpec& spec, const SuiteCell& cell) {
   // A MuJoCo cell reads its task's model (built into the program, which a
   // new build may change) and nothing else: no vehicle, queries or demonstrations.
   if (!rl::environment_kind_traits(cell.scene).uav_scene) {
-    const rl::LocomotionScene task = rl::parse_locomotion_scene(cell.scene);
-    return hex_digest(cell.scene + '\0' + mujoco::find_locomotion_task(task.task).model_xml());
+    return hex_digest(cell.scene + '\0' + rl::locomotion_model_xml(cell.scene));
   }
   std::string contents = scene_to_yaml(load_scene(resolve_suite_scene(spec, cell.scene)));
   contents += '\0';

@@ -27,6 +27,8 @@ uavbench_add_test(rl_training_test
     demonstration_training_test.cpp landing_margin_test.cpp goal_features_test.cpp
   LIBS uavbench_rl)
 
-uavbench_add_test(rl_locomotion_test
-  SOURCES locomotion_trainer_test.cpp velocity_goal_relabelling_test.cpp environment_test.cpp
-  LIBS uavbench_rl)
+if(UAVBENCH_MUJOCO)
+  uavbench_add_test(rl_locomotion_test
+    SOURCES locomotion_trainer_test.cpp velocity_goal_relabelling_test.cpp environment_test.cpp
+    LIBS uavbench_rl)
+endif()

@@ -47,7 +47,13 @@ struct LocomotionScene {
   bool velocity_goal = false;
 };
 bool is_locomotion_scene(const std::string& scene);
+// Whether this build has the MuJoCo tasks (CMake's UAVBENCH_MUJOCO); without
+// them every mujoco:TASK scene is refused with one line saying so.
+bool have_mujoco();
 LocomotionScene parse_locomotion_scene(const std::string& scene);  // InputError naming the tasks
+// The MJCF text of the scene's task: what a suite's cell digests, since a
+// new build may change the model built into the program.
+std::string locomotion_model_xml(const std::string& scene);
 
 // Called by train() for a MuJoCo scene; request.steps is the budget
 // (request.episodes must be 0). Same seed and threads: the same curve.csv,

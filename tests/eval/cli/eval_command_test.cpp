@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/mujoco.hpp"
 #include "support/cli_run.hpp"
 #include "uavbench/core/csv_table.hpp"
 #include "uavbench/core/io.hpp"
@@ -200,6 +201,7 @@ nlohmann::json train_and_evaluate(const TempDir& dir, const std::string& scene, 
 }
 
 TEST(EvalCommandTest, OnAMujocoTaskAPolicyRunsItsTrainingsEvaluationEpisodeByEpisode) {
+  UAVBENCH_SKIP_WITHOUT_MUJOCO();
   TempDir dir;
   const auto summary = train_and_evaluate(dir, "mujoco:hopper", "--checkpoint best");
   ASSERT_FALSE(HasFailure());
@@ -241,6 +243,7 @@ TEST(EvalCommandTest, OnAMujocoTaskAPolicyRunsItsTrainingsEvaluationEpisodeByEpi
 }
 
 TEST(EvalCommandTest, OnAVelocityGoalTheTargetsAreSpreadOverTheRange) {
+  UAVBENCH_SKIP_WITHOUT_MUJOCO();
   TempDir dir;
   const auto summary = train_and_evaluate(dir, "mujoco:halfcheetah-velocity", "--episodes 4");
   ASSERT_FALSE(HasFailure());
@@ -261,6 +264,7 @@ TEST(EvalCommandTest, OnAVelocityGoalTheTargetsAreSpreadOverTheRange) {
 }
 
 TEST(EvalCommandTest, OnAMujocoTaskWhatIsForPathsIsOneLineError) {
+  UAVBENCH_SKIP_WITHOUT_MUJOCO();
   TempDir dir;
   ASSERT_NO_FATAL_FAILURE(train_mujoco(dir, "mujoco:hopper"));
   ASSERT_EQ(run_cli("rollout --scene env1 --out " + dir.file("traj.csv")).exit_code, 0);

@@ -1,5 +1,6 @@
 // What a method can run against what an environment kind offers
 // (eval/suite/method_environment.hpp, rl/environment_kind.hpp).
+#include "support/mujoco.hpp"
 #include "uavbench/eval/suite/method_environment.hpp"
 
 #include <gtest/gtest.h>
@@ -18,6 +19,7 @@ SuiteMethod learner(const std::string& name) { return {SuiteMethod::Kind::kLearn
 
 // The name's form decides the kind; what exists is checked where it is loaded.
 TEST(EnvironmentKindTest, TheSceneNameGivesTheKind) {
+  UAVBENCH_SKIP_WITHOUT_MUJOCO();
   EXPECT_EQ(rl::environment_kind("env2"), EnvironmentKind::kUavScene);
   EXPECT_EQ(rl::environment_kind("scenes/my-mujoco:scene.yaml"), EnvironmentKind::kUavScene);
   EXPECT_EQ(rl::environment_kind("mujoco:hopper"), EnvironmentKind::kMujocoTask);
@@ -25,6 +27,7 @@ TEST(EnvironmentKindTest, TheSceneNameGivesTheKind) {
 }
 
 TEST(EnvironmentKindTest, OnlyTheUavSceneHasAPathToPlanAndOnlyMujocoCountsSteps) {
+  UAVBENCH_SKIP_WITHOUT_MUJOCO();
   const rl::EnvironmentKindTraits& uav = rl::environment_kind_traits("env1");
   EXPECT_TRUE(uav.uav_scene);
   EXPECT_TRUE(uav.goals);
@@ -39,6 +42,7 @@ TEST(EnvironmentKindTest, OnlyTheUavSceneHasAPathToPlanAndOnlyMujocoCountsSteps)
 }
 
 TEST(MethodEnvironmentTest, PlannersNeedAUavSceneAndAgentsRunWhatTheirEntrySays) {
+  UAVBENCH_SKIP_WITHOUT_MUJOCO();
   EXPECT_TRUE(method_can_run(planner("ompl-sst"), "env2"));
   EXPECT_EQ(why_method_cannot_run(planner("ompl-sst"), "mujoco:hopper").value_or(""),
             "a planner cannot run the MuJoCo task mujoco:hopper (it plans in a UAV scene)");
@@ -58,6 +62,7 @@ TEST(MethodEnvironmentTest, PlannerEntriesSayWhatTheyNeed) {
 }
 
 TEST(MethodEnvironmentTest, ALearnersBudgetIsTheOneItsSceneCounts) {
+  UAVBENCH_SKIP_WITHOUT_MUJOCO();
   EXPECT_EQ(learner_budget(learner("sac"), "env1").episodes, 10);
   EXPECT_EQ(learner_budget(learner("sac"), "env1").steps, 0u);
   EXPECT_EQ(learner_budget(learner("sac"), "mujoco:ant").episodes, 0);

@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/mujoco.hpp"
 #include "support/cli_run.hpp"
 #include "uavbench/core/csv_table.hpp"
 #include "uavbench/core/io.hpp"
@@ -207,6 +208,7 @@ TEST_F(LocalSlurm, BadSlurmOptionsAreOneLineErrorsBeforeAnythingIsSubmitted) {
 // task like any other, beside a planner's on a UAV scene, with a time limit
 // from its steps.
 TEST_F(LocalSlurm, AMujocoCellRunsAsAnArrayTaskBesideAUavCell) {
+  UAVBENCH_SKIP_WITHOUT_MUJOCO();
   const std::string suite = dir_->write("mixed.yaml", R"(name: mixed
 scenes: [env1, mujoco:hopper]
 seeds: [1]
@@ -276,6 +278,7 @@ TEST(SlurmBatchScriptTest, TheDefaultTimeLimitCoversTheLongestCellWithHeadroom) 
 // A MuJoCo learner's budget is its steps at 20 ms each (docs/suites.md, "On
 // a cluster"): 600,000 steps are 200 minutes, plus ten.
 TEST(SlurmBatchScriptTest, AMujocoCellIsGivenTimeForItsSteps) {
+  UAVBENCH_SKIP_WITHOUT_MUJOCO();
   TempDir dir;
   const SuiteSpec spec = load_suite(dir.write("suite.yaml", R"(name: m
 scenes: [env1, mujoco:walker2d]

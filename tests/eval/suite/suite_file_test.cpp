@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/mujoco.hpp"
 #include "support/temp_dir.hpp"
 #include "uavbench/core/error.hpp"
 #include "uavbench/rl/agent_registry.hpp"
@@ -133,6 +134,7 @@ planners:
 )";
 
 TEST(SuiteFileTest, PlannersHaveNoCellsOnMujocoTasksAndLearnersTrainThereForSteps) {
+  UAVBENCH_SKIP_WITHOUT_MUJOCO();
   TempDir dir;
   const SuiteSpec spec = load_suite(dir.write("suite.yaml", kMixedSuite));
   EXPECT_EQ(spec.methods[0].episodes, 10);
@@ -161,6 +163,7 @@ TEST(SuiteFileTest, PlannersHaveNoCellsOnMujocoTasksAndLearnersTrainThereForStep
 }
 
 TEST(SuiteFileTest, BadMujocoEntriesAreRefusedWithTheirField) {
+  UAVBENCH_SKIP_WITHOUT_MUJOCO();
   // A learner's budget is required on the kind of scene it meets, and refused on the other.
   EXPECT_NE(load_error(replace(kMixedSuite, "episodes: 10, steps: 600", "episodes: 10"))
                 .find("'learners[0].steps': missing: the learner runs on the MuJoCo scene mujoco:hopper"),
@@ -214,6 +217,7 @@ const rl::AgentRegistration kUavOnlyAgent{{"uav-only-sac", "SAC, registered by t
                                            rl::AgentCapabilities{{rl::EnvironmentKind::kUavScene}}}};
 
 TEST(SuiteFileTest, AnAgentIsRefusedTheKindsItsEntryLeavesOut) {
+  UAVBENCH_SKIP_WITHOUT_MUJOCO();
   const std::string uav_only = replace(kMixedSuite, "{agent: sac, episodes: 10, steps: 600}", "{agent: uav-only-sac, episodes: 10}");
   EXPECT_NE(load_error(uav_only).find("'learners[0]': agent 'uav-only-sac' cannot run the MuJoCo task mujoco:hopper "
                                       "(it runs UAV scenes); give it 'scenes:' without it"),
@@ -230,6 +234,7 @@ TEST(SuiteFileTest, AnAgentIsRefusedTheKindsItsEntryLeavesOut) {
 }
 
 TEST(SuiteFileTest, AnAgentThatRelabelsGoalsIsRefusedATaskWithoutGoals) {
+  UAVBENCH_SKIP_WITHOUT_MUJOCO();
   // sacher's HER needs goals: the velocity-goal task has them, the plain task not.
   const std::string sacher = replace(kMixedSuite, "{agent: td3, steps: 1e6, scenes: [mujoco:hopper]", "{agent: sacher, steps: 1e6, scenes: [mujoco:hopper]");
   EXPECT_NE(load_error(sacher).find("'learners[1].scenes[0]': agent 'sacher' cannot run the MuJoCo task mujoco:hopper "
@@ -242,6 +247,7 @@ TEST(SuiteFileTest, AnAgentThatRelabelsGoalsIsRefusedATaskWithoutGoals) {
 
 // suites/mujoco.yaml (not run by the tests: 20 cells of 0.8-1.8 h each).
 TEST(SuiteFileTest, TheMujocoSuiteIsTwentyLearnerCellsOfAMillionSteps) {
+  UAVBENCH_SKIP_WITHOUT_MUJOCO();
   const SuiteSpec spec = load_suite(UAVBENCH_SOURCE_DIR "/suites/mujoco.yaml");
   const std::vector<SuiteCell> cells = suite_cells(spec);
   EXPECT_EQ(cells.size(), 3u * 4u + 2u * 4u);

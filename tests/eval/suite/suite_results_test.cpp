@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/mujoco.hpp"
 #include "support/temp_dir.hpp"
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
@@ -152,6 +153,7 @@ TEST_F(SuiteResultsFilesTest, ATiltLimitedVerdictSaysHowHardThePathTurnsAndWhatT
 // A MuJoCo cell only trains: its result is run.json's locomotion block and
 // timings and evals.csv, none of the UAV fields.
 TEST(SuiteResultsTest, AMujocoCellIsReadFromItsRunRecordAndEvaluations) {
+  UAVBENCH_SKIP_WITHOUT_MUJOCO();
   testing::TempDir dir;
   const std::filesystem::path cell = dir.path() / "cells" / "sacher" / "mujoco-ant-velocity" / "seed-2";
   std::filesystem::create_directories(cell / "train");
