@@ -5,6 +5,7 @@ add_library(uavbench_planners
   ompl_state_space.cpp
   ompl_solve.cpp
   ompl_control_planner.cpp
+  guarded_dubins_space.cpp
   dubins_planner.cpp
   plan_bench.cpp
   zero_torque_planner.cpp

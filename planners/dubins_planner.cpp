@@ -21,6 +21,7 @@
 #include "uavbench/env/collision_world.hpp"
 #include "uavbench/env/kinematics.hpp"
 #include "uavbench/env/reward.hpp"
+#include "uavbench/planners/guarded_dubins_space.hpp"
 #include "uavbench/planners/ompl_solve.hpp"
 #include "uavbench/planners/ompl_state_space.hpp"
 
@@ -242,7 +243,8 @@ std::string DubinsPlanner::name() const {
 }
 
 DubinsPlanner::SpaceInformationPtr DubinsPlanner::make_space_information(const Scene& scene) const {
-  auto space = std::make_shared<ob::DubinsStateSpace>(scene.kinematics.v1 / max_yaw_rate_);
+  // OMPL's Dubins space, less the state pairs on which OMPL 1.5.2 aborts.
+  auto space = std::make_shared<GuardedDubinsStateSpace>(scene.kinematics.v1 / max_yaw_rate_);
   ob::RealVectorBounds bounds(2);
   bounds.setLow(0, scene.bounds.x.lo);
   bounds.setHigh(0, scene.bounds.x.hi);
