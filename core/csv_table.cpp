@@ -41,6 +41,16 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& origin) {
     if (trimmed(line).empty()) continue;
     std::vector<std::string> fields = split_fields(line);
     if (table.header_.empty()) {
+      // Columns are found by name: a second column of a name would never be read.
+      for (std::size_t i = 0; i < fields.size(); ++i) {
+        for (std::size_t j = 0; j < i; ++j) {
+          if (fields[i] == fields[j]) {
+            throw InputError(origin + ":" + std::to_string(line_number) + ": column '" + fields[i] +
+                             "' named twice in the header (columns " + std::to_string(j + 1) + " and " +
+                             std::to_string(i + 1) + ")");
+          }
+        }
+      }
       table.header_ = std::move(fields);
       continue;
     }

@@ -29,6 +29,46 @@ void create_output_directory(const std::string& dir, const std::string& option) 
   }
 }
 
+void check_output_directory(const std::string& dir, const std::string& option) {
+  if (dir.empty()) throw InputError(option + ": empty; give a directory");
+  // The directory itself or, when it is still to be made, the nearest of
+  // its parents that exists: a directory to write in, or refused now.
+  std::filesystem::path existing(dir);
+  while (true) {
+    std::error_code ec;
+    const std::filesystem::file_status status = std::filesystem::status(existing, ec);
+    if (std::filesystem::exists(status)) break;
+    const bool missing = ec == std::errc::no_such_file_or_directory || ec == std::errc::not_a_directory;
+    if (ec && !missing) throw InputError(option + " " + dir + ": cannot create the directory: " + ec.message());
+    if (!existing.has_parent_path() || existing.parent_path() == existing) {
+      existing = ".";  // a relative path's first part: made in the working directory
+      break;
+    }
+    existing = existing.parent_path();
+  }
+  if (!std::filesystem::is_directory(existing)) {
+    throw InputError(option + " " + dir + ": cannot create the directory: a file is in the way (" + existing.string() + ")");
+  }
+  if (::access(existing.c_str(), W_OK) != 0) {
+    throw InputError(option + " " + dir + ": cannot write in " + existing.string() + ": " + std::strerror(errno));
+  }
+}
+
+void create_output_file_directory(const std::string& file, const std::string& option) {
+  if (file.empty()) throw InputError(option + ": empty; give a file name");
+  const std::filesystem::path path(file);
+  const std::string name = path.filename().string();
+  std::error_code ec;
+  if (name.empty() || name == "." || name == ".." || std::filesystem::is_directory(path, ec)) {
+    throw InputError(option + " " + file + ": is a directory; give a file name");
+  }
+  if (!path.parent_path().empty()) {
+    check_output_directory(path.parent_path().string(), option);
+    create_output_directory(path.parent_path().string(), option);
+  }
+  check_output_file(file, option);
+}
+
 void check_output_file(const std::string& file, const std::string& option) {
   if (file.empty()) throw InputError(option + ": empty; give a file name");
   std::error_code ec;

@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <set>
+#include <sstream>
+#include <vector>
+
+#include <yaml-cpp/eventhandler.h>
 
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
@@ -18,6 +22,21 @@ std::string join(std::initializer_list<const char*> names) {
   }
   return out;
 }
+
+// Records where each document of a stream starts, and nothing else.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
 
 }  // namespace
 
@@ -86,11 +105,30 @@ std::string YamlReader::text(const YAML::Node& node, const std::string& field) c
 }
 
 YAML::Node YamlReader::load(const std::string& text) const {
+  YAML::Node root;
+  DocumentStarts documents;
   try {
-    return YAML::Load(text);
+    root = YAML::Load(text);
+    // YAML::Load reads the first document and drops the rest without a
+    // word: look for a second one. (Not YAML::LoadAll: on a stray ',' its
+    // parser starts a document without moving, forever.)
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    if (parser.HandleNextDocument(documents)) parser.HandleNextDocument(documents);
   } catch (const YAML::Exception& e) {
     throw InputError(origin_ + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
+  if (documents.starts.size() > 1) {
+    const YAML::Mark& second = documents.starts[1];
+    if (second.pos == documents.starts[0].pos) {
+      throw InputError(origin_ + ":" + std::to_string(second.line + 1) +
+                       ": not valid YAML: the parser cannot read past this point (a stray ',' or the like)");
+    }
+    throw InputError(origin_ + ":" + std::to_string(second.line + 1) +
+                     ": a second YAML document begins here; the file must hold one (remove the '---' or '...' "
+                     "and what follows, or merge it into the first)");
+  }
+  return root;
 }
 
 }  // namespace uavbench

@@ -367,6 +367,8 @@ PlanResult DubinsPlanner::plan(const Scene& scene, const PlanBudget& budget, std
   const ompl_uav::SolveRecord record = ompl_uav::solve_with_record(*planner, pdef, budget.time_limit_s);
   result.planning_time_s = record.planning_time_s;
   result.statistics["turning_radius_m"] = scene.kinematics.v1 / max_yaw_rate_;
+  result.statistics["dubins_turned_pairs"] =
+      static_cast<double>(si->getStateSpace()->as<GuardedDubinsStateSpace>()->turned_pairs());
   ompl_uav::add_solve_statistics(record, &result.statistics);
   if (!pdef->hasSolution()) {
     result.status = PlanStatus::kTimeout;

@@ -108,6 +108,7 @@ double GuardedDubinsStateSpace::heading_nudge(const ob::State* from, const ob::S
 }
 
 void GuardedDubinsStateSpace::turned(const ob::State* from, double nudge, ob::State* scratch) const {
+  turned_pairs_.fetch_add(1, std::memory_order_relaxed);
   copyState(scratch, from);
   auto* s = scratch->as<StateType>();
   s->setYaw(s->getYaw() + nudge);

@@ -84,7 +84,9 @@ int run_plan_queries(const PlanOptions& options) {
   const eval::VehicleConfig vehicle = options.vehicle.empty() ? eval::VehicleConfig{} : eval::load_vehicle_file(options.vehicle);
   const PlannerRegistry::Entry& entry = PlannerRegistry::instance().find(options.planner);
   apply_settings(*entry.make(), options.settings);  // a bad setting fails before any planning
-  create_output_directory(options.out, "--out");
+  // Made once every query is answered: a planner reads some of its input
+  // only when it plans (warm_start), and a refused run leaves nothing.
+  check_output_directory(options.out, "--out");
   set_planner_diagnostics(options.verbose);
   std::cerr << "uavbench plan: planner " << options.planner << ", " << queries.size() << " queries of scene " << scene.name
             << " (" << options.queries << "), time limit " << options.time_limit_s << " s each, out " << options.out << '\n';
@@ -107,6 +109,7 @@ int run_plan_queries(const PlanOptions& options) {
   summary.source = options.planner;
   summary.time_limit_s = options.time_limit_s;
   summary.vehicle = options.vehicle.empty() ? "default" : options.vehicle;
+  create_output_directory(options.out, "--out");
   eval::write_query_results(options.out, summary, run.outcomes, run.paths);
   std::cout << nlohmann::json(summary).dump() << '\n';
   return 0;
@@ -118,7 +121,9 @@ int run_plan(const PlanOptions& options) {
   const Scene scene = load_scene(options.scene);
   std::unique_ptr<Planner> planner = PlannerRegistry::instance().find(options.planner).make();
   apply_settings(*planner, options.settings);
-  create_output_directory(options.out, "--out");
+  // Made after planning: a planner reads some of its input only when it
+  // plans (warm_start), and a refused run leaves nothing.
+  check_output_directory(options.out, "--out");
   set_planner_diagnostics(options.verbose);
   if (options.verbose) {
     std::cerr << "uavbench plan: planner " << planner->name() << ", scene " << scene.name << ", time limit "
@@ -168,6 +173,7 @@ int run_plan(const PlanOptions& options) {
   }
   if (!result.message.empty()) summary["message"] = result.message;
   // The path and the run.json that scores it, written together.
+  create_output_directory(options.out, "--out");
   FileBatch outputs;
   const std::filesystem::path out(options.out);
   if (!result.path.empty()) outputs.add((out / "path.csv").string(), path_csv(result.path));

@@ -1,5 +1,4 @@
 // `uavbench rollout`: fly a torque sequence through a scene and score it.
-#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -92,9 +91,7 @@ int run_rollout(const RolloutOptions& options) {
   if (options.seed) env.reset(*options.seed);
   const Flight flight = fly(scene, env.state(), env.goal(), torques);
   if (!options.out.empty()) {
-    const std::filesystem::path parent = std::filesystem::path(options.out).parent_path();
-    if (!parent.empty()) create_output_directory(parent.string(), "--out");
-    check_output_file(options.out, "--out");
+    create_output_file_directory(options.out, "--out");
     write_file_atomically(options.out, trajectory_csv(flight));
   }
 

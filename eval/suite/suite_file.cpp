@@ -305,6 +305,7 @@ std::map<std::string, std::string> read_query_files(const YamlReader& r, const Y
   for (const auto& entry : node) {
     const std::string scene = r.text(entry.first, "queries");
     const std::string field = "queries." + scene;
+    if (files.count(scene) != 0) r.fail(field, "given twice");  // yaml-cpp keeps both keys; the map would keep the last
     if (std::find(spec.scenes.begin(), spec.scenes.end(), scene) == spec.scenes.end()) {
       r.fail(field, "not one of the suite's scenes");
     }

@@ -7,7 +7,8 @@
 namespace uavbench {
 
 // A CSV file read whole, columns found by header name. Every row has the
-// header's field count; anything else is an InputError naming file and line.
+// header's field count and no column name comes twice; anything else is an
+// InputError naming file and line.
 class CsvTable {
  public:
   static CsvTable read(const std::string& file);

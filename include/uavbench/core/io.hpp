@@ -15,6 +15,18 @@ void write_file_atomically(const std::string& file, const std::string& content);
 // the way, no permission).
 void create_output_directory(const std::string& dir, const std::string& option);
 
+// Checks up front, making nothing, that create_output_directory(dir,
+// option) would succeed: `dir` is a directory to write in, or the nearest
+// of its parents that exists is. A command checks its output directory
+// with this when it reads its input, and makes it only once that input
+// has proved good, so that a refused command leaves no directory behind.
+void check_output_directory(const std::string& dir, const std::string& option);
+
+// For an output file whose directory is made when missing: refuses a name
+// that is no file name (empty, a directory, ending in '/'), and a directory
+// that cannot be made, before it makes that directory.
+void create_output_file_directory(const std::string& file, const std::string& option);
+
 // Checks up front that `file` could be written later (for `option`): not
 // empty, not a directory, in an existing writable directory.
 void check_output_file(const std::string& file, const std::string& option);

@@ -39,7 +39,8 @@ class YamlReader {
     return parent.empty() ? key : parent + "." + key;
   }
 
-  // Parses `text`; a syntax error is an InputError with the line number.
+  // Parses `text`, which must hold one YAML document; a syntax error or a
+  // second document is an InputError with the line number.
   YAML::Node load(const std::string& text) const;
 
  private:

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <atomic>
+
 #include <ompl/base/spaces/DubinsStateSpace.h>
 
 namespace uavbench {
@@ -48,9 +50,15 @@ class GuardedDubinsStateSpace : public ompl::base::DubinsStateSpace {
   // How far the start heading is turned: out of the window by a margin [rad].
   static constexpr double kNudge = 3e-6;
 
+  // Calls answered from a turned start so far: 0 means every answer was
+  // OMPL's own (the planner reports it as `dubins_turned_pairs`).
+  long turned_pairs() const { return turned_pairs_.load(std::memory_order_relaxed); }
+
  private:
   // `from` turned by `nudge` into `scratch` (an allocated state).
   void turned(const ompl::base::State* from, double nudge, ompl::base::State* scratch) const;
+
+  mutable std::atomic<long> turned_pairs_{0};
 };
 
 }  // namespace uavbench

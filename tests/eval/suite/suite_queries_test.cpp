@@ -76,5 +76,18 @@ TEST(SuiteQueriesTest, AQueryFileForAnotherSceneOrOfAnotherSceneIsRefusedUpFront
   EXPECT_NE(other.err.find("of scene 'env2-random'"), std::string::npos) << other.err;
 }
 
+// yaml-cpp keeps both keys of a map; the second file would have replaced
+// the first without a word.
+TEST(SuiteQueriesTest, AQueryFileGivenTwiceForOneSceneIsRefused) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("queries --scene env1-random --count 3 --seed 1 --out " + dir.file("q.csv")).exit_code, 0);
+  ASSERT_EQ(run_cli("queries --scene env1-random --count 3 --seed 2 --out " + dir.file("r.csv")).exit_code, 0);
+  write_file_atomically(dir.file("a.yaml"), suite_text("queries: {env1-random: q.csv, env1-random: r.csv}\n"));
+  const CliRun r = run_cli("suite " + dir.file("a.yaml") + " --out " + dir.file("a"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("field 'queries.env1-random': given twice"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir.file("a")));
+}
+
 }  // namespace
 }  // namespace uavbench

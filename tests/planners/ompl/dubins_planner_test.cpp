@@ -1,11 +1,16 @@
 #include "uavbench/planners/dubins_planner.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "uavbench/env/query.hpp"
+#include "uavbench/env/replay.hpp"
 #include "uavbench/env/scene_file.hpp"
+#include "uavbench/planners/planner_registry.hpp"
 
 namespace uavbench {
 namespace {
@@ -82,6 +87,34 @@ TEST(DubinsPlannerTest, BitStarSurvivesAFreeDirectCurveIntoTheGoal) {
         << planner.name() << ": " << result.message;
     EXPECT_FALSE(result.path.samples.empty()) << planner.name();
   }
+}
+
+// Every Dubins planner on seeds 0-9 of env2 and env2b and on ten env2-random
+// queries, 0.2 s each. Before the guarded Dubins space (issue 44),
+// dubins-sst seed 7 aborted the program inside OMPL's Dubins words within
+// 0.2 s on env2 and on env2b.
+TEST(DubinsPlannerTest, NoDubinsPlannerAbortsOnAnySeedOrQuery) {
+  std::vector<std::pair<Scene, std::uint64_t>> problems;
+  for (const char* name : {"env2", "env2b"}) {
+    for (std::uint64_t seed = 0; seed < 10; ++seed) problems.push_back({load_scene(name), seed});
+  }
+  const Scene random = load_scene("env2-random");
+  for (const Query& query : draw_queries(random, 10, 44)) {
+    problems.push_back({scene_for_query(random, query), static_cast<std::uint64_t>(query.id)});
+  }
+  int planners = 0;
+  for (const PlannerRegistry::Entry& entry : PlannerRegistry::instance().entries()) {
+    if (entry.name.rfind("dubins-", 0) != 0) continue;
+    ++planners;
+    for (const auto& [scene, seed] : problems) {
+      const PlanResult result = entry.make()->plan(scene, PlanBudget{0.2}, seed);
+      if (result.path.empty()) continue;
+      // The answer is a flight: its torques replay to its states.
+      EXPECT_EQ(max_state_difference(result.path, replay(scene, result.path).path), 0.0)
+          << entry.name << " " << scene.name << " seed " << seed;
+    }
+  }
+  EXPECT_EQ(planners, 4);
 }
 
 }  // namespace
