@@ -14,7 +14,6 @@ namespace uavbench {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::CliRun;
 using testing::expect_one_line_error;
 using testing::run_cli;
 using testing::TempDir;
@@ -39,9 +38,9 @@ class RefusedCommandTest : public ::testing::Test {
     two_settings_ = files_.write("two-settings.yaml", "learning_rate: 0.001\n---\nbatch_size: 64\n");
     two_vehicles_ = files_.write("two-vehicles.yaml", "hexarotor: {mass: 2.0}\n---\nhexarotor: {mass: 3.0}\n");
     two_suites_ = files_.write("two-suites.yaml", "name: first\nscenes: [env1]\nseeds: [1]\n---\nname: second\n");
-    const CliRun path = run_cli("rollout --scene env1 --out " + files_.file("path.csv"));
+    const testing::CliRun path = run_cli("rollout --scene env1 --out " + files_.file("path.csv"));
     ASSERT_EQ(path.exit_code, 0) << path.err;
-    const CliRun queries = run_cli("queries --scene env2-random --count 2 --seed 1 --out " + files_.file("q.csv"));
+    const testing::CliRun queries = run_cli("queries --scene env2-random --count 2 --seed 1 --out " + files_.file("q.csv"));
     ASSERT_EQ(queries.exit_code, 0) << queries.err;
   }
 
@@ -93,7 +92,7 @@ TEST_F(RefusedCommandTest, NoRefusedCommandLeavesItsOutputBehind) {
 TEST_F(RefusedCommandTest, PlanForQueriesWithAMissingWarmStartLeavesNothing) {
   // It says what it starts on before the first query plans, then refuses.
   TempDir dir;
-  const CliRun r = run_cli("plan --planner nlopt-slsqp --scene env2-random --queries " + files_.file("q.csv") +
+  const testing::CliRun r = run_cli("plan --planner nlopt-slsqp --scene env2-random --queries " + files_.file("q.csv") +
                            " --time-limit 0.2 --set warm_start=/nonexistent.csv --out " + dir.file("out"));
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("uavbench: error: /nonexistent.csv: cannot read"), std::string::npos) << r.err;
@@ -118,7 +117,7 @@ TEST_F(RefusedCommandTest, AnOutputDirectoryThatExistedIsKept) {
 
 TEST_F(RefusedCommandTest, AGoodPlanStillMakesItsDirectoryAndParents) {
   TempDir dir;
-  const CliRun r = run_cli("plan --planner zero-torque --scene env1 --out " + dir.file("a/b"));
+  const testing::CliRun r = run_cli("plan --planner zero-torque --scene env1 --out " + dir.file("a/b"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir.file("a/b/path.csv")));
   EXPECT_TRUE(fs::exists(dir.file("a/b/run.json")));
