@@ -21,7 +21,10 @@ set(UAVBENCH_RL_UPDATE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/sac.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/ddpg.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/td3.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/agent_registry.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/agent_registry.cpp
+  # The kinds an agent's entry runs (its capabilities); the scene -> kind
+  # lookup is the environment registry's, outside this list.
+  ${CMAKE_CURRENT_SOURCE_DIR}/environment_kind.cpp)
 set(UAVBENCH_RL_UPDATE_SOURCES ${UAVBENCH_RL_UPDATE_SOURCES} PARENT_SCOPE)
 
 add_library(uavbench_rl
@@ -45,8 +48,7 @@ add_library(uavbench_rl
   training_run_demonstrations.cpp
   training_run_records.cpp
   locomotion_log.cpp
-  locomotion_state.cpp
-  environment_kind.cpp)
+  locomotion_state.cpp)
 # What needs MuJoCo, or in a build without it what refuses its scenes.
 if(UAVBENCH_MUJOCO)
   target_sources(uavbench_rl PRIVATE

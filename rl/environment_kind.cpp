@@ -1,7 +1,5 @@
 #include "uavbench/rl/environment_kind.hpp"
 
-#include "uavbench/rl/environment_registry.hpp"
-
 namespace uavbench::rl {
 
 namespace {
@@ -14,13 +12,6 @@ const EnvironmentKindTraits kTraits[] = {
 };
 
 }  // namespace
-
-// The environment registry knows the kinds; this names what a caller may
-// ask of them.
-EnvironmentKind environment_kind(const std::string& scene) {
-  if (find_environment(scene).capabilities.flyable_scene) return EnvironmentKind::kUavScene;
-  return scene_has_goals(scene) ? EnvironmentKind::kMujocoGoalTask : EnvironmentKind::kMujocoTask;
-}
 
 const EnvironmentKindTraits& environment_kind_traits(EnvironmentKind kind) { return kTraits[static_cast<int>(kind)]; }
 

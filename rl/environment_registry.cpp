@@ -1,6 +1,7 @@
 #include "uavbench/rl/environment_registry.hpp"
 
 #include "uavbench/core/error.hpp"
+#include "uavbench/rl/environment_kind.hpp"
 
 namespace uavbench::rl {
 
@@ -52,6 +53,13 @@ bool scene_has_goals(const std::string& scene) {
 
 std::unique_ptr<Environment> make_environment(const std::string& scene, const SettingList& settings) {
   return find_environment(scene).make(scene, settings);
+}
+
+// What environment_kind.hpp names of an entry: a flyable scene is a UAV
+// scene, any other kind a task with or without goals.
+EnvironmentKind environment_kind(const std::string& scene) {
+  if (find_environment(scene).capabilities.flyable_scene) return EnvironmentKind::kUavScene;
+  return scene_has_goals(scene) ? EnvironmentKind::kMujocoGoalTask : EnvironmentKind::kMujocoTask;
 }
 
 }  // namespace uavbench::rl
