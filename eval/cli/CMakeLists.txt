@@ -12,7 +12,8 @@ add_library(uavbench_cli
   queries_command.cpp
   suite_command.cpp
   train_command.cpp
-  plan_command.cpp)
+  plan_command.cpp
+  demos_command.cpp)
 target_include_directories(uavbench_cli PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 # Public: a program's registration file includes the rooms' headers.
 target_link_libraries(uavbench_cli

@@ -29,6 +29,7 @@ void add_suite_command(CLI::App& app, Action& action);
 void add_suite_cell_command(CLI::App& app, Action& action);
 void add_report_command(CLI::App& app, Action& action);
 void add_queries_command(CLI::App& app, Action& action);
+void add_demos_command(CLI::App& app, Action& action);
 
 // A --seed: a whole number in [0, 2^64). CLI11 reads "-1" into an unsigned
 // as 2^64 - 1 without a word (and clamps what is larger), and its own range

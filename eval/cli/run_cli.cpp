@@ -29,6 +29,7 @@ int uavbench::run_cli(int argc, char** argv) {
   add_plan_command(app, action);
   add_planners_command(app, action);
   add_plan_bench_command(app, action);
+  add_demos_command(app, action);
   add_eval_command(app, action);
   add_suite_command(app, action);
   add_suite_cell_command(app, action);

@@ -6,6 +6,8 @@ add_library(uavbench_suite
   suite_file.cpp
   cell_steps.cpp
   demonstration_source.cpp
+  demonstration_teacher.cpp
+  demonstration_library_build.cpp
   cell_runner.cpp
   suite_runner.cpp
   slurm_backend.cpp

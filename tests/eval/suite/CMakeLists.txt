@@ -4,3 +4,9 @@ uavbench_add_test(uavbench_suite_tests
     suite_mujoco_test.cpp locomotion_result_test.cpp
   LIBS uavbench_suite uavbench_report nlohmann_json::nlohmann_json)
 add_dependencies(uavbench_suite_tests uavbench)
+
+# The demonstration library: its teacher and `uavbench demos` (kill and resume).
+uavbench_add_test(uavbench_demos_tests
+  SOURCES demonstration_teacher_test.cpp demonstration_library_build_test.cpp
+  LIBS uavbench_suite uavbench_queries nlohmann_json::nlohmann_json)
+add_dependencies(uavbench_demos_tests uavbench)
