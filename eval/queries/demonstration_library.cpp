@@ -264,6 +264,12 @@ std::vector<LibraryDemonstration> read_library_demonstrations(const std::filesys
   std::vector<LibraryDemonstration> demonstrations;
   for (const LibraryEntry& entry : read_library_entries(dir)) {
     if (!entry.clean) continue;
+    // A scene of the same name whose ranges changed draws other queries.
+    const Query drawn = library_query(scene, manifest.seed, entry.index);
+    if (drawn.start != entry.query.start || drawn.goal != entry.query.goal) {
+      throw InputError(library_entry_file(dir, entry.index).string() + ": its query is not the one scene '" + scene.name +
+                       "' draws for it (was the scene file changed since the library was made?)");
+    }
     const std::string file = library_path_file(dir, entry.index).string();
     LibraryDemonstration demonstration{entry.query, read_path_csv(file)};
     if (demonstration.path.empty()) throw InputError(file + ": the path of a clean entry has no states");

@@ -46,11 +46,11 @@ LibraryEntry flown_entry(const Scene& scene, std::uint64_t seed, int index, cons
 
 // The paper's straight flight of Environment I with a goal that moves a
 // little: zero torque lands clean from every query of this scene.
-Scene straight_line_scene(const TempDir& dir) {
+Scene straight_line_scene(const TempDir& dir, const std::string& goal_range = "[0, 0.05]") {
   return load_scene(dir.write("straight.yaml", R"(name: straight-random
 bounds: {x: [-5, 25], y: [-5, 25], z: [0, 10]}
 start: {x: 20, y: 20, z: 10, psi: 3.9269908169872414, psi_dot: 0}
-goal: {x: [0, 0.05], y: [0, 0.05]}
+goal: {x: )" + goal_range + ", y: " + goal_range + R"(}
 landing: {lx: 0.2, ly: 0.2}
 kinematics: {v1: 2, v2: 0.5, dt: 0.1, tau: [-0.5, 0.5]}
 reward: {k1: 0.001, k2: 0.0001, c1: 10, c2: 10, c3: 0.2}
@@ -140,6 +140,8 @@ TEST(DemonstrationLibraryTest, TheReaderReturnsTheCleanEntriesAsQueryAndPathThat
     EXPECT_EQ(again.total_return, fly(scene, d.query.start, d.query.goal, {}).total_return);
   }
   EXPECT_THROW(read_library_demonstrations(dir.path(), load_scene("env1-random")), InputError);
+  // The same name with other ranges draws other queries: refused, not mixed.
+  EXPECT_THROW(read_library_demonstrations(dir.path(), straight_line_scene(dir, "[0, 0.04]")), InputError);
 }
 
 TEST(DemonstrationLibraryTest, TemporariesAndStrayFilesAreNotEntries) {

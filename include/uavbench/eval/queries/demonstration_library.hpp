@@ -109,8 +109,9 @@ std::vector<int> library_entry_indices(const std::filesystem::path& dir);
 std::vector<LibraryEntry> read_library_entries(const std::filesystem::path& dir);
 
 // The clean entries as (query, path) pairs, by index: what
-// `train --demonstrations library:DIR` learns from. Each path is checked to
-// start at its query's start and to be sampled at the scene's dt.
+// `train --demonstrations library:DIR` learns from. Each query is checked
+// to be the one `scene` draws for its index, and each path to start at its
+// query's start and to be sampled at the scene's dt.
 std::vector<LibraryDemonstration> read_library_demonstrations(const std::filesystem::path& dir, const Scene& scene);
 
 }  // namespace uavbench::eval
