@@ -87,14 +87,15 @@ TEST(DemosCommandTest, AKilledRunResumedGivesTheLibraryOfAnUninterruptedOne) {
   for (int attempt = 0; attempt < 3; ++attempt) {
     const pid_t pid = testing::start_cli_in_own_group(demos(killed.string(), count, "--jobs 2 --resume"), dir.file("log"));
     ASSERT_GT(pid, 0);
-    // Kill it (the whole group: workers too) once it has written another entry.
+    // Kill it once it has written another entry: the whole group, or (as
+    // `kill -9 PID` does) the command alone, whose workers must follow.
     const std::size_t before = library_entry_indices(killed).size();
     for (int i = 0; i < 600 && testing::group_running(pid) && library_entry_indices(killed).size() <= before; ++i) usleep(50000);
     if (testing::group_running(pid)) {
-      kill(-pid, SIGKILL);
+      kill(attempt % 2 == 0 ? -pid : pid, SIGKILL);
       ++kills;
     }
-    ASSERT_TRUE(testing::group_ends(pid, 30.0));
+    ASSERT_TRUE(testing::group_ends(pid, 30.0)) << "workers of the killed run are still running";
   }
   EXPECT_GE(kills, 2) << "the run finished before it was killed often enough to test anything";
   EXPECT_LT(library_entry_indices(killed).size(), static_cast<std::size_t>(count));
