@@ -21,6 +21,7 @@ struct DemosOptions {
   std::string out;      // the library's directory
   int jobs = 1;
   bool resume = false;
+  bool retry_failed = false;
   bool quiet = false;
 };
 
@@ -33,6 +34,7 @@ int run_demos(const DemosOptions& options) {
   build.out = options.out;
   build.jobs = options.jobs;
   build.resume = options.resume;
+  build.retry_failed = options.retry_failed;
   build.progress = options.quiet ? nullptr : &std::cerr;
   const eval::LibraryBuildSummary summary = eval::build_demonstration_library(build);
   nlohmann::json line;
@@ -75,6 +77,9 @@ void add_demos_command(CLI::App& app, Action& action) {
   command->add_flag("--resume", options->resume,
                     "Continue the library in --out (the same scene, teacher and seed): entries already there are kept, "
                     "the missing ones planned; a larger --count extends it");
+  command->add_flag("--retry-failed", options->retry_failed,
+                    "With --resume: plan again the entries that are not clean (a teacher stopped by the clock finds less "
+                    "on a loaded machine)");
   command->add_flag("--quiet", options->quiet, "No progress lines");
   command->callback([&action, options] { action = [options] { return run_demos(*options); }; });
 }

@@ -73,7 +73,8 @@ class ProgressLine {
 struct Checked {
   Scene scene;
   LibraryManifest manifest;
-  std::vector<int> present;
+  std::vector<int> present;  // entries there, less the failed ones to plan again
+  std::vector<int> retried;  // failed entries to plan again
 };
 
 // Everything that can be refused, before anything is written.
@@ -84,6 +85,7 @@ Checked check_options(const LibraryBuildOptions& options, const DemonstrationTea
   if (options.jobs < 1 || options.jobs > kMaxLibraryJobs) {
     throw InputError("--jobs " + std::to_string(options.jobs) + ": must be from 1 to " + std::to_string(kMaxLibraryJobs));
   }
+  if (options.retry_failed && !options.resume) throw InputError("--retry-failed: give --resume too (it plans again the failed entries of a library)");
   Checked checked;
   checked.scene = load_scene(options.scene);
   library_query(checked.scene, options.seed, 0);  // a scene with nothing to draw is refused here
@@ -116,6 +118,12 @@ Checked check_options(const LibraryBuildOptions& options, const DemonstrationTea
   if (!checked.present.empty() && checked.present.back() >= options.count) {
     throw InputError("--count " + std::to_string(options.count) + ": the library already holds entry " +
                      std::to_string(checked.present.back()) + "; give at least " + std::to_string(checked.present.back() + 1));
+  }
+  if (options.retry_failed) {
+    checked.present.clear();
+    for (const LibraryEntry& entry : read_library_entries(options.out)) {
+      (entry.clean ? checked.present : checked.retried).push_back(entry.index);
+    }
   }
   return checked;
 }
@@ -206,6 +214,9 @@ LibraryBuildSummary build_demonstration_library(const LibraryBuildOptions& optio
   create_output_directory(options.out.string(), "--out");
   const DirectoryLock lock(options.out.string(), ".demos.lock", "--out " + options.out.string(), "uavbench demos");
   remove_temporaries(options.out);
+  // A failed entry to plan again is removed first: were this run killed,
+  // it is simply missing, and the next resume plans it.
+  for (int index : checked.retried) fs::remove(library_entry_file(options.out, index));
   write_file_atomically(library_manifest_file(options.out).string(), library_manifest_text(checked.manifest));
 
   std::vector<int> todo;
@@ -216,7 +227,8 @@ LibraryBuildSummary build_demonstration_library(const LibraryBuildOptions& optio
   if (options.progress) {
     *options.progress << "uavbench demos: scene " << checked.scene.name << ", teacher " << teacher.spec() << ", seed " << options.seed
                       << ", " << options.count << " entries (" << checked.present.size() << " there, " << todo.size()
-                      << " to plan), " << options.jobs << (options.jobs == 1 ? " job" : " jobs") << ", out " << options.out.string()
+                      << " to plan" << (checked.retried.empty() ? "" : ", " + std::to_string(checked.retried.size()) + " of them again")
+                      << "), " << options.jobs << (options.jobs == 1 ? " job" : " jobs") << ", out " << options.out.string()
                       << std::endl;
   }
   const ProgressLine progress(options.progress, options.count, static_cast<int>(checked.present.size()));

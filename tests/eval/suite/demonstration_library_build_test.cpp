@@ -3,6 +3,7 @@
 // input is one line and leaves nothing behind.
 #include <csignal>
 #include <filesystem>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -119,6 +120,7 @@ TEST(DemosCommandTest, BadInputIsOneLineAndWritesNothing) {
       {"demos --scene env2-random --teacher zero-torque --count 0 --out " + out, "--count 0"},
       {"demos --scene env2-random --teacher zero-torque --count 3 --jobs 0 --out " + out, "--jobs 0"},
       {"demos --scene env2-random --teacher zero-torque --count 3 --seed -1 --out " + out, "seed"},
+      {"demos --scene env2-random --teacher zero-torque --count 3 --retry-failed --out " + out, "give --resume too"},
   };
   for (const auto& [arguments, expected] : cases) {
     testing::expect_one_line_error(run_cli(arguments), expected);
@@ -162,6 +164,14 @@ TEST(DemosCommandTest, AFailedEntryIsRecordedWithWhyAndHasNoPath) {
     EXPECT_FALSE(fs::exists(library_path_file(library, e.index)));
   }
   EXPECT_GT(failed, 0);
+  // --retry-failed plans the failed ones again, and only those.
+  const std::string before = without_times(library);
+  const CliRun retry = run_cli("demos --scene env2-random --teacher zero-torque --count 6 --seed 1 --resume --retry-failed --out " + library);
+  ASSERT_EQ(retry.exit_code, 0) << retry.err;
+  std::ostringstream said;  // (built by a stream: GCC 12 warns of a false overlap in a chain of string +)
+  said << "(" << 6 - failed << " there, " << failed << " to plan, " << failed << " of them again)";
+  EXPECT_NE(retry.err.find(said.str()), std::string::npos) << retry.err;
+  EXPECT_EQ(without_times(library), before);
 }
 
 }  // namespace

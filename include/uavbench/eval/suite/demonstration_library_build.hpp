@@ -24,6 +24,7 @@ struct LibraryBuildOptions {
   std::filesystem::path out;    // the library's directory
   int jobs = 1;                 // worker processes; 1 plans in this process
   bool resume = false;          // continue the library in `out`
+  bool retry_failed = false;    // with resume: plan again the entries that are not clean
   std::ostream* progress = nullptr;  // a line per finished entry (ETA); null: silent
 };
 
@@ -41,7 +42,9 @@ struct LibraryBuildSummary {
 // that bad input is refused with one InputError before anything is
 // written; then plans the missing entries and rewrites entries.csv.
 // A larger count on resume extends the library (its first entries stay);
-// a count below an entry already there is refused.
+// a count below an entry already there is refused. With retry_failed the
+// entries that are not clean are removed first and planned again (a
+// clock-bound teacher on a loaded machine finds less than on an idle one).
 LibraryBuildSummary build_demonstration_library(const LibraryBuildOptions& options);
 
 // Largest count (entry files are named by six digits).
