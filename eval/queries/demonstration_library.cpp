@@ -127,6 +127,14 @@ Query library_query(const Scene& scene, std::uint64_t seed, int index) {
   return query;
 }
 
+void check_library_query(const LibraryEntry& entry, const Scene& scene, std::uint64_t seed, const std::string& origin) {
+  const Query drawn = library_query(scene, seed, entry.index);
+  if (drawn.start != entry.query.start || drawn.goal != entry.query.goal) {
+    throw InputError(origin + ": its query is not the one scene '" + scene.name +
+                     "' draws for it (was the scene file changed since the library was made?)");
+  }
+}
+
 std::filesystem::path library_manifest_file(const std::filesystem::path& dir) { return dir / "library.json"; }
 std::filesystem::path library_entry_file(const std::filesystem::path& dir, int index) { return dir / "entries" / index_name(index); }
 std::filesystem::path library_path_file(const std::filesystem::path& dir, int index) { return dir / "paths" / index_name(index); }
@@ -264,12 +272,7 @@ std::vector<LibraryDemonstration> read_library_demonstrations(const std::filesys
   std::vector<LibraryDemonstration> demonstrations;
   for (const LibraryEntry& entry : read_library_entries(dir)) {
     if (!entry.clean) continue;
-    // A scene of the same name whose ranges changed draws other queries.
-    const Query drawn = library_query(scene, manifest.seed, entry.index);
-    if (drawn.start != entry.query.start || drawn.goal != entry.query.goal) {
-      throw InputError(library_entry_file(dir, entry.index).string() + ": its query is not the one scene '" + scene.name +
-                       "' draws for it (was the scene file changed since the library was made?)");
-    }
+    check_library_query(entry, scene, manifest.seed, library_entry_file(dir, entry.index).string());
     const std::string file = library_path_file(dir, entry.index).string();
     LibraryDemonstration demonstration{entry.query, read_path_csv(file)};
     if (demonstration.path.empty()) throw InputError(file + ": the path of a clean entry has no states");

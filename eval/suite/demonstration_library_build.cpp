@@ -30,6 +30,8 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
+constexpr const char* kLockFile = ".demos.lock";
+
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 std::string duration_text(double seconds) {
@@ -102,7 +104,11 @@ Checked check_options(const LibraryBuildOptions& options, const DemonstrationTea
   std::error_code ec;
   if (fs::exists(options.out, ec) && !fs::is_directory(options.out, ec)) throw InputError(shown + ": a file is in the way");
   const bool has_manifest = fs::exists(library_manifest_file(options.out), ec);
-  const bool is_empty = !fs::exists(options.out, ec) || fs::is_empty(options.out, ec);
+  // A run killed before its manifest leaves only its lock behind.
+  bool is_empty = true;
+  if (fs::is_directory(options.out, ec)) {
+    for (const auto& file : fs::directory_iterator(options.out)) is_empty = is_empty && file.path().filename() == kLockFile;
+  }
   if (!options.resume && has_manifest) throw InputError(shown + ": already holds a library; give --resume to continue it, or another --out");
   if (!has_manifest && !is_empty) throw InputError(shown + ": not empty and not a library; give a new or empty directory");
   if (!has_manifest) return checked;
@@ -118,6 +124,11 @@ Checked check_options(const LibraryBuildOptions& options, const DemonstrationTea
   if (!checked.present.empty() && checked.present.back() >= options.count) {
     throw InputError("--count " + std::to_string(options.count) + ": the library already holds entry " +
                      std::to_string(checked.present.back()) + "; give at least " + std::to_string(checked.present.back() + 1));
+  }
+  if (!checked.present.empty()) {
+    const int first = checked.present.front();
+    const std::string file = library_entry_file(options.out, first).string();
+    check_library_query(parse_library_entries_csv(read_file(file), file).front(), checked.scene, options.seed, file);
   }
   if (options.retry_failed) {
     checked.present.clear();
@@ -212,7 +223,7 @@ LibraryBuildSummary build_demonstration_library(const LibraryBuildOptions& optio
   const DemonstrationTeacher teacher(options.teacher);
   Checked checked = check_options(options, teacher);
   create_output_directory(options.out.string(), "--out");
-  const DirectoryLock lock(options.out.string(), ".demos.lock", "--out " + options.out.string(), "uavbench demos");
+  const DirectoryLock lock(options.out.string(), kLockFile, "--out " + options.out.string(), "uavbench demos");
   remove_temporaries(options.out);
   // A failed entry to plan again is removed first: were this run killed,
   // it is simply missing, and the next resume plans it.

@@ -148,6 +148,22 @@ TEST(DemosCommandTest, BadInputIsOneLineAndWritesNothing) {
       run_cli("demos --scene env2-random --teacher zero-torque --count 1 --seed 1 --out " + library + " --resume"), "at least 2");
   EXPECT_EQ(read_file(library_entries_file(library).string()), entries);
   EXPECT_EQ(read_library_manifest(library).count, 2);
+  // A run killed before its manifest left only its lock: that directory is
+  // still a new one.
+  const std::string locked = dir.file("locked");
+  fs::create_directories(locked);
+  write_file_atomically(dir.file("locked/.demos.lock"), "12345\n");
+  EXPECT_EQ(run_cli("demos --scene env2-random --teacher zero-torque --count 1 --seed 1 --out " + locked).exit_code, 0);
+  // A scene file changed under the same name draws other queries: resuming is refused.
+  std::string yaml = read_file(UAVBENCH_SOURCE_DIR "/env/scenes/env1-random.yaml");
+  const std::string scene = dir.write("scene.yaml", yaml);
+  const std::string of_file = dir.file("of-file");
+  ASSERT_EQ(run_cli("demos --scene " + scene + " --teacher zero-torque --count 1 --seed 1 --out " + of_file).exit_code, 0);
+  yaml.replace(yaml.find("goal: {x: [-2, 4]"), 17, "goal: {x: [-2, 3]");
+  dir.write("scene.yaml", yaml);
+  testing::expect_one_line_error(
+      run_cli("demos --scene " + scene + " --teacher zero-torque --count 2 --seed 1 --resume --out " + of_file),
+      "is not the one scene 'env1-random' draws for it");
 }
 
 TEST(DemosCommandTest, AFailedEntryIsRecordedWithWhyAndHasNoPath) {

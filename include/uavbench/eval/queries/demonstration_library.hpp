@@ -82,6 +82,10 @@ struct LibraryDemonstration {
 std::uint64_t library_query_seed(std::uint64_t seed, int index);
 Query library_query(const Scene& scene, std::uint64_t seed, int index);
 
+// The entry's query is the one `scene` draws for its index (a scene file
+// changed under the same name draws others); InputError naming `origin`.
+void check_library_query(const LibraryEntry& entry, const Scene& scene, std::uint64_t seed, const std::string& origin);
+
 std::filesystem::path library_manifest_file(const std::filesystem::path& dir);
 std::filesystem::path library_entry_file(const std::filesystem::path& dir, int index);
 std::filesystem::path library_path_file(const std::filesystem::path& dir, int index);
