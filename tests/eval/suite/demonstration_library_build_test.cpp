@@ -81,7 +81,7 @@ TEST(DemosCommandTest, TheSameSeedGivesTheSameLibraryWithOneJobOrTwo) {
 
 TEST(DemosCommandTest, AKilledRunResumedGivesTheLibraryOfAnUninterruptedOne) {
   TempDir dir;
-  const int count = 6;
+  const int count = 8;  // three kills of at most two entries each leave some to resume
   ASSERT_EQ(run_cli(demos(dir.file("reference"), count)).exit_code, 0);
   const fs::path killed = dir.file("killed");
   int kills = 0;
