@@ -67,9 +67,10 @@ void add_demos_command(CLI::App& app, Action& action) {
       ->required();
   command->add_option("--count", options->count, "Entries of the library (queries 0 .. count - 1)")->required();
   command->add_option("--seed", options->seed,
-                      "Seed of the library: query i is drawn with a seed of its own derived from (seed, i) whose top bit "
-                      "is set, a stream apart from `uavbench queries --seed`'s, so that no library shares a query with a "
-                      "held-out file drawn with any seed below 2^63, this same number included")
+                      "Seed of the library: query i is drawn alone, from a seed derived from (seed, i) with its top bit "
+                      "set, where `uavbench queries --seed S` draws a whole file from one generator seeded with S: a "
+                      "library never repeats a held-out file drawn with a seed below 2^63, this same number included "
+                      "(docs/demonstration-library.md)")
       ->check(kSeedValidator)
       ->capture_default_str();
   command->add_option("--out", options->out, "The library's directory: library.json, entries/, paths/, entries.csv")->required();
