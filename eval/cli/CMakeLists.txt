@@ -12,7 +12,8 @@ add_library(uavbench_cli
   suite_command.cpp
   train_command.cpp
   agents_command.cpp
-  plan_command.cpp)
+  plan_command.cpp
+  demos_command.cpp)
 if(UAVBENCH_MUJOCO)
   target_sources(uavbench_cli PRIVATE locomotion_eval.cpp)
 else()

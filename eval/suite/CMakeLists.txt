@@ -7,6 +7,8 @@ add_library(uavbench_suite
   method_environment.cpp
   cell_steps.cpp
   demonstration_source.cpp
+  demonstration_teacher.cpp
+  demonstration_library_build.cpp
   cell_runner.cpp
   suite_runner.cpp
   suite_backend.cpp
