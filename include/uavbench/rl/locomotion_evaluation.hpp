@@ -12,7 +12,7 @@
 
 #include "uavbench/mujoco/velocity_goal.hpp"
 #include "uavbench/rl/agent.hpp"
-#include "uavbench/rl/locomotion_log.hpp"
+#include "uavbench/rl/training_log.hpp"
 #include "uavbench/rl/mujoco_task.hpp"
 
 namespace uavbench::rl {

@@ -18,7 +18,7 @@
 
 #include "uavbench/core/settings_file.hpp"
 #include "uavbench/rl/checkpoint.hpp"
-#include "uavbench/rl/locomotion_log.hpp"
+#include "uavbench/rl/training_log.hpp"
 #include "uavbench/rl/replay_buffer.hpp"
 #include "uavbench/rl/training_state.hpp"
 

@@ -1,8 +1,13 @@
 #pragma once
 
 // What a training run has done so far and the files and lines that tell it:
-// curve.csv, evals.csv (docs/cli.md, "What each command writes") and the progress line on
-// stderr. The history is saved with the training state (training_state.hpp).
+// curve.csv, evals.csv, losses.csv (docs/cli.md, "What each command writes";
+// a MuJoCo run's, docs/mujoco.md, "Outputs of a MuJoCo run") and the progress
+// line on stderr, for every environment kind: the tables are written by one
+// writer (csv_table.hpp) from the columns each kind declares here, named in
+// log_columns.hpp. The history is saved with the training state
+// (training_state.hpp, locomotion_state.hpp), so that a resumed run writes
+// the same tables.
 
 #include <cstdint>
 #include <limits>
@@ -102,6 +107,61 @@ struct ProgressLine {
   int curriculum_start = 0, curriculum_states = 0;
 };
 void print_progress(const ProgressLine& line, const TrainingHistory& history);
+
+// A MuJoCo run (locomotion_trainer.hpp): its rows and history.
+struct LocomotionEpisodeRow {
+  int episode = 0;               // 1-based
+  int steps = 0;                 // control steps of the episode
+  std::uint64_t env_steps = 0;   // of the run, at the episode's end
+  double episode_return = 0.0;
+  bool terminated = false;       // ended by the task (fallen), not by the time limit
+  double goal = std::numeric_limits<double>::quiet_NaN();  // target velocity (velocity goals), NaN without
+  double mean_velocity = 0.0;    // forward velocity averaged over the episode
+  double wall_s = 0.0;
+};
+
+struct LocomotionEvalRow {
+  std::uint64_t env_steps = 0;
+  int episode = 0;  // training episodes finished before it
+  double mean_return = 0.0;
+  double std_return = 0.0;  // population standard deviation over the episodes
+  double min_return = 0.0;
+  double max_return = 0.0;
+  double mean_steps = 0.0;
+  // Velocity goals: |v - v*| averaged over every step of every episode; NaN without.
+  double velocity_error = std::numeric_limits<double>::quiet_NaN();
+};
+
+struct LocomotionHistory {
+  std::uint64_t env_steps = 0;
+  int episode = 0;
+  std::uint64_t updates = 0;
+  double wall_before_s = 0.0;  // wall time of earlier sessions
+  double update_s = 0.0;       // time in gradient steps, all sessions
+  double env_s = 0.0;          // time in MuJoCo (training steps), all sessions
+  double best_mean_return = -std::numeric_limits<double>::infinity();
+  std::uint64_t best_env_steps = 0;  // 0: no evaluation yet
+  std::vector<LocomotionEpisodeRow> curve;
+  std::vector<LocomotionEvalRow> evals;
+};
+
+// A MuJoCo run's curve.csv and evals.csv; goal and velocity_error only on a
+// velocity-goal task (`goals`).
+std::string locomotion_curve_csv(const std::vector<LocomotionEpisodeRow>& rows, bool goals);
+std::string locomotion_evals_csv(const std::vector<LocomotionEvalRow>& rows, bool goals);
+
+// One progress line on stderr.
+struct LocomotionProgress {
+  std::string agent;
+  std::string scene;
+  std::uint64_t seed = 0;
+  std::uint64_t target_steps = 0;
+  double wall_s = 0.0;
+  double steps_per_s = 0.0;  // this session
+  double alpha = 0.0;        // SAC's temperature, 0 for the others
+};
+void print_locomotion_progress(const LocomotionProgress& progress, const LocomotionHistory& history);
+
 
 // H:MM:SS, for progress lines.
 std::string format_duration(double seconds);
