@@ -43,7 +43,6 @@ add_library(uavbench_rl
   trainer.cpp
   training_run_demonstrations.cpp
   training_run_records.cpp
-  locomotion_state.cpp
   locomotion_evaluation.cpp
   locomotion_scene.cpp
   locomotion_trainer.cpp)

@@ -23,7 +23,7 @@
 #include "uavbench/rl/checkpoint.hpp"
 #include "uavbench/rl/environment_registry.hpp"
 #include "uavbench/rl/locomotion_evaluation.hpp"
-#include "uavbench/rl/locomotion_state.hpp"
+#include "uavbench/rl/training_state.hpp"
 #include "uavbench/rl/math_backend.hpp"
 #include "uavbench/rl/random.hpp"
 #include "uavbench/rl/replay_buffer.hpp"
@@ -137,8 +137,8 @@ void LocomotionRun::start_fresh() {
 }
 
 void LocomotionRun::resume_from(const std::string& state_file) {
-  LocomotionStateReader state(state_file);
-  identity_ = state.read_identity();
+  TrainingStateReader state(state_file, CheckpointKind::kLocomotionState);
+  identity_ = state.read_locomotion_identity();
   for (const auto& [key, value] : identity_.trainer_settings) trainer_settings_.set(key, value, "train");
   LoadedPolicy policy = state.read_policy();
   agent_name_ = policy.info.agent_name;
@@ -280,8 +280,8 @@ PolicyInfo LocomotionRun::policy_info() const {
 
 void LocomotionRun::save_checkpoint() {
   identity_.trainer_settings = trainer_settings_.values();
-  save_locomotion_state(file("training_state.bin"), identity_, policy_info(), *agent_, history_, wall_s(), generators_,
-                        *buffer_);
+  save_training_state(file("training_state.bin"), identity_, policy_info(), *agent_, history_, wall_s(), generators_,
+                      *buffer_);
   save_policy_file(file("policy.bin"), policy_info(), *agent_);
   last_checkpoint_steps_ = history_.env_steps;
 }

@@ -13,7 +13,7 @@
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
 #include "uavbench/mujoco/velocity_goal.hpp"
-#include "uavbench/rl/locomotion_state.hpp"
+#include "uavbench/rl/training_state.hpp"
 #include "uavbench/rl/resume_check.hpp"
 
 namespace uavbench::rl {
@@ -57,8 +57,8 @@ struct SavedBuffer {
   std::unique_ptr<ReplayBuffer> buffer;
 };
 SavedBuffer saved_buffer(const std::string& dir, int observation_size, int action_size) {
-  LocomotionStateReader state(training_state_file(dir));
-  state.read_identity();
+  TrainingStateReader state(training_state_file(dir), CheckpointKind::kLocomotionState);
+  state.read_locomotion_identity();
   state.read_policy();
   SavedBuffer saved;
   TrainingGenerators generators;

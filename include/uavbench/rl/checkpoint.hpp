@@ -37,7 +37,7 @@ inline constexpr std::uint32_t kOldestReadableCheckpointVersion = 2;
 // (a million transitions is a few hundred MB); a policy is a few MB.
 inline constexpr std::size_t kMaxTrainingStateBytes = std::size_t{8} << 30;
 inline constexpr std::size_t kMaxPolicyBytes = std::size_t{1} << 30;
-// kLocomotionState: the training state of a MuJoCo run (locomotion_state.hpp).
+// kLocomotionState: the training state of a MuJoCo run (training_state.hpp).
 enum class CheckpointKind : std::uint32_t { kPolicy = 1, kTrainingState = 2, kLocomotionState = 3 };
 
 // The kind of the checkpoint in `file`, read from its header only; nullopt

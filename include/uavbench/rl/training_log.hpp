@@ -6,7 +6,7 @@
 // line on stderr, for every environment kind: the tables are written by one
 // writer (csv_table.hpp) from the columns each kind declares here, named in
 // log_columns.hpp. The history is saved with the training state
-// (training_state.hpp, locomotion_state.hpp), so that a resumed run writes
+// (training_state.hpp, either kind), so that a resumed run writes
 // the same tables.
 
 #include <cstdint>

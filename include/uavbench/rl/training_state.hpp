@@ -18,6 +18,21 @@
 //   (rl/trainer.cpp writes and reads it: the demonstrations' records and
 //   paths, their buffer, the reverse curriculum)
 //
+// A MuJoCo run's (locomotion_trainer.hpp) is a checkpoint of kind
+// kLocomotionState whose payload is, in this order:
+//
+//   scene ("mujoco:TASK[-velocity]"), seed, target steps, trainer settings
+//   the policy (write_policy)
+//   env steps, episode, updates, wall time, update time, MuJoCo time,
+//   best mean return and its env steps; replay / HER / warm-up generators
+//   curve rows, evaluation rows
+//   the replay buffer
+//
+// written only between episodes, so that nothing of MuJoCo's state needs
+// saving: the next episode's reset is drawn from its own seed. One writer
+// and one reader serve both kinds; the kind byte of the checkpoint tells
+// them apart.
+//
 // Files of earlier sessions must keep loading, and a run without
 // demonstrations writes what it always did but for what a format version
 // adds (checkpoint.hpp).
@@ -44,6 +59,14 @@ struct TrainingIdentity {
   SettingList trainer_settings;
 };
 
+// What a MuJoCo run is, fixed when it starts.
+struct LocomotionIdentity {
+  std::string scene;
+  std::uint64_t seed = 0;
+  std::uint64_t target_steps = 0;
+  SettingList trainer_settings;
+};
+
 // The run's own random streams (the agent's are inside the agent).
 struct TrainingGenerators {
   std::mt19937_64 replay, her, warmup;
@@ -55,18 +78,26 @@ void save_training_state(const std::string& file, const TrainingIdentity& identi
                          const Agent& agent, const TrainingHistory& history, double wall_s,
                          const TrainingGenerators& generators, const ReplayBuffer& buffer,
                          const std::function<void(BinaryWriter&)>& demonstration_section = nullptr);
+// A MuJoCo run's (kind kLocomotionState).
+void save_training_state(const std::string& file, const LocomotionIdentity& identity, const PolicyInfo& policy,
+                         const Agent& agent, const LocomotionHistory& history, double wall_s,
+                         const TrainingGenerators& generators, const ReplayBuffer& buffer);
 
 // Reads a training state in the order it was written: what the run is and
 // its agent first (so that a mismatched resume is refused before anything is
 // built), then the history and generators, then the buffer.
 class TrainingStateReader {
  public:
-  explicit TrainingStateReader(const std::string& file);  // checks magic, kind, version, checksum
+  // Checks magic, version, checksum and that the file is of `kind`
+  // (kTrainingState: a UAV run's; kLocomotionState: a MuJoCo run's).
+  explicit TrainingStateReader(const std::string& file, CheckpointKind kind = CheckpointKind::kTrainingState);
 
-  TrainingIdentity read_identity();
+  TrainingIdentity read_identity();                // a UAV run's
+  LocomotionIdentity read_locomotion_identity();  // a MuJoCo run's
   LoadedPolicy read_policy();
   // Curve rows come without random_start (the format predates it).
   void read_history(TrainingHistory* history, TrainingGenerators* generators);
+  void read_history(LocomotionHistory* history, TrainingGenerators* generators);
   void read_buffer(ReplayBuffer* buffer);
   // After the buffer: whether a demonstration section follows, and the
   // reader it is read with.
@@ -76,6 +107,9 @@ class TrainingStateReader {
   void finish();
 
  private:
+  void expect_kind(CheckpointKind kind) const;  // a read of the other kind is a programming error
+
+  CheckpointKind kind_;
   CheckpointPayload payload_;
   BinaryReader in_;
 };
