@@ -46,9 +46,7 @@ add_library(uavbench_rl
   resume_check.cpp
   trainer.cpp
   training_run_demonstrations.cpp
-  training_run_records.cpp
-  locomotion_log.cpp
-  locomotion_state.cpp)
+  training_run_records.cpp)
 # What needs MuJoCo, or in a build without it what refuses its scenes.
 if(UAVBENCH_MUJOCO)
   target_sources(uavbench_rl PRIVATE
