@@ -4,6 +4,9 @@ uavbench_add_test(uavbench_cli_tests
     report_command_test.cpp
   LIBS uavbench_report uavbench_tracking uavbench_env nlohmann_json::nlohmann_json)
 add_dependencies(uavbench_cli_tests uavbench)
+if(UAVBENCH_MUJOCO)
+  target_sources(uavbench_cli_tests PRIVATE eval_command_mujoco_test.cpp)
+endif()
 # The commands run in this process (uavbench::run_cli), so that a test can
 # register a method first, as a program outside the tree does.
 uavbench_add_test(uavbench_cli_registry_tests
