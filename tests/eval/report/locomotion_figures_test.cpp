@@ -7,6 +7,7 @@
 
 #include "uavbench/core/io.hpp"
 #include "locomotion_cell.hpp"
+#include "support/mujoco.hpp"
 #include "support/temp_dir.hpp"
 
 namespace uavbench::report {
@@ -40,6 +41,7 @@ CellResult cell(const std::string& agent, const std::string& scene, std::uint64_
 }
 
 TEST(LocomotionFiguresTest, AVelocityGoalGetsItsErrorFigureAndAStandardTaskItsReturnsOnly) {
+  UAVBENCH_SKIP_WITHOUT_MUJOCO();  // reading a MuJoCo cell names its task
   TempDir dir;
   const fs::path out = dir.file("report");
   std::vector<CellResult> cells = {cell("sac", "mujoco:hopper", 1, 100.0, 0.0),

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "locomotion_cell.hpp"
+#include "support/mujoco.hpp"
 #include "uavbench/core/csv_table.hpp"
 
 namespace uavbench::report {
@@ -33,6 +34,7 @@ CellResult mujoco_cell(const std::string& agent, const std::string& scene, std::
 const ReportMachine kMachine{"here", "Test CPU @ 2 GHz"};
 
 TEST(LocomotionTableTest, SharesOfTheZooAreOfTheSameAlgorithmOrOfSac) {
+  UAVBENCH_SKIP_WITHOUT_MUJOCO();  // reading a MuJoCo cell names its task
   std::vector<CellResult> cells = {
       mujoco_cell("sac", "mujoco:hopper", 1, 1000.0, 1500.0), mujoco_cell("sac", "mujoco:hopper", 2, 2000.0, 2100.0),
       mujoco_cell("td3", "mujoco:hopper", 1, kZooTd3Hopper, kZooTd3Hopper),
@@ -81,6 +83,7 @@ TEST(LocomotionTableTest, SharesOfTheZooAreOfTheSameAlgorithmOrOfSac) {
 }
 
 TEST(LocomotionTableTest, VelocityGoalsGetTheirErrorAndNoZooAnchor) {
+  UAVBENCH_SKIP_WITHOUT_MUJOCO();  // reading a MuJoCo cell names its task
   std::vector<CellResult> cells = {mujoco_cell("sacher", "mujoco:ant-velocity", 1, -300.0, -250.0),
                                    mujoco_cell("sacher", "mujoco:ant-velocity", 2, -500.0, -450.0)};
   cells[0].locomotion->final_velocity_error = 0.2;
@@ -111,6 +114,7 @@ TEST(LocomotionTableTest, VelocityGoalsGetTheirErrorAndNoZooAnchor) {
 // A run ends with the episode its last step falls in: its final evaluation,
 // not its steps run, says whether the share of the zoo is at equal budgets.
 TEST(LocomotionTableTest, EqualBudgetsAreJudgedByTheFinalEvaluationsStep) {
+  UAVBENCH_SKIP_WITHOUT_MUJOCO();  // reading a MuJoCo cell names its task
   std::vector<CellResult> cells = {mujoco_cell("sac", "mujoco:hopper", 1, 3000.0, 3000.0)};
   cells[0].locomotion->steps_done = 1000076;  // the episode of step 1,000,000 ended 76 steps later
   cells[0].locomotion->evaluations = {{990000, 2900.0}, {1000000, 3000.0}};
@@ -128,6 +132,7 @@ TEST(LocomotionTableTest, EqualBudgetsAreJudgedByTheFinalEvaluationsStep) {
 // A low final return of a task that terminates is often falls: the table
 // shows the final evaluation's mean episode length beside it.
 TEST(LocomotionTableTest, TheFinalEpisodeLengthIsTheLastEvaluations) {
+  UAVBENCH_SKIP_WITHOUT_MUJOCO();  // reading a MuJoCo cell names its task
   std::vector<CellResult> cells = {mujoco_cell("sac", "mujoco:ant", 1, 3229.2, 3963.9),
                                    mujoco_cell("sac", "mujoco:ant", 2, 4000.0, 4000.0)};
   cells[0].locomotion->evaluations = {{990000, 3100.0, 1000.0}, {1000000, 3229.2, 842.8}};

@@ -272,6 +272,17 @@ TEST(SuiteFileTest, EveryShippedSuiteLoads) {
   int suites = 0;
   for (const auto& entry : std::filesystem::directory_iterator(UAVBENCH_SOURCE_DIR "/suites")) {
     if (entry.path().extension() != ".yaml") continue;
+    // A build without MuJoCo refuses the MuJoCo suite, saying so.
+    if (!rl::have_mujoco() && entry.path().filename() == "mujoco.yaml") {
+      try {
+        load_suite(entry.path().string());
+        ADD_FAILURE() << entry.path() << " loads without MuJoCo";
+      } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("built without MuJoCo"), std::string::npos) << e.what();
+      }
+      ++suites;
+      continue;
+    }
     EXPECT_NO_THROW({
       const SuiteSpec spec = load_suite(entry.path().string());
       EXPECT_FALSE(suite_cells(spec).empty()) << entry.path();
