@@ -11,7 +11,8 @@ add_library(uavbench_report
   generalisation_figures.cpp
   locomotion_table.cpp
   locomotion_figures.cpp
-  path_tracking_figure.cpp)
+  path_tracking_figure.cpp
+  tracking_table.cpp)
 target_include_directories(uavbench_report PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(uavbench_report
   PUBLIC uavbench_suite
