@@ -66,7 +66,7 @@ class LocomotionRun {
   TrainResult stop_interrupted();
   TrainResult finish();
   double wall_s() const { return history_.wall_before_s + seconds_since(session_start_); }
-  std::string file(const std::string& name) const { return (std::filesystem::path(out_dir_) / name).string(); }
+  std::string file(const CellFile& f) const { return f.in_out(out_dir_).string(); }
   bool has_goal() const { return scene_.velocity_goal; }
   bool relabels() const { return has_goal() && parse_her_strategy(config_.her) != HerStrategy::kNone; }
 
@@ -262,7 +262,7 @@ void LocomotionRun::evaluate() {
   if (row.mean_return > history_.best_mean_return) {
     history_.best_mean_return = row.mean_return;
     history_.best_env_steps = history_.env_steps;
-    save_policy_file(file("best.bin"), policy_info(), *agent_);
+    save_policy_file(file(kTrainBestFile), policy_info(), *agent_);
   }
 }
 
@@ -280,17 +280,17 @@ PolicyInfo LocomotionRun::policy_info() const {
 
 void LocomotionRun::save_checkpoint() {
   identity_.trainer_settings = trainer_settings_.values();
-  save_training_state(file("training_state.bin"), identity_, policy_info(), *agent_, history_, wall_s(), generators_,
+  save_training_state(file(kTrainStateFile), identity_, policy_info(), *agent_, history_, wall_s(), generators_,
                       *buffer_);
-  save_policy_file(file("policy.bin"), policy_info(), *agent_);
+  save_policy_file(file(kTrainPolicyFile), policy_info(), *agent_);
   last_checkpoint_steps_ = history_.env_steps;
 }
 
 void LocomotionRun::write_outputs(const std::string& status) const {
   FileBatch batch;
-  batch.add(file("curve.csv"), locomotion_curve_csv(history_.curve, has_goal()));
-  batch.add(file("evals.csv"), locomotion_evals_csv(history_.evals, has_goal()));
-  batch.add(file("run.json"), run_json(status));
+  batch.add(file(kTrainCurveFile), locomotion_curve_csv(history_.curve, has_goal()));
+  batch.add(file(kTrainEvalsFile), locomotion_evals_csv(history_.evals, has_goal()));
+  batch.add(file(kTrainRunFile), run_json(status));
   batch.commit();
 }
 
@@ -360,9 +360,9 @@ void LocomotionRun::log_progress() const {
 TrainResult LocomotionRun::stop_diverged() {
   TrainResult result;
   result.status = TrainStatus::kDiverged;
-  const bool saved = std::filesystem::exists(file("training_state.bin"));
+  const bool saved = std::filesystem::exists(file(kTrainStateFile));
   result.message = "training diverged at step " + std::to_string(history_.env_steps) + " (" + divergence_ + "); " +
-                   (saved ? "the last good checkpoint is " + file("training_state.bin") + " (step " +
+                   (saved ? "the last good checkpoint is " + file(kTrainStateFile) + " (step " +
                                 std::to_string(last_checkpoint_steps_) + ")"
                           : std::string("no checkpoint had been saved yet"));
   while (!history_.curve.empty() && history_.curve.back().env_steps > last_checkpoint_steps_) history_.curve.pop_back();
@@ -410,7 +410,7 @@ TrainResult LocomotionRun::run() {
   session_start_ = Clock::now();
   session_first_step_ = history_.env_steps;
   if (!request_.quiet) log_start();
-  write_file_atomically(file("run.json"), run_json("running"));
+  write_file_atomically(file(kTrainRunFile), run_json("running"));
   const auto every = [](std::uint64_t steps, int period) { return steps % static_cast<std::uint64_t>(period) == 0; };
   while (history_.env_steps < identity_.target_steps) {
     begin_episode();

@@ -4,13 +4,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "uavbench/core/cell_files.hpp"
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
 
 namespace uavbench::rl {
 
 std::string training_state_file(const std::string& out_dir) {
-  return (std::filesystem::path(out_dir) / "training_state.bin").string();
+  return kTrainStateFile.in_out(out_dir).string();
 }
 
 namespace {
@@ -19,7 +20,7 @@ namespace {
 // and no training state: nothing of it can be continued, and nothing is
 // lost by starting it over.
 bool killed_before_first_checkpoint(const std::string& out_dir) {
-  const std::filesystem::path run_json = std::filesystem::path(out_dir) / "run.json";
+  const std::filesystem::path run_json = kTrainRunFile.in_out(out_dir);
   if (std::filesystem::exists(training_state_file(out_dir)) || !std::filesystem::exists(run_json)) return false;
   try {
     return nlohmann::json::parse(read_file(run_json.string())).value("status", "") == "running";
@@ -34,7 +35,7 @@ void check_fresh_start(const TrainRequest& request) {
   const std::string& out_dir = request.out_dir;
   if (killed_before_first_checkpoint(out_dir)) return;
   if (std::filesystem::exists(training_state_file(out_dir)) ||
-      std::filesystem::exists(std::filesystem::path(out_dir) / "run.json")) {
+      std::filesystem::exists(kTrainRunFile.in_out(out_dir))) {
     throw InputError(out_dir + " already holds a run; use --resume " + out_dir + " to continue it, or another --out");
   }
 }

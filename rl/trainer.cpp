@@ -220,7 +220,7 @@ void TrainingRun::evaluate() {
   if (rollout.total_return > history_.best_return) {
     history_.best_return = rollout.total_return;
     history_.best_episode = history_.episode;
-    save_policy_file(file("best.bin"), policy_info(), *agent_);
+    save_policy_file(file(kTrainBestFile), policy_info(), *agent_);
   }
 }
 
@@ -231,7 +231,7 @@ TrainResult TrainingRun::stop_diverged() {
   TrainResult result;
   result.status = TrainStatus::kDiverged;
   result.message = "training diverged at episode " + std::to_string(history_.episode) + " (" + divergence_ + "); " +
-                   (checkpoint_saved_ ? "the last good checkpoint is " + file("policy.bin") + " (episode " +
+                   (checkpoint_saved_ ? "the last good checkpoint is " + file(kTrainPolicyFile) + " (episode " +
                                             std::to_string(checkpoint_episode_) + ")"
                                       : std::string("no checkpoint had been saved yet"));
   history_.episode = checkpoint_episode_;
@@ -255,8 +255,8 @@ TrainResult TrainingRun::stop_interrupted() {
 // The final policy, its deterministic path, and the tables.
 TrainResult TrainingRun::finish() {
   save_state();
-  save_policy_file(file("policy.bin"), policy_info(), *agent_);
-  if (history_.best_episode < 0) save_policy_file(file("best.bin"), policy_info(), *agent_);
+  save_policy_file(file(kTrainPolicyFile), policy_info(), *agent_);
+  if (history_.best_episode < 0) save_policy_file(file(kTrainBestFile), policy_info(), *agent_);
   const PolicyRollout final_rollout = rollout_policy(*agent_, normalizer_, scaling_, *eval_environment_);
   write_outputs(to_string(TrainStatus::kComplete), final_rollout);
   TrainResult result;
@@ -278,7 +278,7 @@ TrainResult TrainingRun::run() {
   session_start_ = Clock::now();
   session_first_episode_ = history_.episode;
   if (!request_.quiet) log_start();
-  write_file_atomically(file("run.json"), run_json("running", std::nullopt));  // marks the directory as a run from the start
+  write_file_atomically(file(kTrainRunFile), run_json("running", std::nullopt));  // marks the directory as a run from the start
 
   while (history_.episode < identity_.target_episodes) {
     // Collect an episode; store its transitions with the original goal and

@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <iostream>
 
+#include "uavbench/core/cell_columns.hpp"
 #include "uavbench/core/io.hpp"
 #include "uavbench/rl/csv_table.hpp"
-#include "uavbench/rl/log_columns.hpp"
 
 namespace uavbench::rl {
 

@@ -90,7 +90,7 @@ class TrainingRun {
   // `status`: to_string(TrainStatus), or "running" while training.
   void write_outputs(const std::string& status, const std::optional<PolicyRollout>& final_rollout = std::nullopt) const;
   std::string run_json(const std::string& status, const std::optional<PolicyRollout>& final_rollout) const;
-  std::string file(const std::string& name) const { return (std::filesystem::path(out_dir_) / name).string(); }
+  std::string file(const CellFile& f) const { return f.in_out(out_dir_).string(); }
 
   TrainRequest request_;
   std::string out_dir_;

@@ -12,14 +12,14 @@ void TrainingRun::save_state() {
   // Without demonstrations no section at all: the file is what it was before they existed.
   std::function<void(BinaryWriter&)> demonstration_section;
   if (has_demonstrations()) demonstration_section = [this](BinaryWriter& out) { save_demonstrations(out); };
-  save_training_state(file("training_state.bin"), identity_, policy_info(), *agent_, history_, wall_s(), generators_,
+  save_training_state(file(kTrainStateFile), identity_, policy_info(), *agent_, history_, wall_s(), generators_,
                       *buffer_, demonstration_section);
 }
 
 // The training state and the policy, the pair a stopped run continues from.
 void TrainingRun::save_checkpoint() {
   save_state();
-  save_policy_file(file("policy.bin"), policy_info(), *agent_);
+  save_policy_file(file(kTrainPolicyFile), policy_info(), *agent_);
   checkpoint_episode_ = history_.episode;
   checkpoint_saved_ = true;
 }
@@ -52,11 +52,11 @@ void TrainingRun::resume_from(const std::string& state_file) {
 
 void TrainingRun::write_outputs(const std::string& status, const std::optional<PolicyRollout>& final_rollout) const {
   FileBatch batch;
-  if (final_rollout) batch.add(file("path.csv"), path_csv(final_rollout->path));
-  batch.add(file("curve.csv"), curve_csv(history_.curve, has_random_starts()));
-  batch.add(file("evals.csv"), evals_csv(history_.evals));
-  batch.add(file("losses.csv"), losses_csv(history_.losses));
-  batch.add(file("run.json"), run_json(status, final_rollout));
+  if (final_rollout) batch.add(file(kTrainPathFile), path_csv(final_rollout->path));
+  batch.add(file(kTrainCurveFile), curve_csv(history_.curve, has_random_starts()));
+  batch.add(file(kTrainEvalsFile), evals_csv(history_.evals));
+  batch.add(file(kTrainLossesFile), losses_csv(history_.losses));
+  batch.add(file(kTrainRunFile), run_json(status, final_rollout));
   batch.commit();
 }
 

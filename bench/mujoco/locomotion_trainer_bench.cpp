@@ -72,7 +72,7 @@ void training_steps(benchmark::State& state, const std::string& agent, const std
       break;
     }
     const TrainRunRecord run =
-        nlohmann::json::parse(read_file((std::filesystem::path(request.out_dir) / "run.json").string()))
+        nlohmann::json::parse(read_file(kTrainRunFile.in_out(request.out_dir).string()))
             .get<TrainRunRecord>();
     updates += run.timings.updates;
     env_steps += run.timings.env_steps;

@@ -30,7 +30,7 @@ struct RunFacts {
 
 RunFacts read_run_facts(const std::string& policy_dir) {
   RunFacts facts;
-  const std::string run_json = (std::filesystem::path(policy_dir) / "run.json").string();
+  const std::string run_json = kTrainRunFile.in_out(policy_dir).string();
   if (!std::filesystem::exists(run_json)) return facts;
   TrainRunRecord run;
   try {
@@ -101,8 +101,8 @@ int run_locomotion_eval(const LocomotionEvalOptions& options) {
 
   const std::filesystem::path out(options.out);
   FileBatch outputs;
-  outputs.add((out / "episodes.csv").string(), rl::locomotion_eval_episodes_csv(evaluation.episodes, scene.velocity_goal));
-  outputs.add((out / "summary.json").string(), cell_file_text(summary));
+  outputs.add(kEvalEpisodesFile.in_out(out).string(), rl::locomotion_eval_episodes_csv(evaluation.episodes, scene.velocity_goal));
+  outputs.add(kEvalSummaryFile.in_out(out).string(), cell_file_text(summary));
   outputs.commit();
   std::cout << summary.dump() << '\n';
   return 0;

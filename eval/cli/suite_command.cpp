@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "uavbench/core/cell_files.hpp"
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
 #include "uavbench/eval/suite/cell_runner.hpp"
@@ -104,11 +105,11 @@ int run_suite_cell_command(const SuiteCellOptions& options) {
     CellRecord record = cell_record(spec, *cell, "interrupted");
     record.reason = "interrupted by signal " + std::to_string(stop_signal()) + " in Slurm task " +
                     place.slurm_job_id.value_or("?") + "_" + std::to_string(place.slurm_task_id.value_or(-1)) +
-                    (resume_training || std::filesystem::exists(dir / "train" / "training_state.bin")
+                    (resume_training || std::filesystem::exists(kTrainStateFile.in_cell(dir))
                          ? "; --resume continues its checkpoint"
                          : "");
     record.ran_on = place;
-    write_file_atomically((dir / "failed.json").string(), cell_file_text(record));
+    write_file_atomically(kCellFailedFile.in_cell(dir).string(), cell_file_text(record));
     std::cerr << options.cell << ": " << *record.reason << std::endl;
   }
   std::cout << options.cell << ": " << (code == 0 ? "finished" : code == 1 ? "failed" : "interrupted") << std::endl;

@@ -15,7 +15,8 @@ namespace fs = std::filesystem;
 namespace {
 
 std::uint64_t env_steps(const CsvTable& table, std::size_t row) {
-  const double steps = table.number(row, "env_steps");
+  // evals.csv or curve.csv: both name the column alike.
+  const double steps = table.number(row, LocomotionEvalsColumns::kEnvSteps);
   if (!(steps >= 0.0 && steps <= 1e15)) {
     throw InputError(table.origin() + ":" + std::to_string(table.line_number(row)) + ": env_steps " +
                      format_double(steps) + " is not a step count");
@@ -30,7 +31,7 @@ LocomotionCellResult read_locomotion_result(const fs::path& train, const std::st
   const rl::LocomotionScene parsed = rl::parse_locomotion_scene(scene);
   r.task = parsed.task;
   r.velocity_goal = parsed.velocity_goal;
-  const fs::path run_file = train / "run.json";
+  const fs::path run_file = kTrainRunFile.in_out(train);
   if (fs::exists(run_file)) {
     TrainRunRecord run;
     try {
@@ -56,28 +57,30 @@ LocomotionCellResult read_locomotion_result(const fs::path& train, const std::st
     r.updates = run.timings.updates;
     r.update_ms = run.timings.update_ms_mean;
   }
-  const fs::path evals_file = train / "evals.csv";
+  const fs::path evals_file = kTrainEvalsFile.in_out(train);
   if (fs::exists(evals_file)) {
     const CsvTable evals = CsvTable::read(evals_file.string());
-    const bool goals = evals.has_column("velocity_error");
+    using C = LocomotionEvalsColumns;
+    const bool goals = evals.has_column(C::kVelocityError);
     for (std::size_t i = 0; i < evals.rows(); ++i) {
       LocomotionCellResult::Evaluation e;
       e.env_steps = env_steps(evals, i);
-      e.mean_return = evals.number(i, "mean_return");
-      e.mean_steps = evals.number(i, "mean_steps");
-      if (goals) e.velocity_error = evals.number(i, "velocity_error");
+      e.mean_return = evals.number(i, C::kMeanReturn);
+      e.mean_steps = evals.number(i, C::kMeanSteps);
+      if (goals) e.velocity_error = evals.number(i, C::kVelocityError);
       r.evaluations.push_back(e);
     }
   }
-  const fs::path curve_file = train / "curve.csv";
+  const fs::path curve_file = kTrainCurveFile.in_out(train);
   if (r.velocity_goal && fs::exists(curve_file)) {
     const CsvTable curve = CsvTable::read(curve_file.string());
+    using C = LocomotionCurveColumns;
     for (std::size_t i = 0; i < curve.rows(); ++i) {
       LocomotionCellResult::GoalEpisode e;
       e.env_steps = env_steps(curve, i);
-      e.goal = curve.number(i, "goal");
-      e.mean_velocity = curve.number(i, "mean_velocity");
-      e.terminated = curve.number(i, "terminated") != 0.0;
+      e.goal = curve.number(i, C::kGoal);
+      e.mean_velocity = curve.number(i, C::kMeanVelocity);
+      e.terminated = curve.number(i, C::kTerminated) != 0.0;
       r.goal_episodes.push_back(e);
     }
   }

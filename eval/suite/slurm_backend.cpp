@@ -197,7 +197,7 @@ class SlurmWatch {
     for (std::size_t i = 0; i < book_.cells().size(); ++i) {
       const int task = static_cast<int>(i);
       if (book_.ended(i)) continue;
-      if (fs::exists(out_ / book_.cells()[i]->dir / "cell.json")) {
+      if (fs::exists(kCellRecordFile.in_cell(out_ / book_.cells()[i]->dir))) {
         book_.finished(i);
         continue;
       }
@@ -214,7 +214,7 @@ class SlurmWatch {
   // otherwise Slurm's account of the task is the reason, recorded in
   // failed.json so that the report lists it.
   std::string failure_reason(const SuiteCell& cell, int task, const std::map<int, std::string>& states) {
-    const fs::path failed = out_ / cell.dir / "failed.json";
+    const fs::path failed = kCellFailedFile.in_cell(out_ / cell.dir);
     CellRecord record;
     try {
       if (fs::exists(failed)) record = json::parse(read_file(failed.string())).get<CellRecord>();
@@ -226,7 +226,7 @@ class SlurmWatch {
     std::string reason = "Slurm task " + id + " ended " +
                          (state != states.end() ? state->second : "(Slurm no longer knows how)") +
                          " without a result; log slurm/logs/" + id + ".log";
-    if (is_learner(cell) && fs::exists(out_ / cell.dir / "train" / "training_state.bin")) {
+    if (is_learner(cell) && fs::exists(kTrainStateFile.in_cell(out_ / cell.dir))) {
       reason += "; --resume continues its checkpoint";
     }
     CellRecord written = cell_record(spec_, cell, "failed");

@@ -86,9 +86,9 @@ void check_kept_cells(const SuiteSpec& spec, const std::vector<SuiteCell>& cells
     throw InputError(options.out + ": already holds a suite run; continue it with --resume or choose another --out");
   }
   for (const SuiteCell& cell : cells) {
-    const fs::path cell_json = out / cell.dir / "cell.json";
+    const fs::path cell_json = kCellRecordFile.in_cell(out / cell.dir);
     if (fs::exists(cell_json) && !nlohmann::json::accept(read_file(cell_json.string()))) {
-      throw InputError((fs::path(options.out) / cell.dir / "cell.json").string() +
+      throw InputError(kCellRecordFile.in_cell(fs::path(options.out) / cell.dir).string() +
                        ": not valid JSON; delete that cell directory to recompute it");
     }
     std::optional<CellConfig> recorded = recorded_config(out / cell.dir);
@@ -211,7 +211,7 @@ class LocalPoolBackend : public SuiteBackend {
       std::string reason = "failed";
       try {
         const CellRecord failed =
-            nlohmann::json::parse(read_file((out / book.cells()[index]->dir / "failed.json").string())).get<CellRecord>();
+            nlohmann::json::parse(read_file(kCellFailedFile.in_cell(out / book.cells()[index]->dir).string())).get<CellRecord>();
         reason = failed.reason.value_or(reason);
       } catch (const std::exception&) {
       }

@@ -37,6 +37,18 @@ struct EvalsColumns {
   static std::string header();
 };
 
+// train/losses.csv of a UAV run: one row per training episode, its losses
+// averaged over the episode's gradient updates (blank where none measured).
+struct LossesColumns {
+  static constexpr const char* kEpisode = "episode";
+  static constexpr const char* kUpdates = "updates";
+  static constexpr const char* kCriticLoss = "critic_loss";
+  static constexpr const char* kActorLoss = "actor_loss";
+  static constexpr const char* kAlpha = "alpha";
+  static constexpr const char* kQ = "q";
+  static constexpr const char* kCloned = "cloned";
+};
+
 // train/curve.csv of a MuJoCo run (docs/mujoco.md); goal only on a
 // velocity-goal task.
 struct LocomotionCurveColumns {

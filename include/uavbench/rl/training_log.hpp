@@ -5,7 +5,7 @@
 // a MuJoCo run's, docs/mujoco.md, "Outputs of a MuJoCo run") and the progress
 // line on stderr, for every environment kind: the tables are written by one
 // writer (csv_table.hpp) from the columns each kind declares here, named in
-// log_columns.hpp. The history is saved with the training state
+// core/cell_columns.hpp (the cell contract). The history is saved with the training state
 // (training_state.hpp, either kind), so that a resumed run writes
 // the same tables.
 
