@@ -106,6 +106,10 @@ void to_json(json& j, const DemonstrationRecord& d) {
                      {"landed", d.on_scene->landed},
                      {"collided", d.on_scene->collided}};
   }
+  if (d.entries > 0) {
+    j["entries"] = d.entries;
+    j["entries_clean"] = d.entries_clean;
+  }
   if (d.planner.empty()) return;
   j["planner"] = d.planner;
   j["planner_settings"] = d.planner_settings.empty() ? json::object() : json(d.planner_settings);
@@ -126,6 +130,8 @@ void from_json(const json& j, DemonstrationRecord& d) {
     d.on_scene = DemonstrationRecord::SceneReplay{number(s, "episode_return"), s.value("landed", false),
                                                   s.value("collided", false)};
   }
+  d.entries = j.value("entries", 0);
+  d.entries_clean = j.value("entries_clean", 0);
   d.planner = j.value("planner", "");
   d.planner_settings = text_map(j, "planner_settings");
   d.planner_status = j.value("planner_status", "");

@@ -1,6 +1,7 @@
 #include "uavbench/rl/demonstration.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include "uavbench/core/error.hpp"
@@ -30,7 +31,22 @@ DemonstrationSource parse_demonstration_source(const std::string& spec) {
   source.spec = spec;
   const std::string prefix = "planner:";
   if (spec.empty()) {
-    throw InputError("--demonstrations: empty (give planner:NAME[:SECONDS][:KEY=VALUE]... or a path CSV)");
+    throw InputError("--demonstrations: empty (give planner:NAME[:SECONDS][:KEY=VALUE]..., library:DIR or a path CSV)");
+  }
+  const std::string library = "library:";
+  if (spec.rfind(library, 0) == 0) {
+    source.library = spec.substr(library.size());
+    // A last field of digits alone is N; a directory named so needs a './' before it.
+    if (const std::size_t colon = source.library.rfind(':'); colon != std::string::npos) {
+      const std::string count = source.library.substr(colon + 1);
+      if (!count.empty() && count.size() < 10 && std::all_of(count.begin(), count.end(), ::isdigit)) {
+        source.library_entries = std::stoi(count);
+        if (source.library_entries <= 0) throw InputError("--demonstrations " + spec + ": N must be at least 1");
+        source.library.resize(colon);
+      }
+    }
+    if (source.library.empty()) throw InputError("--demonstrations " + spec + ": no directory after 'library:'");
+    return source;
   }
   if (spec.rfind(prefix, 0) != 0) {
     source.file = spec;
@@ -66,14 +82,15 @@ DemonstrationSource parse_demonstration_source(const std::string& spec) {
 }
 
 Demonstration replay_demonstration(const DemonstrationSource& source, const Path& path, UavEnvironment& environment,
-                                   const ActionScaling& scaling) {
+                                   const ActionScaling& scaling, const std::optional<Goal>& goal_given) {
   if (path.empty()) throw InputError("demonstration " + source.spec + ": the path has no states");
   Demonstration demo;
   demo.source = source;
   const std::vector<double> torques = path.torques();
   // The nominal goal, the one a planner plans to (on a randomised scene a
-  // reset would draw another); the path's own first state is the start.
-  const Goal goal = environment.scene().goal.nominal();
+  // reset would draw another), unless the path answers a query of its own;
+  // the path's own first state is the start.
+  const Goal goal = goal_given ? *goal_given : environment.scene().goal.nominal();
   UavState state = environment.reset_to(path.samples.front().state, goal);
   demo.episode.goal = goal;
   demo.episode.states.push_back(state);

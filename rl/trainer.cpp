@@ -112,11 +112,11 @@ int TrainingRun::fly_and_store_episode() {
   const std::optional<UavState> explore = reset_for_episode(history_.episode);
   // A start on the demonstration replaces an exploring one: its state
   // towards the goal the demonstration flew to.
-  const std::optional<int> demonstration_start = curriculum_start(history_.episode);
+  const std::optional<DemonstrationStart> demonstration_start = this->demonstration_start(history_.episode);
   UavState start = explore ? env.reset_to(*explore, env.goal()) : env.state();
   if (demonstration_start) {
-    const EpisodeRecord& demo = demonstrations_[static_cast<std::size_t>(curriculum_demonstration_)].episode;
-    const UavState on_line = demo.states[static_cast<std::size_t>(*demonstration_start)];
+    const EpisodeRecord& demo = demonstrations_[static_cast<std::size_t>(demonstration_start->demonstration)].episode;
+    const UavState on_line = demo.states[static_cast<std::size_t>(demonstration_start->state)];
     const double share = jitter_share(on_line, demo.goal, config_.demo_start_jitter_ramp);
     start = env.reset_to(jitter_start(env.scene(), env.collision_world(), demo.goal, on_line,
                                       share * config_.demo_start_jitter, share * config_.demo_start_heading_jitter,
@@ -176,7 +176,7 @@ int TrainingRun::fly_and_store_episode() {
   // cylinder by millimetres, and from such states a sampled policy rarely
   // passes clean; the collision penalty teaches clearance, the curriculum
   // only has to teach the way to the landing square.
-  if (demonstration_start) curriculum_->record(*demonstration_start, trained_landing);
+  if (demonstration_start) curriculum_->record(demonstration_start->curriculum_index, trained_landing);
   if (curriculum_ && !row.random_start) curriculum_->record_from_scene_start(trained_landing);
   row.wall_s = history_.wall_before_s + seconds_since(session_start_);
   history_.curve.push_back(row);

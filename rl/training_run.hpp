@@ -70,7 +70,19 @@ class TrainingRun {
   // The agent's inputs: the paper's seven, or nine with goal features.
   int observation_size() const { return ObservationNormalizer::size_for(config_.goal_features); }
   bool has_random_starts() const { return config_.exploring_starts > 0.0 || curriculum_ != nullptr; }
-  std::optional<int> curriculum_start(int episode) const;
+  // Where an episode starts on a demonstration: which one, at which of its
+  // states, and the curriculum's own index, which its outcome is recorded at
+  // (the same as the state along one demonstration; steps from the end of
+  // the longest along a library's).
+  struct DemonstrationStart {
+    int demonstration = 0;
+    int state = 0;
+    int curriculum_index = 0;
+  };
+  std::optional<DemonstrationStart> demonstration_start(int episode) const;
+  // A library's entries each answer their own query: the curriculum runs
+  // along the one an episode draws.
+  bool curriculum_per_query() const { return !curriculum_demonstrations_.empty(); }
   SettingList recorded_trainer_settings() const;
   SettingList recorded_agent_settings() const;
   int fly_and_store_episode();
@@ -114,12 +126,15 @@ class TrainingRun {
 
   // Demonstrations (docs/learners.md, "Demonstrations"): what was handed in
   // (saved), their replays, their own buffer (saved) and the reverse
-  // curriculum along the best one that lands (saved). All empty without.
+  // curriculum along the best one that lands, or, from a library, along
+  // the one each episode draws of those that land clean (saved). All empty
+  // without.
   std::vector<DemonstrationInput> demonstration_inputs_;
   std::vector<Demonstration> demonstrations_;
   std::unique_ptr<DemonstrationBuffer> demonstration_buffer_;
   std::unique_ptr<ReverseCurriculum> curriculum_;
   int curriculum_demonstration_ = -1;
+  std::vector<int> curriculum_demonstrations_;  // from a library: the entries an episode draws from
 
   // Progress, saved with the training state.
   TrainingHistory history_;

@@ -14,9 +14,11 @@ void TrainingRun::replay_demonstrations(bool fresh) {
   if (!has_demonstrations()) return;
   demonstrations_.clear();
   int capacity = 0;
+  int library_failures = 0;
+  const DemonstrationInput* library_input = nullptr;
   for (DemonstrationInput& input : demonstration_inputs_) {
     const DemonstrationSource source = parse_demonstration_source(input.spec);
-    Demonstration demo = replay_demonstration(source, input.path, task_->uav(), scaling_);
+    Demonstration demo = replay_demonstration(source, input.path, task_->uav(), scaling_, input.goal);
     input.record.source = input.spec;
     input.record.episode_return = demo.episode_return;
     input.record.landed = demo.landed;
@@ -24,16 +26,27 @@ void TrainingRun::replay_demonstrations(bool fresh) {
     input.record.steps = demo.steps;
     // Scored on the scene's own too, as the learner's paths are.
     if (trains_on_another_scene(config_)) {
-      const Demonstration on_scene = replay_demonstration(source, input.path, *eval_environment_, scaling_);
+      const Demonstration on_scene = replay_demonstration(source, input.path, *eval_environment_, scaling_, input.goal);
       input.record.on_scene = DemonstrationRecord::SceneReplay{on_scene.episode_return, on_scene.landed, on_scene.collided};
     }
-    if (fresh && (!demo.landed || demo.collided)) {
+    const bool clean = demo.landed && !demo.collided;
+    if (source.from_library()) {
+      library_input = &input;
+      library_failures += clean ? 0 : 1;
+    } else if (fresh && !clean) {
       std::cerr << "train: warning: demonstration " << input.spec
                 << (demo.landed ? " lands but collides" : demo.collided ? " collides and does not land" : " does not land")
                 << " (return " << demo.episode_return << "); it is used all the same" << std::endl;
     }
     capacity += demo.episode.transitions() * (1 + relabeller_->goals_per_transition());
     demonstrations_.push_back(std::move(demo));
+  }
+  // A library's entries land clean in the scene they were planned in; the
+  // training scene (obstacle_margin, landing_margin) may be stricter.
+  if (fresh && library_failures > 0) {
+    std::cerr << "train: warning: " << library_failures << " entries of " << library_input->spec
+              << " do not land clean in the training scene; they are used all the same, and no episode starts on them"
+              << std::endl;
   }
   demonstration_buffer_ = std::make_unique<DemonstrationBuffer>(
       capacity, observation_size(), static_cast<int>(kActionSize), config_.demo_fraction);
@@ -42,27 +55,41 @@ void TrainingRun::replay_demonstrations(bool fresh) {
       relabeller_->store(task_->goal_episode(demo.episode), generators_.her, &demonstration_buffer_->transitions());
     }
   }
+  // Along one demonstration: the landing one with the highest return. Along
+  // a library's: each that lands clean, as the length of the longest.
   curriculum_demonstration_ = -1;
+  curriculum_demonstrations_.clear();
+  int curriculum_states = 0;
   for (std::size_t i = 0; i < demonstrations_.size(); ++i) {
     const Demonstration& demo = demonstrations_[i];
+    const int states = static_cast<int>(demo.episode.states.size());
+    if (demonstration_inputs_[i].goal) {
+      if (demo.landed && !demo.collided) {
+        curriculum_demonstrations_.push_back(static_cast<int>(i));
+        curriculum_states = std::max(curriculum_states, states);
+      }
+      continue;
+    }
     if (!demo.landed || demo.collided) continue;
     if (curriculum_demonstration_ < 0 || demo.episode_return > demonstrations_[curriculum_demonstration_].episode_return) {
       curriculum_demonstration_ = static_cast<int>(i);
+      curriculum_states = states;
     }
   }
+  if (curriculum_per_query()) curriculum_demonstration_ = -1;
   curriculum_.reset();
-  if (curriculum_demonstration_ >= 0 && config_.demo_starts > 0.0) {
+  if (curriculum_states > 0 && config_.demo_starts > 0.0) {
     const ReverseCurriculum::Settings settings{config_.demo_starts, config_.demo_start_threshold,
                                                config_.demo_start_window, config_.demo_start_step,
                                                config_.demo_start_exit_rate, config_.demo_starts_after};
-    curriculum_ = std::make_unique<ReverseCurriculum>(
-        settings, static_cast<int>(demonstrations_[curriculum_demonstration_].episode.states.size()));
+    curriculum_ = std::make_unique<ReverseCurriculum>(settings, curriculum_states);
   }
 }
 
 // The demonstration section of training_state.bin: for each demonstration
-// its spec, planner record and path (replayed again on resume, which gives
-// the same flight to the bit), then their buffer and the curriculum.
+// its spec, planner record, path (replayed again on resume, which gives
+// the same flight to the bit) and, from a library, its goal; then their
+// buffer and the curriculum.
 void TrainingRun::save_demonstrations(BinaryWriter& out) const {
   out.write_u64(demonstration_inputs_.size());
   for (const DemonstrationInput& input : demonstration_inputs_) {
@@ -85,6 +112,10 @@ void TrainingRun::save_demonstrations(BinaryWriter& out) const {
         out.write_f64(value);
       }
     }
+    if (parse_demonstration_source(input.spec).from_library()) {
+      out.write_f64(input.goal->x);
+      out.write_f64(input.goal->y);
+    }
   }
   demonstration_buffer_->transitions().save(out);
   out.write_u32(curriculum_ ? 1u : 0u);
@@ -97,7 +128,7 @@ void TrainingRun::save_demonstrations(BinaryWriter& out) const {
 
 void TrainingRun::load_demonstrations(BinaryReader& in) {
   const std::uint64_t count = in.read_u64();
-  if (count == 0 || count > 1000) in.fail("corrupt training state (demonstrations)");
+  if (count == 0 || count > in.remaining()) in.fail("corrupt training state (demonstrations)");
   demonstration_inputs_.clear();
   for (std::uint64_t i = 0; i < count; ++i) {
     DemonstrationInput input;
@@ -125,6 +156,12 @@ void TrainingRun::load_demonstrations(BinaryReader& in) {
         *value = in.read_f64();
       }
     }
+    if (parse_demonstration_source(input.spec).from_library()) {
+      Goal goal;
+      goal.x = in.read_f64();
+      goal.y = in.read_f64();
+      input.goal = goal;
+    }
     demonstration_inputs_.push_back(std::move(input));
   }
   replay_demonstrations(/*fresh=*/false);
@@ -136,11 +173,23 @@ void TrainingRun::load_demonstrations(BinaryReader& in) {
   for (CurveRow& row : history_.curve) row.random_start = in.read_u32() != 0;
 }
 
-// Whether episode `episode` starts on the curriculum's demonstration, and
-// at which of its states.
-std::optional<int> TrainingRun::curriculum_start(int episode) const {
+// Whether episode `episode` starts on a demonstration, and where. From a
+// library, the entry is drawn by (seed, episode) alone and the start is as
+// many states before its end as the curriculum's index is before the end of
+// the longest entry (the start of the entry when that is further back).
+std::optional<TrainingRun::DemonstrationStart> TrainingRun::demonstration_start(int episode) const {
   if (!curriculum_) return std::nullopt;
-  return curriculum_->start_for_episode(derive_seed(identity_.seed, RandomStream::kDemonstrationStarts), episode);
+  const std::optional<int> index =
+      curriculum_->start_for_episode(derive_seed(identity_.seed, RandomStream::kDemonstrationStarts), episode);
+  if (!index) return std::nullopt;
+  if (!curriculum_per_query()) return DemonstrationStart{curriculum_demonstration_, *index, *index};
+  std::mt19937_64 draw(derive_seed(identity_.seed, RandomStream::kDemonstrationEntries) +
+                       static_cast<std::uint64_t>(episode));
+  std::uniform_int_distribution<std::size_t> entry(0, curriculum_demonstrations_.size() - 1);
+  const int demonstration = curriculum_demonstrations_[entry(draw)];
+  const int states = static_cast<int>(demonstrations_[static_cast<std::size_t>(demonstration)].episode.states.size());
+  const int from_end = curriculum_->states() - 1 - *index;
+  return DemonstrationStart{demonstration, std::max(0, states - 1 - from_end), *index};
 }
 
 }  // namespace uavbench::rl

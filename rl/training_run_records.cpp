@@ -5,6 +5,49 @@
 
 namespace uavbench::rl {
 
+namespace {
+
+// One record per demonstration, except that a library's entries (which
+// follow each other, with the library's spec) make one record together.
+std::vector<DemonstrationRecord> demonstration_records(const std::vector<DemonstrationInput>& inputs) {
+  std::vector<DemonstrationRecord> records;
+  for (std::size_t i = 0; i < inputs.size();) {
+    if (!inputs[i].goal) {
+      records.push_back(inputs[i++].record);
+      continue;
+    }
+    DemonstrationRecord library = inputs[i].record;
+    library.planning_time_s = 0.0;
+    library.episode_return = 0.0;
+    library.steps = 0;
+    library.landed = true;
+    library.collided = false;
+    if (library.on_scene) *library.on_scene = {0.0, true, false};
+    const std::size_t first = i;
+    for (; i < inputs.size() && inputs[i].goal && inputs[i].spec == inputs[first].spec; ++i) {
+      const DemonstrationRecord& entry = inputs[i].record;
+      ++library.entries;
+      library.entries_clean += entry.landed && !entry.collided ? 1 : 0;
+      library.planning_time_s += entry.planning_time_s;
+      library.episode_return += entry.episode_return;
+      library.steps += entry.steps;
+      library.landed = library.landed && entry.landed;
+      library.collided = library.collided || entry.collided;
+      if (library.on_scene && entry.on_scene) {
+        library.on_scene->episode_return += entry.on_scene->episode_return;
+        library.on_scene->landed = library.on_scene->landed && entry.on_scene->landed;
+        library.on_scene->collided = library.on_scene->collided || entry.on_scene->collided;
+      }
+    }
+    library.episode_return /= library.entries;
+    if (library.on_scene) library.on_scene->episode_return /= library.entries;
+    records.push_back(std::move(library));
+  }
+  return records;
+}
+
+}  // namespace
+
 // --- Checkpoints (training_state.hpp) -------------------------------------
 
 void TrainingRun::save_state() {
@@ -88,7 +131,7 @@ std::string TrainingRun::run_json(const std::string& status, const std::optional
     run.results.final_collided = final_rollout->collided;
   }
   if (!divergence_.empty()) run.divergence = divergence_;
-  for (const DemonstrationInput& input : demonstration_inputs_) run.demonstrations.push_back(input.record);
+  run.demonstrations = demonstration_records(demonstration_inputs_);
   return cell_file_text(run);
 }
 

@@ -156,17 +156,24 @@ int run_train(const TrainOptions& options) {
     throw InputError("--demonstrations are paths of a UAV scene, not of " + options.scene);
   }
   if (!options.demonstrations.empty()) {
-    // Planned on the scene the run trains in (its margins included).
-    const Scene scene =
-        rl::training_scene(load_scene(options.scene), rl::resolve_trainer_config(options.agent, request.settings));
+    // Planned on the scene the run trains in (its margins included); a
+    // library was planned, and is checked, on the scene itself.
+    const Scene own = load_scene(options.scene);
+    const Scene scene = rl::training_scene(own, rl::resolve_trainer_config(options.agent, request.settings));
     for (const std::string& spec : options.demonstrations) {
-      rl::DemonstrationInput demonstration = make_demonstration(spec, scene, request.seed);
-      if (!options.quiet && !demonstration.record.planner.empty()) {
-        std::cerr << "train: demonstration " << spec << ": " << demonstration.record.planner_status << " in "
-                  << demonstration.record.planning_time_s << " s (planner seed " << demonstration.record.planner_seed
-                  << ")\n";
+      const bool library = rl::parse_demonstration_source(spec).from_library();
+      std::vector<rl::DemonstrationInput> demonstrations = make_demonstrations(spec, library ? own : scene, request.seed);
+      if (!options.quiet && library) {
+        double teacher_s = 0.0;
+        for (const rl::DemonstrationInput& d : demonstrations) teacher_s += d.record.planning_time_s;
+        std::cerr << "train: demonstrations " << spec << ": " << demonstrations.size() << " clean entries of teacher "
+                  << demonstrations.front().record.planner << " (" << teacher_s << " s of planning)\n";
+      } else if (!options.quiet && !demonstrations.front().record.planner.empty()) {
+        const DemonstrationRecord& record = demonstrations.front().record;
+        std::cerr << "train: demonstration " << spec << ": " << record.planner_status << " in "
+                  << record.planning_time_s << " s (planner seed " << record.planner_seed << ")\n";
       }
-      request.demonstrations.push_back(std::move(demonstration));
+      for (rl::DemonstrationInput& d : demonstrations) request.demonstrations.push_back(std::move(d));
     }
   }
   // The command that reproduces this run, for run.json.
@@ -237,8 +244,8 @@ void add_train_command(CLI::App& app, Action& action) {
   command->add_option("--resume", options->resume,
                       "Continue the run in this directory from its last checkpoint (Ctrl-C saves one)");
   command->add_option("--demonstrations", options->demonstrations,
-                      "Learn also from this demonstration: planner:NAME[:SECONDS][:KEY=VALUE]... (run on the scene first, with those planner settings) or a "
-                      "path CSV; repeatable (docs/learners.md, \"Demonstrations\")");
+                      "Learn also from this demonstration: planner:NAME[:SECONDS][:KEY=VALUE]... (run on the scene first, with those planner settings), "
+                      "library:DIR (every clean entry of a demonstration library, docs/demonstration-library.md) or a path CSV; repeatable (docs/learners.md, \"Demonstrations\")");
   command->add_flag("--list-settings", options->list_settings,
                     "Print the tunables of --agent and of the training loop, with defaults, and exit");
   command->callback([&action, options] { action = [options] { return run_train(*options); }; });

@@ -274,7 +274,7 @@ std::vector<LibraryDemonstration> read_library_demonstrations(const std::filesys
     if (!entry.clean) continue;
     check_library_query(entry, scene, manifest.seed, library_entry_file(dir, entry.index).string());
     const std::string file = library_path_file(dir, entry.index).string();
-    LibraryDemonstration demonstration{entry.query, read_path_csv(file)};
+    LibraryDemonstration demonstration{entry.query, read_path_csv(file), entry.index, entry.planning_time_s};
     if (demonstration.path.empty()) throw InputError(file + ": the path of a clean entry has no states");
     check_path_for_scene(demonstration.path, scene_for_query(scene, entry.query), file);
     demonstrations.push_back(std::move(demonstration));

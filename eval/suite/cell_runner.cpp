@@ -19,6 +19,7 @@
 #include "uavbench/eval/suite/cell_steps.hpp"
 #include "uavbench/eval/suite/method_environment.hpp"
 #include "uavbench/rl/binary_io.hpp"
+#include "uavbench/eval/queries/demonstration_library.hpp"
 #include "uavbench/rl/demonstration.hpp"
 #include "uavbench/rl/environment_kind.hpp"
 #include "uavbench/rl/locomotion_trainer.hpp"
@@ -163,7 +164,19 @@ std::string inputs_digest(const SuiteSpec& spec, const SuiteCell& cell) {
   }
   for (const std::string& demonstration : cell.method->demonstrations) {
     contents += '\0';
-    if (!rl::parse_demonstration_source(demonstration).from_planner()) contents += read_file(demonstration);
+    const rl::DemonstrationSource source = rl::parse_demonstration_source(demonstration);
+    // A library: its manifest and every entry, so that a library grown
+    // since (or rebuilt) is another input.
+    if (source.from_library()) {
+      contents += eval::library_manifest_text(eval::read_library_manifest(source.library));
+      std::vector<eval::LibraryEntry> entries = eval::read_library_entries(source.library);
+      if (source.library_entries > 0) {
+        std::erase_if(entries, [&](const eval::LibraryEntry& e) { return e.index >= source.library_entries; });
+      }
+      contents += eval::library_entries_csv(entries);
+    } else if (!source.from_planner()) {
+      contents += read_file(demonstration);
+    }
   }
   return hex_digest(contents);
 }

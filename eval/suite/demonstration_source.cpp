@@ -5,6 +5,7 @@
 #include "uavbench/core/error.hpp"
 #include "uavbench/env/path.hpp"
 #include "uavbench/env/replay.hpp"
+#include "uavbench/eval/queries/demonstration_library.hpp"
 #include "uavbench/planners/planner_registry.hpp"
 #include "uavbench/rl/demonstration.hpp"
 #include "uavbench/rl/random.hpp"
@@ -29,6 +30,9 @@ std::unique_ptr<Planner> make_demonstration_planner(const rl::DemonstrationSourc
 
 rl::DemonstrationInput make_demonstration(const std::string& spec, const Scene& scene, std::uint64_t run_seed) {
   const rl::DemonstrationSource source = rl::parse_demonstration_source(spec);
+  if (source.from_library()) {
+    throw InputError("--demonstrations " + spec + ": a library is many demonstrations (make_demonstrations)");
+  }
   rl::DemonstrationInput input;
   input.spec = spec;
   input.record.source = spec;
@@ -58,6 +62,33 @@ rl::DemonstrationInput make_demonstration(const std::string& spec, const Scene& 
   }
   input.path = result.path;
   return input;
+}
+
+std::vector<rl::DemonstrationInput> make_demonstrations(const std::string& spec, const Scene& scene,
+                                                        std::uint64_t run_seed) {
+  const rl::DemonstrationSource source = rl::parse_demonstration_source(spec);
+  if (!source.from_library()) return {make_demonstration(spec, scene, run_seed)};
+  std::vector<rl::DemonstrationInput> inputs;
+  try {
+    const eval::LibraryManifest manifest = eval::read_library_manifest(source.library);
+    for (eval::LibraryDemonstration& entry : eval::read_library_demonstrations(source.library, scene)) {
+      if (source.library_entries > 0 && entry.index >= source.library_entries) continue;
+      rl::DemonstrationInput input;
+      input.spec = spec;
+      input.record.source = spec;
+      input.record.planner = manifest.teacher;
+      input.record.planner_status = "library";
+      input.record.planning_time_s = entry.planning_time_s;
+      input.record.planner_seed = manifest.seed;  // the library's: each entry's query comes from it and the index
+      input.path = std::move(entry.path);
+      input.goal = entry.query.goal;
+      inputs.push_back(std::move(input));
+    }
+  } catch (const InputError& error) {
+    throw InputError("--demonstrations " + spec + ": " + error.what());
+  }
+  if (inputs.empty()) throw InputError("--demonstrations " + spec + ": the library has no clean entry");
+  return inputs;
 }
 
 }  // namespace uavbench

@@ -11,6 +11,7 @@
 #include "uavbench/core/io.hpp"
 #include "uavbench/env/query.hpp"
 #include "uavbench/env/scene_file.hpp"
+#include "uavbench/eval/queries/demonstration_library.hpp"
 #include "uavbench/eval/suite/demonstration_source.hpp"
 #include "uavbench/eval/suite/method_environment.hpp"
 #include "uavbench/core/yaml_reader.hpp"
@@ -196,7 +197,9 @@ void read_methods(const YamlReader& r, const YAML::Node& root, SuiteSpec* out) {
       method.label = method.name;
       for (const std::string& spec : method.demonstrations) {
         const rl::DemonstrationSource source = rl::parse_demonstration_source(spec);
-        method.label += "+" + (source.from_planner() ? source.planner : fs_stem(source.file));
+        method.label += "+" + (source.from_planner()   ? source.planner
+                               : source.from_library() ? std::filesystem::path(source.library).filename().string()
+                                                       : fs_stem(source.file));
       }
     }
     check_directory_name(r, method.label, field + ".label", "label");
@@ -238,7 +241,7 @@ void read_methods(const YamlReader& r, const YAML::Node& root, SuiteSpec* out) {
       if (learners[i]["seeds"]) m.seeds = read_seeds(r, learners[i]["seeds"], field + ".seeds");
       m.settings = read_settings(r, learners[i]["set"], field + ".set");
       if (const YAML::Node demos = learners[i]["demonstrations"]) {
-        if (!demos.IsSequence()) r.fail(field + ".demonstrations", "expected a list of planner:NAME[:SECONDS][:KEY=VALUE]... or path files");
+        if (!demos.IsSequence()) r.fail(field + ".demonstrations", "expected a list of planner:NAME[:SECONDS][:KEY=VALUE]..., library:DIR or path files");
         if (const std::string mujoco = first_scene_without_uav_scene(scenes); !mujoco.empty()) {
           r.fail(field + ".demonstrations", "demonstrations are paths of a UAV scene, and the learner also runs on " +
                                                 mujoco + " (give it 'scenes:' without the MuJoCo tasks)");
@@ -250,6 +253,10 @@ void read_methods(const YamlReader& r, const YAML::Node& root, SuiteSpec* out) {
             const rl::DemonstrationSource source = rl::parse_demonstration_source(spec);
             if (source.from_planner()) {
               make_demonstration_planner(source);  // an unknown planner or setting fails here
+            } else if (source.from_library()) {
+              spec = "library:" + absolute_to(r, source.library) +
+                     (source.library_entries > 0 ? ":" + std::to_string(source.library_entries) : "");
+              eval::read_library_manifest(absolute_to(r, source.library));  // not a library: fails here
             } else {
               spec = absolute_to(r, source.file);
             }

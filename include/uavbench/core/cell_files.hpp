@@ -193,6 +193,13 @@ struct DemonstrationRecord {
   double planning_time_s = kNotMeasured;   // the planner's time; NaN (null) for a file
   double time_limit_s = kNotMeasured;
   std::uint64_t planner_seed = 0;
+  // From a library (`library:DIR`), one record for all its entries: their
+  // count and how many landed clean in the training environment; the
+  // planner is its teacher, the planning time every entry's summed, and
+  // the replay's numbers are the mean return, the total steps, whether all
+  // landed and whether any collided. 0 for a single demonstration.
+  int entries = 0;
+  int entries_clean = 0;
   // The replay in the training environment.
   double episode_return = kNotMeasured;
   bool landed = false;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,14 +18,22 @@ namespace uavbench::rl {
 //                            each KEY=VALUE (e.g. clearance_margin=0.2); the
 //                            CLI or the suite runs it: rl never sees a
 //                            planner, only its Path
+//   library:DIR[:N]          every clean entry of a demonstration library
+//                            (docs/demonstration-library.md), each an answer
+//                            to its own query, or those of its first N
+//                            indices (so that a library still growing hands
+//                            in the same ones): the CLI or the suite reads it
 //   FILE                     a path CSV in the Path format
 struct DemonstrationSource {
   std::string spec;     // as given
-  std::string planner;  // empty for a file
+  std::string planner;  // empty for a file or a library
   double seconds = 0;   // planner time limit; 0 = the default
   std::vector<std::pair<std::string, std::string>> planner_settings;  // KEY=VALUE in the order given
-  std::string file;     // empty for a planner
+  std::string file;     // a path file; empty otherwise
+  std::string library;  // a library's directory; empty otherwise
+  int library_entries = 0;  // N of library:DIR:N, the entries below that index; 0: all
   bool from_planner() const { return !planner.empty(); }
+  bool from_library() const { return !library.empty(); }
 };
 
 // Parses SPEC; InputError naming the flag and the reason. Setting names are
@@ -47,10 +56,12 @@ struct Demonstration {
   int steps = 0;
 };
 
-// Replays `path` in `environment` (whose scene is the training scene). The
-// actions are the torques normalised by `scaling` and clipped to [-1, 1],
-// as the agent's own actions are stored. InputError for an empty path.
+// Replays `path` in `environment` (whose scene is the training scene)
+// towards `goal`, or the scene's nominal goal without one (a planner plans
+// to it; a library entry answers a query of its own). The actions are the
+// torques normalised by `scaling` and clipped to [-1, 1], as the agent's own
+// actions are stored. InputError for an empty path.
 Demonstration replay_demonstration(const DemonstrationSource& source, const Path& path, UavEnvironment& environment,
-                                   const ActionScaling& scaling);
+                                   const ActionScaling& scaling, const std::optional<Goal>& goal = std::nullopt);
 
 }  // namespace uavbench::rl

@@ -24,6 +24,7 @@ enum class RandomStream : std::uint64_t {
   kEvaluationEpisodes = 10,    // MuJoCo: the reset noise of the evaluation episodes (the same at every evaluation)
   kVelocityGoals = 11,         // MuJoCo velocity goals: each training episode's target velocity
   kDemonstrationStartJitter = 12,  // the offsets of a start on a demonstration (demo_start_jitter)
+  kDemonstrationEntries = 13,      // a library: which entry an episode started on a demonstration draws
 };
 
 std::uint64_t derive_seed(std::uint64_t seed, RandomStream stream);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -126,10 +127,13 @@ SettingList recorded_agent_settings(const Settings& agent);
 // the path or ran the planner, since rl never sees a planner
 // (docs/layout.md). `record` carries the source and, for a planner, its
 // name, settings, status and time; the trainer adds the replay's numbers.
+// A library (`library:DIR`) hands in one input per clean entry, all with
+// the library's spec, each with the goal of its own query.
 struct DemonstrationInput {
   std::string spec;  // as given to --demonstrations
   Path path;
   DemonstrationRecord record;
+  std::optional<Goal> goal;  // the goal the path flies to; none: the scene's nominal goal
 };
 
 // One `uavbench train` run.

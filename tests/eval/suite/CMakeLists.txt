@@ -9,8 +9,9 @@ if(UAVBENCH_MUJOCO)
   target_sources(uavbench_suite_tests PRIVATE suite_mujoco_test.cpp locomotion_result_test.cpp)
 endif()
 
-# The demonstration library: its teacher and `uavbench demos` (kill and resume).
+# The demonstration library: its teacher, `uavbench demos` (kill and resume)
+# and `train --demonstrations library:DIR`.
 uavbench_add_test(uavbench_demos_tests
-  SOURCES demonstration_teacher_test.cpp demonstration_library_build_test.cpp
-  LIBS uavbench_suite uavbench_queries nlohmann_json::nlohmann_json)
+  SOURCES demonstration_teacher_test.cpp demonstration_library_build_test.cpp train_from_library_test.cpp
+  LIBS uavbench_suite uavbench_queries uavbench_rl nlohmann_json::nlohmann_json)
 add_dependencies(uavbench_demos_tests uavbench)

@@ -72,6 +72,8 @@ struct LibraryEntry {
 struct LibraryDemonstration {
   Query query;
   Path path;
+  int index = 0;                 // the entry's
+  double planning_time_s = 0.0;  // what the entry cost the teacher
 };
 
 // The seed query `index` of a library with seed `seed` is drawn from:

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "uavbench/env/scene.hpp"
 #include "uavbench/planners/planner.hpp"
@@ -30,6 +31,15 @@ namespace uavbench {
 std::unique_ptr<Planner> make_demonstration_planner(const rl::DemonstrationSource& source);
 
 rl::DemonstrationInput make_demonstration(const std::string& spec, const Scene& scene, std::uint64_t run_seed);
+
+// What `spec` hands the learner: make_demonstration()'s one input, or for
+//   library:DIR             one input per clean entry of the library in DIR
+//                           (read_library_demonstrations(): its manifest
+//                           must name `scene`), in the order of their
+//                           indices, each with its query's goal, its teacher
+//                           (the manifest's) and what it cost the teacher
+std::vector<rl::DemonstrationInput> make_demonstrations(const std::string& spec, const Scene& scene,
+                                                        std::uint64_t run_seed);
 
 // The planner's seed: derive_seed(run_seed, RandomStream::kDemonstrationPlanner).
 std::uint64_t demonstration_planner_seed(std::uint64_t run_seed);
