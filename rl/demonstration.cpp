@@ -33,6 +33,12 @@ DemonstrationSource parse_demonstration_source(const std::string& spec) {
   if (spec.empty()) {
     throw InputError("--demonstrations: empty (give planner:NAME[:SECONDS][:KEY=VALUE]..., library:DIR or a path CSV)");
   }
+  const std::string dagger = "dagger:";
+  if (spec.rfind(dagger, 0) == 0) {
+    source.teacher = spec.substr(dagger.size());
+    if (source.teacher.empty()) throw InputError("--demonstrations " + spec + ": no teacher after 'dagger:'");
+    return source;
+  }
   const std::string library = "library:";
   if (spec.rfind(library, 0) == 0) {
     source.library = spec.substr(library.size());

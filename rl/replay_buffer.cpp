@@ -63,11 +63,12 @@ void ReplayBuffer::save(BinaryWriter& out) const {
   out.write_floats(dones_.data(), columns);
 }
 
-void ReplayBuffer::load(BinaryReader& in) {
+void ReplayBuffer::load(BinaryReader& in, bool into_larger) {
   const auto capacity = in.read_u64();
   const auto observation_size_stored = in.read_u64();
   const auto action_size_stored = in.read_u64();
-  if (capacity != static_cast<std::uint64_t>(capacity_) ||
+  const bool fits = into_larger && capacity <= static_cast<std::uint64_t>(capacity_);
+  if ((capacity != static_cast<std::uint64_t>(capacity_) && !fits) ||
       observation_size_stored != static_cast<std::uint64_t>(observation_size()) ||
       action_size_stored != static_cast<std::uint64_t>(action_size())) {
     in.fail("mismatched replay buffer (capacity " + std::to_string(capacity) + ", observation size " +
@@ -77,6 +78,11 @@ void ReplayBuffer::load(BinaryReader& in) {
   const auto size = in.read_u64();
   const auto next = in.read_u64();
   if (size > capacity || next >= capacity) in.fail("corrupt replay buffer header");
+  // A ring that has wrapped around would wrap elsewhere in another capacity.
+  if (capacity != static_cast<std::uint64_t>(capacity_) && (size == capacity || next != size)) {
+    in.fail("a full replay buffer of capacity " + std::to_string(capacity) + " cannot be loaded into capacity " +
+            std::to_string(capacity_));
+  }
   size_ = static_cast<int>(size);
   next_ = static_cast<int>(next);
   const auto columns = static_cast<std::size_t>(size_);

@@ -48,6 +48,7 @@ void TrainingRun::start_fresh() {
   build(identity_.scene_yaml);
   demonstration_inputs_ = request_.demonstrations;
   replay_demonstrations(/*fresh=*/true);
+  pretrain_on_demonstrations();
 }
 
 // What the run records of the trainer's settings: without demonstrations
@@ -178,6 +179,7 @@ int TrainingRun::fly_and_store_episode() {
   // only has to teach the way to the landing square.
   if (demonstration_start) curriculum_->record(demonstration_start->curriculum_index, trained_landing);
   if (curriculum_ && !row.random_start) curriculum_->record_from_scene_start(trained_landing);
+  ask_teacher(record, row);
   row.wall_s = history_.wall_before_s + seconds_since(session_start_);
   history_.curve.push_back(row);
   ++history_.episode;

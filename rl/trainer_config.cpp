@@ -59,6 +59,19 @@ void TrainerConfig::declare(Settings& s) {
             "ours, with --demonstrations: share of the episodes still started on the demonstration, at a uniformly "
             "drawn state, once the curriculum is over; 0: every later episode flies from the scene's start",
             0.0, 1.0);
+  s.declare("bc_pretrain_updates", &bc_pretrain_updates,
+            "ours, with --demonstrations: gradient steps on minibatches of demonstrations alone before the first "
+            "episode (the agent's update, its behaviour cloning on every column); counted with the run's updates; "
+            "0: none",
+            0, 10000000);
+  s.declare("demo_dagger_every", &demo_dagger_every,
+            "ours, with --demonstrations: every this many episodes from the scene's start that do not land clean, "
+            "demo_dagger_teacher plans from a state the episode visited and a clean answer joins the "
+            "demonstrations (DAgger); 0: never",
+            0, 1000000);
+  s.declare_text("demo_dagger_teacher", &demo_dagger_teacher,
+                 "ours, with demo_dagger_every: the teacher, as `uavbench demos --teacher` spells it "
+                 "(e.g. ompl-sst:1+nlopt-slsqp:1)");
   s.declare("goal_features", &goal_features,
             "ours: s > 0 adds the inputs tanh((x - gx) / s), tanh((y - gy) / s) [m], the position relative to "
             "the goal at the resolution of the landing square's edge; 0: the paper's seven inputs",
@@ -120,7 +133,8 @@ bool is_unrecorded_default(const std::string& key, const std::string& value) {
       "bc_weight", "learning_rate_half_life", "explore_with_average", "critic_layer_norm",  // agents'
       "her_goal_jitter", "landing_margin", "obstacle_margin", "landing_bonus", "landing_centring", "goal_features",
       "demo_start_exit_rate", "demo_start_jitter", "demo_start_heading_jitter", "demo_starts_after",
-      "demo_start_jitter_ramp"};  // the trainer's
+      "demo_start_jitter_ramp", "bc_pretrain_updates", "demo_dagger_every"};  // the trainer's
+  if (key == "demo_dagger_teacher") return value.empty();  // text: off when empty
   if (kOursOffByDefault.count(key) == 0) return false;
   return value == "false" || (value != "true" && std::strtod(value.c_str(), nullptr) == 0.0);
 }

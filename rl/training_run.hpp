@@ -64,6 +64,12 @@ class TrainingRun {
   void build(const std::string& scene_yaml);
   std::optional<UavState> reset_for_episode(int episode);
   void replay_demonstrations(bool fresh);
+  void pretrain_on_demonstrations();
+  // DAgger (demo_dagger_every): after an episode from the scene's start
+  // that did not land clean, every so many, the teacher answers from a
+  // state it visited; a clean answer joins the demonstrations' buffer.
+  void ask_teacher(const EpisodeRecord& episode, const CurveRow& row);
+  int dagger_label_capacity() const;
   void save_demonstrations(BinaryWriter& out) const;
   void load_demonstrations(BinaryReader& in);
   bool has_demonstrations() const { return !demonstration_inputs_.empty(); }
@@ -135,6 +141,8 @@ class TrainingRun {
   std::unique_ptr<ReverseCurriculum> curriculum_;
   int curriculum_demonstration_ = -1;
   std::vector<int> curriculum_demonstrations_;  // from a library: the entries an episode draws from
+  StateTeacher teacher_;        // DAgger's, when demo_dagger_every > 0
+  int failed_from_start_ = 0;   // episodes from the scene's start that did not land clean (from the curve)
 
   // Progress, saved with the training state.
   TrainingHistory history_;

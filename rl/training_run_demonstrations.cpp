@@ -12,8 +12,13 @@ namespace uavbench::rl {
 // demonstration with the highest return.
 void TrainingRun::replay_demonstrations(bool fresh) {
   if (!has_demonstrations()) return;
+  if (config_.demo_dagger_every > 0) {
+    if (config_.demo_dagger_teacher.empty()) throw InputError("demo_dagger_every needs a demo_dagger_teacher");
+    if (!request_.make_teacher) throw InputError("demo_dagger_every: this program has no teacher to ask");
+    teacher_ = request_.make_teacher(config_.demo_dagger_teacher, eval_environment_->scene());
+  }
   demonstrations_.clear();
-  int capacity = 0;
+  int capacity = dagger_label_capacity();
   int library_failures = 0;
   const DemonstrationInput* library_input = nullptr;
   for (DemonstrationInput& input : demonstration_inputs_) {
@@ -63,6 +68,8 @@ void TrainingRun::replay_demonstrations(bool fresh) {
   for (std::size_t i = 0; i < demonstrations_.size(); ++i) {
     const Demonstration& demo = demonstrations_[i];
     const int states = static_cast<int>(demo.episode.states.size());
+    // DAgger's labels are only replayed (into the buffer as they come).
+    if (parse_demonstration_source(demonstration_inputs_[i].spec).from_teacher()) continue;
     if (demonstration_inputs_[i].goal) {
       if (demo.landed && !demo.collided) {
         curriculum_demonstrations_.push_back(static_cast<int>(i));
@@ -84,6 +91,28 @@ void TrainingRun::replay_demonstrations(bool fresh) {
                                                config_.demo_start_exit_rate, config_.demo_starts_after};
     curriculum_ = std::make_unique<ReverseCurriculum>(settings, curriculum_states);
   }
+}
+
+// bc_pretrain_updates gradient steps on minibatches drawn from the
+// demonstrations alone, every column marked as one (so that behaviour
+// cloning sees them all), before a fresh run's first episode. They count as
+// updates of the run; the loss log starts with its first episode.
+void TrainingRun::pretrain_on_demonstrations() {
+  if (!demonstration_buffer_ || config_.bc_pretrain_updates <= 0) return;
+  const ReplayBuffer& demonstrations = demonstration_buffer_->transitions();
+  if (demonstrations.size() == 0) return;
+  const auto start = Clock::now();
+  for (int i = 0; i < config_.bc_pretrain_updates; ++i) {
+    demonstrations.sample(generators_.replay, &batch_);
+    batch_.demonstrations = batch_.size();
+    last_losses_ = agent_->update(batch_);
+    ++history_.updates;
+    if (!last_losses_.finite()) {
+      throw std::runtime_error("behaviour-cloning pre-training diverged at update " + std::to_string(i + 1) +
+                  " of " + std::to_string(config_.bc_pretrain_updates));
+    }
+  }
+  history_.update_s += seconds_since(start);
 }
 
 // The demonstration section of training_state.bin: for each demonstration
@@ -112,7 +141,7 @@ void TrainingRun::save_demonstrations(BinaryWriter& out) const {
         out.write_f64(value);
       }
     }
-    if (parse_demonstration_source(input.spec).from_library()) {
+    if (parse_demonstration_source(input.spec).has_own_goal()) {
       out.write_f64(input.goal->x);
       out.write_f64(input.goal->y);
     }
@@ -156,7 +185,7 @@ void TrainingRun::load_demonstrations(BinaryReader& in) {
         *value = in.read_f64();
       }
     }
-    if (parse_demonstration_source(input.spec).from_library()) {
+    if (parse_demonstration_source(input.spec).has_own_goal()) {
       Goal goal;
       goal.x = in.read_f64();
       goal.y = in.read_f64();
@@ -165,12 +194,67 @@ void TrainingRun::load_demonstrations(BinaryReader& in) {
     demonstration_inputs_.push_back(std::move(input));
   }
   replay_demonstrations(/*fresh=*/false);
-  demonstration_buffer_->transitions().load(in);
+  demonstration_buffer_->transitions().load(in, /*into_larger=*/true);
   const bool curriculum = in.read_u32() != 0;
   if (curriculum != (curriculum_ != nullptr)) in.fail("corrupt training state (curriculum)");
   if (curriculum_) curriculum_->load(in);
   if (in.read_u64() != history_.curve.size()) in.fail("corrupt training state (curriculum starts)");
   for (CurveRow& row : history_.curve) row.random_start = in.read_u32() != 0;
+  failed_from_start_ = static_cast<int>(std::count_if(history_.curve.begin(), history_.curve.end(), [](const CurveRow& row) {
+    return !row.random_start && !(row.success && !row.collided);
+  }));
+}
+
+// Room in the demonstrations' buffer for every label the run may add: one
+// per demo_dagger_every episodes, each at most the scene's episode long.
+int TrainingRun::dagger_label_capacity() const {
+  if (config_.demo_dagger_every <= 0) return 0;
+  const int labels = (identity_.target_episodes + config_.demo_dagger_every - 1) / config_.demo_dagger_every;
+  return labels * (task_->uav().scene().max_steps() + 1) * (1 + relabeller_->goals_per_transition());
+}
+
+// The label is drawn from the states before the episode's last 20 (where
+// a collision or a miss may already be certain), by (seed, episode) alone;
+// its answer is flown in the training scene towards the episode's goal, and
+// stored with HER only when it lands clean there. Tried labels are kept as
+// demonstrations `dagger:TEACHER` (a failed one as its state alone), so
+// that run.json counts them and their planning time, and a resumed run
+// replays them again.
+void TrainingRun::ask_teacher(const EpisodeRecord& episode, const CurveRow& row) {
+  if (!teacher_ || row.random_start || (row.success && !row.collided)) return;
+  if (++failed_from_start_ % config_.demo_dagger_every != 0) return;
+  const auto episode_index = static_cast<std::uint64_t>(history_.episode);
+  std::mt19937_64 draw(derive_seed(identity_.seed, RandomStream::kTeacherStates) + episode_index);
+  const int last = std::max(0, static_cast<int>(episode.states.size()) - 21);
+  const UavState from = episode.states[std::uniform_int_distribution<int>(0, last)(draw)];
+  const TeacherLabel label = teacher_(from, episode.goal, derive_seed(identity_.seed, RandomStream::kTeacherPlanner) + episode_index);
+  DemonstrationInput input;
+  input.spec = "dagger:" + config_.demo_dagger_teacher;
+  input.goal = episode.goal;
+  input.record.source = input.spec;
+  input.record.planner = config_.demo_dagger_teacher;
+  input.record.planner_status = label.path.empty() ? "no clean answer" : "clean";
+  input.record.planning_time_s = label.planning_time_s;
+  if (label.path.empty()) {
+    input.path.samples.push_back(PathSample{0.0, from, 0.0});
+  } else {
+    input.path = label.path;
+  }
+  const DemonstrationSource source = parse_demonstration_source(input.spec);
+  Demonstration demo = replay_demonstration(source, input.path, task_->uav(), scaling_, input.goal);
+  input.record.episode_return = demo.episode_return;
+  input.record.landed = demo.landed;
+  input.record.collided = demo.collided;
+  input.record.steps = demo.steps;
+  if (trains_on_another_scene(config_)) {
+    const Demonstration on_scene = replay_demonstration(source, input.path, *eval_environment_, scaling_, input.goal);
+    input.record.on_scene = DemonstrationRecord::SceneReplay{on_scene.episode_return, on_scene.landed, on_scene.collided};
+  }
+  if (!label.path.empty() && demo.landed && !demo.collided) {
+    relabeller_->store(task_->goal_episode(demo.episode), generators_.her, &demonstration_buffer_->transitions());
+  }
+  demonstration_inputs_.push_back(std::move(input));
+  demonstrations_.push_back(std::move(demo));
 }
 
 // Whether episode `episode` starts on a demonstration, and where. From a

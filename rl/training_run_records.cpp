@@ -7,8 +7,9 @@ namespace uavbench::rl {
 
 namespace {
 
-// One record per demonstration, except that a library's entries (which
-// follow each other, with the library's spec) make one record together.
+// One record per demonstration, except that a library's entries, and
+// DAgger's labels (each of which follow each other, with one spec), make
+// one record together; its return is the mean over those that land clean.
 std::vector<DemonstrationRecord> demonstration_records(const std::vector<DemonstrationInput>& inputs) {
   std::vector<DemonstrationRecord> records;
   for (std::size_t i = 0; i < inputs.size();) {
@@ -29,7 +30,7 @@ std::vector<DemonstrationRecord> demonstration_records(const std::vector<Demonst
       ++library.entries;
       library.entries_clean += entry.landed && !entry.collided ? 1 : 0;
       library.planning_time_s += entry.planning_time_s;
-      library.episode_return += entry.episode_return;
+      if (entry.landed && !entry.collided) library.episode_return += entry.episode_return;
       library.steps += entry.steps;
       library.landed = library.landed && entry.landed;
       library.collided = library.collided || entry.collided;
@@ -39,7 +40,7 @@ std::vector<DemonstrationRecord> demonstration_records(const std::vector<Demonst
         library.on_scene->collided = library.on_scene->collided || entry.on_scene->collided;
       }
     }
-    library.episode_return /= library.entries;
+    library.episode_return = library.entries_clean > 0 ? library.episode_return / library.entries_clean : kNotMeasured;
     if (library.on_scene) library.on_scene->episode_return /= library.entries;
     records.push_back(std::move(library));
   }

@@ -147,6 +147,7 @@ int run_train(const TrainOptions& options) {
     }
     request.settings.push_back(std::move(*setting));
   }
+  request.make_teacher = make_state_teacher;
   request.threads = options.threads;
   request.quiet = options.quiet;
   if (request.resume && !options.demonstrations.empty()) {

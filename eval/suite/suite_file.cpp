@@ -11,6 +11,7 @@
 #include "uavbench/core/io.hpp"
 #include "uavbench/env/query.hpp"
 #include "uavbench/env/scene_file.hpp"
+#include "uavbench/core/settings_file.hpp"
 #include "uavbench/eval/queries/demonstration_library.hpp"
 #include "uavbench/eval/suite/demonstration_source.hpp"
 #include "uavbench/eval/suite/method_environment.hpp"
@@ -217,7 +218,7 @@ void read_methods(const YamlReader& r, const YAML::Node& root, SuiteSpec* out) {
     if (!learners.IsSequence()) r.fail("learners", "expected a list");
     for (std::size_t i = 0; i < learners.size(); ++i) {
       const std::string field = "learners[" + std::to_string(i) + "]";
-      r.expect_map(learners[i], field, {"agent", "label", "episodes", "steps", "set", "demonstrations", "seeds", "scenes"});
+      r.expect_map(learners[i], field, {"agent", "label", "episodes", "steps", "config", "set", "demonstrations", "seeds", "scenes"});
       SuiteMethod m;
       m.kind = SuiteMethod::Kind::kLearner;
       m.name = r.text(learners[i]["agent"], field + ".agent");
@@ -239,7 +240,18 @@ void read_methods(const YamlReader& r, const YAML::Node& root, SuiteSpec* out) {
       }
       read_learner_budget(r, learners[i], field, scenes, &m);
       if (learners[i]["seeds"]) m.seeds = read_seeds(r, learners[i]["seeds"], field + ".seeds");
-      m.settings = read_settings(r, learners[i]["set"], field + ".set");
+      // A recipe's file first (relative to the suite file), then `set`, which wins.
+      if (learners[i]["config"]) {
+        const std::string file = absolute_to(r, r.text(learners[i]["config"], field + ".config"));
+        try {
+          for (const auto& [key, value] : read_settings_yaml(file)) m.settings.push_back(key + "=" + value);
+        } catch (const InputError& e) {
+          r.fail(field + ".config", e.what());
+        }
+      }
+      for (std::string& setting : read_settings(r, learners[i]["set"], field + ".set")) {
+        m.settings.push_back(std::move(setting));
+      }
       if (const YAML::Node demos = learners[i]["demonstrations"]) {
         if (!demos.IsSequence()) r.fail(field + ".demonstrations", "expected a list of planner:NAME[:SECONDS][:KEY=VALUE]..., library:DIR or path files");
         if (const std::string mujoco = first_scene_without_uav_scene(scenes); !mujoco.empty()) {

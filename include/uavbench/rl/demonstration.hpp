@@ -23,6 +23,10 @@ namespace uavbench::rl {
 //                            to its own query, or those of its first N
 //                            indices (so that a library still growing hands
 //                            in the same ones): the CLI or the suite reads it
+//   dagger:TEACHER           an answer of TEACHER (a `uavbench demos --teacher`
+//                            spec) from a state the learner visited, made
+//                            during training (demo_dagger_every): the
+//                            trainer names its own labels so
 //   FILE                     a path CSV in the Path format
 struct DemonstrationSource {
   std::string spec;     // as given
@@ -32,8 +36,12 @@ struct DemonstrationSource {
   std::string file;     // a path file; empty otherwise
   std::string library;  // a library's directory; empty otherwise
   int library_entries = 0;  // N of library:DIR:N, the entries below that index; 0: all
+  std::string teacher;  // a DAgger label's teacher; empty otherwise
   bool from_planner() const { return !planner.empty(); }
   bool from_library() const { return !library.empty(); }
+  bool from_teacher() const { return !teacher.empty(); }
+  // Each answers a query of its own: the path goes with its goal.
+  bool has_own_goal() const { return from_library() || from_teacher(); }
 };
 
 // Parses SPEC; InputError naming the flag and the reason. Setting names are

@@ -25,6 +25,8 @@ enum class RandomStream : std::uint64_t {
   kVelocityGoals = 11,         // MuJoCo velocity goals: each training episode's target velocity
   kDemonstrationStartJitter = 12,  // the offsets of a start on a demonstration (demo_start_jitter)
   kDemonstrationEntries = 13,      // a library: which entry an episode started on a demonstration draws
+  kTeacherStates = 14,             // DAgger: which visited state of an episode the teacher answers from
+  kTeacherPlanner = 15,            // DAgger: the teacher's seed for that answer
 };
 
 std::uint64_t derive_seed(std::uint64_t seed, RandomStream stream);

@@ -54,7 +54,10 @@ class ReplayBuffer {
 
   // Stored transitions only (not the unused capacity), for resuming a run.
   void save(BinaryWriter& out) const;
-  void load(BinaryReader& in);
+  // `into_larger`: a buffer saved with a smaller capacity loads too, as long
+  // as it never filled up (the demonstrations' buffer, which DAgger's
+  // labels grow, is sized for the run's target, which a resume may raise).
+  void load(BinaryReader& in, bool into_larger = false);
 
  private:
   int capacity_;

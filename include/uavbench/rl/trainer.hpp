@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -50,6 +51,16 @@ struct TrainerConfig {
   double demo_start_heading_jitter = 0.0;
   double demo_starts_after = 0.0;
   double demo_start_jitter_ramp = 0.0;  // [m]: the jitter grows from 0 at the goal to full here; 0: full everywhere
+  // Ours, off by default: gradient steps on demonstrations alone before the
+  // first episode (a behaviour-cloning start, as MPNet-like students have).
+  int bc_pretrain_updates = 0;
+  // Ours, off by default (docs/learners.md, "DAgger"): every this many
+  // episodes flown from the scene's start that do not land clean, the
+  // teacher demo_dagger_teacher (a `uavbench demos --teacher` spec) plans
+  // from a state the episode visited to its goal, and a clean answer joins
+  // the demonstrations (Ross et al. 2011). 0: never.
+  int demo_dagger_every = 0;
+  std::string demo_dagger_teacher;
   // Ours, off by default (docs/learners.md, "Landing margin"): the training
   // environment's landing square is this much smaller on every side [m].
   // Evaluations, the final path and every score use the scene's own square.
@@ -136,6 +147,16 @@ struct DemonstrationInput {
   std::optional<Goal> goal;  // the goal the path flies to; none: the scene's nominal goal
 };
 
+// A teacher that answers from any state (DAgger, demo_dagger_every): the
+// caller (CLI or suite) makes it from a planner, since rl never sees one.
+struct TeacherLabel {
+  Path path;  // a clean answer, or empty when the teacher found none
+  double planning_time_s = 0.0;
+};
+using StateTeacher = std::function<TeacherLabel(const UavState& from, const Goal& goal, std::uint64_t seed)>;
+// Makes the teacher that `spec` names on `scene`; InputError for a bad spec.
+using StateTeacherFactory = std::function<StateTeacher(const std::string& spec, const Scene& scene)>;
+
 // One `uavbench train` run.
 struct TrainRequest {
   std::string agent;   // registry name (agent_registry.hpp)
@@ -158,6 +179,9 @@ struct TrainRequest {
   // Replayed into their own buffer before the first episode; a resumed run
   // keeps the ones it was started with (giving any is refused).
   std::vector<DemonstrationInput> demonstrations;
+  // Makes the DAgger teacher of demo_dagger_teacher (fresh and resumed runs
+  // alike); without one, demo_dagger_every is refused.
+  StateTeacherFactory make_teacher;
 };
 
 enum class TrainStatus { kComplete, kInterrupted, kDiverged };

@@ -61,6 +61,21 @@ TEST(SuiteFileTest, AMethodWithSeedsOfItsOwnRunsOnThoseOnly) {
             std::string::npos);
 }
 
+TEST(SuiteFileTest, ALearnersConfigFileGivesItsSettingsAndSetWinsOverIt) {
+  TempDir dir;
+  dir.write("recipe.yaml", "# a recipe\nbatch_size: 64\ngamma: 0.95\n");
+  const SuiteSpec spec = load_suite(
+      dir.write("suite.yaml", replace(kSuite, "set: {batch_size: 32}}", "config: recipe.yaml, set: {batch_size: 32}}")));
+  // In order: the file's, then set's; the last of a key is the one applied.
+  EXPECT_EQ(spec.methods[0].settings, (std::vector<std::string>{"batch_size=64", "gamma=0.95", "batch_size=32"}));
+  EXPECT_NE(load_error(replace(kSuite, "set: {batch_size: 32}}", "config: none.yaml}")).find("learners[0].config"),
+            std::string::npos);
+  dir.write("bad.yaml", "no_such_setting: 1\n");
+  EXPECT_NE(load_error(replace(kSuite, "set: {batch_size: 32}}", "config: " + dir.file("bad.yaml") + "}"))
+                .find("no_such_setting"),
+            std::string::npos);
+}
+
 TEST(SuiteFileTest, EveryMethodSceneAndSeedIsACell) {
   TempDir dir;
   const SuiteSpec spec = load_suite(dir.write("suite.yaml", kSuite));

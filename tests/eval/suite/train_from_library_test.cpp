@@ -133,6 +133,60 @@ TEST_F(TrainFromLibraryTest, AResumedRunIsTheUninterruptedOneToTheBit) {
   EXPECT_EQ(read_file(dir.file("whole") + "/evals.csv"), read_file(dir.file("halves") + "/evals.csv"));
 }
 
+TEST_F(TrainFromLibraryTest, BehaviourCloningPreTrainingIsCountedWithTheRunsUpdates) {
+  ASSERT_EQ(train("plain", 2).exit_code, 0);
+  const CliRun pretrained = train("pretrained", 2, "--set bc_pretrain_updates=40");
+  ASSERT_EQ(pretrained.exit_code, 0) << pretrained.err;
+  const TrainRunRecord plain = run_json("plain"), with = run_json("pretrained");
+  // The episodes fly other paths after it, so only the warm-up's share of
+  // the updates is the same: compare the count with the steps flown.
+  auto beyond_steps = [](const TrainRunRecord& r) {
+    return static_cast<long long>(r.timings.updates) - static_cast<long long>(r.timings.env_steps);
+  };
+  EXPECT_EQ(beyond_steps(with), beyond_steps(plain) + 40);
+  EXPECT_EQ(with.config.at("bc_pretrain_updates"), "40");
+  EXPECT_EQ(plain.config.count("bc_pretrain_updates"), 0u);  // off: not recorded
+  // And a resumed run does not pre-train again.
+  ASSERT_EQ(train("pretrained-halves", 1, "--set bc_pretrain_updates=40").exit_code, 0);
+  ASSERT_EQ(run_cli("train --resume " + dir.file("pretrained-halves") + " --episodes 2 --quiet").exit_code, 0);
+  EXPECT_EQ(curve_without_wall_time(dir.file("pretrained")), curve_without_wall_time(dir.file("pretrained-halves")));
+  EXPECT_EQ(run_json("pretrained-halves").timings.updates, with.timings.updates);
+}
+
+TEST_F(TrainFromLibraryTest, DaggerAsksTheTeacherAfterEveryKthFailureFromTheStartAndResumesToTheBit) {
+  // Every episode from the scene's start; an untrained policy lands clean on
+  // none, so each of them is a failure the teacher answers from.
+  const std::string dagger = "--set demo_starts=0 --set demo_dagger_every=2 --set demo_dagger_teacher=" + kTeacher;
+  const CliRun run = train("dagger", 6, dagger);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const TrainRunRecord record = run_json("dagger");
+  ASSERT_EQ(record.demonstrations.size(), 2u);
+  const DemonstrationRecord& labels = record.demonstrations.back();
+  EXPECT_EQ(labels.source, "dagger:" + kTeacher);
+  EXPECT_EQ(labels.planner, kTeacher);
+  const CsvTable curve = CsvTable::read(dir.file("dagger") + "/curve.csv");
+  int failures = 0;
+  for (std::size_t row = 0; row < curve.rows(); ++row) {
+    failures += curve.text(row, "success") == "1" && curve.text(row, "collided") == "0" ? 0 : 1;
+  }
+  EXPECT_EQ(labels.entries, failures / 2);
+  EXPECT_GE(labels.entries, 1);
+  EXPECT_LE(labels.entries_clean, labels.entries);
+  EXPECT_GT(labels.planning_time_s, 0.0);
+  EXPECT_EQ(record.config.at("demo_dagger_teacher"), kTeacher);
+  // The teacher stops by counts: the labels, and so the run, are the same after a resume.
+  ASSERT_EQ(train("dagger-halves", 3, dagger).exit_code, 0);
+  const CliRun resumed = run_cli("train --resume " + dir.file("dagger-halves") + " --episodes 6 --quiet");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(curve_without_wall_time(dir.file("dagger")), curve_without_wall_time(dir.file("dagger-halves")));
+  EXPECT_EQ(read_file(dir.file("dagger") + "/path.csv"), read_file(dir.file("dagger-halves") + "/path.csv"));
+  EXPECT_EQ(run_json("dagger-halves").demonstrations.back().entries, labels.entries);
+  // Without a teacher, DAgger is refused in one line.
+  const CliRun refused = train("no-teacher", 1, "--set demo_dagger_every=2");
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_NE(refused.err.find("demo_dagger_every needs a demo_dagger_teacher"), std::string::npos) << refused.err;
+}
+
 TEST_F(TrainFromLibraryTest, ACountAfterTheDirectoryTakesTheEntriesBelowIt) {
   const std::vector<LibraryEntry> first_two = clean_entries(2);
   ASSERT_FALSE(first_two.empty());

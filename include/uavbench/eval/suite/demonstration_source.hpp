@@ -41,6 +41,12 @@ rl::DemonstrationInput make_demonstration(const std::string& spec, const Scene& 
 std::vector<rl::DemonstrationInput> make_demonstrations(const std::string& spec, const Scene& scene,
                                                         std::uint64_t run_seed);
 
+// The DAgger teacher of `train` (demo_dagger_teacher): a DemonstrationTeacher
+// of `spec` (a `uavbench demos --teacher` spec, checked now: InputError)
+// answering Query{from, goal} on `scene`, its warm-start files in a scratch
+// directory of its own that goes with it.
+rl::StateTeacher make_state_teacher(const std::string& spec, const Scene& scene);
+
 // The planner's seed: derive_seed(run_seed, RandomStream::kDemonstrationPlanner).
 std::uint64_t demonstration_planner_seed(std::uint64_t run_seed);
 
