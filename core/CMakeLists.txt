@@ -14,7 +14,8 @@ add_library(uavbench_core
   cell_columns.cpp
   file_batch.cpp
   directory_lock.cpp
-  subprocess.cpp)
+  subprocess.cpp
+  wilson_interval.cpp)
 target_include_directories(uavbench_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>)
