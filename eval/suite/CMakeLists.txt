@@ -16,6 +16,7 @@ add_library(uavbench_suite
   slurm_backend.cpp
   suite_progress.cpp
   suite_results.cpp
+  query_difficulty.cpp
   locomotion_result.cpp)
 target_include_directories(uavbench_suite PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 # Suites record the commit of this source tree in their suite.json.

@@ -14,3 +14,8 @@ uavbench_add_test(uavbench_demos_tests
   SOURCES demonstration_teacher_test.cpp demonstration_library_build_test.cpp
   LIBS uavbench_suite uavbench_queries nlohmann_json::nlohmann_json)
 add_dependencies(uavbench_demos_tests uavbench)
+
+# Easy and hard queries: the straight segment and the shortest Dubins curve.
+uavbench_add_test(uavbench_query_difficulty_tests
+  SOURCES query_difficulty_test.cpp
+  LIBS uavbench_suite uavbench_env)
