@@ -4,6 +4,7 @@
 
 #include "cell_json_fields.hpp"
 #include "uavbench/core/cell_files.hpp"
+#include "uavbench/core/wilson_interval.hpp"
 
 namespace uavbench {
 
@@ -124,6 +125,19 @@ LocomotionEvalSummary locomotion_from_json(const json& j) {
   return l;
 }
 
+// [low, high] of clean of queries; null bounds without queries.
+json interval_json(int clean, int queries) {
+  const RateInterval ci = wilson_interval(clean, queries);
+  return json::array({ci.low, ci.high});
+}
+
+json clean_count_json(const CleanCount& c) {
+  return {{"queries", c.queries},
+          {"clean", c.clean},
+          {"clean_rate", c.queries ? static_cast<double>(c.clean) / c.queries : kNotMeasured},
+          {"clean_rate_ci95", interval_json(c.clean, c.queries)}};
+}
+
 // A MuJoCo evaluation written before the block: its keys at the top level,
 // "episodes" the count where a UAV summary has its list.
 bool is_flat_locomotion_summary(const json& j) { return j.contains("agent") && j.value("episodes", json()).is_number(); }
@@ -232,6 +246,20 @@ void to_json(json& j, const QueriesSummary& s) {
   j["track_rms_pos_mean"] = s.track_rms_pos_mean;
   j["track_lost"] = s.track_lost;
   j["vehicle"] = s.vehicle;
+  j["clean_rate_ci95"] = interval_json(s.clean, s.queries);
+  if (s.easy) j["easy"] = clean_count_json(*s.easy);
+  if (s.hard) j["hard"] = clean_count_json(*s.hard);
+  if (s.fallback) {
+    const QueriesFallback& f = *s.fallback;
+    j["fallback"] = {{"teacher", f.teacher},
+                     {"policy_clean", f.policy_clean},
+                     {"policy_clean_rate", s.queries ? static_cast<double>(f.policy_clean) / s.queries : kNotMeasured},
+                     {"policy_clean_rate_ci95", interval_json(f.policy_clean, s.queries)},
+                     {"asked", f.asked},
+                     {"planner_clean", f.planner_clean},
+                     {"planner_s_total", f.planner_s_total},
+                     {"planner_s_median", f.planner_s_median}};
+  }
 }
 
 void from_json(const json& j, QueriesSummary& s) {
@@ -252,6 +280,17 @@ void from_json(const json& j, QueriesSummary& s) {
   s.track_rms_pos_mean = number(j, "track_rms_pos_mean");
   s.track_lost = j.value("track_lost", 0);
   s.vehicle = j.value("vehicle", "");
+  const auto clean_count = [&](const char* key) -> std::optional<CleanCount> {
+    if (!j.contains(key)) return std::nullopt;
+    return CleanCount{j.at(key).at("queries").get<int>(), j.at(key).at("clean").get<int>()};
+  };
+  s.easy = clean_count("easy");
+  s.hard = clean_count("hard");
+  if (j.contains("fallback")) {
+    const json& f = j.at("fallback");
+    s.fallback = QueriesFallback{f.value("teacher", ""), f.value("policy_clean", 0), f.value("asked", 0),
+                                 f.value("planner_clean", 0), number(f, "planner_s_total"), number(f, "planner_s_median")};
+  }
 }
 
 }  // namespace uavbench

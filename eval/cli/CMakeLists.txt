@@ -8,6 +8,7 @@ add_library(uavbench_cli
   scene_commands.cpp
   rollout_command.cpp
   eval_command.cpp
+  eval_queries.cpp
   queries_command.cpp
   suite_command.cpp
   train_command.cpp

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "eval_options.hpp"
 #include "locomotion_eval.hpp"
 #include "uavbench/core/cell_files.hpp"
 #include "uavbench/env/collision_world.hpp"
@@ -34,26 +35,44 @@
 
 namespace uavbench::cli {
 
+std::string policy_file(const EvalOptions& options) {
+  const std::string file = (std::filesystem::path(options.policy) / (options.checkpoint + ".bin")).string();
+  if (!std::filesystem::exists(file)) {
+    throw InputError("--policy " + options.policy + ": no " + options.checkpoint + ".bin there (train with `uavbench train --out DIR`)");
+  }
+  return file;
+}
+
+std::string training_scene(const EvalOptions& options) {
+  const std::string run_json = kTrainRunFile.in_out(options.policy).string();
+  if (!std::filesystem::exists(run_json)) {
+    throw InputError("--policy " + options.policy + ": no " + kTrainRunFile.name + " to take the scene from; give --scene");
+  }
+  try {
+    return nlohmann::json::parse(read_file(run_json)).get<TrainRunRecord>().scene;
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(run_json + ": not a training run's record (" + e.what() + "); give --scene");
+  }
+}
+
+std::string scene_to_fly(const EvalOptions& options) {
+  if (!options.scene.empty()) return options.scene;
+  if (options.policy.empty()) throw InputError("--scene: required with --path (a path file does not name its scene)");
+  return training_scene(options);
+}
+
+eval::VehicleConfig vehicle_config(const EvalOptions& options) {
+  eval::VehicleConfig vehicle = options.vehicle.empty() ? eval::VehicleConfig{} : eval::load_vehicle_file(options.vehicle);
+  if (!options.mode.empty() && !eval::parse_control_mode(options.mode, &vehicle.tracker.mode)) {
+    throw InputError("--mode: expected cascade or fully_actuated, got '" + options.mode + "'");
+  }
+  if (options.start_from_hover) vehicle.tracker.start_from_hover = true;
+  return vehicle;
+}
+
 namespace {
 
 constexpr double kRadiansToDegrees = 180.0 / 3.14159265358979323846;
-
-struct EvalOptions {
-  std::string policy;      // train directory with policy.bin / best.bin
-  std::string checkpoint = "policy";  // which checkpoint of --policy: policy (final) or best
-  std::string path;        // path CSV (t,x,y,z,psi,psi_dot,tau; extra columns ignored)
-  std::string queries;     // query file: score the policy on each of its queries
-  std::string scene;       // built-in name or YAML file
-  std::string out;         // output directory
-  std::string vehicle;     // vehicle YAML; empty: parameter set A (docs/hexarotor.md)
-  std::string mode;        // overrides the vehicle file's controller mode
-  bool start_from_hover = false;
-  bool figure = false;     // also draw OUT/tracking_fig7.{png,svg}
-  int episodes = 10;       // sampled starts/goals of a randomised scene (--policy)
-  std::uint64_t seed = 0;  // first sampled episode's seed
-  bool episodes_given = false;  // a MuJoCo task's defaults are its run's (run.json)
-  bool seed_given = false;
-};
 
 // The path to track and, for a randomised scene, how the policy did over
 // several sampled starts and goals.
@@ -62,14 +81,6 @@ struct Source {
   Goal goal;
   std::vector<EvalEpisode> episodes;
 };
-
-std::string policy_file(const EvalOptions& options) {
-  const std::string file = (std::filesystem::path(options.policy) / (options.checkpoint + ".bin")).string();
-  if (!std::filesystem::exists(file)) {
-    throw InputError("--policy " + options.policy + ": no " + options.checkpoint + ".bin there (train with `uavbench train --out DIR`)");
-  }
-  return file;
-}
 
 // The tracked path is the flight from the scene's nominal start to its
 // nominal goal, on a randomised scene too: that is the query the training
@@ -100,93 +111,6 @@ Source path_from_policy(const EvalOptions& options, const Scene& scene) {
     source.episodes.push_back(episode);
   }
   return source;
-}
-
-// The scene the policy was trained on, as its run.json records it.
-std::string training_scene(const EvalOptions& options) {
-  const std::string run_json = kTrainRunFile.in_out(options.policy).string();
-  if (!std::filesystem::exists(run_json)) {
-    throw InputError("--policy " + options.policy + ": no " + kTrainRunFile.name + " to take the scene from; give --scene");
-  }
-  try {
-    return nlohmann::json::parse(read_file(run_json)).get<TrainRunRecord>().scene;
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(run_json + ": not a training run's record (" + e.what() + "); give --scene");
-  }
-}
-
-// The scene to fly: --scene, else (with --policy) the one the policy was
-// trained on.
-std::string scene_to_fly(const EvalOptions& options) {
-  if (!options.scene.empty()) return options.scene;
-  if (options.policy.empty()) throw InputError("--scene: required with --path (a path file does not name its scene)");
-  return training_scene(options);
-}
-
-eval::VehicleConfig vehicle_config(const EvalOptions& options) {
-  eval::VehicleConfig vehicle = options.vehicle.empty() ? eval::VehicleConfig{} : eval::load_vehicle_file(options.vehicle);
-  if (!options.mode.empty() && !eval::parse_control_mode(options.mode, &vehicle.tracker.mode)) {
-    throw InputError("--mode: expected cascade or fully_actuated, got '" + options.mode + "'");
-  }
-  if (options.start_from_hover) vehicle.tracker.start_from_hover = true;
-  return vehicle;
-}
-
-// `eval --policy DIR --queries FILE`: one deterministic flight per query,
-// timed, then scored like every other method's answers (query_scoring.hpp).
-int run_eval_queries(const EvalOptions& options) {
-  const Scene scene = load_scene(scene_to_fly(options));
-  const std::vector<Query> queries = read_queries_csv(options.queries);
-  check_queries_for_scene(queries, scene, options.queries);
-  const eval::VehicleConfig vehicle = vehicle_config(options);
-  const std::string file = policy_file(options);
-  rl::LoadedPolicy policy = rl::load_policy_file(file);
-  rl::check_uav_policy(policy, file);
-  // A policy that never saw another start or goal still answers; how well
-  // is what the numbers say, but the user should know what was asked. Read
-  // before any output, and only for the note: a training scene given as a
-  // relative file may not load from here, and --scene does not need it.
-  std::optional<Scene> trained_on;
-  try {
-    trained_on = options.scene.empty() ? scene : load_scene(training_scene(options));
-  } catch (const InputError&) {
-  }
-  create_output_directory(options.out, "--out");
-  std::cerr << "uavbench eval: policy " << file << ", " << queries.size() << " queries of scene " << scene.name << " ("
-            << options.queries << "), out " << options.out << '\n';
-  if (trained_on && !is_randomised(*trained_on)) {
-    std::cerr << "uavbench eval: note: the policy was trained on " << trained_on->name
-              << ", which has one start and one goal; these queries ask for others\n";
-  }
-
-  UavEnvironment environment(scene);
-  const eval::QueryScorer scorer(scene, vehicle);
-  // One untimed flight first: the first timed answer would otherwise pay for
-  // cold caches and first-touch memory, and show up as the p95 of a few
-  // hundred sub-millisecond answers. Deterministic: it changes no answer.
-  if (!queries.empty()) {
-    rl::rollout_policy(*policy.agent, policy.info.normalizer, policy.info.action_scaling, environment,
-                       queries.front().start, queries.front().goal);
-  }
-  const eval::QueryRun run = eval::answer_queries(
-      scorer, queries,
-      [&](const Query& query) {
-        const auto started = std::chrono::steady_clock::now();
-        const rl::PolicyRollout flight = rl::rollout_policy(*policy.agent, policy.info.normalizer,
-                                                            policy.info.action_scaling, environment, query.start, query.goal);
-        const double answer_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-        return eval::QueryAnswer{flight.path, answer_s, "flown"};
-      },
-      "uavbench eval", 50);
-  QueriesSummary summary = eval::summarise_queries(run.outcomes);
-  summary.scene = scene.name;
-  summary.query_file = options.queries;
-  summary.method = "policy";
-  summary.source = file;
-  summary.vehicle = options.vehicle.empty() ? "default" : options.vehicle;
-  eval::write_query_results(options.out, summary, run.outcomes, run.paths);
-  std::cout << nlohmann::json(summary).dump() << '\n';
-  return 0;
 }
 
 // A MuJoCo task has no path: what eval can do there is the training's
@@ -335,13 +259,19 @@ void add_eval_command(CLI::App& app, Action& action) {
                       "On a MuJoCo task: deterministic episodes (default: the run's eval_episodes)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  command->add_option("--queries", options->queries,
+  auto* queries = command->add_option("--queries", options->queries,
                       "With --policy: a query file (`uavbench queries`); fly and score each query, write "
                       "queries.csv, paths.csv and queries.json to --out (docs/generalisation.md)")
       ->needs(policy);
+  command->add_option("--fallback", options->fallback,
+                      "With --queries: a planner (NAME[:SECONDS][:KEY=VALUE]..., or A+B as `demos --teacher` reads it) "
+                      "that answers where the policy's flight does not land clean, warm-started from the flight where it "
+                      "takes a warm start (NLopt); queries.csv says who answered (docs/generalisation.md)")
+      ->needs(queries);
   auto* seed = command->add_option("--seed", options->seed,
                       "Seed of the first sampled start/goal (randomised scenes). On a MuJoCo task: the run seed whose "
-                      "evaluation starts to fly (default: the run's, so that the result is its evals.csv row)")
+                      "evaluation starts to fly (default: the run's, so that the result is its evals.csv row). With "
+                      "--fallback: query i's planner seeds are drawn from --seed + i")
       ->check(kSeedValidator)->capture_default_str();
   command->callback([&action, options, episodes, seed] {
     options->episodes_given = episodes->count() > 0;

@@ -19,6 +19,7 @@
 #include "uavbench/env/replay.hpp"
 #include "uavbench/env/scene_file.hpp"
 #include "uavbench/eval/queries/query_scoring.hpp"
+#include "uavbench/eval/suite/query_difficulty.hpp"
 #include "uavbench/eval/tracking/vehicle_file.hpp"
 #include "uavbench/planners/plan_bench.hpp"
 #include "uavbench/planners/planner_registry.hpp"
@@ -102,7 +103,8 @@ int run_plan_queries(const PlanOptions& options) {
         return eval::QueryAnswer{result.path, result.planning_time_s, to_string(result.status)};
       },
       "uavbench plan", 10);
-  QueriesSummary summary = eval::summarise_queries(run.outcomes);
+  const std::vector<bool> easy = eval::easy_queries(scene, queries);
+  QueriesSummary summary = eval::summarise_queries(run.outcomes, &easy);
   summary.scene = scene.name;
   summary.query_file = options.queries;
   summary.method = "planner";

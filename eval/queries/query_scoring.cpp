@@ -25,6 +25,9 @@ QueryOutcome QueryScorer::score(const Query& query, const QueryAnswer& answer, P
   outcome.goal = query.goal;
   outcome.status = answer.status;
   outcome.answer_s = answer.answer_s;
+  outcome.source = answer.source;
+  outcome.policy_s = answer.policy_s;
+  outcome.fallback_s = answer.fallback_s;
   if (answer.path.empty()) return outcome;
   const Scene fixed = scene_for_query(scene_, query);
   check_path_for_scene(answer.path, fixed, "query " + std::to_string(query.id) + "'s answer");
@@ -74,7 +77,7 @@ double quantile(std::vector<double> values, double q) {
   return values[below] + (position - static_cast<double>(below)) * (values[above] - values[below]);
 }
 
-QueriesSummary summarise_queries(const std::vector<QueryOutcome>& outcomes) {
+QueriesSummary summarise_queries(const std::vector<QueryOutcome>& outcomes, const std::vector<bool>* easy) {
   QueriesSummary s;
   s.queries = static_cast<int>(outcomes.size());
   std::vector<double> times, returns, tracking;
@@ -105,6 +108,32 @@ QueriesSummary summarise_queries(const std::vector<QueryOutcome>& outcomes) {
   s.answer_s_total = 0.0;
   for (double t : times) s.answer_s_total += std::isnan(t) ? 0.0 : t;
   s.track_rms_pos_mean = mean(tracking);
+  if (easy) {
+    s.easy.emplace();
+    s.hard.emplace();
+    for (std::size_t q = 0; q < outcomes.size() && q < easy->size(); ++q) {
+      CleanCount& part = (*easy)[q] ? *s.easy : *s.hard;
+      ++part.queries;
+      part.clean += outcomes[q].clean ? 1 : 0;
+    }
+  }
+  if (std::any_of(outcomes.begin(), outcomes.end(), [](const QueryOutcome& o) { return !o.source.empty(); })) {
+    QueriesFallback f;
+    std::vector<double> planner_s;
+    for (const QueryOutcome& o : outcomes) {
+      if (std::isnan(o.fallback_s)) {
+        f.policy_clean += o.clean ? 1 : 0;
+        continue;
+      }
+      ++f.asked;
+      f.planner_clean += o.clean && o.source != kPolicySource ? 1 : 0;
+      planner_s.push_back(o.fallback_s);
+    }
+    f.planner_s_total = 0.0;
+    for (double t : planner_s) f.planner_s_total += t;
+    f.planner_s_median = quantile(planner_s, 0.5);
+    s.fallback = f;
+  }
   return s;
 }
 
@@ -114,6 +143,8 @@ const char* const kOutcomeColumns[] = {"query",    "x",        "y",        "psi"
                                        "goal_y",   "status",   "answered", "landed",        "clean",
                                        "collided", "return",   "steps",    "min_clearance", "answer_s",
                                        "track_rms_pos", "track_max_pos", "track_lost"};
+// After them, only when eval --fallback wrote the file.
+const char* const kFallbackColumns[] = {"source", "policy_s", "fallback_s"};
 
 // Blank: not measured; "inf": no obstacle to be near.
 std::string field(double v) {
@@ -140,15 +171,22 @@ double measured(const CsvTable& table, std::size_t row, const char* column) {
 }  // namespace
 
 std::string query_outcomes_csv(const std::vector<QueryOutcome>& outcomes) {
+  const bool fallback =
+      std::any_of(outcomes.begin(), outcomes.end(), [](const QueryOutcome& o) { return !o.source.empty(); });
   std::string text;
   for (const char* column : kOutcomeColumns) text += std::string(text.empty() ? "" : ",") + column;
+  if (fallback) {
+    for (const char* column : kFallbackColumns) text += std::string(",") + column;
+  }
   text += '\n';
   for (const QueryOutcome& o : outcomes) {
     text += std::to_string(o.query) + ',' + field(o.start.x) + ',' + field(o.start.y) + ',' + field(o.start.psi) + ',' +
             field(o.goal.x) + ',' + field(o.goal.y) + ',' + o.status + ',' + (o.answered ? "1" : "0") + ',' + (o.landed ? "1" : "0") +
             ',' + (o.clean ? "1" : "0") + ',' + (o.collided ? "1" : "0") + ',' + field(o.total_return) + ',' +
             std::to_string(o.steps) + ',' + field(o.min_clearance) + ',' + field(o.answer_s) + ',' +
-            field(o.track_rms_pos) + ',' + field(o.track_max_pos) + ',' + (o.track_lost ? "1" : "0") + '\n';
+            field(o.track_rms_pos) + ',' + field(o.track_max_pos) + ',' + (o.track_lost ? "1" : "0");
+    if (fallback) text += ',' + o.source + ',' + field(o.policy_s) + ',' + field(o.fallback_s);
+    text += '\n';
   }
   return text;
 }
@@ -178,6 +216,11 @@ std::vector<QueryOutcome> read_query_outcomes_csv(const std::string& file) {
     o.track_rms_pos = measured(table, row, "track_rms_pos");
     o.track_max_pos = measured(table, row, "track_max_pos");
     o.track_lost = flag(table, row, "track_lost");
+    if (table.has_column("source")) {
+      o.source = table.text(row, "source");
+      o.policy_s = measured(table, row, "policy_s");
+      o.fallback_s = measured(table, row, "fallback_s");
+    }
     outcomes.push_back(o);
   }
   return outcomes;

@@ -1,5 +1,6 @@
 #include "uavbench/eval/suite/demonstration_teacher.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <memory>
@@ -107,6 +108,9 @@ std::uint64_t teacher_stage_seed(std::uint64_t query_seed, int stage) {
 DemonstrationTeacher::DemonstrationTeacher(const std::string& spec) : spec_(spec) {
   const std::size_t plus = spec.find('+');
   first_ = parse_part(spec, spec.substr(0, plus));
+  first_takes_warm_start_ = make_demonstration_planner(first_)->settings().has(kWarmStartSetting) &&
+                            std::none_of(first_.planner_settings.begin(), first_.planner_settings.end(),
+                                         [](const auto& setting) { return setting.first == kWarmStartSetting; });
   if (plus == std::string::npos) return;
   const std::string rest = spec.substr(plus + 1);
   if (rest.find('+') != std::string::npos) throw InputError("--teacher " + spec + ": a chain has two planners (A+B), not more");
@@ -125,10 +129,16 @@ DemonstrationTeacher::DemonstrationTeacher(const std::string& spec) : spec_(spec
 }
 
 TeacherAnswer DemonstrationTeacher::answer(const Scene& scene, const Query& query, std::uint64_t query_seed,
-                                           const std::filesystem::path& scratch) const {
+                                           const std::filesystem::path& scratch, const Path* warm_start) const {
   const Scene fixed = scene_for_query(scene, query);
   std::vector<StageRun> runs;
-  runs.push_back(run_stage(first_, fixed, teacher_stage_seed(query_seed, 1), ""));
+  std::string first_warm_start;
+  if (warm_start && !warm_start->empty() && takes_warm_start()) {
+    first_warm_start = (scratch / ("warm-start-given-" + std::to_string(query.id) + ".csv")).string();
+    write_path_csv(*warm_start, first_warm_start);
+  }
+  runs.push_back(run_stage(first_, fixed, teacher_stage_seed(query_seed, 1), first_warm_start));
+  if (!first_warm_start.empty()) std::filesystem::remove(first_warm_start);
   if (chained()) {
     std::string warm_start;
     if (runs.front().flight) {

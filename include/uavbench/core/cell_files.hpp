@@ -395,6 +395,24 @@ void from_json(const nlohmann::json& j, EvalSummary& summary);
 
 // --- queries/queries.json --------------------------------------------------
 
+// Clean landings among some of the queries (docs/generalisation.md,
+// "Statistics"); written with the rate and its 95% Wilson interval.
+struct CleanCount {
+  int queries = 0;
+  int clean = 0;
+};
+
+// `eval --fallback TEACHER`: the planner answered where the policy's flight
+// did not land clean (docs/generalisation.md, "Fallback to a planner").
+struct QueriesFallback {
+  std::string teacher;    // the planner spec, as given
+  int policy_clean = 0;   // clean landings of the policy's own flights
+  int asked = 0;          // flights that did not land clean: the planner was asked
+  int planner_clean = 0;  // of those, answered clean by the planner
+  double planner_s_total = kNotMeasured;   // the planners' planning time, every asked query
+  double planner_s_median = kNotMeasured;  // over the asked queries
+};
+
 // A method scored over a query file (docs/generalisation.md): the
 // aggregates of queries.csv, one row per query beside it.
 struct QueriesSummary {
@@ -417,6 +435,10 @@ struct QueriesSummary {
   double track_rms_pos_mean = kNotMeasured;  // over the tracked (answered) queries
   int track_lost = 0;
   std::string vehicle;  // "default" or the vehicle file
+  // Easy queries (a straight segment or the shortest Dubins curve lands
+  // clean) and the rest; absent from files written before the split.
+  std::optional<CleanCount> easy, hard;
+  std::optional<QueriesFallback> fallback;  // eval --fallback only
 };
 void to_json(nlohmann::json& j, const QueriesSummary& summary);
 void from_json(const nlohmann::json& j, QueriesSummary& summary);

@@ -21,11 +21,22 @@
 
 namespace uavbench::eval {
 
+// QueryOutcome::source of an answer the policy's own flight gave.
+inline constexpr const char* kPolicySource = "policy";
+
 // How a method answered one query.
 struct QueryAnswer {
+  QueryAnswer() = default;
+  QueryAnswer(Path path_, double answer_s_, std::string status_)
+      : path(std::move(path_)), answer_s(answer_s_), status(std::move(status_)) {}
+
   Path path;             // empty: no answer (a planner that found nothing)
   double answer_s = 0.0; // policy: the flight's wall time; planner: its planning time
   std::string status;    // "flown" for a policy; the planner's status
+  // eval --fallback (QueryOutcome's fields of the same names); empty source: none.
+  std::string source;
+  double policy_s = kNotMeasured;
+  double fallback_s = kNotMeasured;
 };
 
 // One row of queries.csv: the query itself, so that the file stands alone,
@@ -46,6 +57,14 @@ struct QueryOutcome {
   double track_rms_pos = kNotMeasured;
   double track_max_pos = kNotMeasured;
   bool track_lost = false;
+  // With eval --fallback only (three more columns of queries.csv): who
+  // answered, "policy" or the teacher's planner whose path was kept; the
+  // policy's flight and its replay [s]; the planners' planning time when
+  // they were asked (NaN otherwise). answer_s is the whole: the flight,
+  // the replay and the fallback's wall time.
+  std::string source;
+  double policy_s = kNotMeasured;
+  double fallback_s = kNotMeasured;
 };
 
 class QueryScorer {
@@ -72,9 +91,11 @@ struct QueryRun {
 QueryRun answer_queries(const QueryScorer& scorer, const std::vector<Query>& queries,
                         const std::function<QueryAnswer(const Query&)>& answer, const std::string& who, int progress_every);
 
-// The aggregates of the outcomes; identity fields (scene, files, method)
-// are left to the caller.
-QueriesSummary summarise_queries(const std::vector<QueryOutcome>& outcomes);
+// The aggregates of the outcomes; identity fields (scene, files, method,
+// the fallback's teacher) are left to the caller. Given `easy` (one flag
+// per outcome, query_difficulty.hpp), the clean landings of the easy and
+// the hard ones too; outcomes with a source give the fallback's block.
+QueriesSummary summarise_queries(const std::vector<QueryOutcome>& outcomes, const std::vector<bool>* easy = nullptr);
 
 // The q-quantile (0..1) of `values` by linear interpolation; NaN when empty.
 double quantile(std::vector<double> values, double q);

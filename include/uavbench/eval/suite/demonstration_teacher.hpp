@@ -37,20 +37,26 @@ class DemonstrationTeacher {
 
   const std::string& spec() const { return spec_; }
   bool chained() const { return !second_.planner.empty(); }
+  // Whether the first planner takes a warm start (a path file), as the
+  // NLopt planners do, and the spec leaves it to the caller.
+  bool takes_warm_start() const { return first_takes_warm_start_; }
 
   // Plans `query` in scene_for_query(scene, query): the first planner with
   // seed planner_seed(query_seed, 1), then (chained) the second from the
   // first's replayed path with planner_seed(query_seed, 2); replays every
   // answer and keeps the clean one of highest return (the first on a tie).
-  // `scratch` is a directory for the warm-start file of the chain. A
-  // planner that throws is recorded as status "error" with its message.
+  // `scratch` is a directory for the warm-start files. A planner that
+  // throws is recorded as status "error" with its message. `warm_start`
+  // (may be null; `eval --fallback` gives the policy's own flight) is the
+  // first planner's warm start when it takes_warm_start(), else unused.
   TeacherAnswer answer(const Scene& scene, const Query& query, std::uint64_t query_seed,
-                       const std::filesystem::path& scratch) const;
+                       const std::filesystem::path& scratch, const Path* warm_start = nullptr) const;
 
  private:
   std::string spec_;
   rl::DemonstrationSource first_;
   rl::DemonstrationSource second_;  // planner "" for one planner
+  bool first_takes_warm_start_ = false;
 };
 
 // The seed of stage `stage` (1, 2) of a query: its own stream, apart from
