@@ -8,6 +8,7 @@ add_library(uavbench_report
   planner_table.cpp
   teacher_table.cpp
   generalisation_table.cpp
+  generalisation_rates.cpp
   generalisation_figures.cpp
   locomotion_table.cpp
   locomotion_figures.cpp

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "uavbench/eval/queries/query_scoring.hpp"
+#include "uavbench/eval/report/generalisation_rates.hpp"
 #include "uavbench/eval/report/report_statistics.hpp"
 #include "uavbench/eval/report/tables.hpp"
 
@@ -155,6 +156,53 @@ std::string versus_planners_table(const std::string& scene, const std::vector<Me
          "\n";
 }
 
+// The clean landings of all, the easy and the hard queries of `cells`.
+struct PartRates {
+  CleanRates all, easy, hard;
+};
+
+PartRates part_rates(const std::vector<const CellResult*>& cells) {
+  return {clean_rates(cells, QueryPart::kAll), clean_rates(cells, QueryPart::kEasy), clean_rates(cells, QueryPart::kHard)};
+}
+
+std::string rates_header() {
+  return clean_rates_csv_header("all") + clean_rates_csv_header("easy") + clean_rates_csv_header("hard");
+}
+
+std::string rates_csv(const PartRates& r) { return clean_rates_csv(r.all) + clean_rates_csv(r.easy) + clean_rates_csv(r.hard); }
+
+// How many of the scene's queries are easy, from the first cell that has the split.
+std::string split_sentence(const std::vector<MethodCells>& methods) {
+  for (const MethodCells& m : methods) {
+    for (const CellResult* c : m.cells) {
+      if (c->query_easy.empty()) continue;
+      const long easy = std::count(c->query_easy.begin(), c->query_easy.end(), true);
+      return std::to_string(easy) + " of the " + std::to_string(c->query_easy.size()) +
+             " queries are easy (the straight segment or the shortest Dubins curve from the start lands clean), " +
+             std::to_string(static_cast<long>(c->query_easy.size()) - easy) + " hard";
+    }
+  }
+  return "the easy/hard split is unknown (the scene does not load by its name)";
+}
+
+// Per method: pooled rates with their 95% Wilson interval, and the seeds'
+// rates (mean ± std, each), for all, the easy and the hard queries.
+std::string rates_table(const std::vector<MethodCells>& methods) {
+  std::vector<std::vector<std::string>> rows;
+  for (const MethodCells& m : methods) {
+    const PartRates r = part_rates(m.cells);
+    rows.push_back({m.method, count_of(m.cells.size(), "seed"), pooled_rate_text(r.all), seed_rates_text(r.all),
+                    pooled_rate_text(r.easy), seed_rates_text(r.easy), pooled_rate_text(r.hard), seed_rates_text(r.hard)});
+  }
+  return "Clean landings with the seed as the unit and on the easy and the hard queries; " + split_sentence(methods) +
+         ". *Pooled*: every query of every seed, with its 95% Wilson interval in brackets; *seeds*: mean ± std of the "
+         "seeds' rates, then each seed's.\n\n" +
+         markdown_table({"method", "seeds", "all: pooled [95% CI]", "all: seeds", "easy: pooled [95% CI]", "easy: seeds",
+                         "hard: pooled [95% CI]", "hard: seeds"},
+                        rows) +
+         "\n";
+}
+
 }  // namespace
 
 std::string generalisation_section(const std::vector<CellResult>& results, GeneralisationCsv* tables) {
@@ -170,8 +218,10 @@ std::string generalisation_section(const std::vector<CellResult>& results, Gener
   }
   if (scenes.empty()) return "";
   *csv = "scene,method,kind,cells,queries,clean_rate,clean_rate_worst_seed,mean_return,mean_gap_to_best,"
-         "return_vs_reference,reference,answer_s_median,answer_s_p95,track_rms_pos_mean,paid_s,break_even_queries\n";
-  *seeds_csv = "scene,method,seed,queries,clean,clean_rate,mean_return,return_vs_reference,answer_s_median,training_s\n";
+         "return_vs_reference,reference,answer_s_median,answer_s_p95,track_rms_pos_mean,paid_s,break_even_queries" +
+         rates_header() + "\n";
+  *seeds_csv = "scene,method,seed,queries,clean,clean_rate,mean_return,return_vs_reference,answer_s_median,training_s" +
+               rates_header() + "\n";
   *versus_csv = "scene,learner,seed,planner,return_vs_planner,both_clean,return_vs_planner_both_clean,"
                 "planner_answer_s_mean,policy_answer_s_mean,training_s,break_even_queries\n";
   std::ostringstream md;
@@ -248,8 +298,9 @@ std::string generalisation_section(const std::vector<CellResult>& results, Gener
       const double break_even =
           m.kind == "learner" && reference ? break_even_queries(paid_s, reference_time, mean_of(times)) : kNaN;
       const bool is_reference = reference && &m == reference;
+      const PartRates part = part_rates(m.cells);
       rows.push_back({m.method + (is_reference ? " (reference)" : ""), count_of(m.cells.size(), "seed"),
-                      percent(rate, 1) + " (" + std::to_string(clean) + "/" + std::to_string(asked) + ")",
+                      pooled_rate_text(part.all),
                       percent(worst, 1), fixed(mean_of(returns), 3), fixed(mean_of(gaps), 3),
                       is_reference ? "0" : signed_percent(mean_of(relative)), duration(eval::quantile(times, 0.5)),
                       duration(eval::quantile(times, 0.95)), fixed(mean_of(tracking) * 100, 3), duration(paid_s),
@@ -259,32 +310,34 @@ std::string generalisation_section(const std::vector<CellResult>& results, Gener
               csv_number(mean_of(gaps)) + "," + csv_number(mean_of(relative)) + "," + (reference ? reference->method : "") +
               "," + csv_number(eval::quantile(times, 0.5)) + "," + csv_number(eval::quantile(times, 0.95)) + "," +
               csv_number(mean_of(tracking)) + "," + csv_number(paid_s) + "," +
-              break_even_csv(break_even) + "\n";
+              break_even_csv(break_even) + rates_csv(part) + "\n";
       if (m.kind != "learner") continue;
       for (const CellResult* c : m.cells) {
         std::vector<double> cell_returns(c->query_returns.begin(), c->query_returns.end());
         const double vs = reference ? relative_to(*c, reference_returns) : kNaN;
-        seed_rows.push_back({m.method, std::to_string(c->seed),
-                             percent(clean_rate(*c), 1) + " (" + std::to_string(clean_count(*c)) + "/" +
-                                 std::to_string(c->query_clean.size()) + ")",
+        const PartRates seed_part = part_rates({c});
+        seed_rows.push_back({m.method, std::to_string(c->seed), pooled_rate_text(seed_part.all),
+                             pooled_rate_text(seed_part.easy), pooled_rate_text(seed_part.hard),
                              fixed(mean_of(cell_returns), 3), signed_percent(vs),
                              duration(eval::quantile(c->query_answer_s, 0.5)), duration(c->compute_time_s())});
         *seeds_csv += scene + "," + m.method + "," + std::to_string(c->seed) + "," + std::to_string(c->query_clean.size()) +
                       "," + std::to_string(clean_count(*c)) + "," + csv_number(clean_rate(*c)) + "," +
                       csv_number(mean_of(cell_returns)) + "," + csv_number(vs) + "," +
-                      csv_number(eval::quantile(c->query_answer_s, 0.5)) + "," + csv_number(c->compute_time_s()) + "\n";
+                      csv_number(eval::quantile(c->query_answer_s, 0.5)) + "," + csv_number(c->compute_time_s()) +
+                      rates_csv(seed_part) + "\n";
       }
     }
     md << "### " << scene << "\n\n"
        << queries << " queries" << (reference ? "; reference planner: " + reference->method : "; no planner answered them")
        << ".\n\n"
-       << markdown_table({"method", "seeds", "clean landings", "worst seed", "mean return", "gap to best", "vs reference",
+       << markdown_table({"method", "seeds", "clean landings [95% CI]", "worst seed", "mean return", "gap to best", "vs reference",
                           "time per query (median)", "p95", "tracking RMS [cm]", "paid", "break-even [queries]"},
                          rows)
-       << "\n";
+       << "\n"
+       << rates_table(methods);
     if (!seed_rows.empty()) {
       md << "Learners seed by seed:\n\n"
-         << markdown_table({"learner", "seed", "clean landings", "mean return", "vs reference", "time per query", "training"},
+         << markdown_table({"learner", "seed", "clean landings [95% CI]", "easy", "hard", "mean return", "vs reference", "time per query", "training"},
                            seed_rows)
          << "\n";
     }

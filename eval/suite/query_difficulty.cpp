@@ -89,4 +89,17 @@ std::vector<bool> easy_queries(const Scene& scene, const std::vector<Query>& que
   return easy;
 }
 
+std::vector<bool> easy_outcomes(const Scene& scene, const std::vector<QueryOutcome>& outcomes) {
+  if (!scene.start.z.is_fixed() || !scene.start.psi_dot.is_fixed()) return {};
+  std::vector<Query> queries;
+  for (const QueryOutcome& o : outcomes) {
+    Query q;
+    q.id = o.query;
+    q.start = {o.start.x, o.start.y, scene.start.z.mid(), o.start.psi, scene.start.psi_dot.mid()};
+    q.goal = o.goal;
+    queries.push_back(q);
+  }
+  return easy_queries(scene, queries);
+}
+
 }  // namespace uavbench::eval

@@ -10,7 +10,9 @@
 #include "uavbench/core/csv_table.hpp"
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
+#include "uavbench/env/scene_file.hpp"
 #include "uavbench/eval/queries/query_scoring.hpp"
+#include "uavbench/eval/suite/query_difficulty.hpp"
 #include "uavbench/eval/suite/suite_file.hpp"
 #include "uavbench/eval/suite/suite_results.hpp"
 #include "uavbench/rl/environment_kind.hpp"
@@ -102,6 +104,16 @@ std::vector<fs::path> cell_files(const fs::path& cells, const CellFile& file = k
 
 // `reading` names the file whose fields are being read, for the error
 // message when one has the wrong type.
+// The easy/hard split of a cell's queries; none when its scene is not one
+// that loads by name (a scene file given relative to another folder).
+std::vector<bool> easy_split(const std::string& scene_name, const std::vector<eval::QueryOutcome>& outcomes) {
+  try {
+    return eval::easy_outcomes(load_scene(scene_name), outcomes);
+  } catch (const InputError&) {
+    return {};
+  }
+}
+
 CellResult read_cell(const fs::path& root, const fs::path& file, fs::path* reading) {
   *reading = file;
   const CellRecord cell = read_cell_json(file).get<CellRecord>();
@@ -170,12 +182,14 @@ CellResult read_cell(const fs::path& root, const fs::path& file, fs::path* readi
     r.has_queries = true;
     r.query_file = summary.query_file;
     r.queries_answer_s_total = summary.answer_s_total;
-    for (const eval::QueryOutcome& o : eval::read_query_outcomes_csv(reading->string())) {
+    const std::vector<eval::QueryOutcome> outcomes = eval::read_query_outcomes_csv(reading->string());
+    for (const eval::QueryOutcome& o : outcomes) {
       r.query_returns.push_back(o.answered ? o.total_return : CellResult::kMissing);
       r.query_clean.push_back(o.clean);
       r.query_answer_s.push_back(o.answer_s);
       r.query_track_rms.push_back(o.track_rms_pos);
     }
+    r.query_easy = easy_split(r.scene, outcomes);
   }
   if (r.kind == "learner") read_training(cell_dir, &r);
   if (r.kind == "planner" && fs::exists(kPlanRunFile.in_cell(cell_dir))) {

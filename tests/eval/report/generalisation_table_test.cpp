@@ -107,6 +107,40 @@ TEST(GeneralisationTableTest, APolicySlowerThanThePlannerNeverBreaksEven) {
   EXPECT_EQ(CsvTable::parse(tables.versus_planners, "v.csv").text(0, "break_even_queries"), "never");
 }
 
+TEST(GeneralisationTableTest, RatesHaveWilsonIntervalsSeedsAsTheUnitAndAnEasyHardSplit) {
+  // Queries 0 and 1 easy, 2 and 3 hard. Seed 1 lands the easy ones, seed 2
+  // one of each: all 4/8 (seeds 50%, 50%), easy 3/4 (100%, 50%), hard 1/4 (0%, 50%).
+  CellResult seed1 = query_cell("sacher", "learner", 1, {-20, -20, -60, -60}, {true, true, false, false}, 0.001, 10.0);
+  CellResult seed2 = query_cell("sacher", "learner", 2, {-20, -60, -20, -60}, {true, false, true, false}, 0.001, 10.0);
+  CellResult planner = query_cell("nlopt", "planner", 1, {-20, -20, -20, -20}, {true, true, true, true}, 0.1, 0.4);
+  for (CellResult* c : {&seed1, &seed2, &planner}) c->query_easy = {true, true, false, false};
+  GeneralisationCsv tables;
+  const std::string md = generalisation_section({planner, seed1, seed2}, &tables);
+  const CsvTable table = CsvTable::parse(tables.methods, "generalisation.csv");
+  ASSERT_EQ(table.text(1, "method"), "sacher");
+  EXPECT_EQ(table.number(1, "all_queries"), 8);
+  EXPECT_NEAR(table.number(1, "all_ci95_low"), 0.215216, 1e-6);  // Wilson, 4 of 8
+  EXPECT_NEAR(table.number(1, "all_ci95_high"), 0.784784, 1e-6);
+  EXPECT_DOUBLE_EQ(table.number(1, "all_seed_mean"), 0.5);
+  EXPECT_DOUBLE_EQ(table.number(1, "all_seed_std"), 0.0);
+  EXPECT_EQ(table.number(1, "easy_clean"), 3);
+  EXPECT_DOUBLE_EQ(table.number(1, "easy_clean_rate"), 0.75);
+  EXPECT_NEAR(table.number(1, "easy_ci95_low"), 0.300642, 1e-6);
+  EXPECT_NEAR(table.number(1, "easy_seed_std"), std::sqrt(0.125), 1e-12);
+  EXPECT_EQ(table.text(1, "hard_seeds"), "0;0.5");
+  EXPECT_NEAR(table.number(1, "hard_ci95_high"), 0.699358, 1e-6);
+  // One planner seed: no std.
+  EXPECT_EQ(table.text(0, "all_seed_std"), "");
+  EXPECT_DOUBLE_EQ(table.number(0, "hard_clean_rate"), 1.0);
+  const CsvTable seeds = CsvTable::parse(tables.seeds, "generalisation_seeds.csv");
+  EXPECT_DOUBLE_EQ(seeds.number(0, "easy_clean_rate"), 1.0);
+  EXPECT_DOUBLE_EQ(seeds.number(1, "hard_clean_rate"), 0.5);
+  EXPECT_NE(md.find("2 of the 4 queries are easy"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 50.0% (4/8) [21.5, 78.5] | 50.0 ± 0.0% (50.0, 50.0) | 75.0% (3/4) [30.1, 95.4] | 75.0 ± 35.4% (100.0, 50.0) |"),
+            std::string::npos)
+      << md;
+}
+
 TEST(GeneralisationTableTest, CellsWithoutQueriesGiveNoSection) {
   CellResult plain;
   plain.method = "sacher";

@@ -20,6 +20,7 @@
 #include "uavbench/env/collision_world.hpp"
 #include "uavbench/env/query.hpp"
 #include "uavbench/env/scene.hpp"
+#include "uavbench/eval/queries/query_scoring.hpp"
 
 namespace uavbench::eval {
 
@@ -40,5 +41,11 @@ QueryEase query_ease(const Scene& scene, const CollisionWorld& world, const Quer
 
 // easy() of every query, in order.
 std::vector<bool> easy_queries(const Scene& scene, const std::vector<Query>& queries);
+
+// easy() of the queries of a queries.csv, which keeps each start's x, y
+// and psi and the goal: z and psi_dot are the scene's, which the report
+// needs fixed (as in every built-in randomised scene). Empty when they
+// are not: the split is then unknown.
+std::vector<bool> easy_outcomes(const Scene& scene, const std::vector<QueryOutcome>& outcomes);
 
 }  // namespace uavbench::eval

@@ -85,6 +85,9 @@ struct CellResult {
   std::vector<bool> query_clean;
   std::vector<double> query_answer_s;  // the answer's time: flight or planning
   std::vector<double> query_track_rms; // NaN: not tracked
+  // Per query, whether it is easy (query_difficulty.hpp); empty when the
+  // scene does not load from its name or leaves z free: no split then.
+  std::vector<bool> query_easy;
   double queries_answer_s_total = kMissing;
 
   // A learner on a MuJoCo task (docs/mujoco.md): no path, no eval step, no
