@@ -65,7 +65,9 @@ class PolicyWithFallback {
  public:
   PolicyWithFallback(const Scene& scene, rl::LoadedPolicy& policy, const eval::DemonstrationTeacher* teacher,
                      std::uint64_t seed)
-      : scene_(scene), environment_(scene), policy_(policy), teacher_(teacher), seed_(seed) {}
+      : scene_(scene), environment_(scene), policy_(policy), teacher_(teacher), seed_(seed) {
+    if (teacher_) scratch_.emplace();
+  }
 
   rl::PolicyRollout fly(const Query& query) {
     return rl::rollout_policy(*policy_.agent, policy_.info.normalizer, policy_.info.action_scaling, environment_,
@@ -83,7 +85,7 @@ class PolicyWithFallback {
     answer.policy_s = seconds_since(started);
     if (!(replayed.success && !replayed.collided)) {
       const eval::TeacherAnswer taught =
-          teacher_->answer(scene_, query, seed_ + static_cast<std::uint64_t>(query.id), scratch_.path(), &flight.path);
+          teacher_->answer(scene_, query, seed_ + static_cast<std::uint64_t>(query.id), scratch_->path(), &flight.path);
       answer.fallback_s = taught.entry.planning_time_s;
       if (!taught.path.empty()) {
         answer.path = taught.path;
@@ -101,7 +103,7 @@ class PolicyWithFallback {
   rl::LoadedPolicy& policy_;
   const eval::DemonstrationTeacher* teacher_;
   std::uint64_t seed_;
-  ScratchDirectory scratch_;
+  std::optional<ScratchDirectory> scratch_;  // with a teacher only
 };
 
 // The teacher speaks of --teacher (`demos`' flag); here the flag is --fallback.
