@@ -7,6 +7,7 @@
 #include "uavbench/core/cell_files.hpp"
 #include "uavbench/core/csv_table.hpp"
 #include "uavbench/core/io.hpp"
+#include "uavbench/core/wilson_interval.hpp"
 #include "uavbench/env/scene_file.hpp"
 #include "uavbench/eval/queries/query_scoring.hpp"
 #include "uavbench/eval/report/gnuplot.hpp"
@@ -41,7 +42,7 @@ std::vector<MethodQueries> methods_of(const std::vector<const CellResult*>& cell
 
 std::string success_and_time_figure(const fs::path& out, const std::string& scene, const std::vector<MethodQueries>& methods) {
   std::ostringstream data;
-  data << "# index method clean_rate_percent answer_s_median answer_s_p95\n";
+  data << "# index method clean_rate_percent answer_s_median answer_s_p95 clean_ci95_low_percent clean_ci95_high_percent\n";
   for (std::size_t i = 0; i < methods.size(); ++i) {
     int clean = 0, asked = 0;
     std::vector<double> times;
@@ -50,8 +51,10 @@ std::string success_and_time_figure(const fs::path& out, const std::string& scen
       asked += static_cast<int>(c->query_clean.size());
       times.insert(times.end(), c->query_answer_s.begin(), c->query_answer_s.end());
     }
+    const RateInterval ci = asked ? wilson_interval(clean, asked) : RateInterval{0.0, 0.0};
     data << i << " \"" << methods[i].method << "\" " << format_double(asked ? 100.0 * clean / asked : 0.0) << " "
-         << format_double(eval::quantile(times, 0.5)) << " " << format_double(eval::quantile(times, 0.95)) << "\n";
+         << format_double(eval::quantile(times, 0.5)) << " " << format_double(eval::quantile(times, 0.95)) << " "
+         << format_double(100.0 * ci.low) << " " << format_double(100.0 * ci.high) << "\n";
   }
   const fs::path figures = out / "figures";
   const fs::path file = figures / "data" / ("generalisation_" + scene + ".dat");
@@ -60,8 +63,9 @@ std::string success_and_time_figure(const fs::path& out, const std::string& scen
   plot << "set multiplot layout 1,2 title " << quoted("Held-out queries, " + scene + ": clean landings and time per answer") << "\n"
        << "set style fill solid 0.7 noborder\nset boxwidth 0.6\nset grid y\nunset key\n"
        << "set xtics rotate by -30 font ',9'\nset xrange [-0.6:" << static_cast<double>(methods.size()) - 0.4 << "]\n"
-       << "set title 'clean landings (every seed)'\nset ylabel 'queries [%]'\nset yrange [0:105]\n"
-       << "plot " << quoted(file.string()) << " using 1:3:xtic(2) with boxes lc rgb '#2ca02c', '' using 1:3:(sprintf('%.0f', $3)) with labels offset 0,0.7 font ',9'\n"
+       << "set title 'clean landings (every seed), 95% Wilson interval'\nset ylabel 'queries [%]'\nset yrange [0:105]\n"
+       << "plot " << quoted(file.string()) << " using 1:3:xtic(2) with boxes lc rgb '#2ca02c', '' using 1:3:6:7 with yerrorbars pt 7 ps 0 lc rgb '#000000', "
+          "'' using 1:7:(sprintf('%.0f', $3)) with labels offset 0,0.7 font ',9'\n"
        << "set title 'time per answer: median (bar), p95 (black square)'\nset ylabel 'seconds'\nset logscale y\nset format y '10^{%L}'\nset yrange [*:*]\n"
        << "plot " << quoted(file.string()) << " using 1:4:xtic(2) with boxes lc rgb '#1f77b4', '' using 1:5 with points pt 5 ps 1.2 lc rgb '#000000'\n"
        << "unset multiplot\n";
