@@ -7,10 +7,10 @@ set grid y
 unset key
 set xtics rotate by -30 font ',9'
 set xrange [-0.6:6.6]
-set title 'clean landings (every seed)'
+set title 'clean landings (every seed), 95% Wilson interval'
 set ylabel 'queries [%]'
 set yrange [0:105]
-plot 'results/generalisation/figures/data/generalisation_env2-random.dat' using 1:3:xtic(2) with boxes lc rgb '#2ca02c', '' using 1:3:(sprintf('%.0f', $3)) with labels offset 0,0.7 font ',9'
+plot 'results/generalisation/figures/data/generalisation_env2-random.dat' using 1:3:xtic(2) with boxes lc rgb '#2ca02c', '' using 1:3:6:7 with yerrorbars pt 7 ps 0 lc rgb '#000000', '' using 1:7:(sprintf('%.0f', $3)) with labels offset 0,0.7 font ',9'
 set title 'time per answer: median (bar), p95 (black square)'
 set ylabel 'seconds'
 set logscale y
