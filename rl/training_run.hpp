@@ -65,6 +65,7 @@ class TrainingRun {
   std::optional<UavState> reset_for_episode(int episode);
   void replay_demonstrations(bool fresh);
   void pretrain_on_demonstrations();
+  Demonstration replay_input(DemonstrationInput& input) const;
   // DAgger (demo_dagger_every): after an episode from the scene's start
   // that did not land clean, every so many, the teacher answers from a
   // state it visited; a clean answer joins the demonstrations' buffer.

@@ -5,6 +5,24 @@
 
 namespace uavbench::rl {
 
+// Flies `input` in the training environment and records the flight in its
+// record; scored on the scene's own too, as the learner's paths are, when
+// the run trains in another.
+Demonstration TrainingRun::replay_input(DemonstrationInput& input) const {
+  const DemonstrationSource source = parse_demonstration_source(input.spec);
+  Demonstration demo = replay_demonstration(source, input.path, task_->uav(), scaling_, input.goal);
+  input.record.source = input.spec;
+  input.record.episode_return = demo.episode_return;
+  input.record.landed = demo.landed;
+  input.record.collided = demo.collided;
+  input.record.steps = demo.steps;
+  if (trains_on_another_scene(config_)) {
+    const Demonstration on_scene = replay_demonstration(source, input.path, *eval_environment_, scaling_, input.goal);
+    input.record.on_scene = DemonstrationRecord::SceneReplay{on_scene.episode_return, on_scene.landed, on_scene.collided};
+  }
+  return demo;
+}
+
 // Replays every demonstration in the training environment; a fresh run
 // stores their transitions (with HER) into a buffer sized exactly for them
 // and warns once for each that does not land clean, a resumed one loads that
@@ -23,17 +41,7 @@ void TrainingRun::replay_demonstrations(bool fresh) {
   const DemonstrationInput* library_input = nullptr;
   for (DemonstrationInput& input : demonstration_inputs_) {
     const DemonstrationSource source = parse_demonstration_source(input.spec);
-    Demonstration demo = replay_demonstration(source, input.path, task_->uav(), scaling_, input.goal);
-    input.record.source = input.spec;
-    input.record.episode_return = demo.episode_return;
-    input.record.landed = demo.landed;
-    input.record.collided = demo.collided;
-    input.record.steps = demo.steps;
-    // Scored on the scene's own too, as the learner's paths are.
-    if (trains_on_another_scene(config_)) {
-      const Demonstration on_scene = replay_demonstration(source, input.path, *eval_environment_, scaling_, input.goal);
-      input.record.on_scene = DemonstrationRecord::SceneReplay{on_scene.episode_return, on_scene.landed, on_scene.collided};
-    }
+    Demonstration demo = replay_input(input);
     const bool clean = demo.landed && !demo.collided;
     if (source.from_library()) {
       library_input = &input;
@@ -213,8 +221,9 @@ int TrainingRun::dagger_label_capacity() const {
   return labels * (task_->uav().scene().max_steps() + 1) * (1 + relabeller_->goals_per_transition());
 }
 
-// The label is drawn from the states before the episode's last 20 (where
-// a collision or a miss may already be certain), by (seed, episode) alone;
+// The label is drawn from the states before the last 20 ahead of the
+// episode's first collision, or of its end (where a collision or a miss may
+// already be certain), by (seed, episode) alone;
 // its answer is flown in the training scene towards the episode's goal, and
 // stored with HER only when it lands clean there. Tried labels are kept as
 // demonstrations `dagger:TEACHER` (a failed one as its state alone), so
@@ -225,7 +234,9 @@ void TrainingRun::ask_teacher(const EpisodeRecord& episode, const CurveRow& row)
   if (++failed_from_start_ % config_.demo_dagger_every != 0) return;
   const auto episode_index = static_cast<std::uint64_t>(history_.episode);
   std::mt19937_64 draw(derive_seed(identity_.seed, RandomStream::kTeacherStates) + episode_index);
-  const int last = std::max(0, static_cast<int>(episode.states.size()) - 21);
+  const auto& world = eval_environment_->collision_world();
+  const auto hit = std::find_if(episode.states.begin(), episode.states.end(), [&](const UavState& s) { return world.collides(s); });
+  const int last = std::max(0, static_cast<int>(hit - episode.states.begin()) - 21);
   const UavState from = episode.states[std::uniform_int_distribution<int>(0, last)(draw)];
   const TeacherLabel label = teacher_(from, episode.goal, derive_seed(identity_.seed, RandomStream::kTeacherPlanner) + episode_index);
   DemonstrationInput input;
@@ -240,16 +251,7 @@ void TrainingRun::ask_teacher(const EpisodeRecord& episode, const CurveRow& row)
   } else {
     input.path = label.path;
   }
-  const DemonstrationSource source = parse_demonstration_source(input.spec);
-  Demonstration demo = replay_demonstration(source, input.path, task_->uav(), scaling_, input.goal);
-  input.record.episode_return = demo.episode_return;
-  input.record.landed = demo.landed;
-  input.record.collided = demo.collided;
-  input.record.steps = demo.steps;
-  if (trains_on_another_scene(config_)) {
-    const Demonstration on_scene = replay_demonstration(source, input.path, *eval_environment_, scaling_, input.goal);
-    input.record.on_scene = DemonstrationRecord::SceneReplay{on_scene.episode_return, on_scene.landed, on_scene.collided};
-  }
+  Demonstration demo = replay_input(input);
   if (!label.path.empty() && demo.landed && !demo.collided) {
     relabeller_->store(task_->goal_episode(demo.episode), generators_.her, &demonstration_buffer_->transitions());
   }

@@ -1,12 +1,9 @@
 #include "uavbench/eval/suite/demonstration_source.hpp"
 
-#include <atomic>
-#include <filesystem>
 #include <memory>
 
-#include <unistd.h>
-
 #include "uavbench/core/error.hpp"
+#include "uavbench/core/scratch_directory.hpp"
 #include "uavbench/env/path.hpp"
 #include "uavbench/env/replay.hpp"
 #include "uavbench/eval/queries/demonstration_library.hpp"
@@ -69,35 +66,14 @@ rl::DemonstrationInput make_demonstration(const std::string& spec, const Scene& 
   return input;
 }
 
-namespace {
-
-// A directory that lives as long as the teacher that writes into it.
-struct ScratchDirectory {
-  std::filesystem::path path;
-  ScratchDirectory() {
-    static std::atomic<int> count{0};
-    path = std::filesystem::temp_directory_path() /
-           ("uavbench-teacher-" + std::to_string(::getpid()) + "-" + std::to_string(count++));
-    std::filesystem::create_directories(path);
-  }
-  ~ScratchDirectory() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path, ignored);
-  }
-  ScratchDirectory(const ScratchDirectory&) = delete;
-  ScratchDirectory& operator=(const ScratchDirectory&) = delete;
-};
-
-}  // namespace
-
 rl::StateTeacher make_state_teacher(const std::string& spec, const Scene& scene) {
   auto teacher = std::make_shared<const eval::DemonstrationTeacher>(spec);
-  auto scratch = std::make_shared<const ScratchDirectory>();
+  auto scratch = std::make_shared<const ScratchDirectory>("teacher");
   return [teacher, scratch, scene](const UavState& from, const Goal& goal, std::uint64_t seed) {
     Query query;
     query.start = from;
     query.goal = goal;
-    const eval::TeacherAnswer answer = teacher->answer(scene, query, seed, scratch->path);
+    const eval::TeacherAnswer answer = teacher->answer(scene, query, seed, scratch->path());
     return rl::TeacherLabel{answer.path, answer.entry.planning_time_s};
   };
 }
