@@ -36,6 +36,7 @@ add_library(uavbench_rl
   uav_task.cpp
   checkpoint.cpp
   policy_rollout.cpp
+  policy_evaluation.cpp
   exploring_start.cpp
   demonstration.cpp
   demonstration_buffer.cpp
@@ -51,7 +52,6 @@ add_library(uavbench_rl
 if(UAVBENCH_MUJOCO)
   target_sources(uavbench_rl PRIVATE
     mujoco_task.cpp
-    locomotion_evaluation.cpp
     locomotion_scene.cpp
     locomotion_trainer.cpp)
   target_link_libraries(uavbench_rl PUBLIC uavbench_mujoco)

@@ -22,7 +22,7 @@
 #include "uavbench/rl/agent_registry.hpp"
 #include "uavbench/rl/checkpoint.hpp"
 #include "uavbench/rl/environment_registry.hpp"
-#include "uavbench/rl/locomotion_evaluation.hpp"
+#include "uavbench/rl/policy_evaluation.hpp"
 #include "uavbench/rl/training_state.hpp"
 #include "uavbench/rl/math_backend.hpp"
 #include "uavbench/rl/random.hpp"
@@ -186,10 +186,10 @@ double LocomotionRun::training_goal(int episode) const {
 }
 
 void LocomotionRun::begin_episode() {
-  goal_ = has_goal() ? training_goal(history_.episode) : 0.0;
-  task_->set_target_velocity(goal_);
   task_->reset(derive_seed(identity_.seed, RandomStream::kEpisodeStarts) + static_cast<std::uint64_t>(history_.episode),
                observation_.data());
+  goal_ = has_goal() ? training_goal(history_.episode) : 0.0;
+  if (has_goal()) task_->set_desired_goal(&goal_, observation_.data());
   row_ = LocomotionEpisodeRow{};
   row_.episode = history_.episode + 1;
   if (has_goal()) row_.goal = goal_;
@@ -250,12 +250,11 @@ bool LocomotionRun::run_update() {
 }
 
 void LocomotionRun::evaluate() {
-  LocomotionEvalPlan plan;
+  EvaluationPlan plan;
   plan.run_seed = identity_.seed;
   plan.episodes = config_.eval_episodes;
-  plan.velocity_goal = has_goal();
-  plan.goal_range = goal_range_;
-  LocomotionEvalRow row = evaluate_locomotion(*agent_, *eval_task_, plan).row;
+  if (has_goal()) plan.goals = eval_task_->evaluation_goals(plan.episodes);
+  LocomotionEvalRow row = evaluate_policy(*agent_, *eval_task_, plan).row;
   row.env_steps = history_.env_steps;
   row.episode = history_.episode;
   history_.evals.push_back(row);

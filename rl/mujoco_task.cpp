@@ -5,6 +5,7 @@
 
 #include "uavbench/rl/environment_registry.hpp"
 #include "uavbench/rl/locomotion_trainer.hpp"
+#include "uavbench/rl/policy_evaluation.hpp"
 
 namespace uavbench::rl {
 
@@ -34,6 +35,15 @@ EnvironmentStep MujocoTask::step(const float* action, float* observation, double
   const double reward =
       velocity_goal_ ? mujoco::velocity_goal_reward(step.terms, step.forward_velocity, goal_) : step.reward;
   return {reward, step.terminated, step.truncated};
+}
+
+void MujocoTask::set_desired_goal(const double* goal, float* observation) {
+  goal_ = goal[0];
+  observe(task_observation_.data(), &goal_, observation);
+}
+
+std::vector<std::vector<double>> MujocoTask::evaluation_goals(int episodes) const {
+  return spread_goals(goal_range_.low, goal_range_.high, episodes);
 }
 
 void MujocoTask::observe(const double* state, const double* goal, float* observation) const {

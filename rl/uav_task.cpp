@@ -52,6 +52,11 @@ void UavTask::desired_goal(double* goal) const {
   goal[1] = environment_.goal().y;
 }
 
+void UavTask::set_desired_goal(const double* goal, float* observation) {
+  environment_.reset_to(environment_.state(), read_goal(goal));
+  normalizer_.apply(make_observation(environment_.state(), environment_.goal()), observation);
+}
+
 GoalEpisode UavTask::goal_episode(const EpisodeRecord& episode) const {
   const int T = episode.transitions();
   if (static_cast<int>(episode.states.size()) != T + 1) {

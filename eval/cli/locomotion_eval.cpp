@@ -12,7 +12,7 @@
 #include "uavbench/core/settings.hpp"
 #include "uavbench/mujoco/locomotion_task.hpp"
 #include "uavbench/rl/checkpoint.hpp"
-#include "uavbench/rl/locomotion_evaluation.hpp"
+#include "uavbench/rl/policy_evaluation.hpp"
 #include "uavbench/rl/locomotion_trainer.hpp"
 #include "uavbench/rl/mujoco_task.hpp"
 
@@ -47,13 +47,28 @@ RunFacts read_run_facts(const std::string& policy_dir) {
   return facts;
 }
 
+// episodes.csv: one row per episode; goal and velocity_error only with velocity goals.
+std::string episodes_csv(const std::vector<rl::EvaluationEpisode>& episodes, bool velocity_goal) {
+  std::string text = std::string("episode,") + (velocity_goal ? "goal," : "") +
+                     "episode_return,steps,terminated,mean_velocity" + (velocity_goal ? ",velocity_error" : "") + "\n";
+  for (const rl::EvaluationEpisode& e : episodes) {
+    text += std::to_string(e.index) + ',';
+    if (velocity_goal) text += format_double(e.goal[0]) + ',';
+    text += format_double(e.episode_return) + ',' + std::to_string(e.steps) + ',' + (e.terminated ? "1" : "0") + ',' +
+            format_double(e.mean_info[rl::MujocoTask::kInfoVelocity]);
+    if (velocity_goal) text += ',' + format_double(e.goal_error);
+    text += '\n';
+  }
+  return text;
+}
+
 }  // namespace
 
 int run_locomotion_eval(const LocomotionEvalOptions& options) {
   const rl::LocomotionScene scene = rl::parse_locomotion_scene(options.scene);
   const std::string& file = options.policy_file;
   const RunFacts facts = read_run_facts(options.policy);
-  rl::LocomotionEvalPlan plan;
+  rl::EvaluationPlan plan;
   if (options.seed) {
     plan.run_seed = *options.seed;
   } else if (facts.seed) {
@@ -63,10 +78,9 @@ int run_locomotion_eval(const LocomotionEvalOptions& options) {
   }
   plan.episodes = options.episodes.value_or(facts.loop.eval_episodes);
   if (plan.episodes < 1) throw InputError("--episodes: must be >= 1");
-  plan.velocity_goal = scene.velocity_goal;
-  if (scene.velocity_goal) plan.goal_range = mujoco::velocity_goal_range(scene.task);
 
   rl::MujocoTask task(mujoco::find_locomotion_task(scene.task), facts.loop.max_episode_steps, scene.velocity_goal);
+  if (scene.velocity_goal) plan.goals = task.evaluation_goals(plan.episodes);
   rl::LoadedPolicy policy = rl::load_policy_file(file);
   const int observation_size = task.observation_size();
   const rl::AgentContext& context = policy.info.context;
@@ -81,9 +95,9 @@ int run_locomotion_eval(const LocomotionEvalOptions& options) {
             << "), " << plan.episodes << " deterministic episodes from the evaluation starts of seed " << plan.run_seed
             << ", time limit " << facts.loop.max_episode_steps << " steps, out " << options.out << '\n';
 
-  const rl::LocomotionEvaluation evaluation = rl::evaluate_locomotion(*policy.agent, task, plan);
+  const rl::PolicyEvaluation evaluation = rl::evaluate_policy(*policy.agent, task, plan);
   int terminated = 0;
-  for (const rl::LocomotionEvalEpisode& e : evaluation.episodes) terminated += e.terminated ? 1 : 0;
+  for (const rl::EvaluationEpisode& e : evaluation.episodes) terminated += e.terminated ? 1 : 0;
   nlohmann::json summary;
   summary["scene"] = options.scene;
   summary["source"] = file;
@@ -101,7 +115,7 @@ int run_locomotion_eval(const LocomotionEvalOptions& options) {
 
   const std::filesystem::path out(options.out);
   FileBatch outputs;
-  outputs.add(kEvalEpisodesFile.in_out(out).string(), rl::locomotion_eval_episodes_csv(evaluation.episodes, scene.velocity_goal));
+  outputs.add(kEvalEpisodesFile.in_out(out).string(), episodes_csv(evaluation.episodes, scene.velocity_goal));
   outputs.add(kEvalSummaryFile.in_out(out).string(), cell_file_text(summary));
   outputs.commit();
   std::cout << summary.dump() << '\n';

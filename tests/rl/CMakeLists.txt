@@ -23,7 +23,7 @@ uavbench_add_test(rl_replay_test
   LIBS uavbench_rl)
 
 uavbench_add_test(rl_training_test
-  SOURCES tiny_goal_task_test.cpp trainer_test.cpp training_log_test.cpp exploring_start_test.cpp demonstration_test.cpp reverse_curriculum_test.cpp
+  SOURCES tiny_goal_task_test.cpp policy_evaluation_test.cpp trainer_test.cpp training_log_test.cpp exploring_start_test.cpp demonstration_test.cpp reverse_curriculum_test.cpp
     demonstration_training_test.cpp landing_margin_test.cpp goal_features_test.cpp
   LIBS uavbench_rl)
 

@@ -59,11 +59,11 @@ TEST(MujocoTaskTest, TheVelocityGoalsComputeRewardIsVelocityGoalRewardAndTheStep
   ASSERT_NE(task.goals(), nullptr);
   EXPECT_EQ(task.observation_size(), reference.observation_size() + 1);
   const double target = 1.25;
-  task.set_target_velocity(target);
   std::vector<float> observation(static_cast<std::size_t>(task.observation_size()));
   std::vector<double> reference_observation(static_cast<std::size_t>(reference.observation_size()));
   std::vector<double> info(static_cast<std::size_t>(task.info_size())), action(3);
   task.reset(7, observation.data());
+  task.set_desired_goal(&target, observation.data());
   reference.reset(7, reference_observation.data());
   EXPECT_EQ(observation.back(), static_cast<float>(target));
   for (int t = 0; t < 30; ++t) {

@@ -70,6 +70,10 @@ class GoalEnvironment {
   virtual void current_state(double* state) const = 0;
   virtual void achieved_goal(double* goal) const = 0;
   virtual void desired_goal(double* goal) const = 0;
+  // Makes `goal` the desired goal of the episode just reset (the loop and
+  // the evaluation draw goals of their own: a velocity target per episode, a
+  // query's landing square); `observation` receives the observation towards it.
+  virtual void set_desired_goal(const double* goal, float* observation) = 0;
 
   // Whether the start of an episode has an achieved goal of its own (a
   // position does; a velocity is measured over a step, so it does not).

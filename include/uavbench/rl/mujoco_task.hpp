@@ -34,9 +34,9 @@ class MujocoTask final : public Environment, public GoalEnvironment {
   mujoco::MujocoEnvironment& mujoco() { return environment_; }
   bool has_velocity_goal() const { return velocity_goal_; }
   const mujoco::VelocityGoalRange& goal_range() const { return goal_range_; }
-  // The target of the episodes reset from now on (velocity goals only).
-  void set_target_velocity(double target) { goal_ = target; }
   double target_velocity() const { return goal_; }
+  // The evaluation's targets: `episodes` of them spread evenly over the range.
+  std::vector<std::vector<double>> evaluation_goals(int episodes) const;
 
   // Environment
   int observation_size() const override { return task_observation_size_ + (velocity_goal_ ? 1 : 0); }
@@ -54,6 +54,8 @@ class MujocoTask final : public Environment, public GoalEnvironment {
   void current_state(double* state) const override;
   void achieved_goal(double* goal) const override { goal[0] = last_velocity_; }
   void desired_goal(double* goal) const override { goal[0] = goal_; }
+  // The target of the episode in flight and of those reset from now on.
+  void set_desired_goal(const double* goal, float* observation) override;
   bool start_achieves_goal() const override { return false; }
   // The goal-free part first, then the tracking term: the order HER has
   // always summed a relabelled reward in (velocity_goal_reward() adds the

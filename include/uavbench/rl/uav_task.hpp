@@ -60,6 +60,7 @@ class UavTask final : public Environment, public GoalEnvironment {
   void current_state(double* state) const override;
   void achieved_goal(double* goal) const override;
   void desired_goal(double* goal) const override;
+  void set_desired_goal(const double* goal, float* observation) override;
   bool start_achieves_goal() const override { return true; }
   double compute_reward(const double* achieved, const double* desired, const double* info) const override;
   bool compute_terminated(const double* achieved, const double* desired, const double* info) const override;
