@@ -45,6 +45,7 @@ add_library(uavbench_rl
   training_log.cpp
   training_state.cpp
   resume_check.cpp
+  off_policy_loop.cpp
   trainer.cpp
   training_run_demonstrations.cpp
   training_run_records.cpp)

@@ -1,5 +1,7 @@
 #include "uavbench/rl/locomotion_trainer.hpp"
 
+#include "off_policy_loop.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -37,57 +39,60 @@ namespace {
 
 constexpr const char* kVelocitySuffix = "-velocity";
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
-
-
-class LocomotionRun {
+// A MuJoCo task's run of the off-policy loop (off_policy_loop.hpp): one
+// gradient step after every environment step past the warm-up, a budget
+// of environment steps, evaluations and progress lines every so many steps.
+class LocomotionRun final : public OffPolicyLoop {
  public:
   explicit LocomotionRun(const TrainRequest& request);
-  TrainResult run();
 
  private:
-  void start_fresh();
-  void resume_from(const std::string& file);
+  // OffPolicyLoop: SB3's loop, an update after every step and a cadence
+  // of steps (LocomotionConfig).
+  Schedule schedule() const override {
+    return {LoopDefaults::Unit::kStep, LoopDefaults::Unit::kStep, config_.eval_every_steps,
+            config_.progress_every_steps, static_cast<std::uint64_t>(config_.warmup_steps)};
+  }
+  Progress progress() const override {
+    return {history_.episode, history_.env_steps, history_.env_steps < identity_.target_steps};
+  }
+  void begin_episode() override;
+  bool step_and_store() override;
+  void record_updates(int count, double seconds, const LossAverager& losses) override;
+  void evaluate() override;
+  bool checkpoint_due() const override {
+    return history_.env_steps >= last_checkpoint_steps_ + static_cast<std::uint64_t>(config_.checkpoint_every_steps);
+  }
+  void save_checkpoint() override;
+  void begin_session() override { session_first_step_ = history_.env_steps; }
+  std::string running_record() const override { return run_json("running"); }
+  void write_status(const std::string& status) const override { write_outputs(status); }
+  void log_start() const override;
+  void log_progress() const override;
+  TrainResult stop_diverged() override;
+  TrainResult finish() override;
+
+  void start_fresh() override;
+  void resume_from(const std::string& file) override;
   void build();
   double training_goal(int episode) const;
-  void fly_one_step();
   void end_episode(bool terminated);
-  void begin_episode();
-  bool run_update();
-  void evaluate();
   PolicyInfo policy_info() const;
-  void save_checkpoint();
   void write_outputs(const std::string& status) const;
   std::string run_json(const std::string& status) const;
-  void log_start() const;
-  void log_progress() const;
-  TrainResult stop_diverged();
-  TrainResult stop_interrupted();
-  TrainResult finish();
   double wall_s() const { return history_.wall_before_s + seconds_since(session_start_); }
-  std::string file(const CellFile& f) const { return f.in_out(out_dir_).string(); }
   bool has_goal() const { return scene_.velocity_goal; }
   bool relabels() const { return has_goal() && parse_her_strategy(config_.her) != HerStrategy::kNone; }
 
-  TrainRequest request_;
-  std::string out_dir_;
-  std::string agent_name_;
   LocomotionIdentity identity_;
   LocomotionScene scene_;
-  Settings trainer_settings_;
   LocomotionConfig config_;
-  std::unique_ptr<Agent> agent_;
 
   std::unique_ptr<MujocoTask> task_;  // the training environment, as HER relabels it
   std::unique_ptr<MujocoTask> eval_task_;
   mujoco::VelocityGoalRange goal_range_;
   int observation_size_ = 0;       // what the agent sees
   int action_size_ = 0;
-  std::unique_ptr<ReplayBuffer> buffer_;
-  std::unique_ptr<HindsightRelabeller> relabeller_;
-  Batch batch_;
-  TrainingGenerators generators_;
   LocomotionHistory history_;
 
   // The episode in flight (never saved: checkpoints fall between episodes).
@@ -99,22 +104,12 @@ class LocomotionRun {
   GoalEpisode goal_episode_;
 
   std::uint64_t last_checkpoint_steps_ = 0;
-  Clock::time_point session_start_;
   std::uint64_t session_first_step_ = 0;
-  UpdateLosses last_losses_;
-  std::string divergence_;
 };
 
-LocomotionRun::LocomotionRun(const TrainRequest& request) : request_(request), out_dir_(request.out_dir) {
-  if (out_dir_.empty()) throw InputError("--out DIR is required");
+LocomotionRun::LocomotionRun(const TrainRequest& request) : OffPolicyLoop(request) {
   config_.declare(trainer_settings_);
-  if (request.resume) {
-    check_resumable(request);
-    resume_from(training_state_file(out_dir_));
-  } else {
-    check_fresh_start(request);
-    start_fresh();
-  }
+  start_or_resume();
 }
 
 void LocomotionRun::start_fresh() {
@@ -130,8 +125,8 @@ void LocomotionRun::start_fresh() {
   identity_.seed = request_.seed;
   identity_.target_steps = request_.steps;
   agent_ = entry.make();
-  apply_training_settings(trainer_settings_, agent_->settings(), agent_name_, entry.defaults);
-  apply_training_settings(trainer_settings_, agent_->settings(), agent_name_, request_.settings);
+  apply_settings(entry.defaults);
+  apply_settings(request_.settings);
   build();
   agent_->setup({observation_size_, action_size_, identity_.seed});
 }
@@ -197,11 +192,10 @@ void LocomotionRun::begin_episode() {
   if (relabels()) goal_episode_ = GoalEpisode::start(*task_);
 }
 
-// One control step of the episode in flight, stored; no update.
-void LocomotionRun::fly_one_step() {
+// One control step of the episode in flight, stored; true when it ended the episode.
+bool LocomotionRun::step_and_store() {
   if (history_.env_steps < static_cast<std::uint64_t>(config_.warmup_steps)) {
-    std::uniform_real_distribution<float> uniform(-1.0f, 1.0f);
-    for (float& a : action_) a = uniform(generators_.warmup);
+    random_actions(action_.data(), action_size_);
   } else {
     agent_->act(observation_.data(), /*deterministic=*/false, action_.data());
   }
@@ -222,7 +216,9 @@ void LocomotionRun::fly_one_step() {
   ++row_.steps;
   velocity_sum_ += info_[MujocoTask::kInfoVelocity];
   observation_.swap(next_observation_);
-  if (step.terminated || step.truncated) end_episode(step.terminated);
+  if (!step.terminated && !step.truncated) return false;
+  end_episode(step.terminated);
+  return true;
 }
 
 void LocomotionRun::end_episode(bool terminated) {
@@ -235,18 +231,9 @@ void LocomotionRun::end_episode(bool terminated) {
   ++history_.episode;
 }
 
-bool LocomotionRun::run_update() {
-  const auto start = Clock::now();
-  buffer_->sample(generators_.replay, &batch_);
-  last_losses_ = agent_->update(batch_);
-  ++history_.updates;
-  history_.update_s += seconds_since(start);
-  if (last_losses_.finite()) return true;
-  std::ostringstream what;
-  what << "critic loss " << last_losses_.critic << ", actor loss " << last_losses_.actor << ", temperature loss "
-       << last_losses_.temperature;
-  divergence_ = what.str();
-  return false;
+void LocomotionRun::record_updates(int count, double seconds, const LossAverager&) {
+  history_.updates += static_cast<std::uint64_t>(count);
+  history_.update_s += seconds;
 }
 
 void LocomotionRun::evaluate() {
@@ -374,17 +361,6 @@ TrainResult LocomotionRun::stop_diverged() {
   return result;
 }
 
-TrainResult LocomotionRun::stop_interrupted() {
-  write_outputs(to_string(TrainStatus::kInterrupted));
-  TrainResult result;
-  result.status = TrainStatus::kInterrupted;
-  result.episodes_done = history_.episode;
-  result.steps_done = history_.env_steps;
-  result.message = "stopped at step " + std::to_string(history_.env_steps) +
-                   " after saving a checkpoint; continue with: uavbench train --resume " + out_dir_;
-  return result;
-}
-
 // The final result is the last periodic evaluation: one more at the end
 // would fall at a step that a longer run (resumed past this one's budget)
 // never evaluates, and the two would differ.
@@ -398,40 +374,6 @@ TrainResult LocomotionRun::finish() {
   result.final_return =
       history_.evals.empty() ? std::numeric_limits<double>::quiet_NaN() : history_.evals.back().mean_return;
   return result;
-}
-
-// The loop runs whole episodes: a budget reached mid-episode finishes the
-// episode (its steps count), so that every checkpoint falls between episodes.
-TrainResult LocomotionRun::run() {
-  create_output_directory(out_dir_, "--out");
-  const DirectoryLock lock(out_dir_, ".train.lock", out_dir_, "training run");
-  set_math_threads(request_.threads);
-  session_start_ = Clock::now();
-  session_first_step_ = history_.env_steps;
-  if (!request_.quiet) log_start();
-  write_file_atomically(file(kTrainRunFile), run_json("running"));
-  const auto every = [](std::uint64_t steps, int period) { return steps % static_cast<std::uint64_t>(period) == 0; };
-  while (history_.env_steps < identity_.target_steps) {
-    begin_episode();
-    const int episode = history_.episode;
-    while (history_.episode == episode) {
-      fly_one_step();
-      if (history_.env_steps > static_cast<std::uint64_t>(config_.warmup_steps) && !run_update()) return stop_diverged();
-      if (every(history_.env_steps, config_.eval_every_steps)) {
-        evaluate();
-        write_outputs("running");
-      }
-      if (!request_.quiet && every(history_.env_steps, config_.progress_every_steps) && !history_.curve.empty()) {
-        log_progress();
-      }
-    }
-    const bool stop = training_stop_requested();
-    if (stop || history_.env_steps >= last_checkpoint_steps_ + static_cast<std::uint64_t>(config_.checkpoint_every_steps)) {
-      save_checkpoint();
-    }
-    if (stop && history_.env_steps < identity_.target_steps) return stop_interrupted();
-  }
-  return finish();
 }
 
 }  // namespace

@@ -16,20 +16,9 @@ volatile std::sig_atomic_t g_stop_requested = 0;
 
 }  // namespace
 
-TrainingRun::TrainingRun(const TrainRequest& request) : request_(request), out_dir_(request.out_dir) {
-  if (out_dir_.empty()) throw InputError("--out DIR is required");
+TrainingRun::TrainingRun(const TrainRequest& request) : OffPolicyLoop(request) {
   config_.declare(trainer_settings_);
-  if (request.resume) {
-    check_resumable(request);
-    resume_from(training_state_file(out_dir_));
-  } else {
-    check_fresh_start(request);
-    start_fresh();
-  }
-}
-
-void TrainingRun::apply_settings(const SettingList& settings) {
-  apply_training_settings(trainer_settings_, agent_->settings(), agent_name_, settings);
+  start_or_resume();
 }
 
 void TrainingRun::start_fresh() {
@@ -107,8 +96,9 @@ std::optional<UavState> TrainingRun::reset_for_episode(int episode) {
                               derive_seed(identity_.seed, RandomStream::kExploringStarts), episode);
 }
 
-int TrainingRun::fly_and_store_episode() {
+void TrainingRun::begin_episode() {
   UavEnvironment& env = task_->uav();
+  episode_ = Episode{};
   const std::optional<UavState> explore = reset_for_episode(history_.episode);
   // A start on the demonstration replaces an exploring one: its state
   // towards the goal the demonstration flew to.
@@ -124,37 +114,46 @@ int TrainingRun::fly_and_store_episode() {
                                       history_.episode),
                          demo.goal);
   }
-  EpisodeRecord record;
+  episode_.explore = explore;
+  episode_.demonstration_start = demonstration_start;
+  EpisodeRecord& record = episode_.record;
   record.goal = env.goal();
   record.states.push_back(start);
-  CurveRow row;
+  CurveRow& row = episode_.row;
   row.episode = history_.episode + 1;
   row.random_start = explore.has_value() || demonstration_start.has_value();
   row.episode_return = env.start_reward();  // R counts r(s_0, g) too
   row.collided = env.collision_world().collides(start);
-  float observation[ObservationNormalizer::kMaxSize];
-  std::uniform_real_distribution<float> uniform(-1.0f, 1.0f);
-  int warmup_steps_in_episode = 0;
-  for (;;) {
-    float action = 0.0f;
-    if (history_.total_steps < static_cast<std::uint64_t>(config_.warmup_steps)) {
-      action = uniform(generators_.warmup);  // warm-up: uniformly random torques
-      ++warmup_steps_in_episode;
-    } else {
-      normalizer_.apply(make_observation(env.state(), env.goal()), observation);
-      agent_->act(observation, /*deterministic=*/false, &action);  // a_t ~ pi(.|s_t, g)
-    }
-    const StepResult step = env.step(scaling_.torque(action));
-    ++history_.total_steps;
-    record.actions.push_back(action);
-    record.states.push_back(step.state);
-    row.episode_return += step.reward;
-    row.collided = row.collided || step.collision;
-    if (step.done) {
-      row.success = step.success;
-      break;
-    }
+}
+
+// One step of the episode (Algorithm 1, lines 6-8); its end stores it.
+bool TrainingRun::step_and_store() {
+  UavEnvironment& env = task_->uav();
+  float action = 0.0f;
+  if (history_.total_steps < static_cast<std::uint64_t>(config_.warmup_steps)) {
+    random_actions(&action, 1);  // warm-up: uniformly random torques
+    ++episode_.warmup_steps;
+  } else {
+    float observation[ObservationNormalizer::kMaxSize];
+    normalizer_.apply(make_observation(env.state(), env.goal()), observation);
+    agent_->act(observation, /*deterministic=*/false, &action);  // a_t ~ pi(.|s_t, g)
   }
+  const StepResult step = env.step(scaling_.torque(action));
+  ++history_.total_steps;
+  episode_.record.actions.push_back(action);
+  episode_.record.states.push_back(step.state);
+  CurveRow& row = episode_.row;
+  row.episode_return += step.reward;
+  row.collided = row.collided || step.collision;
+  if (!step.done) return false;
+  row.success = step.success;
+  end_episode();
+  return true;
+}
+
+void TrainingRun::end_episode() {
+  const EpisodeRecord& record = episode_.record;
+  CurveRow& row = episode_.row;
   row.steps = record.transitions();
   // With a landing margin, the episode lands by the scene's own square: the
   // one every score uses, which it may have crossed before the smaller one.
@@ -176,40 +175,28 @@ int TrainingRun::fly_and_store_episode() {
   // cylinder by millimetres, and from such states a sampled policy rarely
   // passes clean; the collision penalty teaches clearance, the curriculum
   // only has to teach the way to the landing square.
-  if (demonstration_start) curriculum_->record(*demonstration_start, trained_landing);
+  if (episode_.demonstration_start) curriculum_->record(*episode_.demonstration_start, trained_landing);
   if (curriculum_ && !row.random_start) curriculum_->record_from_scene_start(trained_landing);
   row.wall_s = history_.wall_before_s + seconds_since(session_start_);
   history_.curve.push_back(row);
   ++history_.episode;
   // As many gradient steps as environment steps, warm-up steps excepted.
-  return row.steps - warmup_steps_in_episode;
+  episode_.updates = row.steps - episode_.warmup_steps;
 }
 
-// Lines 19-24: the gradient steps. False when a loss stopped being finite.
-bool TrainingRun::run_updates(int count) {
-  const auto start = Clock::now();
-  LossAverager episode_losses;
-  bool finite = true;
-  for (int i = 0; i < count && finite; ++i) {
-    if (demonstration_buffer_) {
-      demonstration_buffer_->sample(*buffer_, generators_.replay, &batch_);
-    } else {
-      buffer_->sample(generators_.replay, &batch_);
-    }
-    last_losses_ = agent_->update(batch_);
-    ++history_.updates;
-    episode_losses.add(last_losses_);
-    finite = last_losses_.finite();
+// Lines 19-24 draw from the replay buffer, or with demonstrations from both buffers.
+void TrainingRun::sample_batch() {
+  if (demonstration_buffer_) {
+    demonstration_buffer_->sample(*buffer_, generators_.replay, &batch_);
+  } else {
+    buffer_->sample(generators_.replay, &batch_);
   }
-  history_.update_s += seconds_since(start);
-  history_.losses.push_back(episode_losses.row(history_.episode));
-  if (!finite) {
-    std::ostringstream what;
-    what << "critic loss " << last_losses_.critic << ", actor loss " << last_losses_.actor << ", temperature loss "
-         << last_losses_.temperature;
-    divergence_ = what.str();
-  }
-  return finite;
+}
+
+void TrainingRun::record_updates(int count, double seconds, const LossAverager& losses) {
+  history_.updates += static_cast<std::uint64_t>(count);
+  history_.update_s += seconds;
+  history_.losses.push_back(losses.row(history_.episode));
 }
 
 void TrainingRun::evaluate() {
@@ -242,16 +229,6 @@ TrainResult TrainingRun::stop_diverged() {
   return result;
 }
 
-TrainResult TrainingRun::stop_interrupted() {
-  write_outputs(to_string(TrainStatus::kInterrupted));
-  TrainResult result;
-  result.status = TrainStatus::kInterrupted;
-  result.episodes_done = history_.episode;
-  result.message = "stopped at episode " + std::to_string(history_.episode) +
-                   " after saving a checkpoint; continue with: uavbench train --resume " + out_dir_;
-  return result;
-}
-
 // The final policy, its deterministic path, and the tables.
 TrainResult TrainingRun::finish() {
   save_state();
@@ -267,41 +244,6 @@ TrainResult TrainingRun::finish() {
   result.final_success = final_rollout.success;
   return result;
 }
-
-// --- Algorithm 1 ------------------------------------------------------------
-
-TrainResult TrainingRun::run() {
-  create_output_directory(out_dir_, "--out");
-  // Two trainers in one directory would overwrite each other's checkpoints.
-  const DirectoryLock lock(out_dir_, ".train.lock", out_dir_, "training run");
-  set_math_threads(request_.threads);
-  session_start_ = Clock::now();
-  session_first_episode_ = history_.episode;
-  if (!request_.quiet) log_start();
-  write_file_atomically(file(kTrainRunFile), run_json("running", std::nullopt));  // marks the directory as a run from the start
-
-  while (history_.episode < identity_.target_episodes) {
-    // Collect an episode; store its transitions with the original goal and
-    // m hindsight goals (lines 5-18).
-    const int updates = fly_and_store_episode();
-    // Update every step (lines 19-24).
-    if (!run_updates(updates)) return stop_diverged();
-    // Evaluate every K episodes.
-    if (history_.episode % config_.eval_every == 0) {
-      evaluate();
-      write_outputs("running");
-    }
-    if (!request_.quiet &&
-        (history_.episode % config_.progress_every == 0 || history_.episode == identity_.target_episodes)) {
-      log_progress();
-    }
-    const bool stop = g_stop_requested != 0;
-    if (stop || history_.episode % config_.checkpoint_every == 0) save_checkpoint();
-    if (stop && history_.episode < identity_.target_episodes) return stop_interrupted();
-  }
-  return finish();
-}
-
 
 void check_training_settings(const std::string& agent, const SettingList& settings) {
   resolve_trainer_config(agent, settings);

@@ -1,9 +1,10 @@
 #pragma once
 
-// The UAV training run of rl::train() (trainer.hpp), one class in three
-// sources: the loop (trainer.cpp), its demonstrations and reverse
-// curriculum (training_run_demonstrations.cpp), its checkpoints and
-// outputs (training_run_records.cpp). Private to rl.
+// The UAV scenes' run of the off-policy loop (off_policy_loop.hpp), one
+// class in three sources: its episodes, updates and evaluations
+// (trainer.cpp), its demonstrations and reverse curriculum
+// (training_run_demonstrations.cpp), its checkpoints and outputs
+// (training_run_records.cpp). Private to rl.
 
 #include <algorithm>
 #include <chrono>
@@ -17,6 +18,7 @@
 #include <random>
 #include <sstream>
 
+#include "off_policy_loop.hpp"
 #include "uavbench/rl/trainer.hpp"
 #include "uavbench/core/cell_files.hpp"
 #include "uavbench/core/directory_lock.hpp"
@@ -46,23 +48,46 @@
 
 namespace uavbench::rl {
 
-using Clock = std::chrono::steady_clock;
-inline double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-// Everything a run needs, built once; train() drives it.
-class TrainingRun {
+// Everything a run needs, built once; the loop drives it: updates after
+// every episode, evaluations, progress lines and checkpoints every so many
+// episodes (TrainerConfig), a budget of episodes.
+class TrainingRun final : public OffPolicyLoop {
  public:
   explicit TrainingRun(const TrainRequest& request);
-  TrainResult run();
 
  private:
-  void start_fresh();
-  void resume_from(const std::string& file);
-  void apply_settings(const SettingList& settings);
+  // OffPolicyLoop: the paper's loop, updates after every episode and a
+  // cadence of episodes (TrainerConfig).
+  Schedule schedule() const override {
+    return {LoopDefaults::Unit::kEpisode, LoopDefaults::Unit::kEpisode, config_.eval_every, config_.progress_every,
+            static_cast<std::uint64_t>(config_.warmup_steps)};
+  }
+  Progress progress() const override {
+    return {history_.episode, history_.total_steps, history_.episode < identity_.target_episodes};
+  }
+  void begin_episode() override;
+  bool step_and_store() override;
+  int updates_after_episode() const override { return episode_.updates; }
+  void sample_batch() override;
+  void record_updates(int count, double seconds, const LossAverager& losses) override;
+  void evaluate() override;
+  bool checkpoint_due() const override { return history_.episode % config_.checkpoint_every == 0; }
+  void save_checkpoint() override;
+  // How a run ends (trainer.cpp).
+  TrainResult finish() override;
+  TrainResult stop_diverged() override;
+  // What it writes and says while it runs (training_run_records.cpp).
+  void begin_session() override { session_first_episode_ = history_.episode; }
+  void log_start() const override;
+  void log_progress() const override;
+  void write_status(const std::string& status) const override { write_outputs(status); }
+  std::string running_record() const override { return run_json("running", std::nullopt); }
+
+  void start_fresh() override;
+  void resume_from(const std::string& file) override;
   void build(const std::string& scene_yaml);
   std::optional<UavState> reset_for_episode(int episode);
+  void end_episode();
   void replay_demonstrations(bool fresh);
   void save_demonstrations(BinaryWriter& out) const;
   void load_demonstrations(BinaryReader& in);
@@ -73,44 +98,24 @@ class TrainingRun {
   std::optional<int> curriculum_start(int episode) const;
   SettingList recorded_trainer_settings() const;
   SettingList recorded_agent_settings() const;
-  int fly_and_store_episode();
-  bool run_updates(int count);
-  void evaluate();
   void save_state();
-  void save_checkpoint();
-  TrainResult stop_diverged();
-  TrainResult stop_interrupted();
-  TrainResult finish();
   PolicyInfo policy_info() const;
   double wall_s() const { return history_.wall_before_s + seconds_since(session_start_); }
-  void log_start() const;
-  void log_progress() const;
   // The tables and run.json, written together (FileBatch): a run's
   // directory never has a path or tables that its run.json does not describe.
   // `status`: to_string(TrainStatus), or "running" while training.
   void write_outputs(const std::string& status, const std::optional<PolicyRollout>& final_rollout = std::nullopt) const;
   std::string run_json(const std::string& status, const std::optional<PolicyRollout>& final_rollout) const;
-  std::string file(const CellFile& f) const { return f.in_out(out_dir_).string(); }
-
-  TrainRequest request_;
-  std::string out_dir_;
 
   // What the run is: names, settings, scene.
-  std::string agent_name_;
   TrainingIdentity identity_;
-  Settings trainer_settings_;
   TrainerConfig config_;
-  std::unique_ptr<Agent> agent_;
 
   // Built from the above.
   std::unique_ptr<UavTask> task_;  // the learner's scene (learner_scene()), as HER relabels it
   std::unique_ptr<UavEnvironment> eval_environment_;
-  std::unique_ptr<ReplayBuffer> buffer_;
-  std::unique_ptr<HindsightRelabeller> relabeller_;
-  Batch batch_;
   ObservationNormalizer normalizer_;
   ActionScaling scaling_;
-  TrainingGenerators generators_;
 
   // Demonstrations (docs/learners.md, "Demonstrations"): what was handed in
   // (saved), their replays, their own buffer (saved) and the reverse
@@ -126,11 +131,19 @@ class TrainingRun {
   int checkpoint_episode_ = 0;
   bool checkpoint_saved_ = false;
 
+  // The episode in flight (never saved: checkpoints fall between episodes).
+  struct Episode {
+    std::optional<UavState> explore;             // its exploring start, if it has one
+    std::optional<int> demonstration_start;      // its start's index on the demonstration, if it starts on one
+    EpisodeRecord record;
+    CurveRow row;
+    int warmup_steps = 0;  // of its steps, those with random actions
+    int updates = 0;       // the gradient steps it earned, once it has ended
+  };
+  Episode episode_;
+
   // This session only.
-  Clock::time_point session_start_;
   int session_first_episode_ = 0;
-  UpdateLosses last_losses_;
-  std::string divergence_;
 };
 
 }  // namespace uavbench::rl

@@ -1,8 +1,9 @@
 #pragma once
 
-// `uavbench train --scene mujoco:TASK`: the off-policy loop on a MuJoCo
-// locomotion task (docs/mujoco.md), in the manner of Stable-Baselines3's
-// and the SB3 zoo's MuJoCo runs rather than the paper's UAV loop: one
+// `uavbench train --scene mujoco:TASK`: the off-policy loop
+// (rl/off_policy_loop.hpp, the UAV scenes' too) on a MuJoCo locomotion task
+// (docs/mujoco.md), set as Stable-Baselines3's and the SB3 zoo's MuJoCo
+// runs are rather than as the paper's UAV runs: one
 // gradient step after every environment step (after the warm-up), a budget
 // of environment steps, evaluations every `eval_every_steps` over
 // `eval_episodes` deterministic episodes. A task's termination is a

@@ -169,13 +169,15 @@ struct TrainResult {
   std::string message;  // one line for the user when not complete
 };
 
-// The training loop of Algorithm 1, once for every agent (rl/trainer.cpp):
-//   for each episode: fly it with the stochastic policy (random actions
-//   during warm-up); store it through the HER relabeller; then as many
-//   gradient steps as the episode had environment steps; every K episodes a
-//   deterministic evaluation. Its outputs are written by training_log.hpp
-//   (curve.csv, evals.csv, progress), training_state.hpp (--resume) and
-//   core/cell_files.hpp (run.json); resume_check.hpp refuses bad requests.
+// The off-policy loop of Algorithm 1, once for every agent and every
+// environment kind (rl/off_policy_loop.cpp): for each episode, fly it with
+// the stochastic policy (random actions during warm-up), storing it through
+// the HER relabeller; update after every episode (the UAV scenes: as many
+// gradient steps as it had environment steps) or after every step (the
+// MuJoCo tasks, locomotion_trainer.hpp: one); evaluate every K episodes or
+// steps. Its outputs are written by training_log.hpp (curve.csv,
+// evals.csv, progress), training_state.hpp (--resume) and
+// core/cell_files.hpp (run.json); resume_check.hpp refuses bad requests.
 // Writes into out_dir: curve.csv, evals.csv, policy.bin, best.bin,
 // path.csv, run.json (docs/cli.md, "What each command writes") and training_state.bin
 // (for --resume). Same seed and thread count give the same curve.csv
