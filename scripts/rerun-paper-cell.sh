@@ -16,6 +16,14 @@
 # no evaluation runs). Cells reproduce with the build configuration and CPU
 # that made them: -march=native picks the host's vector instructions.
 #
+# A MuJoCo cell of results/mujoco (AGENT/mujoco-TASK/seed-K) re-runs its
+# first STEPS environment steps and compares the first rows of curve.csv
+# (every column but wall_s) and of evals.csv (every column); a run counted
+# in steps finishes the episode its budget falls in, so its rows are a
+# prefix of the cell's:
+#
+#   STEPS=50000 scripts/rerun-paper-cell.sh sac/mujoco-hopper/seed-1 [BUILD_DIR]
+#
 # Exit 0 when every file agrees, 1 when one differs (it says which), 2 for
 # bad arguments or a re-run that failed. The run takes as long as the cell did (about 25 minutes
 # for ddpg on env1).
@@ -37,6 +45,15 @@ if [[ -n "$episodes" && ! "$episodes" =~ ^[1-9][0-9]*$ ]]; then
   echo "rerun-paper-cell: EPISODES=$episodes: not a whole number of episodes above 0" >&2
   exit 2
 fi
+steps="${STEPS:-}"
+if [[ -n "$steps" && ! "$steps" =~ ^[1-9][0-9]*$ ]]; then
+  echo "rerun-paper-cell: STEPS=$steps: not a whole number of steps above 0" >&2
+  exit 2
+fi
+if [[ -n "$steps" && ( -n "$episodes" || -n "$rerun" ) ]]; then
+  echo "rerun-paper-cell: STEPS goes with neither EPISODES nor --compare" >&2
+  exit 2
+fi
 if [[ -n "$episodes" && -n "$rerun" ]]; then
   echo "rerun-paper-cell: EPISODES and --compare do not go together" >&2
   exit 2
@@ -46,6 +63,16 @@ if [[ -z "$cell" ]]; then
   exit 2
 fi
 committed="$root/results/paper/cells/$cell/train"
+if [[ "$cell" == */mujoco-* ]]; then
+  committed="$root/results/mujoco/cells/$cell/train"
+  if [[ -z "$steps" ]]; then
+    echo "rerun-paper-cell: $cell: a MuJoCo cell re-runs a prefix of its steps: give STEPS=N" >&2
+    exit 2
+  fi
+elif [[ -n "$steps" ]]; then
+  echo "rerun-paper-cell: STEPS is for a MuJoCo cell (AGENT/mujoco-TASK/seed-K); a UAV cell takes EPISODES" >&2
+  exit 2
+fi
 if [[ ! -f "$committed/run.json" ]]; then
   echo "rerun-paper-cell: $committed/run.json: no such learner cell" >&2
   exit 2
@@ -63,11 +90,12 @@ import json, sys
 run = json.load(open(sys.argv[1]))
 if run.get("demonstrations"):
     sys.exit("it learned from demonstrations; this script re-runs cells without them")
+budget = ["--steps", sys.argv[3]] if sys.argv[3] else ["--episodes", sys.argv[2] or str(run["episodes"])]
 words = ["train", "--agent", run["agent"], "--scene", str(run["scene"]), "--seed", str(run["seed"]),
-         "--episodes", sys.argv[2] or str(run["episodes"]), "--threads", str(run.get("threads", 1))]
+         *budget, "--threads", str(run.get("threads", 1))]
 for key, value in sorted(run.get("config", {}).items()):
     words += ["--set", f"{key}={value}"]
-print("\n".join(words))' "$committed/run.json" "$episodes" || echo "error")
+print("\n".join(words))' "$committed/run.json" "$episodes" "$steps" || echo "error")
   if [[ "${#args[@]}" -lt 2 || "${args[0]}" != "train" ]]; then
     echo "rerun-paper-cell: $committed/run.json: cannot re-run it (above)" >&2
     exit 2
@@ -85,9 +113,9 @@ if [[ ! -f "$rerun/run.json" ]]; then
   echo "rerun-paper-cell: $rerun/run.json: no run there" >&2
   exit 2
 fi
-python3 - "$committed" "$rerun" "$episodes" <<'EOF'
+python3 - "$committed" "$rerun" "$episodes" "$steps" <<'EOF'
 import csv, json, sys
-committed, rerun, prefix = sys.argv[1], sys.argv[2], sys.argv[3]
+committed, rerun, prefix, steps = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]
 def rows(path):
     with open(path) as f:
         return list(csv.DictReader(f))
@@ -105,6 +133,12 @@ def compare(name, keep, limit=None):
     return same
 if prefix:
     sys.exit(0 if compare("curve.csv", lambda c: c != "wall_s", int(prefix)) else 1)
+if steps:  # a MuJoCo cell: the re-run's rows are the prefix
+    ok = compare("curve.csv", lambda c: c != "wall_s", len(rows(f"{rerun}/curve.csv")))
+    evaluations = len(rows(f"{rerun}/evals.csv"))
+    if evaluations:  # none below eval_every_steps
+        ok &= compare("evals.csv", lambda c: True, evaluations)
+    sys.exit(0 if ok else 1)
 ok = compare("curve.csv", lambda c: c != "wall_s")
 ok &= compare("evals.csv", lambda c: True)
 path_same = open(f"{committed}/path.csv").read() == open(f"{rerun}/path.csv").read()
