@@ -54,7 +54,7 @@ struct TrainerConfig {
   // Ours, off by default: gradient steps on demonstrations alone before the
   // first episode (a behaviour-cloning start, as MPNet-like students have).
   int bc_pretrain_updates = 0;
-  // Ours, off by default (docs/learners.md, "DAgger"): every this many
+  // Ours, off by default (docs/learners.md, "Teachers at scale"): every this many
   // episodes flown from the scene's start that do not land clean, the
   // teacher demo_dagger_teacher (a `uavbench demos --teacher` spec) plans
   // from a state the episode visited to its goal, and a clean answer joins
