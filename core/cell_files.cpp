@@ -20,6 +20,7 @@ void to_json(json& j, const CellConfig& config) {
   if (config.time_limit_s) j["time_limit_s"] = *config.time_limit_s;
   if (config.steps) j["steps"] = *config.steps;
   if (!config.demonstrations.empty()) j["demonstrations"] = config.demonstrations;
+  if (!config.fallback.empty()) j["fallback"] = config.fallback;
   if (config.inputs_digest) j["inputs_digest"] = *config.inputs_digest;
 }
 
@@ -31,6 +32,7 @@ void from_json(const json& j, CellConfig& config) {
   config.steps = optional_field<std::uint64_t>(j, "steps");
   if (j.contains("demonstrations")) config.demonstrations = j.at("demonstrations").get<std::vector<std::string>>();
   config.inputs_digest = optional_field<std::string>(j, "inputs_digest");
+  config.fallback = j.value("fallback", "");
 }
 
 // --- cell.json -------------------------------------------------------------

@@ -203,9 +203,42 @@ std::string rates_table(const std::vector<MethodCells>& methods) {
          "\n";
 }
 
+// A learner cell's answers with its fallback, as a cell of its own method
+// LABEL+fallback: its time per query includes the planner's, and so does
+// its compute (training and every teacher second, issue 45 point 8).
+CellResult fallback_cell(const CellResult& learner) {
+  CellResult c = learner;
+  c.method = learner.method + "+fallback";
+  c.query_returns = learner.fallback->returns;
+  c.query_clean = learner.fallback->clean;
+  c.query_answer_s = learner.fallback->answer_s;
+  c.query_track_rms = learner.fallback->track_rms;
+  c.fallback_planning_s = std::isnan(learner.fallback->planner_s_total) ? 0.0 : learner.fallback->planner_s_total;
+  c.fallback.reset();
+  return c;
+}
+
+// `results` with a LABEL+fallback cell after the cells of each learner
+// that has a fallback (the same scene and label), in the suite's order.
+std::vector<CellResult> with_fallback_cells(const std::vector<CellResult>& results) {
+  std::vector<CellResult> out, pending;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    out.push_back(results[i]);
+    if (results[i].fallback) pending.push_back(fallback_cell(results[i]));
+    const bool last_of_method = i + 1 == results.size() || results[i + 1].scene != results[i].scene ||
+                                results[i + 1].method != results[i].method;
+    if (last_of_method) {
+      out.insert(out.end(), pending.begin(), pending.end());
+      pending.clear();
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
-std::string generalisation_section(const std::vector<CellResult>& results, GeneralisationCsv* tables) {
+std::string generalisation_section(const std::vector<CellResult>& suite_results, GeneralisationCsv* tables) {
+  const std::vector<CellResult> results = with_fallback_cells(suite_results);
   std::string* csv = &tables->methods;
   std::string* seeds_csv = &tables->seeds;
   std::string* versus_csv = &tables->versus_planners;
@@ -236,6 +269,11 @@ std::string generalisation_section(const std::vector<CellResult>& results, Gener
         "repaid by answering faster than the reference planner (training time / (planner's mean time per query − "
         "policy's)). Break-even counts time only: it does not ask whether the learner's answers are as good, "
         "which the columns before it say.\n\n";
+  if (results.size() > suite_results.size()) {
+    md << "A learner with a fallback has a second row, *LABEL+fallback*: a planner answered where its flight did not "
+          "land clean, and its time per query (flight, replay and planning) and its paid time (training and every "
+          "planner second) count the planner.\n\n";
+  }
   for (const std::string& scene : scenes) {
     std::vector<MethodCells> methods;
     std::size_t queries = 0;

@@ -4,6 +4,7 @@
 # and planners (it checks their settings before any cell runs).
 add_library(uavbench_suite
   suite_file.cpp
+  suite_learner_teachers.cpp
   method_environment.cpp
   cell_steps.cpp
   demonstration_source.cpp

@@ -59,7 +59,13 @@ std::vector<CellStep> cell_steps(const SuiteSpec& spec, const SuiteCell& cell, b
   steps.push_back({kEvalStep, EvalStep{learner, scene, spec.vehicle_file}, kEvalSummaryFile.in_cell_text()});
   if (const auto queries = spec.queries.find(cell.scene); queries != spec.queries.end()) {
     const PlanStep planner{m.name, scene, m.time_limit_s, cell.seed, m.settings};
-    steps.push_back({kQueriesStep, QueriesStep{learner, scene, queries->second, spec.vehicle_file, planner}, kQueriesSummaryFile.in_cell_text()});
+    steps.push_back({kQueriesStep, QueriesStep{learner, scene, queries->second, spec.vehicle_file, planner, ""}, kQueriesSummaryFile.in_cell_text()});
+    // The same queries once more with the fallback: the policy alone stays
+    // in queries/, as every learner's, and the pair is the comparison.
+    if (!m.fallback.empty()) {
+      steps.push_back({kQueriesFallbackStep, QueriesStep{learner, scene, queries->second, spec.vehicle_file, planner, m.fallback},
+                       kFallbackSummaryFile.in_cell_text()});
+    }
   }
   return steps;
 }
@@ -125,7 +131,7 @@ std::string getenv_or(const char* name, const std::string& fallback) {
 }  // namespace
 
 CellConfig method_config(const SuiteMethod& m, const std::string& scene) {
-  CellConfig config{m.name, m.settings, std::nullopt, std::nullopt, m.demonstrations, std::nullopt, std::nullopt};
+  CellConfig config{m.name, m.settings, std::nullopt, std::nullopt, m.demonstrations, std::nullopt, std::nullopt, m.fallback};
   const LearnerBudget budget = learner_budget(m, scene);
   if (budget.steps > 0) {
     config.steps = budget.steps;

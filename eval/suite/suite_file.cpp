@@ -12,9 +12,8 @@
 #include "uavbench/env/query.hpp"
 #include "uavbench/env/scene_file.hpp"
 #include "uavbench/core/settings_file.hpp"
-#include "uavbench/eval/queries/demonstration_library.hpp"
-#include "uavbench/eval/suite/demonstration_source.hpp"
 #include "uavbench/eval/suite/method_environment.hpp"
+#include "uavbench/eval/suite/suite_learner_teachers.hpp"
 #include "uavbench/core/yaml_reader.hpp"
 #include "uavbench/planners/planner_registry.hpp"
 #include "uavbench/rl/agent_registry.hpp"
@@ -28,13 +27,6 @@ namespace uavbench {
 namespace {
 
 bool has_uav_scene(const std::string& scene) { return rl::environment_kind_traits(scene).uav_scene; }
-
-// A demonstration file as the cells see it: absolute, relative to the suite file.
-std::string absolute_to(const YamlReader& r, const std::string& file) {
-  const std::filesystem::path path = file;
-  if (path.is_absolute()) return file;
-  return (std::filesystem::absolute(r.origin()).parent_path() / path).lexically_normal().string();
-}
 
 std::string fs_stem(const std::string& file) { return std::filesystem::path(file).stem().string(); }
 
@@ -157,12 +149,6 @@ std::string first_scene_with_budget(const std::vector<std::string>& scenes, rl::
   return it == scenes.end() ? "" : *it;
 }
 
-// The first of `scenes` without a UAV scene (a MuJoCo task); "" if none.
-std::string first_scene_without_uav_scene(const std::vector<std::string>& scenes) {
-  const auto it = std::find_if(scenes.begin(), scenes.end(), [](const std::string& s) { return !has_uav_scene(s); });
-  return it == scenes.end() ? "" : *it;
-}
-
 // A learner's budget: `episodes` for the scenes that count them (UAV
 // scenes) and `steps` for those that count environment steps (MuJoCo
 // tasks), each required where it applies and refused where not, so that a
@@ -218,7 +204,7 @@ void read_methods(const YamlReader& r, const YAML::Node& root, SuiteSpec* out) {
     if (!learners.IsSequence()) r.fail("learners", "expected a list");
     for (std::size_t i = 0; i < learners.size(); ++i) {
       const std::string field = "learners[" + std::to_string(i) + "]";
-      r.expect_map(learners[i], field, {"agent", "label", "episodes", "steps", "config", "set", "demonstrations", "seeds", "scenes"});
+      r.expect_map(learners[i], field, {"agent", "label", "episodes", "steps", "config", "set", "demonstrations", "fallback", "seeds", "scenes"});
       SuiteMethod m;
       m.kind = SuiteMethod::Kind::kLearner;
       m.name = r.text(learners[i]["agent"], field + ".agent");
@@ -242,7 +228,7 @@ void read_methods(const YamlReader& r, const YAML::Node& root, SuiteSpec* out) {
       if (learners[i]["seeds"]) m.seeds = read_seeds(r, learners[i]["seeds"], field + ".seeds");
       // A recipe's file first (relative to the suite file), then `set`, which wins.
       if (learners[i]["config"]) {
-        const std::string file = absolute_to(r, r.text(learners[i]["config"], field + ".config"));
+        const std::string file = suite_relative_path(r, r.text(learners[i]["config"], field + ".config"));
         try {
           for (const auto& [key, value] : read_settings_yaml(file)) m.settings.push_back(key + "=" + value);
         } catch (const InputError& e) {
@@ -252,32 +238,10 @@ void read_methods(const YamlReader& r, const YAML::Node& root, SuiteSpec* out) {
       for (std::string& setting : read_settings(r, learners[i]["set"], field + ".set")) {
         m.settings.push_back(std::move(setting));
       }
-      if (const YAML::Node demos = learners[i]["demonstrations"]) {
-        if (!demos.IsSequence()) r.fail(field + ".demonstrations", "expected a list of planner:NAME[:SECONDS][:KEY=VALUE]..., library:DIR or path files");
-        if (const std::string mujoco = first_scene_without_uav_scene(scenes); !mujoco.empty()) {
-          r.fail(field + ".demonstrations", "demonstrations are paths of a UAV scene, and the learner also runs on " +
-                                                mujoco + " (give it 'scenes:' without the MuJoCo tasks)");
-        }
-        for (std::size_t k = 0; k < demos.size(); ++k) {
-          const std::string at = field + ".demonstrations[" + std::to_string(k) + "]";
-          std::string spec = r.text(demos[k], at);
-          try {
-            const rl::DemonstrationSource source = rl::parse_demonstration_source(spec);
-            if (source.from_planner()) {
-              make_demonstration_planner(source);  // an unknown planner or setting fails here
-            } else if (source.from_library()) {
-              spec = "library:" + absolute_to(r, source.library) +
-                     (source.library_entries > 0 ? ":" + std::to_string(source.library_entries) : "");
-              eval::read_library_manifest(absolute_to(r, source.library));  // not a library: fails here
-            } else {
-              spec = absolute_to(r, source.file);
-            }
-          } catch (const InputError& e) {
-            r.fail(at, e.what());
-          }
-          m.demonstrations.push_back(spec);
-        }
+      if (learners[i]["demonstrations"]) {
+        m.demonstrations = read_learner_demonstrations(r, learners[i]["demonstrations"], field, scenes);
       }
+      if (learners[i]["fallback"]) m.fallback = read_learner_fallback(r, learners[i]["fallback"], field, scenes, spec.queries);
       // An unknown or out-of-range setting fails here, not in every cell:
       // checked against each training loop the learner meets.
       SettingList list;
@@ -354,7 +318,7 @@ std::map<std::string, std::string> read_query_files(const YamlReader& r, const Y
       r.fail(field, "a " + std::string(rl::environment_kind_traits(scene).name) +
                         " has no start and goal to query; queries are for randomised UAV scenes");
     }
-    const std::string absolute = absolute_to(r, r.text(entry.second, field));
+    const std::string absolute = suite_relative_path(r, r.text(entry.second, field));
     try {
       check_queries_for_scene(read_queries_csv(absolute), load_scene(resolve_suite_scene(spec, scene)), absolute);
     } catch (const InputError& e) {
@@ -373,10 +337,10 @@ SuiteSpec read_suite(const YAML::Node& root, const std::string& origin) {
   spec.name = r.text(root["name"], "name");
   read_scenes(r, root["scenes"], &spec);
   spec.seeds = read_seeds(r, root["seeds"]);
+  spec.queries = read_query_files(r, root["queries"], spec);  // before the learners, whose fallback needs them
   read_methods(r, root, &spec);
   if (spec.methods.empty()) r.fail("learners", "a suite needs at least one learner or planner");
   spec.vehicle_file = read_vehicle_file(r, root["eval"], origin);
-  spec.queries = read_query_files(r, root["queries"], spec);
   return spec;
 }
 

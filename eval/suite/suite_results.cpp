@@ -191,6 +191,23 @@ CellResult read_cell(const fs::path& root, const fs::path& file, fs::path* readi
     }
     r.query_easy = easy_split(r.scene, outcomes);
   }
+  if (fs::exists(kFallbackSummaryFile.in_cell(cell_dir))) {
+    *reading = kFallbackSummaryFile.in_cell(cell_dir);
+    const QueriesSummary summary = read_cell_json(*reading).get<QueriesSummary>();
+    CellResult::FallbackQueries fallback;
+    if (summary.fallback) {
+      fallback.teacher = summary.fallback->teacher;
+      fallback.planner_s_total = summary.fallback->planner_s_total;
+    }
+    *reading = kFallbackOutcomesFile.in_cell(cell_dir);
+    for (const eval::QueryOutcome& o : eval::read_query_outcomes_csv(reading->string())) {
+      fallback.returns.push_back(o.answered ? o.total_return : CellResult::kMissing);
+      fallback.clean.push_back(o.clean);
+      fallback.answer_s.push_back(o.answer_s);
+      fallback.track_rms.push_back(o.track_rms_pos);
+    }
+    r.fallback = std::move(fallback);
+  }
   if (r.kind == "learner") read_training(cell_dir, &r);
   if (r.kind == "planner" && fs::exists(kPlanRunFile.in_cell(cell_dir))) {
     *reading = kPlanRunFile.in_cell(cell_dir);

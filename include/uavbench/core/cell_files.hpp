@@ -18,6 +18,8 @@
 //   queries/queries.json   QueriesSummary      many queries answered (`eval`/`plan --queries`)
 //   queries/queries.csv    (eval/queries)      one row per query; its reader and writer are query_scoring's
 //   queries/paths.csv      (eval/queries)      the answered queries' paths
+//   queries-fallback/      (the three above)   a learner with a fallback: the same queries, a planner
+//                                              answering where the policy's flight does not land clean
 //
 // They live in core because rl writes run.json and may use only core and env.
 //
@@ -71,6 +73,7 @@ inline constexpr const char* kTrainStep = "train";
 inline constexpr const char* kPlanStep = "plan";
 inline constexpr const char* kEvalStep = "eval";
 inline constexpr const char* kQueriesStep = "queries";
+inline constexpr const char* kQueriesFallbackStep = "queries-fallback";  // `eval --queries --fallback`
 
 inline constexpr CellFile kCellConfigFile{"", "config.json"};
 inline constexpr CellFile kCellRecordFile{"", "cell.json"};
@@ -91,6 +94,8 @@ inline constexpr CellFile kEvalEpisodesFile{kEvalStep, "episodes.csv"};  // a Mu
 inline constexpr CellFile kQueriesSummaryFile{kQueriesStep, "queries.json"};
 inline constexpr CellFile kQueriesOutcomesFile{kQueriesStep, "queries.csv"};
 inline constexpr CellFile kQueriesPathsFile{kQueriesStep, "paths.csv"};
+inline constexpr CellFile kFallbackSummaryFile{kQueriesFallbackStep, "queries.json"};
+inline constexpr CellFile kFallbackOutcomesFile{kQueriesFallbackStep, "queries.csv"};
 
 // The final path of a learner's or a planner's cell.
 inline const CellFile& final_path_file(bool learner) { return learner ? kTrainPathFile : kPlanPathFile; }
@@ -132,6 +137,10 @@ struct CellConfig {
   // Learners on MuJoCo tasks (docs/mujoco.md): environment steps, in place
   // of episodes; absent from the file of every other cell.
   std::optional<std::uint64_t> steps;
+  // Learners: the planner that answers a query where the policy's flight
+  // does not land clean (`eval --fallback`); absent from the file when
+  // none, so that the cells made before it keep their config.
+  std::string fallback;
 
   friend bool operator==(const CellConfig&, const CellConfig&) = default;
 };

@@ -14,8 +14,8 @@ namespace {
 
 using rl::EnvironmentKind;
 
-SuiteMethod planner(const std::string& name) { return {SuiteMethod::Kind::kPlanner, name, name, 0, 0, 1.0, {}, {}, {}, {}}; }
-SuiteMethod learner(const std::string& name) { return {SuiteMethod::Kind::kLearner, name, name, 10, 500, 0.0, {}, {}, {}, {}}; }
+SuiteMethod planner(const std::string& name) { return {SuiteMethod::Kind::kPlanner, name, name, 0, 0, 1.0, {}, {}, {}, {}, ""}; }
+SuiteMethod learner(const std::string& name) { return {SuiteMethod::Kind::kLearner, name, name, 10, 500, 0.0, {}, {}, {}, {}, ""}; }
 
 // The name's form decides the kind; what exists is checked where it is loaded.
 TEST(EnvironmentKindTest, TheSceneNameGivesTheKind) {

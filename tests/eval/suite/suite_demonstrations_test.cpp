@@ -92,11 +92,11 @@ TEST(SuiteDemonstrationsTest, TheTrainStepPassesThemOnAndTheConfigRecordsThem) {
   const std::vector<std::string> resumed = step_argv("uavbench", {"train", train, "train/path.csv"});
   EXPECT_EQ(std::find(resumed.begin(), resumed.end(), "--demonstrations"), resumed.end());
   // config.json: the demonstrations, absent without.
-  CellConfig config{"sacher", {}, 10, std::nullopt, {"planner:nlopt-slsqp"}, std::nullopt, std::nullopt};
+  CellConfig config{"sacher", {}, 10, std::nullopt, {"planner:nlopt-slsqp"}, std::nullopt, std::nullopt, ""};
   const nlohmann::json j = config;
   EXPECT_EQ(j.at("demonstrations").get<std::vector<std::string>>(), config.demonstrations);
   EXPECT_EQ(j.get<CellConfig>(), config);
-  EXPECT_FALSE(nlohmann::json(CellConfig{"sacher", {}, 10, std::nullopt, {}, std::nullopt, std::nullopt}).contains("demonstrations"));
+  EXPECT_FALSE(nlohmann::json(CellConfig{"sacher", {}, 10, std::nullopt, {}, std::nullopt, std::nullopt, ""}).contains("demonstrations"));
 }
 
 TEST(SuiteDemonstrationsTest, ALearnersComputeTimeIncludesItsPlannersTime) {

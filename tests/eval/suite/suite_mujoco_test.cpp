@@ -187,7 +187,7 @@ TEST(SuiteMujocoTest, AMujocoTrainStepGivesStepsInPlaceOfEpisodes) {
   EXPECT_EQ(config->steps, std::optional<std::uint64_t>(1000000));
   EXPECT_FALSE(config->episodes.has_value());
   // config.json of a UAV cell has no "steps" key: its digest and resume check are as before.
-  EXPECT_FALSE(nlohmann::json(CellConfig{"sac", {}, 10, std::nullopt, {}, std::nullopt, std::nullopt}).contains("steps"));
+  EXPECT_FALSE(nlohmann::json(CellConfig{"sac", {}, 10, std::nullopt, {}, std::nullopt, std::nullopt, ""}).contains("steps"));
 }
 
 }  // namespace

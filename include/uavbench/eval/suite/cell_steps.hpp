@@ -47,17 +47,20 @@ struct EvalStep {
 
 // Every query of a query file answered by the trained policy (`eval
 // --policy train --queries`) or by the planner (`plan --queries`), into the
-// cell's queries/.
+// cell's queries/; with a fallback, the policy and its planner (`eval
+// --policy train --queries --fallback`), into queries-fallback/.
 struct QueriesStep {
   bool policy = true;  // false: the planner
   std::string scene;
   std::string query_file;
   std::string vehicle_file;
   PlanStep planner;  // the planner's step, when not a policy
+  // A policy's `--fallback TEACHER`, into the cell's queries-fallback/; "" = none.
+  std::string fallback;
 };
 
 struct CellStep {
-  std::string name;  // "train", "plan", "eval", "queries": also its log file's name
+  std::string name;  // "train", "plan", "eval", "queries", "queries-fallback": also its log file's name
   std::variant<TrainStep, PlanStep, EvalStep, QueriesStep> command;
   std::string required_output;  // relative to the cell; checked after the step
 };

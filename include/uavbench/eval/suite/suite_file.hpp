@@ -29,6 +29,11 @@ struct SuiteMethod {
   // leave out the MuJoCo tasks, which they cannot run). Lets a learner with
   // settings of one training loop stay off the scenes of the other.
   std::vector<std::string> scenes;
+  // Learners: `fallback: TEACHER`, the planner (or chain A+B) that answers
+  // a query where the policy's flight does not land clean; its cells run a
+  // second query step (`eval --queries --fallback`, into queries-fallback/).
+  // "" = none. Only on scenes with a query file.
+  std::string fallback;
 };
 
 // Methods x scenes x seeds, read from a suite YAML file:
@@ -40,6 +45,7 @@ struct SuiteMethod {
 //     - {agent: sacher, episodes: 20, set: {warmup_steps: 200}}
 //     - {agent: sacher, episodes: 20, demonstrations: [planner:nlopt-slsqp]}
 //       (default label: sacher+nlopt-slsqp)
+//     - {agent: sacher, episodes: 20, fallback: ompl-sst:1}   # scenes with queries only
 //   planners:
 //     - {planner: sst, time_limit: 1}
 //     - {planner: nlopt-slsqp, time_limit: 10, seeds: [1]}   # some of the seeds only

@@ -89,6 +89,23 @@ struct CellResult {
   // scene does not load from its name or leaves z free: no split then.
   std::vector<bool> query_easy;
   double queries_answer_s_total = kMissing;
+  // A learner with a fallback (queries-fallback/, docs/generalisation.md):
+  // the same queries answered by its policy, and by the planner where the
+  // flight did not land clean; per query as above, each answer's time the
+  // flight, its replay and the planning.
+  struct FallbackQueries {
+    std::string teacher;
+    std::vector<double> returns;  // NaN: not answered
+    std::vector<bool> clean;
+    std::vector<double> answer_s;
+    std::vector<double> track_rms;
+    double planner_s_total = kMissing;  // every asked query's planning time
+  };
+  std::optional<FallbackQueries> fallback;
+  // The fallback's planning time counted in the compute time: 0 but in the
+  // report's LABEL+fallback row (a learner's compute is its training and
+  // every teacher second).
+  double fallback_planning_s = 0.0;
 
   // A learner on a MuJoCo task (docs/mujoco.md): no path, no eval step, no
   // curve.csv of the UAV loop's columns; none of the fields above but who
@@ -96,7 +113,7 @@ struct CellResult {
   std::optional<LocomotionCellResult> locomotion;
 
   double compute_time_s() const {
-    return kind == "learner" ? training_wall_s + demonstration_planning_s : planning_time_s;
+    return kind == "learner" ? training_wall_s + demonstration_planning_s + fallback_planning_s : planning_time_s;
   }
 };
 
