@@ -10,6 +10,7 @@ add_library(uavbench_report
   generalisation_table.cpp
   generalisation_rates.cpp
   generalisation_figures.cpp
+  time_profile.cpp
   locomotion_table.cpp
   locomotion_figures.cpp
   path_tracking_figure.cpp

@@ -13,6 +13,7 @@
 #include "uavbench/eval/report/gnuplot.hpp"
 #include "uavbench/eval/report/report_figures.hpp"
 #include "uavbench/eval/report/report_statistics.hpp"
+#include "uavbench/eval/report/time_profile.hpp"
 
 namespace uavbench::report {
 
@@ -154,7 +155,8 @@ std::string generalisation_figures_section(const fs::path& root, const fs::path&
   std::ostringstream md;
   for (const std::string& scene : scenes) {
     const std::vector<MethodQueries> methods = methods_of(by_scene[scene]);
-    for (const std::string& name : {success_and_time_figure(out, scene, methods), query_paths_figure(root, out, scene, methods)}) {
+    for (const std::string& name : {success_and_time_figure(out, scene, methods), query_paths_figure(root, out, scene, methods),
+                                    time_profile_figure(out, scene, by_scene[scene])}) {
       if (!name.empty()) md << "![" << name << "](figures/" << name << ".png) ([SVG](figures/" << name << ".svg))\n\n";
     }
   }

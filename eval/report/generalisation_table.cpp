@@ -11,6 +11,7 @@
 #include "uavbench/eval/report/generalisation_rates.hpp"
 #include "uavbench/eval/report/report_statistics.hpp"
 #include "uavbench/eval/report/tables.hpp"
+#include "uavbench/eval/report/time_profile.hpp"
 
 namespace uavbench::report {
 
@@ -76,31 +77,6 @@ std::string signed_percent(double fraction) {
   if (std::isnan(fraction)) return "–";
   return (fraction >= 0 ? "+" : "−") + fixed(100.0 * std::abs(fraction), 2) + "%";
 }
-
-// A time in the unit that reads best.
-std::string duration(double s) {
-  if (std::isnan(s)) return "–";
-  if (s < 1e-3) return fixed(s * 1e6, 0) + " µs";
-  if (s < 1.0) return fixed(s * 1e3, 1) + " ms";
-  if (s < 600.0) return fixed(s, 1) + " s";
-  if (s < 3 * 3600.0) return fixed(s / 60.0, 1) + " min";
-  return fixed(s / 3600.0, 2) + " h";
-}
-
-// Queries after which training time `paid_s` is repaid by answering in
-// `policy_s` instead of `planner_s` per query; infinite when the planner
-// answers as fast or faster.
-double break_even_queries(double paid_s, double planner_s, double policy_s) {
-  const double saving = planner_s - policy_s;
-  return saving > 0 ? std::ceil(paid_s / saving) : std::numeric_limits<double>::infinity();
-}
-
-std::string break_even_text(double queries) {
-  if (std::isnan(queries)) return "–";
-  return std::isinf(queries) ? "never" : fixed(queries, 0);
-}
-
-std::string break_even_csv(double queries) { return std::isinf(queries) ? "never" : csv_number(queries); }
 
 double mean_answer_s(const MethodCells& m) {
   std::vector<double> times;
@@ -245,6 +221,8 @@ std::string generalisation_section(const std::vector<CellResult>& suite_results,
   csv->clear();
   seeds_csv->clear();
   versus_csv->clear();
+  tables->time_profiles.clear();
+  tables->time_profile_break_even.clear();
   std::vector<std::string> scenes;
   for (const CellResult& r : results) {
     if (r.has_queries && std::find(scenes.begin(), scenes.end(), r.scene) == scenes.end()) scenes.push_back(r.scene);
@@ -380,6 +358,13 @@ std::string generalisation_section(const std::vector<CellResult>& suite_results,
          << "\n";
     }
     md << versus_planners_table(scene, methods, queries, versus_csv);
+    std::vector<const CellResult*> scene_cells;
+    for (const MethodCells& m : methods) scene_cells.insert(scene_cells.end(), m.cells.begin(), m.cells.end());
+    md << time_profile_section(scene, scene_cells, &tables->time_profiles, &tables->time_profile_break_even);
+  }
+  if (!tables->time_profiles.empty()) {
+    tables->time_profiles = time_profile_csv_header() + tables->time_profiles;
+    tables->time_profile_break_even = time_profile_break_even_csv_header() + tables->time_profile_break_even;
   }
   return md.str();
 }

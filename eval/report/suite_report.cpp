@@ -356,6 +356,8 @@ std::string write_suite_report(const ReportRequest& request) {
   table("generalisation.csv", generalisation_csv.methods);
   table("generalisation_seeds.csv", generalisation_csv.seeds);
   table("generalisation_vs_planners.csv", generalisation_csv.versus_planners);
+  table("time_profiles.csv", generalisation_csv.time_profiles);
+  table("time_profile_break_even.csv", generalisation_csv.time_profile_break_even);
   table("locomotion.csv", locomotion_csv);
   table("locomotion_time.csv", locomotion_time_csv);
   const std::string report_file = (out / "report.md").string();

@@ -1,9 +1,11 @@
 #include "uavbench/eval/report/tables.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "uavbench/core/io.hpp"
+#include "uavbench/eval/report/report_statistics.hpp"
 
 namespace uavbench::report {
 
@@ -41,5 +43,26 @@ std::string markdown_table(const std::vector<std::string>& header, const std::ve
   }
   return out.str();
 }
+
+std::string duration(double s) {
+  if (std::isnan(s)) return "–";
+  if (s < 1e-3) return fixed(s * 1e6, 0) + " µs";
+  if (s < 1.0) return fixed(s * 1e3, 1) + " ms";
+  if (s < 600.0) return fixed(s, 1) + " s";
+  if (s < 3 * 3600.0) return fixed(s / 60.0, 1) + " min";
+  return fixed(s / 3600.0, 2) + " h";
+}
+
+double break_even_queries(double paid_s, double planner_s, double policy_s) {
+  const double saving = planner_s - policy_s;
+  return saving > 0 ? std::ceil(paid_s / saving) : std::numeric_limits<double>::infinity();
+}
+
+std::string break_even_text(double queries) {
+  if (std::isnan(queries)) return "–";
+  return std::isinf(queries) ? "never" : fixed(queries, 0);
+}
+
+std::string break_even_csv(double queries) { return std::isinf(queries) ? "never" : csv_number(queries); }
 
 }  // namespace uavbench::report

@@ -182,6 +182,7 @@ CellResult read_cell(const fs::path& root, const fs::path& file, fs::path* readi
     r.has_queries = true;
     r.query_file = summary.query_file;
     r.queries_answer_s_total = summary.answer_s_total;
+    r.query_time_limit_s = summary.time_limit_s;
     const std::vector<eval::QueryOutcome> outcomes = eval::read_query_outcomes_csv(reading->string());
     for (const eval::QueryOutcome& o : outcomes) {
       r.query_returns.push_back(o.answered ? o.total_return : CellResult::kMissing);

@@ -145,11 +145,13 @@ TEST(GeneralisationTableTest, CellsWithoutQueriesGiveNoSection) {
   CellResult plain;
   plain.method = "sacher";
   plain.kind = "learner";
-  GeneralisationCsv tables{"x", "y", "z"};
+  GeneralisationCsv tables{"x", "y", "z", "u", "v"};
   EXPECT_EQ(generalisation_section({plain}, &tables), "");
   EXPECT_TRUE(tables.methods.empty());
   EXPECT_TRUE(tables.seeds.empty());
   EXPECT_TRUE(tables.versus_planners.empty());
+  EXPECT_TRUE(tables.time_profiles.empty());
+  EXPECT_TRUE(tables.time_profile_break_even.empty());
 }
 
 }  // namespace

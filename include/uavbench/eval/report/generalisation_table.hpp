@@ -23,6 +23,8 @@ struct GeneralisationCsv {
   std::string methods;          // generalisation.csv
   std::string seeds;            // generalisation_seeds.csv
   std::string versus_planners;  // generalisation_vs_planners.csv
+  std::string time_profiles;    // time_profiles.csv (time_profile.hpp); empty without profiles
+  std::string time_profile_break_even;  // time_profile_break_even.csv
 };
 std::string generalisation_section(const std::vector<CellResult>& results, GeneralisationCsv* tables);
 

@@ -89,6 +89,7 @@ struct CellResult {
   // scene does not load from its name or leaves z free: no split then.
   std::vector<bool> query_easy;
   double queries_answer_s_total = kMissing;
+  double query_time_limit_s = kMissing;  // planners: each query's time limit (queries.json)
   // A learner with a fallback (queries-fallback/, docs/generalisation.md):
   // the same queries answered by its policy, and by the planner where the
   // flight did not land clean; per query as above, each answer's time the
