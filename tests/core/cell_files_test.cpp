@@ -35,6 +35,21 @@ TEST(CellFilesTest, CellRecordAndConfigOfAPlannerWriteBackIdentically) {
   EXPECT_EQ(round_trip<CellConfig>(kPlannerCell + "config.json"), read_file(kPlannerCell + "config.json"));
 }
 
+// A learner's fallback reads back; a cell without one has no key (and so
+// the committed cells keep their config.json).
+TEST(CellFilesTest, ALearnersFallbackReadsBackAndIsAbsentWithoutOne) {
+  CellConfig config;
+  config.name = "sacher";
+  config.episodes = 10;
+  config.fallback = "ompl-sst:2+nlopt-slsqp:3";
+  const nlohmann::json j = config;
+  EXPECT_EQ(j.at("fallback"), "ompl-sst:2+nlopt-slsqp:3");
+  EXPECT_EQ(j.get<CellConfig>(), config);
+  config.fallback.clear();
+  EXPECT_FALSE(nlohmann::json(config).contains("fallback"));
+  EXPECT_EQ(nlohmann::json(config).get<CellConfig>(), config);
+}
+
 TEST(CellFilesTest, TrainRunRecordWritesBackIdentically) {
   const std::string file = kLearnerCell + "train/run.json";
   EXPECT_EQ(round_trip<TrainRunRecord>(file), read_file(file));
