@@ -10,6 +10,7 @@
 #include "uavbench/core/wilson_interval.hpp"
 #include "uavbench/env/scene_file.hpp"
 #include "uavbench/eval/queries/query_scoring.hpp"
+#include "uavbench/eval/report/generalisation_table.hpp"
 #include "uavbench/eval/report/gnuplot.hpp"
 #include "uavbench/eval/report/report_figures.hpp"
 #include "uavbench/eval/report/report_statistics.hpp"
@@ -152,10 +153,18 @@ std::string generalisation_figures_section(const fs::path& root, const fs::path&
     if (!by_scene.count(c.scene)) scenes.push_back(c.scene);
     by_scene[c.scene].push_back(&c);
   }
+  // The bars have the LABEL+fallback rows of the table; the drawn paths
+  // are queries/'s, the policies' own.
+  const std::vector<CellResult> with_fallback = with_fallback_cells(cells);
+  std::map<std::string, std::vector<const CellResult*>> bars_by_scene;
+  for (const CellResult& c : with_fallback) {
+    if (c.has_queries) bars_by_scene[c.scene].push_back(&c);
+  }
   std::ostringstream md;
   for (const std::string& scene : scenes) {
     const std::vector<MethodQueries> methods = methods_of(by_scene[scene]);
-    for (const std::string& name : {success_and_time_figure(out, scene, methods), query_paths_figure(root, out, scene, methods),
+    for (const std::string& name : {success_and_time_figure(out, scene, methods_of(bars_by_scene[scene])),
+                                    query_paths_figure(root, out, scene, methods),
                                     time_profile_figure(out, scene, by_scene[scene])}) {
       if (!name.empty()) md << "![" << name << "](figures/" << name << ".png) ([SVG](figures/" << name << ".svg))\n\n";
     }

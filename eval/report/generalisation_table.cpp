@@ -194,8 +194,8 @@ CellResult fallback_cell(const CellResult& learner) {
   return c;
 }
 
-// `results` with a LABEL+fallback cell after the cells of each learner
-// that has a fallback (the same scene and label), in the suite's order.
+}  // namespace
+
 std::vector<CellResult> with_fallback_cells(const std::vector<CellResult>& results) {
   std::vector<CellResult> out, pending;
   for (std::size_t i = 0; i < results.size(); ++i) {
@@ -210,8 +210,6 @@ std::vector<CellResult> with_fallback_cells(const std::vector<CellResult>& resul
   }
   return out;
 }
-
-}  // namespace
 
 std::string generalisation_section(const std::vector<CellResult>& suite_results, GeneralisationCsv* tables) {
   const std::vector<CellResult> results = with_fallback_cells(suite_results);

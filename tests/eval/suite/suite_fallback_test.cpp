@@ -88,6 +88,8 @@ TEST(SuiteFallbackTest, ALearnerWithAFallbackAnswersTheQueriesTwiceAndTheReportC
   EXPECT_EQ(seeds.text(1, "method"), "sacher+fallback");
   EXPECT_NEAR(seeds.number(1, "training_s"), seeds.number(0, "training_s") + planner_s, 1e-9);
   EXPECT_NE(read_file(dir.file("out/report.md")).find("*LABEL+fallback*"), std::string::npos);
+  // The figure's bars have the row too.
+  EXPECT_NE(read_file(dir.file("out/figures/data/generalisation_env1-random.dat")).find("\"sacher+fallback\""), std::string::npos);
 }
 
 TEST(SuiteFallbackTest, AFallbackOnASceneWithoutQueriesOrABadTeacherIsRefusedUpFront) {

@@ -26,6 +26,11 @@ struct GeneralisationCsv {
   std::string time_profiles;    // time_profiles.csv (time_profile.hpp); empty without profiles
   std::string time_profile_break_even;  // time_profile_break_even.csv
 };
+// `results` with a cell LABEL+fallback after the cells of each learner
+// with a fallback (queries-fallback/; the same scene and label), in the
+// suite's order: its answers, and in its compute the planner's seconds.
+std::vector<CellResult> with_fallback_cells(const std::vector<CellResult>& results);
+
 std::string generalisation_section(const std::vector<CellResult>& results, GeneralisationCsv* tables);
 
 }  // namespace uavbench::report
