@@ -17,9 +17,7 @@ namespace uavbench {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::CliRun;
 using testing::run_cli;
-using testing::TempDir;
 
 std::string suite_text(const std::string& learner_fallback, const std::string& queries_line) {
   return "name: fallback-smoke\n"
@@ -39,10 +37,10 @@ double median(std::vector<double> v) {
 }
 
 TEST(SuiteFallbackTest, ALearnerWithAFallbackAnswersTheQueriesTwiceAndTheReportCountsThePlanner) {
-  TempDir dir;
+  testing::TempDir dir;
   ASSERT_EQ(run_cli("queries --scene env1-random --count 3 --seed 1 --out " + dir.file("q.csv")).exit_code, 0);
   write_file_atomically(dir.file("suite.yaml"), suite_text(", fallback: nlopt-slsqp:5", "queries: {env1-random: q.csv}\n"));
-  const CliRun r = run_cli("suite " + dir.file("suite.yaml") + " --out " + dir.file("out") + " --jobs 2");
+  const testing::CliRun r = run_cli("suite " + dir.file("suite.yaml") + " --out " + dir.file("out") + " --jobs 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const fs::path cell = fs::path(dir.file("out")) / "cells/sacher/env1-random/seed-1";
   const auto record = nlohmann::json::parse(read_file((cell / "cell.json").string()));
@@ -93,9 +91,9 @@ TEST(SuiteFallbackTest, ALearnerWithAFallbackAnswersTheQueriesTwiceAndTheReportC
 }
 
 TEST(SuiteFallbackTest, AFallbackOnASceneWithoutQueriesOrABadTeacherIsRefusedUpFront) {
-  TempDir dir;
+  testing::TempDir dir;
   write_file_atomically(dir.file("a.yaml"), suite_text(", fallback: nlopt-slsqp:5", ""));
-  const CliRun no_queries = run_cli("suite " + dir.file("a.yaml") + " --out " + dir.file("a"));
+  const testing::CliRun no_queries = run_cli("suite " + dir.file("a.yaml") + " --out " + dir.file("a"));
   EXPECT_EQ(no_queries.exit_code, 2);
   EXPECT_NE(no_queries.err.find("field 'learners[0].fallback': a fallback answers queries, and env1-random has no query file"),
             std::string::npos)
@@ -103,7 +101,7 @@ TEST(SuiteFallbackTest, AFallbackOnASceneWithoutQueriesOrABadTeacherIsRefusedUpF
   EXPECT_FALSE(fs::exists(dir.file("a")));
   ASSERT_EQ(run_cli("queries --scene env1-random --count 3 --seed 1 --out " + dir.file("q.csv")).exit_code, 0);
   write_file_atomically(dir.file("b.yaml"), suite_text(", fallback: no-such-planner", "queries: {env1-random: q.csv}\n"));
-  const CliRun unknown = run_cli("suite " + dir.file("b.yaml") + " --out " + dir.file("b"));
+  const testing::CliRun unknown = run_cli("suite " + dir.file("b.yaml") + " --out " + dir.file("b"));
   EXPECT_EQ(unknown.exit_code, 2);
   EXPECT_NE(unknown.err.find("field 'learners[0].fallback': "), std::string::npos) << unknown.err;
   EXPECT_NE(unknown.err.find("no-such-planner"), std::string::npos) << unknown.err;
