@@ -11,6 +11,7 @@
 #include "uavbench/eval/report/generalisation_rates.hpp"
 #include "uavbench/eval/report/report_statistics.hpp"
 #include "uavbench/eval/report/tables.hpp"
+#include "uavbench/eval/report/time_profile.hpp"
 
 namespace uavbench::report {
 
@@ -76,31 +77,6 @@ std::string signed_percent(double fraction) {
   if (std::isnan(fraction)) return "–";
   return (fraction >= 0 ? "+" : "−") + fixed(100.0 * std::abs(fraction), 2) + "%";
 }
-
-// A time in the unit that reads best.
-std::string duration(double s) {
-  if (std::isnan(s)) return "–";
-  if (s < 1e-3) return fixed(s * 1e6, 0) + " µs";
-  if (s < 1.0) return fixed(s * 1e3, 1) + " ms";
-  if (s < 600.0) return fixed(s, 1) + " s";
-  if (s < 3 * 3600.0) return fixed(s / 60.0, 1) + " min";
-  return fixed(s / 3600.0, 2) + " h";
-}
-
-// Queries after which training time `paid_s` is repaid by answering in
-// `policy_s` instead of `planner_s` per query; infinite when the planner
-// answers as fast or faster.
-double break_even_queries(double paid_s, double planner_s, double policy_s) {
-  const double saving = planner_s - policy_s;
-  return saving > 0 ? std::ceil(paid_s / saving) : std::numeric_limits<double>::infinity();
-}
-
-std::string break_even_text(double queries) {
-  if (std::isnan(queries)) return "–";
-  return std::isinf(queries) ? "never" : fixed(queries, 0);
-}
-
-std::string break_even_csv(double queries) { return std::isinf(queries) ? "never" : csv_number(queries); }
 
 double mean_answer_s(const MethodCells& m) {
   std::vector<double> times;
@@ -203,15 +179,48 @@ std::string rates_table(const std::vector<MethodCells>& methods) {
          "\n";
 }
 
+// A learner cell's answers with its fallback, as a cell of its own method
+// LABEL+fallback: its time per query includes the planner's, and so does
+// its compute (training and every teacher second, issue 45 point 8).
+CellResult fallback_cell(const CellResult& learner) {
+  CellResult c = learner;
+  c.method = learner.method + "+fallback";
+  c.query_returns = learner.fallback->returns;
+  c.query_clean = learner.fallback->clean;
+  c.query_answer_s = learner.fallback->answer_s;
+  c.query_track_rms = learner.fallback->track_rms;
+  c.fallback_planning_s = std::isnan(learner.fallback->planner_s_total) ? 0.0 : learner.fallback->planner_s_total;
+  c.fallback.reset();
+  return c;
+}
+
 }  // namespace
 
-std::string generalisation_section(const std::vector<CellResult>& results, GeneralisationCsv* tables) {
+std::vector<CellResult> with_fallback_cells(const std::vector<CellResult>& results) {
+  std::vector<CellResult> out, pending;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    out.push_back(results[i]);
+    if (results[i].fallback) pending.push_back(fallback_cell(results[i]));
+    const bool last_of_method = i + 1 == results.size() || results[i + 1].scene != results[i].scene ||
+                                results[i + 1].method != results[i].method;
+    if (last_of_method) {
+      out.insert(out.end(), pending.begin(), pending.end());
+      pending.clear();
+    }
+  }
+  return out;
+}
+
+std::string generalisation_section(const std::vector<CellResult>& suite_results, GeneralisationCsv* tables) {
+  const std::vector<CellResult> results = with_fallback_cells(suite_results);
   std::string* csv = &tables->methods;
   std::string* seeds_csv = &tables->seeds;
   std::string* versus_csv = &tables->versus_planners;
   csv->clear();
   seeds_csv->clear();
   versus_csv->clear();
+  tables->time_profiles.clear();
+  tables->time_profile_break_even.clear();
   std::vector<std::string> scenes;
   for (const CellResult& r : results) {
     if (r.has_queries && std::find(scenes.begin(), scenes.end(), r.scene) == scenes.end()) scenes.push_back(r.scene);
@@ -236,6 +245,11 @@ std::string generalisation_section(const std::vector<CellResult>& results, Gener
         "repaid by answering faster than the reference planner (training time / (planner's mean time per query − "
         "policy's)). Break-even counts time only: it does not ask whether the learner's answers are as good, "
         "which the columns before it say.\n\n";
+  if (results.size() > suite_results.size()) {
+    md << "A learner with a fallback has a second row, *LABEL+fallback*: a planner answered where its flight did not "
+          "land clean, and its time per query (flight, replay and planning) and its paid time (training and every "
+          "planner second) count the planner.\n\n";
+  }
   for (const std::string& scene : scenes) {
     std::vector<MethodCells> methods;
     std::size_t queries = 0;
@@ -342,6 +356,13 @@ std::string generalisation_section(const std::vector<CellResult>& results, Gener
          << "\n";
     }
     md << versus_planners_table(scene, methods, queries, versus_csv);
+    std::vector<const CellResult*> scene_cells;
+    for (const MethodCells& m : methods) scene_cells.insert(scene_cells.end(), m.cells.begin(), m.cells.end());
+    md << time_profile_section(scene, scene_cells, &tables->time_profiles, &tables->time_profile_break_even);
+  }
+  if (!tables->time_profiles.empty()) {
+    tables->time_profiles = time_profile_csv_header() + tables->time_profiles;
+    tables->time_profile_break_even = time_profile_break_even_csv_header() + tables->time_profile_break_even;
   }
   return md.str();
 }
