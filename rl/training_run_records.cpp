@@ -9,7 +9,8 @@ namespace {
 
 // One record per demonstration, except that a library's entries, and
 // DAgger's labels (each of which follow each other, with one spec), make
-// one record together; its return is the mean over those that land clean.
+// one record together; its returns are the means over those that land
+// clean (in the training environment, and on the scene's own).
 std::vector<DemonstrationRecord> demonstration_records(const std::vector<DemonstrationInput>& inputs) {
   std::vector<DemonstrationRecord> records;
   for (std::size_t i = 0; i < inputs.size();) {
@@ -17,32 +18,38 @@ std::vector<DemonstrationRecord> demonstration_records(const std::vector<Demonst
       records.push_back(inputs[i++].record);
       continue;
     }
-    DemonstrationRecord library = inputs[i].record;
-    library.planning_time_s = 0.0;
-    library.episode_return = 0.0;
-    library.steps = 0;
-    library.landed = true;
-    library.collided = false;
-    if (library.on_scene) *library.on_scene = {0.0, true, false};
+    DemonstrationRecord group = inputs[i].record;
+    group.planning_time_s = 0.0;
+    group.episode_return = 0.0;
+    group.steps = 0;
+    group.landed = true;
+    group.collided = false;
+    if (group.on_scene) *group.on_scene = {0.0, true, false};
     const std::size_t first = i;
+    int clean_on_scene = 0;
     for (; i < inputs.size() && inputs[i].goal && inputs[i].spec == inputs[first].spec; ++i) {
       const DemonstrationRecord& entry = inputs[i].record;
-      ++library.entries;
-      library.entries_clean += entry.landed && !entry.collided ? 1 : 0;
-      library.planning_time_s += entry.planning_time_s;
-      if (entry.landed && !entry.collided) library.episode_return += entry.episode_return;
-      library.steps += entry.steps;
-      library.landed = library.landed && entry.landed;
-      library.collided = library.collided || entry.collided;
-      if (library.on_scene && entry.on_scene) {
-        library.on_scene->episode_return += entry.on_scene->episode_return;
-        library.on_scene->landed = library.on_scene->landed && entry.on_scene->landed;
-        library.on_scene->collided = library.on_scene->collided || entry.on_scene->collided;
+      ++group.entries;
+      group.entries_clean += entry.landed && !entry.collided ? 1 : 0;
+      group.planning_time_s += entry.planning_time_s;
+      if (entry.landed && !entry.collided) group.episode_return += entry.episode_return;
+      group.steps += entry.steps;
+      group.landed = group.landed && entry.landed;
+      group.collided = group.collided || entry.collided;
+      if (group.on_scene && entry.on_scene) {
+        if (entry.on_scene->landed_clean()) {
+          group.on_scene->episode_return += entry.on_scene->episode_return;
+          ++clean_on_scene;
+        }
+        group.on_scene->landed = group.on_scene->landed && entry.on_scene->landed;
+        group.on_scene->collided = group.on_scene->collided || entry.on_scene->collided;
       }
     }
-    library.episode_return = library.entries_clean > 0 ? library.episode_return / library.entries_clean : kNotMeasured;
-    if (library.on_scene) library.on_scene->episode_return /= library.entries;
-    records.push_back(std::move(library));
+    group.episode_return = group.entries_clean > 0 ? group.episode_return / group.entries_clean : kNotMeasured;
+    if (group.on_scene) {
+      group.on_scene->episode_return = clean_on_scene > 0 ? group.on_scene->episode_return / clean_on_scene : kNotMeasured;
+    }
+    records.push_back(std::move(group));
   }
   return records;
 }

@@ -247,10 +247,11 @@ std::vector<int> library_entry_indices(const std::filesystem::path& dir) {
   return indices;
 }
 
-std::vector<LibraryEntry> read_library_entries(const std::filesystem::path& dir) {
+std::vector<LibraryEntry> read_library_entries(const std::filesystem::path& dir, int below) {
   const LibraryManifest manifest = read_library_manifest(dir);
   std::vector<LibraryEntry> entries;
   for (int index : library_entry_indices(dir)) {
+    if (below > 0 && index >= below) break;  // ascending
     const std::string file = library_entry_file(dir, index).string();
     const std::vector<LibraryEntry> rows = parse_library_entries_csv(read_file(file), file);
     if (rows.size() != 1) throw InputError(file + ": an entry file holds one row, this one " + std::to_string(rows.size()));
@@ -264,13 +265,14 @@ std::vector<LibraryEntry> read_library_entries(const std::filesystem::path& dir)
   return entries;
 }
 
-std::vector<LibraryDemonstration> read_library_demonstrations(const std::filesystem::path& dir, const Scene& scene) {
+std::vector<LibraryDemonstration> read_library_demonstrations(const std::filesystem::path& dir, const Scene& scene,
+                                                              int below) {
   const LibraryManifest manifest = read_library_manifest(dir);
   if (manifest.scene != scene.name) {
     throw InputError(library_manifest_file(dir).string() + ": a library of scene '" + manifest.scene + "', not of '" + scene.name + "'");
   }
   std::vector<LibraryDemonstration> demonstrations;
-  for (const LibraryEntry& entry : read_library_entries(dir)) {
+  for (const LibraryEntry& entry : read_library_entries(dir, below)) {
     if (!entry.clean) continue;
     check_library_query(entry, scene, manifest.seed, library_entry_file(dir, entry.index).string());
     const std::string file = library_path_file(dir, entry.index).string();

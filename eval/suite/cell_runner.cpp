@@ -175,11 +175,7 @@ std::string inputs_digest(const SuiteSpec& spec, const SuiteCell& cell) {
     // since (or rebuilt) is another input.
     if (source.from_library()) {
       contents += eval::library_manifest_text(eval::read_library_manifest(source.library));
-      std::vector<eval::LibraryEntry> entries = eval::read_library_entries(source.library);
-      if (source.library_entries > 0) {
-        std::erase_if(entries, [&](const eval::LibraryEntry& e) { return e.index >= source.library_entries; });
-      }
-      contents += eval::library_entries_csv(entries);
+      contents += eval::library_entries_csv(eval::read_library_entries(source.library, source.library_entries));
     } else if (!source.from_planner()) {
       contents += read_file(demonstration);
     }

@@ -85,8 +85,8 @@ std::vector<rl::DemonstrationInput> make_demonstrations(const std::string& spec,
   std::vector<rl::DemonstrationInput> inputs;
   try {
     const eval::LibraryManifest manifest = eval::read_library_manifest(source.library);
-    for (eval::LibraryDemonstration& entry : eval::read_library_demonstrations(source.library, scene)) {
-      if (source.library_entries > 0 && entry.index >= source.library_entries) continue;
+    for (eval::LibraryDemonstration& entry :
+         eval::read_library_demonstrations(source.library, scene, source.library_entries)) {
       rl::DemonstrationInput input;
       input.spec = spec;
       input.record.source = spec;

@@ -45,9 +45,11 @@ std::vector<std::string> read_learner_demonstrations(const YamlReader& r, const 
       if (source.from_planner()) {
         make_demonstration_planner(source);  // an unknown planner or setting fails here
       } else if (source.from_library()) {
-        spec = "library:" + suite_relative_path(r, source.library) +
-               (source.library_entries > 0 ? ":" + std::to_string(source.library_entries) : "");
-        eval::read_library_manifest(suite_relative_path(r, source.library));  // not a library: fails here
+        const std::string library = suite_relative_path(r, source.library);
+        eval::read_library_manifest(library);  // not a library: fails here
+        spec = "library:" + library;
+        // In two appends: GCC 12 warns falsely (-Wrestrict) of ":" + std::to_string(...).
+        if (source.library_entries > 0) spec.append(1, ':').append(std::to_string(source.library_entries));
       } else {
         spec = suite_relative_path(r, source.file);
       }

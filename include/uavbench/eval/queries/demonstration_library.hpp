@@ -112,12 +112,16 @@ std::vector<int> library_entry_indices(const std::filesystem::path& dir);
 // Every entry of DIR/entries/, by index; InputError naming the file when one
 // is not an entry of this library (its index or query differ from its name
 // and the manifest's seed).
-std::vector<LibraryEntry> read_library_entries(const std::filesystem::path& dir);
+// `below` > 0: only the entries of indices below it (library:DIR:N), the
+// others not read at all.
+std::vector<LibraryEntry> read_library_entries(const std::filesystem::path& dir, int below = 0);
 
 // The clean entries as (query, path) pairs, by index: what
 // `train --demonstrations library:DIR` learns from. Each query is checked
 // to be the one `scene` draws for its index, and each path to start at its
 // query's start and to be sampled at the scene's dt.
-std::vector<LibraryDemonstration> read_library_demonstrations(const std::filesystem::path& dir, const Scene& scene);
+// `below` as for read_library_entries.
+std::vector<LibraryDemonstration> read_library_demonstrations(const std::filesystem::path& dir, const Scene& scene,
+                                                              int below = 0);
 
 }  // namespace uavbench::eval
