@@ -122,6 +122,16 @@ double distance_to_rectangle(double px, double py, const Range& x, const Range& 
   return std::hypot(dx, dy);
 }
 
+double distance_to_start(const Scene& s, const Cylinder& o) {
+  return distance_to_rectangle(o.x, o.y, s.start.x, s.start.y);
+}
+
+double distance_to_landing(const Scene& s, const Cylinder& o) {
+  const Range landing_x{s.goal.x.lo - s.landing.lx, s.goal.x.hi + s.landing.lx};
+  const Range landing_y{s.goal.y.lo - s.landing.ly, s.goal.y.hi + s.landing.ly};
+  return distance_to_rectangle(o.x, o.y, landing_x, landing_y);
+}
+
 // A fixed range as its number, any other as [lo, hi].
 std::string describe(const Range& r) {
   return r.is_fixed() ? format_double(r.lo) : "[" + format_double(r.lo) + ", " + format_double(r.hi) + "]";
@@ -211,17 +221,19 @@ void validate_scene(const Scene& s, const std::string& origin) {
     const std::string field = "obstacles[" + std::to_string(i) + "]";
     if (!(o.radius > 0.0)) r.fail(field + ".radius", "must be > 0, got " + format_double(o.radius));
     // The body sphere must fit beside the obstacle at every possible start.
-    if (distance_to_rectangle(o.x, o.y, s.start.x, s.start.y) <= o.radius + s.body_radius) {
+    if (distance_to_start(s, o) <= o.radius + s.body_radius) {
       r.fail(field, "covers the start (" + describe(s.start.x) + ", " + describe(s.start.y) + ")");
     }
     // ... and must not cover any part of any possible landing square.
-    const Range landing_x{s.goal.x.lo - s.landing.lx, s.goal.x.hi + s.landing.lx};
-    const Range landing_y{s.goal.y.lo - s.landing.ly, s.goal.y.hi + s.landing.ly};
-    if (distance_to_rectangle(o.x, o.y, landing_x, landing_y) <= o.radius + s.body_radius) {
+    if (distance_to_landing(s, o) <= o.radius + s.body_radius) {
       r.fail(field, "covers the landing square around the goal (" + describe(s.goal.x) + ", " +
                         describe(s.goal.y) + ")");
     }
   }
+}
+
+double cylinder_room(const Scene& scene, const Cylinder& cylinder) {
+  return std::min(distance_to_start(scene, cylinder), distance_to_landing(scene, cylinder)) - scene.body_radius;
 }
 
 Scene parse_scene_yaml(const std::string& yaml_text, const std::string& origin) {

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstdlib>
 #include <memory>
 #include <set>
@@ -82,7 +83,8 @@ void TrainerConfig::declare(Settings& s) {
             0.0, 10.0);
   s.declare("obstacle_margin", &obstacle_margin,
             "ours: the cylinders the learner trains among are this much wider in radius [m], so that the reward's "
-            "penalty band covers the vehicle's body; every score uses the scene's own",
+            "penalty band covers the vehicle's body (beside a randomised scene's start box or goal region only as "
+            "wide as the scene's checks allow); every score uses the scene's own",
             0.0, 10.0);
   s.declare("landing_bonus", &landing_bonus,
             "ours: the reward c1 the learner is paid inside the landing square, in place of the scene's; "
@@ -108,7 +110,15 @@ Scene training_scene(const Scene& scene, double landing_margin, double obstacle_
     training.landing.ly -= landing_margin;
   }
   if (obstacle_margin > 0.0) {
-    for (Cylinder& cylinder : training.obstacles) cylinder.radius += obstacle_margin;
+    // A cylinder beside a randomised scene's start box or goal region grows
+    // only as far as the scene's checks allow (what validate_scene would
+    // refuse, less a micrometre), so that every start and landing square
+    // stays clear in training too; where the whole margin fits, the
+    // cylinder is exactly `obstacle_margin` wider.
+    for (Cylinder& cylinder : training.obstacles) {
+      const double room = cylinder_room(scene, cylinder) - 1e-6;
+      cylinder.radius = std::max(cylinder.radius, std::min(cylinder.radius + obstacle_margin, room));
+    }
     validate_scene(training, "obstacle_margin " + format_double(obstacle_margin) + " on scene " + scene.name);
   }
   return training;

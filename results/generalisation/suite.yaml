@@ -48,6 +48,11 @@ planners:
   - {planner: nlopt-slsqp, time_limit: 10, seeds: [1]}
   - {planner: ompl-sst, time_limit: 5, seeds: [1]}
   - {planner: dubins-bitstar, time_limit: 5, seeds: [1]}
+  # SST's time profile (issue 45): the same planner at three smaller
+  # budgets beside its 5 s, so that the report finds its plateau budget.
+  - {planner: ompl-sst, label: ompl-sst-0.05, time_limit: 0.05, seeds: [1]}
+  - {planner: ompl-sst, label: ompl-sst-0.2, time_limit: 0.2, seeds: [1]}
+  - {planner: ompl-sst, label: ompl-sst-1, time_limit: 1, seeds: [1]}
 queries:
   env1-random: queries/env1-random-200.csv
   env2-random: queries/env2-random-200.csv

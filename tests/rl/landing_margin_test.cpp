@@ -3,6 +3,10 @@
 // square among wider cylinders, paid another landing reward, scoring in the
 // scene's own.
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "support/temp_dir.hpp"
@@ -38,8 +42,35 @@ TEST(ObstacleMarginTest, TheTrainingSceneWidensOnlyItsCylinders) {
   expected.landing.lx -= 0.1;
   expected.landing.ly -= 0.1;
   EXPECT_EQ(training_scene(scene, 0.1, 0.05), expected);
-  // env2's start is 7.07 m from the nearest centre: cylinders 7 m wider cover it.
-  EXPECT_THROW(training_scene(scene, 0.0, 7.0), InputError);
+  // env2's start is 7.07 m from the nearest centre: cylinders 7 m wider
+  // would cover it, so each grows only to a micrometre short of the start
+  // (less the body radius) or the landing square, whichever is nearer.
+  const Scene wide = training_scene(scene, 0.0, 7.0);
+  for (std::size_t i = 0; i < wide.obstacles.size(); ++i) {
+    const Cylinder& c = scene.obstacles[i];
+    EXPECT_NEAR(wide.obstacles[i].radius, std::min(c.radius + 7.0, cylinder_room(scene, c) - 1e-6), 1e-12);
+    EXPECT_LT(wide.obstacles[i].radius, cylinder_room(scene, c));
+  }
+  EXPECT_LT(wide.obstacles[0].radius, scene.obstacles[0].radius + 7.0);
+}
+
+TEST(ObstacleMarginTest, BesideARandomisedGoalRegionACylinderGrowsOnlyAsFarAsTheChecksAllow) {
+  // env2-random's goals lie in [-2, 4]^2 with squares of half-width 0.2:
+  // the cylinder at (5, 5) of radius 1 is hypot(0.8, 0.8) = 1.1314 m from
+  // the nearest square, the body radius is 0.1, so it may grow to 1.0314 m;
+  // the other eight are far enough from every square and start for 0.15 m.
+  const Scene scene = load_scene("env2-random");
+  const Scene training = training_scene(scene, 0.0, 0.15);
+  ASSERT_EQ(training.obstacles.size(), 9U);
+  for (std::size_t i = 0; i < training.obstacles.size(); ++i) {
+    const Cylinder& c = scene.obstacles[i];
+    if (c.x == 5.0 && c.y == 5.0) {
+      EXPECT_NEAR(training.obstacles[i].radius, std::hypot(0.8, 0.8) - 0.1 - 1e-6, 1e-9);
+    } else {
+      EXPECT_EQ(training.obstacles[i].radius, c.radius + 0.15) << "cylinder " << i;
+    }
+  }
+  EXPECT_NO_THROW(validate_scene(training, "test"));
 }
 
 TrainRequest tiny_run(const std::string& out, const SettingList& extra) {

@@ -21,6 +21,11 @@ Scene parse_scene_yaml(const std::string& yaml_text, const std::string& origin);
 // the start and the landing square, ...). Throws InputError.
 void validate_scene(const Scene& scene, const std::string& origin);
 
+// The distance from a cylinder's axis to the nearest start or landing
+// square the scene can draw, less the vehicle's body radius: validate_scene
+// refuses a cylinder whose radius reaches it.
+double cylinder_room(const Scene& scene, const Cylinder& cylinder);
+
 // YAML that parse_scene_yaml reads back to the same scene, bit for bit.
 std::string scene_to_yaml(const Scene& scene);
 

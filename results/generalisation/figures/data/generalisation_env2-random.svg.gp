@@ -6,7 +6,7 @@ set boxwidth 0.6
 set grid y
 unset key
 set xtics rotate by -30 font ',9'
-set xrange [-0.6:6.6]
+set xrange [-0.6:9.6]
 set title 'clean landings (every seed), 95% Wilson interval'
 set ylabel 'queries [%]'
 set yrange [0:105]
