@@ -15,6 +15,7 @@ add_library(uavbench_env
   scene_file.cpp
   reward.cpp
   collision_world.cpp
+  obstacle_view.cpp
   uav_environment.cpp
   path.cpp
   replay.cpp

@@ -8,6 +8,7 @@
 #include <fcl/broadphase/default_broadphase_callbacks.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/distance.h>
 
 namespace uavbench {
 
@@ -81,6 +82,17 @@ double CollisionWorld::clearance(double x, double y, double z) const {
   fcl_->manager.distance(fcl_->body.get(), &data, fcl::DefaultDistanceFunction<double>);
   // FCL's sphere-cylinder distance is unsigned: overlap comes back as -1.
   return std::max(0.0, data.result.min_distance);
+}
+
+void CollisionWorld::clearances(double x, double y, double z, std::vector<double>* out) const {
+  out->resize(obstacles_.size());
+  fcl_->move_body(x, y, z);
+  const fcl::DistanceRequestd request;
+  for (std::size_t i = 0; i < obstacles_.size(); ++i) {
+    fcl::DistanceResultd result;
+    fcl::distance(fcl_->obstacles[i].get(), fcl_->body.get(), request, result);
+    (*out)[i] = std::max(0.0, result.min_distance);  // overlap comes back as -1, as in clearance()
+  }
 }
 
 bool CollisionWorld::motion_valid(const UavState& from, const UavState& to, double resolution) const {

@@ -4,6 +4,7 @@ uavbench_add_test(uavbench_env_tests
     reward_test.cpp
     uav_environment_test.cpp
     collision_world_test.cpp
+    obstacle_view_test.cpp
     scene_file_test.cpp
     settings_test.cpp
     path_test.cpp

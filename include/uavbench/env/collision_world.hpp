@@ -34,12 +34,17 @@ class CollisionWorld {
   double clearance(double x, double y, double z) const;
   double clearance(const UavState& s) const { return clearance(s.x, s.y, s.z); }
 
+  // clearance() to each obstacle in turn, in the order of the cylinders
+  // given: `out` gets obstacle_count() distances (0 in contact).
+  void clearances(double x, double y, double z, std::vector<double>* out) const;
+
   // Checks the straight segment between two states at points no more than
   // `resolution` apart (both ends included). Planners use it with a
   // resolution finer than one environment step.
   bool motion_valid(const UavState& from, const UavState& to, double resolution) const;
 
   std::size_t obstacle_count() const { return obstacles_.size(); }
+  const std::vector<Cylinder>& obstacles() const { return obstacles_; }
   double body_radius() const { return body_radius_; }
 
  private:
