@@ -19,6 +19,10 @@ option(UAVBENCH_FUZZ "Build fuzz/ as libFuzzer programs (clang; scripts/fuzz.sh)
 # mujoco:TASK scenes are refused with one line saying how this build was
 # made, and the installed package does not need MuJoCo.
 option(UAVBENCH_MUJOCO "Build the MuJoCo locomotion tasks (Debian's libmujoco-dev)" ON)
+# The Python module `import uavbench` (python/, docs/python.md). ON requires
+# Debian's pybind11-dev, python3-dev and python3-numpy
+# (scripts/install-deps.sh installs them); OFF builds without them.
+option(UAVBENCH_PYTHON "Build the Python module uavbench (Debian's pybind11-dev, python3-numpy)" ON)
 
 add_compile_options(-Wall -Wextra)
 # Eigen's packing buffers on the stack instead of fresh mmap memory per
@@ -70,6 +74,9 @@ foreach(part core env mujoco rl planners eval)
 endforeach()
 # Headers and the CMake package for projects outside the tree (examples/).
 include(cmake/UavbenchInstall.cmake)
+if(UAVBENCH_PYTHON)
+  add_subdirectory(python)
+endif()
 add_subdirectory(tests)
 add_subdirectory(fuzz)
 if(UAVBENCH_BUILD_BENCH)

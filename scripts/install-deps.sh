@@ -23,6 +23,8 @@ packages=(
   gnuplot-nox            # report figures
   slurmctld slurmd slurm-client munge  # scripts/slurm-local.sh: the Slurm backend's tests run a real Slurm
   clang-14 libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer harnesses (fuzz/)
+  pybind11-dev python3-pybind11 python3-dev  # python/: the uavbench module (docs/python.md)
+  python3-numpy python3-pytest  # the module's arrays and its tests (python/tests)
 )
 
 missing=()

@@ -1,0 +1,17 @@
+#pragma once
+
+// One binding function per concept (python/src/*_binding.cpp), called by
+// the module's entry point (module.cpp).
+
+#include <pybind11/pybind11.h>
+
+namespace uavbench::python {
+
+void bind_scene(pybind11::module_& module);
+void bind_environment(pybind11::module_& module);
+void bind_path(pybind11::module_& module);
+void bind_planners(pybind11::module_& module);
+void bind_tracking(pybind11::module_& module);
+void bind_policy(pybind11::module_& module);
+
+}  // namespace uavbench::python

@@ -1,0 +1,60 @@
+"""uavbench in Python: the UAV scenes as Gymnasium environments, the planners, replay, tracking and trained policies.
+
+    import uavbench
+    env = uavbench.make("env2-random")
+    obs, info = env.reset(seed=0)
+    obs, reward, terminated, truncated, info = env.step([0.1])
+
+See docs/python.md.
+"""
+
+from . import _arguments, _core
+from ._gymnasium import HAVE_GYMNASIUM, spaces
+from .environment import UavEnv
+from .goal_environment import UavGoalEnv
+from .paths import Path, path_from_arrays, read_path
+from .planning import plan, planners
+from .policy import Policy, load_policy
+from .scoring import replay, track
+from .vector_environment import VectorEnv
+
+__version__ = _core.__version__
+Scene = _core.Scene
+PlanResult = _core.PlanResult
+load_scene = _core.load_scene
+parse_scene = _core.parse_scene
+
+_MAKE_SETTINGS = ("goal_conditioned", "max_episode_steps")
+
+
+def scenes():
+    """The built-in scenes' names."""
+    return list(_core.scene_names())
+
+
+def make(scene, **settings):
+    """An environment of `scene` (a built-in name, a scene YAML file or a Scene).
+
+    Settings: goal_conditioned=True for the dict observation of a GoalEnv
+    (UavGoalEnv), max_episode_steps=N to truncate episodes after N steps.
+    """
+    _arguments.known_settings("make", settings, _MAKE_SETTINGS)
+    scene = _arguments.scene_argument(scene)
+    kind = UavGoalEnv if settings.get("goal_conditioned", False) else UavEnv
+    return kind(scene, max_episode_steps=settings.get("max_episode_steps"))
+
+
+def make_vector(scene, num_envs, **settings):
+    """`num_envs` copies of `scene` stepped together in C++, auto-resetting (VectorEnv).
+
+    Settings: max_episode_steps=N.
+    """
+    _arguments.known_settings("make_vector", settings, ("max_episode_steps",))
+    return VectorEnv(_arguments.scene_argument(scene), num_envs, max_episode_steps=settings.get("max_episode_steps"))
+
+
+__all__ = [
+    "HAVE_GYMNASIUM", "Path", "PlanResult", "Policy", "Scene", "UavEnv", "UavGoalEnv", "VectorEnv", "load_policy",
+    "load_scene", "make", "make_vector", "parse_scene", "path_from_arrays", "plan", "planners", "read_path", "replay",
+    "scenes", "spaces", "track",
+]
