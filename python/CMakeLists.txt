@@ -3,6 +3,12 @@
 # tracking, policies), one file per concept in src/, and the Python package
 # around them in uavbench/. No logic of its own beyond the Gymnasium API.
 #
+# A python3 without AddressSanitizer cannot load a module built with it.
+if(UAVBENCH_SANITIZE OR UAVBENCH_FUZZ)
+  message(STATUS "uavbench Python module: left out of sanitizer and fuzz builds")
+  return()
+endif()
+
 # Debian's python3 is the one the module is built for and installed into,
 # unless Python_EXECUTABLE names another.
 if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)

@@ -65,7 +65,7 @@ py::object act(Policy& policy, const DoubleArray& observations) {
   py::array_t<double> torques(count);
   policy.act(observations.data(), static_cast<std::size_t>(count), torques.mutable_data());
   if (single) return py::float_(torques.at(0));
-  return std::move(torques);
+  return torques;
 }
 
 }  // namespace

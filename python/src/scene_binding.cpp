@@ -2,7 +2,6 @@
 // planners and replay take (docs/python.md, "Scenes").
 #include "scene_binding.hpp"
 
-#include <algorithm>
 #include <filesystem>
 
 #include <pybind11/numpy.h>
@@ -21,11 +20,12 @@ Scene load_scene_argument(const std::string& name_or_path) {
   try {
     return load_scene(name_or_path);
   } catch (const InputError& e) {
-    // Neither built in nor a file: the same words, as a missing file.
+    // A file name that names nothing: the same words, as a missing file (a
+    // bare name that is not built in stays bad input).
+    const std::filesystem::path path(name_or_path);
+    const bool names_a_file = path.has_parent_path() || path.extension() == ".yaml" || path.extension() == ".yml";
     std::error_code ignored;
-    const std::vector<std::string> names = builtin_scene_names();
-    const bool builtin = std::find(names.begin(), names.end(), name_or_path) != names.end();
-    if (!builtin && !std::filesystem::exists(name_or_path, ignored)) throw MissingFile(e.what());
+    if (names_a_file && !std::filesystem::exists(path, ignored)) throw MissingFile(e.what());
     throw;
   }
 }
