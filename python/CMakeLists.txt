@@ -66,3 +66,11 @@ add_test(NAME python.pytest
   COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 set_tests_properties(python.pytest PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};UAVBENCH_CLI=$<TARGET_FILE:uavbench>;PYTHONDONTWRITEBYTECODE=1")
+
+# The installed package imports on its own: installed into a staging prefix,
+# then imported from there alone.
+set(python_stage ${CMAKE_CURRENT_BINARY_DIR}/stage)
+add_test(NAME python.InstalledModuleImports
+  COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSTAGE=${python_stage}
+          -DPACKAGES=${python_stage}/${UAVBENCH_PYTHON_INSTALL_DIR} -DPYTHON=${Python_EXECUTABLE}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_installed_module.cmake)
