@@ -22,7 +22,8 @@ if(NOT Python_FOUND OR NOT pybind11_FOUND)
 endif()
 message(STATUS "uavbench Python module: for ${Python_EXECUTABLE} (${Python_VERSION}), pybind11 ${pybind11_VERSION}")
 
-pybind11_add_module(uavbench_python MODULE
+# NO_EXTRAS: no link-time optimisation (the rooms are built without it).
+pybind11_add_module(uavbench_python MODULE NO_EXTRAS
   src/module.cpp
   src/errors.cpp
   src/scene_binding.cpp

@@ -58,7 +58,8 @@ py::list planner_table() {
   py::list table;
   for (const PlannerRegistry::Entry& entry : PlannerRegistry::instance().entries()) {
     py::list settings;
-    for (const auto& [key, setting] : entry.make()->settings().entries()) {
+    const std::unique_ptr<Planner> planner = entry.make();  // outlives the loop over its settings
+    for (const auto& [key, setting] : planner->settings().entries()) {
       settings.append(py::make_tuple(key, setting.get(), setting.range, setting.help));
     }
     table.append(py::make_tuple(entry.name, entry.summary, settings));

@@ -14,6 +14,7 @@ endif()
 execute_process(
   COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PACKAGES} PYTHONDONTWRITEBYTECODE=1 ${PYTHON} -c
           "import uavbench; assert uavbench.__file__.startswith('${PACKAGES}'), uavbench.__file__; env = uavbench.make('env2'); env.reset(seed=0); print(env.step([0.0])[1])"
+  WORKING_DIRECTORY ${STAGE}  # not the build tree, which python3 -c would search first
   RESULT_VARIABLE imported OUTPUT_VARIABLE printed ERROR_VARIABLE errors)
 if(NOT imported EQUAL 0)
   message(FATAL_ERROR "the installed module does not import: ${errors}")

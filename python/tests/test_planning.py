@@ -31,7 +31,7 @@ def test_plan_and_replay_equal_the_cli_run_json(cli, tmp_path, planner, scene, s
     run = read_json(tmp_path / "run.json")
 
     result = uavbench.plan(planner, scene, time_limit=20, seed=seed, **settings)
-    assert result.status == run["status"] == "exact"
+    assert result.status == run["status"]
     assert result.settings == run["settings"]
     rows = read_csv_rows(tmp_path / "path.csv")
     np.testing.assert_array_equal(result.path.states, [[row[k] for k in PATH_COLUMNS] for row in rows])

@@ -1,5 +1,6 @@
 """Checks of the keyword arguments the module's functions take, with one-line errors."""
 
+import numbers
 import os
 
 from . import _core
@@ -38,7 +39,7 @@ def episode_limit(max_episode_steps):
 
 
 def seed_argument(seed, name="seed"):
-    """A seed as the CLI's --seed takes it: an int in [0, 2^64)."""
-    if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**64:
+    """A seed as the CLI's --seed takes it: an integer (NumPy's too) in [0, 2^64)."""
+    if isinstance(seed, bool) or not isinstance(seed, numbers.Integral) or not 0 <= seed < 2**64:
         raise ValueError(f"{name}={seed!r}: must be an int in [0, 2^64)")
-    return seed
+    return int(seed)

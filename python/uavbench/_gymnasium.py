@@ -9,6 +9,21 @@ Gymnasium's seeding contract (``reset(seed=...)`` seeds ``np_random``) and
 
 import numpy as np
 
+
+class Closable:
+    """close() and the with-statement, as gymnasium's environments have them."""
+
+    def close(self):
+        pass
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *args):
+        self.close()
+        return False
+
+
 try:  # pragma: no cover - depends on what is installed
     import gymnasium as _gymnasium
     from gymnasium import spaces
@@ -20,7 +35,7 @@ except ImportError:
 
     HAVE_GYMNASIUM = False
 
-    class Env:
+    class Env(Closable):
         """What gymnasium.Env gives an environment: metadata, seeding, unwrapped."""
 
         metadata = {"render_modes": []}
@@ -44,16 +59,6 @@ except ImportError:
 
         def render(self):
             return None
-
-        def close(self):
-            pass
-
-        def __enter__(self):
-            return self
-
-        def __exit__(self, *args):
-            self.close()
-            return False
 
 try:  # pragma: no cover - depends on what is installed
     from gymnasium_robotics.core import GoalEnv

@@ -66,10 +66,12 @@ class UavEnv(Env):
         self._next_seed = None
 
     def reset(self, *, seed=None, options=None):
+        if seed is not None:
+            seed = _arguments.seed_argument(seed)
         super().reset(seed=seed)
         options = dict(options or {})
         if seed is not None:
-            self._next_seed = _arguments.seed_argument(seed)
+            self._next_seed = seed
         elif self._next_seed is None:
             self._next_seed = fresh_seed()
         if "start" in options or "goal" in options:

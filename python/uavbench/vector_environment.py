@@ -16,7 +16,7 @@ from the seed of the last ``reset(seed=...)`` (docs/python.md,
 import numpy as np
 
 from . import _arguments, _core
-from ._gymnasium import spaces
+from ._gymnasium import Closable, spaces
 from .environment import action_box, fresh_seed, observation_box
 
 
@@ -25,7 +25,7 @@ def _batched(box, count):
                       shape=(count,) + box.shape, dtype=box.dtype)
 
 
-class VectorEnv:
+class VectorEnv(Closable):
     """``num_envs`` copies of one scene, auto-resetting; observations [N, 7], actions [N] or [N, 1]."""
 
     metadata = {"render_modes": [], "autoreset": True}
@@ -74,16 +74,6 @@ class VectorEnv:
             final[i] = out["final_observation"][i]
         info["final_observation"] = final
         return out["observation"], out["reward"], out["terminated"], out["truncated"], info
-
-    def close(self):
-        pass
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *args):
-        self.close()
-        return False
 
     def __repr__(self):
         return f"<uavbench.VectorEnv {self.scene.name} x {self.num_envs}>"
