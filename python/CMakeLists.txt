@@ -75,3 +75,11 @@ add_test(NAME python.InstalledModuleImports
   COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSTAGE=${python_stage}
           -DPACKAGES=${python_stage}/${UAVBENCH_PYTHON_INSTALL_DIR} -DPYTHON=${Python_EXECUTABLE}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_installed_module.cmake)
+
+# examples/python/cross_entropy.py at a small budget: it trains, its policy
+# lands on env1, and its flight is replayed and tracked.
+add_test(NAME python.ExampleCrossEntropyLands
+  COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/cross_entropy.py --iterations 8 --population 20)
+set_tests_properties(python.ExampleCrossEntropyLands PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1"
+  PASS_REGULAR_EXPRESSION "landed True, clean True")

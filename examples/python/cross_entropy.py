@@ -63,7 +63,7 @@ def main():
     tracking = uavbench.track(path, scene=options.scene)
     print(f"final policy w = {np.round(mean, 4).tolist()}: return {total:.3f}")
     print(f"replayed: return {score['return']:.3f}, landed {score['landed']}, clean {score['clean']}, steps {score['steps']}")
-    print(f"tracked by the hexarotor: rms position error {tracking['track_rms_pos']:.4f} m")
+    print(f"tracked by the hexarotor: rms position error {tracking['track_rms_pos']:.3g} m")
 
 
 if __name__ == "__main__":

@@ -2,8 +2,10 @@
 
     PYTHONPATH=build/python python3 python/bench/step_rate.py [--scene env2] [--seconds 2]
 
-Speed is measured here, never asserted in tests. The C++ figure to compare
-with is bench/env/uav_environment_bench.cpp's (the README's "Speed").
+Speed is measured here, never asserted in tests. Rates are per second of
+this process's CPU time, as Google Benchmark's CPU column counts them, so
+that they compare with bench/env/uav_environment_bench.cpp's figure (the
+README's "Speed") on a loaded machine too.
 """
 
 import argparse
@@ -17,27 +19,27 @@ import uavbench
 def single_rate(scene, seconds):
     env = uavbench.make(scene)
     env.reset(seed=0)
-    steps, started = 0, time.perf_counter()
+    steps, started = 0, time.process_time()
     action = np.array([0.05])
-    while time.perf_counter() - started < seconds:
+    while time.process_time() - started < seconds:
         for _ in range(1000):
             _, _, terminated, truncated, _ = env.step(action)
             steps += 1
             if terminated or truncated:
                 env.reset()
-    return steps / (time.perf_counter() - started)
+    return steps / (time.process_time() - started)
 
 
 def vector_rate(scene, count, seconds):
     vector = uavbench.make_vector(scene, count)
     vector.reset(seed=0)
     torques = np.full(count, 0.05)
-    calls, started = 0, time.perf_counter()
-    while time.perf_counter() - started < seconds:
+    calls, started = 0, time.process_time()
+    while time.process_time() - started < seconds:
         for _ in range(100):
             vector.step(torques)
             calls += 1
-    return calls * count / (time.perf_counter() - started)
+    return calls * count / (time.process_time() - started)
 
 
 def main():
