@@ -33,6 +33,11 @@ pybind11_add_module(uavbench_python MODULE NO_EXTRAS
   src/planner_binding.cpp
   src/tracking_binding.cpp
   src/policy_binding.cpp)
+if(UAVBENCH_MUJOCO)
+  target_sources(uavbench_python PRIVATE src/mujoco_binding.cpp)
+else()
+  target_sources(uavbench_python PRIVATE src/without_mujoco.cpp)
+endif()
 set(module_rooms uavbench_tracking uavbench_rl uavbench_planners uavbench_env uavbench_core)
 if(UAVBENCH_MUJOCO)
   list(APPEND module_rooms uavbench_mujoco)

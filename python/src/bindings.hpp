@@ -13,5 +13,6 @@ void bind_path(pybind11::module_& module);
 void bind_planners(pybind11::module_& module);
 void bind_tracking(pybind11::module_& module);
 void bind_policy(pybind11::module_& module);
+void bind_mujoco(pybind11::module_& module);  // mujoco_binding.cpp, or without_mujoco.cpp
 
 }  // namespace uavbench::python

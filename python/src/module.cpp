@@ -16,4 +16,5 @@ PYBIND11_MODULE(_core, module) {
   uavbench::python::bind_planners(module);
   uavbench::python::bind_tracking(module);
   uavbench::python::bind_policy(module);
+  uavbench::python::bind_mujoco(module);
 }

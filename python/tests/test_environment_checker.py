@@ -43,3 +43,19 @@ def test_a_goal_relabelled_onto_the_reached_square_pays_the_landing_bonus():
     # c1 = 10 inside the square; the distance term vanishes at its centre (-k2 z^2 stays).
     assert relabelled == pytest.approx(10.0 - 1e-4 * info["state"][2] ** 2, abs=1e-12)
     assert env.compute_terminated(achieved, achieved, info) is True
+
+
+@pytest.mark.parametrize("task", uavbench.tasks())
+def test_every_mujoco_task_passes_the_checker(task):
+    # 300 steps: a task that never falls (halfcheetah) ends by its time limit within the checker's 400.
+    check_env(uavbench.make(task, max_episode_steps=300))
+
+
+@pytest.mark.skipif(not uavbench.tasks(), reason="a build without MuJoCo")
+def test_a_mujoco_task_that_does_not_fall_is_truncated_at_its_limit_not_terminated():
+    env = uavbench.make("mujoco:halfcheetah", max_episode_steps=20)
+    env.reset(seed=0)
+    outcomes = [env.step(np.zeros(6))[2:4] for _ in range(20)]
+    assert outcomes[:-1] == [(False, False)] * 19 and outcomes[-1] == (False, True)
+    with pytest.raises(ValueError, match="after the episode ended"):
+        env.step(np.zeros(6))

@@ -12,6 +12,7 @@ from . import _arguments, _core
 from ._gymnasium import HAVE_GYMNASIUM, spaces
 from .environment import UavEnv
 from .goal_environment import UavGoalEnv
+from .locomotion_environment import LocomotionEnv
 from .paths import Path, path_from_arrays, read_path
 from .planning import plan, planners
 from .policy import Policy, load_policy
@@ -32,12 +33,21 @@ def scenes():
     return list(_core.scene_names())
 
 
+def tasks():
+    """The MuJoCo locomotion tasks, as make() takes them ("mujoco:hopper", ...); none in a build without MuJoCo."""
+    return ["mujoco:" + name for name in _core.locomotion_task_names()]
+
+
 def make(scene, **settings):
-    """An environment of `scene` (a built-in name, a scene YAML file or a Scene).
+    """An environment of `scene`: a built-in name, a scene YAML file, a Scene, or a MuJoCo task "mujoco:TASK".
 
     Settings: goal_conditioned=True for the dict observation of a GoalEnv
-    (UavGoalEnv), max_episode_steps=N to truncate episodes after N steps.
+    (UavGoalEnv), max_episode_steps=N to truncate episodes after N steps
+    (a MuJoCo task's default: 1000).
     """
+    if isinstance(scene, str) and scene.startswith("mujoco:"):
+        _arguments.known_settings("make", settings, ("max_episode_steps",))
+        return LocomotionEnv(scene, max_episode_steps=settings.get("max_episode_steps"))
     _arguments.known_settings("make", settings, _MAKE_SETTINGS)
     scene = _arguments.scene_argument(scene)
     kind = UavGoalEnv if settings.get("goal_conditioned", False) else UavEnv
@@ -54,7 +64,7 @@ def make_vector(scene, num_envs, **settings):
 
 
 __all__ = [
-    "HAVE_GYMNASIUM", "Path", "PlanResult", "Policy", "Scene", "UavEnv", "UavGoalEnv", "VectorEnv", "load_policy",
+    "HAVE_GYMNASIUM", "LocomotionEnv", "Path", "PlanResult", "Policy", "Scene", "UavEnv", "UavGoalEnv", "VectorEnv", "load_policy",
     "load_scene", "make", "make_vector", "parse_scene", "path_from_arrays", "plan", "planners", "read_path", "replay",
-    "scenes", "spaces", "track",
+    "scenes", "spaces", "tasks", "track",
 ]
