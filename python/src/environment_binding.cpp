@@ -4,6 +4,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include "arrays.hpp"
 #include "bindings.hpp"
 #include "environment_batch.hpp"
 #include "uavbench/core/error.hpp"
@@ -13,8 +14,6 @@ namespace py = pybind11;
 namespace uavbench::python {
 
 namespace {
-
-using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
 // `array` holds `rows` x `columns` values, whatever its shape.
 void check_size(const DoubleArray& array, py::ssize_t rows, py::ssize_t columns, const std::string& name) {

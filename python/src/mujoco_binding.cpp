@@ -7,6 +7,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include "arrays.hpp"
 #include "bindings.hpp"
 #include "uavbench/core/error.hpp"
 #include "uavbench/mujoco/mujoco_environment.hpp"
@@ -16,8 +17,6 @@ namespace py = pybind11;
 namespace uavbench::python {
 
 namespace {
-
-using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
 // MujocoEnvironment with the order of calls checked here, so that a
 // misordered call is a ValueError instead of its logic_error.

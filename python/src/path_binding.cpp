@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <pybind11/stl.h>
 
+#include "arrays.hpp"
 #include "bindings.hpp"
 #include "errors.hpp"
 #include "uavbench/core/cell_files.hpp"
@@ -20,8 +21,6 @@ namespace py = pybind11;
 namespace uavbench::python {
 
 namespace {
-
-using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
 py::array_t<double> column(const Path& path, double (*value)(const PathSample&)) {
   py::array_t<double> out(static_cast<py::ssize_t>(path.size()));

@@ -7,6 +7,7 @@
 
 #include <pybind11/numpy.h>
 
+#include "arrays.hpp"
 #include "bindings.hpp"
 #include "errors.hpp"
 #include "uavbench/core/error.hpp"
@@ -17,8 +18,6 @@ namespace py = pybind11;
 namespace uavbench::python {
 
 namespace {
-
-using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
 class Policy {
  public:
