@@ -25,7 +25,7 @@ PlanResult = _core.PlanResult
 load_scene = _core.load_scene
 parse_scene = _core.parse_scene
 
-_MAKE_SETTINGS = ("goal_conditioned", "max_episode_steps")
+_MAKE_SETTINGS = ("goal_conditioned", "max_episode_steps", "render_mode")
 
 
 def scenes():
@@ -43,7 +43,8 @@ def make(scene, **settings):
 
     Settings: goal_conditioned=True for the dict observation of a GoalEnv
     (UavGoalEnv), max_episode_steps=N to truncate episodes after N steps
-    (a MuJoCo task's default: 1000).
+    (a MuJoCo task's default: 1000), render_mode="rgb_array" for render()'s
+    top view of a UAV scene.
     """
     if isinstance(scene, str) and scene.startswith("mujoco:"):
         _arguments.known_settings("make", settings, ("max_episode_steps",))
@@ -51,7 +52,7 @@ def make(scene, **settings):
     _arguments.known_settings("make", settings, _MAKE_SETTINGS)
     scene = _arguments.scene_argument(scene)
     kind = UavGoalEnv if settings.get("goal_conditioned", False) else UavEnv
-    return kind(scene, max_episode_steps=settings.get("max_episode_steps"))
+    return kind(scene, max_episode_steps=settings.get("max_episode_steps"), render_mode=settings.get("render_mode"))
 
 
 def make_vector(scene, num_envs, **settings):

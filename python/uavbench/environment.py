@@ -16,6 +16,7 @@ import numpy as np
 
 from . import _arguments, _core
 from ._gymnasium import Env, spaces
+from .top_view import top_view
 
 _INFINITE = np.inf
 
@@ -55,9 +56,13 @@ class UavEnv(Env):
     there instead.
     """
 
-    metadata = {"render_modes": []}
+    metadata = {"render_modes": ["rgb_array"]}
 
-    def __init__(self, scene, max_episode_steps=None):
+    def __init__(self, scene, max_episode_steps=None, render_mode=None):
+        if render_mode not in (None, "rgb_array"):
+            raise ValueError(f"render_mode={render_mode!r}: expected None or 'rgb_array' (the top view)")
+        self.render_mode = render_mode
+        self._trail = []
         self.scene = scene
         self._batch = _core.EnvironmentBatch(scene, 1, _arguments.episode_limit(max_episode_steps), False)
         self.max_episode_steps = max_episode_steps
@@ -84,12 +89,15 @@ class UavEnv(Env):
             observation, start_reward = self._batch.reset_one(0, episode_seed)
             self._next_seed = (episode_seed + 1) % 2**64
         _arguments.known_settings("reset options", options, ("start", "goal"))
+        self._trail = [observation[:2].copy()]
+        self._goal = observation[5:].copy()
         info = {"seed": episode_seed, "start_reward": start_reward, "state": observation[:5].copy()}
         return self._observe(observation), info
 
     def step(self, action):
         out = self._batch.step(torque_of(action))
         observation = out["observation"][0]
+        self._trail.append(observation[:2].copy())
         info = {
             "state": observation[:5].copy(),
             "is_success": bool(out["success"][0]),
@@ -100,6 +108,12 @@ class UavEnv(Env):
 
     def _observe(self, observation):
         return observation
+
+    def render(self):
+        """With render_mode="rgb_array": the top view of the episode so far (uavbench.top_view)."""
+        if self.render_mode != "rgb_array" or not self._trail:
+            return None
+        return top_view(self.scene, self._trail, self._goal)
 
     def __repr__(self):
         return f"<uavbench.UavEnv {self.scene.name}>"

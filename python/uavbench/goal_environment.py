@@ -28,8 +28,8 @@ def _states_of(info, rows):
 class UavGoalEnv(UavEnv, GoalEnv):
     """A UAV scene with a dict observation and vectorised compute_reward / compute_terminated."""
 
-    def __init__(self, scene, max_episode_steps=None):
-        super().__init__(scene, max_episode_steps=max_episode_steps)
+    def __init__(self, scene, max_episode_steps=None, render_mode=None):
+        super().__init__(scene, max_episode_steps=max_episode_steps, render_mode=render_mode)
         flat = self.observation_space
         self.observation_space = spaces.Dict({
             "observation": spaces.Box(low=flat.low[:5], high=flat.high[:5], shape=(5,), dtype=np.float64),
