@@ -87,3 +87,12 @@ def test_bad_settings_and_arrays_are_value_errors():
         uavbench.replay("env1", uavbench.path_from_arrays(np.zeros((3, 5)), np.zeros(2), dt=0.1))
     with pytest.raises(FileNotFoundError):
         uavbench.read_path("/nonexistent/path.csv")
+
+
+def test_unknown_and_malformed_reset_options_are_value_errors():
+    env = uavbench.make("env1")
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match="reset options: unknown setting 'begin'"):
+        env.reset(options={"begin": [0, 0, 10, 0, 0]})
+    with pytest.raises(ValueError, match=r"options\['start'\]"):
+        env.reset(options={"start": [1.0, 2.0]})

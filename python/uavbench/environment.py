@@ -75,20 +75,20 @@ class UavEnv(Env):
             seed = _arguments.seed_argument(seed)
         super().reset(seed=seed)
         options = dict(options or {})
+        _arguments.known_settings("reset options", options, ("start", "goal"))
         if seed is not None:
             self._next_seed = seed
         elif self._next_seed is None:
             self._next_seed = fresh_seed()
         if "start" in options or "goal" in options:
-            start = options.pop("start", self.scene.nominal_start)
-            goal = options.pop("goal", self.scene.nominal_goal)
+            start = options.get("start", self.scene.nominal_start)
+            goal = options.get("goal", self.scene.nominal_goal)
             observation, start_reward = self._batch.reset_one_to(0, start, goal)
             episode_seed = None
         else:
             episode_seed = self._next_seed
             observation, start_reward = self._batch.reset_one(0, episode_seed)
             self._next_seed = (episode_seed + 1) % 2**64
-        _arguments.known_settings("reset options", options, ("start", "goal"))
         self._trail = [observation[:2].copy()]
         self._goal = observation[5:].copy()
         info = {"seed": episode_seed, "start_reward": start_reward, "state": observation[:5].copy()}
@@ -97,7 +97,8 @@ class UavEnv(Env):
     def step(self, action):
         out = self._batch.step(torque_of(action))
         observation = out["observation"][0]
-        self._trail.append(observation[:2].copy())
+        if self.render_mode is not None:
+            self._trail.append(observation[:2].copy())
         info = {
             "state": observation[:5].copy(),
             "is_success": bool(out["success"][0]),
