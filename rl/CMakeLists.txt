@@ -1,6 +1,6 @@
 # The learners: Eigen networks, Adam, replay buffer, HER, SAC, DDPG, TD3, the
 # environment interface with the UAV scene and (when the build has them)
-# the MuJoCo tasks behind it, the training loops and checkpoints. Depends on
+# the MuJoCo tasks behind it, the one training run and checkpoints. Depends on
 # uavbench_env, and on uavbench_mujoco only where UAVBENCH_MUJOCO is on.
 
 # The update path: everything an agent's update() runs. Built a second time
@@ -47,14 +47,15 @@ add_library(uavbench_rl
   resume_check.cpp
   off_policy_loop.cpp
   trainer.cpp
+  training_run_episodes.cpp
+  training_run_flights.cpp
   training_run_demonstrations.cpp
   training_run_records.cpp)
 # What needs MuJoCo, or in a build without it what refuses its scenes.
 if(UAVBENCH_MUJOCO)
   target_sources(uavbench_rl PRIVATE
     mujoco_task.cpp
-    locomotion_scene.cpp
-    locomotion_trainer.cpp)
+    mujoco_scene.cpp)
   target_link_libraries(uavbench_rl PUBLIC uavbench_mujoco)
 else()
   target_sources(uavbench_rl PRIVATE without_mujoco.cpp)

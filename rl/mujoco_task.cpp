@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <memory>
+#include <random>
 
+#include "uavbench/mujoco/portable_random.hpp"
 #include "uavbench/rl/environment_registry.hpp"
-#include "uavbench/rl/locomotion_trainer.hpp"
+#include "uavbench/rl/mujoco_scene.hpp"
 #include "uavbench/rl/policy_evaluation.hpp"
 
 namespace uavbench::rl {
@@ -42,6 +44,12 @@ void MujocoTask::set_desired_goal(const double* goal, float* observation) {
   observe(task_observation_.data(), &goal_, observation);
 }
 
+bool MujocoTask::draw_training_goal(std::uint64_t seed, double* goal) const {
+  std::mt19937_64 generator(seed);
+  goal[0] = mujoco::uniform_draw(generator, goal_range_.low, goal_range_.high);
+  return true;
+}
+
 std::vector<std::vector<double>> MujocoTask::evaluation_goals(int episodes) const {
   return spread_goals(goal_range_.low, goal_range_.high, episodes);
 }
@@ -72,7 +80,7 @@ EnvironmentEntry mujoco_environment_entry() {
   entry.summary = "MuJoCo locomotion tasks after Gymnasium's -v4: mujoco:TASK, mujoco:TASK-velocity (docs/mujoco.md)";
   entry.make = [](const std::string& scene, const SettingList& settings) -> std::unique_ptr<Environment> {
     const LocomotionScene parsed = parse_locomotion_scene(scene);
-    return std::make_unique<MujocoTask>(mujoco::find_locomotion_task(parsed.task), known_loop_settings<LocomotionConfig>(settings).max_episode_steps,
+    return std::make_unique<MujocoTask>(mujoco::find_locomotion_task(parsed.task), known_loop_settings<TrainerConfig>(settings, LoopDefaults::Unit::kStep).max_episode_steps,
                                         parsed.velocity_goal);
   };
   entry.capabilities = {/*goal_conditioned=*/true, /*flyable_scene=*/false};

@@ -74,7 +74,7 @@ PolicyEvaluation evaluate_policy(Agent& agent, Environment& environment, const E
     if (planned_goals) episode.goal_error = episode_goal_error / episode.steps;
     evaluation.episodes.push_back(std::move(episode));
   }
-  LocomotionEvalRow& row = evaluation.row;
+  EvalRow& row = evaluation.row;
   const auto& episodes = evaluation.episodes;
   const double n = static_cast<double>(episodes.size());
   double sum = 0.0, squares = 0.0;
@@ -85,9 +85,9 @@ PolicyEvaluation evaluate_policy(Agent& agent, Environment& environment, const E
     row.min_return = std::min(row.min_return, e.episode_return);
     row.max_return = std::max(row.max_return, e.episode_return);
   }
-  row.mean_return = sum / n;
+  row.episode_return = sum / n;
   for (const EvaluationEpisode& e : episodes) {
-    squares += (e.episode_return - row.mean_return) * (e.episode_return - row.mean_return);
+    squares += (e.episode_return - row.episode_return) * (e.episode_return - row.episode_return);
   }
   row.std_return = std::sqrt(squares / n);
   row.mean_steps = steps / n;

@@ -11,7 +11,36 @@
 
 namespace uavbench::rl {
 
-void TrainerConfig::declare(Settings& s) {
+namespace {
+
+// The step loop's settings (the MuJoCo tasks'), after the SB3 zoo's runs.
+void declare_step_loop(TrainerConfig& c, Settings& s) {
+  c.warmup_steps = 10000;
+  c.eval_every = 10000;
+  c.checkpoint_every = 50000;
+  c.progress_every = 10000;
+  s.declare("warmup_steps", &c.warmup_steps,
+            "uniformly random actions before the policy acts and learns (SB3 zoo: 1e4)", 0, 100000000);
+  s.declare("eval_every_steps", &c.eval_every, "environment steps between deterministic evaluations", 1, 100000000);
+  s.declare("eval_episodes", &c.eval_episodes, "deterministic episodes per evaluation", 1, 1000);
+  s.declare("checkpoint_every_steps", &c.checkpoint_every,
+            "environment steps between resumable checkpoints (taken at the next episode end)", 1, 100000000);
+  s.declare("progress_every_steps", &c.progress_every, "environment steps between progress lines", 1, 100000000);
+  s.declare("buffer_capacity", &c.buffer_capacity, "replay buffer capacity (SB3: 1e6)", 1, 100000000);
+  s.declare("max_episode_steps", &c.max_episode_steps, "time limit of an episode, bootstrapped (Gymnasium: 1000)",
+            1, 1000000);
+  s.declare("her", &c.her, "velocity goals only: hindsight relabelling of the target velocity",
+            {"none", "episode", "future", "final"});
+  s.declare("her_goals", &c.her_goals, "m: relabelled copies per transition (Table II: 4)", 0, 64);
+}
+
+}  // namespace
+
+void TrainerConfig::declare(Settings& s, LoopDefaults::Unit budget) {
+  if (budget == LoopDefaults::Unit::kStep) {
+    declare_step_loop(*this, s);
+    return;
+  }
   s.declare("warmup_steps", &warmup_steps, "uniformly random actions before the policy acts and learns", 0,
             100000000);
   s.declare("eval_every", &eval_every, "K: episodes between deterministic evaluations (evals.csv, best.bin)", 1,
@@ -144,6 +173,13 @@ void apply_settings_to_fresh_agent(Settings& loop, const std::string& agent, con
   const std::unique_ptr<Agent> made = entry.make();
   apply_training_settings(loop, made->settings(), entry.name, entry.defaults);
   apply_training_settings(loop, made->settings(), entry.name, settings);
+}
+
+void check_step_loop_settings(const std::string& agent, const SettingList& settings) {
+  TrainerConfig config;
+  Settings loop;
+  config.declare(loop, LoopDefaults::Unit::kStep);
+  apply_settings_to_fresh_agent(loop, agent, settings);
 }
 
 TrainerConfig resolve_trainer_config(const std::string& agent, const SettingList& settings) {

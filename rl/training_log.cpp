@@ -38,60 +38,53 @@ std::string flag(bool value) { return value ? "1" : "0"; }
 
 }  // namespace
 
-std::string curve_csv(const std::vector<CurveRow>& rows, bool explores) {
-  using C = CurveColumns;
-  std::vector<CsvColumn<CurveRow>> columns = {
-      {C::kEpisode, [](const CurveRow& row) { return std::to_string(row.episode); }},
-      {C::kSteps, [](const CurveRow& row) { return std::to_string(row.steps); }},
-      {C::kReturn, [](const CurveRow& row) { return format_double(row.episode_return); }},
-      {C::kSuccess, [](const CurveRow& row) { return flag(row.success); }},
-      {C::kCollided, [](const CurveRow& row) { return flag(row.collided); }}};
-  // With exploring starts, a last column tells their episodes from those
-  // flown from the scene's start (the ones comparable with the paper's).
-  if (explores) columns.push_back({C::kRandomStart, [](const CurveRow& row) { return flag(row.random_start); }});
-  columns.push_back({C::kWallS, [](const CurveRow& row) { return format_double(row.wall_s); }});
-  return csv_table(columns, rows);
+std::string curve_csv(const std::vector<CurveRow>& rows, const TableColumns& columns) {
+  std::vector<CsvColumn<CurveRow>> table;
+  const auto add = [&table](const char* name, std::string (*cell)(const CurveRow&)) { table.push_back({name, cell}); };
+  add(CurveColumns::kEpisode, [](const CurveRow& row) { return std::to_string(row.episode); });
+  add(CurveColumns::kSteps, [](const CurveRow& row) { return std::to_string(row.steps); });
+  if (columns.counted_in_steps) {
+    using C = LocomotionCurveColumns;
+    add(C::kEnvSteps, [](const CurveRow& row) { return std::to_string(row.env_steps); });
+    add(C::kReturn, [](const CurveRow& row) { return format_double(row.episode_return); });
+    add(C::kTerminated, [](const CurveRow& row) { return flag(row.terminated); });
+    if (columns.goal) add(C::kGoal, [](const CurveRow& row) { return format_double(row.goal); });
+    if (columns.mean_velocity) add(C::kMeanVelocity, [](const CurveRow& row) { return format_double(row.mean_velocity); });
+  } else {
+    using C = CurveColumns;
+    add(C::kReturn, [](const CurveRow& row) { return format_double(row.episode_return); });
+    add(C::kSuccess, [](const CurveRow& row) { return flag(row.success); });
+    add(C::kCollided, [](const CurveRow& row) { return flag(row.collided); });
+    // A last column tells the episodes started elsewhere from those flown
+    // from the scene's start (the ones comparable with the paper's).
+    if (columns.random_start) add(C::kRandomStart, [](const CurveRow& row) { return flag(row.random_start); });
+  }
+  add(CurveColumns::kWallS, [](const CurveRow& row) { return format_double(row.wall_s); });
+  return csv_table(table, rows);
 }
 
-std::string evals_csv(const std::vector<EvalRow>& rows) {
-  using C = EvalsColumns;
-  return csv_table<EvalRow>(
-      {{C::kEpisode, [](const EvalRow& row) { return std::to_string(row.episode); }},
-       {C::kReturn, [](const EvalRow& row) { return format_double(row.episode_return); }},
-       {C::kSuccess, [](const EvalRow& row) { return flag(row.success); }},
-       {C::kSteps, [](const EvalRow& row) { return std::to_string(row.steps); }},
-       {C::kCollided, [](const EvalRow& row) { return row.collided ? flag(*row.collided) : std::string(); }}},
-      rows);
-}
-
-std::string locomotion_curve_csv(const std::vector<LocomotionEpisodeRow>& rows, bool goals) {
-  using C = LocomotionCurveColumns;
-  using Row = LocomotionEpisodeRow;
-  std::vector<CsvColumn<Row>> columns = {
-      {C::kEpisode, [](const Row& row) { return std::to_string(row.episode); }},
-      {C::kSteps, [](const Row& row) { return std::to_string(row.steps); }},
-      {C::kEnvSteps, [](const Row& row) { return std::to_string(row.env_steps); }},
-      {C::kReturn, [](const Row& row) { return format_double(row.episode_return); }},
-      {C::kTerminated, [](const Row& row) { return flag(row.terminated); }}};
-  if (goals) columns.push_back({C::kGoal, [](const Row& row) { return format_double(row.goal); }});
-  columns.push_back({C::kMeanVelocity, [](const Row& row) { return format_double(row.mean_velocity); }});
-  columns.push_back({C::kWallS, [](const Row& row) { return format_double(row.wall_s); }});
-  return csv_table(columns, rows);
-}
-
-std::string locomotion_evals_csv(const std::vector<LocomotionEvalRow>& rows, bool goals) {
-  using C = LocomotionEvalsColumns;
-  using Row = LocomotionEvalRow;
-  std::vector<CsvColumn<Row>> columns = {
-      {C::kEnvSteps, [](const Row& row) { return std::to_string(row.env_steps); }},
-      {C::kEpisode, [](const Row& row) { return std::to_string(row.episode); }},
-      {C::kMeanReturn, [](const Row& row) { return format_double(row.mean_return); }},
-      {C::kStdReturn, [](const Row& row) { return format_double(row.std_return); }},
-      {C::kMinReturn, [](const Row& row) { return format_double(row.min_return); }},
-      {C::kMaxReturn, [](const Row& row) { return format_double(row.max_return); }},
-      {C::kMeanSteps, [](const Row& row) { return format_double(row.mean_steps); }}};
-  if (goals) columns.push_back({C::kVelocityError, [](const Row& row) { return format_double(row.velocity_error); }});
-  return csv_table(columns, rows);
+std::string evals_csv(const std::vector<EvalRow>& rows, const TableColumns& columns) {
+  std::vector<CsvColumn<EvalRow>> table;
+  const auto add = [&table](const char* name, std::string (*cell)(const EvalRow&)) { table.push_back({name, cell}); };
+  if (columns.counted_in_steps) {
+    using C = LocomotionEvalsColumns;
+    add(C::kEnvSteps, [](const EvalRow& row) { return std::to_string(row.env_steps); });
+    add(C::kEpisode, [](const EvalRow& row) { return std::to_string(row.episode); });
+    add(C::kMeanReturn, [](const EvalRow& row) { return format_double(row.episode_return); });
+    add(C::kStdReturn, [](const EvalRow& row) { return format_double(row.std_return); });
+    add(C::kMinReturn, [](const EvalRow& row) { return format_double(row.min_return); });
+    add(C::kMaxReturn, [](const EvalRow& row) { return format_double(row.max_return); });
+    add(C::kMeanSteps, [](const EvalRow& row) { return format_double(row.mean_steps); });
+    if (columns.goal) add(C::kVelocityError, [](const EvalRow& row) { return format_double(row.velocity_error); });
+  } else {
+    using C = EvalsColumns;
+    add(C::kEpisode, [](const EvalRow& row) { return std::to_string(row.episode); });
+    add(C::kReturn, [](const EvalRow& row) { return format_double(row.episode_return); });
+    add(C::kSuccess, [](const EvalRow& row) { return flag(row.success); });
+    add(C::kSteps, [](const EvalRow& row) { return std::to_string(row.steps); });
+    add(C::kCollided, [](const EvalRow& row) { return row.collided ? flag(*row.collided) : std::string(); });
+  }
+  return csv_table(table, rows);
 }
 
 void LossAverager::add(const UpdateLosses& losses) {
@@ -126,12 +119,15 @@ std::string losses_csv(const std::vector<LossRow>& rows) {
                             rows);
 }
 
-void print_progress(const ProgressLine& line, const TrainingHistory& history) {
+namespace {
+
+// Counted in episodes: the share of the last 100 that landed, and whether the last evaluation did.
+std::string episode_progress(const ProgressLine& line, const TrainingHistory& history) {
   const std::vector<CurveRow>& curve = history.curve;
   int recent_successes = 0;
   const std::size_t window = std::min<std::size_t>(100, curve.size());
   for (std::size_t i = curve.size() - window; i < curve.size(); ++i) recent_successes += curve[i].success;
-  const double eta = line.episodes_per_s > 0 ? (line.target_episodes - history.episode) / line.episodes_per_s : 0.0;
+  const double eta = line.per_s > 0 ? (static_cast<double>(line.target) - history.episode) / line.per_s : 0.0;
   std::string curriculum;
   if (line.curriculum_states > 0) {
     // The start moves back towards the scene's (state 0) as the curriculum goes on.
@@ -145,39 +141,42 @@ void print_progress(const ProgressLine& line, const TrainingHistory& history) {
                 "train %s %s seed %llu | episode %d/%d | return %.2f | success %.0f%% (last %zu) | %s | %s"
                 "%.0f steps/s | alpha %.3g | %s elapsed, ETA %s",
                 line.agent.c_str(), line.scene.c_str(), static_cast<unsigned long long>(line.seed), history.episode,
-                line.target_episodes, curve.back().episode_return,
+                static_cast<int>(line.target), curve.back().episode_return,
                 100.0 * recent_successes / std::max<std::size_t>(window, 1), window,
                 history.evals.empty() ? "no eval yet"
                                       : (std::string("eval ") + (history.evals.back().success ? "lands" : "misses")).c_str(),
-                curriculum.c_str(),
-                static_cast<double>(history.total_steps) / std::max(1e-9, line.wall_s), line.alpha,
+                curriculum.c_str(), static_cast<double>(history.env_steps) / std::max(1e-9, line.wall_s), line.alpha,
                 format_duration(line.wall_s).c_str(), format_duration(eta).c_str());
-  std::cerr << text << std::endl;
+  return text;
 }
 
-void print_locomotion_progress(const LocomotionProgress& progress, const LocomotionHistory& history) {
+// Counted in steps: the mean return of the last 10 episodes and the last evaluation's.
+std::string step_progress(const ProgressLine& line, const TrainingHistory& history) {
   double recent = 0.0;
   const std::size_t window = std::min<std::size_t>(10, history.curve.size());
   for (std::size_t i = history.curve.size() - window; i < history.curve.size(); ++i) {
     recent += history.curve[i].episode_return;
   }
   recent /= static_cast<double>(std::max<std::size_t>(window, 1));
-  const double left = static_cast<double>(progress.target_steps) - static_cast<double>(history.env_steps);
-  const double eta = progress.steps_per_s > 0 ? std::max(0.0, left) / progress.steps_per_s : 0.0;
+  const double left = static_cast<double>(line.target) - static_cast<double>(history.env_steps);
+  const double eta = line.per_s > 0 ? std::max(0.0, left) / line.per_s : 0.0;
   char eval[64] = "no eval yet";
-  if (!history.evals.empty()) {
-    std::snprintf(eval, sizeof eval, "eval %.1f", history.evals.back().mean_return);
-  }
+  if (!history.evals.empty()) std::snprintf(eval, sizeof eval, "eval %.1f", history.evals.back().episode_return);
   char text[320];
   std::snprintf(text, sizeof text,
                 "train %s %s seed %llu | step %llu/%llu | episode %d | return %.1f (last %zu) | %s | %.0f steps/s | "
                 "alpha %.3g | %s elapsed, ETA %s",
-                progress.agent.c_str(), progress.scene.c_str(), static_cast<unsigned long long>(progress.seed),
-                static_cast<unsigned long long>(history.env_steps),
-                static_cast<unsigned long long>(progress.target_steps), history.episode, recent, window, eval,
-                progress.steps_per_s, progress.alpha, format_duration(progress.wall_s).c_str(),
+                line.agent.c_str(), line.scene.c_str(), static_cast<unsigned long long>(line.seed),
+                static_cast<unsigned long long>(history.env_steps), static_cast<unsigned long long>(line.target),
+                history.episode, recent, window, eval, line.per_s, line.alpha, format_duration(line.wall_s).c_str(),
                 format_duration(eta).c_str());
-  std::cerr << text << std::endl;
+  return text;
+}
+
+}  // namespace
+
+void print_progress(const ProgressLine& line, const TrainingHistory& history, bool counted_in_steps) {
+  std::cerr << (counted_in_steps ? step_progress(line, history) : episode_progress(line, history)) << std::endl;
 }
 
 }  // namespace uavbench::rl

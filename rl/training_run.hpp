@@ -1,10 +1,17 @@
 #pragma once
 
-// The UAV scenes' run of the off-policy loop (off_policy_loop.hpp), one
-// class in three sources: its episodes, updates and evaluations
-// (trainer.cpp), its demonstrations and reverse curriculum
-// (training_run_demonstrations.cpp), its checkpoints and outputs
-// (training_run_records.cpp). Private to rl.
+// The one run of the off-policy loop (off_policy_loop.hpp) for every
+// environment behind the interface (environment.hpp), one class in four
+// sources: how it is made and resumed (trainer.cpp), its episodes, updates
+// and evaluations (training_run_episodes.cpp), its checkpoints and
+// outputs (training_run_records.cpp), and the parts a run on a UAV scene
+// has when its settings ask for them: exploring and demonstration starts,
+// the margins' scores, the reverse curriculum and DAgger
+// (training_run_flights.cpp, training_run_demonstrations.cpp). What differs
+// between environments is data: the registry entry's loop defaults (a
+// budget of episodes or of steps, updates after every episode or step),
+// its capabilities (a flyable scene), the interface's goals and info.
+// Private to rl.
 
 #include <algorithm>
 #include <chrono>
@@ -37,6 +44,7 @@
 #include "uavbench/rl/hindsight_relabeller.hpp"
 #include "uavbench/rl/math_backend.hpp"
 #include "uavbench/rl/observation_normalizer.hpp"
+#include "uavbench/rl/policy_evaluation.hpp"
 #include "uavbench/rl/policy_rollout.hpp"
 #include "uavbench/rl/random.hpp"
 #include "uavbench/rl/replay_buffer.hpp"
@@ -48,22 +56,24 @@
 
 namespace uavbench::rl {
 
-// Everything a run needs, built once; the loop drives it: updates after
-// every episode, evaluations, progress lines and checkpoints every so many
-// episodes (TrainerConfig), a budget of episodes.
+// Everything a run needs, built once; the loop drives it.
 class TrainingRun final : public OffPolicyLoop {
  public:
   explicit TrainingRun(const TrainRequest& request);
 
  private:
-  // OffPolicyLoop: the paper's loop, updates after every episode and a
-  // cadence of episodes (TrainerConfig).
+  // OffPolicyLoop: the environment's loop defaults (its registry entry):
+  // the paper's loop on the UAV scenes (updates after every episode, a
+  // budget and cadence of episodes), SB3's on the MuJoCo tasks (an update
+  // after every step, a budget and cadence of steps).
   Schedule schedule() const override {
-    return {LoopDefaults::Unit::kEpisode, LoopDefaults::Unit::kEpisode, config_.eval_every, config_.progress_every,
+    return {loop_.train_freq, loop_.budget, config_.eval_every, config_.progress_every,
             static_cast<std::uint64_t>(config_.warmup_steps)};
   }
   Progress progress() const override {
-    return {history_.episode, history_.total_steps, history_.episode < identity_.target_episodes};
+    return {history_.episode, history_.env_steps,
+            counted_in_steps() ? history_.env_steps < identity_.target_steps
+                               : history_.episode < identity_.target_episodes};
   }
   void begin_episode() override;
   bool step_and_store() override;
@@ -71,13 +81,15 @@ class TrainingRun final : public OffPolicyLoop {
   void sample_batch() override;
   void record_updates(int count, double seconds, const LossAverager& losses) override;
   void evaluate() override;
-  bool checkpoint_due() const override { return history_.episode % config_.checkpoint_every == 0; }
+  bool checkpoint_due() const override;
   void save_checkpoint() override;
-  // How a run ends (trainer.cpp).
+  // How a run ends, what it writes and says while it runs (training_run_records.cpp).
   TrainResult finish() override;
   TrainResult stop_diverged() override;
-  // What it writes and says while it runs (training_run_records.cpp).
-  void begin_session() override { session_first_episode_ = history_.episode; }
+  void begin_session() override {
+    session_first_episode_ = history_.episode;
+    session_first_step_ = history_.env_steps;
+  }
   void log_start() const override;
   void log_progress() const override;
   void write_status(const std::string& status) const override { write_outputs(status); }
@@ -85,9 +97,22 @@ class TrainingRun final : public OffPolicyLoop {
 
   void start_fresh() override;
   void resume_from(const std::string& file) override;
-  void build(const std::string& scene_yaml);
+  // The environments, buffer, relabeller and generators, from what the run is.
+  void build();
+  void end_episode(bool terminated);
+  bool counted_in_steps() const { return loop_.budget == LoopDefaults::Unit::kStep; }
+  // Transitions go to the buffer through the relabeller at the episode's
+  // end (HER), or as they happen.
+  bool relabels() const { return relabeller_ && relabeller_->strategy() != HerStrategy::kNone; }
+  TableColumns table_columns() const;
+
+  // The parts of a run on a flyable (UAV) scene (training_run_flights.cpp).
   std::optional<UavState> reset_for_episode(int episode);
-  void end_episode();
+  void start_flight();
+  void end_flight(const EpisodeRecord& record, CurveRow& row, bool trained_landing);
+  void evaluate_flight();
+
+  // Demonstrations, the reverse curriculum and DAgger (training_run_demonstrations.cpp).
   void replay_demonstrations(bool fresh);
   void pretrain_on_demonstrations();
   Demonstration replay_input(DemonstrationInput& input) const;
@@ -99,8 +124,9 @@ class TrainingRun final : public OffPolicyLoop {
   void save_demonstrations(BinaryWriter& out) const;
   void load_demonstrations(BinaryReader& in);
   bool has_demonstrations() const { return !demonstration_inputs_.empty(); }
-  // The agent's inputs: the paper's seven, or nine with goal features.
-  int observation_size() const { return ObservationNormalizer::size_for(config_.goal_features); }
+  // The agent's inputs and outputs, as the environment gives them.
+  int observation_size() const { return environment_->observation_size(); }
+  int action_size() const { return environment_->action_size(); }
   bool has_random_starts() const { return config_.exploring_starts > 0.0 || curriculum_ != nullptr; }
   // Where an episode starts on a demonstration: which one, at which of its
   // states, and the curriculum's own index, which its outcome is recorded at
@@ -126,15 +152,22 @@ class TrainingRun final : public OffPolicyLoop {
   void write_outputs(const std::string& status, const std::optional<PolicyRollout>& final_rollout = std::nullopt) const;
   std::string run_json(const std::string& status, const std::optional<PolicyRollout>& final_rollout) const;
 
-  // What the run is: names, settings, scene.
+  // What the run is: names, settings, scene, and how its environment trains.
   TrainingIdentity identity_;
   TrainerConfig config_;
+  LoopDefaults loop_;
+  EnvironmentCapabilities capabilities_;
 
-  // Built from the above.
-  std::unique_ptr<UavTask> task_;  // the learner's scene (learner_scene()), as HER relabels it
-  std::unique_ptr<UavEnvironment> eval_environment_;
-  ObservationNormalizer normalizer_;
-  ActionScaling scaling_;
+  // Built from the above: the environment the agent trains on (as HER
+  // relabels it) and the one it is evaluated on.
+  std::unique_ptr<Environment> environment_;
+  std::unique_ptr<Environment> evaluation_environment_;  // not on a flyable scene, which flies eval_scene_
+  // On a flyable scene: environment_ as the UAV task (its learner_scene())
+  // and the scene itself, which evaluations, the final path and every score use.
+  UavTask* task_ = nullptr;
+  std::unique_ptr<UavEnvironment> eval_scene_;
+  int velocity_info_ = -1;  // the info index of "forward_velocity", -1 without
+  bool draws_goals_ = false;  // the loop draws each episode's goal (GoalEnvironment::draw_training_goal)
 
   // Demonstrations (docs/learners.md, "Demonstrations"): what was handed in
   // (saved), their replays, their own buffer (saved) and the reverse
@@ -153,21 +186,26 @@ class TrainingRun final : public OffPolicyLoop {
   // Progress, saved with the training state.
   TrainingHistory history_;
   int checkpoint_episode_ = 0;
+  std::uint64_t checkpoint_steps_ = 0;
   bool checkpoint_saved_ = false;
 
   // The episode in flight (never saved: checkpoints fall between episodes).
   struct Episode {
     std::optional<UavState> explore;             // its exploring start, if it has one
     std::optional<DemonstrationStart> demonstration_start;  // where on which demonstration it starts, if it starts on one
-    EpisodeRecord record;
+    GoalEpisode goals;      // on an environment with goals: every step, for relabelling and the flight's scores
     CurveRow row;
+    double velocity_sum = 0.0;
     int warmup_steps = 0;  // of its steps, those with random actions
     int updates = 0;       // the gradient steps it earned, once it has ended
   };
   Episode episode_;
+  std::vector<float> observation_, next_observation_, action_;
+  std::vector<double> info_, goal_;
 
   // This session only.
   int session_first_episode_ = 0;
+  std::uint64_t session_first_step_ = 0;
 };
 
 }  // namespace uavbench::rl

@@ -10,14 +10,14 @@ namespace uavbench::rl {
 // the run trains in another.
 Demonstration TrainingRun::replay_input(DemonstrationInput& input) const {
   const DemonstrationSource source = parse_demonstration_source(input.spec);
-  Demonstration demo = replay_demonstration(source, input.path, task_->uav(), scaling_, input.goal);
+  Demonstration demo = replay_demonstration(source, input.path, task_->uav(), task_->scaling(), input.goal);
   input.record.source = input.spec;
   input.record.episode_return = demo.episode_return;
   input.record.landed = demo.landed;
   input.record.collided = demo.collided;
   input.record.steps = demo.steps;
   if (trains_on_another_scene(config_)) {
-    const Demonstration on_scene = replay_demonstration(source, input.path, *eval_environment_, scaling_, input.goal);
+    const Demonstration on_scene = replay_demonstration(source, input.path, *eval_scene_, task_->scaling(), input.goal);
     input.record.on_scene = DemonstrationRecord::SceneReplay{on_scene.episode_return, on_scene.landed, on_scene.collided};
   }
   return demo;
@@ -33,7 +33,7 @@ void TrainingRun::replay_demonstrations(bool fresh) {
   if (config_.demo_dagger_every > 0) {
     if (config_.demo_dagger_teacher.empty()) throw InputError("demo_dagger_every needs a demo_dagger_teacher");
     if (!request_.make_teacher) throw InputError("demo_dagger_every: this program has no teacher to ask");
-    teacher_ = request_.make_teacher(config_.demo_dagger_teacher, eval_environment_->scene());
+    teacher_ = request_.make_teacher(config_.demo_dagger_teacher, eval_scene_->scene());
   }
   demonstrations_.clear();
   int capacity = dagger_label_capacity();
@@ -234,7 +234,7 @@ void TrainingRun::ask_teacher(const EpisodeRecord& episode, const CurveRow& row)
   if (++failed_from_start_ % config_.demo_dagger_every != 0) return;
   const auto episode_index = static_cast<std::uint64_t>(history_.episode);
   std::mt19937_64 draw(derive_seed(identity_.seed, RandomStream::kTeacherStates) + episode_index);
-  const auto& world = eval_environment_->collision_world();
+  const auto& world = eval_scene_->collision_world();
   const auto hit = std::find_if(episode.states.begin(), episode.states.end(), [&](const UavState& s) { return world.collides(s); });
   const int last = std::max(0, static_cast<int>(hit - episode.states.begin()) - 21);
   const UavState from = episode.states[std::uniform_int_distribution<int>(0, last)(draw)];

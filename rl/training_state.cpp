@@ -3,6 +3,8 @@
 #include "uavbench/core/io.hpp"
 #include "uavbench/rl/random.hpp"
 
+#include <optional>
+
 namespace uavbench::rl {
 
 namespace {
@@ -46,13 +48,10 @@ void load_generators(BinaryReader& in, TrainingGenerators* generators) {
   load_generator(in, &generators->warmup);
 }
 
-}  // namespace
-
-void save_training_state(const std::string& file, const TrainingIdentity& identity, const PolicyInfo& policy,
-                         const Agent& agent, const TrainingHistory& history, double wall_s,
-                         const TrainingGenerators& generators, const ReplayBuffer& buffer,
-                         const std::function<void(BinaryWriter&)>& demonstration_section) {
-  BinaryWriter out;
+// Counted in episodes (kTrainingState).
+void write_episode_layout(BinaryWriter& out, const TrainingIdentity& identity, const PolicyInfo& policy,
+                          const Agent& agent, const TrainingHistory& history, double wall_s,
+                          const TrainingGenerators& generators) {
   out.write_string(identity.scene_source);
   out.write_string(identity.scene_yaml);
   out.write_u64(identity.seed);
@@ -60,7 +59,7 @@ void save_training_state(const std::string& file, const TrainingIdentity& identi
   write_settings(out, identity.trainer_settings);
   write_policy(out, policy, agent);
   out.write_u64(static_cast<std::uint64_t>(history.episode));
-  out.write_u64(history.total_steps);
+  out.write_u64(history.env_steps);
   out.write_u64(history.updates);
   out.write_f64(wall_s);
   out.write_f64(history.update_s);
@@ -89,16 +88,13 @@ void save_training_state(const std::string& file, const TrainingIdentity& identi
     out.write_u64(static_cast<std::uint64_t>(row.updates));
     for (double value : {row.critic, row.actor, row.alpha, row.q, row.cloned}) out.write_f64(value);
   }
-  buffer.save(out);
-  if (demonstration_section) demonstration_section(out);
-  write_file_atomically(file, encode_checkpoint(CheckpointKind::kTrainingState, out.bytes()));
 }
 
-void save_training_state(const std::string& file, const LocomotionIdentity& identity, const PolicyInfo& policy,
-                         const Agent& agent, const LocomotionHistory& history, double wall_s,
-                         const TrainingGenerators& generators, const ReplayBuffer& buffer) {
-  BinaryWriter out;
-  out.write_string(identity.scene);
+// Counted in steps (kLocomotionState).
+void write_step_layout(BinaryWriter& out, const TrainingIdentity& identity, const PolicyInfo& policy,
+                       const Agent& agent, const TrainingHistory& history, double wall_s,
+                       const TrainingGenerators& generators) {
+  out.write_string(identity.scene_source);
   out.write_u64(identity.seed);
   out.write_u64(identity.target_steps);
   write_settings(out, identity.trainer_settings);
@@ -109,11 +105,11 @@ void save_training_state(const std::string& file, const LocomotionIdentity& iden
   out.write_f64(wall_s);
   out.write_f64(history.update_s);
   out.write_f64(history.env_s);
-  out.write_f64(history.best_mean_return);
+  out.write_f64(history.best_return);
   out.write_u64(history.best_env_steps);
   save_generators(out, generators);
   out.write_u64(history.curve.size());
-  for (const LocomotionEpisodeRow& row : history.curve) {
+  for (const CurveRow& row : history.curve) {
     out.write_u64(static_cast<std::uint64_t>(row.episode));
     out.write_u64(static_cast<std::uint64_t>(row.steps));
     out.write_u64(row.env_steps);
@@ -124,44 +120,63 @@ void save_training_state(const std::string& file, const LocomotionIdentity& iden
     out.write_f64(row.wall_s);
   }
   out.write_u64(history.evals.size());
-  for (const LocomotionEvalRow& row : history.evals) {
+  for (const EvalRow& row : history.evals) {
     out.write_u64(row.env_steps);
     out.write_u64(static_cast<std::uint64_t>(row.episode));
-    for (double value : {row.mean_return, row.std_return, row.min_return, row.max_return, row.mean_steps,
+    for (double value : {row.episode_return, row.std_return, row.min_return, row.max_return, row.mean_steps,
                          row.velocity_error}) {
       out.write_f64(value);
     }
   }
-  buffer.save(out);
-  write_file_atomically(file, encode_checkpoint(CheckpointKind::kLocomotionState, out.bytes()));
 }
 
-TrainingStateReader::TrainingStateReader(const std::string& file, CheckpointKind kind)
-    : kind_(kind),
-      payload_(decode_checkpoint(read_file(file, kMaxTrainingStateBytes), kind, file)),
+}  // namespace
+
+CheckpointKind training_state_kind(bool counted_in_steps) {
+  return counted_in_steps ? CheckpointKind::kLocomotionState : CheckpointKind::kTrainingState;
+}
+
+void save_training_state(const std::string& file, CheckpointKind kind, const TrainingIdentity& identity,
+                         const PolicyInfo& policy, const Agent& agent, const TrainingHistory& history, double wall_s,
+                         const TrainingGenerators& generators, const ReplayBuffer& buffer,
+                         const std::function<void(BinaryWriter&)>& demonstration_section) {
+  BinaryWriter out;
+  if (kind == CheckpointKind::kLocomotionState) {
+    write_step_layout(out, identity, policy, agent, history, wall_s, generators);
+  } else {
+    write_episode_layout(out, identity, policy, agent, history, wall_s, generators);
+  }
+  buffer.save(out);
+  if (demonstration_section) demonstration_section(out);
+  write_file_atomically(file, encode_checkpoint(kind, out.bytes()));
+}
+
+namespace {
+
+// The kind in the file's header; a file that is none of the two is refused by decode_checkpoint.
+CheckpointKind state_kind(const std::string& file) {
+  const std::optional<CheckpointKind> kind = peek_checkpoint_kind(file);
+  return kind == CheckpointKind::kLocomotionState ? *kind : CheckpointKind::kTrainingState;
+}
+
+}  // namespace
+
+TrainingStateReader::TrainingStateReader(const std::string& file)
+    : kind_(state_kind(file)),
+      payload_(decode_checkpoint(read_file(file, kMaxTrainingStateBytes), kind_, file)),
       in_(payload_.reader(file)) {}
 
-void TrainingStateReader::expect_kind(CheckpointKind kind) const {
-  if (kind_ != kind) in_.fail("training state read as the other environment kind's");
-}
-
 TrainingIdentity TrainingStateReader::read_identity() {
-  expect_kind(CheckpointKind::kTrainingState);
   TrainingIdentity identity;
   identity.scene_source = in_.read_string();
-  identity.scene_yaml = in_.read_string();
-  identity.seed = in_.read_u64();
-  identity.target_episodes = static_cast<int>(in_.read_u64());
-  identity.trainer_settings = read_settings(in_);
-  return identity;
-}
-
-LocomotionIdentity TrainingStateReader::read_locomotion_identity() {
-  expect_kind(CheckpointKind::kLocomotionState);
-  LocomotionIdentity identity;
-  identity.scene = in_.read_string();
-  identity.seed = in_.read_u64();
-  identity.target_steps = in_.read_u64();
+  if (counted_in_steps()) {
+    identity.seed = in_.read_u64();
+    identity.target_steps = in_.read_u64();
+  } else {
+    identity.scene_yaml = in_.read_string();
+    identity.seed = in_.read_u64();
+    identity.target_episodes = static_cast<int>(in_.read_u64());
+  }
   identity.trainer_settings = read_settings(in_);
   return identity;
 }
@@ -169,9 +184,16 @@ LocomotionIdentity TrainingStateReader::read_locomotion_identity() {
 LoadedPolicy TrainingStateReader::read_policy() { return rl::read_policy(in_); }
 
 void TrainingStateReader::read_history(TrainingHistory* history, TrainingGenerators* generators) {
-  expect_kind(CheckpointKind::kTrainingState);
+  if (counted_in_steps()) {
+    read_step_history(history, generators);
+  } else {
+    read_episode_history(history, generators);
+  }
+}
+
+void TrainingStateReader::read_episode_history(TrainingHistory* history, TrainingGenerators* generators) {
   history->episode = static_cast<int>(in_.read_u64());
-  history->total_steps = in_.read_u64();
+  history->env_steps = in_.read_u64();
   history->updates = in_.read_u64();
   history->wall_before_s = in_.read_f64();
   history->update_s = in_.read_f64();
@@ -218,22 +240,21 @@ void TrainingStateReader::read_history(TrainingHistory* history, TrainingGenerat
   }
 }
 
-void TrainingStateReader::read_history(LocomotionHistory* history, TrainingGenerators* generators) {
-  expect_kind(CheckpointKind::kLocomotionState);
+void TrainingStateReader::read_step_history(TrainingHistory* history, TrainingGenerators* generators) {
   history->env_steps = in_.read_u64();
   history->episode = static_cast<int>(in_.read_u64());
   history->updates = in_.read_u64();
   history->wall_before_s = in_.read_f64();
   history->update_s = in_.read_f64();
   history->env_s = in_.read_f64();
-  history->best_mean_return = in_.read_f64();
+  history->best_return = in_.read_f64();
   history->best_env_steps = in_.read_u64();
   load_generators(in_, generators);
   const std::uint64_t rows = in_.read_u64();
   if (rows != static_cast<std::uint64_t>(history->episode)) in_.fail("corrupt training state (curve length)");
   history->curve.clear();
   for (std::uint64_t i = 0; i < rows; ++i) {
-    LocomotionEpisodeRow row;
+    CurveRow row;
     row.episode = static_cast<int>(in_.read_u64());
     row.steps = static_cast<int>(in_.read_u64());
     row.env_steps = in_.read_u64();
@@ -248,15 +269,16 @@ void TrainingStateReader::read_history(LocomotionHistory* history, TrainingGener
   if (eval_rows > history->env_steps + 1) in_.fail("corrupt training state (evaluations)");
   history->evals.clear();
   for (std::uint64_t i = 0; i < eval_rows; ++i) {
-    LocomotionEvalRow row;
+    EvalRow row;
     row.env_steps = in_.read_u64();
     row.episode = static_cast<int>(in_.read_u64());
-    for (double* value : {&row.mean_return, &row.std_return, &row.min_return, &row.max_return, &row.mean_steps,
+    for (double* value : {&row.episode_return, &row.std_return, &row.min_return, &row.max_return, &row.mean_steps,
                           &row.velocity_error}) {
       *value = in_.read_f64();
     }
     history->evals.push_back(row);
   }
+  history->losses.clear();
 }
 
 void TrainingStateReader::read_buffer(ReplayBuffer* buffer) {

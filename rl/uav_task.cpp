@@ -86,6 +86,16 @@ GoalEpisode UavTask::goal_episode(const EpisodeRecord& episode) const {
   return out;
 }
 
+EpisodeRecord UavTask::episode_record(const GoalEpisode& episode) {
+  EpisodeRecord record;
+  record.goal = read_goal(episode.desired_goal.data());
+  for (std::size_t i = 0; i + UavState::kSize <= episode.states.size(); i += UavState::kSize) {
+    record.states.push_back(read_state(episode.states.data() + i));
+  }
+  record.actions = episode.actions;
+  return record;
+}
+
 // The reward depends on the whole state reached (altitude, obstacles), which
 // the step's info carries; the achieved goal is its (x, y).
 double UavTask::compute_reward(const double*, const double* desired, const double* info) const {

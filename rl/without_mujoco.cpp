@@ -2,13 +2,13 @@
 // are still recognised, so that what names one gets a line that says why
 // it cannot run here rather than "no such scene file". What the MuJoCo
 // files define for the rest of the tree (rl/mujoco_task.cpp,
-// rl/locomotion_scene.cpp, rl/locomotion_trainer.cpp) is this refusal.
+// rl/mujoco_scene.cpp) is this refusal.
 #include <memory>
 #include <string>
 
 #include "uavbench/core/error.hpp"
 #include "uavbench/rl/environment_registry.hpp"
-#include "uavbench/rl/locomotion_trainer.hpp"
+#include "uavbench/rl/mujoco_scene.hpp"
 
 namespace uavbench::rl {
 
@@ -22,8 +22,6 @@ namespace {
 
 }  // namespace
 
-void LocomotionConfig::declare(Settings&) { refuse("mujoco:"); }
-
 void check_locomotion_settings(const std::string&, const SettingList&) { refuse("mujoco:"); }
 
 bool have_mujoco() { return false; }
@@ -33,8 +31,6 @@ bool is_locomotion_scene(const std::string& scene) { return find_environment(sce
 LocomotionScene parse_locomotion_scene(const std::string& scene) { refuse(scene); }
 
 std::string locomotion_model_xml(const std::string& scene) { refuse(scene); }
-
-TrainResult train_locomotion(const TrainRequest& request) { refuse(request.scene); }
 
 EnvironmentEntry mujoco_environment_entry() {
   EnvironmentEntry entry;

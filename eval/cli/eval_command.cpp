@@ -30,7 +30,7 @@
 #include "uavbench/eval/tracking/tracking_csv.hpp"
 #include "uavbench/eval/tracking/vehicle_file.hpp"
 #include "uavbench/rl/checkpoint.hpp"
-#include "uavbench/rl/locomotion_trainer.hpp"
+#include "uavbench/rl/mujoco_scene.hpp"
 #include "uavbench/rl/policy_rollout.hpp"
 
 namespace uavbench::cli {

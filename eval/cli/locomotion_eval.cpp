@@ -13,7 +13,7 @@
 #include "uavbench/mujoco/locomotion_task.hpp"
 #include "uavbench/rl/checkpoint.hpp"
 #include "uavbench/rl/policy_evaluation.hpp"
-#include "uavbench/rl/locomotion_trainer.hpp"
+#include "uavbench/rl/mujoco_scene.hpp"
 #include "uavbench/rl/mujoco_task.hpp"
 
 namespace uavbench::cli {
@@ -25,7 +25,7 @@ namespace {
 // loop's own declarations; without run.json, the loop's defaults.
 struct RunFacts {
   std::optional<std::uint64_t> seed;
-  rl::LocomotionConfig loop;
+  rl::TrainerConfig loop;  // as a loop counted in steps declares it
 };
 
 RunFacts read_run_facts(const std::string& policy_dir) {
@@ -40,7 +40,7 @@ RunFacts read_run_facts(const std::string& policy_dir) {
   }
   facts.seed = run.seed;
   Settings loop_settings;
-  facts.loop.declare(loop_settings);
+  facts.loop.declare(loop_settings, rl::LoopDefaults::Unit::kStep);
   for (const auto& [key, value] : run.config) {
     if (loop_settings.has(key)) loop_settings.set(key, value, run_json);  // the agent's settings are not the loop's
   }
@@ -105,7 +105,7 @@ int run_locomotion_eval(const LocomotionEvalOptions& options) {
   summary["seed"] = plan.run_seed;
   summary["episodes"] = plan.episodes;
   summary["max_episode_steps"] = facts.loop.max_episode_steps;
-  summary["mean_return"] = evaluation.row.mean_return;
+  summary["mean_return"] = evaluation.row.episode_return;
   summary["std_return"] = evaluation.row.std_return;
   summary["min_return"] = evaluation.row.min_return;
   summary["max_return"] = evaluation.row.max_return;

@@ -14,7 +14,7 @@
 #include "uavbench/core/settings_file.hpp"
 #include "uavbench/env/scene_file.hpp"
 #include "uavbench/eval/suite/demonstration_source.hpp"
-#include "uavbench/rl/locomotion_trainer.hpp"
+#include "uavbench/rl/mujoco_scene.hpp"
 #include "uavbench/rl/trainer.hpp"
 
 namespace uavbench::cli {
@@ -84,21 +84,18 @@ int list_settings(const TrainOptions& options) {
   if (options.agent.empty()) throw InputError("--list-settings needs --agent");
   const rl::AgentRegistry::Entry& entry = rl::AgentRegistry::instance().find(options.agent);
   auto agent = entry.make();
-  // With --scene mujoco:TASK, the MuJoCo loop's tunables instead of the UAV loop's.
-  const bool locomotion = rl::is_locomotion_scene(options.scene);
+  // With a --scene counted in steps (mujoco:TASK), that loop's tunables.
+  const rl::LoopDefaults::Unit budget =
+      options.scene.empty() ? rl::LoopDefaults::Unit::kEpisode : rl::find_environment(options.scene).loop.budget;
+  const bool in_steps = budget == rl::LoopDefaults::Unit::kStep;
   Settings loop;
   rl::TrainerConfig config;
-  rl::LocomotionConfig locomotion_config;
-  if (locomotion) {
-    locomotion_config.declare(loop);
-  } else {
-    config.declare(loop);
-  }
+  config.declare(loop, budget);
   for (const auto& [key, value] : entry.defaults) {
     if (loop.has(key)) loop.set(key, value);
   }
   std::cout << "# " << entry.name << ": " << entry.summary << "\n# training loop"
-            << (locomotion ? " (MuJoCo tasks)" : "") << "\n";
+            << (in_steps ? " (counted in environment steps: the MuJoCo tasks)" : "") << "\n";
   for (const auto& [name, e] : loop.entries()) {
     std::cout << name << ": " << e.get() << "  # " << e.range << " " << e.help << "\n";
   }
@@ -120,9 +117,10 @@ int run_train(const TrainOptions& options) {
   if (!request.resume) {
     if (options.agent.empty()) throw InputError("--agent is required (one of: " + registered_agent_names() + ")");
     if (options.scene.empty()) throw InputError("--scene is required");
-    if (rl::is_locomotion_scene(options.scene)) {
+    if (rl::find_environment(options.scene).loop.budget == rl::LoopDefaults::Unit::kStep) {
       if (options.episodes != 0) {
-        throw InputError("--episodes is for UAV scenes; a MuJoCo task (" + options.scene + ") trains for --steps");
+        throw InputError("--episodes is for scenes counted in episodes (the UAV scenes); " + options.scene +
+                         " trains for --steps");
       }
       if (options.steps == 0) throw InputError("--steps must be a positive number of environment steps");
     } else if (options.episodes <= 0) {
@@ -153,7 +151,7 @@ int run_train(const TrainOptions& options) {
   if (request.resume && !options.demonstrations.empty()) {
     throw InputError("cannot resume with --demonstrations: a resumed run keeps the demonstrations it started with");
   }
-  if (!options.demonstrations.empty() && rl::is_locomotion_scene(options.scene)) {
+  if (!options.demonstrations.empty() && !rl::find_environment(options.scene).capabilities.flyable_scene) {
     throw InputError("--demonstrations are paths of a UAV scene, not of " + options.scene);
   }
   if (!options.demonstrations.empty()) {

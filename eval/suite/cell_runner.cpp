@@ -22,7 +22,7 @@
 #include "uavbench/eval/queries/demonstration_library.hpp"
 #include "uavbench/rl/demonstration.hpp"
 #include "uavbench/rl/environment_kind.hpp"
-#include "uavbench/rl/locomotion_trainer.hpp"
+#include "uavbench/rl/mujoco_scene.hpp"
 
 namespace uavbench {
 

@@ -19,7 +19,7 @@
 #include "uavbench/rl/agent_registry.hpp"
 #include "uavbench/rl/demonstration.hpp"
 #include "uavbench/rl/environment_kind.hpp"
-#include "uavbench/rl/locomotion_trainer.hpp"  // parse_locomotion_scene, check_locomotion_settings
+#include "uavbench/rl/mujoco_scene.hpp"  // parse_locomotion_scene, check_locomotion_settings
 #include "uavbench/rl/trainer.hpp"
 
 namespace uavbench {

@@ -1,6 +1,6 @@
 // The MuJoCo training loop (rl/locomotion_trainer.hpp): what it counts, what
 // it stores as a terminal, resume, HER on velocity goals, bad requests.
-#include "uavbench/rl/locomotion_trainer.hpp"
+#include "uavbench/rl/mujoco_scene.hpp"
 
 #include <cmath>
 #include <string>

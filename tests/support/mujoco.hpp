@@ -4,7 +4,7 @@
 // (-DUAVBENCH_MUJOCO=OFF).
 #include <gtest/gtest.h>
 
-#include "uavbench/rl/locomotion_trainer.hpp"
+#include "uavbench/rl/mujoco_scene.hpp"
 
 #define UAVBENCH_SKIP_WITHOUT_MUJOCO()                                                            \
   do {                                                                                            \

@@ -45,6 +45,10 @@ class Environment {
 
   virtual std::vector<std::string> info_names() const { return {}; }
   int info_size() const { return static_cast<int>(info_names().size()); }
+  // What the reported return of an episode counts before its first step:
+  // the paper's R counts the reward of the start state (rl/uav_task.hpp);
+  // Gymnasium's returns start at 0.
+  virtual double start_reward() const { return 0.0; }
 
   // This task's goal-conditioned form, or nullptr where it has no goals.
   virtual GoalEnvironment* goals() { return nullptr; }
@@ -74,6 +78,14 @@ class GoalEnvironment {
   // the evaluation draw goals of their own: a velocity target per episode, a
   // query's landing square); `observation` receives the observation towards it.
   virtual void set_desired_goal(const double* goal, float* observation) = 0;
+
+  // The desired goal of a training episode, drawn from `seed` alone, for a
+  // task whose reset draws none (a velocity target); false: the episode
+  // keeps the goal its reset gave (the UAV scene draws its own).
+  virtual bool draw_training_goal(std::uint64_t /*seed*/, double* /*goal*/) const { return false; }
+  // The desired goals of an evaluation's `episodes` episodes (goal_size()
+  // values each), or none: each keeps the goal its reset gives.
+  virtual std::vector<std::vector<double>> evaluation_goals(int /*episodes*/) const { return {}; }
 
   // Whether the start of an episode has an achieved goal of its own (a
   // position does; a velocity is measured over a step, so it does not).

@@ -78,11 +78,12 @@ std::unique_ptr<Environment> make_environment(const std::string& scene, const Se
 // A loop's settings struct (one with declare(Settings&)) at its defaults,
 // then those of `settings` it declares: what a factory reads of the loop's
 // settings (the rest belong to the agent or to another kind's loop).
-template <typename LoopConfig>
-LoopConfig known_loop_settings(const SettingList& settings) {
+// `declare_args` go on to its declare() after the Settings.
+template <typename LoopConfig, typename... DeclareArgs>
+LoopConfig known_loop_settings(const SettingList& settings, DeclareArgs... declare_args) {
   LoopConfig config;
   Settings declared;
-  config.declare(declared);
+  config.declare(declared, declare_args...);
   for (const auto& [key, value] : settings) {
     if (declared.has(key)) declared.set(key, value, "train");
   }

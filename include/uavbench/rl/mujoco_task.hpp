@@ -35,8 +35,6 @@ class MujocoTask final : public Environment, public GoalEnvironment {
   bool has_velocity_goal() const { return velocity_goal_; }
   const mujoco::VelocityGoalRange& goal_range() const { return goal_range_; }
   double target_velocity() const { return goal_; }
-  // The evaluation's targets: `episodes` of them spread evenly over the range.
-  std::vector<std::vector<double>> evaluation_goals(int episodes) const;
 
   // Environment
   int observation_size() const override { return task_observation_size_ + (velocity_goal_ ? 1 : 0); }
@@ -57,6 +55,10 @@ class MujocoTask final : public Environment, public GoalEnvironment {
   // The target of the episode in flight and of those reset from now on.
   void set_desired_goal(const double* goal, float* observation) override;
   bool start_achieves_goal() const override { return false; }
+  // A training episode's target: uniform over the range, the same on every standard library.
+  bool draw_training_goal(std::uint64_t seed, double* goal) const override;
+  // The evaluation's targets: `episodes` of them spread evenly over the range.
+  std::vector<std::vector<double>> evaluation_goals(int episodes) const override;
   // The goal-free part first, then the tracking term: the order HER has
   // always summed a relabelled reward in (velocity_goal_reward() adds the
   // same terms in another order and may differ in the last bit).

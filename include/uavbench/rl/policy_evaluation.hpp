@@ -50,7 +50,7 @@ struct PolicyEvaluation {
   // Returns and steps over the episodes (velocity_error: the goal error over
   // every step of every episode, summed in flight order; NaN without
   // planned goals): the evals.csv row, but for env_steps and episode (the loop's).
-  LocomotionEvalRow row;
+  EvalRow row;
 };
 
 // Flies plan.episodes deterministic episodes of `agent` on `environment`,

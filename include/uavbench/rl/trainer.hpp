@@ -11,11 +11,16 @@
 #include "uavbench/core/settings_file.hpp"
 #include "uavbench/env/path.hpp"
 #include "uavbench/env/scene.hpp"
+#include "uavbench/rl/environment_registry.hpp"
 
 namespace uavbench::rl {
 
 // Tunables of the training loop (not of an agent): set by the same
-// --set/--config as the agent's, told apart by name.
+// --set/--config as the agent's, told apart by name. A run counted in
+// episodes (the UAV scenes) declares them under the names and defaults
+// below; one counted in environment steps (the MuJoCo tasks) declares the
+// few its loop reads under names that say so (eval_every_steps, ...) with
+// the SB3 zoo's defaults (declare()).
 struct TrainerConfig {
   int warmup_steps = 1000;     // uniformly random actions first (SB3's learning_starts); no updates before
   int eval_every = 25;         // K: deterministic evaluation every K episodes -> evals.csv, best.bin
@@ -82,8 +87,15 @@ struct TrainerConfig {
   // critic which side the edge is on.
   double landing_centring = 0.0;
   double goal_features = 0.0;  // ObservationNormalizer::goal_feature_scale; 0: the paper's observation
+  // Counted in steps only.
+  int eval_episodes = 10;        // deterministic episodes per evaluation
+  int max_episode_steps = 1000;  // the time limit (Gymnasium's TimeLimit), bootstrapped
 
-  void declare(Settings& settings);
+  // Declares the settings of a loop whose budget counts `budget`; for
+  // steps it first sets the step loop's defaults (warmup_steps 10000,
+  // eval_every_steps 10000, checkpoint_every_steps 50000,
+  // progress_every_steps 10000).
+  void declare(Settings& settings, LoopDefaults::Unit budget = LoopDefaults::Unit::kEpisode);
 };
 
 // The scene a run trains in: `scene` with its landing square shrunk by
@@ -124,6 +136,9 @@ bool is_unrecorded_default(const std::string& key, const std::string& value);
 void apply_training_settings(Settings& trainer, Settings& agent, const std::string& agent_name,
                              const SettingList& settings);
 
+// check_training_settings() for a run counted in environment steps.
+void check_step_loop_settings(const std::string& agent, const SettingList& settings);
+
 // What every loop (UAV scenes, MuJoCo tasks) does to check a run's settings
 // before it trains: a fresh `agent` from the registry takes its registry
 // defaults, then `settings`, through `loop` (a loop's declared tunables).
@@ -160,9 +175,9 @@ using StateTeacherFactory = std::function<StateTeacher(const std::string& spec, 
 // One `uavbench train` run.
 struct TrainRequest {
   std::string agent;   // registry name (agent_registry.hpp)
-  std::string scene;   // built-in name or YAML file, or mujoco:TASK (locomotion_trainer.hpp)
+  std::string scene;   // built-in name or YAML file, or another kind's scene (environment_registry.hpp)
   int episodes = 0;
-  std::uint64_t steps = 0;  // mujoco:TASK only: environment steps (with --resume: the new total, 0 keeps)
+  std::uint64_t steps = 0;  // a scene counted in steps (mujoco:TASK): environment steps (with --resume: the new total, 0 keeps)
   std::uint64_t seed = 0;
   std::string out_dir;
   // --config then --set, applied after the registry entry's defaults; each
@@ -202,8 +217,8 @@ struct TrainResult {
 // the stochastic policy (random actions during warm-up), storing it through
 // the HER relabeller; update after every episode (the UAV scenes: as many
 // gradient steps as it had environment steps) or after every step (the
-// MuJoCo tasks, locomotion_trainer.hpp: one); evaluate every K episodes or
-// steps. Its outputs are written by training_log.hpp (curve.csv,
+// MuJoCo tasks, docs/mujoco.md: one), as the environment's registry entry
+// says; evaluate every K episodes or steps. Its outputs are written by training_log.hpp (curve.csv,
 // evals.csv, progress), training_state.hpp (--resume) and
 // core/cell_files.hpp (run.json); resume_check.hpp refuses bad requests.
 // Writes into out_dir: curve.csv, evals.csv, policy.bin, best.bin,

@@ -2,12 +2,12 @@
 
 // What a training run has done so far and the files and lines that tell it:
 // curve.csv, evals.csv, losses.csv (docs/cli.md, "What each command writes";
-// a MuJoCo run's, docs/mujoco.md, "Outputs of a MuJoCo run") and the progress
-// line on stderr, for every environment kind: the tables are written by one
-// writer (csv_table.hpp) from the columns each kind declares here, named in
-// core/cell_columns.hpp (the cell contract). The history is saved with the training state
-// (training_state.hpp, either kind), so that a resumed run writes
-// the same tables.
+// a run counted in steps', docs/mujoco.md, "Outputs of a MuJoCo run") and the
+// progress line on stderr, for every environment: one history, one row of
+// each table, written by one writer (csv_table.hpp) with the columns that
+// TableColumns chooses, named in core/cell_columns.hpp (the cell contract).
+// The history is saved with the training state (training_state.hpp), so
+// that a resumed run writes the same tables.
 
 #include <cstdint>
 #include <limits>
@@ -19,26 +19,40 @@
 
 namespace uavbench::rl {
 
-// One training episode: a row of curve.csv.
+// One training episode: a row of curve.csv. The first fields every run
+// fills; a run counted in environment steps fills the last four too.
 struct CurveRow {
-  int episode = 0;
-  int steps = 0;
+  int episode = 0;  // 1-based
+  int steps = 0;    // environment steps of the episode
   double episode_return = 0.0;
   bool success = false;
   bool collided = false;
   bool random_start = false;  // exploring starts: not from the scene's start
   double wall_s = 0.0;
+  std::uint64_t env_steps = 0;  // of the run, at the episode's end
+  bool terminated = false;      // ended by the task, not by the time limit
+  double goal = std::numeric_limits<double>::quiet_NaN();  // the drawn target (velocity goals), NaN without
+  double mean_velocity = 0.0;   // the task's forward velocity averaged over the episode
 };
 
-// One deterministic evaluation: a row of evals.csv.
+// One deterministic evaluation: a row of evals.csv. Counted in episodes it
+// is one flight from the scene's start; counted in steps, several episodes
+// (policy_evaluation.hpp), their return averaged.
 struct EvalRow {
-  int episode = 0;
+  int episode = 0;  // training episodes finished before it
   double episode_return = 0.0;
   bool success = false;
   int steps = 0;
   // Whether the path hit an obstacle; unknown for rows resumed from a
   // training state saved before evaluations recorded it.
   std::optional<bool> collided;
+  std::uint64_t env_steps = 0;
+  double std_return = 0.0;  // population standard deviation over the episodes
+  double min_return = 0.0;
+  double max_return = 0.0;
+  double mean_steps = 0.0;
+  // Planned goals: the goal error averaged over every step of every episode; NaN without.
+  double velocity_error = std::numeric_limits<double>::quiet_NaN();
 };
 
 // The updates after one training episode, averaged: a row of losses.csv.
@@ -68,16 +82,19 @@ class LossAverager {
 // Progress of a run across its sessions (what --resume continues from).
 struct TrainingHistory {
   int episode = 0;  // episodes done
-  std::uint64_t total_steps = 0;
+  std::uint64_t env_steps = 0;
   std::uint64_t updates = 0;
   double wall_before_s = 0.0;  // wall time of earlier sessions of a resumed run
   double update_s = 0.0;
+  double env_s = 0.0;          // time in the environment's training steps, all sessions
   double best_return = -std::numeric_limits<double>::infinity();  // of the best evaluation (best.bin)
-  int best_episode = -1;            // -1: no evaluation yet
+  int best_episode = -1;               // -1: no evaluation yet
+  std::uint64_t best_env_steps = 0;    // counted in steps: where it was
   std::vector<CurveRow> curve;
   std::vector<EvalRow> evals;
   // From the first episode, or from the episode a run resumed from a
   // training state older than checkpoint format 4 (which kept none).
+  // Counted in episodes only.
   std::vector<LossRow> losses;
 
   int training_successes() const;
@@ -85,12 +102,22 @@ struct TrainingHistory {
   int evaluations_landed(std::size_t count) const;
 };
 
-// curve.csv; the random_start column only when the run explores
-// (`explores`), so that runs without exploring starts keep the contract's
-// columns.
-std::string curve_csv(const std::vector<CurveRow>& rows, bool explores);
-// evals.csv; `collided` is blank for rows that do not know it.
-std::string evals_csv(const std::vector<EvalRow>& rows);
+// Which columns a run's tables have, from its budget and its environment.
+// Counted in episodes: the paper's (core/cell_columns.hpp, CurveColumns,
+// EvalsColumns), random_start only when the run starts episodes elsewhere
+// than the scene's start. Counted in steps: SB3's (LocomotionCurveColumns,
+// LocomotionEvalsColumns), the goal and its error only where the loop draws
+// the goals, the mean velocity only where the task reports one.
+struct TableColumns {
+  bool counted_in_steps = false;
+  bool random_start = false;
+  bool goal = false;
+  bool mean_velocity = false;
+};
+
+std::string curve_csv(const std::vector<CurveRow>& rows, const TableColumns& columns);
+// `collided` is blank for rows that do not know it.
+std::string evals_csv(const std::vector<EvalRow>& rows, const TableColumns& columns);
 // losses.csv; NaN is blank.
 std::string losses_csv(const std::vector<LossRow>& rows);
 
@@ -98,70 +125,15 @@ std::string losses_csv(const std::vector<LossRow>& rows);
 struct ProgressLine {
   std::string agent, scene;
   std::uint64_t seed = 0;
-  int target_episodes = 0;
+  std::uint64_t target = 0;      // episodes, or environment steps when counted in steps
   double wall_s = 0.0;           // of the whole run
-  double episodes_per_s = 0.0;   // of this session, for the ETA
+  double per_s = 0.0;            // episodes (or steps) per second of this session, for the ETA
   double alpha = 0.0;            // the agent's last temperature
   // With a reverse curriculum: its start's index in a demonstration of
   // `curriculum_states` states (0 once it is over); none: curriculum_states 0.
   int curriculum_start = 0, curriculum_states = 0;
 };
-void print_progress(const ProgressLine& line, const TrainingHistory& history);
-
-// A MuJoCo run (locomotion_trainer.hpp): its rows and history.
-struct LocomotionEpisodeRow {
-  int episode = 0;               // 1-based
-  int steps = 0;                 // control steps of the episode
-  std::uint64_t env_steps = 0;   // of the run, at the episode's end
-  double episode_return = 0.0;
-  bool terminated = false;       // ended by the task (fallen), not by the time limit
-  double goal = std::numeric_limits<double>::quiet_NaN();  // target velocity (velocity goals), NaN without
-  double mean_velocity = 0.0;    // forward velocity averaged over the episode
-  double wall_s = 0.0;
-};
-
-struct LocomotionEvalRow {
-  std::uint64_t env_steps = 0;
-  int episode = 0;  // training episodes finished before it
-  double mean_return = 0.0;
-  double std_return = 0.0;  // population standard deviation over the episodes
-  double min_return = 0.0;
-  double max_return = 0.0;
-  double mean_steps = 0.0;
-  // Velocity goals: |v - v*| averaged over every step of every episode; NaN without.
-  double velocity_error = std::numeric_limits<double>::quiet_NaN();
-};
-
-struct LocomotionHistory {
-  std::uint64_t env_steps = 0;
-  int episode = 0;
-  std::uint64_t updates = 0;
-  double wall_before_s = 0.0;  // wall time of earlier sessions
-  double update_s = 0.0;       // time in gradient steps, all sessions
-  double env_s = 0.0;          // time in MuJoCo (training steps), all sessions
-  double best_mean_return = -std::numeric_limits<double>::infinity();
-  std::uint64_t best_env_steps = 0;  // 0: no evaluation yet
-  std::vector<LocomotionEpisodeRow> curve;
-  std::vector<LocomotionEvalRow> evals;
-};
-
-// A MuJoCo run's curve.csv and evals.csv; goal and velocity_error only on a
-// velocity-goal task (`goals`).
-std::string locomotion_curve_csv(const std::vector<LocomotionEpisodeRow>& rows, bool goals);
-std::string locomotion_evals_csv(const std::vector<LocomotionEvalRow>& rows, bool goals);
-
-// One progress line on stderr.
-struct LocomotionProgress {
-  std::string agent;
-  std::string scene;
-  std::uint64_t seed = 0;
-  std::uint64_t target_steps = 0;
-  double wall_s = 0.0;
-  double steps_per_s = 0.0;  // this session
-  double alpha = 0.0;        // SAC's temperature, 0 for the others
-};
-void print_locomotion_progress(const LocomotionProgress& progress, const LocomotionHistory& history);
-
+void print_progress(const ProgressLine& line, const TrainingHistory& history, bool counted_in_steps);
 
 // H:MM:SS, for progress lines.
 std::string format_duration(double seconds);

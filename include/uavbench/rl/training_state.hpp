@@ -18,10 +18,11 @@
 //   (rl/trainer.cpp writes and reads it: the demonstrations' records and
 //   paths, their buffer, the reverse curriculum)
 //
-// A MuJoCo run's (locomotion_trainer.hpp) is a checkpoint of kind
+// A run counted in environment steps (the MuJoCo tasks, and any task whose
+// registry entry counts its budget in steps) is a checkpoint of kind
 // kLocomotionState whose payload is, in this order:
 //
-//   scene ("mujoco:TASK[-velocity]"), seed, target steps, trainer settings
+//   scene (e.g. "mujoco:TASK[-velocity]"), seed, target steps, trainer settings
 //   the policy (write_policy)
 //   env steps, episode, updates, wall time, update time, MuJoCo time,
 //   best mean return and its env steps; replay / HER / warm-up generators
@@ -30,8 +31,8 @@
 //
 // written only between episodes, so that nothing of MuJoCo's state needs
 // saving: the next episode's reset is drawn from its own seed. One writer
-// and one reader serve both kinds; the kind byte of the checkpoint tells
-// them apart.
+// and one reader serve both layouts of the one identity and history; the
+// kind of the checkpoint tells them apart.
 //
 // Files of earlier sessions must keep loading, and a run without
 // demonstrations writes what it always did but for what a format version
@@ -52,52 +53,46 @@ namespace uavbench::rl {
 
 // What the run is, fixed when it starts.
 struct TrainingIdentity {
-  std::string scene_source;  // as given (built-in name or file)
-  std::string scene_yaml;    // the resolved scene, so a resumed run flies the same one
+  std::string scene_source;  // as given (built-in name, file, or another kind's scene name)
+  std::string scene_yaml;    // a UAV scene resolved, so a resumed run flies the same one; empty for other kinds
   std::uint64_t seed = 0;
-  int target_episodes = 0;
+  int target_episodes = 0;         // counted in episodes
+  std::uint64_t target_steps = 0;  // counted in environment steps
   SettingList trainer_settings;
 };
 
-// What a MuJoCo run is, fixed when it starts.
-struct LocomotionIdentity {
-  std::string scene;
-  std::uint64_t seed = 0;
-  std::uint64_t target_steps = 0;
-  SettingList trainer_settings;
-};
+// The checkpoint kind of a run's training state: kTrainingState counted in
+// episodes, kLocomotionState counted in steps.
+CheckpointKind training_state_kind(bool counted_in_steps);
 
 // The run's own random streams (the agent's are inside the agent).
 struct TrainingGenerators {
   std::mt19937_64 replay, her, warmup;
 };
 
-// Everything at once, written atomically. `wall_s` is the run's wall time so
-// far (history.wall_before_s is that of earlier sessions).
-void save_training_state(const std::string& file, const TrainingIdentity& identity, const PolicyInfo& policy,
-                         const Agent& agent, const TrainingHistory& history, double wall_s,
+// Everything at once, written atomically, in the layout of `kind`
+// (training_state_kind()). `wall_s` is the run's wall time so far
+// (history.wall_before_s is that of earlier sessions). Only a run counted
+// in episodes has a demonstration section.
+void save_training_state(const std::string& file, CheckpointKind kind, const TrainingIdentity& identity,
+                         const PolicyInfo& policy, const Agent& agent, const TrainingHistory& history, double wall_s,
                          const TrainingGenerators& generators, const ReplayBuffer& buffer,
                          const std::function<void(BinaryWriter&)>& demonstration_section = nullptr);
-// A MuJoCo run's (kind kLocomotionState).
-void save_training_state(const std::string& file, const LocomotionIdentity& identity, const PolicyInfo& policy,
-                         const Agent& agent, const LocomotionHistory& history, double wall_s,
-                         const TrainingGenerators& generators, const ReplayBuffer& buffer);
 
 // Reads a training state in the order it was written: what the run is and
 // its agent first (so that a mismatched resume is refused before anything is
 // built), then the history and generators, then the buffer.
 class TrainingStateReader {
  public:
-  // Checks magic, version, checksum and that the file is of `kind`
-  // (kTrainingState: a UAV run's; kLocomotionState: a MuJoCo run's).
-  explicit TrainingStateReader(const std::string& file, CheckpointKind kind = CheckpointKind::kTrainingState);
+  // Checks magic, version and checksum; the kind (either layout) is the file's.
+  explicit TrainingStateReader(const std::string& file);
 
-  TrainingIdentity read_identity();                // a UAV run's
-  LocomotionIdentity read_locomotion_identity();  // a MuJoCo run's
+  CheckpointKind kind() const { return kind_; }
+  bool counted_in_steps() const { return kind_ == CheckpointKind::kLocomotionState; }
+  TrainingIdentity read_identity();
   LoadedPolicy read_policy();
   // Curve rows come without random_start (the format predates it).
   void read_history(TrainingHistory* history, TrainingGenerators* generators);
-  void read_history(LocomotionHistory* history, TrainingGenerators* generators);
   void read_buffer(ReplayBuffer* buffer);
   // After the buffer: whether a demonstration section follows, and the
   // reader it is read with.
@@ -107,7 +102,8 @@ class TrainingStateReader {
   void finish();
 
  private:
-  void expect_kind(CheckpointKind kind) const;  // a read of the other kind is a programming error
+  void read_episode_history(TrainingHistory* history, TrainingGenerators* generators);
+  void read_step_history(TrainingHistory* history, TrainingGenerators* generators);
 
   CheckpointKind kind_;
   CheckpointPayload payload_;

@@ -50,6 +50,7 @@ class UavTask final : public Environment, public GoalEnvironment {
   void reset(std::uint64_t seed, float* observation) override;
   EnvironmentStep step(const float* action, float* observation, double* info) override;
   std::vector<std::string> info_names() const override;
+  double start_reward() const override { return environment_.start_reward(); }
   GoalEnvironment* goals() override { return this; }
   const GoalEnvironment* goals() const override { return this; }
 
@@ -65,8 +66,9 @@ class UavTask final : public Environment, public GoalEnvironment {
   double compute_reward(const double* achieved, const double* desired, const double* info) const override;
   bool compute_terminated(const double* achieved, const double* desired, const double* info) const override;
 
-  // `episode` as relabelling reads it (hindsight_relabeller.hpp).
+  // `episode` as relabelling reads it (hindsight_relabeller.hpp), and back.
   GoalEpisode goal_episode(const EpisodeRecord& episode) const;
+  static EpisodeRecord episode_record(const GoalEpisode& episode);
 
   // The flat forms of a state and a goal, and back.
   static void write_state(const UavState& state, double* out);

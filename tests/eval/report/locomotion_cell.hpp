@@ -4,7 +4,7 @@
 #include <string>
 
 #include "uavbench/eval/suite/suite_results.hpp"
-#include "uavbench/rl/locomotion_trainer.hpp"
+#include "uavbench/rl/mujoco_scene.hpp"
 
 namespace uavbench::report {
 

@@ -1,12 +1,12 @@
-// The MuJoCo scenes' names and the locomotion loop's settings
-// (locomotion_trainer.hpp): what the trainer, the environment registry and
-// the suite read of a mujoco:TASK[-velocity] scene before anything trains.
+// The MuJoCo scenes' names (mujoco_scene.hpp): what the environment
+// registry, the suite and `eval` read of a mujoco:TASK[-velocity] scene
+// before anything trains.
 #include <string>
 
 #include "uavbench/core/error.hpp"
 #include "uavbench/mujoco/locomotion_task.hpp"
 #include "uavbench/rl/environment_registry.hpp"
-#include "uavbench/rl/locomotion_trainer.hpp"
+#include "uavbench/rl/mujoco_scene.hpp"
 
 namespace uavbench::rl {
 
@@ -17,28 +17,8 @@ constexpr const char* kVelocitySuffix = "-velocity";
 
 }  // namespace
 
-void LocomotionConfig::declare(Settings& s) {
-  s.declare("warmup_steps", &warmup_steps, "uniformly random actions before the policy acts and learns (SB3 zoo: 1e4)",
-            0, 100000000);
-  s.declare("eval_every_steps", &eval_every_steps, "environment steps between deterministic evaluations", 1,
-            100000000);
-  s.declare("eval_episodes", &eval_episodes, "deterministic episodes per evaluation", 1, 1000);
-  s.declare("checkpoint_every_steps", &checkpoint_every_steps,
-            "environment steps between resumable checkpoints (taken at the next episode end)", 1, 100000000);
-  s.declare("progress_every_steps", &progress_every_steps, "environment steps between progress lines", 1, 100000000);
-  s.declare("buffer_capacity", &buffer_capacity, "replay buffer capacity (SB3: 1e6)", 1, 100000000);
-  s.declare("max_episode_steps", &max_episode_steps, "time limit of an episode, bootstrapped (Gymnasium: 1000)", 1,
-            1000000);
-  s.declare("her", &her, "velocity goals only: hindsight relabelling of the target velocity",
-            {"none", "episode", "future", "final"});
-  s.declare("her_goals", &her_goals, "m: relabelled copies per transition (Table II: 4)", 0, 64);
-}
-
 void check_locomotion_settings(const std::string& agent, const SettingList& settings) {
-  Settings loop;
-  LocomotionConfig config;
-  config.declare(loop);
-  apply_settings_to_fresh_agent(loop, agent, settings);
+  check_step_loop_settings(agent, settings);
 }
 
 // Forwards to the environment registry, for the callers that still ask by kind.
