@@ -28,7 +28,7 @@ uavbench_add_test(rl_training_test
   LIBS uavbench_rl)
 
 if(UAVBENCH_MUJOCO)
-  uavbench_add_test(rl_locomotion_test
-    SOURCES locomotion_trainer_test.cpp velocity_goal_relabelling_test.cpp environment_test.cpp
+  uavbench_add_test(rl_mujoco_training_test
+    SOURCES mujoco_training_test.cpp velocity_goal_relabelling_test.cpp environment_test.cpp
     LIBS uavbench_rl)
 endif()

@@ -113,7 +113,7 @@ TEST(PolicyEvaluationTest, EachEpisodeFliesTowardsItsPlannedGoalAndTheRowSumsThe
   // x over the steps: start + 0.5 t for t = 1..steps, averaged.
   ASSERT_EQ(task.starts.size(), 2u);
   EXPECT_NEAR(first.mean_info[0], task.starts[0] + 0.25 * (first.steps + 1), kExact);
-  EXPECT_NEAR(evaluation.row.mean_return, (first.episode_return + second.episode_return) / 2, kExact);
+  EXPECT_NEAR(evaluation.row.episode_return, (first.episode_return + second.episode_return) / 2, kExact);
   EXPECT_NEAR(evaluation.row.std_return, std::abs(first.episode_return - second.episode_return) / 2, kExact);
   EXPECT_EQ(evaluation.row.min_return, second.episode_return);
   EXPECT_EQ(evaluation.row.max_return, first.episode_return);

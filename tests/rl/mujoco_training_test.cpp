@@ -1,5 +1,6 @@
-// The MuJoCo training loop (rl/locomotion_trainer.hpp): what it counts, what
-// it stores as a terminal, resume, HER on velocity goals, bad requests.
+// The one training run (rl/trainer.hpp) on the MuJoCo tasks, counted in
+// environment steps (rl/mujoco_scene.hpp): what it counts, what it stores
+// as a terminal, resume, HER on velocity goals, bad requests.
 #include "uavbench/rl/mujoco_scene.hpp"
 
 #include <cmath>
@@ -53,12 +54,13 @@ std::string without_wall(const std::string& csv_file) {
 
 // The replay buffer of a run's last checkpoint.
 struct SavedBuffer {
-  LocomotionHistory history;
+  TrainingHistory history;
   std::unique_ptr<ReplayBuffer> buffer;
 };
 SavedBuffer saved_buffer(const std::string& dir, int observation_size, int action_size) {
-  TrainingStateReader state(training_state_file(dir), CheckpointKind::kLocomotionState);
-  state.read_locomotion_identity();
+  TrainingStateReader state(training_state_file(dir));
+  EXPECT_EQ(state.kind(), CheckpointKind::kLocomotionState);
+  state.read_identity();
   state.read_policy();
   SavedBuffer saved;
   TrainingGenerators generators;
@@ -69,7 +71,7 @@ SavedBuffer saved_buffer(const std::string& dir, int observation_size, int actio
   return saved;
 }
 
-TEST(LocomotionTrainerTest, CountsStepsEvaluatesOnScheduleAndNeverStoresTheTimeLimitAsATerminal) {
+TEST(MujocoTrainingTest, CountsStepsEvaluatesOnScheduleAndNeverStoresTheTimeLimitAsATerminal) {
   TempDir dir;
   const TrainResult result = train(small_request("sac", "mujoco:halfcheetah", 1000, dir.file("run")));
   ASSERT_EQ(result.status, TrainStatus::kComplete);
@@ -108,7 +110,7 @@ TEST(LocomotionTrainerTest, CountsStepsEvaluatesOnScheduleAndNeverStoresTheTimeL
   for (int i = 0; i < saved.buffer->size(); ++i) EXPECT_FALSE(saved.buffer->done(i)) << i;
 }
 
-TEST(LocomotionTrainerTest, AFallIsATerminalForTheCritic) {
+TEST(MujocoTrainingTest, AFallIsATerminalForTheCritic) {
   TempDir dir;
   // Random torques throughout: the hopper falls within a few dozen steps.
   TrainRequest request = small_request("sac", "mujoco:hopper", 600, dir.file("run"));
@@ -132,7 +134,7 @@ TEST(LocomotionTrainerTest, AFallIsATerminalForTheCritic) {
   EXPECT_EQ(stored, saved.buffer->size());
 }
 
-TEST(LocomotionTrainerTest, AResumedRunEndsBitForBitAsAnUninterruptedOne) {
+TEST(MujocoTrainingTest, AResumedRunEndsBitForBitAsAnUninterruptedOne) {
   TempDir dir;
   ASSERT_EQ(train(small_request("sac", "mujoco:halfcheetah", 1200, dir.file("straight"))).status,
             TrainStatus::kComplete);
@@ -152,7 +154,7 @@ TEST(LocomotionTrainerTest, AResumedRunEndsBitForBitAsAnUninterruptedOne) {
   }
 }
 
-TEST(LocomotionTrainerTest, SacherOnATaskWithoutAGoalIsSac) {
+TEST(MujocoTrainingTest, SacherOnATaskWithoutAGoalIsSac) {
   TempDir dir;
   ASSERT_EQ(train(small_request("sac", "mujoco:hopper", 800, dir.file("sac"))).status, TrainStatus::kComplete);
   ASSERT_EQ(train(small_request("sacher", "mujoco:hopper", 800, dir.file("sacher"))).status, TrainStatus::kComplete);
@@ -165,7 +167,7 @@ TEST(LocomotionTrainerTest, SacherOnATaskWithoutAGoalIsSac) {
 
 // SB3's "auto" target entropy, -dim(A): -3 for Hopper's three actuators and
 // -6 for HalfCheetah's six, not the UAV's -1; a value given is kept.
-TEST(LocomotionTrainerTest, SacAimsAtMinusTheTasksActionDimensionUnlessTold) {
+TEST(MujocoTrainingTest, SacAimsAtMinusTheTasksActionDimensionUnlessTold) {
   TempDir dir;
   const auto target_entropy = [&](const TrainRequest& request) {
     EXPECT_EQ(train(request).status, TrainStatus::kComplete);
@@ -181,7 +183,7 @@ TEST(LocomotionTrainerTest, SacAimsAtMinusTheTasksActionDimensionUnlessTold) {
   EXPECT_FALSE(nlohmann::json::parse(read_file(dir.file("ddpg/run.json")))["config"].contains("target_entropy"));
 }
 
-TEST(LocomotionTrainerTest, VelocityGoalsAreDrawnPerEpisodeSeenByThePolicyAndRelabelled) {
+TEST(MujocoTrainingTest, VelocityGoalsAreDrawnPerEpisodeSeenByThePolicyAndRelabelled) {
   TempDir dir;
   ASSERT_EQ(train(small_request("sacher", "mujoco:hopper-velocity", 800, dir.file("run"))).status,
             TrainStatus::kComplete);
@@ -207,7 +209,7 @@ TEST(LocomotionTrainerTest, VelocityGoalsAreDrawnPerEpisodeSeenByThePolicyAndRel
   EXPECT_FLOAT_EQ(saved.buffer->observation(0)[11], static_cast<float>(curve.number(0, "goal")));
 }
 
-TEST(LocomotionTrainerTest, BadRequestsAreOneLineErrorsBeforeAnyWork) {
+TEST(MujocoTrainingTest, BadRequestsAreOneLineErrorsBeforeAnyWork) {
   TempDir dir;
   TrainRequest no_steps = small_request("sac", "mujoco:hopper", 0, dir.file("a"));
   EXPECT_THROW(train(no_steps), InputError);
