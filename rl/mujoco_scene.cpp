@@ -21,11 +21,8 @@ void check_locomotion_settings(const std::string& agent, const SettingList& sett
   check_step_loop_settings(agent, settings);
 }
 
-// Forwards to the environment registry, for the callers that still ask by kind.
-bool is_locomotion_scene(const std::string& scene) { return find_environment(scene).kind == "mujoco"; }
-
 LocomotionScene parse_locomotion_scene(const std::string& scene) {
-  if (!is_locomotion_scene(scene)) throw InputError("scene '" + scene + "' is not a MuJoCo task (mujoco:TASK)");
+  if (scene.rfind(kPrefix, 0) != 0) throw InputError("scene '" + scene + "' is not a MuJoCo task (mujoco:TASK)");
   LocomotionScene parsed;
   parsed.task = scene.substr(std::string(kPrefix).size());
   const std::string suffix = kVelocitySuffix;

@@ -81,6 +81,7 @@ class TrainingRun final : public OffPolicyLoop {
   void sample_batch() override;
   void record_updates(int count, double seconds, const LossAverager& losses) override;
   void evaluate() override;
+  void record_evaluation(const EvalRow& row);
   bool checkpoint_due() const override;
   void save_checkpoint() override;
   // How a run ends, what it writes and says while it runs (training_run_records.cpp).

@@ -106,12 +106,17 @@ void TrainingRun::evaluate() {
   EvalRow row = evaluate_policy(*agent_, *evaluation_environment_, plan).row;
   row.env_steps = history_.env_steps;
   row.episode = history_.episode;
+  record_evaluation(row);
+}
+
+// best.bin is the policy of the best evaluation so far.
+void TrainingRun::record_evaluation(const EvalRow& row) {
   history_.evals.push_back(row);
-  if (row.episode_return > history_.best_return) {
-    history_.best_return = row.episode_return;
-    history_.best_env_steps = history_.env_steps;
-    save_policy_file(file(kTrainBestFile), policy_info(), *agent_);
-  }
+  if (row.episode_return <= history_.best_return) return;
+  history_.best_return = row.episode_return;
+  history_.best_episode = history_.episode;
+  history_.best_env_steps = history_.env_steps;
+  save_policy_file(file(kTrainBestFile), policy_info(), *agent_);
 }
 
 bool TrainingRun::checkpoint_due() const {

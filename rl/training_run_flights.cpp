@@ -84,14 +84,9 @@ void TrainingRun::evaluate_flight() {
   row.steps = rollout.steps;
   row.collided = rollout.collided;
   row.env_steps = history_.env_steps;
-  history_.evals.push_back(row);
   // A standard deterministic path flips between landing and missing from one
   // evaluation to the next, so the best one evaluated is kept apart.
-  if (rollout.total_return > history_.best_return) {
-    history_.best_return = rollout.total_return;
-    history_.best_episode = history_.episode;
-    save_policy_file(file(kTrainBestFile), policy_info(), *agent_);
-  }
+  record_evaluation(row);
 }
 
 }  // namespace uavbench::rl

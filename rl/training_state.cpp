@@ -48,6 +48,36 @@ void load_generators(BinaryReader& in, TrainingGenerators* generators) {
   load_generator(in, &generators->warmup);
 }
 
+// The generators, then a row per episode done: its episode and steps, then
+// what `write_rest` writes of it (the layout's own columns).
+template <typename WriteRest>
+void write_generators_and_curve(BinaryWriter& out, const TrainingHistory& history,
+                                const TrainingGenerators& generators, WriteRest write_rest) {
+  save_generators(out, generators);
+  out.write_u64(history.curve.size());
+  for (const CurveRow& row : history.curve) {
+    out.write_u64(static_cast<std::uint64_t>(row.episode));
+    out.write_u64(static_cast<std::uint64_t>(row.steps));
+    write_rest(row);
+  }
+}
+
+template <typename ReadRest>
+void read_generators_and_curve(BinaryReader& in, TrainingHistory* history, TrainingGenerators* generators,
+                               ReadRest read_rest) {
+  load_generators(in, generators);
+  const std::uint64_t rows = in.read_u64();
+  if (rows != static_cast<std::uint64_t>(history->episode)) in.fail("corrupt training state (curve length)");
+  history->curve.clear();
+  for (std::uint64_t i = 0; i < rows; ++i) {
+    CurveRow row;
+    row.episode = static_cast<int>(in.read_u64());
+    row.steps = static_cast<int>(in.read_u64());
+    read_rest(row);
+    history->curve.push_back(row);
+  }
+}
+
 // Counted in episodes (kTrainingState).
 void write_episode_layout(BinaryWriter& out, const TrainingIdentity& identity, const PolicyInfo& policy,
                           const Agent& agent, const TrainingHistory& history, double wall_s,
@@ -65,15 +95,11 @@ void write_episode_layout(BinaryWriter& out, const TrainingIdentity& identity, c
   out.write_f64(history.update_s);
   out.write_f64(history.best_return);
   out.write_u64(static_cast<std::uint64_t>(history.best_episode + 1));
-  save_generators(out, generators);
-  out.write_u64(history.curve.size());
-  for (const CurveRow& row : history.curve) {
-    out.write_u64(static_cast<std::uint64_t>(row.episode));
-    out.write_u64(static_cast<std::uint64_t>(row.steps));
+  write_generators_and_curve(out, history, generators, [&out](const CurveRow& row) {
     out.write_f64(row.episode_return);
     out.write_u32((row.success ? kCurveSuccess : 0u) | (row.collided ? kCurveCollided : 0u));
     out.write_f64(row.wall_s);
-  }
+  });
   out.write_u64(history.evals.size());
   for (const EvalRow& row : history.evals) {
     out.write_u64(static_cast<std::uint64_t>(row.episode));
@@ -107,18 +133,14 @@ void write_step_layout(BinaryWriter& out, const TrainingIdentity& identity, cons
   out.write_f64(history.env_s);
   out.write_f64(history.best_return);
   out.write_u64(history.best_env_steps);
-  save_generators(out, generators);
-  out.write_u64(history.curve.size());
-  for (const CurveRow& row : history.curve) {
-    out.write_u64(static_cast<std::uint64_t>(row.episode));
-    out.write_u64(static_cast<std::uint64_t>(row.steps));
+  write_generators_and_curve(out, history, generators, [&out](const CurveRow& row) {
     out.write_u64(row.env_steps);
     out.write_f64(row.episode_return);
     out.write_u32(row.terminated ? 1u : 0u);
     out.write_f64(row.goal);
     out.write_f64(row.mean_velocity);
     out.write_f64(row.wall_s);
-  }
+  });
   out.write_u64(history.evals.size());
   for (const EvalRow& row : history.evals) {
     out.write_u64(row.env_steps);
@@ -199,21 +221,14 @@ void TrainingStateReader::read_episode_history(TrainingHistory* history, Trainin
   history->update_s = in_.read_f64();
   history->best_return = in_.read_f64();
   history->best_episode = static_cast<int>(in_.read_u64()) - 1;
-  load_generators(in_, generators);
-  const std::uint64_t rows = in_.read_u64();
-  if (rows != static_cast<std::uint64_t>(history->episode)) in_.fail("corrupt training state (curve length)");
-  history->curve.clear();
-  for (std::uint64_t i = 0; i < rows; ++i) {
-    CurveRow row;
-    row.episode = static_cast<int>(in_.read_u64());
-    row.steps = static_cast<int>(in_.read_u64());
+  read_generators_and_curve(in_, history, generators, [this](CurveRow& row) {
     row.episode_return = in_.read_f64();
     const std::uint32_t flags = in_.read_u32();
     row.success = flags & kCurveSuccess;
     row.collided = flags & kCurveCollided;
     row.wall_s = in_.read_f64();
-    history->curve.push_back(row);
-  }
+  });
+  const std::uint64_t rows = history->curve.size();
   const std::uint64_t eval_rows = in_.read_u64();
   if (eval_rows > rows + 1) in_.fail("corrupt training state (evaluations)");
   history->evals.clear();
@@ -249,22 +264,14 @@ void TrainingStateReader::read_step_history(TrainingHistory* history, TrainingGe
   history->env_s = in_.read_f64();
   history->best_return = in_.read_f64();
   history->best_env_steps = in_.read_u64();
-  load_generators(in_, generators);
-  const std::uint64_t rows = in_.read_u64();
-  if (rows != static_cast<std::uint64_t>(history->episode)) in_.fail("corrupt training state (curve length)");
-  history->curve.clear();
-  for (std::uint64_t i = 0; i < rows; ++i) {
-    CurveRow row;
-    row.episode = static_cast<int>(in_.read_u64());
-    row.steps = static_cast<int>(in_.read_u64());
+  read_generators_and_curve(in_, history, generators, [this](CurveRow& row) {
     row.env_steps = in_.read_u64();
     row.episode_return = in_.read_f64();
     row.terminated = in_.read_u32() != 0;
     row.goal = in_.read_f64();
     row.mean_velocity = in_.read_f64();
     row.wall_s = in_.read_f64();
-    history->curve.push_back(row);
-  }
+  });
   const std::uint64_t eval_rows = in_.read_u64();
   if (eval_rows > history->env_steps + 1) in_.fail("corrupt training state (evaluations)");
   history->evals.clear();

@@ -26,8 +26,6 @@ void check_locomotion_settings(const std::string&, const SettingList&) { refuse(
 
 bool have_mujoco() { return false; }
 
-bool is_locomotion_scene(const std::string& scene) { return find_environment(scene).kind == "mujoco"; }
-
 LocomotionScene parse_locomotion_scene(const std::string& scene) { refuse(scene); }
 
 std::string locomotion_model_xml(const std::string& scene) { refuse(scene); }

@@ -30,6 +30,7 @@
 #include "uavbench/eval/tracking/tracking_csv.hpp"
 #include "uavbench/eval/tracking/vehicle_file.hpp"
 #include "uavbench/rl/checkpoint.hpp"
+#include "uavbench/rl/environment_registry.hpp"
 #include "uavbench/rl/mujoco_scene.hpp"
 #include "uavbench/rl/policy_rollout.hpp"
 
@@ -136,7 +137,8 @@ LocomotionEvalOptions locomotion_options(const EvalOptions& options, const std::
 }
 
 int run_eval(const EvalOptions& options) {
-  if (const std::string scene = scene_to_fly(options); rl::is_locomotion_scene(scene)) {
+  // A scene that is no UAV scene to fly (a MuJoCo task) is evaluated over episodes of its own.
+  if (const std::string scene = scene_to_fly(options); !rl::find_environment(scene).capabilities.flyable_scene) {
     return run_locomotion_eval(locomotion_options(options, scene));
   }
   if (!options.queries.empty()) return run_eval_queries(options);

@@ -22,7 +22,6 @@ struct LocomotionScene {
   std::string task;
   bool velocity_goal = false;
 };
-bool is_locomotion_scene(const std::string& scene);
 // Whether this build has the MuJoCo tasks (CMake's UAVBENCH_MUJOCO).
 bool have_mujoco();
 LocomotionScene parse_locomotion_scene(const std::string& scene);  // InputError naming the tasks
