@@ -5,13 +5,12 @@
 // OffPolicyAlgorithm.learn() and CleanRL's scripts: start an episode, step
 // it with the stochastic policy (random actions during the warm-up) and
 // store every step, update, evaluate and checkpoint when due, until the
-// budget is spent. What differs between kinds is settings (Schedule:
-// updates after every step or after every episode, the cadence
-// evaluations and progress lines count in) and what a kind keeps of its
-// own: how an episode starts and is stored, its tables, its training state
-// and run.json. A run of a kind derives from OffPolicyLoop and gives those
-// as the hooks below: the UAV scenes' TrainingRun (training_run.hpp) and
-// the MuJoCo tasks' LocomotionRun (locomotion_trainer.cpp). Private to rl.
+// budget is spent. What differs between environments is settings
+// (Schedule: updates after every step or after every episode, the cadence
+// evaluations and progress lines count in), from the environment's
+// registry entry. The one run, TrainingRun (training_run.hpp), gives the
+// hooks below: how an episode starts and is stored, the tables, the
+// training state and run.json. Private to rl.
 
 #include <chrono>
 #include <cstdint>

@@ -44,10 +44,9 @@ struct LossProbe {
   std::function<double(bool gradients)> loss;  // on the batch given to loss_probes(), noise fixed
 };
 
-// An off-policy agent (SB3's small API; two training loops drive it, behind
-// one environment interface (environment.hpp): TrainingRun in rl/trainer.cpp
-// for the UAV scenes and LocomotionRun in rl/locomotion_trainer.cpp for the
-// MuJoCo tasks; HER lives in the replay side, so agents never see goals).
+// An off-policy agent (SB3's small API; one training run drives it on every
+// environment behind the interface (environment.hpp): rl/training_run.hpp;
+// HER lives in the replay side, so agents never see goals).
 //
 // Lifecycle: the registry creates an agent with its tunables at their
 // defaults; the caller may set them by string through settings(); then
