@@ -89,6 +89,7 @@ const EnvironmentRegistration registration{{
     make_point_mass,
     /*capabilities=*/{/*goal_conditioned=*/false, /*flyable_scene=*/false},
     /*loop=*/{LoopDefaults::Unit::kStep, LoopDefaults::Unit::kStep},
+    /*scene_has_goals=*/nullptr,  // none has: as its capabilities say
 }};
 
 }  // namespace

@@ -10,7 +10,7 @@ add_test(NAME examples.InstallIntoAStagingPrefix
 set_tests_properties(examples.InstallIntoAStagingPrefix PROPERTIES
   FIXTURES_SETUP uavbench_stage TIMEOUT 120)
 
-foreach(example custom-planner custom-agent)
+foreach(example custom-planner custom-agent custom-environment)
   add_test(NAME examples.${example}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_example.sh ${example}
             ${PROJECT_SOURCE_DIR}/examples/${example} ${CMAKE_CURRENT_BINARY_DIR}/${example} ${stage}

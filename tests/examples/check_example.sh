@@ -2,7 +2,8 @@
 # check_example.sh EXAMPLE SOURCE BUILD STAGE COMPILER [LAUNCHER]
 # Builds one of examples/ against the uavbench installed in STAGE and runs
 # what its README shows: the new method listed, one run of it whose outputs
-# exist and make sense, and a suite whose report has it. Fails at the first
+# exist and make sense, and a suite whose report has it; for the new
+# environment, SAC trained on it through `train`, and resumed. Fails at the first
 # step that does not hold, saying which.
 set -euo pipefail
 example=$1 source=$2 build=$3 stage=$4 compiler=$5 launcher=${6:-}
@@ -62,6 +63,50 @@ case $example in
     "$program" eval --policy "$out/train" --scene env1 --out "$out/eval" > "$build/eval.log" 2>&1 \
       || { cat "$build/eval.log"; fail "eval failed"; }
     [ -s "$out/eval/summary.json" ] || fail "eval left no summary.json"
+    ;;
+  custom-environment)
+    program=$build/build/uavbench-point-mass
+    step "listed by 'train --list-settings' with the step loop's settings"
+    "$program" train --agent sac --scene point-mass:reach --list-settings > "$build/settings.txt"
+    grep -q "^eval_every_steps: " "$build/settings.txt" || fail "point-mass:reach does not train in steps"
+    step "refuse an unknown task and an episode budget, in one line each"
+    if "$program" train --agent sac --scene point-mass:nowhere --steps 10 --seed 1 --out "$out/bad" 2> "$build/bad.err"; then
+      fail "an unknown point-mass task trained"
+    fi
+    grep -q "no such point-mass task" "$build/bad.err" || fail "unknown task: $(cat "$build/bad.err")"
+    [ ! -e "$out/bad" ] || fail "a refused run left $out/bad behind"
+    if "$program" train --agent sac --scene point-mass:reach --episodes 3 --seed 1 --out "$out/bad" 2> "$build/bad.err"; then
+      fail "point-mass:reach trained for --episodes"
+    fi
+    step "train SAC for 6000 steps: it learns to come to rest"
+    "$program" train --agent sac --scene point-mass:reach --steps 6000 --seed 1 --quiet --set warmup_steps=1000 \
+      --set eval_every_steps=1000 --set eval_episodes=5 --set max_episode_steps=200 --set hidden_units=64 \
+      --out "$out/train" > "$build/train.log" 2>&1 || { cat "$build/train.log"; fail "train failed"; }
+    for file in policy.bin best.bin curve.csv evals.csv run.json training_state.bin; do
+      [ -s "$out/train/$file" ] || fail "train left no $file"
+    done
+    head -1 "$out/train/curve.csv" | grep -qx "episode,steps,env_steps,return,terminated,wall_s" \
+      || fail "curve.csv columns: $(head -1 "$out/train/curve.csv")"
+    episodes=$(($(wc -l < "$out/train/curve.csv") - 1))
+    [ "$episodes" -eq 30 ] || fail "curve.csv has $episodes episodes of 200 steps, not 30"
+    evaluations=$(($(wc -l < "$out/train/evals.csv") - 1))
+    [ "$evaluations" -eq 6 ] || fail "evals.csv has $evaluations evaluations, not 6 (one per 1000 steps)"
+    # Doing nothing scores about -70 from these starts; the warm-up's random
+    # policy, evaluated at step 1000, about as much; a policy that brings
+    # the mass to rest, better than -25.
+    python3 - "$out/train/evals.csv" <<'PY' || fail "SAC did not learn point-mass:reach (evals.csv above)"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+print(" ".join(f"{r['env_steps']}:{float(r['mean_return']):.1f}" for r in rows))
+sys.exit(0 if float(rows[-1]["mean_return"]) > -25 and float(rows[-1]["mean_return"]) > float(rows[0]["mean_return"]) + 20 else 1)
+PY
+    step "resume to 7000 steps"
+    "$program" train --resume "$out/train" --steps 7000 --quiet > "$build/resume.log" 2>&1 \
+      || { cat "$build/resume.log"; fail "resume failed"; }
+    evaluations=$(($(wc -l < "$out/train/evals.csv") - 1))
+    [ "$evaluations" -eq 7 ] || fail "the resumed run has $evaluations evaluations, not 7"
+    echo "check_example: $example: all checks hold"
+    exit 0
     ;;
   *) fail "unknown example" ;;
 esac
