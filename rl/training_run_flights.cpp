@@ -77,12 +77,7 @@ void TrainingRun::end_flight(const EpisodeRecord& record, CurveRow& row, bool tr
 
 void TrainingRun::evaluate_flight() {
   const PolicyRollout rollout = rollout_policy(*agent_, task_->normalizer(), task_->scaling(), *eval_scene_);
-  EvalRow row;
-  row.episode = history_.episode;
-  row.episode_return = rollout.total_return;
-  row.success = rollout.success;
-  row.steps = rollout.steps;
-  row.collided = rollout.collided;
+  EvalRow row{history_.episode, rollout.total_return, rollout.success, rollout.steps, rollout.collided};
   row.env_steps = history_.env_steps;
   // A standard deterministic path flips between landing and missing from one
   // evaluation to the next, so the best one evaluated is kept apart.
