@@ -18,6 +18,7 @@
 namespace {
 
 using namespace uavbench::rl;
+using uavbench::SettingList;
 
 // A unit point mass on a line, pushed by a bounded force, that has to come
 // to rest at the origin. State (x, v), action a in [-1, 1], explicit Euler

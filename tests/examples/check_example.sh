@@ -91,9 +91,9 @@ case $example in
     [ "$episodes" -eq 30 ] || fail "curve.csv has $episodes episodes of 200 steps, not 30"
     evaluations=$(($(wc -l < "$out/train/evals.csv") - 1))
     [ "$evaluations" -eq 6 ] || fail "evals.csv has $evaluations evaluations, not 6 (one per 1000 steps)"
-    # Doing nothing scores about -70 from these starts; the warm-up's random
-    # policy, evaluated at step 1000, about as much; a policy that brings
-    # the mass to rest, better than -25.
+    # Doing nothing scores about -67 from these starts (-x0² for 200 steps);
+    # the untrained policy, evaluated at step 1000, far worse (-1680 when
+    # measured); one that brings the mass to rest, better than -25 (-15.2).
     python3 - "$out/train/evals.csv" <<'PY' || fail "SAC did not learn point-mass:reach (evals.csv above)"
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
