@@ -90,7 +90,7 @@ LoopConfig known_loop_settings(const SettingList& settings, DeclareArgs... decla
   return config;
 }
 
-// The built-in entries (rl/uav_task_entry.cpp, rl/mujoco_task_entry.cpp).
+// The built-in entries (rl/uav_task.cpp, rl/mujoco_task.cpp; rl/without_mujoco.cpp in a build without MuJoCo).
 EnvironmentEntry uav_environment_entry();
 EnvironmentEntry mujoco_environment_entry();
 
