@@ -39,6 +39,7 @@ void from_json(const json& j, CellConfig& config) {
 
 void to_json(json& j, const CellStepRecord& step) {
   j = {{"step", step.step}, {"argv", step.argv}, {"exit_code", step.exit_code}, {"wall_s", step.wall_s}};
+  if (step.inputs_digest) j["inputs_digest"] = *step.inputs_digest;
 }
 
 void from_json(const json& j, CellStepRecord& step) {
@@ -46,6 +47,7 @@ void from_json(const json& j, CellStepRecord& step) {
   step.argv = j.value("argv", std::vector<std::string>{});
   step.exit_code = j.value("exit_code", 0);
   step.wall_s = j.value("wall_s", 0.0);
+  step.inputs_digest = optional_field<std::string>(j, "inputs_digest");
 }
 
 void to_json(json& j, const CellPlace& place) {

@@ -87,7 +87,7 @@ int run_suite_cell_command(const SuiteCellOptions& options) {
   const auto cell = std::find_if(cells.begin(), cells.end(), [&](const SuiteCell& c) { return c.dir == options.cell; });
   if (cell == cells.end()) throw InputError("--cell: '" + options.cell + "' is not a cell of " + options.file);
   const std::filesystem::path out = std::filesystem::absolute(options.out);
-  if (is_finished(out, *cell)) {
+  if (is_complete(spec, *cell, out)) {
     std::cout << options.cell << ": finished before, nothing to do\n";
     return 0;
   }
@@ -152,12 +152,17 @@ void add_suite_command(CLI::App& app, Action& action) {
   CLI::App* command = app.add_subcommand(
       "suite", "Run every cell (method x scene x seed) of a suite file: train or plan, then eval (a MuJoCo task: train "
                "only); then write the report");
-  command->add_option("FILE", options->file, "Suite YAML (see suites/smoke.yaml)")->required();
+  command->add_option("FILE", options->file,
+                      "Suite YAML (see suites/smoke.yaml); `queries: {SCENE: FILE}` or `{SCENE: [FILE, FILE2, ...]}` "
+                      "has every cell of SCENE answer each query file, the first into queries/, file K into "
+                      "queries-K/ (docs/suites.md, \"Queries\")")
+      ->required();
   command->add_option("--out", options->out, "Output directory: cells/<method>/<scene>/seed-<k>/, report.md")
       ->required();
   command->add_option("--jobs", options->jobs, "Cells run at once, each pinned to one math thread")
       ->check(CLI::Range(1, 64));
-  command->add_flag("--resume", options->resume, "Continue an earlier run in --out; finished cells are not recomputed");
+  command->add_flag("--resume", options->resume, "Continue an earlier run in --out; finished cells are not recomputed (a query file added to a scene's "
+                    "list runs only its own steps in them)");
   command->add_option("--only", options->only,
                       "Run only the cells named by these patterns, METHOD/SCENE/seed-K with shell wildcards "
                       "(e.g. 'sacher*/env2b/*', 'sac/*/seed-[12]'; comma-separated or repeated, so a bracket set has "

@@ -145,7 +145,13 @@ std::string query_paths_figure(const fs::path& root, const fs::path& out, const 
 
 }  // namespace
 
-std::string generalisation_figures_section(const fs::path& root, const fs::path& out, const std::vector<CellResult>& cells) {
+namespace {
+
+// The figures of the scenes' query file `file_number`: for a further file
+// K, named SCENE-queries-K, without the drawn paths (the first file's draw
+// the policies' flights).
+std::string figures_of_query_file(const fs::path& root, const fs::path& out, const std::vector<CellResult>& cells,
+                                  std::size_t file_number) {
   std::vector<std::string> scenes;
   std::map<std::string, std::vector<const CellResult*>> by_scene;
   for (const CellResult& c : cells) {
@@ -163,13 +169,25 @@ std::string generalisation_figures_section(const fs::path& root, const fs::path&
   std::ostringstream md;
   for (const std::string& scene : scenes) {
     const std::vector<MethodQueries> methods = methods_of(by_scene[scene]);
-    for (const std::string& name : {success_and_time_figure(out, scene, methods_of(bars_by_scene[scene])),
-                                    query_paths_figure(root, out, scene, methods),
-                                    time_profile_figure(out, scene, by_scene[scene])}) {
+    const std::string key = file_number > 1 ? scene + "-" + queries_step_files(file_number, false).step : scene;
+    for (const std::string& name : {success_and_time_figure(out, key, methods_of(bars_by_scene[scene])),
+                                    file_number > 1 ? std::string() : query_paths_figure(root, out, scene, methods),
+                                    time_profile_figure(out, key, by_scene[scene])}) {
       if (!name.empty()) md << "![" << name << "](figures/" << name << ".png) ([SVG](figures/" << name << ".svg))\n\n";
     }
   }
   return md.str();
+}
+
+}  // namespace
+
+std::string generalisation_figures_section(const fs::path& root, const fs::path& out, const std::vector<CellResult>& cells) {
+  std::string md = figures_of_query_file(root, out, cells, 1);
+  for (std::size_t k = 2; k <= query_file_count(cells); ++k) {
+    const std::string figures = figures_of_query_file(root, out, cells_on_query_file(cells, k), k);
+    if (!figures.empty()) md += "Query file " + std::to_string(k) + " of each scene:\n\n" + figures;
+  }
+  return md;
 }
 
 }  // namespace uavbench::report

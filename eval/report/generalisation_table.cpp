@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <optional>
@@ -211,7 +212,12 @@ std::vector<CellResult> with_fallback_cells(const std::vector<CellResult>& resul
   return out;
 }
 
-std::string generalisation_section(const std::vector<CellResult>& suite_results, GeneralisationCsv* tables) {
+namespace {
+
+// The tables of the scenes' query file `file_number` (1: queries/, the
+// suite's first file, whose section reads as it did before a scene could
+// have several; K > 1: queries-K/, headed by the file's name).
+std::string query_file_section(const std::vector<CellResult>& suite_results, std::size_t file_number, GeneralisationCsv* tables) {
   const std::vector<CellResult> results = with_fallback_cells(suite_results);
   std::string* csv = &tables->methods;
   std::string* seeds_csv = &tables->seeds;
@@ -234,6 +240,11 @@ std::string generalisation_section(const std::vector<CellResult>& suite_results,
   *versus_csv = "scene,learner,seed,planner,return_vs_planner,both_clean,return_vs_planner_both_clean,"
                 "planner_answer_s_mean,policy_answer_s_mean,training_s,break_even_queries\n";
   std::ostringstream md;
+  if (file_number > 1) {
+    md << "## Generalisation on query file " << file_number << " of each scene\n\n"
+       << "The same cells answered the scene's query file " << file_number << " (the suite's `queries:` list; "
+       << kQueriesStep << "-" << file_number << "/ in each cell): the tables of the first file's section, on these queries.\n\n";
+  } else {
   md << "## Generalisation: one policy for every query, against a planner per query\n\n"
         "Every method answered the same held-out queries (start, goal) of the scene. A policy answers with one flight "
         "(its time: the flight's forward passes and steps); a planner plans each query anew (its time: the planning "
@@ -245,7 +256,8 @@ std::string generalisation_section(const std::vector<CellResult>& suite_results,
         "repaid by answering faster than the reference planner (training time / (planner's mean time per query − "
         "policy's)). Break-even counts time only: it does not ask whether the learner's answers are as good, "
         "which the columns before it say.\n\n";
-  if (results.size() > suite_results.size()) {
+  }
+  if (results.size() > suite_results.size() && file_number == 1) {
     md << "A learner with a fallback has a second row, *LABEL+fallback*: a planner answered where its flight did not "
           "land clean, and its time per query (flight, replay and planning) and its paid time (training and every "
           "planner second) count the planner.\n\n";
@@ -341,7 +353,9 @@ std::string generalisation_section(const std::vector<CellResult>& suite_results,
                       rates_csv(seed_part) + "\n";
       }
     }
-    md << "### " << scene << "\n\n"
+    md << "### " << scene;
+    if (file_number > 1) md << ": " << std::filesystem::path(methods.front().cells.front()->query_file).filename().string();
+    md << "\n\n"
        << queries << " queries" << (reference ? "; reference planner: " + reference->method : "; no planner answered them")
        << ".\n\n"
        << markdown_table({"method", "seeds", "clean landings [95% CI]", "worst seed", "mean return", "gap to best", "vs reference",
@@ -365,6 +379,34 @@ std::string generalisation_section(const std::vector<CellResult>& suite_results,
     tables->time_profile_break_even = time_profile_break_even_csv_header() + tables->time_profile_break_even;
   }
   return md.str();
+}
+
+}  // namespace
+
+std::vector<CellResult> cells_on_query_file(const std::vector<CellResult>& results, std::size_t file_number) {
+  if (file_number <= 1) return results;
+  std::vector<CellResult> cells;
+  for (const CellResult& r : results) {
+    if (r.further_query_files.size() >= file_number - 1) cells.push_back(r.further_query_files[file_number - 2]);
+  }
+  return cells;
+}
+
+std::size_t query_file_count(const std::vector<CellResult>& results) {
+  std::size_t files = 0;
+  for (const CellResult& r : results) {
+    if (r.has_queries) files = std::max(files, 1 + r.further_query_files.size());
+  }
+  return files;
+}
+
+std::string generalisation_section(const std::vector<CellResult>& suite_results, GeneralisationCsv* tables) {
+  std::string md = query_file_section(suite_results, 1, tables);
+  tables->further.assign(query_file_count(suite_results) > 1 ? query_file_count(suite_results) - 1 : 0, {});
+  for (std::size_t k = 2; k <= tables->further.size() + 1; ++k) {
+    md += query_file_section(cells_on_query_file(suite_results, k), k, &tables->further[k - 2]);
+  }
+  return md;
 }
 
 }  // namespace uavbench::report

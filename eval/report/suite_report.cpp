@@ -358,6 +358,16 @@ std::string write_suite_report(const ReportRequest& request) {
   table("generalisation_vs_planners.csv", generalisation_csv.versus_planners);
   table("time_profiles.csv", generalisation_csv.time_profiles);
   table("time_profile_break_even.csv", generalisation_csv.time_profile_break_even);
+  // A scene's further query files K: the same tables, -K after the name.
+  for (std::size_t k = 2; k <= generalisation_csv.further.size() + 1; ++k) {
+    const report::GeneralisationCsv& further = generalisation_csv.further[k - 2];
+    const std::string suffix = "-" + std::to_string(k) + ".csv";
+    table("generalisation" + suffix, further.methods);
+    table("generalisation_seeds" + suffix, further.seeds);
+    table("generalisation_vs_planners" + suffix, further.versus_planners);
+    table("time_profiles" + suffix, further.time_profiles);
+    table("time_profile_break_even" + suffix, further.time_profile_break_even);
+  }
   table("locomotion.csv", locomotion_csv);
   table("locomotion_time.csv", locomotion_time_csv);
   const std::string report_file = (out / "report.md").string();

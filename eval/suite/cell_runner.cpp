@@ -1,5 +1,6 @@
 #include "uavbench/eval/suite/cell_runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -35,6 +36,13 @@ using Clock = std::chrono::steady_clock;
 volatile std::sig_atomic_t g_stop_signal = 0;
 void remember_signal(int signal) { g_stop_signal = signal; }
 
+// FNV-1a of `contents`, as 16 hex digits.
+std::string hex_digest(const std::string& contents) {
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(rl::fnv1a64(contents.data(), contents.size())));
+  return hex;
+}
+
 // The steps of one cell, as the command-line contract defines them
 // (docs/cli.md, "A suite's cell files").
 // `resume_training` continues a checkpointed training run left by an
@@ -59,12 +67,19 @@ std::vector<CellStep> cell_steps(const SuiteSpec& spec, const SuiteCell& cell, b
   steps.push_back({kEvalStep, EvalStep{learner, scene, spec.vehicle_file}, kEvalSummaryFile.in_cell_text()});
   if (const auto queries = spec.queries.find(cell.scene); queries != spec.queries.end()) {
     const PlanStep planner{m.name, scene, m.time_limit_s, cell.seed, m.settings};
-    steps.push_back({kQueriesStep, QueriesStep{learner, scene, queries->second, spec.vehicle_file, planner, ""}, kQueriesSummaryFile.in_cell_text()});
     // The same queries once more with the fallback: the policy alone stays
     // in queries/, as every learner's, and the pair is the comparison.
-    if (!m.fallback.empty()) {
-      steps.push_back({kQueriesFallbackStep, QueriesStep{learner, scene, queries->second, spec.vehicle_file, planner, m.fallback},
-                       kFallbackSummaryFile.in_cell_text()});
+    // Each further file of the scene likewise, into its own folders.
+    for (std::size_t k = 0; k < queries->second.size(); ++k) {
+      const std::string& file = queries->second[k];
+      const std::optional<std::string> digest = k == 0 ? std::nullopt : std::optional(hex_digest(read_file(file)));
+      for (const bool fallback : {false, true}) {
+        if (fallback && m.fallback.empty()) continue;
+        const QueriesStepFiles files = queries_step_files(k + 1, fallback);
+        steps.push_back({files.step,
+                         QueriesStep{learner, scene, file, spec.vehicle_file, planner, fallback ? m.fallback : "", k + 1},
+                         files.summary({}).generic_string(), digest});
+      }
     }
   }
   return steps;
@@ -143,17 +158,6 @@ CellConfig method_config(const SuiteMethod& m, const std::string& scene) {
   return config;
 }
 
-namespace {
-
-// FNV-1a of `contents`, as 16 hex digits.
-std::string hex_digest(const std::string& contents) {
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(rl::fnv1a64(contents.data(), contents.size())));
-  return hex;
-}
-
-}  // namespace
-
 std::string inputs_digest(const SuiteSpec& spec, const SuiteCell& cell) {
   // A MuJoCo cell reads its task's model (built into the program, which a
   // new build may change) and nothing else: no vehicle, queries or demonstrations.
@@ -166,7 +170,7 @@ std::string inputs_digest(const SuiteSpec& spec, const SuiteCell& cell) {
   // Only a scene with queries adds them, so older cells keep their digest.
   if (const auto queries = spec.queries.find(cell.scene); queries != spec.queries.end()) {
     contents += '\0';
-    contents += read_file(queries->second);
+    contents += read_file(queries->second.front());
   }
   for (const std::string& demonstration : cell.method->demonstrations) {
     contents += '\0';
@@ -201,6 +205,12 @@ bool is_finished(const fs::path& out, const SuiteCell& cell) { return fs::exists
 bool prepare_cell_directory(const SuiteCell& cell, const fs::path& dir) {
   const bool resume_training = is_learner(cell) && fs::exists(kTrainStateFile.in_cell(dir));
   std::error_code ec;
+  // A finished cell runs only the steps of query files added since
+  // (run_suite_cell): it is kept, never started over.
+  if (fs::exists(kCellRecordFile.in_cell(dir))) {
+    fs::remove(kCellFailedFile.in_cell(dir), ec);
+    return false;
+  }
   if (resume_training) {
     fs::remove(kCellFailedFile.in_cell(dir), ec);  // the failure of the attempt that left the checkpoint
   } else {
@@ -238,8 +248,75 @@ CellRecord cell_record(const SuiteSpec& spec, const SuiteCell& cell, const std::
   return record;
 }
 
+namespace {
+
+// Runs one step of the cell in `dir` and appends its record; its exit
+// code, or nullopt when a signal stopped it.
+std::optional<int> run_step(const CellStep& step, const std::string& program, const fs::path& dir, CellRecord* record) {
+  const std::vector<std::string> argv = step_argv(program, step);
+  const auto start = Clock::now();
+  const int status = run_process(argv, dir, dir / (step.name + ".log"));
+  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+  if (WIFSIGNALED(status) && (WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM)) return std::nullopt;
+  const int exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  record->steps.push_back({step.name, argv, exit_code, wall, step.inputs_digest});
+  if (g_stop_signal) return std::nullopt;
+  return exit_code;
+}
+
+int fail_cell(CellRecord record, const CellStep& step, int exit_code, const fs::path& dir) {
+  record.status = "failed";
+  record.reason = step.name + " exited " + std::to_string(exit_code) + ": " + last_line(dir / (step.name + ".log"));
+  write_file_atomically(kCellFailedFile.in_cell(dir).string(), cell_file_text(record));
+  return 1;
+}
+
+// A finished cell whose scene has gained query files since: only their
+// steps run, each from an empty folder, and cell.json gains their records;
+// the rest of the cell stays as it was.
+int complete_finished_cell(const SuiteSpec& spec, const SuiteCell& cell, const fs::path& dir, const std::string& program) {
+  CellRecord record = read_cell_record<CellRecord>(kCellRecordFile.in_cell(dir));
+  const std::vector<std::string> to_run = further_query_steps(spec, cell, dir).to_run;
+  for (const CellStep& step : cell_steps(spec, cell, false)) {
+    if (std::find(to_run.begin(), to_run.end(), step.name) == to_run.end()) continue;
+    std::error_code ec;
+    fs::remove_all(dir / step.name, ec);  // what an interrupted attempt left
+    std::erase_if(record.steps, [&](const CellStepRecord& s) { return s.step == step.name; });
+    const std::optional<int> exit_code = run_step(step, program, dir, &record);
+    if (!exit_code) return 2;
+    if (*exit_code != 0 || !fs::exists(dir / step.required_output)) return fail_cell(record, step, *exit_code, dir);
+  }
+  write_file_atomically(kCellRecordFile.in_cell(dir).string(), cell_file_text(record));
+  return 0;
+}
+
+}  // namespace
+
+FurtherQuerySteps further_query_steps(const SuiteSpec& spec, const SuiteCell& cell, const fs::path& dir) {
+  FurtherQuerySteps further;
+  if (!fs::exists(kCellRecordFile.in_cell(dir))) return further;
+  const CellRecord record = read_cell_record<CellRecord>(kCellRecordFile.in_cell(dir));
+  for (const CellStep& step : cell_steps(spec, cell, false)) {
+    if (!step.inputs_digest) continue;  // the cell's own steps: kept with the cell
+    const auto recorded = std::find_if(record.steps.rbegin(), record.steps.rend(),
+                                       [&](const CellStepRecord& s) { return s.step == step.name; });
+    const bool answered = recorded != record.steps.rend() && recorded->exit_code == 0 && fs::exists(dir / step.required_output);
+    if (!answered) {
+      further.to_run.push_back(step.name);
+    } else if (recorded->inputs_digest != step.inputs_digest) {
+      further.changed.push_back(step.name);
+    }
+  }
+  return further;
+}
+
+bool is_complete(const SuiteSpec& spec, const SuiteCell& cell, const fs::path& out) {
+  return is_finished(out, cell) && further_query_steps(spec, cell, out / cell.dir).to_run.empty();
+}
+
 int run_suite_cell(const SuiteSpec& spec, const SuiteCell& cell, const fs::path& dir, const std::string& program,
                    bool resume_training, const CellPlace& place) {
+  if (fs::exists(kCellRecordFile.in_cell(dir))) return complete_finished_cell(spec, cell, dir, program);
   CellRecord record = cell_record(spec, cell, "finished");
   record.resumed_training = resume_training;
   record.config = cell_config(spec, cell);
@@ -249,14 +326,8 @@ int run_suite_cell(const SuiteSpec& spec, const SuiteCell& cell, const fs::path&
   bool skip_eval = false;  // the planner found no path to evaluate
   for (const CellStep& step : steps) {
     if (skip_eval && step.name == kEvalStep) continue;
-    const std::vector<std::string> argv = step_argv(program, step);
-    const auto start = Clock::now();
-    const int status = run_process(argv, dir, dir / (step.name + ".log"));
-    const double wall = std::chrono::duration<double>(Clock::now() - start).count();
-    if (WIFSIGNALED(status) && (WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM)) return 2;
-    const int exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    record.steps.push_back({step.name, argv, exit_code, wall});
-    if (g_stop_signal) return 2;
+    const std::optional<int> exit_code = run_step(step, program, dir, &record);
+    if (!exit_code) return 2;
     // A planner without an exact solution exits non-zero by contract yet
     // still reports: an approximate path is scored like any other, and no
     // path at all is a result (an unsuccessful cell), not a harness failure.
@@ -265,16 +336,11 @@ int run_suite_cell(const SuiteSpec& spec, const SuiteCell& cell, const fs::path&
     if (planner_reported && !has_output) {
       record.status = "no_path";
       // Nothing to evaluate; the queries, if any, are planned all the same.
-      if (steps.back().name != kQueriesStep) break;
+      if (!std::holds_alternative<QueriesStep>(steps.back().command)) break;
       skip_eval = true;
       continue;
     }
-    if (!has_output || (exit_code != 0 && !planner_reported)) {
-      record.status = "failed";
-      record.reason = step.name + " exited " + std::to_string(exit_code) + ": " + last_line(dir / (step.name + ".log"));
-      write_file_atomically(kCellFailedFile.in_cell(dir).string(), cell_file_text(record));
-      return 1;
-    }
+    if (!has_output || (*exit_code != 0 && !planner_reported)) return fail_cell(record, step, *exit_code, dir);
   }
   write_file_atomically(kCellRecordFile.in_cell(dir).string(), cell_file_text(record));
   return 0;

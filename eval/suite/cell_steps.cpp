@@ -56,7 +56,7 @@ struct ArgvOf {
               "--time-limit", format_double(s.planner.time_limit_s), "--seed", std::to_string(s.planner.seed)};
       add_settings(s.planner.settings, &argv);
     }
-    argv.insert(argv.end(), {"--queries", s.query_file, "--out", s.fallback.empty() ? kQueriesStep : kQueriesFallbackStep});
+    argv.insert(argv.end(), {"--queries", s.query_file, "--out", queries_step_files(s.file_number, !s.fallback.empty()).step});
     if (!s.fallback.empty()) argv.insert(argv.end(), {"--fallback", s.fallback});
     if (!s.vehicle_file.empty()) argv.insert(argv.end(), {"--vehicle", s.vehicle_file});
     return argv;

@@ -197,7 +197,7 @@ class SlurmWatch {
     for (std::size_t i = 0; i < book_.cells().size(); ++i) {
       const int task = static_cast<int>(i);
       if (book_.ended(i)) continue;
-      if (fs::exists(kCellRecordFile.in_cell(out_ / book_.cells()[i]->dir))) {
+      if (is_complete(spec_, *book_.cells()[i], out_)) {
         book_.finished(i);
         continue;
       }

@@ -301,12 +301,26 @@ void read_methods(const YamlReader& r, const YAML::Node& root, SuiteSpec* out) {
   }
 }
 
-// queries: {SCENE: FILE}, files relative to the suite file, each read and
-// checked against its scene now rather than in every cell.
-std::map<std::string, std::string> read_query_files(const YamlReader& r, const YAML::Node& node, const SuiteSpec& spec) {
-  std::map<std::string, std::string> files;
+// One query file of `scene` at `field`, relative to the suite file, read
+// and checked against its scene now rather than in every cell.
+std::string read_query_file(const YamlReader& r, const YAML::Node& node, const std::string& field, const SuiteSpec& spec,
+                            const std::string& scene) {
+  const std::string absolute = suite_relative_path(r, r.text(node, field));
+  try {
+    check_queries_for_scene(read_queries_csv(absolute), load_scene(resolve_suite_scene(spec, scene)), absolute);
+  } catch (const InputError& e) {
+    r.fail(field, e.what());
+  }
+  return absolute;
+}
+
+// queries: {SCENE: FILE or [FILE, FILE, ...]}: each scene's query files,
+// the first answered into queries/ as a single file is, each further one
+// into its own step (cell_files.hpp, queries_step_files).
+std::map<std::string, std::vector<std::string>> read_query_files(const YamlReader& r, const YAML::Node& node, const SuiteSpec& spec) {
+  std::map<std::string, std::vector<std::string>> files;
   if (!node) return files;
-  if (!node.IsMap()) r.fail("queries", "expected a map of scene: query file");
+  if (!node.IsMap()) r.fail("queries", "expected a map of scene: query file (or list of query files)");
   for (const auto& entry : node) {
     const std::string scene = r.text(entry.first, "queries");
     const std::string field = "queries." + scene;
@@ -318,13 +332,22 @@ std::map<std::string, std::string> read_query_files(const YamlReader& r, const Y
       r.fail(field, "a " + std::string(rl::environment_kind_traits(scene).name) +
                         " has no start and goal to query; queries are for randomised UAV scenes");
     }
-    const std::string absolute = suite_relative_path(r, r.text(entry.second, field));
-    try {
-      check_queries_for_scene(read_queries_csv(absolute), load_scene(resolve_suite_scene(spec, scene)), absolute);
-    } catch (const InputError& e) {
-      r.fail(field, e.what());
+    std::vector<std::string>& scene_files = files[scene];
+    if (!entry.second.IsSequence()) {
+      scene_files.push_back(read_query_file(r, entry.second, field, spec, scene));
+      continue;
     }
-    files[scene] = absolute;
+    if (entry.second.size() == 0) r.fail(field, "an empty list; give one query file or a list of them");
+    for (std::size_t i = 0; i < entry.second.size(); ++i) {
+      const std::string at = field + "[" + std::to_string(i) + "]";
+      const std::string file = read_query_file(r, entry.second[i], at, spec, scene);
+      for (std::size_t k = 0; k < scene_files.size(); ++k) {
+        if (std::filesystem::equivalent(scene_files[k], file)) {
+          r.fail(at, "'" + file + "' is listed twice (also " + field + "[" + std::to_string(k) + "])");
+        }
+      }
+      scene_files.push_back(file);
+    }
   }
   return files;
 }

@@ -62,7 +62,7 @@ std::vector<std::string> read_learner_demonstrations(const YamlReader& r, const 
 }
 
 std::string read_learner_fallback(const YamlReader& r, const YAML::Node& node, const std::string& field,
-                                  const std::vector<std::string>& scenes, const std::map<std::string, std::string>& queries) {
+                                  const std::vector<std::string>& scenes, const std::map<std::string, std::vector<std::string>>& queries) {
   const std::string at = field + ".fallback";
   const std::string spec = r.text(node, at);
   try {

@@ -114,6 +114,58 @@ std::vector<bool> easy_split(const std::string& scene_name, const std::vector<ev
   }
 }
 
+// The answers to the scene's query file `file_number` (its queries-K/ and
+// queries-K-fallback/), in place of any read before.
+void read_query_answers(const fs::path& cell_dir, std::size_t file_number, CellResult* result, fs::path* reading) {
+  CellResult& r = *result;
+  r.has_queries = false;
+  r.query_file.clear();
+  r.query_returns.clear();
+  r.query_clean.clear();
+  r.query_answer_s.clear();
+  r.query_track_rms.clear();
+  r.query_easy.clear();
+  r.queries_answer_s_total = r.query_time_limit_s = CellResult::kMissing;
+  r.fallback.reset();
+  const QueriesStepFiles own = queries_step_files(file_number, false);
+  const QueriesStepFiles with_fallback = queries_step_files(file_number, true);
+  if (fs::exists(own.summary(cell_dir))) {
+    *reading = own.summary(cell_dir);
+    const QueriesSummary summary = read_cell_json(*reading).get<QueriesSummary>();
+    *reading = own.outcomes(cell_dir);
+    r.has_queries = true;
+    r.query_file = summary.query_file;
+    r.queries_answer_s_total = summary.answer_s_total;
+    r.query_time_limit_s = summary.time_limit_s;
+    const std::vector<eval::QueryOutcome> outcomes = eval::read_query_outcomes_csv(reading->string());
+    for (const eval::QueryOutcome& o : outcomes) {
+      r.query_returns.push_back(o.answered ? o.total_return : CellResult::kMissing);
+      r.query_clean.push_back(o.clean);
+      r.query_answer_s.push_back(o.answer_s);
+      r.query_track_rms.push_back(o.track_rms_pos);
+    }
+    r.query_easy = easy_split(r.scene, outcomes);
+  }
+  if (fs::exists(with_fallback.summary(cell_dir))) {
+    *reading = with_fallback.summary(cell_dir);
+    const QueriesSummary summary = read_cell_json(*reading).get<QueriesSummary>();
+    CellResult::FallbackQueries fallback;
+    if (summary.fallback) {
+      fallback.teacher = summary.fallback->teacher;
+      fallback.planner_s_total = summary.fallback->planner_s_total;
+    }
+    *reading = with_fallback.outcomes(cell_dir);
+    for (const eval::QueryOutcome& o : eval::read_query_outcomes_csv(reading->string())) {
+      fallback.returns.push_back(o.answered ? o.total_return : CellResult::kMissing);
+      fallback.clean.push_back(o.clean);
+      fallback.answer_s.push_back(o.answer_s);
+      fallback.track_rms.push_back(o.track_rms_pos);
+    }
+    r.fallback = std::move(fallback);
+  }
+}
+
+
 CellResult read_cell(const fs::path& root, const fs::path& file, fs::path* reading) {
   *reading = file;
   const CellRecord cell = read_cell_json(file).get<CellRecord>();
@@ -175,40 +227,7 @@ CellResult read_cell(const fs::path& root, const fs::path& file, fs::path* readi
     r.path_x = extent(PathColumns::kX);
     r.path_y = extent(PathColumns::kY);
   }
-  if (fs::exists(kQueriesSummaryFile.in_cell(cell_dir))) {
-    *reading = kQueriesSummaryFile.in_cell(cell_dir);
-    const QueriesSummary summary = read_cell_json(*reading).get<QueriesSummary>();
-    *reading = kQueriesOutcomesFile.in_cell(cell_dir);
-    r.has_queries = true;
-    r.query_file = summary.query_file;
-    r.queries_answer_s_total = summary.answer_s_total;
-    r.query_time_limit_s = summary.time_limit_s;
-    const std::vector<eval::QueryOutcome> outcomes = eval::read_query_outcomes_csv(reading->string());
-    for (const eval::QueryOutcome& o : outcomes) {
-      r.query_returns.push_back(o.answered ? o.total_return : CellResult::kMissing);
-      r.query_clean.push_back(o.clean);
-      r.query_answer_s.push_back(o.answer_s);
-      r.query_track_rms.push_back(o.track_rms_pos);
-    }
-    r.query_easy = easy_split(r.scene, outcomes);
-  }
-  if (fs::exists(kFallbackSummaryFile.in_cell(cell_dir))) {
-    *reading = kFallbackSummaryFile.in_cell(cell_dir);
-    const QueriesSummary summary = read_cell_json(*reading).get<QueriesSummary>();
-    CellResult::FallbackQueries fallback;
-    if (summary.fallback) {
-      fallback.teacher = summary.fallback->teacher;
-      fallback.planner_s_total = summary.fallback->planner_s_total;
-    }
-    *reading = kFallbackOutcomesFile.in_cell(cell_dir);
-    for (const eval::QueryOutcome& o : eval::read_query_outcomes_csv(reading->string())) {
-      fallback.returns.push_back(o.answered ? o.total_return : CellResult::kMissing);
-      fallback.clean.push_back(o.clean);
-      fallback.answer_s.push_back(o.answer_s);
-      fallback.track_rms.push_back(o.track_rms_pos);
-    }
-    r.fallback = std::move(fallback);
-  }
+  read_query_answers(cell_dir, 1, &r, reading);
   if (r.kind == "learner") read_training(cell_dir, &r);
   if (r.kind == "planner" && fs::exists(kPlanRunFile.in_cell(cell_dir))) {
     *reading = kPlanRunFile.in_cell(cell_dir);
@@ -219,6 +238,13 @@ CellResult read_cell(const fs::path& root, const fs::path& file, fs::path* readi
       r.dubins_max_deviation_m = deviation->second;
     }
     r.plan_status = run.status;
+  }
+  // The scene's further query files: the cell as if each were its only one.
+  for (std::size_t k = 2; fs::exists(queries_step_files(k, false).summary(cell_dir)); ++k) {
+    CellResult answers = r;
+    answers.further_query_files.clear();
+    read_query_answers(cell_dir, k, &answers, reading);
+    r.further_query_files.push_back(std::move(answers));
   }
   return r;
 }

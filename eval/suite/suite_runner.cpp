@@ -106,6 +106,11 @@ void check_kept_cells(const SuiteSpec& spec, const std::vector<SuiteCell>& cells
       throw InputError(where + ": its scene, vehicle or demonstration file changed since the cell was made " +
                        "(content digest differs); delete that cell directory to recompute it, or choose another --out");
     }
+    // A further query file answers in a step of its own, so only that step is redone.
+    if (const std::vector<std::string> changed = further_query_steps(spec, cell, out / cell.dir).changed; !changed.empty()) {
+      throw InputError((fs::path(where) / changed.front()).string() + ": answered a query file other than the suite's " +
+                       "file for it now (content digest differs); delete that folder to answer the file again, or choose another --out");
+    }
   }
 }
 
@@ -244,7 +249,7 @@ SuiteRunSummary run_suite(const SuiteSpec& spec, const SuiteRunOptions& options)
   std::vector<const SuiteCell*> pending;
   std::vector<FinishedCellTime> finished_times;
   for (const SuiteCell& cell : cells) {
-    if (!is_finished(out, cell)) {
+    if (!is_complete(spec, cell, out)) {
       if (options.only.empty() || matches_any(options.only, cell)) {
         pending.push_back(&cell);
       } else {

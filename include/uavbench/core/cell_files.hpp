@@ -20,6 +20,7 @@
 //   queries/paths.csv      (eval/queries)      the answered queries' paths
 //   queries-fallback/      (the three above)   a learner with a fallback: the same queries, a planner
 //                                              answering where the policy's flight does not land clean
+//   queries-K/, queries-K-fallback/            the scene's query file K = 2, 3, ... (queries_step_files)
 //
 // They live in core because rl writes run.json and may use only core and env.
 //
@@ -35,6 +36,7 @@
 // outputs' one vocabulary (`landed`, `clean`) still reads under its old name
 // (`success`), so that committed cells load and their reports stay as they are.
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <limits>
@@ -97,6 +99,22 @@ inline constexpr CellFile kQueriesPathsFile{kQueriesStep, "paths.csv"};
 inline constexpr CellFile kFallbackSummaryFile{kQueriesFallbackStep, "queries.json"};
 inline constexpr CellFile kFallbackOutcomesFile{kQueriesFallbackStep, "queries.csv"};
 
+// The step of a scene's query file `file_number` (docs/suites.md,
+// "Queries"): file 1 is queries/ (queries-fallback/), each further file K
+// its own queries-K/ (queries-K-fallback/) with the same three files, so
+// that adding a file to a suite adds steps and leaves the first one's.
+struct QueriesStepFiles {
+  std::string step;  // also its log's name
+  std::filesystem::path summary(const std::filesystem::path& cell_dir) const { return cell_dir / step / kQueriesSummaryFile.name; }
+  std::filesystem::path outcomes(const std::filesystem::path& cell_dir) const { return cell_dir / step / kQueriesOutcomesFile.name; }
+  std::filesystem::path paths(const std::filesystem::path& cell_dir) const { return cell_dir / step / kQueriesPathsFile.name; }
+};
+inline QueriesStepFiles queries_step_files(std::size_t file_number, bool fallback) {
+  std::string step = kQueriesStep;
+  if (file_number > 1) step += "-" + std::to_string(file_number);
+  return {fallback ? step + "-fallback" : step};
+}
+
 // The final path of a learner's or a planner's cell.
 inline const CellFile& final_path_file(bool learner) { return learner ? kTrainPathFile : kPlanPathFile; }
 
@@ -155,6 +173,9 @@ struct CellStepRecord {
   std::vector<std::string> argv;  // the command line, program first
   int exit_code = 0;
   double wall_s = 0.0;
+  // A further query file's step (queries-K): the digest of that file, so
+  // that a resume notices it edited; absent from every other step.
+  std::optional<std::string> inputs_digest;
 };
 void to_json(nlohmann::json& j, const CellStepRecord& step);
 void from_json(const nlohmann::json& j, CellStepRecord& step);

@@ -1,7 +1,7 @@
 uavbench_add_test(uavbench_suite_tests
   SOURCES suite_file_test.cpp suite_progress_test.cpp suite_results_test.cpp suite_integration_test.cpp
     suite_demonstrations_test.cpp kill_resume_soak_test.cpp slurm_backend_test.cpp suite_queries_test.cpp
-    suite_fallback_test.cpp suite_time_profile_test.cpp
+    suite_fallback_test.cpp suite_time_profile_test.cpp suite_query_files_test.cpp
     method_environment_test.cpp
   LIBS uavbench_suite uavbench_report uavbench_rl uavbench_planners nlohmann_json::nlohmann_json)
 add_dependencies(uavbench_suite_tests uavbench)

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "uavbench/core/cell_files.hpp"
 #include "uavbench/eval/suite/suite_file.hpp"
@@ -32,15 +33,27 @@ std::optional<CellConfig> recorded_config(const std::filesystem::path& dir);
 
 bool is_learner(const SuiteCell& cell);
 
+// A finished cell's steps of its scene's further query files (queries-K,
+// K > 1; docs/suites.md, "Queries") against the suite's: those still to
+// run (the file was added since, or its answer is gone) and those
+// answered from other contents than the file's now (edited or reordered;
+// a resume refuses them). Both empty for a cell without cell.json.
+struct FurtherQuerySteps {
+  std::vector<std::string> to_run, changed;
+};
+FurtherQuerySteps further_query_steps(const SuiteSpec& spec, const SuiteCell& cell, const std::filesystem::path& dir);
+
 // A cell's record with who it is filled in (method, kind, name, scene and
 // its reference, seed, indices) and `status`; cell.json and failed.json
 // start from it, whichever backend writes them.
 CellRecord cell_record(const SuiteSpec& spec, const SuiteCell& cell, const std::string& status);
 bool is_finished(const std::filesystem::path& out, const SuiteCell& cell);
+// Finished, with every query file of its scene answered: nothing to run.
+bool is_complete(const SuiteSpec& spec, const SuiteCell& cell, const std::filesystem::path& out);
 
 // Makes the cell's directory ready to run: an unfinished earlier attempt
 // starts over, except a training run that left a checkpoint, which
-// continues where it stopped. Returns whether training resumes.
+// continues where it stopped, and a finished cell, which is kept. Returns whether training resumes.
 bool prepare_cell_directory(const SuiteCell& cell, const std::filesystem::path& dir);
 
 // The place this process runs in: `backend` and the host; for "slurm" the
@@ -49,7 +62,8 @@ CellPlace this_place(const std::string& backend);
 
 // Runs the cell's steps (train or plan, then eval; a MuJoCo task's only train) in `dir` with `program`,
 // each a subprocess, and writes cell.json last (failed.json when a step
-// failed). Returns 0 finished, 1 failed, 2 interrupted by SIGINT or SIGTERM
+// failed); in a finished cell, only the steps further_query_steps() says
+// are to run. Returns 0 finished, 1 failed, 2 interrupted by SIGINT or SIGTERM
 // (the step got the signal too, so that a trainer checkpointed).
 int run_suite_cell(const SuiteSpec& spec, const SuiteCell& cell, const std::filesystem::path& dir,
                    const std::string& program, bool resume_training, const CellPlace& place);

@@ -5,6 +5,7 @@
 // cell.json records those command lines, so that any cell can be rerun by
 // hand.
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -48,7 +49,8 @@ struct EvalStep {
 // Every query of a query file answered by the trained policy (`eval
 // --policy train --queries`) or by the planner (`plan --queries`), into the
 // cell's queries/; with a fallback, the policy and its planner (`eval
-// --policy train --queries --fallback`), into queries-fallback/.
+// --policy train --queries --fallback`), into queries-fallback/. The
+// scene's further query files go to queries-K/ and queries-K-fallback/.
 struct QueriesStep {
   bool policy = true;  // false: the planner
   std::string scene;
@@ -57,12 +59,16 @@ struct QueriesStep {
   PlanStep planner;  // the planner's step, when not a policy
   // A policy's `--fallback TEACHER`, into the cell's queries-fallback/; "" = none.
   std::string fallback;
+  std::size_t file_number = 1;  // which of the scene's query files: 1 is queries/, K > 1 queries-K/
 };
 
 struct CellStep {
-  std::string name;  // "train", "plan", "eval", "queries", "queries-fallback": also its log file's name
+  std::string name;  // "train", "plan", "eval", "queries", "queries-fallback", "queries-2", ...: also its log file's name
   std::variant<TrainStep, PlanStep, EvalStep, QueriesStep> command;
   std::string required_output;  // relative to the cell; checked after the step
+  // A further query file's step: the digest of that file, recorded with
+  // the step in cell.json (the cell's own digest covers the first file only).
+  std::optional<std::string> inputs_digest;
 };
 
 // The command line of `step` run by `program` (the uavbench executable).

@@ -51,10 +51,13 @@ struct SuiteMethod {
 //     - {planner: nlopt-slsqp, time_limit: 10, seeds: [1]}   # some of the seeds only
 //   eval: {vehicle: vehicle.yaml}   # optional
 //   queries: {env1-random: queries/env1-random.csv}   # optional, per scene
+//   queries: {env2-random: [queries/a.csv, queries/b.csv]}   # or several files
 //
 // A scene with a query file gets one more step per cell: every method
 // answers each query (`eval --policy --queries`, `plan --queries`), and the
-// report adds its generalisation table (docs/generalisation.md).
+// report adds its generalisation table (docs/generalisation.md). Each
+// further file K of a list adds one step more (queries-K/) and a table of
+// its own; the first file is answered as a single one is.
 //
 // Scenes may also be MuJoCo locomotion tasks, `mujoco:TASK[-velocity]`
 // (docs/mujoco.md): learners train there for `steps` (environment steps),
@@ -74,9 +77,9 @@ struct SuiteSpec {
   std::vector<std::uint64_t> seeds;
   std::vector<SuiteMethod> methods;
   std::string vehicle_file;  // "" = the vehicle defaults
-  // Scene (as the suite names it) -> query file, absolute; checked against
-  // the scene when the suite is read.
-  std::map<std::string, std::string> queries;
+  // Scene (as the suite names it) -> its query files, absolute, in the
+  // suite's order (never empty); checked against the scene when the suite is read.
+  std::map<std::string, std::vector<std::string>> queries;
 };
 
 // One cell: a method on a scene with a seed, in directory `dir` (relative to

@@ -28,6 +28,6 @@ std::vector<std::string> read_learner_demonstrations(const YamlReader& r, const 
 // queries its flights do not land clean; refused on a scene without a
 // query file (`queries` of the suite), where it would be silently unused.
 std::string read_learner_fallback(const YamlReader& r, const YAML::Node& node, const std::string& field,
-                                  const std::vector<std::string>& scenes, const std::map<std::string, std::string>& queries);
+                                  const std::vector<std::string>& scenes, const std::map<std::string, std::vector<std::string>>& queries);
 
 }  // namespace uavbench

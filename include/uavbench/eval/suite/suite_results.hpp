@@ -107,6 +107,10 @@ struct CellResult {
   // report's LABEL+fallback row (a learner's compute is its training and
   // every teacher second).
   double fallback_planning_s = 0.0;
+  // The scene's further query files (queries-2/, queries-3/, ...; docs/
+  // suites.md, "Queries"), in order: each the cell as if that file were its
+  // only one, every query field above read from its folders. Empty without.
+  std::vector<CellResult> further_query_files;
 
   // A learner on a MuJoCo task (docs/mujoco.md): no path, no eval step, no
   // curve.csv of the UAV loop's columns; none of the fields above but who
