@@ -169,7 +169,8 @@ std::string figures_of_query_file(const fs::path& root, const fs::path& out, con
   std::ostringstream md;
   for (const std::string& scene : scenes) {
     const std::vector<MethodQueries> methods = methods_of(by_scene[scene]);
-    const std::string key = file_number > 1 ? scene + "-" + queries_step_files(file_number, false).step : scene;
+    std::string key = scene;
+    if (file_number > 1) key.append("-").append(queries_step_files(file_number, false).step);
     for (const std::string& name : {success_and_time_figure(out, key, methods_of(bars_by_scene[scene])),
                                     file_number > 1 ? std::string() : query_paths_figure(root, out, scene, methods),
                                     time_profile_figure(out, key, by_scene[scene])}) {
@@ -185,7 +186,8 @@ std::string generalisation_figures_section(const fs::path& root, const fs::path&
   std::string md = figures_of_query_file(root, out, cells, 1);
   for (std::size_t k = 2; k <= query_file_count(cells); ++k) {
     const std::string figures = figures_of_query_file(root, out, cells_on_query_file(cells, k), k);
-    if (!figures.empty()) md += "Query file " + std::to_string(k) + " of each scene:\n\n" + figures;
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "text" + std::string.
+    if (!figures.empty()) md.append("Query file ").append(std::to_string(k)).append(" of each scene:\n\n").append(figures);
   }
   return md;
 }

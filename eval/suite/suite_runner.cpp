@@ -108,8 +108,10 @@ void check_kept_cells(const SuiteSpec& spec, const std::vector<SuiteCell>& cells
     }
     // A further query file answers in a step of its own, so only that step is redone.
     if (const std::vector<std::string> changed = further_query_steps(spec, cell, out / cell.dir).changed; !changed.empty()) {
-      throw InputError((fs::path(where) / changed.front()).string() + ": answered a query file other than the suite's " +
-                       "file for it now (content digest differs); delete that folder to answer the file again, or choose another --out");
+      std::string message = (fs::path(where) / changed.front()).string();
+      message.append(": answered a query file other than the suite's file for it now (content digest differs); ")
+          .append("delete that folder to answer the file again, or choose another --out");
+      throw InputError(message);
     }
   }
 }

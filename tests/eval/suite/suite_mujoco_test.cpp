@@ -181,7 +181,7 @@ TEST(SuiteMujocoTest, AMujocoTrainStepGivesStepsInPlaceOfEpisodes) {
             (std::vector<std::string>{"--steps", "1000000", "--seed", "7", "--resume", "train"}));
   // A cell from before config.json is read back with its steps.
   CellRecord old;
-  old.steps.push_back({"train", argv, 0, 1.0});
+  old.steps.push_back({"train", argv, 0, 1.0, std::nullopt});
   const std::optional<CellConfig> config = config_from_recorded_steps(old);
   ASSERT_TRUE(config.has_value());
   EXPECT_EQ(config->steps, std::optional<std::uint64_t>(1000000));

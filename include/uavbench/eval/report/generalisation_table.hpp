@@ -27,7 +27,7 @@ struct GeneralisationCsv {
   std::string time_profile_break_even;  // time_profile_break_even.csv
   // The scenes' further query files K = 2, 3, ... (queries-K/), at K - 2:
   // the same tables, written as generalisation-K.csv and so on.
-  std::vector<GeneralisationCsv> further;
+  std::vector<GeneralisationCsv> further{};
 };
 // `results` with a cell LABEL+fallback after the cells of each learner
 // with a fallback (queries-fallback/; the same scene and label), in the

@@ -68,7 +68,7 @@ struct CellStep {
   std::string required_output;  // relative to the cell; checked after the step
   // A further query file's step: the digest of that file, recorded with
   // the step in cell.json (the cell's own digest covers the first file only).
-  std::optional<std::string> inputs_digest;
+  std::optional<std::string> inputs_digest{};
 };
 
 // The command line of `step` run by `program` (the uavbench executable).
