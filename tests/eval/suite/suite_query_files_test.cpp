@@ -129,6 +129,13 @@ TEST(SuiteQueryFilesTest, AnEmptyListAMissingFileOrAFileListedTwiceIsOneErrorNam
             std::string::npos);
 }
 
+TEST(SuiteQueryFilesTest, TheHelpSaysAScenesQueriesMayBeAList) {
+  const CliRun help = run_cli("suite --help");
+  ASSERT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("{SCENE: [FILE, FILE2, ...]}"), std::string::npos) << help.out;
+  EXPECT_NE(help.out.find("file K into queries-K/"), std::string::npos) << help.out;
+}
+
 TEST(SuiteQueryFilesTest, EachFurtherFileIsAStepOfItsOwnWithItsFallbackStep) {
   EXPECT_EQ(queries_step_files(1, false).step, kQueriesStep);
   EXPECT_EQ(queries_step_files(1, true).step, kQueriesFallbackStep);
