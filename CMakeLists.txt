@@ -60,6 +60,8 @@ enable_testing()
 # Dependencies point one way (docs/layout.md):
 #   core <- {env, mujoco}; env <- {rl, planners, eval/tracking}; mujoco <- rl
 #   {rl, planners, eval/tracking} <- eval/queries <- eval/suite <- eval/report <- eval/cli
+# and inside rl: core <- rl/nn <- rl/replay <- rl/agents <- rl/training,
+# the one of them that uses env and mujoco (rl/CMakeLists.txt);
 # and a target links only the rooms it may use; tests/layout checks the
 # includes against the same rule.
 foreach(part core env mujoco rl planners eval)

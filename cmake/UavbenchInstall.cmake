@@ -1,8 +1,10 @@
 # `cmake --install build --prefix PREFIX`: the rooms' libraries as
-# uavbench::core ... uavbench::report, the command line as uavbench::cli and
-# uavbench::cli_main, the uavbench program, the headers and the CMake
-# package, so that another project's find_package(uavbench) builds a
-# uavbench program with methods of its own (examples/, docs/adding-an-agent.md).
+# uavbench::core ... uavbench::report (rl's four rooms as uavbench::rl_nn,
+# rl_replay, rl_agents, rl_training, and all of them as uavbench::rl), the
+# command line as uavbench::cli and uavbench::cli_main, the uavbench
+# program, the headers and the CMake package, so that another project's
+# find_package(uavbench) builds a uavbench program with methods of its own
+# (examples/, docs/adding-an-agent.md).
 # Each room installs its target (uavbench_install_target); this file the rest.
 include(CMakePackageConfigHelpers)
 

@@ -2,8 +2,8 @@
 // payload past the checksum, where a mutated byte reaches the network
 // shapes and weights a reader must refuse rather than trust.
 #include "fuzz_input.hpp"
-#include "uavbench/rl/binary_io.hpp"
-#include "uavbench/rl/checkpoint.hpp"
+#include "uavbench/rl/nn/binary_io.hpp"
+#include "uavbench/rl/training/checkpoint.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace uavbench;

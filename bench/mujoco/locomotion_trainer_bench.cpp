@@ -1,6 +1,6 @@
 // Training steps per second end to end: rl::train on each MuJoCo task (the
-// loop of rl/locomotion_trainer.cpp), with and without a velocity goal, and
-// on the UAV scene env1 (rl/trainer.cpp) for comparison; agent sac with its
+// loop of rl/training/locomotion_trainer.cpp), with and without a velocity goal, and
+// on the UAV scene env1 (rl/training/trainer.cpp) for comparison; agent sac with its
 // defaults, and the loops' defaults but for a warm-up of 300 steps. Each run
 // is that warm-up (uniformly random actions, no updates) followed by about
 // 1000 steps with one gradient update each, in a fresh output directory.
@@ -22,7 +22,7 @@
 
 #include "uavbench/core/cell_files.hpp"
 #include "uavbench/core/io.hpp"
-#include "uavbench/rl/trainer.hpp"
+#include "uavbench/rl/training/trainer.hpp"
 
 namespace uavbench::rl {
 namespace {

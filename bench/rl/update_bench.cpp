@@ -19,10 +19,10 @@
 #include "uavbench/env/uav_state.hpp"
 #include "uavbench/mujoco/locomotion_task.hpp"
 #include "uavbench/mujoco/mujoco_environment.hpp"
-#include "uavbench/rl/agent_registry.hpp"
-#include "uavbench/rl/math_backend.hpp"
-#include "uavbench/rl/mlp.hpp"
-#include "uavbench/rl/replay_buffer.hpp"
+#include "uavbench/rl/agents/agent_registry.hpp"
+#include "uavbench/rl/nn/math_backend.hpp"
+#include "uavbench/rl/nn/mlp.hpp"
+#include "uavbench/rl/replay/replay_buffer.hpp"
 
 namespace uavbench::rl {
 namespace {

@@ -1,11 +1,11 @@
-// `uavbench agents`: the registered agents (rl/agent_registry.hpp), built in
+// `uavbench agents`: the registered agents (rl/agents/agent_registry.hpp), built in
 // or added by the program's own registration files (examples/custom-agent),
 // with what each can run.
 #include <iostream>
 #include <memory>
 
 #include "command.hpp"
-#include "uavbench/rl/agent_registry.hpp"
+#include "uavbench/rl/agents/agent_registry.hpp"
 
 namespace uavbench::cli {
 

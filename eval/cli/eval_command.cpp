@@ -29,9 +29,9 @@
 #include "uavbench/eval/tracking/path_tracker.hpp"
 #include "uavbench/eval/tracking/tracking_csv.hpp"
 #include "uavbench/eval/tracking/vehicle_file.hpp"
-#include "uavbench/rl/checkpoint.hpp"
-#include "uavbench/rl/locomotion_trainer.hpp"
-#include "uavbench/rl/policy_rollout.hpp"
+#include "uavbench/rl/training/checkpoint.hpp"
+#include "uavbench/rl/training/locomotion_trainer.hpp"
+#include "uavbench/rl/training/policy_rollout.hpp"
 
 namespace uavbench::cli {
 

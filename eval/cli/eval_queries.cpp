@@ -23,8 +23,8 @@
 #include "uavbench/eval/queries/query_scoring.hpp"
 #include "uavbench/eval/suite/demonstration_teacher.hpp"
 #include "uavbench/eval/suite/query_difficulty.hpp"
-#include "uavbench/rl/checkpoint.hpp"
-#include "uavbench/rl/policy_rollout.hpp"
+#include "uavbench/rl/training/checkpoint.hpp"
+#include "uavbench/rl/training/policy_rollout.hpp"
 
 namespace uavbench::cli {
 

@@ -11,10 +11,10 @@
 #include "uavbench/core/io.hpp"
 #include "uavbench/core/settings.hpp"
 #include "uavbench/mujoco/locomotion_task.hpp"
-#include "uavbench/rl/checkpoint.hpp"
-#include "uavbench/rl/policy_evaluation.hpp"
-#include "uavbench/rl/locomotion_trainer.hpp"
-#include "uavbench/rl/mujoco_task.hpp"
+#include "uavbench/rl/training/checkpoint.hpp"
+#include "uavbench/rl/training/policy_evaluation.hpp"
+#include "uavbench/rl/training/locomotion_trainer.hpp"
+#include "uavbench/rl/training/mujoco_task.hpp"
 
 namespace uavbench::cli {
 

@@ -2,7 +2,7 @@
 
 // `uavbench eval --policy DIR` when DIR trained on a MuJoCo task: there is
 // no path to replay or fly, so eval runs the training's deterministic
-// evaluation (rl/policy_evaluation.hpp) on the saved policy, by default
+// evaluation (rl/training/policy_evaluation.hpp) on the saved policy, by default
 // from the same starts as its evals.csv, and writes it episode by episode.
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-// `uavbench train`: train an agent on a scene (rl/trainer.hpp does the work).
+// `uavbench train`: train an agent on a scene (rl/training/trainer.hpp does the work).
 #include <csignal>
 #include <cstring>
 #include <ctime>
@@ -10,12 +10,12 @@
 
 #include "command.hpp"
 #include "uavbench/core/error.hpp"
-#include "uavbench/rl/agent_registry.hpp"
+#include "uavbench/rl/agents/agent_registry.hpp"
 #include "uavbench/core/settings_file.hpp"
 #include "uavbench/env/scene_file.hpp"
 #include "uavbench/eval/suite/demonstration_source.hpp"
-#include "uavbench/rl/locomotion_trainer.hpp"
-#include "uavbench/rl/trainer.hpp"
+#include "uavbench/rl/training/locomotion_trainer.hpp"
+#include "uavbench/rl/training/trainer.hpp"
 
 namespace uavbench::cli {
 

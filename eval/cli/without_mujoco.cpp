@@ -1,7 +1,7 @@
 // `uavbench eval` of a MuJoCo policy in a build without MuJoCo
 // (-DUAVBENCH_MUJOCO=OFF): the refusal rl gives for every mujoco:TASK scene.
 #include "locomotion_eval.hpp"
-#include "uavbench/rl/locomotion_trainer.hpp"
+#include "uavbench/rl/training/locomotion_trainer.hpp"
 
 namespace uavbench::cli {
 

@@ -18,11 +18,11 @@
 #include "uavbench/env/scene_file.hpp"
 #include "uavbench/eval/suite/cell_steps.hpp"
 #include "uavbench/eval/suite/method_environment.hpp"
-#include "uavbench/rl/binary_io.hpp"
+#include "uavbench/rl/nn/binary_io.hpp"
 #include "uavbench/eval/queries/demonstration_library.hpp"
-#include "uavbench/rl/demonstration.hpp"
-#include "uavbench/rl/environment_kind.hpp"
-#include "uavbench/rl/locomotion_trainer.hpp"
+#include "uavbench/rl/training/demonstration.hpp"
+#include "uavbench/rl/agents/environment_kind.hpp"
+#include "uavbench/rl/training/locomotion_trainer.hpp"
 
 namespace uavbench {
 

@@ -9,8 +9,8 @@
 #include "uavbench/eval/queries/demonstration_library.hpp"
 #include "uavbench/eval/suite/demonstration_teacher.hpp"
 #include "uavbench/planners/planner_registry.hpp"
-#include "uavbench/rl/demonstration.hpp"
-#include "uavbench/rl/random.hpp"
+#include "uavbench/rl/training/demonstration.hpp"
+#include "uavbench/rl/nn/random.hpp"
 
 namespace uavbench {
 

@@ -6,7 +6,7 @@
 #include "uavbench/core/csv_table.hpp"
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
-#include "uavbench/rl/locomotion_trainer.hpp"
+#include "uavbench/rl/training/locomotion_trainer.hpp"
 
 namespace uavbench {
 

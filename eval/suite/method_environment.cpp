@@ -1,8 +1,8 @@
 #include "uavbench/eval/suite/method_environment.hpp"
 
 #include "uavbench/planners/planner_registry.hpp"
-#include "uavbench/rl/agent_registry.hpp"
-#include "uavbench/rl/environment_kind.hpp"
+#include "uavbench/rl/agents/agent_registry.hpp"
+#include "uavbench/rl/agents/environment_kind.hpp"
 
 namespace uavbench {
 

@@ -16,11 +16,11 @@
 #include "uavbench/eval/suite/suite_learner_teachers.hpp"
 #include "uavbench/core/yaml_reader.hpp"
 #include "uavbench/planners/planner_registry.hpp"
-#include "uavbench/rl/agent_registry.hpp"
-#include "uavbench/rl/demonstration.hpp"
-#include "uavbench/rl/environment_kind.hpp"
-#include "uavbench/rl/locomotion_trainer.hpp"  // parse_locomotion_scene, check_locomotion_settings
-#include "uavbench/rl/trainer.hpp"
+#include "uavbench/rl/agents/agent_registry.hpp"
+#include "uavbench/rl/training/demonstration.hpp"
+#include "uavbench/rl/agents/environment_kind.hpp"
+#include "uavbench/rl/training/locomotion_trainer.hpp"  // parse_locomotion_scene, check_locomotion_settings
+#include "uavbench/rl/training/trainer.hpp"
 
 namespace uavbench {
 

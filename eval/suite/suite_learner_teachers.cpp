@@ -6,8 +6,8 @@
 #include "uavbench/eval/queries/demonstration_library.hpp"
 #include "uavbench/eval/suite/demonstration_source.hpp"
 #include "uavbench/eval/suite/demonstration_teacher.hpp"
-#include "uavbench/rl/demonstration.hpp"
-#include "uavbench/rl/environment_kind.hpp"
+#include "uavbench/rl/training/demonstration.hpp"
+#include "uavbench/rl/agents/environment_kind.hpp"
 
 namespace uavbench {
 

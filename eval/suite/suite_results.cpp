@@ -15,7 +15,7 @@
 #include "uavbench/eval/suite/query_difficulty.hpp"
 #include "uavbench/eval/suite/suite_file.hpp"
 #include "uavbench/eval/suite/suite_results.hpp"
-#include "uavbench/rl/environment_kind.hpp"
+#include "uavbench/rl/agents/environment_kind.hpp"
 
 namespace uavbench {
 

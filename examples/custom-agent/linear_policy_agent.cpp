@@ -7,12 +7,12 @@
 #include <random>
 #include <string>
 
-#include "uavbench/rl/actor_critic.hpp"
-#include "uavbench/rl/adam.hpp"
-#include "uavbench/rl/agent.hpp"
-#include "uavbench/rl/agent_registry.hpp"
-#include "uavbench/rl/mlp.hpp"
-#include "uavbench/rl/random.hpp"
+#include "uavbench/rl/agents/actor_critic.hpp"
+#include "uavbench/rl/nn/adam.hpp"
+#include "uavbench/rl/agents/agent.hpp"
+#include "uavbench/rl/agents/agent_registry.hpp"
+#include "uavbench/rl/nn/mlp.hpp"
+#include "uavbench/rl/nn/random.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "uavbench/rl/adam.hpp"
+#include "uavbench/rl/nn/adam.hpp"
 
 #include <gtest/gtest.h>
 

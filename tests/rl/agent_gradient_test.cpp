@@ -12,10 +12,10 @@
 
 #include "registry_param.hpp"
 #include "gradient_check.hpp"
-#include "uavbench/rl/actor_critic.hpp"
-#include "uavbench/rl/agent_registry.hpp"
-#include "uavbench/rl/ddpg.hpp"
-#include "uavbench/rl/sac.hpp"
+#include "uavbench/rl/agents/actor_critic.hpp"
+#include "uavbench/rl/agents/agent_registry.hpp"
+#include "uavbench/rl/agents/ddpg.hpp"
+#include "uavbench/rl/agents/sac.hpp"
 
 namespace uavbench::rl {
 namespace {

@@ -1,4 +1,4 @@
-#include "uavbench/rl/checkpoint.hpp"
+#include "uavbench/rl/training/checkpoint.hpp"
 
 #include <filesystem>
 
@@ -9,7 +9,7 @@
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
 #include "uavbench/env/scene_file.hpp"
-#include "uavbench/rl/agent_registry.hpp"
+#include "uavbench/rl/agents/agent_registry.hpp"
 #include "registry_param.hpp"
 
 namespace uavbench::rl {

@@ -1,4 +1,4 @@
-#include "uavbench/rl/demonstration_buffer.hpp"
+#include "uavbench/rl/replay/demonstration_buffer.hpp"
 
 #include <set>
 

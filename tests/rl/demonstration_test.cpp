@@ -1,4 +1,4 @@
-#include "uavbench/rl/demonstration.hpp"
+#include "uavbench/rl/training/demonstration.hpp"
 
 #include <cmath>
 

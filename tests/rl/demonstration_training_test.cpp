@@ -18,7 +18,7 @@
 #include "uavbench/env/path.hpp"
 #include "uavbench/env/replay.hpp"
 #include "uavbench/env/scene_file.hpp"
-#include "uavbench/rl/trainer.hpp"
+#include "uavbench/rl/training/trainer.hpp"
 
 namespace uavbench::rl {
 namespace {

@@ -1,7 +1,7 @@
-// The training loop's environment interface (rl/environment.hpp): the UAV
+// The training loop's environment interface (rl/training/environment.hpp): the UAV
 // scene and the MuJoCo tasks behind it score a step as their own
 // environments do, and the registry finds them (and one added from outside).
-#include "uavbench/rl/environment.hpp"
+#include "uavbench/rl/training/environment.hpp"
 
 #include <cmath>
 #include <memory>
@@ -11,9 +11,9 @@
 #include "uavbench/core/error.hpp"
 #include "uavbench/env/scene_file.hpp"
 #include "uavbench/mujoco/velocity_goal.hpp"
-#include "uavbench/rl/environment_registry.hpp"
-#include "uavbench/rl/mujoco_task.hpp"
-#include "uavbench/rl/uav_task.hpp"
+#include "uavbench/rl/training/environment_registry.hpp"
+#include "uavbench/rl/training/mujoco_task.hpp"
+#include "uavbench/rl/training/uav_task.hpp"
 
 namespace uavbench::rl {
 namespace {

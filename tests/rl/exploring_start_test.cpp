@@ -6,7 +6,7 @@
 
 #include "uavbench/env/reward.hpp"
 #include "uavbench/env/scene_file.hpp"
-#include "uavbench/rl/exploring_start.hpp"
+#include "uavbench/rl/training/exploring_start.hpp"
 
 namespace uavbench::rl {
 namespace {

@@ -9,9 +9,9 @@
 #include "support/temp_dir.hpp"
 #include "uavbench/core/io.hpp"
 #include "uavbench/env/scene_file.hpp"
-#include "uavbench/rl/checkpoint.hpp"
-#include "uavbench/rl/observation_normalizer.hpp"
-#include "uavbench/rl/trainer.hpp"
+#include "uavbench/rl/training/checkpoint.hpp"
+#include "uavbench/rl/training/observation_normalizer.hpp"
+#include "uavbench/rl/training/trainer.hpp"
 
 namespace uavbench::rl {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "uavbench/rl/tensor.hpp"
+#include "uavbench/rl/nn/tensor.hpp"
 
 namespace uavbench::rl::testing {
 

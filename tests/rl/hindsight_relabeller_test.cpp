@@ -1,4 +1,4 @@
-#include "uavbench/rl/hindsight_relabeller.hpp"
+#include "uavbench/rl/training/hindsight_relabeller.hpp"
 
 #include <cmath>
 #include <random>
@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "uavbench/env/scene_file.hpp"
-#include "uavbench/rl/uav_task.hpp"
+#include "uavbench/rl/training/uav_task.hpp"
 
 namespace uavbench::rl {
 namespace {

@@ -10,9 +10,9 @@
 
 #include "random_batch.hpp"
 #include "registry_param.hpp"
-#include "uavbench/rl/agent_registry.hpp"
-#include "uavbench/rl/replay_buffer.hpp"
-#include "uavbench/rl/trainer.hpp"
+#include "uavbench/rl/agents/agent_registry.hpp"
+#include "uavbench/rl/replay/replay_buffer.hpp"
+#include "uavbench/rl/training/trainer.hpp"
 
 namespace uavbench::rl {
 namespace {

@@ -1,6 +1,6 @@
-// The MuJoCo training loop (rl/locomotion_trainer.hpp): what it counts, what
+// The MuJoCo training loop (rl/training/locomotion_trainer.hpp): what it counts, what
 // it stores as a terminal, resume, HER on velocity goals, bad requests.
-#include "uavbench/rl/locomotion_trainer.hpp"
+#include "uavbench/rl/training/locomotion_trainer.hpp"
 
 #include <cmath>
 #include <string>
@@ -13,8 +13,8 @@
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
 #include "uavbench/mujoco/velocity_goal.hpp"
-#include "uavbench/rl/training_state.hpp"
-#include "uavbench/rl/resume_check.hpp"
+#include "uavbench/rl/training/training_state.hpp"
+#include "uavbench/rl/training/resume_check.hpp"
 
 namespace uavbench::rl {
 namespace {

@@ -1,4 +1,4 @@
-#include "uavbench/rl/mlp.hpp"
+#include "uavbench/rl/nn/mlp.hpp"
 
 #include <algorithm>
 #include <cmath>

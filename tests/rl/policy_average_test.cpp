@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "uavbench/rl/sac.hpp"
+#include "uavbench/rl/agents/sac.hpp"
 
 namespace uavbench::rl {
 namespace {

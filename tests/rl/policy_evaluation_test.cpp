@@ -1,5 +1,5 @@
 // The one evaluation of the step-budget loop and `uavbench eval` on a
-// task (rl/policy_evaluation.hpp), on a line task small enough to work out
+// task (rl/training/policy_evaluation.hpp), on a line task small enough to work out
 // by hand: its numbers are the ones evals.csv and summary.json carry.
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "uavbench/core/error.hpp"
-#include "uavbench/rl/policy_evaluation.hpp"
+#include "uavbench/rl/training/policy_evaluation.hpp"
 
 namespace uavbench::rl {
 namespace {

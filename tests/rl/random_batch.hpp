@@ -2,7 +2,7 @@
 
 #include <random>
 
-#include "uavbench/rl/replay_buffer.hpp"
+#include "uavbench/rl/replay/replay_buffer.hpp"
 
 namespace uavbench::rl::testing {
 

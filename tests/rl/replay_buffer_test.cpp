@@ -1,4 +1,4 @@
-#include "uavbench/rl/replay_buffer.hpp"
+#include "uavbench/rl/replay/replay_buffer.hpp"
 
 #include <random>
 #include <set>

@@ -1,4 +1,4 @@
-#include "uavbench/rl/reverse_curriculum.hpp"
+#include "uavbench/rl/training/reverse_curriculum.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "uavbench/rl/squashed_gaussian.hpp"
+#include "uavbench/rl/nn/squashed_gaussian.hpp"
 
 #include <cmath>
 #include <random>

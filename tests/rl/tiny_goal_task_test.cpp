@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "uavbench/rl/replay_buffer.hpp"
-#include "uavbench/rl/sac.hpp"
+#include "uavbench/rl/replay/replay_buffer.hpp"
+#include "uavbench/rl/agents/sac.hpp"
 
 namespace uavbench::rl {
 namespace {

@@ -1,4 +1,4 @@
-#include "uavbench/rl/trainer.hpp"
+#include "uavbench/rl/training/trainer.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -18,8 +18,8 @@
 #include "uavbench/env/scene_file.hpp"
 #include "support/cli_run.hpp"
 #include "support/temp_dir.hpp"
-#include "uavbench/rl/checkpoint.hpp"
-#include "uavbench/rl/training_log.hpp"
+#include "uavbench/rl/training/checkpoint.hpp"
+#include "uavbench/rl/training/training_log.hpp"
 
 namespace uavbench::rl {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <limits>
 
-#include "uavbench/rl/training_log.hpp"
+#include "uavbench/rl/training/training_log.hpp"
 
 namespace uavbench::rl {
 namespace {

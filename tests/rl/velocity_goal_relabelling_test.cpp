@@ -1,13 +1,13 @@
-// HER on velocity goals (rl/hindsight_relabeller.hpp through rl/mujoco_task.hpp):
+// HER on velocity goals (rl/training/hindsight_relabeller.hpp through rl/training/mujoco_task.hpp):
 // which goals, which rewards.
-#include "uavbench/rl/hindsight_relabeller.hpp"
+#include "uavbench/rl/training/hindsight_relabeller.hpp"
 
 #include <cmath>
 #include <set>
 
 #include <gtest/gtest.h>
 
-#include "uavbench/rl/mujoco_task.hpp"
+#include "uavbench/rl/training/mujoco_task.hpp"
 
 namespace uavbench::rl {
 namespace {

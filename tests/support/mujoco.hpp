@@ -4,7 +4,7 @@
 // (-DUAVBENCH_MUJOCO=OFF).
 #include <gtest/gtest.h>
 
-#include "uavbench/rl/locomotion_trainer.hpp"
+#include "uavbench/rl/training/locomotion_trainer.hpp"
 
 #define UAVBENCH_SKIP_WITHOUT_MUJOCO()                                                            \
   do {                                                                                            \

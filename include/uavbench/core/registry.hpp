@@ -16,7 +16,7 @@ class Registry;
 
 // What a room tells the registry of its products: the word for messages
 // ("agent", "planner") and its built-in entries, from the one table of the
-// room (rl/agent_registry.cpp, planners/planner_registry.cpp):
+// room (rl/agents/agent_registry.cpp, planners/planner_registry.cpp):
 //
 //   template <> struct RegistryTraits<Planner> {
 //     static constexpr const char* kind = "planner";
@@ -30,7 +30,7 @@ struct RegistryTraits;
 
 // What one entry can do, as data (OMPL's PlannerSpecs, base/Planner.h, is
 // the model): a room specialises it for its products
-// (rl/agent_registry.hpp, planners/planner_registry.hpp) before its
+// (rl/agents/agent_registry.hpp, planners/planner_registry.hpp) before its
 // RegistryTraits, and callers ask it instead of naming kinds of method or
 // environment. Empty for a product that states nothing.
 template <typename Product>

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "uavbench/eval/cli/run_cli.hpp"
-#include "uavbench/rl/agent_registry.hpp"
+#include "uavbench/rl/agents/agent_registry.hpp"
 
 namespace uavbench {
 namespace {

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "uavbench/eval/suite/suite_results.hpp"
-#include "uavbench/rl/locomotion_trainer.hpp"
+#include "uavbench/rl/training/locomotion_trainer.hpp"
 
 namespace uavbench::report {
 

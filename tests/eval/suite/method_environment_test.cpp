@@ -1,13 +1,13 @@
 // What a method can run against what an environment kind offers
-// (eval/suite/method_environment.hpp, rl/environment_kind.hpp).
+// (eval/suite/method_environment.hpp, rl/agents/environment_kind.hpp).
 #include "support/mujoco.hpp"
 #include "uavbench/eval/suite/method_environment.hpp"
 
 #include <gtest/gtest.h>
 
 #include "uavbench/planners/planner_registry.hpp"
-#include "uavbench/rl/agent_registry.hpp"
-#include "uavbench/rl/environment_kind.hpp"
+#include "uavbench/rl/agents/agent_registry.hpp"
+#include "uavbench/rl/agents/environment_kind.hpp"
 
 namespace uavbench {
 namespace {

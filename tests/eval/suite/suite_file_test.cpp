@@ -7,7 +7,7 @@
 #include "support/mujoco.hpp"
 #include "support/temp_dir.hpp"
 #include "uavbench/core/error.hpp"
-#include "uavbench/rl/agent_registry.hpp"
+#include "uavbench/rl/agents/agent_registry.hpp"
 
 namespace uavbench {
 namespace {

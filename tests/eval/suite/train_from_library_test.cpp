@@ -17,7 +17,7 @@
 #include "uavbench/core/csv_table.hpp"
 #include "uavbench/core/io.hpp"
 #include "uavbench/eval/queries/demonstration_library.hpp"
-#include "uavbench/rl/demonstration.hpp"
+#include "uavbench/rl/training/demonstration.hpp"
 
 namespace uavbench::eval {
 namespace {

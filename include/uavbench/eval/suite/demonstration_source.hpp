@@ -7,8 +7,8 @@
 
 #include "uavbench/env/scene.hpp"
 #include "uavbench/planners/planner.hpp"
-#include "uavbench/rl/demonstration.hpp"
-#include "uavbench/rl/trainer.hpp"
+#include "uavbench/rl/training/demonstration.hpp"
+#include "uavbench/rl/training/trainer.hpp"
 
 namespace uavbench {
 

@@ -18,7 +18,7 @@
 #include "uavbench/env/path.hpp"
 #include "uavbench/env/scene.hpp"
 #include "uavbench/eval/queries/demonstration_library.hpp"
-#include "uavbench/rl/demonstration.hpp"
+#include "uavbench/rl/training/demonstration.hpp"
 
 namespace uavbench::eval {
 

@@ -10,7 +10,7 @@ namespace uavbench {
 
 // Whether a suite's method can run a scene: what its registry entry says
 // (an agent: the kinds of environment it runs; a planner: what it needs of
-// one) against what the scene's kind offers (rl/environment_kind.hpp).
+// one) against what the scene's kind offers (rl/agents/environment_kind.hpp).
 // nullopt when it can, else why not, for an error line:
 // "a planner cannot run the MuJoCo task mujoco:hopper (it plans in a UAV scene)".
 // The method's name must be registered (load_suite checks it first).
