@@ -9,7 +9,7 @@ add_library(uavbench_rl_malloc_checked STATIC EXCLUDE_FROM_ALL ${UAVBENCH_RL_UPD
 target_include_directories(uavbench_rl_malloc_checked PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_compile_definitions(uavbench_rl_malloc_checked PUBLIC EIGEN_RUNTIME_NO_MALLOC)
 target_compile_options(uavbench_rl_malloc_checked PUBLIC -UNDEBUG)
-# GCC 12's false -Wmaybe-uninitialized in AVX-512 intrinsics (see rl/CMakeLists.txt).
+# GCC 12's false -Wmaybe-uninitialized in AVX-512 intrinsics (see rl/nn/CMakeLists.txt).
 target_compile_options(uavbench_rl_malloc_checked PUBLIC
   $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-maybe-uninitialized>)
 target_link_libraries(uavbench_rl_malloc_checked PUBLIC uavbench_env Eigen3::Eigen)
