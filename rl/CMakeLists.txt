@@ -27,18 +27,32 @@ function(uavbench_rl_configure_backend target)
   endif()
 endfunction()
 
+# uavbench_rl_room(ROOM UPDATE_SOURCES src... SOURCES src... LINKS target...)
+# One room of rl: the library uavbench_rl_ROOM (uavbench::rl_ROOM), public
+# links LINKS. UPDATE_SOURCES are the part of it an agent's update() runs:
+# they join UAVBENCH_RL_UPDATE_SOURCES below.
+function(uavbench_rl_room room)
+  cmake_parse_arguments(ARG "" "" "UPDATE_SOURCES;SOURCES;LINKS" ${ARGN})
+  set(target uavbench_rl_${room})
+  add_library(${target} ${ARG_UPDATE_SOURCES} ${ARG_SOURCES})
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+  target_link_libraries(${target} PUBLIC ${ARG_LINKS})
+  list(TRANSFORM ARG_UPDATE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+  set_property(GLOBAL APPEND PROPERTY UAVBENCH_RL_UPDATE_SOURCES ${ARG_UPDATE_SOURCES})
+  add_library(uavbench::rl_${room} ALIAS ${target})
+  uavbench_install_target(${target} rl_${room})
+endfunction()
+
 foreach(part nn replay agents training)
   add_subdirectory(${part})
 endforeach()
 
-# The update path: everything an agent's update() runs. Built a second time
-# with Eigen's allocation check switched on for the no-allocation test
-# (tests/rl), hence a list of its own, gathered from the rooms it spans.
-set(UAVBENCH_RL_UPDATE_SOURCES
-  ${UAVBENCH_RL_NN_UPDATE_SOURCES}
-  ${UAVBENCH_RL_REPLAY_UPDATE_SOURCES}
-  ${UAVBENCH_RL_AGENTS_UPDATE_SOURCES}
-  PARENT_SCOPE)
+# The update path: everything an agent's update() runs, from the rooms it
+# spans (nn, replay, agents). Built a second time with Eigen's allocation
+# check switched on for the no-allocation test (tests/rl), hence a list of
+# its own.
+get_property(update_sources GLOBAL PROPERTY UAVBENCH_RL_UPDATE_SOURCES)
+set(UAVBENCH_RL_UPDATE_SOURCES ${update_sources} PARENT_SCOPE)
 
 # The four rooms as one target, the one that users of the whole learner
 # (the CLI, the suites, examples/custom-agent, find_package(uavbench)) link.

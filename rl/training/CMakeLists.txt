@@ -6,25 +6,27 @@
 # relabelling, demonstrations, exploring starts and the reverse curriculum.
 # Depends on the agents (and through them replay and nn), uavbench_env,
 # and uavbench_mujoco only where UAVBENCH_MUJOCO is on.
-add_library(uavbench_rl_training
-  observation_normalizer.cpp
-  hindsight_relabeller.cpp
-  environment_registry.cpp
-  uav_task.cpp
-  checkpoint.cpp
-  policy_rollout.cpp
-  policy_evaluation.cpp
-  exploring_start.cpp
-  demonstration.cpp
-  reverse_curriculum.cpp
-  trainer_config.cpp
-  training_log.cpp
-  training_state.cpp
-  resume_check.cpp
-  off_policy_loop.cpp
-  trainer.cpp
-  training_run_demonstrations.cpp
-  training_run_records.cpp)
+uavbench_rl_room(training
+  SOURCES
+    observation_normalizer.cpp
+    hindsight_relabeller.cpp
+    environment_registry.cpp
+    uav_task.cpp
+    checkpoint.cpp
+    policy_rollout.cpp
+    policy_evaluation.cpp
+    exploring_start.cpp
+    demonstration.cpp
+    reverse_curriculum.cpp
+    trainer_config.cpp
+    training_log.cpp
+    training_state.cpp
+    resume_check.cpp
+    off_policy_loop.cpp
+    trainer.cpp
+    training_run_demonstrations.cpp
+    training_run_records.cpp
+  LINKS uavbench_rl_agents uavbench_env)
 # What needs MuJoCo, or in a build without it what refuses its scenes.
 if(UAVBENCH_MUJOCO)
   target_sources(uavbench_rl_training PRIVATE
@@ -35,9 +37,4 @@ if(UAVBENCH_MUJOCO)
 else()
   target_sources(uavbench_rl_training PRIVATE without_mujoco.cpp)
 endif()
-target_include_directories(uavbench_rl_training PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-target_link_libraries(uavbench_rl_training
-  PUBLIC uavbench_rl_agents uavbench_env
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
-add_library(uavbench::rl_training ALIAS uavbench_rl_training)
-uavbench_install_target(uavbench_rl_training rl_training)
+target_link_libraries(uavbench_rl_training PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
