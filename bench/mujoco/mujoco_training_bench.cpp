@@ -1,5 +1,5 @@
 // Training steps per second end to end: rl::train (the one run,
-// rl/training_run.hpp) on each MuJoCo task, with and without a velocity
+// rl/training/training_run.hpp) on each MuJoCo task, with and without a velocity
 // goal, and on the UAV scene env1 for comparison; agent sac with its
 // defaults, and the loops' defaults but for a warm-up of 300 steps. Each run
 // is that warm-up (uniformly random actions, no updates) followed by about
@@ -22,7 +22,7 @@
 
 #include "uavbench/core/cell_files.hpp"
 #include "uavbench/core/io.hpp"
-#include "uavbench/rl/trainer.hpp"
+#include "uavbench/rl/training/trainer.hpp"
 
 namespace uavbench::rl {
 namespace {

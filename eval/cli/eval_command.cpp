@@ -29,10 +29,10 @@
 #include "uavbench/eval/tracking/path_tracker.hpp"
 #include "uavbench/eval/tracking/tracking_csv.hpp"
 #include "uavbench/eval/tracking/vehicle_file.hpp"
-#include "uavbench/rl/checkpoint.hpp"
-#include "uavbench/rl/environment_registry.hpp"
-#include "uavbench/rl/mujoco_scene.hpp"
-#include "uavbench/rl/policy_rollout.hpp"
+#include "uavbench/rl/training/checkpoint.hpp"
+#include "uavbench/rl/training/environment_registry.hpp"
+#include "uavbench/rl/training/mujoco_scene.hpp"
+#include "uavbench/rl/training/policy_rollout.hpp"
 
 namespace uavbench::cli {
 

@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "uavbench/core/error.hpp"
-#include "uavbench/rl/environment.hpp"
-#include "uavbench/rl/environment_registry.hpp"
-#include "uavbench/rl/trainer.hpp"
+#include "uavbench/rl/training/environment.hpp"
+#include "uavbench/rl/training/environment_registry.hpp"
+#include "uavbench/rl/training/trainer.hpp"
 
 namespace {
 

@@ -1,6 +1,6 @@
 // Trained policies in Python: uavbench._core.Policy, a train directory's
 // policy.bin (or best.bin) acting as `uavbench eval` flies it, bit for bit
-// (rl/policy_rollout.cpp: normalise [s, g], the deterministic action, the
+// (rl/training/policy_rollout.cpp: normalise [s, g], the deterministic action, the
 // scene's torque scaling). The one file of the module that knows rl/.
 #include <filesystem>
 #include <string>
@@ -11,7 +11,7 @@
 #include "bindings.hpp"
 #include "errors.hpp"
 #include "uavbench/core/error.hpp"
-#include "uavbench/rl/checkpoint.hpp"
+#include "uavbench/rl/training/checkpoint.hpp"
 
 namespace py = pybind11;
 

@@ -1,7 +1,7 @@
-// The one training run (rl/trainer.hpp) on the MuJoCo tasks, counted in
-// environment steps (rl/mujoco_scene.hpp): what it counts, what it stores
+// The one training run (rl/training/trainer.hpp) on the MuJoCo tasks, counted in
+// environment steps (rl/training/mujoco_scene.hpp): what it counts, what it stores
 // as a terminal, resume, HER on velocity goals, bad requests.
-#include "uavbench/rl/mujoco_scene.hpp"
+#include "uavbench/rl/training/mujoco_scene.hpp"
 
 #include <cmath>
 #include <string>
@@ -14,8 +14,8 @@
 #include "uavbench/core/error.hpp"
 #include "uavbench/core/io.hpp"
 #include "uavbench/mujoco/velocity_goal.hpp"
-#include "uavbench/rl/training_state.hpp"
-#include "uavbench/rl/resume_check.hpp"
+#include "uavbench/rl/training/training_state.hpp"
+#include "uavbench/rl/training/resume_check.hpp"
 
 namespace uavbench::rl {
 namespace {

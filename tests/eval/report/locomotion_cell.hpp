@@ -4,7 +4,7 @@
 #include <string>
 
 #include "uavbench/eval/suite/suite_results.hpp"
-#include "uavbench/rl/mujoco_scene.hpp"
+#include "uavbench/rl/training/mujoco_scene.hpp"
 
 namespace uavbench::report {
 
