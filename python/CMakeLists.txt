@@ -44,8 +44,13 @@ if(UAVBENCH_MUJOCO)
 endif()
 target_link_libraries(uavbench_python PRIVATE ${module_rooms} nlohmann_json::nlohmann_json)
 # The module is a shared object, so the static libraries it links are
-# compiled position-independent (the rooms it does not link are not).
-set_target_properties(${module_rooms} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# compiled position-independent (the rooms it does not link are not);
+# uavbench_rl is an interface target over rl's own rooms, which are the
+# libraries.
+set(module_libraries ${module_rooms})
+list(REMOVE_ITEM module_libraries uavbench_rl)
+list(APPEND module_libraries uavbench_rl_nn uavbench_rl_replay uavbench_rl_agents uavbench_rl_training)
+set_target_properties(${module_libraries} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(uavbench_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
 # The package in the build tree: build/python/uavbench/ holds the Python
