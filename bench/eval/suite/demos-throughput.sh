@@ -31,17 +31,18 @@ for i in $(seq "$runs"); do
   rate 1 "$work/one-$i" >> "$work/one"
   rate 2 "$work/two-$i" >> "$work/two"
 done
-one=$(cut -d' ' -f1 < "$work/one" | median)
-two=$(cut -d' ' -f1 < "$work/two" | median)
-clean=$(cut -d' ' -f2 < "$work/two" | median)
+col() { cut -d' ' -f"$1" < "$work/$2" | median; }
+one=$(col 1 one); two=$(col 1 two)
+clean_one=$(col 2 one); clean_two=$(col 2 two)
 cat <<TABLE
 # demos throughput
 
 \`bench/eval/suite/demos-throughput.sh $count $runs $teacher\` on $(nproc) cores ($(lscpu | sed -n 's/^Model name: *//p')), $(date -u +%Y-%m-%d),
-$count entries of env2-random (seed 1), medians of $runs runs.
+$count entries of env2-random (seed 1), medians of $runs runs; load average when it ended: $(cut -d' ' -f1 /proc/loadavg).
 
-| jobs | entries per minute | clean share |
-| --- | --- | --- |
-| 1 | $(calc "$one" 2) | |
-| 2 | $(calc "$two" 2) | $(calc "$clean" 3) |
+| jobs | entries per minute | answers per second | clean share |
+| --- | --- | --- | --- |
+| 1 | $(calc "$one" 2) | $(calc "$one / 60" 3) | $(calc "$clean_one" 3) |
+| 2 | $(calc "$two" 2) | $(calc "$two / 60" 3) | $(calc "$clean_two" 3) |
+| ratio (2 / 1) | $(calc "$two / $one" 3) | | |
 TABLE
