@@ -46,10 +46,10 @@ target_link_libraries(uavbench_python PRIVATE ${module_rooms} nlohmann_json::nlo
 # The module is a shared object, so the static libraries it links are
 # compiled position-independent (the rooms it does not link are not);
 # uavbench_rl is an interface target over rl's own rooms, which are the
-# libraries.
+# libraries (UAVBENCH_RL_ROOM_TARGETS, from rl/CMakeLists.txt).
 set(module_libraries ${module_rooms})
 list(REMOVE_ITEM module_libraries uavbench_rl)
-list(APPEND module_libraries uavbench_rl_nn uavbench_rl_replay uavbench_rl_agents uavbench_rl_training)
+list(APPEND module_libraries ${UAVBENCH_RL_ROOM_TARGETS})
 set_target_properties(${module_libraries} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(uavbench_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 

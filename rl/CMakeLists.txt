@@ -30,7 +30,8 @@ endfunction()
 # uavbench_rl_room(ROOM UPDATE_SOURCES src... SOURCES src... LINKS target...)
 # One room of rl: the library uavbench_rl_ROOM (uavbench::rl_ROOM), public
 # links LINKS. UPDATE_SOURCES are the part of it an agent's update() runs:
-# they join UAVBENCH_RL_UPDATE_SOURCES below.
+# they join UAVBENCH_RL_UPDATE_SOURCES below, and the library joins
+# UAVBENCH_RL_ROOM_TARGETS.
 function(uavbench_rl_room room)
   cmake_parse_arguments(ARG "" "" "UPDATE_SOURCES;SOURCES;LINKS" ${ARGN})
   set(target uavbench_rl_${room})
@@ -39,6 +40,7 @@ function(uavbench_rl_room room)
   target_link_libraries(${target} PUBLIC ${ARG_LINKS})
   list(TRANSFORM ARG_UPDATE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
   set_property(GLOBAL APPEND PROPERTY UAVBENCH_RL_UPDATE_SOURCES ${ARG_UPDATE_SOURCES})
+  set_property(GLOBAL APPEND PROPERTY UAVBENCH_RL_ROOM_TARGETS ${target})
   add_library(uavbench::rl_${room} ALIAS ${target})
   uavbench_install_target(${target} rl_${room})
 endfunction()
@@ -53,6 +55,10 @@ endforeach()
 # its own.
 get_property(update_sources GLOBAL PROPERTY UAVBENCH_RL_UPDATE_SOURCES)
 set(UAVBENCH_RL_UPDATE_SOURCES ${update_sources} PARENT_SCOPE)
+# The rooms' libraries, for what must build them alike (the Python
+# module compiles them position-independent).
+get_property(room_targets GLOBAL PROPERTY UAVBENCH_RL_ROOM_TARGETS)
+set(UAVBENCH_RL_ROOM_TARGETS ${room_targets} PARENT_SCOPE)
 
 # The four rooms as one target, the one that users of the whole learner
 # (the CLI, the suites, examples/custom-agent, find_package(uavbench)) link.
